@@ -20,6 +20,7 @@ pub mod kinematics;
 pub mod math;
 pub mod metrics;
 pub mod planner;
+pub mod recording;
 pub mod scenario;
 pub mod world;
 
@@ -27,6 +28,7 @@ pub use controller::{Controller, ControllerKind, FuzzyController, FuzzySet};
 pub use kinematics::Pose;
 pub use metrics::Metrics;
 pub use planner::{Plan, PlannerConfig, PlannerMode};
+pub use recording::{Recording, TraceRow};
 pub use scenario::{Obstacle, Scenario, ScenarioError};
 pub use world::{StepRecord, World};
 
