@@ -13,6 +13,7 @@ import { TimePlots } from './plots.js';
 import { Panels } from './panels.js';
 import { fmtFixed } from './format.js';
 import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './persist.js';
+import { Timeline } from './timeline.js';
 
 const DEFAULT_PRESET = 'paper-static';
 
@@ -62,6 +63,7 @@ export class App {
     this.plots = new TimePlots(this);
     this.panels = new Panels(this);
     this.bindToolbar();
+    this.timeline = new Timeline(this);
     this.fillPresets();
     for (const p of init.problems) this.showUnreadable(p, init.source);
     if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;
@@ -69,6 +71,7 @@ export class App {
     this.afterDocChange({ persist: false });
     this.scene.fit();
     window.addEventListener('hashchange', () => this.onHashChange());
+    this.timeline.openAtLinkTime();
     window.addEventListener('pagehide', () => this.persistNow());
     requestAnimationFrame((ts) => this.loop(ts));
   }
@@ -138,6 +141,8 @@ export class App {
   }
 
   commit(next) {
+    const past = !this.sim.atHead();
+    const shownT = this.sim.time();
     const reset = this.sim.update(next);
     const before = this.doc;
     this.doc = this.sim.scenario();
@@ -146,6 +151,9 @@ export class App {
       this.acc = 0;
       this.plots.resetAxis();
     }
+    // An edit while a past step is shown continues the run from that step.
+    if (past && !reset) this.timeline.editedInPast(shownT);
+    this.histories.forEach((hs, i) => hs.sync(this.sim, i));
     this.afterDocChange();
   }
 
@@ -473,7 +481,7 @@ export class App {
   syncTime() {
     const out = document.getElementById('time-readout');
     const text = `t = ${fmtFixed(this.frame.t, 1)} s / ${fmtFixed(this.doc.t_max, 0)} s`;
-    if (out.textContent !== text) out.textContent = text;
+    if (out.textContent !== text) out.textContent = text;    this.timeline?.sync();
   }
 
   // ---- console / test API ---------------------------------------------------------------
@@ -498,7 +506,14 @@ export class App {
       /** Metrics of every robot, as the CLI's `robots`. */
       metrics: () => this.sim.metrics(),
       time: () => this.sim.time(),
+      /** The step shown: t, k and per robot the CLI trace row at t (controller, x, y, heading, omega, e, case), status, metrics; obstacles. */
       state: () => this.sim.state(),
+      /** Shows the run at time t (simulating up to it if needed); returns the time shown. */
+      seek: (t) => this.timeline.seek(t),
+      /** The furthest time simulated (the scrubber's end). */
+      headTime: () => this.sim.headTime(),
+      /** The trace CSV of the whole run (recorded steps, completed to the end), as the page downloads it. */
+      runTraceCsv: () => this.sim.runTraceCsv(),
       worldToClient: (x, y) => this.scene.worldToClient(x, y),
       /** Client coordinates of fuzzy set i's centre handle on the MF plot. */
       mfCenterClient: (i) => this.fuzzy.centerHandleClient(i),

@@ -1,66 +1,70 @@
-// A robot's history rows, appended from Sim.history(i, from) so that each
-// frame copies only the rows that are new. Columns (as the wasm API):
-// t, x, y, heading, ω, e, case.
+// A robot's history, kept once: in the core's recording (wasm memory). This
+// class holds views of its columns (Sim.historyView: no copy), refreshed by
+// `sync` after every call that may move them (step, edit, reset, seek) and
+// re-fetched on use if wasm memory grew meanwhile (which detaches views).
+// `len` is every recorded row (the time plots draw the whole run); `shown` is
+// the rows before the step shown (the scene's trail up to then).
 
 export const COLUMNS = 7;
+const NAMES = ['t', 'x', 'y', 'heading', 'omega', 'e'];
+const EMPTY = new Float64Array(0);
 
 export class History {
   constructor() {
-    this.cap = 0;
     this.len = 0;
+    this.shown = 0;
     this.version = 0;
-    this.grow(1024);
-  }
-
-  grow(cap) {
-    const keep = (a) => {
-      const b = new Float64Array(cap);
-      if (a) b.set(a.subarray(0, this.len));
-      return b;
-    };
-    this.t = keep(this.t);
-    this.x = keep(this.x);
-    this.y = keep(this.y);
-    this.omega = keep(this.omega);
-    this.e = keep(this.e);
-    this.cases = new Uint8Array(cap);
-    this.cap = cap;
+    this.sim = null;
+    this.i = 0;
+    this.views = null;
+    this.caseView = new Uint8Array(0);
   }
 
   clear() {
     this.len = 0;
+    this.shown = 0;
     this.version += 1;
+    this.views = null;
   }
 
-  /** Appends flat rows (COLUMNS numbers each). */
-  append(rows) {
-    const n = rows.length / COLUMNS;
-    if (this.len + n > this.cap) {
-      let cap = this.cap;
-      while (cap < this.len + n) cap *= 2;
-      const cases = this.cases.subarray(0, this.len).slice();
-      this.grow(cap);
-      this.cases.set(cases);
-    }
-    for (let r = 0; r < n; r += 1) {
-      const o = r * COLUMNS;
-      const k = this.len + r;
-      this.t[k] = rows[o];
-      this.x[k] = rows[o + 1];
-      this.y[k] = rows[o + 2];
-      this.omega[k] = rows[o + 4];
-      this.e[k] = rows[o + 5];
-      this.cases[k] = rows[o + 6];
-    }
-    this.len += n;
-  }
-
-  /** Pulls the rows of robot `i` that are not here yet. Returns whether any were added. */
+  /** Re-reads the lengths and views of robot `i` of `sim`. Returns whether rows were added. */
   sync(sim, i) {
     const n = sim.historyLen(i);
-    if (n < this.len) this.clear();
-    if (n === this.len) return false;
-    this.append(sim.history(i, this.len));
-    return true;
+    const before = this.len;
+    // Fewer rows than before (a reset, or an edit that dropped the steps
+    // after the one shown): everything drawn from them is stale.
+    if (n < before || sim !== this.sim) this.version += 1;
+    this.sim = sim;
+    this.i = i;
+    this.len = n;
+    this.shown = sim.rowsShown(i);
+    this.views = null;
+    return n > before;
   }
+
+  fetch() {
+    const v = {};
+    if (this.sim && this.len > 0) {
+      for (const name of NAMES) v[name] = this.sim.historyView(this.i, name);
+      this.caseView = this.sim.historyCases(this.i);
+    } else {
+      for (const name of NAMES) v[name] = EMPTY;
+      this.caseView = new Uint8Array(0);
+    }
+    this.views = v;
+  }
+
+  col(name) {
+    // A detached view (wasm memory grew) has length 0.
+    if (!this.views || (this.len > 0 && this.views.t.length === 0)) this.fetch();
+    return this.views[name];
+  }
+
+  get t() { return this.col('t'); }
+  get x() { return this.col('x'); }
+  get y() { return this.col('y'); }
+  get heading() { return this.col('heading'); }
+  get omega() { return this.col('omega'); }
+  get e() { return this.col('e'); }
+  get cases() { this.col('t'); return this.caseView; }
 }

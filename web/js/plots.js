@@ -302,4 +302,14 @@ export class TimePlots {
       p.update(app, this.tAxis, force || grown);
     }
   }
+
+  /** The time under client x on a plot's canvas (the timeline seeks there). */
+  timeAt(canvas, clientX) {
+    const r = canvas.getBoundingClientRect();
+    const x = clientX - r.left - canvas.clientLeft;
+    return ((x - M.l) / Math.max(1, r.width - M.l - M.r)) * this.tAxis;
+  }
 }
+
+/** The plots' margins, for the figure exporter (figures.js). */
+export const PLOT_MARGINS = M;

@@ -329,6 +329,8 @@ export class Scene {
   onKey(e) {
     const app = this.app;
     const sel = app.selection;
+    // Time keys (←/→, Home/End, Space) when nothing is selected: timeline.js.
+    if (!sel && app.timeKey?.(e)) return;
     const step = e.shiftKey ? 1 : 0.1;
     const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
     if ((e.key === 'Delete' || e.key === 'Backspace') && sel?.kind === 'obstacle') {
@@ -590,12 +592,14 @@ export class Scene {
     ctx.lineJoin = 'round';
     for (let i = 0; i < hist.length; i += 1) {
       const hs = hist[i];
-      if (hs.len === 0) continue;
+      // The trail up to the step shown (the timeline may show a past one).
+      const len = hs.shown;
+      if (len === 0) continue;
       const xs = hs.x, ys = hs.y;
       ctx.beginPath();
       let px = ox + xs[0] * scale, py = oy - ys[0] * scale;
       ctx.moveTo(px, py);
-      for (let k = 1; k < hs.len; k += 1) {
+      for (let k = 1; k < len; k += 1) {
         const sx = ox + xs[k] * scale, sy = oy - ys[k] * scale;
         // Skip points less than a pixel apart (long runs at small zoom).
         if (Math.abs(sx - px) + Math.abs(sy - py) < 0.7) continue;

@@ -21,6 +21,8 @@ use wasm_bindgen::prelude::*;
 
 /// Batch mode (issue 4): `runEpisodes` / `summarize` for the page's worker pool.
 pub mod batch;
+/// The timeline (issue 10, SPEC §11): seek, the step shown, the one history.
+pub mod timeline;
 
 #[wasm_bindgen]
 extern "C" {
@@ -268,13 +270,15 @@ pub const HISTORY_COLUMNS: usize = 7;
 
 /// A live simulation the page steps frame by frame.
 ///
-/// It keeps each robot's history as flat rows of [`HISTORY_COLUMNS`] numbers
-/// (t, x, y, heading, ω, e, case), so the page can append only what is new
-/// with [`Sim::history`] instead of copying everything each frame.
+/// The run itself is a core [`Recording`](fuzzynav::Recording): the world
+/// being simulated (its head), the edit log, checkpoints and the one history
+/// (each robot's trace rows, which the page views in place, see
+/// [`timeline`]). `world` is the step *shown*: the head, or a past step
+/// rebuilt by `seek`; every read-only method below describes it.
 #[wasm_bindgen]
 pub struct Sim {
     world: World,
-    history: Vec<Vec<f64>>,
+    rec: fuzzynav::Recording,
 }
 
 #[derive(Serialize)]
@@ -317,56 +321,38 @@ impl Sim {
     /// validation message if it is invalid.
     #[wasm_bindgen(constructor)]
     pub fn new(doc: JsValue) -> Result<Sim, JsError> {
-        let world = World::new(scenario_from_js(doc)?).map_err(js_error)?;
-        let history = vec![Vec::new(); world.robots().len()];
-        Ok(Sim { world, history })
+        let rec = fuzzynav::Recording::new(scenario_from_js(doc)?).map_err(js_error)?;
+        Ok(Sim {
+            world: rec.head().clone(),
+            rec,
+        })
     }
 
-    /// Advances up to `n` steps; returns whether any robot is still running.
+    /// Advances the step shown by up to `n` steps: through the recorded run
+    /// while a past step is shown (the same run, bit for bit), then by
+    /// simulating. Returns whether any robot is still running.
     pub fn step(&mut self, n: u32) -> bool {
-        let history = &mut self.history;
-        let robots: Vec<ControllerKind> = self
-            .world
-            .robots()
-            .iter()
-            .map(|r| r.metrics.controller)
-            .collect();
-        for _ in 0..n {
-            let running = self.world.step_with(|rec| {
-                if let Some(i) = robots.iter().position(|&k| k == rec.controller) {
-                    history[i].extend_from_slice(&[
-                        rec.t,
-                        rec.x,
-                        rec.y,
-                        rec.heading,
-                        rec.omega,
-                        rec.e,
-                        rec.case as f64,
-                    ]);
-                }
-            });
-            if !running {
-                return false;
-            }
-        }
+        self.advance(n as usize);
         !self.world.finished()
     }
 
-    /// Back to t = 0 with the current parameters; history is cleared.
+    /// Back to t = 0 with the current parameters; the recording starts over.
     pub fn reset(&mut self) {
-        self.world.reset();
-        self.history.iter_mut().for_each(Vec::clear);
+        self.rec.reset();
+        self.world = self.rec.head().clone();
     }
 
     /// Applies an edited scenario between two steps (see the core's
     /// `World::update`): returns `true` if the change needed a reset to t = 0.
-    /// An invalid document throws and changes nothing.
+    /// While a past step is shown, the run first goes back to that step (the
+    /// later steps were made without this edit and are dropped). An invalid
+    /// document throws and changes nothing.
     pub fn update(&mut self, doc: JsValue) -> Result<bool, JsError> {
         let s = scenario_from_js(doc)?;
-        let reset = self.world.update(s).map_err(js_error)?;
-        if reset {
-            self.history = vec![Vec::new(); self.world.robots().len()];
-        }
+        s.validate().map_err(js_error)?;
+        self.rec.truncate(self.world.k());
+        let reset = self.rec.update(s).map_err(js_error)?;
+        self.world = self.rec.head().clone();
         Ok(reset)
     }
 
@@ -390,9 +376,21 @@ impl Sim {
         to_js(&self.world.metrics())
     }
 
-    /// Time, robots (pose, status, last command, metrics) and obstacles now.
+    /// The step shown: time, each robot's trace row at that t (pose, and the
+    /// command ω, e and case applied from it, exactly the CLI's `--trace`
+    /// row; null ω/e/case once it has stopped), status and metrics so far,
+    /// and the obstacles then.
     pub fn state(&self) -> Result<JsValue, JsError> {
         let t = self.world.time();
+        let s = self.world.scenario();
+        let rows: Vec<_> = (0..self.world.robots().len())
+            .map(|i| self.rec.row_at(&self.world, i))
+            .collect();
+        let wheels = |i: usize| {
+            rows[i].map(|r| {
+                fuzzynav::kinematics::wheel_speeds(s.robot.speed, r.omega, s.robot.wheel_base)
+            })
+        };
         let state = State {
             t,
             k: self.world.k(),
@@ -402,17 +400,18 @@ impl Sim {
                 .world
                 .robots()
                 .iter()
-                .map(|r| RobotState {
+                .enumerate()
+                .map(|(i, r)| RobotState {
                     controller: r.metrics.controller,
                     x: r.pose.x,
                     y: r.pose.y,
                     heading: r.pose.heading,
                     status: r.status,
-                    omega: r.last.map(|l| l.omega),
-                    e: r.last.map(|l| l.e),
-                    case: r.last.map(|l| l.case),
-                    v_left: r.last.map(|l| l.v_left),
-                    v_right: r.last.map(|l| l.v_right),
+                    omega: rows[i].map(|l| l.omega),
+                    e: rows[i].map(|l| l.e),
+                    case: rows[i].map(|l| l.case),
+                    v_left: wheels(i).map(|w| w.0),
+                    v_right: wheels(i).map(|w| w.1),
                     metrics: &r.metrics,
                 })
                 .collect(),
@@ -537,17 +536,31 @@ impl Sim {
         }
     }
 
-    /// Number of history rows of robot `i`.
+    /// Number of history rows of robot `i` (every recorded step, also
+    /// those after the step shown).
     #[wasm_bindgen(js_name = historyLen)]
     pub fn history_len(&self, i: usize) -> usize {
-        self.history.get(i).map_or(0, |h| h.len() / HISTORY_COLUMNS)
+        self.rec.tracks().get(i).map_or(0, |h| h.len())
     }
 
     /// History rows of robot `i` from row `from` on, flattened
-    /// (t, x, y, heading, ω, e, case per row).
+    /// (t, x, y, heading, ω, e, case per row), copied; the page views the
+    /// columns in place instead (`historyView`).
     pub fn history(&self, i: usize, from: usize) -> js_sys::Float64Array {
-        let h = self.history.get(i).map(Vec::as_slice).unwrap_or(&[]);
-        let start = (from * HISTORY_COLUMNS).min(h.len());
-        js_sys::Float64Array::from(&h[start..])
+        let mut v = Vec::new();
+        if let Some(tr) = self.rec.tracks().get(i) {
+            for r in from..tr.len() {
+                v.extend_from_slice(&[
+                    tr.t[r],
+                    tr.x[r],
+                    tr.y[r],
+                    tr.heading[r],
+                    tr.omega[r],
+                    tr.e[r],
+                    tr.case[r] as f64,
+                ]);
+            }
+        }
+        js_sys::Float64Array::from(&v[..])
     }
 }

@@ -1,0 +1,229 @@
+// The timeline (SPEC §11): the page keeps the step SHOWN (Sim.shownStep,
+// Sim.time) apart from the step SIMULATED (Sim.headStep). A scrubber under
+// the scene goes from 0 to the furthest simulated time; dragging it, clicking
+// or dragging on a time plot, or the time keys on the scene (←/→ one step,
+// Shift ten, Home/End, Space play/pause, with nothing selected) show that
+// step exactly as the run had it: wasm rebuilds the world there from its
+// recording, so robots, obstacles, trails, the planner overlay, the rule
+// viewer, Eq. 9 and the metrics are those of that step. Playing on from a
+// past step replays the recorded run (the same bits) and then simulates.
+// Also here: links that open at a time (#s=…&t=…), and the scene's text
+// alternative (a polite, throttled live region).
+
+import { fmtFixed } from './format.js';
+import { hashFor } from './persist.js';
+
+/** Least time between two announcements of the live region, ms. */
+const ANNOUNCE_MS = 3000;
+
+/** The `t` parameter of a hash, or null. */
+export function hashTimeParam(hash = location.hash) {
+  for (const part of hash.replace(/^#/, '').split('&')) {
+    const eq = part.indexOf('=');
+    if (eq > 0 && part.slice(0, eq) === 't') return decodeURIComponent(part.slice(eq + 1));
+  }
+  return null;
+}
+
+/** Parses a time in seconds; throws an Error naming `what` on bad input. */
+export function parseTime(value, what = 't') {
+  const t = typeof value === 'string' && value.trim() !== '' ? Number(value) : value;
+  if (typeof t !== 'number' || !Number.isFinite(t) || t < 0) {
+    throw new Error(`${what} must be a finite number of seconds ≥ 0, got ${typeof value === 'string' ? JSON.stringify(value) : String(value)}`);
+  }
+  return t;
+}
+
+export class Timeline {
+  constructor(app) {
+    this.app = app;
+    const $ = (id) => document.getElementById(id);
+    this.range = $('time-scrub');
+    this.readout = $('time-shown');
+    this.live = $('scene-summary');
+    this.lastAnnounce = 0;
+    this.announceTimer = 0;
+    this.lastSummary = '';
+    this.shownKey = '';
+
+    this.range.addEventListener('pointerdown', () => app.pause());
+    this.range.addEventListener('input', () => {
+      app.pause();
+      this.seekStep(Number(this.range.value));
+    });
+    $('btn-latest').addEventListener('click', () => this.seekStep(app.sim.headStep()));
+    $('btn-copy-link-t').addEventListener('click', () => this.copyLinkAtTime());
+    app.timeKey = (e) => this.onKey(e);
+
+    // Clicking or dragging on a time plot seeks there.
+    for (const id of ['plot-omega', 'plot-x', 'plot-y', 'plot-e']) {
+      const c = $(id);
+      let down = false;
+      const at = (e) => {
+        const t = app.plots.timeAt(c, e.clientX);
+        this.seekTime(Math.min(Math.max(0, t), app.sim.headTime()));
+      };
+      c.addEventListener('pointerdown', (e) => {
+        down = true;
+        app.pause();
+        try { c.setPointerCapture(e.pointerId); } catch { /* synthetic events */ }
+        at(e);
+      });
+      c.addEventListener('pointermove', (e) => { if (down) at(e); });
+      for (const type of ['pointerup', 'pointercancel', 'lostpointercapture']) c.addEventListener(type, () => { down = false; });
+      c.style.cursor = 'col-resize';
+      c.title = 'Click or drag to show that time';
+    }
+  }
+
+  /** Shows the run at time t (simulating up to it if needed); returns the time shown. */
+  seek(t) {
+    const time = parseTime(t, 'seek: t');
+    const app = this.app;
+    const shown = app.sim.seek(time);
+    this.afterSeek();
+    return shown;
+  }
+
+  /** Like seek, for the page's own controls (already valid, clamped to what is simulated). */
+  seekTime(t) {
+    this.app.sim.seek(t);
+    this.afterSeek();
+  }
+
+  seekStep(k) {
+    this.app.sim.seekStep(k);
+    this.afterSeek();
+  }
+
+  afterSeek() {
+    const app = this.app;
+    app.acc = 0;
+    app.afterSteps();
+    app.render();
+    this.announceSoon();
+  }
+
+  /** The scene's time keys (called by the scene's keydown when nothing is selected). */
+  onKey(e) {
+    const app = this.app;
+    if (e.ctrlKey || e.metaKey || e.altKey) return false;
+    const sim = app.sim;
+    const k = sim.shownStep();
+    let to = null;
+    if (e.key === 'ArrowLeft') to = k - (e.shiftKey ? 10 : 1);
+    else if (e.key === 'ArrowRight') to = k + (e.shiftKey ? 10 : 1);
+    else if (e.key === 'Home') to = 0;
+    else if (e.key === 'End') to = sim.headStep();
+    else if (e.key === ' ') {
+      e.preventDefault();
+      if (app.playing) app.pause(); else app.play();
+      return true;
+    } else return false;
+    e.preventDefault();
+    app.pause();
+    // → past the furthest step simulates one more step, as the Step button.
+    this.seekStep(Math.max(0, to));
+    return true;
+  }
+
+  /** Called by the app after an edit made while a past step was shown. */
+  editedInPast(t) {
+    this.app.notice('info', `Edited at t = ${fmtFixed(t, 1)} s`,
+      'The steps after it were made without this change, so they were dropped: the run continues from here with it.',
+      { timeout: 5000, id: 'edited-in-past' });
+  }
+
+  /** Opens at the link's time (#s=…&t=…), once at start and on every hash change. */
+  openAtLinkTime() {
+    const apply = () => {
+      const raw = hashTimeParam();
+      if (raw === null) return;
+      try {
+        const t = parseTime(raw, 'the link\'s time t');
+        this.app.pause();
+        const shown = this.seek(t);
+        if (Math.abs(shown - t) > this.app.doc.dt / 2) {
+          this.app.notice('info', 'Opened at the end of the run', `The link asks for t = ${raw} s; the run ends at t = ${fmtFixed(shown, 2)} s.`, { timeout: 5000 });
+        }
+      } catch (err) {
+        this.app.notice('warn', 'Could not open the link at its time', `${err.message}; the run is shown from t = 0.`, { timeout: 8000 });
+      }
+    };
+    apply();
+    window.addEventListener('hashchange', apply);
+  }
+
+  /** The URL of the scenario at the time shown. */
+  linkAtTime() {
+    const app = this.app;
+    app.persistNow();
+    const t = app.sim.time();
+    // Shortest decimal that rounds back to the same step.
+    const text = String(Number(t.toFixed(6)));
+    return location.href.split('#')[0] + hashFor(JSON.stringify(app.doc)) + '&t=' + text;
+  }
+
+  async copyLinkAtTime() {
+    const url = this.linkAtTime();
+    const t = fmtFixed(this.app.sim.time(), 1);
+    try {
+      await navigator.clipboard.writeText(url);
+      this.app.notice('info', 'Link copied', `The link opens this scenario at t = ${t} s.`, { timeout: 3000 });
+    } catch {
+      this.app.notice('info', 'Copy this link', url, { raw: url, rawName: 'link.txt' });
+    }
+  }
+
+  /** Every frame (from App.render): scrubber, readout, live region. */
+  sync() {
+    const sim = this.app.sim;
+    const head = sim.headStep();
+    const k = sim.shownStep();
+    const key = `${head}|${k}|${this.app.docVersion}`;
+    if (key === this.shownKey) return;
+    this.shownKey = key;
+    const r = this.range;
+    if (Number(r.max) !== head) r.max = String(head);
+    if (Number(r.value) !== k) r.value = String(k);
+    const t = sim.time();
+    const tHead = sim.headTime();
+    const past = k < head;
+    const text = past
+      ? `t = ${fmtFixed(t, 2)} s (step ${k}) · simulated to ${fmtFixed(tHead, 1)} s`
+      : `t = ${fmtFixed(t, 2)} s (step ${k}) · latest`;
+    this.readout.textContent = text;
+    r.setAttribute('aria-valuetext', `t = ${fmtFixed(t, 2)} seconds, step ${k} of ${head}`);
+    this.readout.dataset.past = past ? 'true' : 'false';
+    this.announceSoon();
+  }
+
+  /** The live region, at most every ANNOUNCE_MS, with the latest summary. */
+  announceSoon() {
+    if (this.announceTimer) return;
+    const wait = Math.max(250, ANNOUNCE_MS - (performance.now() - this.lastAnnounce));
+    this.announceTimer = setTimeout(() => {
+      this.announceTimer = 0;
+      this.lastAnnounce = performance.now();
+      const text = this.summary();
+      if (text !== this.lastSummary) {
+        this.lastSummary = text;
+        this.live.textContent = text;
+      }
+    }, wait);
+  }
+
+  /** One sentence per robot: case, e and ω at the step shown. */
+  summary() {
+    const st = this.app.sim.state();
+    const parts = [`t = ${fmtFixed(st.t, 1)} s.`];
+    for (const r of st.robots) {
+      if (r.omega === null) {
+        parts.push(`${r.controller}: ${r.status === 'arrived' ? 'arrived' : r.status === 'timedout' ? 'timed out' : 'stopped'}.`);
+      } else {
+        parts.push(`${r.controller}: case ${r.case}, e = ${fmtFixed(r.e, 2)} rad, ω = ${fmtFixed(r.omega, 2)} rad/s.`);
+      }
+    }
+    return parts.join(' ');
+  }
+}
