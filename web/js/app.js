@@ -14,6 +14,7 @@ import { Panels } from './panels.js';
 import { fmtFixed } from './format.js';
 import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './persist.js';
 import { Timeline } from './timeline.js';
+import { bindFigures } from './figures.js';
 
 const DEFAULT_PRESET = 'paper-static';
 
@@ -64,6 +65,7 @@ export class App {
     this.panels = new Panels(this);
     this.bindToolbar();
     this.timeline = new Timeline(this);
+    bindFigures(this);
     this.fillPresets();
     for (const p of init.problems) this.showUnreadable(p, init.source);
     if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;

@@ -203,6 +203,20 @@ const WASM_OPS = [
 const WASM_BATCH = ['wasm_batch_episodes_per_s', 'episodes/s', (m) => m.batch_episodes_per_s(3)];
 const WASM = [...WASM_OPS, WASM_BATCH];
 
+/** The page scene from the bench module, without timing anything. */
+async function pageScenarioOnly(browser, base) {
+  const ctx = await browser.newContext();
+  const page = await ctx.newPage();
+  await page.goto(`${base}/bench/`);
+  const json = await page.evaluate(async () => {
+    const m = await import('/bench/pkg/fuzzynav_bench.js');
+    await m.default();
+    return m.page_scenario_json();
+  });
+  await ctx.close();
+  return json;
+}
+
 async function wasmFigures(browser, base) {
   const ctx = await browser.newContext();
   const page = await ctx.newPage();
@@ -398,10 +412,61 @@ async function pageFigures(browser, base, scenarioJson) {
   });
 }
 
+// ---- seek (issue 10) ----------------------------------------------------------
+
+/** Seeks timed for seek_ms_p95, at times drawn uniformly over the run. */
+const SEEKS = 200;
+/** Length of the run seeked in, simulated seconds. */
+const SEEK_RUN_S = 300;
+
+// seek_ms_p95: the page's playground.seek(t) from a click to everything
+// drawn for that step (wasm rebuilds the world from the recording's nearest
+// checkpoint; the scene, plots, rule viewer and tables redraw synchronously),
+// at SEEKS times drawn from a fixed seed over a 300 s run of the page scene.
+async function seekFigures(browser, base, scenarioJson) {
+  const doc = JSON.parse(scenarioJson);
+  // Its goal out of reach, so that the run lasts the whole t_max.
+  doc.t_max = SEEK_RUN_S;
+  doc.goal = { x: doc.goal.x, y: doc.goal.y + 1000 };
+  const url = `${base}/page/index.html#s=${base64url(JSON.stringify(doc))}`;
+  const { ctx, page, errors } = await openPage(browser, url);
+  try {
+    const r = await page.evaluate(async ({ runS, seeks }) => {
+      const pg = window.playground;
+      pg.pause();
+      const end = pg.seek(runS);
+      let seed = 0x9e3779b9;
+      const rand = () => { seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0; return seed / 2 ** 32; };
+      const times = [];
+      for (let i = 0; i < seeks; i += 1) {
+        const t = rand() * end;
+        const t0 = performance.now();
+        pg.seek(t);
+        times.push(performance.now() - t0);
+        // Let the browser paint between seeks, as between two drag events.
+        await new Promise((ok) => requestAnimationFrame(() => ok()));
+      }
+      return { end, times };
+    }, { runS: SEEK_RUN_S, seeks: SEEKS });
+    if (Math.abs(r.end - SEEK_RUN_S) > 1e-6) throw new Error(`the run ended at ${r.end} s, not ${SEEK_RUN_S} s`);
+    figure('seek_ms_p95', quantile(r.times, 0.95), 'ms');
+    context.seek = {
+      method: `playground.seek(t) timed with performance.now() in the page (wasm rebuild from the nearest checkpoint + synchronous redraw of scene, plots, rule viewer, tables) at ${SEEKS} times drawn uniformly (fixed seed) over a ${SEEK_RUN_S} s run of the page scene (${doc.obstacles.length} obstacles, controllers ${doc.controllers.join('/')}, goal moved out of reach), 1280x800`,
+      seek_ms_median: round(median(r.times)),
+      seek_ms_max: round(Math.max(...r.times)),
+      page_errors: errors,
+    };
+  } finally {
+    await ctx.close();
+  }
+}
+
 // ---- main ------------------------------------------------------------------
 
 const WASM_NAMES = WASM.map(([n, u]) => [n, u]);
-const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms']];
+const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms'], ['seek_ms_p95', 'ms']];
+// `--only seek` measures seek_ms_p95 alone (needs --pkg and --dist).
+const ONLY = args.only ?? null;
 
 async function browserFigures(haveDist) {
   let chromium;
@@ -421,7 +486,7 @@ async function browserFigures(haveDist) {
     let scenarioJson = null;
     if (existsSync(join(PKG, 'fuzzynav_bench.js'))) {
       try {
-        scenarioJson = await wasmFigures(browser, base);
+        scenarioJson = ONLY === 'seek' ? await pageScenarioOnly(browser, base) : await wasmFigures(browser, base);
       } catch (e) {
         for (const [n, u] of WASM_NAMES) if (!figures.has(n)) figure(n, null, u, `wasm benchmarks failed: ${errorText(e)}`);
       }
@@ -434,9 +499,14 @@ async function browserFigures(haveDist) {
       for (const [n, u] of PAGE_NAMES) figure(n, null, u, 'the page scene comes from the bench wasm module, which did not load');
     } else {
       try {
-        await pageFigures(browser, base, scenarioJson);
+        if (ONLY !== 'seek') await pageFigures(browser, base, scenarioJson);
       } catch (e) {
-        for (const [n, u] of PAGE_NAMES) if (!figures.has(n)) figure(n, null, u, `page measurement failed: ${errorText(e)}`);
+        for (const [n, u] of PAGE_NAMES) if (!figures.has(n) && n !== 'seek_ms_p95') figure(n, null, u, `page measurement failed: ${errorText(e)}`);
+      }
+      try {
+        await seekFigures(browser, base, scenarioJson);
+      } catch (e) {
+        figure('seek_ms_p95', null, 'ms', `seek measurement failed: ${errorText(e)}`);
       }
     }
   } catch (e) {
@@ -473,11 +543,13 @@ function growth() {
   }
 }
 
-await native();
-const haveDist = await sizes();
+if (ONLY !== 'seek') await native();
+const haveDist = ONLY === 'seek' ? existsSync(join(DIST, 'index.html')) : await sizes();
 await browserFigures(haveDist);
-ratios();
-growth();
+if (ONLY !== 'seek') {
+  ratios();
+  growth();
+}
 
 const ORDER = [
   'fuzzy_eval_ns', 'plan_ns_5', 'plan_ns_50', 'plan_ns_500', 'world_step_ns', 'paper_static_run_ms',

@@ -1,0 +1,210 @@
+// Figures to keep: the scene and each time plot as PNG at 2× and as SVG,
+// with axes, labels and a legend, and the run's trace CSV. Both formats are
+// drawn by the page's own drawing functions (scene.js, plots.js) from the
+// same data as the screen: PNG on a 2× canvas, SVG on the recording context
+// of svg.js. The figure shows the step shown (the scene) or the whole
+// recorded run (the plots), at the view on screen.
+
+import { download, safeFileName } from './dom.js';
+import { fmtFixed } from './format.js';
+import { COLORS, PALETTE } from './theme.js';
+import { PLOT_MARGINS as M } from './plots.js';
+import { SvgContext, SvgPath2D } from './svg.js';
+
+/** Line styles per controller in figures, so they stay apart in greyscale print. */
+export const FIGURE_DASH = { fuzzy: [], sign: [7, 3], saturation: [2, 2, 7, 2] };
+
+const PNG_SCALE = 2;
+
+export const FIGURES = [
+  { id: 'scene', label: 'Scene' },
+  { id: 'omega', label: 'ω(t)' },
+  { id: 'x', label: 'x(t)' },
+  { id: 'y', label: 'y(t)' },
+  { id: 'e', label: 'e(t)' },
+];
+
+/** Runs `draw` with window.Path2D replaced by the SVG stand-in (drawing code builds Path2D objects). */
+function withSvgPaths(draw) {
+  const real = window.Path2D;
+  window.Path2D = SvgPath2D;
+  try {
+    return draw();
+  } finally {
+    window.Path2D = real;
+  }
+}
+
+/** A legend box: one row per entry [colour, dash, text], top right inside (x1, y0). */
+function legend(ctx, entries, x1, y0) {
+  ctx.font = '12px system-ui, sans-serif';
+  const w = Math.max(...entries.map(([, , text]) => ctx.measureText(text).width)) + 44;
+  const h = entries.length * 17 + 8;
+  const x0 = x1 - w;
+  ctx.setLineDash([]);
+  ctx.fillStyle = 'rgba(255,255,255,0.92)';
+  ctx.fillRect(x0, y0, w, h);
+  ctx.strokeStyle = PALETTE.gridAxis; ctx.lineWidth = 1;
+  ctx.strokeRect(x0 + 0.5, y0 + 0.5, w - 1, h - 1);
+  entries.forEach(([color, dash, text, width = 2], i) => {
+    const y = y0 + 12 + i * 17;
+    ctx.beginPath();
+    ctx.moveTo(x0 + 8, y); ctx.lineTo(x0 + 34, y);
+    ctx.setLineDash(dash);
+    ctx.strokeStyle = color; ctx.lineWidth = width; ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = PALETTE.ink;
+    ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
+    ctx.fillText(text, x0 + 40, y);
+  });
+}
+
+function controllerEntries(doc) {
+  return doc.controllers.map((c) => [COLORS[c], FIGURE_DASH[c] ?? [], c]);
+}
+
+/** Draws the scene as shown into `ctx` (w × h CSS px, transform already set). */
+function drawScene(app, ctx, w, h) {
+  const scene = app.scene;
+  const keep = { ctx: scene.ctx, w: scene.w, h: scene.h };
+  scene.ctx = ctx; scene.w = w; scene.h = h;
+  try {
+    const d = app.doc, fd = app.frame;
+    ctx.fillStyle = PALETTE.sceneBg;
+    ctx.fillRect(0, 0, w, h);
+    // The same calls, in the same order, as Scene.draw (minus the selection
+    // and the cached background layer).
+    scene.drawGrid();
+    const plan = app.showOverlay ? fd.plan : null;
+    scene.drawGoal(d);
+    scene.drawObstacles(d, fd, plan);
+    scene.drawStart(d);
+    scene.drawTrails(d, fd);
+    if (plan) scene.drawPlan(d, fd, plan);
+    scene.drawRobots(d, fd);
+    scene.drawAxesTitles();
+    legend(ctx, [
+      ...d.controllers.map((c) => [COLORS[c], [], `${c} robot and trail`]),
+      [PALETTE.obstacleStroke, [], 'obstacle'],
+      ...(app.showInflated ? [[PALETTE.inflated, [4, 4], 'inflated radius', 1]] : []),
+    ], w - 8, 8);
+    ctx.font = '600 12px system-ui, sans-serif';
+    ctx.fillStyle = PALETTE.ink;
+    ctx.textAlign = 'left'; ctx.textBaseline = 'top';
+    ctx.fillText(`${d.name} · t = ${fmtFixed(fd.t, 2)} s`, 42, 8);
+  } finally {
+    Object.assign(scene, keep);
+  }
+}
+
+/** Draws time plot `kind` (the whole recorded run) into `ctx`. */
+function drawPlot(app, kind, ctx, w, h) {
+  const plot = app.plots.plots.find((p) => p.kind === kind);
+  const tAxis = app.plots.tAxis;
+  const keep = { lctx: plot.lctx, w: plot.w, h: plot.h, y0: plot.y0, y1: plot.y1 };
+  plot.lctx = ctx; plot.w = w; plot.h = h;
+  // A plot switched off on screen has no range yet.
+  if (!(plot.y1 > plot.y0)) { plot.y0 = -Math.PI / 2; plot.y1 = Math.PI / 2; }
+  try {
+    const d = app.doc;
+    plot.redrawAxes(ctx, tAxis);
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(M.l, M.t, w - M.l - M.r, h - M.t - M.b);
+    ctx.clip();
+    if ((kind === 'x' || kind === 'y') && d.obstacles.length) {
+      // Obstacles move in straight lines: from t = 0 to the furthest time simulated.
+      const k = kind === 'x' ? 0 : 1;
+      const tEnd = app.sim.headTime();
+      const a = app.sim.obstaclesAt(0), b = app.sim.obstaclesAt(tEnd);
+      ctx.setLineDash([2, 3]);
+      ctx.strokeStyle = PALETTE.obstacleStroke; ctx.lineWidth = 1.2;
+      ctx.beginPath();
+      for (let i = 0; i < d.obstacles.length; i += 1) {
+        ctx.moveTo(plot.px(0, tAxis), plot.py(a[2 * i + k]));
+        ctx.lineTo(plot.px(tEnd, tAxis), plot.py(b[2 * i + k]));
+      }
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    app.histories.forEach((hs, i) => {
+      const c = d.controllers[i];
+      ctx.setLineDash(FIGURE_DASH[c] ?? []);
+      plot.segment(hs, 0, hs.len, tAxis, COLORS[c]);
+    });
+    ctx.setLineDash([]);
+    ctx.restore();
+    const entries = controllerEntries(d).map(([c, dash, text]) => [c, dash, text, 1.6]);
+    if ((kind === 'x' || kind === 'y') && d.obstacles.length) entries.push([PALETTE.obstacleStroke, [2, 3], 'obstacles', 1.2]);
+    legend(ctx, entries, w - M.r - 6, M.t + 6);
+  } finally {
+    Object.assign(plot, keep);
+  }
+}
+
+/** The figure's on-screen size (CSS px). */
+function sizeOf(app, id) {
+  const canvas = id === 'scene' ? app.scene.canvas : app.plots.plots.find((p) => p.kind === id).canvas;
+  const r = canvas.getBoundingClientRect();
+  // A plot hidden on screen (e(t) switched off) is drawn at a paper-friendly size.
+  return { w: Math.round(r.width) || 720, h: Math.round(r.height) || 240 };
+}
+
+function draw(app, id, ctx, w, h) {
+  if (id === 'scene') drawScene(app, ctx, w, h);
+  else drawPlot(app, id, ctx, w, h);
+}
+
+/** The figure as SVG text. */
+export function figureSvg(app, id) {
+  const { w, h } = sizeOf(app, id);
+  const ctx = new SvgContext(w, h);
+  withSvgPaths(() => draw(app, id, ctx, w, h));
+  return ctx.toString();
+}
+
+/** The figure as a PNG Blob at PNG_SCALE× its on-screen size. */
+export function figurePng(app, id) {
+  const { w, h } = sizeOf(app, id);
+  const canvas = document.createElement('canvas');
+  canvas.width = w * PNG_SCALE;
+  canvas.height = h * PNG_SCALE;
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(PNG_SCALE, 0, 0, PNG_SCALE, 0, 0);
+  draw(app, id, ctx, w, h);
+  return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the PNG could not be encoded'))), 'image/png'));
+}
+
+function fileBase(app, id) {
+  const t = fmtFixed(app.sim.time(), 1);
+  return safeFileName(`${app.doc.name}-${id}${id === 'scene' ? `-t${t}` : ''}`, '');
+}
+
+/** Wires the figure and trace controls (#fig-select, #btn-fig-png, #btn-fig-svg, #btn-trace-csv). */
+export function bindFigures(app) {
+  const $ = (id) => document.getElementById(id);
+  const select = $('fig-select');
+  const busy = (f) => async () => {
+    try {
+      await f();
+    } catch (err) {
+      app.notice('error', 'Could not save the figure', err.message || String(err));
+    }
+  };
+  $('btn-fig-png').addEventListener('click', busy(async () => {
+    const blob = await figurePng(app, select.value);
+    download(fileBase(app, select.value) + '.png', blob, 'image/png');
+  }));
+  $('btn-fig-svg').addEventListener('click', busy(() => {
+    download(fileBase(app, select.value) + '.svg', figureSvg(app, select.value), 'image/svg+xml');
+  }));
+  $('btn-trace-csv').addEventListener('click', busy(() => {
+    const edited = app.sim.editCount() > 0;
+    download(safeFileName(`${app.doc.name}-trace`, '.csv'), app.sim.runTraceCsv(), 'text/csv');
+    if (edited) {
+      app.notice('info', 'Trace of the run as it happened',
+        'This run was edited mid-run, so the file has each step as it was computed (edits in force from the step they were made at), completed to the end with the parameters now: `fuzzynav run --trace` of the current document alone would differ.',
+        { timeout: 8000, id: 'trace-edited' });
+    }
+  }));
+}
