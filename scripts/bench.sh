@@ -13,7 +13,9 @@
 # 4. the page's size: `trunk build --release` into target/bench/dist, every
 #    file gzipped at level 9;
 # 5. the page in headless Chromium at 1280x800 with 100 obstacles and all
-#    controllers: first frame, and script time per animation frame.
+#    controllers: first frame, and script time per animation frame; and
+#    seek_ms_p95, playground.seek(t) anywhere in a 300 s run of that scene
+#    (driver.mjs --only seek measures that figure alone).
 #
 # Prints one `name: value unit` line per figure on stdout (progress goes to
 # stderr) and writes them to target/bench/report.json as

@@ -368,7 +368,8 @@ export class App {
 
   play() {
     if (this.failed) return;
-    if (this.sim.finished()) this.reset();
+    // At the end of the run, play replays it from 0 (the recording is kept).
+    if (this.sim.finished()) this.timeline.seekStep(0);
     this.playing = true;
     this.acc = 0;
     const b = document.getElementById('btn-play');
