@@ -123,6 +123,7 @@ describe('timeline', () => {
     await page.keyboard.press('Space');
     assert.equal(await page.locator('#btn-play').getAttribute('aria-pressed'), 'false');
     // Clicking a time plot seeks there.
+    await page.locator('#plot-omega').scrollIntoViewIfNeeded();
     const box = await page.locator('#plot-omega').boundingBox();
     await page.mouse.click(box.x + 48 + 5, box.y + box.height / 2);
     assert.ok(await pg(() => window.playground.time()) < 5, 'near the start');
@@ -180,7 +181,7 @@ describe('timeline', () => {
       assert.equal(png.bytes.readUInt32BE(20), 2 * size.h, `${fig}: PNG height is 2×`);
       // Content: decode it in the page and count distinct colours.
       const colours = await page.evaluate(async (b64) => {
-        const blob = await (await fetch(`data:image/png;base64,${b64}`)).blob();
+        const blob = new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' });
         const bmp = await createImageBitmap(blob);
         const c = new OffscreenCanvas(bmp.width, bmp.height);
         const g = c.getContext('2d');
@@ -243,6 +244,7 @@ describe('timeline', () => {
       return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5) }));
     });
     const bad = result.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    if (process.env.AXE_REPORT) console.log(JSON.stringify(result, null, 1));
     assert.deepEqual(bad, [], JSON.stringify(bad, null, 1));
     await ctx.close();
   });

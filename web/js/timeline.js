@@ -14,7 +14,7 @@ import { fmtFixed } from './format.js';
 import { hashFor } from './persist.js';
 
 /** Least time between two announcements of the live region, ms. */
-const ANNOUNCE_MS = 3000;
+const ANNOUNCE_MS = 4000;
 
 /** The `t` parameter of a hash, or null. */
 export function hashTimeParam(hash = location.hash) {
