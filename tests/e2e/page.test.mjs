@@ -172,8 +172,10 @@ describe('scene interaction', () => {
     await radius.fill('0.9');
     await radius.press('Enter');
     assert.equal(await pg(() => window.playground.scenario().obstacles.at(-1).radius), 0.9);
-    // Click it again, then Delete.
-    await page.mouse.click(at.x, at.y);
+    // Click it again, then Delete (where it is now: filling the field may
+    // have scrolled the page).
+    const again = await pg(() => window.playground.worldToClient(-4, 6));
+    await page.mouse.click(again.x, again.y);
     await page.keyboard.press('Delete');
     assert.equal(await pg(() => window.playground.scenario().obstacles.length), n0);
     // The square handle of a selected obstacle resizes it.

@@ -115,7 +115,7 @@ describe('timeline', () => {
     await slider.focus();
     await page.keyboard.press('ArrowLeft');
     assert.equal(await pg(() => window.playground.time()), Math.round(30 / dt - 1) * dt);
-    assert.match(await page.locator('#time-shown').textContent(), /t = 29\.90 s/);
+    assert.match(await page.locator('#time-shown').textContent(), /^29\.90 s · step 299 of 300$/);
     // Space on the scene plays from the step shown, and pauses.
     await page.locator('#scene').focus();
     await page.keyboard.press('Space');

@@ -192,8 +192,9 @@ export class Timeline {
     const tHead = sim.headTime();
     const past = k < head;
     const text = past
-      ? `t = ${fmtFixed(t, 2)} s (step ${k}) · simulated to ${fmtFixed(tHead, 1)} s`
-      : `t = ${fmtFixed(t, 2)} s (step ${k}) · latest`;
+      ? `${fmtFixed(t, 2)} s · step ${k} of ${head}`
+      : `${fmtFixed(t, 2)} s · step ${k} (latest)`;
+    this.readout.title = past ? `Showing a past step; simulated up to ${fmtFixed(tHead, 2)} s` : 'Showing the furthest simulated step';
     this.readout.textContent = text;
     r.setAttribute('aria-valuetext', `t = ${fmtFixed(t, 2)} seconds, step ${k} of ${head}`);
     this.readout.dataset.past = past ? 'true' : 'false';
