@@ -244,6 +244,23 @@ describe('timeline', () => {
       return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5) }));
     });
     const bad = result.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    // Keyboard: Tab reaches the scene and every timeline and figure control,
+    // each with a visible focus outline.
+    await page.evaluate(() => document.activeElement?.blur());
+    const reached = new Map();
+    for (let i = 0; i < 80; i += 1) {
+      await page.keyboard.press('Tab');
+      const f = await page.evaluate(() => {
+        const el = document.activeElement;
+        const cs = getComputedStyle(el);
+        return { id: el.id, outline: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2 };
+      });
+      if (f.id) reached.set(f.id, f.outline);
+    }
+    for (const id of ['scene', 'time-scrub', 'btn-latest', 'fig-select', 'btn-fig-png', 'btn-fig-svg', 'btn-trace-csv', 'btn-copy-link-t']) {
+      assert.ok(reached.has(id), `Tab reaches #${id}`);
+      assert.ok(reached.get(id), `#${id} shows a focus outline`);
+    }
     if (process.env.AXE_REPORT) console.log(JSON.stringify(result, null, 1));
     assert.deepEqual(bad, [], JSON.stringify(bad, null, 1));
     await ctx.close();

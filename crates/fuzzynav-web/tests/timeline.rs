@@ -55,7 +55,11 @@ fn seek_shows_the_trace_row_and_play_on_is_the_same_run() {
             .lines()
             .find(|l| l.starts_with(&format!("{t},fuzzy,")))
             .unwrap_or_else(|| panic!("CLI row at {t}"));
-        let want: Vec<f64> = line.split(',').skip(2).map(|v| v.parse().unwrap()).collect();
+        let want: Vec<f64> = line
+            .split(',')
+            .skip(2)
+            .map(|v| v.parse().unwrap())
+            .collect();
         assert_eq!(parsed, want, "row at t = {t}");
         assert_eq!(sim.rows_shown(0), k);
         assert_eq!(sim.history_len(0), 300);
