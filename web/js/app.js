@@ -206,7 +206,8 @@ export class App {
 
   persistNow() {
     clearTimeout(this.persistTimer);
-    if (!this.doc) return;
+    // A lesson shows its own scenes; the user's saved one must survive it.
+    if (!this.doc || this.persistSuspended) return;
     const json = JSON.stringify(this.doc);
     writeStorage(json);
     const hash = hashFor(json);

@@ -64,6 +64,8 @@ async function boot() {
   compiled.catch(() => { /* awaited below */ });
   const appModule = import('./app.js');
   appModule.catch(() => { /* awaited below */ });
+  const lessonModule = import('./lesson/index.js');
+  lessonModule.catch(() => { /* awaited below */ });
   const bindings = await import(bindingsUrl);
   const instance = await bindings.default({ module_or_path: await compiled });
   window.wasmBindings = bindings;
@@ -71,6 +73,12 @@ async function boot() {
   const app = new App(bindings);
   app.start();
   Object.assign(window.playground, app.api());
+  // Lesson mode is optional: the playground runs without it.
+  try {
+    (await lessonModule).installLesson(app, window.playground);
+  } catch (err) {
+    console.error('lesson mode failed to load:', err);
+  }
   document.body.dataset.ready = 'true';
   dispatchEvent(new CustomEvent('TrunkApplicationStarted', { detail: { wasm: instance } }));
   resolveReady(window.playground);

@@ -1,0 +1,224 @@
+// The lesson card: title, progress, the step's text with live figures, the
+// task and its "done" text, notes when the scene or run has changed, and the
+// Back / Next / Leave buttons. DOM only; the controller (index.js) decides
+// what to show. All text goes in through textContent (lesson files are user
+// input).
+
+import { h } from '../dom.js';
+import { formatValue, isRunSource } from './figures.js';
+
+/** Where each highlight name lives on the page: an element id, and the
+ *  ancestor to outline (so a canvas's caption is outlined with it). A name
+ *  whose element is not on the page (e.g. a panel not built yet) is skipped. */
+const PLACES = {
+  scene: ['scene', '.scene-wrap'],
+  legend: ['legend'],
+  explain: ['explain'],
+  transport: ['btn-play', '.transport'],
+  timeline: ['timeline'],
+  metrics: ['metrics', '.metrics-panel'],
+  warnings: ['warnings'],
+  'omega-plot': ['plot-omega', 'figure'],
+  'x-plot': ['plot-x', 'figure'],
+  'y-plot': ['plot-y', 'figure'],
+  'e-plot': ['plot-e', 'figure'],
+  planner: ['in-mode', '.form-grid'],
+  controllers: ['chk-saturation', 'fieldset'],
+  fuzzy: ['fuzzy-title', '.panel'],
+  memberships: ['mf-canvas', 'figure'],
+  consequents: ['cons-canvas', 'figure'],
+  eq9: ['eq9'],
+  rules: ['rules', '.table-wrap'],
+  curve: ['curve-canvas', 'figure'],
+  batch: ['batch-panel'],
+  tune: ['tune-panel'],
+};
+
+export function highlightElement(name) {
+  const [id, up] = PLACES[name] ?? [];
+  const el = id ? document.getElementById(id) : null;
+  if (!el) return null;
+  return (up && el.closest(up)) || el;
+}
+
+export class LessonPanel {
+  /** `on` = {back, next, leave, go(i), resetRun, restage, loadFile(file)} */
+  constructor(on) {
+    this.on = on;
+    this.figures = [];
+    this.highlighted = [];
+    const btn = (text, cls, onclick, extra = {}) => h('button', { type: 'button', class: cls, text, onclick, ...extra });
+    this.titleEl = h('h2', { id: 'lesson-title', class: 'lesson-step-title' });
+    this.lessonName = h('span', { class: 'lesson-name' });
+    this.counter = h('span', { class: 'lesson-counter', 'aria-live': 'off' });
+    this.dots = h('ol', { class: 'lesson-dots', 'aria-label': 'Steps' });
+    this.text = h('p', { class: 'lesson-text' });
+    this.prompt = h('p', { class: 'lesson-prompt' });
+    this.doneText = h('p', { class: 'lesson-done-text' });
+    this.doneBox = h('div', { class: 'lesson-done', role: 'status', 'aria-live': 'polite' });
+    this.taskBox = h('div', { class: 'lesson-task' },
+      h('p', { class: 'lesson-task-label', text: 'Your turn' }), this.prompt, this.doneBox);
+    this.changedNote = h('p', { class: 'lesson-note', hidden: true },
+      h('span', { text: 'You have changed this step\u2019s scene, so the figures above are those of your version. ' }),
+      btn('Set this step up again', 'link', () => this.on.restage()));
+    this.staleNote = h('p', { class: 'lesson-note', hidden: true },
+      h('span', { text: 'The run so far began before your last change, so its figures (marked ≈) mix old and new settings. ' }),
+      btn('Re-run from t = 0', 'link', () => this.on.resetRun()));
+    this.backBtn = btn('← Back', '', () => this.on.back(), { 'aria-keyshortcuts': 'ArrowLeft' });
+    this.nextBtn = btn('Next →', 'primary', () => this.on.next(), { 'aria-keyshortcuts': 'ArrowRight' });
+    this.leaveBtn = btn('Leave lesson', '', () => this.on.leave(), { 'aria-keyshortcuts': 'Escape', title: 'Back to your own scenario, as you left it (Esc)' });
+    this.minBtn = btn('–', 'lesson-min', () => this.toggleMin(), { 'aria-label': 'Minimise the lesson', 'aria-expanded': 'true', title: 'Minimise / expand' });
+    const fileInput = h('input', { id: 'lesson-file', class: 'visually-hidden', type: 'file', accept: '.json,application/json' });
+    fileInput.addEventListener('change', () => {
+      const f = fileInput.files?.[0];
+      fileInput.value = '';
+      if (f) this.on.loadFile(f);
+    });
+    this.body = h('div', { class: 'lesson-body' },
+      this.text, this.taskBox, this.changedNote, this.staleNote);
+    this.root = h('section', {
+      id: 'lesson', class: 'lesson', tabindex: '-1', role: 'region', 'aria-labelledby': 'lesson-title',
+      'aria-roledescription': 'lesson', hidden: true,
+    },
+    h('div', { class: 'lesson-head' },
+      h('div', { class: 'lesson-head-text' }, h('span', { class: 'lesson-kicker' }, 'Lesson · ', this.lessonName), this.titleEl),
+      this.minBtn),
+    h('div', { class: 'lesson-progress' }, this.counter, this.dots),
+    this.body,
+    h('div', { class: 'lesson-nav' }, this.backBtn, this.nextBtn, h('span', { class: 'lesson-spacer' }), this.leaveBtn),
+    h('div', { class: 'lesson-foot' },
+      h('label', { class: 'button-like link', for: 'lesson-file', title: 'Load a lesson file you wrote (docs/lesson.md)', text: 'Open a lesson file…' }),
+      fileInput,
+      h('span', { class: 'lesson-keys muted', text: '←/→ steps · Esc leaves' })));
+    this.root.addEventListener('keydown', (e) => this.onKey(e));
+    document.body.append(this.root);
+  }
+
+  onKey(e) {
+    const t = e.target;
+    const typing = t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement;
+    if (e.key === 'Escape') { e.preventDefault(); this.on.leave(); return; }
+    if (typing || e.altKey || e.ctrlKey || e.metaKey) return;
+    if (e.key === 'ArrowRight') { e.preventDefault(); this.on.next(); }
+    if (e.key === 'ArrowLeft') { e.preventDefault(); this.on.back(); }
+  }
+
+  toggleMin(force) {
+    const min = force ?? !this.root.classList.contains('minimised');
+    this.root.classList.toggle('minimised', min);
+    this.minBtn.textContent = min ? '+' : '–';
+    this.minBtn.setAttribute('aria-label', min ? 'Expand the lesson' : 'Minimise the lesson');
+    this.minBtn.setAttribute('aria-expanded', String(!min));
+  }
+
+  show(open) {
+    this.root.hidden = !open;
+    document.body.classList.toggle('lesson-open', open);
+    if (!open) this.clearHighlights();
+  }
+
+  /** Builds the card for step `i` of `lesson`. */
+  showStep(lesson, i, doneSet) {
+    const step = lesson.steps[i];
+    const n = lesson.steps.length;
+    this.lessonName.textContent = lesson.title;
+    this.titleEl.textContent = step.title;
+    this.counter.textContent = `Step ${i + 1} of ${n}`;
+    this.dots.replaceChildren(...lesson.steps.map((s, k) => {
+      const b = h('button', {
+        type: 'button', class: 'lesson-dot', text: String(k + 1),
+        'aria-label': `Step ${k + 1}: ${s.title}${doneSet.has(k) ? ' (done)' : ''}`,
+        title: s.title, onclick: () => this.on.go(k),
+      });
+      if (k === i) b.setAttribute('aria-current', 'step');
+      if (doneSet.has(k)) b.classList.add('done');
+      return h('li', {}, b);
+    }));
+    this.figures = [];
+    this.text.replaceChildren(...this.build(step.parts));
+    this.taskBox.hidden = step.task.kind === 'none' && !step.task.promptParts;
+    this.prompt.replaceChildren(...this.build(step.task.promptParts ?? []));
+    this.doneParts = step.task.doneParts ?? null;
+    this.doneShown = null;
+    this.setDone(false);
+    this.backBtn.disabled = i === 0;
+    this.nextBtn.textContent = i === n - 1 ? 'Finish' : 'Next →';
+    this.nextBtn.title = i === n - 1 ? 'Leave the lesson and go back to your own scenario' : '';
+    this.body.scrollTop = 0;
+  }
+
+  /** Text parts → nodes; each placeholder becomes a live figure span. */
+  build(parts) {
+    return parts.map((p) => {
+      if (typeof p === 'string') return document.createTextNode(p);
+      const el = h('span', { class: 'lesson-fig', 'data-source': p.source, 'data-format': p.format, text: '…' });
+      this.figures.push({ el, source: p.source, format: p.format, value: undefined, text: null, stale: false });
+      return el;
+    });
+  }
+
+  setDone(done) {
+    if (done === this.doneShown) return;
+    this.doneShown = done;
+    this.taskBox.classList.toggle('is-done', done);
+    if (done && this.doneParts) {
+      this.doneText.replaceChildren(...this.build(this.doneParts));
+      this.doneBox.replaceChildren(h('strong', { class: 'lesson-check', text: '✓ Done. ' }), this.doneText);
+    } else {
+      // Drop the done text's figures, which are no longer shown.
+      if (this.doneParts) this.figures = this.figures.filter((f) => !this.doneText.contains(f.el));
+      this.doneBox.replaceChildren();
+    }
+  }
+
+  /** Fills every figure from `read(source)`; `stale` marks run figures. */
+  updateFigures(read, stale) {
+    for (const f of this.figures) {
+      const v = read(f.source);
+      const text = formatValue(v, f.format);
+      const isStale = stale && isRunSource(f.source);
+      if (text !== f.text || isStale !== f.stale) {
+        f.el.textContent = isStale ? `≈${text}` : text;
+        f.text = text;
+        f.stale = isStale;
+        f.el.classList.toggle('stale', isStale);
+      }
+      f.value = v;
+      if (v === undefined) {
+        f.el.removeAttribute('data-value');
+        f.el.dataset.missing = 'true';
+      } else {
+        const json = JSON.stringify(v);
+        if (f.el.dataset.value !== json) f.el.dataset.value = json;
+        delete f.el.dataset.missing;
+      }
+    }
+  }
+
+  setNotes(changed, stale) {
+    this.changedNote.hidden = !changed;
+    this.staleNote.hidden = !stale;
+  }
+
+  /** Outlines the step's panels, scrolls the first into view and docks the
+   *  card on the side away from it. */
+  highlight(names) {
+    this.clearHighlights();
+    const els = names.map(highlightElement).filter(Boolean);
+    for (const el of els) el.classList.add('lesson-highlight');
+    this.highlighted = els;
+    const first = els[0];
+    if (first) {
+      first.scrollIntoView({ block: 'start', inline: 'nearest', behavior: 'instant' });
+      const r = first.getBoundingClientRect();
+      this.root.dataset.dock = r.left + r.width / 2 > window.innerWidth / 2 ? 'left' : 'right';
+    } else {
+      this.root.dataset.dock = 'right';
+    }
+  }
+
+  clearHighlights() {
+    for (const el of this.highlighted) el.classList.remove('lesson-highlight');
+    this.highlighted = [];
+  }
+}

@@ -1,0 +1,131 @@
+// Setting the stage for a lesson step, and giving the user their own run back
+// afterwards.
+//
+// `stash` takes the user's run out of the app — the wasm Sim itself, its
+// histories, the document and the view — without freeing anything, and stops
+// the app from saving to localStorage and the URL while the lesson shows its
+// own scenes. `restore` puts that very run back: the same document object
+// (so the same bytes), the same time, trails and metrics, mid-run edits
+// included, then saves as before. This module is the one place that reaches
+// into App's fields; everything else goes through App's methods.
+//
+// Time: a step's scene is a fresh run at t = 0, so reaching its `seek` time is
+// running it forward with the step API (`App.stepN`), which is exactly the
+// state the run has at that time. When the page has a timeline
+// (`playground.seek`, issue 10), `seekTo` hands the call to it instead.
+
+import { History } from '../history.js';
+
+/** Takes the user's run out of the app; returns what `restore` needs. */
+export function stash(app) {
+  app.pause();
+  // Whatever the user did last is saved before saving is switched off.
+  app.persistNow();
+  const $ = (id) => document.getElementById(id);
+  const saved = {
+    sim: app.sim,
+    doc: app.doc,
+    histories: app.histories,
+    lastPreset: app.lastPreset,
+    explain: app.explain,
+    selection: app.selection,
+    view: { ...app.scene.view },
+    speed: app.speed,
+    speedValue: $('speed-select')?.value,
+    overlay: app.showOverlay,
+    json: JSON.stringify(app.doc),
+  };
+  app.persistSuspended = true;
+  // App.replaceDoc frees the Sim it replaces: hand it a throwaway one, so the
+  // user's stays alive.
+  app.sim = new app.w.Sim(app.doc);
+  app.histories = app.doc.controllers.map(() => new History());
+  return saved;
+}
+
+/** Puts the stashed run back and saves it again (the same bytes as before). */
+export function restore(app, saved) {
+  app.pause();
+  const $ = (id) => document.getElementById(id);
+  const lessonSim = app.sim;
+  app.sim = saved.sim;
+  lessonSim.free();
+  app.doc = saved.doc;
+  app.histories = saved.histories;
+  app.lastPreset = saved.lastPreset;
+  const preset = $('preset-select');
+  if (preset) preset.value = saved.lastPreset;
+  app.explain = saved.explain;
+  app.selection = saved.selection;
+  app.acc = 0;
+  app.plots.resetAxis();
+  app.afterDocChange({ persist: false });
+  Object.assign(app.scene.view, saved.view);
+  setSpeed(app, saved.speed, saved.speedValue);
+  setOverlay(app, saved.overlay);
+  app.panels.syncInspector(true);
+  app.invalidate('scene', 'plots', 'fuzzy', 'metrics');
+  app.persistSuspended = false;
+  app.persistNow();
+  app.render();
+}
+
+export function setSpeed(app, speed, value = String(speed)) {
+  app.speed = speed;
+  const sel = document.getElementById('speed-select');
+  if (sel && value !== undefined) sel.value = value;
+}
+
+export function setOverlay(app, on) {
+  app.showOverlay = on;
+  const box = document.getElementById('chk-overlay');
+  if (box) box.checked = on;
+  app.invalidate('scene');
+}
+
+/**
+ * Shows time `t` (seconds, or 'end') of the current run. Returns the time
+ * shown. Without a timeline the run is simulated from t = 0, which is what
+ * a freshly set-up step has.
+ */
+export function seekTo(app, pg, t) {
+  const d = app.doc;
+  const n = t === 'end' ? Math.round(d.t_max / d.dt) + 1 : Math.round(t / d.dt);
+  if (typeof pg.seek === 'function' && pg.seek !== seekTo) {
+    // A timeline only shows steps already simulated: simulate up to t first.
+    const have = Math.round(app.sim.time() / d.dt);
+    if (n > have) app.stepN(n - have);
+    return pg.seek(t === 'end' ? app.sim.time() : t);
+  }
+  if (app.sim.time() > 0) app.reset();
+  if (n > 0) app.stepN(n);
+  app.render();
+  return app.sim.time();
+}
+
+/**
+ * Sets up a step's scene (see validate.js for `setup`): a fresh run of its
+ * document, the robot explained, the time, the view, speed and overlay.
+ */
+export function stage(app, pg, setup) {
+  app.pause();
+  app.replaceDoc(structuredClone(setup.doc), { fit: true, persist: false });
+  if (setup.preset) {
+    app.lastPreset = setup.preset;
+    const sel = document.getElementById('preset-select');
+    if (sel) sel.value = setup.preset;
+  }
+  app.setExplain(Math.max(0, app.doc.controllers.indexOf(setup.explain)));
+  app.select(null);
+  if (setup.speed !== null) setSpeed(app, setup.speed);
+  setOverlay(app, setup.overlay);
+  if (setup.view !== 'fit') {
+    const sc = app.scene;
+    const side = Math.max(50, Math.min(sc.w, sc.h));
+    Object.assign(sc.view, { cx: setup.view.x, cy: setup.view.y, scale: Math.min(2000, Math.max(0.5, side / setup.view.span)) });
+    app.invalidate('scene');
+  }
+  const shown = seekTo(app, pg, setup.seek);
+  app.render();
+  return shown;
+}

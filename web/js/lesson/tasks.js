@@ -1,0 +1,182 @@
+// What a lesson step asks the student to do, and how the page notices that
+// they did it. Each kind has: the fields it takes (checked when the lesson is
+// loaded, against the scene the step sets up), a `done` test run on every
+// refresh against the live page, and `neutral`, which undoes the task's own
+// edit on a copy of the document, so that "you changed the scene" means a
+// change other than the one the step asked for.
+
+import { getPath } from './figures.js';
+
+/** Task kinds, in the order the docs list them. */
+export const TASK_KINDS = ['play', 'move-obstacle', 'edit-set', 'edit-consequent', 'set-field', 'explain', 'run-batch', 'none'];
+
+const COMMON = ['kind', 'prompt', 'done'];
+
+/**
+ * Validates the kind-specific fields of `task` (a plain object) for the scene
+ * `doc`; `at(field)` builds the error path. Returns the normalised task.
+ * Throws an Error whose message starts with the field's path.
+ */
+export function checkTask(task, doc, seekT, at) {
+  const fail = (field, msg) => { throw new Error(`${at(field)}: ${msg}`); };
+  const allowed = (...extra) => {
+    for (const k of Object.keys(task)) if (!COMMON.includes(k) && !extra.includes(k)) fail(k, `unknown field for a "${task.kind}" task`);
+  };
+  const index = (field, n, what) => {
+    const v = task[field];
+    if (!Number.isInteger(v) || v < 0) fail(field, `must be a ${what} index (an integer ≥ 0), got ${JSON.stringify(v)}`);
+    if (v >= n) fail(field, `no ${what} ${v} in this step's scene (it has ${n})`);
+    return v;
+  };
+  const positive = (field, def) => {
+    const v = task[field] ?? def;
+    if (typeof v !== 'number' || !Number.isFinite(v) || v <= 0) fail(field, `must be a number > 0, got ${JSON.stringify(task[field])}`);
+    return v;
+  };
+  const out = { kind: task.kind };
+  switch (task.kind) {
+    case 'play': {
+      allowed('until');
+      const u = task.until ?? 'end';
+      if (u !== 'end') {
+        if (typeof u !== 'number' || !Number.isFinite(u) || u <= 0) fail('until', `must be "end" or a time in seconds > 0, got ${JSON.stringify(task.until)}`);
+        if (u > doc.t_max) fail('until', `must be ≤ the scene's t_max (${doc.t_max}), got ${u}`);
+        if (seekT !== null && u <= seekT) fail('until', `must be after the time the step seeks to (${seekT} s), got ${u}`);
+      }
+      if (u === 'end' && seekT === null) fail('until', 'the step already seeks to the end, so there is nothing left to play');
+      out.until = u;
+      break;
+    }
+    case 'move-obstacle':
+      allowed('obstacle', 'distance');
+      out.obstacle = index('obstacle', doc.obstacles.length, 'obstacle');
+      out.distance = positive('distance', 0.3);
+      break;
+    case 'edit-set': {
+      allowed('set', 'field', 'change');
+      out.set = index('set', doc.fuzzy.sets.length, 'fuzzy set');
+      const set = doc.fuzzy.sets[out.set];
+      const f = task.field;
+      if (typeof f !== 'string' || f === 'label' || f === 'shape' || typeof set[f] !== 'number') {
+        const fields = Object.keys(set).filter((k) => typeof set[k] === 'number');
+        fail('field', `must name a parameter of set ${out.set} (${fields.join(', ')}), got ${JSON.stringify(f)}`);
+      }
+      out.field = f;
+      out.change = positive('change', 0.05);
+      break;
+    }
+    case 'edit-consequent': {
+      allowed('consequents', 'change', 'direction');
+      const n = doc.fuzzy.consequents.length;
+      const list = task.consequents;
+      if (!Array.isArray(list) || !list.length) fail('consequents', `must be a non-empty list of consequent indices, got ${JSON.stringify(list)}`);
+      list.forEach((v, i) => {
+        if (!Number.isInteger(v) || v < 0 || v >= n) fail(`consequents[${i}]`, `no consequent ${JSON.stringify(v)} in this step's scene (it has ${n})`);
+      });
+      out.consequents = [...new Set(list)];
+      out.change = positive('change', 0.05);
+      const dir = task.direction ?? 'any';
+      if (!['out', 'in', 'any'].includes(dir)) fail('direction', `must be "out" (away from 0), "in" or "any", got ${JSON.stringify(dir)}`);
+      out.direction = dir;
+      break;
+    }
+    case 'set-field': {
+      allowed('path', 'value', 'change');
+      if (typeof task.path !== 'string' || !task.path) fail('path', `must be a dotted path into the scenario, e.g. "planner.mode", got ${JSON.stringify(task.path)}`);
+      const path = task.path.split('.');
+      const cur = getPath(doc, path);
+      if (cur === undefined || (cur !== null && typeof cur === 'object')) fail('path', `the scenario has no single value at "${task.path}"`);
+      out.path = path;
+      if ((task.value === undefined) === (task.change === undefined)) fail('value', 'give exactly one of "value" (the value to reach) and "change" (how much it must change)');
+      if (task.value !== undefined) {
+        if (typeof task.value !== typeof cur) fail('value', `must be a ${typeof cur} like the scenario's ${task.path}, got ${JSON.stringify(task.value)}`);
+        if (task.value === cur) fail('value', `${task.path} is already ${JSON.stringify(cur)} in this step's scene`);
+        out.value = task.value;
+      } else {
+        if (typeof cur !== 'number') fail('change', `${task.path} is not a number`);
+        out.change = positive('change');
+      }
+      break;
+    }
+    case 'explain':
+      allowed('controller');
+      if (!doc.controllers.includes(task.controller)) fail('controller', `must be one of this step's robots (${doc.controllers.join(', ')}), got ${JSON.stringify(task.controller)}`);
+      out.controller = task.controller;
+      break;
+    case 'run-batch':
+    case 'none':
+      allowed();
+      break;
+    default:
+      fail('kind', `unknown task kind ${JSON.stringify(task.kind)} (one of ${TASK_KINDS.join(', ')})`);
+  }
+  return out;
+}
+
+/**
+ * Whether the task is done. `live` = {doc, setup (the step's document),
+ * t, finished, explainKind, batchRuns (completed batch runs since the step
+ * was set up)}.
+ */
+export function taskDone(task, live) {
+  const { doc, setup } = live;
+  switch (task.kind) {
+    case 'play':
+      return task.until === 'end' ? live.finished : live.t >= task.until - 1e-9 || live.finished;
+    case 'move-obstacle': {
+      const a = doc.obstacles[task.obstacle], b = setup.obstacles[task.obstacle];
+      return !!a && Math.hypot(a.x - b.x, a.y - b.y) >= task.distance;
+    }
+    case 'edit-set': {
+      const a = doc.fuzzy.sets[task.set]?.[task.field], b = setup.fuzzy.sets[task.set][task.field];
+      return typeof a === 'number' && Math.abs(a - b) >= task.change - 1e-12;
+    }
+    case 'edit-consequent':
+      return task.consequents.every((i) => {
+        const a = doc.fuzzy.consequents[i], b = setup.fuzzy.consequents[i];
+        if (typeof a !== 'number') return false;
+        const d = task.direction === 'out' ? Math.abs(a) - Math.abs(b) : task.direction === 'in' ? Math.abs(b) - Math.abs(a) : Math.abs(a - b);
+        return d >= task.change - 1e-12;
+      });
+    case 'set-field': {
+      const a = getPath(doc, task.path), b = getPath(setup, task.path);
+      return task.value !== undefined ? a === task.value : typeof a === 'number' && Math.abs(a - b) >= task.change - 1e-12;
+    }
+    case 'explain':
+      return live.explainKind === task.controller;
+    case 'run-batch':
+      return live.batchRuns > 0;
+    default:
+      return false;
+  }
+}
+
+/** A copy of `doc` with the task's own edit put back to the step's value. */
+export function neutral(task, doc, setup) {
+  const d = structuredClone(doc);
+  const put = (path, v) => {
+    let o = d;
+    for (const k of path.slice(0, -1)) { if (o === null || typeof o !== 'object') return; o = o[k]; }
+    if (o !== null && typeof o === 'object') o[path[path.length - 1]] = v;
+  };
+  switch (task.kind) {
+    case 'move-obstacle':
+      if (d.obstacles[task.obstacle]) {
+        d.obstacles[task.obstacle].x = setup.obstacles[task.obstacle].x;
+        d.obstacles[task.obstacle].y = setup.obstacles[task.obstacle].y;
+      }
+      break;
+    case 'edit-set':
+      if (d.fuzzy.sets[task.set]) d.fuzzy.sets[task.set][task.field] = setup.fuzzy.sets[task.set][task.field];
+      break;
+    case 'edit-consequent':
+      for (const i of task.consequents) if (i < d.fuzzy.consequents.length) d.fuzzy.consequents[i] = setup.fuzzy.consequents[i];
+      break;
+    case 'set-field':
+      put(task.path, getPath(setup, task.path));
+      break;
+    default:
+      break;
+  }
+  return d;
+}

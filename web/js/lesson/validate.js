@@ -1,0 +1,211 @@
+// Reading a lesson file (docs/lesson.md): JSON text or an object → a checked,
+// normalised lesson whose every step carries the scene it sets up, already
+// through the core's validator. Every error is one line that starts with the
+// field's path, e.g. `steps[2].setup.preset: unknown preset "x"`.
+//
+// The checks need the page only through `env`: `presets` (names), `preset(name)`
+// and `validate(doc)` (the wasm functions of the same names), so this module
+// has no other dependency.
+
+import { CONTROLLERS } from '../theme.js';
+import { parseText, checkSource } from './figures.js';
+import { checkTask } from './tasks.js';
+
+export const LESSON_FORMAT = 'fuzzynav-lesson';
+export const LESSON_VERSION = 1;
+export const MAX_STEPS = 40;
+export const MAX_LESSON_BYTES = 512 * 1024;
+
+/** Panels a step may highlight (their elements are looked up in panel.js). */
+export const HIGHLIGHTS = [
+  'scene', 'legend', 'explain', 'transport', 'timeline', 'metrics', 'warnings',
+  'omega-plot', 'x-plot', 'y-plot', 'e-plot',
+  'planner', 'controllers', 'fuzzy', 'memberships', 'consequents', 'eq9', 'rules', 'curve',
+  'batch', 'tune',
+];
+
+/** The page's speed choices (the transport's select). */
+export const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16];
+
+const TOP = ['format', 'version', 'title', 'description', 'steps'];
+const STEP = ['id', 'title', 'text', 'setup', 'task'];
+const SETUP = ['preset', 'scenario', 'patch', 'controllers', 'explain', 'seek', 'highlight', 'view', 'speed', 'overlay'];
+
+class LessonError extends Error {}
+
+function fail(path, msg) {
+  throw new LessonError(`${path}: ${msg}`);
+}
+
+const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+
+function only(obj, allowed, path) {
+  for (const k of Object.keys(obj)) if (!allowed.includes(k)) fail(`${path}.${k}`.replace(/^\./, ''), `unknown field (allowed: ${allowed.join(', ')})`);
+}
+
+function str(v, path, { max = 4000, required = true } = {}) {
+  if (v === undefined && !required) return undefined;
+  if (typeof v !== 'string') fail(path, `must be a string, got ${v === undefined ? 'nothing' : JSON.stringify(v)}`);
+  if (!v.trim()) fail(path, 'must not be empty');
+  if (v.length > max) fail(path, `must be at most ${max} characters, got ${v.length}`);
+  return v;
+}
+
+/** Objects merge key by key; anything else (arrays included) replaces. */
+export function deepMerge(base, patch) {
+  if (!isObj(base) || !isObj(patch)) return structuredClone(patch);
+  const out = structuredClone(base);
+  for (const [k, v] of Object.entries(patch)) out[k] = isObj(v) && isObj(out[k]) ? deepMerge(out[k], v) : structuredClone(v);
+  return out;
+}
+
+function checkFigures(text, path, doc) {
+  let parts;
+  try {
+    parts = parseText(text);
+  } catch (err) {
+    fail(path, err.message);
+  }
+  for (const p of parts) {
+    if (typeof p === 'string') continue;
+    const why = checkSource(p.source, doc);
+    if (why) fail(path, `${p.raw}: ${why}`);
+  }
+  return parts;
+}
+
+function checkSetup(setup, path, env) {
+  if (!isObj(setup)) fail(path, `must be an object, got ${JSON.stringify(setup)}`);
+  only(setup, SETUP, path);
+  let base;
+  if ((setup.preset === undefined) === (setup.scenario === undefined)) fail(`${path}.preset`, 'give exactly one of "preset" (a preset name) and "scenario" (a whole scenario document)');
+  if (setup.preset !== undefined) {
+    if (typeof setup.preset !== 'string' || !env.presets.includes(setup.preset)) {
+      fail(`${path}.preset`, `unknown preset ${JSON.stringify(setup.preset)} (one of ${env.presets.join(', ')})`);
+    }
+    base = env.preset(setup.preset);
+  } else {
+    if (!isObj(setup.scenario)) fail(`${path}.scenario`, 'must be a scenario document (an object)');
+    base = setup.scenario;
+    try {
+      base = env.validate(base);
+    } catch (err) {
+      fail(`${path}.scenario`, err.message || String(err));
+    }
+  }
+  let doc = base;
+  if (setup.patch !== undefined) {
+    if (!isObj(setup.patch)) fail(`${path}.patch`, 'must be an object of scenario fields to change');
+    doc = deepMerge(doc, setup.patch);
+    try {
+      doc = env.validate(doc);
+    } catch (err) {
+      fail(`${path}.patch`, err.message || String(err));
+    }
+  }
+  if (setup.controllers !== undefined) {
+    const c = setup.controllers;
+    if (!Array.isArray(c) || !c.length) fail(`${path}.controllers`, `must be a non-empty list of robots (${CONTROLLERS.join(', ')})`);
+    c.forEach((k, i) => { if (!CONTROLLERS.includes(k)) fail(`${path}.controllers[${i}]`, `unknown controller ${JSON.stringify(k)} (one of ${CONTROLLERS.join(', ')})`); });
+    if (new Set(c).size !== c.length) fail(`${path}.controllers`, 'lists a robot twice');
+    // The page keeps the canonical order (fuzzy, sign, saturation).
+    doc = { ...doc, controllers: CONTROLLERS.filter((k) => c.includes(k)) };
+    try {
+      doc = env.validate(doc);
+    } catch (err) {
+      fail(`${path}.controllers`, err.message || String(err));
+    }
+  }
+  const explain = setup.explain ?? doc.controllers[0];
+  if (!doc.controllers.includes(explain)) fail(`${path}.explain`, `must be one of this step's robots (${doc.controllers.join(', ')}), got ${JSON.stringify(setup.explain)}`);
+
+  let seek = setup.seek ?? 0;
+  if (seek !== 'end') {
+    if (typeof seek !== 'number' || !Number.isFinite(seek) || seek < 0) fail(`${path}.seek`, `must be "end" or a time in seconds ≥ 0, got ${JSON.stringify(setup.seek)}`);
+    if (seek > doc.t_max) fail(`${path}.seek`, `must be ≤ the scene's t_max (${doc.t_max}), got ${seek}`);
+  }
+
+  const highlight = setup.highlight ?? [];
+  if (!Array.isArray(highlight)) fail(`${path}.highlight`, `must be a list of panel names (${HIGHLIGHTS.join(', ')})`);
+  highlight.forEach((h, i) => { if (!HIGHLIGHTS.includes(h)) fail(`${path}.highlight[${i}]`, `unknown panel ${JSON.stringify(h)} (one of ${HIGHLIGHTS.join(', ')})`); });
+
+  let view = setup.view ?? 'fit';
+  if (view !== 'fit') {
+    if (!isObj(view)) fail(`${path}.view`, 'must be "fit" or {"x", "y", "span"} (the scene centre and the metres the shorter side shows)');
+    only(view, ['x', 'y', 'span'], `${path}.view`);
+    for (const k of ['x', 'y', 'span']) {
+      const v = view[k];
+      if (typeof v !== 'number' || !Number.isFinite(v)) fail(`${path}.view.${k}`, `must be a number, got ${JSON.stringify(v)}`);
+    }
+    if (view.span <= 0) fail(`${path}.view.span`, `must be > 0, got ${view.span}`);
+    view = { x: view.x, y: view.y, span: view.span };
+  }
+  if (setup.speed !== undefined && !SPEEDS.includes(setup.speed)) fail(`${path}.speed`, `must be one of ${SPEEDS.join(', ')}, got ${JSON.stringify(setup.speed)}`);
+  if (setup.overlay !== undefined && typeof setup.overlay !== 'boolean') fail(`${path}.overlay`, `must be true or false, got ${JSON.stringify(setup.overlay)}`);
+  return {
+    preset: setup.preset ?? null,
+    doc,
+    explain,
+    seek,
+    highlight: [...highlight],
+    view,
+    speed: setup.speed ?? null,
+    overlay: setup.overlay ?? true,
+  };
+}
+
+/**
+ * Parses and checks a lesson. `input` is JSON text or an already parsed
+ * object. Returns {title, description, steps: [{id, title, text, parts,
+ * setup, task}]}; throws an Error with a one-line message naming the field.
+ */
+export function parseLesson(input, env) {
+  let obj = input;
+  if (typeof input === 'string') {
+    if (input.length > MAX_LESSON_BYTES) fail('lesson', `is ${input.length} characters long; at most ${MAX_LESSON_BYTES} are allowed`);
+    try {
+      obj = JSON.parse(input);
+    } catch (err) {
+      fail('lesson', `not valid JSON (${String(err.message || err).split('\n')[0]})`);
+    }
+  }
+  if (!isObj(obj)) fail('lesson', 'must be a JSON object with "format", "version", "title" and "steps"');
+  only(obj, TOP, '');
+  if (obj.format !== LESSON_FORMAT) fail('format', `must be "${LESSON_FORMAT}", got ${JSON.stringify(obj.format)} (is this a scenario file? Import it with Import JSON instead)`);
+  if (obj.version !== LESSON_VERSION) fail('version', `must be ${LESSON_VERSION}, got ${JSON.stringify(obj.version)}`);
+  const title = str(obj.title, 'title', { max: 200 });
+  const description = str(obj.description, 'description', { max: 2000, required: false });
+  if (!Array.isArray(obj.steps) || !obj.steps.length) fail('steps', 'must be a non-empty list of steps');
+  if (obj.steps.length > MAX_STEPS) fail('steps', `has ${obj.steps.length} steps; at most ${MAX_STEPS} are allowed`);
+  const ids = new Set();
+  const steps = obj.steps.map((s, i) => {
+    const p = `steps[${i}]`;
+    if (!isObj(s)) fail(p, 'must be an object with "title", "text", "setup" and "task"');
+    only(s, STEP, p);
+    let id = s.id;
+    if (id !== undefined) {
+      if (typeof id !== 'string' || !/^[a-z0-9][a-z0-9-]{0,40}$/.test(id)) fail(`${p}.id`, `must be lowercase letters, digits and dashes, got ${JSON.stringify(id)}`);
+      if (ids.has(id)) fail(`${p}.id`, `"${id}" is used by an earlier step`);
+    } else {
+      id = `step-${i + 1}`;
+    }
+    ids.add(id);
+    const stitle = str(s.title, `${p}.title`, { max: 160 });
+    const text = str(s.text, `${p}.text`);
+    const setup = checkSetup(s.setup, `${p}.setup`, env);
+    const parts = checkFigures(text, `${p}.text`, setup.doc);
+    const t = s.task;
+    if (!isObj(t)) fail(`${p}.task`, 'must be an object with "kind", "prompt" and "done" (kind "none" for a step without a task)');
+    if (typeof t.kind !== 'string') fail(`${p}.task.kind`, `must be a string, got ${JSON.stringify(t.kind)}`);
+    const task = checkTask(t, setup.doc, setup.seek === 'end' ? null : setup.seek, (f) => `${p}.task.${f}`);
+    if (task.kind === 'none') {
+      if (t.prompt !== undefined) task.promptParts = checkFigures(str(t.prompt, `${p}.task.prompt`), `${p}.task.prompt`, setup.doc);
+      if (t.done !== undefined) fail(`${p}.task.done`, 'a "none" task is never done, so it has no "done" text');
+    } else {
+      task.promptParts = checkFigures(str(t.prompt, `${p}.task.prompt`), `${p}.task.prompt`, setup.doc);
+      task.doneParts = checkFigures(str(t.done, `${p}.task.done`), `${p}.task.done`, setup.doc);
+    }
+    return { id, title: stitle, text, parts, setup, task };
+  });
+  return { title, description: description ?? null, steps };
+}
