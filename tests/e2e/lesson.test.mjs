@@ -116,12 +116,18 @@ function shown(f) {
 async function checkFigures(page, where) {
   await frames(page);
   const figs = await page.evaluate(readFigures);
+  const stale = await page.evaluate(() => window.playground.lesson().stale);
   for (const f of figs) {
     const label = `${where}: {${f.source}${f.format ? ':' + f.format : ''}}`;
     assert.equal(f.missing, false, `${label} has no value`);
     assert.deepEqual(f.value, f.expected, `${label} shows ${JSON.stringify(f.value)}, the live source says ${JSON.stringify(f.expected)}`);
+    if (f.text.startsWith('≈')) {
+      // Marked as coming from a run made (partly) with earlier settings:
+      // only run figures, and only when the step says the run is stale.
+      assert.ok(stale && /^(fuzzy|sign|saturation)\./.test(f.source), `${label} is marked stale`);
+      f.text = f.text.slice(1);
+    }
     if (typeof f.expected === 'number') {
-      assert.ok(!f.text.startsWith('≈'), `${label} is marked stale`);
       const { n, tol } = shown(f);
       assert.ok(Number.isFinite(n), `${label}: text "${f.text}" is not a number`);
       assert.ok(Math.abs(n / shown(f).scale - f.expected) <= tol, `${label}: text "${f.text}" is not ${f.expected} rounded`);

@@ -18,7 +18,7 @@ import { parseLesson } from './validate.js';
 import { resolve, isRunSource } from './figures.js';
 import { taskDone, neutral } from './tasks.js';
 import { LessonPanel } from './panel.js';
-import { stash, restore, stage } from './stage.js';
+import { stash, restore, stage, atRunStart } from './stage.js';
 
 export const DEFAULT_LESSON_URL = 'lessons/paper.json';
 
@@ -107,8 +107,9 @@ class LessonController {
       setupJson,
       shown,
       batchBase: this.batchKey(),
-      // The document the current run began with (updated whenever t is 0).
-      runJson: step.setup.seek === 0 ? null : setupJson,
+      // The document the current run began with (updated while the run has
+      // nothing simulated beyond t = 0).
+      runJson: setupJson,
       done: false,
       key: '',
     };
@@ -238,7 +239,7 @@ class LessonController {
     const live = this.liveFor(bk);
     this.checkTask(live);
     const snap = this.snapshot();
-    if (snap.t === 0) this.step.runJson = snap.json;
+    if (atRunStart(app)) this.step.runJson = snap.json;
     const step = snap.step;
     const changed = JSON.stringify(neutral(step.task, app.doc, this.step.setupDoc)) !== this.step.setupJson;
     const stale = snap.t > 0 && this.step.runJson !== null && this.step.runJson !== snap.json

@@ -60,6 +60,7 @@ export function restore(app, saved) {
   app.acc = 0;
   app.plots.resetAxis();
   app.afterDocChange({ persist: false });
+  app.afterSteps(); // the histories' views follow the Sim they belong to
   Object.assign(app.scene.view, saved.view);
   setSpeed(app, saved.speed, saved.speedValue);
   setOverlay(app, saved.overlay);
@@ -84,23 +85,26 @@ export function setOverlay(app, on) {
 }
 
 /**
- * Shows time `t` (seconds, or 'end') of the current run. Returns the time
- * shown. Without a timeline the run is simulated from t = 0, which is what
- * a freshly set-up step has.
+ * Shows time `t` (seconds, or 'end') of the current run; returns the time
+ * shown. With the timeline (issue 10) this is `playground.seek`, which
+ * simulates up to t if needed. Without it, the run is simulated from t = 0
+ * with the step API, which is the same state for a freshly set-up step.
  */
 export function seekTo(app, pg, t) {
   const d = app.doc;
+  if (typeof pg.seek === 'function') return pg.seek(t === 'end' ? d.t_max : t);
   const n = t === 'end' ? Math.round(d.t_max / d.dt) + 1 : Math.round(t / d.dt);
-  if (typeof pg.seek === 'function' && pg.seek !== seekTo) {
-    // A timeline only shows steps already simulated: simulate up to t first.
-    const have = Math.round(app.sim.time() / d.dt);
-    if (n > have) app.stepN(n - have);
-    return pg.seek(t === 'end' ? app.sim.time() : t);
-  }
   if (app.sim.time() > 0) app.reset();
   if (n > 0) app.stepN(n);
   app.render();
   return app.sim.time();
+}
+
+/** Whether the run has nothing simulated beyond t = 0 (so the document in
+ *  force now is the one its every step will use). */
+export function atRunStart(app) {
+  const sim = app.sim;
+  return typeof sim.headStep === 'function' ? sim.headStep() === 0 : sim.time() === 0;
 }
 
 /**
