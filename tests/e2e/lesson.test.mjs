@@ -98,6 +98,7 @@ function readFigures() {
     format: el.dataset.format,
     text: el.textContent,
     missing: el.dataset.missing === 'true',
+    frozen: el.dataset.frozen === 'true',
     value: el.dataset.value === undefined ? undefined : JSON.parse(el.dataset.value),
     expected: expected(el.dataset.source),
   }));
@@ -113,13 +114,22 @@ function shown(f) {
   return { n, tol: (0.5 * 10 ** -decimals) / scale + 1e-12, scale };
 }
 
-async function checkFigures(page, where) {
+async function checkFigures(page, where, before = null) {
   await frames(page);
   const figs = await page.evaluate(readFigures);
   const stale = await page.evaluate(() => window.playground.lesson().stale);
-  for (const f of figs) {
+  for (const [k, f] of figs.entries()) {
     const label = `${where}: {${f.source}${f.format ? ':' + f.format : ''}}`;
     assert.equal(f.missing, false, `${label} has no value`);
+    if (f.frozen) {
+      // After a task that changed the scene, the step's text tells the scene
+      // before the change: the live values it showed then, unchanged.
+      assert.ok(before, `${label} is frozen before any task`);
+      assert.equal(f.source, before[k].source);
+      assert.deepEqual(f.value, before[k].value, `${label} keeps the value it had before the change`);
+      assert.equal(f.text, before[k].text, label);
+      continue;
+    }
     assert.deepEqual(f.value, f.expected, `${label} shows ${JSON.stringify(f.value)}, the live source says ${JSON.stringify(f.expected)}`);
     if (f.text.startsWith('≈')) {
       // Marked as coming from a run made (partly) with earlier settings:
@@ -264,7 +274,14 @@ describe('lesson mode', () => {
       assert.ok((await page.locator('#lesson .lesson-done').textContent()).startsWith('✓ Done.'));
       // Figures in the done text are read after the page settles (a run has finished, etc.).
       if (s.task.kind === 'play') await page.waitForFunction(() => !window.playground._app.playing);
-      const figsAfter = await checkFigures(page, `step ${i + 1} after the task`);
+      const figsAfter = await checkFigures(page, `step ${i + 1} after the task`, figsBefore);
+      const frozen = figsAfter.filter((f) => f.frozen).length;
+      if (['move-obstacle', 'edit-set', 'edit-consequent', 'set-field'].includes(s.task.kind)) {
+        assert.equal(frozen, figsBefore.length, `step ${i + 1}: the text keeps the figures of the scene before the change`);
+        assert.ok((await page.locator('#lesson .lesson-text').textContent()).startsWith('Before your change: '));
+      } else {
+        assert.equal(frozen, 0, `step ${i + 1}: the text stays live`);
+      }
       assert.ok(figsAfter.length > figsBefore.length, `step ${i + 1}'s done text quotes figures`);
       if (s.task.kind === 'play') {
         // Played to the end, the run's figures are the CLI's whole-run metrics.

@@ -22,6 +22,9 @@ import { stash, restore, stage, atRunStart } from './stage.js';
 
 export const DEFAULT_LESSON_URL = 'lessons/paper.json';
 
+/** Tasks whose doing changes the scene (so the step's text then describes the scene before). */
+const CHANGES_SCENE = ['move-obstacle', 'edit-set', 'edit-consequent', 'set-field'];
+
 /** The `lesson` parameter of a URL hash, or null. */
 export function hashLessonParam(hash = location.hash) {
   for (const part of hash.replace(/^#/, '').split('&')) {
@@ -248,6 +251,11 @@ class LessonController {
     this.step.stale = stale;
     this.panel.setNotes(changed, stale);
     this.panel.updateFigures((src) => resolve(src, snap), stale);
+    // While the task's own edit is not made yet, remember the figures: they
+    // are what the text says "before your change" once it is.
+    if (!this.step.done && JSON.stringify(neutral(step.task, app.doc, this.step.setupDoc)) === snap.json) {
+      this.step.baseline = this.panel.values();
+    }
   }
 
   liveFor(bk) {
@@ -268,6 +276,7 @@ class LessonController {
     if (taskDone(step.task, live)) {
       this.step.done = true;
       this.doneSet.add(this.index);
+      if (CHANGES_SCENE.includes(step.task.kind) && this.step.baseline) this.panel.freeze(this.step.baseline);
       this.panel.setDone(true);
       const dot = this.panel.dots.children[this.index]?.firstChild;
       if (dot) {
@@ -299,7 +308,7 @@ class LessonController {
       setup: structuredClone(this.step.setupDoc),
       text: this.panel.text.textContent,
       figures: this.panel.figures.map((f) => ({
-        source: f.source, format: f.format, value: f.value === undefined ? null : f.value, missing: f.value === undefined, text: f.el.textContent, stale: f.stale,
+        source: f.source, format: f.format, group: f.group, value: f.value === undefined ? null : f.value, missing: f.value === undefined, text: f.el.textContent, stale: f.stale, frozen: f.frozen,
       })),
     };
   }
@@ -308,11 +317,20 @@ class LessonController {
 /** Installs lesson mode on the app and the console API; opens `#lesson=N`. */
 export function installLesson(app, pg) {
   const ctl = new LessonController(app, pg);
-  const open = (n = 1) => ctl.open(Number(n) - 1);
+  // Step numbers from the console are checked like every other input.
+  const stepIndex = async (n, name) => {
+    const count = (ctl.lesson ?? await ctl.defaultLessonData()).steps.length;
+    if (!Number.isInteger(n) || n < 1 || n > count) throw new Error(`${name}: n must be a whole number from 1 to ${count}, got ${JSON.stringify(n)}`);
+    return n - 1;
+  };
+  const open = async (n = 1) => ctl.open(await stepIndex(n, 'lessonOpen'));
   Object.assign(pg, {
     lesson: () => ctl.report(),
     lessonOpen: open,
-    lessonGo: (n) => ctl.go(Number(n) - 1),
+    lessonGo: async (n) => {
+      const i = await stepIndex(n, 'lessonGo');
+      return ctl.opened ? ctl.go(i) : ctl.open(i);
+    },
     lessonNext: () => ctl.next(),
     lessonBack: () => ctl.back(),
     lessonLeave: () => ctl.leave(),

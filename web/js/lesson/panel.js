@@ -53,6 +53,7 @@ export class LessonPanel {
     this.counter = h('span', { class: 'lesson-counter', 'aria-live': 'off' });
     this.dots = h('ol', { class: 'lesson-dots', 'aria-label': 'Steps' });
     this.text = h('p', { class: 'lesson-text' });
+    this.beforeLabel = h('span', { class: 'lesson-before', text: 'Before your change: ', hidden: true });
     this.prompt = h('p', { class: 'lesson-prompt' });
     this.doneText = h('p', { class: 'lesson-done-text' });
     this.doneBox = h('div', { class: 'lesson-done', role: 'status', 'aria-live': 'polite' });
@@ -135,9 +136,11 @@ export class LessonPanel {
       return h('li', {}, b);
     }));
     this.figures = [];
-    this.text.replaceChildren(...this.build(step.parts));
+    this.text.classList.remove('frozen');
+    this.beforeLabel.hidden = true;
+    this.text.replaceChildren(this.beforeLabel, ...this.build(step.parts, 'text'));
     this.taskBox.hidden = step.task.kind === 'none' && !step.task.promptParts;
-    this.prompt.replaceChildren(...this.build(step.task.promptParts ?? []));
+    this.prompt.replaceChildren(...this.build(step.task.promptParts ?? [], 'prompt'));
     this.doneParts = step.task.doneParts ?? null;
     this.doneShown = null;
     this.setDone(false);
@@ -148,13 +151,39 @@ export class LessonPanel {
   }
 
   /** Text parts → nodes; each placeholder becomes a live figure span. */
-  build(parts) {
+  build(parts, group) {
     return parts.map((p) => {
       if (typeof p === 'string') return document.createTextNode(p);
-      const el = h('span', { class: 'lesson-fig', 'data-source': p.source, 'data-format': p.format, text: '…' });
-      this.figures.push({ el, source: p.source, format: p.format, value: undefined, text: null, stale: false });
+      const el = h('span', { class: 'lesson-fig', 'data-source': p.source, 'data-format': p.format, 'data-group': group, text: '…' });
+      this.figures.push({ el, source: p.source, format: p.format, group, value: undefined, text: null, stale: false, frozen: false });
       return el;
     });
+  }
+
+  /** The text's and the prompt's figures as they are now (for `freeze`). */
+  values() {
+    return this.figures.filter((f) => f.group !== 'done').map((f) => ({ f, value: f.value, stale: f.stale }));
+  }
+
+  /**
+   * Once a task that changes the scene is done, the step's text describes
+   * the scene *before* the change: its figures keep the live values they had
+   * then (`baseline`, from values()) and the text says so; the done text
+   * carries the live figures of the scene now.
+   */
+  freeze(baseline) {
+    for (const { f, value, stale } of baseline) {
+      if (!this.figures.includes(f)) continue;
+      f.frozen = true;
+      f.value = value;
+      f.text = formatValue(value, f.format);
+      f.stale = stale;
+      f.el.textContent = stale ? `≈${f.text}` : f.text;
+      f.el.dataset.frozen = 'true';
+      if (value === undefined) f.el.removeAttribute('data-value'); else f.el.dataset.value = JSON.stringify(value);
+    }
+    this.text.classList.add('frozen');
+    this.beforeLabel.hidden = false;
   }
 
   setDone(done) {
@@ -162,8 +191,15 @@ export class LessonPanel {
     this.doneShown = done;
     this.taskBox.classList.toggle('is-done', done);
     if (done && this.doneParts) {
-      this.doneText.replaceChildren(...this.build(this.doneParts));
+      this.doneText.replaceChildren(...this.build(this.doneParts, 'done'));
       this.doneBox.replaceChildren(h('strong', { class: 'lesson-check', text: '✓ Done. ' }), this.doneText);
+      // The payoff of the step: keep it in sight inside the card.
+      requestAnimationFrame(() => {
+        const body = this.body;
+        const box = this.doneBox.getBoundingClientRect();
+        const view = body.getBoundingClientRect();
+        if (box.bottom > view.bottom) body.scrollTop += Math.min(box.bottom - view.bottom + 8, box.top - view.top);
+      });
     } else {
       // Drop the done text's figures, which are no longer shown.
       if (this.doneParts) this.figures = this.figures.filter((f) => !this.doneText.contains(f.el));
@@ -174,6 +210,7 @@ export class LessonPanel {
   /** Fills every figure from `read(source)`; `stale` marks run figures. */
   updateFigures(read, stale) {
     for (const f of this.figures) {
+      if (f.frozen) continue;
       const v = read(f.source);
       const text = formatValue(v, f.format);
       const isStale = stale && isRunSource(f.source);
