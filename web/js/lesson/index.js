@@ -246,7 +246,7 @@ class LessonController {
     const step = snap.step;
     const changed = JSON.stringify(neutral(step.task, app.doc, this.step.setupDoc)) !== this.step.setupJson;
     const stale = snap.t > 0 && this.step.runJson !== null && this.step.runJson !== snap.json
-      && this.panel.figures.some((f) => isRunSource(f.source));
+      && this.panel.figures.some((f) => isRunSource(f.source) && !f.frozen);
     this.step.changed = changed;
     this.step.stale = stale;
     this.panel.setNotes(changed, stale);

@@ -246,12 +246,35 @@ export class LessonPanel {
     this.highlighted = els;
     const first = els[0];
     if (first) {
-      first.scrollIntoView({ block: 'start', inline: 'nearest', behavior: 'instant' });
-      const r = first.getBoundingClientRect();
-      this.root.dataset.dock = r.left + r.width / 2 > window.innerWidth / 2 ? 'left' : 'right';
-    } else {
-      this.root.dataset.dock = 'right';
+      // All of them in view if they fit, else the first at the top.
+      const rects = els.map((el) => el.getBoundingClientRect());
+      const top = Math.min(...rects.map((r) => r.top));
+      const bottom = Math.max(...rects.map((r) => r.bottom));
+      // Below 640 px the card is a bottom sheet: only the space above it counts.
+      const sheet = window.matchMedia('(max-width: 640px)').matches ? this.root.getBoundingClientRect().height : 0;
+      if (bottom - top <= window.innerHeight - sheet - 24) window.scrollBy({ top: top - 12, behavior: 'instant' });
+      else first.scrollIntoView({ block: 'start', inline: 'nearest', behavior: 'instant' });
     }
+    this.dock(els);
+  }
+
+  /** Docks the card in the bottom corner where it hides least of `els`. */
+  dock(els) {
+    const card = this.root.getBoundingClientRect();
+    const W = window.innerWidth, H = window.innerHeight;
+    const area = (x0) => {
+      const x1 = x0 + card.width, y0 = H - 14 - card.height, y1 = H - 14;
+      let sum = 0;
+      for (const el of els) {
+        const r = el.getBoundingClientRect();
+        const w = Math.min(x1, r.right) - Math.max(x0, r.left);
+        const h = Math.min(y1, r.bottom) - Math.max(y0, r.top);
+        if (w > 0 && h > 0) sum += w * h;
+      }
+      return sum;
+    };
+    const right = area(W - 14 - card.width), left = area(14);
+    this.root.dataset.dock = left < right ? 'left' : 'right';
   }
 
   clearHighlights() {
