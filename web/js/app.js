@@ -14,6 +14,7 @@ import { Panels } from './panels.js';
 import { fmtFixed } from './format.js';
 import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './persist.js';
 import { Timeline } from './timeline.js';
+import { bindFigures } from './figures.js';
 
 const DEFAULT_PRESET = 'paper-static';
 
@@ -64,6 +65,7 @@ export class App {
     this.panels = new Panels(this);
     this.bindToolbar();
     this.timeline = new Timeline(this);
+    bindFigures(this);
     this.fillPresets();
     for (const p of init.problems) this.showUnreadable(p, init.source);
     if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;
@@ -367,7 +369,8 @@ export class App {
 
   play() {
     if (this.failed) return;
-    if (this.sim.finished()) this.reset();
+    // At the end of the run, play replays it from 0 (the recording is kept).
+    if (this.sim.finished()) this.timeline.seekStep(0);
     this.playing = true;
     this.acc = 0;
     const b = document.getElementById('btn-play');
