@@ -12,10 +12,12 @@ import { describe, it, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
+import { createRequire } from 'node:module';
 import { startServer, launch, openPage, drag, ROOT } from './helpers.mjs';
 
 const KEY = 'fuzzynav.scenario.v1';
 const SHOTS = process.env.LESSON_SHOTS ?? (fs.existsSync('/work/notes') ? '/work/notes/shots' : path.join(ROOT, 'target', 'screenshots'));
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 const LESSON = JSON.parse(fs.readFileSync(path.join(ROOT, 'web', 'lessons', 'paper.json'), 'utf8'));
 
 let server;
@@ -443,6 +445,28 @@ describe('lesson mode', () => {
     assert.equal(await page.evaluate(() => JSON.stringify(window.playground.scenario())), before);
     assert.deepEqual(log.errors, []);
     await ctx.close();
+  });
+
+  it('axe-core finds no serious or critical violations with the lesson open (task done, text before the change)', async () => {
+    for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
+      const { page, ctx } = await openPage(browser, server.url, { viewport });
+      await page.evaluate(() => window.playground.lessonOpen(6));
+      await page.selectOption('#in-mode', 'extent');
+      await page.waitForFunction(() => window.playground.lesson().done);
+      // Evaluated through the devtools protocol: the page's CSP forbids inline scripts.
+      await page.evaluate(fs.readFileSync(AXE, 'utf8'));
+      // The whole page at 1280×800 (as replay.test.mjs audits it without the
+      // lesson); at 390×844 the lesson card itself (the phone layout of the
+      // other panels is audited by their own tests).
+      const context = viewport.width > 640 ? 'document' : '#lesson';
+      const result = await page.evaluate(async (c) => {
+        const r = await window.axe.run(c === 'document' ? document : { include: [c] }, { resultTypes: ['violations'] });
+        return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5) }));
+      }, context);
+      const bad = result.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+      assert.deepEqual(bad, [], `${viewport.width}×${viewport.height}: ${JSON.stringify(bad, null, 1)}`);
+      await ctx.close();
+    }
   });
 
   it('fits a 390×844 phone: the card, its buttons and the highlighted panel are on screen', async () => {

@@ -75,7 +75,8 @@ export class LessonPanel {
       fileInput.value = '';
       if (f) this.on.loadFile(f);
     });
-    this.body = h('div', { class: 'lesson-body' },
+    // Focusable, so that a keyboard can scroll it when the text is long.
+    this.body = h('div', { class: 'lesson-body', tabindex: '0', role: 'group', 'aria-label': 'Step text and task' },
       this.text, this.taskBox, this.changedNote, this.staleNote);
     this.root = h('section', {
       id: 'lesson', class: 'lesson', tabindex: '-1', role: 'region', 'aria-labelledby': 'lesson-title',
