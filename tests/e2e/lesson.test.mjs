@@ -169,15 +169,13 @@ async function makeUserRun(page) {
   // A mid-run edit through the page's own field, so the run cannot be
   // re-made from the document alone.
   await page.fill('#in-disc', '0.7');
-  await page.evaluate(() => { window.playground.step(40); window.playground.explain(1); window.playground.flush(); });
-  return page.evaluate((key) => ({
-    json: JSON.stringify(window.playground.scenario()),
-    stored: localStorage.getItem(key),
-    hash: location.hash,
-    t: window.playground.time(),
-    state: window.playground.state(),
-    metrics: window.playground.metrics(),
-  }), KEY);
+  await page.locator('#in-disc').blur(); // commit it now, at the head of the run
+  // …and the user is looking at a past step of it on the timeline.
+  await page.evaluate(() => { window.playground.step(40); window.playground.seek(12); window.playground.explain(1); window.playground.flush(); });
+  // View settings of the user's that the lesson's steps change.
+  await page.selectOption('#speed-select', '2');
+  await page.uncheck('#chk-overlay');
+  return userRunNow(page);
 }
 
 async function userRunNow(page) {
@@ -186,10 +184,15 @@ async function userRunNow(page) {
     stored: localStorage.getItem(key),
     hash: location.hash,
     t: window.playground.time(),
+    head: window.playground.headTime(),
     state: window.playground.state(),
     metrics: window.playground.metrics(),
+    speed: document.getElementById('speed-select').value,
+    overlay: document.getElementById('chk-overlay').checked,
+    explain: document.querySelector('input[name="explain-robot"]:checked')?.value,
   }), KEY);
 }
+
 
 /** Performs step `s`'s task through the page's own controls. */
 async function doTask(page, s) {
@@ -303,9 +306,11 @@ describe('lesson mode', () => {
     assert.equal(back.json, before.json, 'the document, byte for byte');
     assert.equal(back.stored, before.stored, 'localStorage, byte for byte');
     assert.equal(back.hash, before.hash, 'the URL hash');
-    assert.equal(back.t, before.t);
+    assert.equal(back.t, before.t, 'the step shown');
+    assert.equal(back.head, before.head, 'the furthest step simulated');
     assert.deepEqual(back.state, before.state, 'the run itself (poses, metrics, obstacles)');
     assert.deepEqual(back.metrics, before.metrics);
+    assert.deepEqual([back.speed, back.overlay, back.explain], [before.speed, before.overlay, before.explain], 'speed, planner overlay, explained robot');
     assert.deepEqual(log.errors, []);
     assert.deepEqual(log.consoleErrors, []);
     await ctx.close();
