@@ -115,7 +115,7 @@ describe('timeline', () => {
     await slider.focus();
     await page.keyboard.press('ArrowLeft');
     assert.equal(await pg(() => window.playground.time()), Math.round(30 / dt - 1) * dt);
-    assert.match(await page.locator('#time-shown').textContent(), /t = 29\.90 s/);
+    assert.match(await page.locator('#time-shown').textContent(), /^29\.90 s · step 299 of 300$/);
     // Space on the scene plays from the step shown, and pauses.
     await page.locator('#scene').focus();
     await page.keyboard.press('Space');
@@ -123,6 +123,7 @@ describe('timeline', () => {
     await page.keyboard.press('Space');
     assert.equal(await page.locator('#btn-play').getAttribute('aria-pressed'), 'false');
     // Clicking a time plot seeks there.
+    await page.locator('#plot-omega').scrollIntoViewIfNeeded();
     const box = await page.locator('#plot-omega').boundingBox();
     await page.mouse.click(box.x + 48 + 5, box.y + box.height / 2);
     assert.ok(await pg(() => window.playground.time()) < 5, 'near the start');
@@ -180,7 +181,7 @@ describe('timeline', () => {
       assert.equal(png.bytes.readUInt32BE(20), 2 * size.h, `${fig}: PNG height is 2×`);
       // Content: decode it in the page and count distinct colours.
       const colours = await page.evaluate(async (b64) => {
-        const blob = await (await fetch(`data:image/png;base64,${b64}`)).blob();
+        const blob = new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' });
         const bmp = await createImageBitmap(blob);
         const c = new OffscreenCanvas(bmp.width, bmp.height);
         const g = c.getContext('2d');
@@ -243,6 +244,24 @@ describe('timeline', () => {
       return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5) }));
     });
     const bad = result.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    // Keyboard: Tab reaches the scene and every timeline and figure control,
+    // each with a visible focus outline.
+    await page.evaluate(() => document.activeElement?.blur());
+    const reached = new Map();
+    for (let i = 0; i < 80; i += 1) {
+      await page.keyboard.press('Tab');
+      const f = await page.evaluate(() => {
+        const el = document.activeElement;
+        const cs = getComputedStyle(el);
+        return { id: el.id, outline: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2 };
+      });
+      if (f.id) reached.set(f.id, f.outline);
+    }
+    for (const id of ['scene', 'time-scrub', 'btn-latest', 'fig-select', 'btn-fig-png', 'btn-fig-svg', 'btn-trace-csv', 'btn-copy-link-t']) {
+      assert.ok(reached.has(id), `Tab reaches #${id}`);
+      assert.ok(reached.get(id), `#${id} shows a focus outline`);
+    }
+    if (process.env.AXE_REPORT) console.log(JSON.stringify(result, null, 1));
     assert.deepEqual(bad, [], JSON.stringify(bad, null, 1));
     await ctx.close();
   });
