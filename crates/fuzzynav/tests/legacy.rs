@@ -1,0 +1,160 @@
+//! A document without `shape` or `rules` gives bit for bit today's traces
+//! (SPEC §8). `fixtures/legacy-digests.txt` was written by this very test
+//! (`FUZZYNAV_WRITE_LEGACY=1`) on the engine *before* set shapes and rules
+//! existed (commit "Record pre-shapes trace digests"), so any change to the
+//! Gaussian path, the fallback or the clamp shows up here as a digest change.
+//!
+//! Each line is `name digest`, the digest an FNV-1a 64 hash of the trace CSV
+//! (shortest round-trip floats, so equal text means equal bits) or of the
+//! bits of ω over a dense sweep of e.
+
+use fuzzynav::scenario::{preset, PRESETS};
+use fuzzynav::{Controller, ControllerKind, Scenario};
+
+const FIXTURE: &str = include_str!("fixtures/legacy-digests.txt");
+
+fn fnv1a(bytes: &[u8], mut h: u64) -> u64 {
+    for &b in bytes {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// Hand-written fuzzy objects that exercise the Gaussian engine's corners:
+/// unequal widths, the no-set-fires fallback, one set, 32 sets, subnormal μ.
+const CONTROLLERS: &[(&str, &str)] = &[
+    (
+        "uneven",
+        r#"{"sets":[{"label":"A","center":-1.2,"width":0.05},{"label":"B","center":-0.3,"width":0.7},
+            {"label":"C","center":0.1,"width":0.02},{"label":"D","center":0.9,"width":0.4}],
+            "consequents":[-0.25,0.05,-0.1,0.3]}"#,
+    ),
+    (
+        "narrow-fallback",
+        r#"{"sets":[{"label":"L","center":-1,"width":0.001},{"label":"Z","center":0,"width":0.001},
+            {"label":"R","center":1,"width":0.001}],"consequents":[-0.3,0,0.3]}"#,
+    ),
+    (
+        "one-set",
+        r#"{"sets":[{"label":"Z","center":0.2,"width":0.03}],"consequents":[0.17]}"#,
+    ),
+    (
+        "subnormal",
+        r#"{"sets":[{"label":"L","center":-1.5,"width":0.04},{"label":"R","center":1.5,"width":0.04}],
+            "consequents":[-0.3,0.3]}"#,
+    ),
+    (
+        "overshoot",
+        r#"{"sets":[{"label":"L","center":-0.8,"width":0.5},{"label":"R","center":0.8,"width":0.5}],
+            "consequents":[-2.5,2.5]}"#,
+    ),
+];
+
+fn thirty_two() -> String {
+    let sets: Vec<String> = (0..32)
+        .map(|i| {
+            let c = -1.6 + 0.1 * i as f64;
+            format!(
+                r#"{{"label":"S{i}","center":{c},"width":{}}}"#,
+                0.03 + 0.01 * (i % 5) as f64
+            )
+        })
+        .collect();
+    let ys: Vec<String> = (0..32)
+        .map(|i| format!("{}", (i as f64 - 15.5) / 50.0))
+        .collect();
+    format!(
+        r#"{{"sets":[{}],"consequents":[{}]}}"#,
+        sets.join(","),
+        ys.join(",")
+    )
+}
+
+/// `paper-static` with all three controllers and the given fuzzy object.
+fn with_fuzzy(fuzzy: &str) -> Scenario {
+    let mut v: serde_json::Value =
+        serde_json::from_str(&preset("paper-static").unwrap().to_json_pretty()).unwrap();
+    v["fuzzy"] = serde_json::from_str(fuzzy).unwrap();
+    v["controllers"] = serde_json::json!(["fuzzy", "sign", "saturation"]);
+    Scenario::from_json(&v.to_string()).unwrap()
+}
+
+/// Digest of ω's bits for 20 001 heading errors across [−2, 2] (so the input
+/// clamp is covered too) and a few non-finite inputs.
+fn sweep(s: &Scenario) -> u64 {
+    let c = s.controller(ControllerKind::Fuzzy);
+    let mut h = FNV_OFFSET;
+    let mut es: Vec<f64> = (0..=20_000)
+        .map(|k| -2.0 + 4.0 * k as f64 / 20_000.0)
+        .collect();
+    es.extend([f64::INFINITY, f64::NEG_INFINITY, 0.0, -0.0, 1e-300]);
+    for e in es {
+        let w = c.omega(e, s.robot.omega_max);
+        h = fnv1a(&w.to_bits().to_le_bytes(), h);
+    }
+    if let Controller::Fuzzy(f) = &c {
+        for k in 0..=200 {
+            let x = f.explain(-1.6 + 3.2 * k as f64 / 200.0, s.robot.omega_max);
+            for m in &x.mu {
+                h = fnv1a(&m.to_bits().to_le_bytes(), h);
+            }
+            h = fnv1a(&x.omega.to_bits().to_le_bytes(), h);
+            h = fnv1a(&[u8::from(x.fallback)], h);
+        }
+    }
+    h
+}
+
+fn digests() -> Vec<(String, u64)> {
+    let mut out = Vec::new();
+    for name in PRESETS.iter().map(|p| p.0) {
+        let mut s = preset(name).unwrap();
+        s.controllers = vec![
+            ControllerKind::Fuzzy,
+            ControllerKind::Sign,
+            ControllerKind::Saturation,
+        ];
+        let csv = fuzzynav::world::trace_csv(&s).unwrap();
+        out.push((format!("trace:{name}"), fnv1a(csv.as_bytes(), FNV_OFFSET)));
+        out.push((format!("sweep:{name}"), sweep(&s)));
+    }
+    let big = thirty_two();
+    let mut all: Vec<(&str, &str)> = CONTROLLERS.to_vec();
+    all.push(("thirty-two", &big));
+    for (name, fuzzy) in all {
+        let s = with_fuzzy(fuzzy);
+        let csv = fuzzynav::world::trace_csv(&s).unwrap();
+        out.push((format!("trace:{name}"), fnv1a(csv.as_bytes(), FNV_OFFSET)));
+        out.push((format!("sweep:{name}"), sweep(&s)));
+    }
+    out
+}
+
+#[test]
+fn documents_without_shapes_or_rules_trace_as_before() {
+    let got = digests();
+    let text: String = got.iter().map(|(n, d)| format!("{n} {d:016x}\n")).collect();
+    if std::env::var_os("FUZZYNAV_WRITE_LEGACY").is_some() {
+        std::fs::write(
+            concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/fixtures/legacy-digests.txt"
+            ),
+            &text,
+        )
+        .unwrap();
+        return;
+    }
+    let want: Vec<&str> = FIXTURE.lines().collect();
+    assert_eq!(
+        want.len(),
+        got.len(),
+        "fixture has a different set of cases"
+    );
+    for (line, have) in want.iter().zip(text.lines()) {
+        assert_eq!(*line, have, "digest changed");
+    }
+}
