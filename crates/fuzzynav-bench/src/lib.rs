@@ -69,7 +69,7 @@ impl FuzzyWorkload {
             .map(|i| -1.1 * FRAC_PI_2 + 2.2 * FRAC_PI_2 * i as f64 / (Self::INPUTS - 1) as f64)
             .collect();
         FuzzyWorkload {
-            controller: Controller::Fuzzy(FuzzyController::default()),
+            controller: Controller::fuzzy(&FuzzyController::default()),
             omega_max: 0.3,
             inputs,
             next: 0,

@@ -15,7 +15,9 @@
 
 pub mod angle;
 pub mod batch;
+mod check;
 pub mod controller;
+pub mod fuzzy;
 pub mod kinematics;
 pub mod math;
 pub mod metrics;
@@ -23,7 +25,8 @@ pub mod planner;
 pub mod scenario;
 pub mod world;
 
-pub use controller::{Controller, ControllerKind, FuzzyController, FuzzySet};
+pub use controller::{Controller, ControllerKind};
+pub use fuzzy::{FuzzyController, FuzzyEngine, FuzzySet, Membership, Rule, Shape};
 pub use kinematics::Pose;
 pub use metrics::Metrics;
 pub use planner::{Plan, PlannerConfig, PlannerMode};

@@ -48,3 +48,15 @@ pub fn asin(x: f64) -> f64 {
 pub fn unit(a: f64) -> DVec2 {
     DVec2::new(cos(a), sin(a))
 }
+
+/// xʸ (the bell set's `|z|^(2·slope)`).
+#[inline]
+pub fn pow(x: f64, y: f64) -> f64 {
+    libm::pow(x, y)
+}
+
+/// ln x (the bell's slope handle inverts a power).
+#[inline]
+pub fn ln(x: f64) -> f64 {
+    libm::log(x)
+}

@@ -7,7 +7,8 @@
 //! [`Scenario::validate`], so an error reads the same everywhere: it names the
 //! field path and the bad value, e.g. `obstacles[2].radius must be > 0, got -1`.
 
-use crate::controller::{Controller, ControllerKind, FuzzyController};
+use crate::controller::{Controller, ControllerKind};
+use crate::fuzzy::FuzzyController;
 use crate::kinematics::Pose;
 use crate::planner::{Plan, PlannerConfig};
 use glam::DVec2;
@@ -90,6 +91,17 @@ impl Default for SaturationParams {
     }
 }
 
+/// The schema version this build writes and the newest it reads.
+pub const SCHEMA_VERSION: u32 = 2;
+
+fn version_1() -> u32 {
+    1
+}
+
+fn is_version_1(v: &u32) -> bool {
+    *v == 1
+}
+
 fn default_controllers() -> Vec<ControllerKind> {
     vec![ControllerKind::Fuzzy, ControllerKind::Sign]
 }
@@ -98,6 +110,13 @@ fn default_controllers() -> Vec<ControllerKind> {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
+    /// Schema version: absent means 1 (before set shapes and rules), the
+    /// current one is [`SCHEMA_VERSION`]; newer documents are refused. A
+    /// document read with set shapes or rules is raised to 2, so what it is
+    /// written back as says what a reader needs; version 1 is not written, so
+    /// documents without those features keep their bytes.
+    #[serde(default = "version_1", skip_serializing_if = "is_version_1")]
+    pub version: u32,
     /// Display name, at most 200 characters. Always text, never markup.
     pub name: String,
     /// Sampling period τ, seconds.
@@ -127,36 +146,7 @@ pub struct Scenario {
     pub controllers: Vec<ControllerKind>,
 }
 
-/// A parse or validation error that names the field path and the bad value.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ScenarioError {
-    /// Path of the offending field, e.g. `obstacles[2].radius`; empty for the
-    /// document as a whole.
-    pub path: String,
-    /// What is wrong, e.g. `must be > 0, got -1`.
-    pub message: String,
-}
-
-impl std::fmt::Display for ScenarioError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        if self.path.is_empty() {
-            f.write_str(&self.message)
-        } else {
-            write!(f, "{} {}", self.path, self.message)
-        }
-    }
-}
-
-impl std::error::Error for ScenarioError {}
-
-impl ScenarioError {
-    fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
-        ScenarioError {
-            path: path.into(),
-            message: message.into(),
-        }
-    }
-}
+pub use crate::check::ScenarioError;
 
 /// Deserializes with serde_path_to_error, so an error names the field path.
 pub(crate) fn deserialize_with_path<'de, T, D>(de: D) -> Result<T, ScenarioError>
@@ -218,8 +208,8 @@ pub mod limits {
     pub const MAX_OBSTACLES: usize = 1000;
     /// Largest obstacle speed, m/s.
     pub const MAX_OBSTACLE_SPEED: f64 = 100.0;
-    /// Most fuzzy sets.
-    pub const MAX_SETS: usize = 32;
+    /// Most fuzzy sets (the bound lives with the fuzzy controller).
+    pub use crate::fuzzy::limits::MAX_SETS;
     /// Longest name or label, in characters.
     pub const MAX_NAME_CHARS: usize = 200;
     /// Largest |coordinate| and |length|, metres: beyond this f64 positions
@@ -227,102 +217,27 @@ pub mod limits {
     pub const MAX_COORD: f64 = 1e6;
 }
 
-/// Formats a number the way JSON (and JavaScript) would print it.
-fn num(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v}")
-    } else if v.is_nan() {
-        "NaN".into()
-    } else if v > 0.0 {
-        "Infinity".into()
-    } else {
-        "-Infinity".into()
-    }
+use crate::check::num;
+pub(crate) use crate::check::Checker;
+
+/// The scenario's own check on top of the shared [`Checker`].
+trait Coord {
+    fn coord(&mut self, path: &str, v: f64);
 }
 
-/// Runs a document's checks in order and keeps the first failure, so every
-/// validator in the crate words its messages the same way.
-#[derive(Default)]
-pub(crate) struct Checker {
-    first: Option<ScenarioError>,
-}
-
-impl Checker {
-    /// The first failure, if any.
-    pub(crate) fn finish(self) -> Result<(), ScenarioError> {
-        match self.first {
-            Some(e) => Err(e),
-            None => Ok(()),
-        }
-    }
-    /// Whether a check has failed already.
-    pub(crate) fn failed(&self) -> bool {
-        self.first.is_some()
-    }
-    pub(crate) fn fail(&mut self, path: &str, msg: String) {
-        if self.first.is_none() {
-            self.first = Some(ScenarioError::new(path, msg));
-        }
-    }
-    pub(crate) fn finite(&mut self, path: &str, v: f64) -> bool {
-        if v.is_finite() {
-            true
-        } else {
-            self.fail(path, format!("must be a finite number, got {}", num(v)));
-            false
-        }
-    }
-    /// `lo < v` (or `lo <= v` when `lo_incl`), and `v <= hi`.
-    pub(crate) fn range(&mut self, path: &str, v: f64, lo: f64, lo_incl: bool, hi: f64) {
-        if !self.finite(path, v) {
-            return;
-        }
-        if lo_incl && v < lo {
-            self.fail(path, format!("must be >= {}, got {}", num(lo), num(v)));
-        } else if !lo_incl && v <= lo {
-            self.fail(path, format!("must be > {}, got {}", num(lo), num(v)));
-        } else if v > hi {
-            self.fail(path, format!("must be <= {}, got {}", num(hi), num(v)));
-        }
-    }
-    /// A non-empty list of controllers, none named twice.
-    pub(crate) fn controllers(&mut self, path: &str, list: &[ControllerKind]) {
-        if list.is_empty() {
-            self.fail(path, "must name at least one controller".into());
-        }
-        for (i, k) in list.iter().enumerate() {
-            if list[..i].contains(k) {
-                self.fail(&format!("{path}[{i}]"), format!("names \"{k}\" twice"));
-            }
-        }
-    }
+impl Coord for Checker {
+    /// Finite and within [`limits::MAX_COORD`].
     fn coord(&mut self, path: &str, v: f64) {
-        if self.finite(path, v) && v.abs() > limits::MAX_COORD {
-            self.fail(
-                path,
-                format!("must be within ±{}, got {}", num(limits::MAX_COORD), num(v)),
-            );
-        }
-    }
-    fn text(&mut self, path: &str, s: &str) {
-        let n = s.chars().count();
-        if n > limits::MAX_NAME_CHARS {
-            self.fail(
-                path,
-                format!(
-                    "must be at most {} characters, got {n}",
-                    limits::MAX_NAME_CHARS
-                ),
-            );
-        }
+        self.within(path, v, limits::MAX_COORD);
     }
 }
 
 impl Scenario {
     /// Parses and validates a JSON document.
     pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
-        let s: Scenario = parse_json(text)?;
+        let mut s: Scenario = parse_json(text)?;
         s.validate()?;
+        s.raise_version();
         Ok(s)
     }
 
@@ -332,8 +247,9 @@ impl Scenario {
     where
         D: serde::Deserializer<'de>,
     {
-        let s: Scenario = deserialize_with_path(de)?;
+        let mut s: Scenario = deserialize_with_path(de)?;
         s.validate()?;
+        s.raise_version();
         Ok(s)
     }
 
@@ -354,6 +270,14 @@ impl Scenario {
         serde_json::to_string_pretty(self).expect("a Scenario always serializes")
     }
 
+    /// Raises `version` to the lowest one that can express the document
+    /// (2 with set shapes or explicit rules); never lowers it.
+    pub fn raise_version(&mut self) {
+        if self.fuzzy.needs_v2() {
+            self.version = self.version.max(2);
+        }
+    }
+
     /// Number of steps n = round(t_max / dt).
     pub fn steps(&self) -> usize {
         (self.t_max / self.dt).round() as usize
@@ -363,7 +287,16 @@ impl Scenario {
     pub fn validate(&self) -> Result<(), ScenarioError> {
         use limits::*;
         let mut c = Checker::default();
-        c.text("name", &self.name);
+        if self.version == 0 || self.version > SCHEMA_VERSION {
+            c.fail(
+                "version",
+                format!(
+                    "must be 1 to {SCHEMA_VERSION} (this fuzzynav reads schema versions up to {SCHEMA_VERSION}), got {}",
+                    self.version
+                ),
+            );
+        }
+        c.text("name", &self.name, MAX_NAME_CHARS);
         c.range("dt", self.dt, 0.0, false, MAX_DT);
         c.range("t_max", self.t_max, 0.0, false, MAX_T_MAX);
         if self.dt.is_finite() && self.t_max.is_finite() && self.dt > 0.0 {
@@ -433,37 +366,7 @@ impl Scenario {
                 MAX_OBSTACLE_SPEED,
             );
         }
-        let f = &self.fuzzy;
-        if f.sets.is_empty() || f.sets.len() > MAX_SETS {
-            c.fail(
-                "fuzzy.sets",
-                format!("must have 1 to {MAX_SETS} sets, got {}", f.sets.len()),
-            );
-        }
-        for (i, s) in f.sets.iter().enumerate() {
-            c.text(&format!("fuzzy.sets[{i}].label"), &s.label);
-            c.coord(&format!("fuzzy.sets[{i}].center"), s.center);
-            c.range(
-                &format!("fuzzy.sets[{i}].width"),
-                s.width,
-                0.0,
-                false,
-                MAX_COORD,
-            );
-        }
-        if f.consequents.len() != f.sets.len() {
-            c.fail(
-                "fuzzy.consequents",
-                format!(
-                    "must have one value per set ({}), got {}",
-                    f.sets.len(),
-                    f.consequents.len()
-                ),
-            );
-        }
-        for (i, y) in f.consequents.iter().enumerate() {
-            c.coord(&format!("fuzzy.consequents[{i}]"), *y);
-        }
+        self.fuzzy.check(&mut c, "fuzzy");
         c.range(
             "saturation.boundary",
             self.saturation.boundary,
@@ -503,7 +406,7 @@ impl Scenario {
     /// The controller of one kind, with this scenario's parameters.
     pub fn controller(&self, kind: ControllerKind) -> Controller {
         match kind {
-            ControllerKind::Fuzzy => Controller::Fuzzy(self.fuzzy.clone()),
+            ControllerKind::Fuzzy => Controller::fuzzy(&self.fuzzy),
             ControllerKind::Sign => Controller::Sign,
             ControllerKind::Saturation => Controller::Saturation {
                 boundary: self.saturation.boundary,

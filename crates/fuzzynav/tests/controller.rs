@@ -26,7 +26,7 @@ fn ex(k: f64) -> f64 {
 }
 
 fn fuzzy() -> Controller {
-    Controller::Fuzzy(FuzzyController::default())
+    Controller::fuzzy(&FuzzyController::default())
 }
 
 fn sets(spec: &[(f64, f64, f64)]) -> FuzzyController {
@@ -34,13 +34,10 @@ fn sets(spec: &[(f64, f64, f64)]) -> FuzzyController {
         sets: spec
             .iter()
             .enumerate()
-            .map(|(i, &(center, width, _))| FuzzySet {
-                label: format!("S{i}"),
-                center,
-                width,
-            })
+            .map(|(i, &(center, width, _))| FuzzySet::gaussian(format!("S{i}"), center, width))
             .collect(),
         consequents: spec.iter().map(|&(_, _, y)| y).collect(),
+        rules: None,
     }
 }
 
@@ -56,8 +53,13 @@ fn default_controller_is_the_specs() {
         -FRAC_PI_2, -FRAC_PI_3, -FRAC_PI_6, 0.0, FRAC_PI_6, FRAC_PI_3, FRAC_PI_2,
     ];
     for (s, c) in f.sets.iter().zip(centers) {
-        close(s.center, c, "center");
-        close(s.width, PI / 12.0, "width");
+        assert_eq!(
+            s.membership,
+            fuzzynav::Membership::Gaussian {
+                center: c,
+                width: PI / 12.0
+            }
+        );
     }
     assert_eq!(f.consequents, [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3]);
 }
@@ -183,7 +185,7 @@ fn omega_is_clamped() {
     assert_eq!(c.omega(-FRAC_PI_2, 0.1), -0.1);
     assert_eq!(c.omega(PI / 12.0, 0.1), c.omega(PI / 12.0, 0.3));
     // A consequent beyond omega_max is clamped too: one wide set, y = 5.
-    let big = Controller::Fuzzy(sets(&[(0.0, 10.0, 5.0)]));
+    let big = Controller::fuzzy(&sets(&[(0.0, 10.0, 5.0)]));
     assert_eq!(big.omega(0.3, 0.3), 0.3);
 }
 
@@ -194,13 +196,13 @@ fn omega_is_clamped() {
 fn fallback_when_no_set_fires() {
     let one = sets(&[(1.0, 1e-3, 0.25)]);
     assert_eq!(one.membership(0, 0.0), 0.0, "μ underflows");
-    assert_eq!(Controller::Fuzzy(one).omega(0.0, 0.3), 0.25);
+    assert_eq!(Controller::fuzzy(&one).omega(0.0, 0.3), 0.25);
     // Two sets, centres −1 and 0.5: at e = 0 the nearest is 0.5 → 0.15.
     let two = sets(&[(-1.0, 1e-3, -0.2), (0.5, 1e-3, 0.15)]);
-    assert_eq!(Controller::Fuzzy(two).omega(0.0, 0.3), 0.15);
+    assert_eq!(Controller::fuzzy(&two).omega(0.0, 0.3), 0.15);
     // The fallback is clamped to omega_max too.
     let far = sets(&[(1.0, 1e-3, 5.0)]);
-    assert_eq!(Controller::Fuzzy(far).omega(0.0, 0.3), 0.3);
+    assert_eq!(Controller::fuzzy(&far).omega(0.0, 0.3), 0.3);
 }
 
 /// Fallback tie: centres −0.5 and 0.5 are both 0.5 from e = 0 → the lowest
@@ -209,9 +211,9 @@ fn fallback_when_no_set_fires() {
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn fallback_tie_goes_to_lowest_index() {
     let f = sets(&[(-0.5, 1e-3, -0.2), (0.5, 1e-3, 0.15)]);
-    assert_eq!(Controller::Fuzzy(f).omega(0.0, 0.3), -0.2);
+    assert_eq!(Controller::fuzzy(&f).omega(0.0, 0.3), -0.2);
     let g = sets(&[(0.5, 1e-3, 0.15), (-0.5, 1e-3, -0.2)]);
-    assert_eq!(Controller::Fuzzy(g).omega(0.0, 0.3), 0.15);
+    assert_eq!(Controller::fuzzy(&g).omega(0.0, 0.3), 0.15);
 }
 
 /// The fallback uses the clamped e: centres 1 and 3, e = 5 → clamped to
@@ -221,7 +223,7 @@ fn fallback_tie_goes_to_lowest_index() {
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn fallback_uses_clamped_error() {
     let f = sets(&[(1.0, 1e-3, 0.1), (3.0, 1e-3, 0.2)]);
-    assert_eq!(Controller::Fuzzy(f).omega(5.0, 0.3), 0.1);
+    assert_eq!(Controller::fuzzy(&f).omega(5.0, 0.3), 0.1);
 }
 
 /// sign: ω = omega_max · sign(e), sign(0) = 0 (also for −0).
@@ -265,7 +267,7 @@ fn saturation_law() {
 #[cfg_attr(not(target_family = "wasm"), test)]
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn eq9_with_subnormal_memberships() {
-    let f = Controller::Fuzzy(sets(&[(0.0, 0.05, 0.3)]));
+    let f = Controller::fuzzy(&sets(&[(0.0, 0.05, 0.3)]));
     for z2 in [700.0f64, 730.0, 740.0, 744.0, 745.0, 746.0] {
         let e = 0.05 * z2.sqrt();
         assert!(
@@ -284,7 +286,7 @@ fn eq9_with_subnormal_memberships() {
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn explanation_matches_the_controller() {
     let f = FuzzyController::default();
-    let c = Controller::Fuzzy(f.clone());
+    let c = Controller::fuzzy(&f.clone());
     for e in [-2.0, -1.0, -0.3, 0.0, 0.2, FRAC_PI_4, 1.5, 3.0] {
         let x = f.explain(e, 0.3);
         assert_eq!(x.e, clamp_error(e));

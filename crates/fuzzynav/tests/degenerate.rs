@@ -141,8 +141,10 @@ fn goal_inside_an_obstacle_warns_and_ends_cleanly() {
 fn e_far_from_every_set_uses_the_fallback_in_a_run() {
     let mut s = ahead();
     s.fuzzy.sets.truncate(1);
-    s.fuzzy.sets[0].center = 0.0;
-    s.fuzzy.sets[0].width = 1e-3;
+    s.fuzzy.sets[0].membership = fuzzynav::Membership::Gaussian {
+        center: 0.0,
+        width: 1e-3,
+    };
     s.fuzzy.consequents = vec![0.25];
     s.controllers = vec![fuzzynav::ControllerKind::Fuzzy];
     let c = s.controller(fuzzynav::ControllerKind::Fuzzy);

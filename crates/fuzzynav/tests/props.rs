@@ -48,13 +48,12 @@ fn fuzzy() -> impl Strategy<Value = FuzzyController> {
                 sets: sets
                     .iter()
                     .enumerate()
-                    .map(|(i, &(center, width, _))| FuzzySet {
-                        label: format!("S{i}"),
-                        center,
-                        width,
+                    .map(|(i, &(center, width, _))| {
+                        FuzzySet::gaussian(format!("S{i}"), center, width)
                     })
                     .collect(),
                 consequents: sets.iter().map(|&(_, _, y)| y).collect(),
+                rules: None,
             }
         }),
     ]
@@ -85,6 +84,7 @@ prop_compose! {
         controllers in controllers(),
     ) -> Scenario {
         Scenario {
+            version: 1,
             name: "prop".into(),
             dt,
             t_max: n as f64 * dt,
@@ -305,10 +305,10 @@ proptest! {
     ) {
         let lo = f.consequents.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = f.consequents.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let w = Controller::Fuzzy(f.clone()).omega(e, om);
+        let w = Controller::fuzzy(&f.clone()).omega(e, om);
         prop_assert!(w >= lo.clamp(-om, om) - 1e-12 && w <= hi.clamp(-om, om) + 1e-12, "ω {w} not in [{lo}, {hi}]");
         // Clamping e first: ω(e) = ω(clamp(e)).
-        prop_assert_eq!(w, Controller::Fuzzy(f).omega(clamp_error(e), om));
+        prop_assert_eq!(w, Controller::fuzzy(&f).omega(clamp_error(e), om));
     }
 
     /// Every controller keeps |ω| ≤ omega_max for any e, infinite ones too.
@@ -319,7 +319,7 @@ proptest! {
         om in 0.001..10.0f64,
         b in 0.001..PI,
     ) {
-        for c in [Controller::Fuzzy(f.clone()), Controller::Sign, Controller::Saturation { boundary: b }] {
+        for c in [Controller::fuzzy(&f.clone()), Controller::Sign, Controller::Saturation { boundary: b }] {
             let w = c.omega(e, om);
             prop_assert!(w.abs() <= om, "{c:?} e {e}: ω {w}");
         }
@@ -369,9 +369,10 @@ prop_compose! {
         s.fuzzy = FuzzyController {
             sets: sets
                 .iter()
-                .map(|&(center, width, _)| FuzzySet { label: "W".into(), center, width })
+                .map(|&(center, width, _)| FuzzySet::gaussian("W", center, width))
                 .collect(),
             consequents: sets.iter().map(|&(_, _, y)| y).collect(),
+            rules: None,
         };
         if extra_consequent {
             s.fuzzy.consequents.push(nums[15]);

@@ -61,9 +61,12 @@ fn fuzz_26f0cdb9_float_text_round_trip() {
              "consequents": [ -0.2 ] }"#,
     ))
     .unwrap();
-    assert_eq!(s.fuzzy.sets[0].center, -std::f64::consts::FRAC_PI_3);
     assert_eq!(
-        s.fuzzy.sets[0].center,
+        s.fuzzy.sets[0].membership.center(),
+        -std::f64::consts::FRAC_PI_3
+    );
+    assert_eq!(
+        s.fuzzy.sets[0].membership.center(),
         "-1.0471975511965979".parse::<f64>().unwrap()
     );
 }

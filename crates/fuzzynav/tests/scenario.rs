@@ -144,11 +144,7 @@ fn duplicate_and_unknown_controllers() {
 fn set_count_limits() {
     let mut s = minimal();
     s.fuzzy.sets = (0..33)
-        .map(|i| FuzzySet {
-            label: format!("S{i}"),
-            center: -1.5 + i as f64 * 0.1,
-            width: 0.1,
-        })
+        .map(|i| FuzzySet::gaussian(format!("S{i}"), -1.5 + i as f64 * 0.1, 0.1))
         .collect();
     s.fuzzy.consequents = vec![0.0; 33];
     assert_eq!(invalid(&s), "fuzzy.sets must have 1 to 32 sets, got 33");
@@ -241,7 +237,10 @@ fn range_messages() {
     s.obstacles[0].speed = -1.0;
     assert_eq!(invalid(&s), "obstacles[0].speed must be >= 0, got -1");
     let mut s = minimal();
-    s.fuzzy.sets[6].width = 0.0;
+    s.fuzzy.sets[6].membership = fuzzynav::Membership::Gaussian {
+        center: 1.0,
+        width: 0.0,
+    };
     assert_eq!(invalid(&s), "fuzzy.sets[6].width must be > 0, got 0");
     let mut s = minimal();
     s.goal.x = 2e6;
@@ -267,8 +266,11 @@ fn omitted_fields_take_spec_defaults() {
     ];
     assert_eq!(s.fuzzy.sets.len(), 7);
     for (set, c) in s.fuzzy.sets.iter().zip(centers) {
-        assert!((set.center - c).abs() < 1e-15);
-        assert!((set.width - PI / 12.0).abs() < 1e-15);
+        let fuzzynav::Membership::Gaussian { center, width } = set.membership else {
+            panic!("not Gaussian")
+        };
+        assert!((center - c).abs() < 1e-15);
+        assert!((width - PI / 12.0).abs() < 1e-15);
     }
     assert_eq!(s.fuzzy.consequents, [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3]);
 }

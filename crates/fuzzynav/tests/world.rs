@@ -32,6 +32,7 @@ const ALL: [ControllerKind; 3] = [
 /// V = 0.2, τ = 0.1, tolerance 0.05, t_max = 10 (n = 100), all controllers.
 fn tiny() -> Scenario {
     Scenario {
+        version: 1,
         name: "tiny".into(),
         dt: 0.1,
         t_max: 10.0,
@@ -314,12 +315,9 @@ fn update_applies_params_mid_run_and_resets_on_dt() {
 
     let mut tuned = s.clone();
     tuned.fuzzy = FuzzyController {
-        sets: vec![FuzzySet {
-            label: "ALL".into(),
-            center: 0.0,
-            width: 100.0,
-        }],
+        sets: vec![FuzzySet::gaussian("ALL", 0.0, 100.0)],
         consequents: vec![0.123],
+        rules: None,
     };
     tuned.robot.omega_max = 0.5;
     assert_eq!(w.update(tuned.clone()), Ok(false), "no reset");

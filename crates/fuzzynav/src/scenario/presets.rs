@@ -6,7 +6,8 @@
 //! reach the goal without collision.
 
 use super::{Point, RobotParams, SaturationParams, Scenario};
-use crate::controller::{ControllerKind, FuzzyController};
+use crate::controller::ControllerKind;
+use crate::fuzzy::FuzzyController;
 use crate::kinematics::Pose;
 use crate::planner::{PlannerConfig, PlannerMode};
 use crate::scenario::Obstacle;
@@ -38,6 +39,7 @@ pub const PRESETS: &[(&str, &str)] = &[
 
 fn base(name: &str) -> Scenario {
     Scenario {
+        version: 1,
         name: name.to_string(),
         dt: 0.1,
         t_max: 300.0,

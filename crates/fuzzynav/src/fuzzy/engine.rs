@@ -1,0 +1,361 @@
+//! The compiled evaluator of a [`FuzzyController`] document.
+//!
+//! Two paths, chosen once when the engine is built:
+//! - **paper**: every set Gaussian and rule i = set i → consequent i with
+//!   weight 1 (no `rules`, or rules that say exactly that). This is the
+//!   pre-shapes engine's arithmetic, operation for operation, so such
+//!   documents keep their traces bit for bit, on flat arrays sized for the
+//!   validator's 32 sets;
+//! - **rules**: any shapes, explicit weighted rules, SPEC §8's weighted
+//!   average. When every set is Gaussian it too weighs relative to the
+//!   strongest set, so it stays exact where every μ is subnormal.
+
+use super::limits::MAX_SETS;
+use super::{FuzzyController, Membership, Rule};
+use crate::math::exp;
+use serde::Serialize;
+
+/// `exp(−x)` is 0 for x above this (libm's documented underflow bound).
+const EXP_UNDERFLOW: f64 = 745.133_219_101_941_1;
+
+/// ln 2⁶⁰: relative weights `exp(−d)` with `d` above this are below 2⁻⁶⁰.
+const SKIP_BELOW: f64 = 41.588_830_833_596_72;
+
+/// Whether no Gaussian set fires: Σμ = μ_max · Σ(μ_i/μ_max), the second
+/// factor in [1, m], is 0 exactly when μ_max = exp(−z_min²) underflows (NaN
+/// counts too).
+#[inline]
+fn no_set_fires(z2_min: f64) -> bool {
+    z2_min.is_nan() || z2_min > EXP_UNDERFLOW
+}
+
+/// One fuzzy evaluation spelled out (the page's rule viewer and Eq. 9 readout).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Explanation {
+    /// The heading error, clamped to [−π/2, π/2].
+    pub e: f64,
+    /// Each set's activation μ_i(e).
+    pub mu: Vec<f64>,
+    /// Each rule's firing strength `w_r · μ_{if r}(e)`, in the order of the
+    /// rules in force (without `rules`: μ_i).
+    pub strength: Vec<f64>,
+    /// Σ of the strengths (without `rules`: Σμ_i).
+    pub sum_mu: f64,
+    /// Σ strength·y (without `rules`: Σμ_i·y_i).
+    pub sum_mu_y: f64,
+    /// Whether no rule fired, so ω comes from the set nearest `e`.
+    pub fallback: bool,
+    /// With `fallback`, the set whose centre is nearest `e`.
+    pub nearest: Option<usize>,
+    /// The command, clamped to ±ω_max.
+    pub omega: f64,
+}
+
+/// A fuzzy controller compiled for evaluation ([`FuzzyController::compile`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FuzzyEngine {
+    imp: Imp,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Imp {
+    Paper(Box<Paper>),
+    Rules(Rules),
+}
+
+/// The paper's controller: Gaussian sets, one rule per set, weight 1.
+#[derive(Clone, Debug, PartialEq)]
+struct Paper {
+    n: usize,
+    center: [f64; MAX_SETS],
+    width: [f64; MAX_SETS],
+    y: [f64; MAX_SETS],
+}
+
+/// Any shapes and explicit weighted rules.
+#[derive(Clone, Debug, PartialEq)]
+struct Rules {
+    sets: Vec<Membership>,
+    /// `(center, width)` of every set when all are Gaussian.
+    gaussian: Option<Vec<(f64, f64)>>,
+    /// Per rule: set index, weight, consequent value.
+    rules: Vec<(usize, f64, f64)>,
+    /// Per set: whether a rule with a positive weight reads it.
+    ruled: Vec<bool>,
+    /// Per set: ω when no rule fires and this set is nearest `e`: the
+    /// weighted mean of its rules' consequents (the limit of the weighted
+    /// average as only this set fires), 0 when no rule reads it.
+    fallback: Vec<f64>,
+}
+
+impl Paper {
+    #[inline]
+    fn output(&self, e: f64) -> (f64, Option<usize>) {
+        let n = self.n;
+        let (center, width, y) = (&self.center[..n], &self.width[..n], &self.y[..n]);
+        // z² of every set, computed once; the order of every operation is the
+        // pre-shapes engine's, so its traces are kept bit for bit.
+        let mut z2s = [0.0f64; MAX_SETS];
+        let z2s = &mut z2s[..n];
+        let mut z2_min = f64::INFINITY;
+        for i in 0..n {
+            let z = (e - center[i]) / width[i];
+            let z2 = z * z;
+            z2s[i] = z2;
+            z2_min = z2_min.min(z2);
+        }
+        // Σμ is 0 exactly when μ_max = exp(−z_min²) underflows; compare
+        // instead of paying for that exp.
+        if no_set_fires(z2_min) {
+            let k = nearest(center.iter().copied(), e);
+            return (y.get(k).copied().unwrap_or(0.0), Some(k));
+        }
+        let mut num = 0.0;
+        let mut den = 0.0;
+        for i in 0..n {
+            let d = z2s[i] - z2_min;
+            // A weight below 2⁻⁶⁰ cannot change Σw (≥ 1, the strongest set's
+            // own weight) and moves Σwy by less than 2⁻⁶⁰·|y|: skip its exp,
+            // which is most of the cost (typically 4 of the 7 default sets).
+            // The strongest set's weight is exp(0) = 1 exactly.
+            let w = if d == 0.0 {
+                1.0
+            } else if d > SKIP_BELOW {
+                continue;
+            } else {
+                exp(-d)
+            };
+            num += w * y[i];
+            den += w;
+        }
+        (num / den, None)
+    }
+
+    fn explain(&self, e: f64) -> (Vec<f64>, f64, f64) {
+        let n = self.n;
+        let mu: Vec<f64> = (0..n)
+            .map(|i| {
+                let z = (e - self.center[i]) / self.width[i];
+                exp(-(z * z))
+            })
+            .collect();
+        let sum_mu = mu.iter().sum();
+        let sum_mu_y = mu.iter().zip(&self.y[..n]).map(|(m, y)| m * y).sum();
+        (mu, sum_mu, sum_mu_y)
+    }
+}
+
+/// The index whose centre is nearest `e` (ties → lowest index; 0 if none).
+fn nearest(centers: impl Iterator<Item = f64>, e: f64) -> usize {
+    let mut best = 0usize;
+    let mut best_d = f64::INFINITY;
+    for (i, c) in centers.enumerate() {
+        let d = (c - e).abs();
+        if i == 0 || d < best_d {
+            best = i;
+            best_d = d;
+        }
+    }
+    best
+}
+
+impl Rules {
+    fn new(f: &FuzzyController, rules: &[Rule]) -> Rules {
+        let sets: Vec<Membership> = f.sets.iter().map(|s| s.membership).collect();
+        let gaussian = sets
+            .iter()
+            .map(|m| match *m {
+                Membership::Gaussian { center, width } => Some((center, width)),
+                _ => None,
+            })
+            .collect();
+        let rules: Vec<(usize, f64, f64)> = rules
+            .iter()
+            .filter(|r| r.set < sets.len())
+            .map(|r| {
+                let y = f.consequents.get(r.consequent).copied().unwrap_or(0.0);
+                (r.set, r.weight, y)
+            })
+            .collect();
+        let mut ruled = vec![false; sets.len()];
+        let mut sw = vec![0.0; sets.len()];
+        let mut swy = vec![0.0; sets.len()];
+        for &(s, w, y) in &rules {
+            if w > 0.0 {
+                ruled[s] = true;
+                sw[s] += w;
+                swy[s] += w * y;
+            }
+        }
+        let fallback = sw
+            .iter()
+            .zip(&swy)
+            .map(|(&w, &wy)| if w > 0.0 { wy / w } else { 0.0 })
+            .collect();
+        Rules {
+            sets,
+            gaussian,
+            rules,
+            ruled,
+            fallback,
+        }
+    }
+
+    fn fallback(&self, e: f64) -> (f64, Option<usize>) {
+        if self.sets.is_empty() {
+            return (0.0, None);
+        }
+        let k = nearest(self.sets.iter().map(Membership::center), e);
+        (self.fallback[k], Some(k))
+    }
+
+    /// The weighted average, its Σ of strengths and Σ strength·y, or the
+    /// fallback's value (with the nearest set) when no rule fires.
+    fn eval(&self, e: f64) -> (f64, f64, f64, Option<usize>) {
+        match &self.gaussian {
+            Some(g) => {
+                // Relative to the strongest *ruled* set, as the paper path
+                // does, so the ratio stays exact where every μ is subnormal.
+                let z2 = |i: usize| {
+                    let (c, w) = g[i];
+                    let z = (e - c) / w;
+                    z * z
+                };
+                let mut z2_min = f64::INFINITY;
+                for (i, &r) in self.ruled.iter().enumerate() {
+                    if r {
+                        z2_min = z2_min.min(z2(i));
+                    }
+                }
+                if no_set_fires(z2_min) {
+                    let (v, k) = self.fallback(e);
+                    return (v, 0.0, 0.0, k);
+                }
+                let scale = exp(-z2_min);
+                let (mut num, mut den) = (0.0, 0.0);
+                for &(s, w, y) in &self.rules {
+                    // A weight-0 rule adds nothing, and its set may be nearer
+                    // than the strongest ruled one (exp would overflow).
+                    if w == 0.0 {
+                        continue;
+                    }
+                    let s = w * exp(z2_min - z2(s));
+                    num += s * y;
+                    den += s;
+                }
+                (num / den, den * scale, num * scale, None)
+            }
+            None => {
+                let (mut num, mut den) = (0.0, 0.0);
+                for &(s, w, y) in &self.rules {
+                    let s = w * self.sets[s].eval(e);
+                    num += s * y;
+                    den += s;
+                }
+                let v = num / den;
+                if den.is_nan() || den <= 0.0 || !v.is_finite() {
+                    let (v, k) = self.fallback(e);
+                    return (v, den, num, k);
+                }
+                (v, den, num, None)
+            }
+        }
+    }
+}
+
+impl FuzzyEngine {
+    /// Compiles a controller (see the module docs for the two paths).
+    pub fn new(f: &FuzzyController) -> FuzzyEngine {
+        let n = f.sets.len();
+        let identity = match &f.rules {
+            None => true,
+            Some(r) => {
+                r.len() == n
+                    && r.iter()
+                        .enumerate()
+                        .all(|(i, r)| r.set == i && r.consequent == i && r.weight == 1.0)
+            }
+        };
+        let all_gaussian = f
+            .sets
+            .iter()
+            .all(|s| matches!(s.membership, Membership::Gaussian { .. }));
+        if identity && all_gaussian && n <= MAX_SETS && f.consequents.len() == n {
+            let mut p = Paper {
+                n,
+                center: [0.0; MAX_SETS],
+                width: [1.0; MAX_SETS],
+                y: [0.0; MAX_SETS],
+            };
+            for (i, s) in f.sets.iter().enumerate() {
+                if let Membership::Gaussian { center, width } = s.membership {
+                    p.center[i] = center;
+                    p.width[i] = width;
+                }
+                p.y[i] = f.consequents[i];
+            }
+            return FuzzyEngine {
+                imp: Imp::Paper(Box::new(p)),
+            };
+        }
+        FuzzyEngine {
+            imp: Imp::Rules(Rules::new(f, &f.effective_rules())),
+        }
+    }
+
+    /// Whether the engine runs the paper's fast all-Gaussian path.
+    pub fn is_paper_path(&self) -> bool {
+        matches!(self.imp, Imp::Paper(_))
+    }
+
+    /// Raw Sugeno output for an already clamped `e`, before the ω clamp.
+    ///
+    /// If no rule fires (Σ w μ is 0 or not finite), ω is taken from the set
+    /// whose centre is nearest `e` (ties → lowest index): its rules' weighted
+    /// mean consequent, 0 if no rule reads it (SPEC §3, §8). So ω is always
+    /// defined and never NaN.
+    #[inline]
+    pub fn output(&self, e: f64) -> f64 {
+        match &self.imp {
+            Imp::Paper(p) => p.output(e).0,
+            Imp::Rules(r) => r.eval(e).0,
+        }
+    }
+
+    /// The rule viewer's account of one evaluation at `e` (clamped here to
+    /// [−π/2, π/2]); `omega` is exactly what [`crate::Controller::omega`] gives.
+    pub fn explain(&self, e: f64, omega_max: f64) -> Explanation {
+        let e = crate::controller::clamp_error(e);
+        match &self.imp {
+            Imp::Paper(p) => {
+                let (v, nearest) = p.output(e);
+                let (mu, sum_mu, sum_mu_y) = p.explain(e);
+                Explanation {
+                    e,
+                    strength: mu.clone(),
+                    mu,
+                    sum_mu,
+                    sum_mu_y,
+                    fallback: nearest.is_some(),
+                    nearest,
+                    omega: v.clamp(-omega_max, omega_max),
+                }
+            }
+            Imp::Rules(r) => {
+                let (v, sum_mu, sum_mu_y, nearest) = r.eval(e);
+                let mu: Vec<f64> = r.sets.iter().map(|m| m.eval(e)).collect();
+                let strength = r.rules.iter().map(|&(s, w, _)| w * mu[s]).collect();
+                Explanation {
+                    e,
+                    mu,
+                    strength,
+                    sum_mu,
+                    sum_mu_y,
+                    fallback: nearest.is_some(),
+                    nearest,
+                    omega: v.clamp(-omega_max, omega_max),
+                }
+            }
+        }
+    }
+}
