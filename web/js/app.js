@@ -502,6 +502,8 @@ export class App {
       worldToClient: (x, y) => this.scene.worldToClient(x, y),
       /** Client coordinates of fuzzy set i's centre handle on the MF plot. */
       mfCenterClient: (i) => this.fuzzy.centerHandleClient(i),
+      /** The fuzzy editor's test hooks (drawn label boxes, handle positions). */
+      fuzzyEditor: () => this.fuzzy.testHooks(),
       play: () => this.play(),
       pause: () => this.pause(),
       reset: () => { this.reset(); this.render(); },

@@ -311,6 +311,7 @@ export class FuzzyEditor {
       ctx.globalAlpha = 1;
     });
     // Handles and labels.
+    this.mfLabels = [];
     d.fuzzy.sets.forEach((s, i) => {
       const color = setColor(i, n);
       const sel = i === this.selected;
@@ -334,7 +335,11 @@ export class FuzzyEditor {
         ctx.font = `${sel ? 700 : 600} 11px system-ui, sans-serif`;
         ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
         ctx.fillStyle = color;
-        ctx.fillText(s.label || String(i + 1), clamp(cx, M.l + 8, f.w - M.r - 8), cy - 7);
+        const lx = clamp(cx, M.l + 8, f.w - M.r - 8);
+        const text = s.label || String(i + 1);
+        ctx.fillText(text, lx, cy - 7);
+        const tw = ctx.measureText(text).width;
+        this.mfLabels.push({ text, x: lx - tw / 2, y: cy - 7 - 11, w: tw, h: 11 });
       }
     });
     ctx.restore();
@@ -428,6 +433,10 @@ export class FuzzyEditor {
     ctx.textAlign = 'center'; ctx.textBaseline = 'top';
     ctx.fillText('−ω_max', f.px(-wmax), M.t - 11);
     ctx.fillText('+ω_max', f.px(wmax), M.t - 11);
+    this.consLabels = ['−ω_max', '+ω_max'].map((text, k) => {
+      const tw = ctx.measureText(text).width;
+      return { text, x: f.px(k ? wmax : -wmax) - tw / 2, y: M.t - 11, w: tw, h: 10 };
+    });
     d.fuzzy.consequents.forEach((y, i) => {
       const x = f.px(y);
       ctx.beginPath(); ctx.moveTo(x, f.py(0)); ctx.lineTo(x, f.py(1));
@@ -713,6 +722,14 @@ export class FuzzyEditor {
     });
     this.selected = Math.max(0, i - 1);
     this.app.invalidate('fuzzy');
+  }
+
+  /** Test hooks: what the editor drew last (label boxes in canvas pixels). */
+  testHooks() {
+    return {
+      mfLabels: this.mfLabels ?? [], consLabels: this.consLabels ?? [],
+      mfSize: { w: this.mf.w, h: this.mf.h }, consSize: { w: this.cons.w, h: this.cons.h },
+    };
   }
 
   /** Test hook: client coordinates of set i's centre handle on the MF plot. */

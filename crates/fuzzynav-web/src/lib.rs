@@ -22,6 +22,9 @@ use wasm_bindgen::prelude::*;
 /// Batch mode (issue 4): `runEpisodes` / `summarize` for the page's worker pool.
 pub mod batch;
 
+/// The fuzzy editor's set geometry (issue 9): handles, drags, shape changes.
+pub mod fuzzy;
+
 #[wasm_bindgen]
 extern "C" {
     #[wasm_bindgen(js_namespace = console, js_name = error)]

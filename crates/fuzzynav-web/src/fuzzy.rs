@@ -1,0 +1,108 @@
+//! The fuzzy editor's geometry (SPEC §8): the page draws and drags every set
+//! shape with these, so it knows no shape formula. Each takes a set as the
+//! document writes it (`{label, shape?, …parameters}`) and returns plain
+//! objects in the same shape.
+
+use super::{js_error, to_js};
+use fuzzynav::fuzzy::{limits, FuzzySet, Shape};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+fn set_from_js(set: JsValue) -> Result<FuzzySet, JsError> {
+    serde_wasm_bindgen::from_value(set).map_err(|e| js_error(format!("set is invalid: {e}")))
+}
+
+/// The shapes a set can take: `[{name, params}]`, in the selector's order.
+#[wasm_bindgen(js_name = setShapes)]
+pub fn set_shapes() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct S {
+        name: &'static str,
+        params: &'static [&'static str],
+    }
+    let list: Vec<S> = Shape::ALL
+        .iter()
+        .map(|s| S {
+            name: s.name(),
+            params: s.params(),
+        })
+        .collect();
+    to_js(&list)
+}
+
+/// A set's drag handles: `[{kind, param, e, mu}]`, `kind` one of `center`,
+/// `width`, `slope`, `vertex`; [`move_handle`] numbers them in this order.
+/// Also `center`: the set's centre (where its label goes).
+#[wasm_bindgen(js_name = setHandles)]
+pub fn set_handles(set: JsValue) -> Result<JsValue, JsError> {
+    let s = set_from_js(set)?;
+    #[derive(Serialize)]
+    struct H {
+        center: f64,
+        handles: Vec<fuzzynav::fuzzy::Handle>,
+    }
+    to_js(&H {
+        center: s.membership.center(),
+        handles: s.membership.handles(),
+    })
+}
+
+/// The set after its handle `i` is dragged to abscissa `e`, kept valid
+/// (vertices in order, widths and slopes positive).
+#[wasm_bindgen(js_name = moveHandle)]
+pub fn move_handle(set: JsValue, i: usize, e: f64) -> Result<JsValue, JsError> {
+    let mut s = set_from_js(set)?;
+    s.membership = s.membership.with_handle(i, e, limits::MAX_SLOPE);
+    to_js(&s)
+}
+
+/// The set moved by `delta` (every abscissa), e.g. by the arrow keys.
+#[wasm_bindgen(js_name = shiftSet)]
+pub fn shift_set(set: JsValue, delta: f64) -> Result<JsValue, JsError> {
+    let mut s = set_from_js(set)?;
+    s.membership = s.membership.shifted(delta);
+    to_js(&s)
+}
+
+/// The set widened (`factor` > 1) or narrowed about its centre.
+#[wasm_bindgen(js_name = scaleSet)]
+pub fn scale_set(set: JsValue, factor: f64) -> Result<JsValue, JsError> {
+    let mut s = set_from_js(set)?;
+    if !(factor.is_finite() && factor > 0.0) {
+        return Err(js_error(format!("factor must be > 0, got {factor}")));
+    }
+    s.membership = s.membership.scaled(factor);
+    to_js(&s)
+}
+
+/// The set as another shape with the same centre and μ = ½ crossings.
+#[wasm_bindgen(js_name = setWithShape)]
+pub fn set_with_shape(set: JsValue, shape: &str) -> Result<JsValue, JsError> {
+    let mut s = set_from_js(set)?;
+    let shape = Shape::from_name(shape).ok_or_else(|| js_error(format!("unknown shape \"{shape}\"")))?;
+    s.membership = s.membership.with_shape(shape);
+    to_js(&s)
+}
+
+/// The fuzzy controller's limits: `{max_sets, max_consequents, max_rules,
+/// max_abscissa, max_slope, min_drag}`.
+#[wasm_bindgen(js_name = fuzzyLimits)]
+pub fn fuzzy_limits() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    struct L {
+        max_sets: usize,
+        max_consequents: usize,
+        max_rules: usize,
+        max_abscissa: f64,
+        max_slope: f64,
+        min_drag: f64,
+    }
+    to_js(&L {
+        max_sets: limits::MAX_SETS,
+        max_consequents: limits::MAX_CONSEQUENTS,
+        max_rules: limits::MAX_RULES,
+        max_abscissa: limits::MAX_ABSCISSA,
+        max_slope: limits::MAX_SLOPE,
+        min_drag: fuzzynav::fuzzy::MIN_DRAG,
+    })
+}
