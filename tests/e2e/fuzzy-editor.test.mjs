@@ -62,7 +62,7 @@ function assertNoOverlap(boxes, what) {
 
 async function hooks(page) {
   await page.evaluate(() => window.playground.step(0));
-  return page.evaluate(() => window.playground.fuzzyEditor());
+  return page.evaluate(() => { const h = window.playground.fuzzyEditor(); delete h.handleClients; return h; });
 }
 
 async function typeInto(page, selector, text) {
@@ -224,10 +224,10 @@ describe('set shapes in the editor', () => {
     assert.ok(q.a < q.b && q.b < q.c && q.c < q.d);
     assert.ok(Math.abs((q.b + q.c) / 2) < 1e-12, 'centre kept');
     assert.equal(doc.version, 2);
-    const fields = await page.$$eval('#rules tbody tr[data-index="3"] input[data-field^="p:"]', (els) => els.map((e) => e.dataset.field));
-    assert.deepEqual(fields, ['p:a', 'p:b', 'p:c', 'p:d']);
+    const fields = await page.$$eval('#rules tbody tr[data-index="3"] input[data-param]', (els) => els.map((e) => e.dataset.field));
+    assert.deepEqual(fields, ['a', 'b', 'c', 'd']);
     // Typing a vertex out of order is refused by the core with the field named.
-    await typeInto(page, '#rules tbody tr[data-index="3"] input[data-field="p:b"]', '0.5');
+    await typeInto(page, '#rules tbody tr[data-index="3"] input[data-field="b"]', '0.5');
     doc = await page.evaluate(() => window.playground.scenario());
     assert.ok(doc.fuzzy.sets[3].b <= doc.fuzzy.sets[3].c, 'order kept');
     await sel.selectOption('gaussian');

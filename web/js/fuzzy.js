@@ -118,6 +118,37 @@ class PlotFrame {
 
 const E_TICKS = [-HALF_PI, -Math.PI / 4, 0, Math.PI / 4, HALF_PI].map((v) => [v, piLabel(v)]);
 
+/** The MF plot's top: μ = 1 sits low enough for two rows of labels above it. */
+const MF_TOP = 1.34;
+const LABEL_FONT = 11;
+const LABEL_MAX_PX = 84;
+
+/** A number as shown: values below the display precision read 0 (their
+ *  exact value goes in a tooltip), so rounding noise such as 2.2e-16 never
+ *  looks like a result (issue 14, defect 4). */
+export function shown(v, digits = 4) {
+  if (v === null || v === undefined) return '—';
+  if (!Number.isFinite(v)) return String(v);
+  const a = Math.abs(v);
+  if (a < 0.5 * 10 ** -digits) return '0';
+  if (a >= 1e5) return v.toExponential(2);
+  return String(Number(v.toFixed(digits)));
+}
+
+/** The rules in force: the explicit ones, or set i → consequent i, weight 1. */
+function effectiveRules(fuzzy) {
+  if (fuzzy.rules) return fuzzy.rules.map((r) => ({ if: r.if, then: r.then, weight: r.weight ?? 1 }));
+  const n = Math.min(fuzzy.sets.length, fuzzy.consequents.length);
+  return Array.from({ length: n }, (_, i) => ({ if: i, then: i, weight: 1 }));
+}
+
+const SHAPE_NOTES = {
+  gaussian: ['Width is Eq. 8\'s σ in μ = exp(−((e − c)/σ)²), ', 'without', ' the factor 2 of MATLAB\'s ', 'gaussmf', ': MATLAB σ = width/√2.'],
+  triangle: ['Triangle a ≤ b ≤ c: 0 outside [a, c], 1 at b (MATLAB ', 'trimf', ', fuzzylite Triangle). Drag a vertex.'],
+  trapezoid: ['Trapezoid a ≤ b ≤ c ≤ d: 1 on [b, c] (MATLAB ', 'trapmf', ', fuzzylite Trapezoid). Drag a vertex.'],
+  bell: ['Bell 1/(1 + |(e − c)/w|^(2·slope)): μ = ½ at c ± w (MATLAB ', 'gbellmf', ' [w slope c], fuzzylite Bell). The diamond at μ = 0.9 sets the slope.'],
+};
+
 export class FuzzyEditor {
   constructor(app) {
     this.app = app;
@@ -125,21 +156,27 @@ export class FuzzyEditor {
     this.cons = new PlotFrame(document.getElementById('cons-canvas'));
     this.curve = new PlotFrame(document.getElementById('curve-canvas'));
     this.tbody = document.querySelector('#rules tbody');
+    this.rbody = document.querySelector('#rule-table tbody');
     this.eq = document.getElementById('eq9');
     this.selected = 0;
     this.drag = null;
     this.mfKey = '';
     this.mfData = null;
+    this.geo = [];
     this.curveKey = '';
     this.curveData = null;
-    this.rowCount = -1;
+    this.rowsShape = '';
+    this.ruleShape = '';
     this.consRange = 0.36;
+    this.shapes = app.w.setShapes();
     this.bindPointer(this.mf, (e) => this.mfDown(e), (e) => this.mfMove(e));
     this.bindPointer(this.cons, (e) => this.consDown(e), (e) => this.consMove(e));
     this.mf.canvas.addEventListener('keydown', (e) => this.key(e, 'mf'));
     this.cons.canvas.addEventListener('keydown', (e) => this.key(e, 'cons'));
     document.getElementById('btn-add-set').addEventListener('click', () => this.addSet());
     document.getElementById('btn-remove-set').addEventListener('click', () => this.removeSet());
+    document.getElementById('btn-add-rule').addEventListener('click', () => this.addRule());
+    document.getElementById('btn-implicit-rules').addEventListener('click', () => this.implicitRules());
     const ro = new ResizeObserver(() => app.invalidate('fuzzy'));
     for (const f of [this.mf, this.cons, this.curve]) ro.observe(f.canvas);
   }
@@ -169,6 +206,7 @@ export class FuzzyEditor {
     const [sx, sy] = frame.pos(e);
     const hit = frame === this.mf ? this.mfHit(sx, sy) : this.consHit(sx, sy);
     frame.canvas.style.cursor = hit ? 'ew-resize' : 'default';
+    if (frame === this.mf) frame.canvas.title = hit ? `${this.app.doc.fuzzy.sets[hit.index].label}: ${hit.param} = ${shown(hit.e, 4)}` : '';
   }
 
   // ---- data -------------------------------------------------------------
@@ -182,12 +220,15 @@ export class FuzzyEditor {
       return;
     }
     this.dataVersion = app.docVersion;
-    const mfKey = JSON.stringify(d.fuzzy);
+    const mfKey = JSON.stringify(d.fuzzy.sets);
     if (mfKey !== this.mfKey) {
       this.mfKey = mfKey;
       this.mfData = app.w.memberships(d, -HALF_PI, HALF_PI, 241);
+      // Handle positions and centres come from the core: the page knows no
+      // shape formula.
+      this.geo = d.fuzzy.sets.map((s) => app.w.setHandles(s));
     }
-    const curveKey = mfKey + '|' + d.robot.omega_max + '|' + d.saturation.boundary;
+    const curveKey = JSON.stringify(d.fuzzy) + '|' + d.robot.omega_max + '|' + d.saturation.boundary;
     if (curveKey !== this.curveKey) {
       this.curveKey = curveKey;
       this.curveData = app.w.curves(d, -HALF_PI, HALF_PI, 361);
@@ -195,26 +236,28 @@ export class FuzzyEditor {
     if (this.selected >= d.fuzzy.sets.length) this.selected = d.fuzzy.sets.length - 1;
   }
 
+  /** Whether set i's centre lies outside the input universe [−π/2, π/2]. */
+  outside(i) {
+    const g = this.geo[i];
+    return !!g && Math.abs(g.center) > HALF_PI + 1e-12;
+  }
+
   // ---- membership editor ----------------------------------------------------
 
+  /** The handle under the pointer: every handle of the selected set, the
+   *  peaks (μ = 1) of the others. */
   mfHit(sx, sy) {
-    const sets = this.app.doc.fuzzy.sets;
     const f = this.mf;
     let best = null;
     let bestD = 12;
-    const order = [...sets.keys()].sort((a, b) => (a === this.selected ? -1 : b === this.selected ? 1 : 0));
+    const order = [...this.geo.keys()].sort((a, b) => (a === this.selected ? -1 : b === this.selected ? 1 : 0));
     for (const i of order) {
-      const s = sets[i];
-      const cands = [
-        ['center', s.center, 1],
-        ['width+', s.center + s.width, Math.exp(-1)],
-        ['width-', s.center - s.width, Math.exp(-1)],
-      ];
-      for (const [kind, x, y] of cands) {
-        if (x < f.x0 - 0.05 || x > f.x1 + 0.05) continue;
-        const dd = Math.hypot(f.px(x) - sx, f.py(y) - sy);
-        if (dd < bestD) { bestD = dd; best = { kind, index: i }; }
-      }
+      this.geo[i].handles.forEach((hd, k) => {
+        if (i !== this.selected && hd.mu < 1) return;
+        if (hd.e < f.x0 - 0.05 || hd.e > f.x1 + 0.05) return;
+        const dd = Math.hypot(f.px(hd.e) - sx, f.py(hd.mu) - sy) - (i === this.selected ? 2 : 0);
+        if (dd < bestD) { bestD = dd; best = { index: i, handle: k, kind: hd.kind, param: hd.param, e: hd.e }; }
+      });
     }
     return best;
   }
@@ -245,30 +288,26 @@ export class FuzzyEditor {
     const dr = this.drag;
     if (!dr || dr.frame !== 'mf') return;
     const [sx] = this.mf.pos(e);
-    const x = this.mf.ix(sx);
+    const x = clamp(this.mf.ix(sx), -HALF_PI, HALF_PI);
     const i = dr.index;
-    if (dr.kind === 'center') {
-      const c = clamp(x, -HALF_PI, HALF_PI);
-      this.app.edit((d) => { d.fuzzy.sets[i].center = c; }, { transient: true });
-    } else {
-      const c = this.app.doc.fuzzy.sets[i].center;
-      const w = clamp(Math.abs(x - c), 0.005, Math.PI);
-      this.app.edit((d) => { d.fuzzy.sets[i].width = w; }, { transient: true });
-    }
+    // The core moves the handle and keeps the set valid (vertex order,
+    // positive widths and slopes).
+    const moved = this.app.w.moveHandle(this.app.doc.fuzzy.sets[i], dr.handle, x);
+    this.app.edit((d) => { d.fuzzy.sets[i] = moved; }, { transient: true });
   }
 
   drawMf() {
     const f = this.mf;
-    f.x0 = -HALF_PI; f.x1 = HALF_PI; f.y0 = 0; f.y1 = 1.08;
+    f.x0 = -HALF_PI; f.x1 = HALF_PI; f.y0 = 0; f.y1 = MF_TOP;
     const ctx = f.cached(`${this.mfKey}|${this.selected}`, (c) => this.drawMfStatic(c));
     const n = this.app.doc.fuzzy.sets.length;
     const act = this.app.frame.act;
-    // The live marker: e of the explained robot and each rule's μ at it.
+    // The live marker: e of the explained robot and each set's μ at it.
     if (act) {
       ctx.save();
       ctx.beginPath(); ctx.rect(M.l, M.t - 6, f.w - M.l - M.r, f.h - M.t - M.b + 6); ctx.clip();
       const x = f.px(act.e);
-      ctx.beginPath(); ctx.moveTo(x, M.t - 4); ctx.lineTo(x, f.h - M.b);
+      ctx.beginPath(); ctx.moveTo(x, f.py(1) - 2); ctx.lineTo(x, f.h - M.b);
       ctx.strokeStyle = PALETTE.ink; ctx.lineWidth = 1.5; ctx.setLineDash([5, 3]); ctx.stroke(); ctx.setLineDash([]);
       act.mu.forEach((m, i) => {
         if (m < 0.005) return;
@@ -310,39 +349,82 @@ export class FuzzyEditor {
       }
       ctx.globalAlpha = 1;
     });
-    // Handles and labels.
-    this.mfLabels = [];
-    d.fuzzy.sets.forEach((s, i) => {
+    // Handles: the peaks of every set, all handles of the selected one.
+    this.geo.forEach((g, i) => {
       const color = setColor(i, n);
       const sel = i === this.selected;
-      const cx = f.px(s.center), cy = f.py(1);
-      ctx.beginPath(); ctx.arc(cx, cy, sel ? 6 : 4.5, 0, 2 * Math.PI);
-      ctx.fillStyle = sel ? color : '#fff'; ctx.fill();
-      ctx.strokeStyle = color; ctx.lineWidth = 2; ctx.stroke();
-      if (sel) {
-        for (const x of [s.center - s.width, s.center + s.width]) {
-          const hx = f.px(x), hy = f.py(Math.exp(-1));
-          ctx.beginPath();
-          ctx.moveTo(hx, hy - 6); ctx.lineTo(hx + 6, hy); ctx.lineTo(hx, hy + 6); ctx.lineTo(hx - 6, hy); ctx.closePath();
-          ctx.fillStyle = '#fff'; ctx.fill(); ctx.strokeStyle = color; ctx.lineWidth = 2; ctx.stroke();
-        }
+      g.handles.forEach((hd) => {
+        if (!sel && hd.mu < 1) return;
+        const hx = f.px(hd.e), hy = f.py(hd.mu);
         ctx.beginPath();
-        ctx.moveTo(f.px(s.center - s.width), f.py(Math.exp(-1)));
-        ctx.lineTo(f.px(s.center + s.width), f.py(Math.exp(-1)));
-        ctx.setLineDash([3, 3]); ctx.strokeStyle = color; ctx.lineWidth = 1; ctx.stroke(); ctx.setLineDash([]);
-      }
-      if (n <= 12 || sel) {
-        ctx.font = `${sel ? 700 : 600} 11px system-ui, sans-serif`;
-        ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
-        ctx.fillStyle = color;
-        const lx = clamp(cx, M.l + 8, f.w - M.r - 8);
-        const text = s.label || String(i + 1);
-        ctx.fillText(text, lx, cy - 7);
-        const tw = ctx.measureText(text).width;
-        this.mfLabels.push({ text, x: lx - tw / 2, y: cy - 7 - 11, w: tw, h: 11 });
+        if (hd.kind === 'width' || hd.kind === 'slope') {
+          const r = hd.kind === 'slope' ? 5 : 6;
+          ctx.moveTo(hx, hy - r); ctx.lineTo(hx + r, hy); ctx.lineTo(hx, hy + r); ctx.lineTo(hx - r, hy); ctx.closePath();
+          ctx.fillStyle = hd.kind === 'slope' ? color : '#fff';
+        } else {
+          ctx.arc(hx, hy, sel ? 6 : 4.5, 0, 2 * Math.PI);
+          ctx.fillStyle = sel ? color : '#fff';
+        }
+        ctx.fill(); ctx.strokeStyle = color; ctx.lineWidth = 2; ctx.stroke();
+      });
+      if (sel) {
+        // A Gaussian's two width handles are joined by its ±σ bar.
+        const ws = g.handles.filter((hd) => hd.kind === 'width');
+        if (ws.length === 2) {
+          ctx.beginPath();
+          ctx.moveTo(f.px(ws[0].e), f.py(ws[0].mu)); ctx.lineTo(f.px(ws[1].e), f.py(ws[1].mu));
+          ctx.setLineDash([3, 3]); ctx.strokeStyle = color; ctx.lineWidth = 1; ctx.stroke(); ctx.setLineDash([]);
+        }
       }
     });
     ctx.restore();
+    this.drawMfLabels(ctx);
+  }
+
+  /** Set labels above μ = 1, at each set's centre: truncated to a readable
+   *  width, placed in two rows so that none overruns another (issue 14,
+   *  defect 12), and pinned to the plot's edge with an arrow for a centre
+   *  outside the input universe (defect 6). Unplaceable labels of unselected
+   *  sets are left out (the table names every set). */
+  drawMfLabels(ctx) {
+    const f = this.mf;
+    const d = this.app.doc;
+    const n = d.fuzzy.sets.length;
+    const lo = M.l + 2, hi = f.w - M.r - 2;
+    const rowsY = [f.py(1) - 8, f.py(1) - 8 - (LABEL_FONT + 3)];
+    const items = d.fuzzy.sets.map((s, i) => {
+      const c = this.geo[i]?.center ?? 0;
+      const out = c < -HALF_PI - 1e-12 ? -1 : c > HALF_PI + 1e-12 ? 1 : 0;
+      let text = s.label || String(i + 1);
+      if (out < 0) text = `◂ ${text}`;
+      if (out > 0) text = `${text} ▸`;
+      return { i, text, x: f.px(clamp(c, -HALF_PI, HALF_PI)), sel: i === this.selected, outside: out !== 0 };
+    });
+    const order = [...items].sort((a, b) => (a.sel !== b.sel ? (a.sel ? -1 : 1) : a.x - b.x));
+    const placed = [];
+    this.mfLabels = [];
+    for (const it of order) {
+      ctx.font = `${it.sel ? 700 : 600} ${LABEL_FONT}px system-ui, sans-serif`;
+      let text = it.text;
+      if (ctx.measureText(text).width > LABEL_MAX_PX) {
+        while (text.length > 1 && ctx.measureText(`${text}…`).width > LABEL_MAX_PX) text = text.slice(0, -1);
+        text = `${text}…`;
+      }
+      const w = ctx.measureText(text).width;
+      let spot = null;
+      for (const y of rowsY) {
+        const x = clamp(it.x - w / 2, lo, hi - w);
+        const box = { text, x, y: y - LABEL_FONT, w, h: LABEL_FONT + 1, outside: it.outside, index: it.i };
+        const pad = { ...box, x: box.x - 3, w: box.w + 6 };
+        if (y - LABEL_FONT >= 0 && !placed.some((b) => b.x < pad.x + pad.w && pad.x < b.x + b.w && b.y < pad.y + pad.h && pad.y < b.y + b.h)) { spot = box; break; }
+      }
+      if (!spot) continue;
+      placed.push(spot);
+      ctx.fillStyle = setColor(it.i, n);
+      ctx.textAlign = 'left'; ctx.textBaseline = 'alphabetic';
+      ctx.fillText(text, spot.x, spot.y + LABEL_FONT);
+      this.mfLabels.push(spot);
+    }
   }
 
   // ---- consequents -------------------------------------------------------------
@@ -363,7 +445,7 @@ export class FuzzyEditor {
     const [sx, sy] = this.cons.pos(e);
     const hit = this.consHit(sx, sy);
     if (!hit) return;
-    this.select(hit.index);
+    if (hit.index < this.app.doc.fuzzy.sets.length) this.select(hit.index);
     this.drag = { frame: 'cons', index: hit.index, range: this.consRange };
   }
 
@@ -373,6 +455,19 @@ export class FuzzyEditor {
     const [sx] = this.cons.pos(e);
     const y = clamp(this.cons.ix(sx), -dr.range, dr.range);
     this.app.edit((d) => { d.fuzzy.consequents[dr.index] = y; }, { transient: true });
+  }
+
+  /** Each consequent's stem height now: the strongest rule that concludes it
+   *  (without explicit rules, μ of its set). */
+  consLevels(act) {
+    const d = this.app.doc;
+    const levels = d.fuzzy.consequents.map(() => 0);
+    if (!act) return levels;
+    effectiveRules(d.fuzzy).forEach((r, k) => {
+      const s = act.strength?.[k] ?? act.mu[r.if] ?? 0;
+      if (r.then < levels.length) levels[r.then] = Math.max(levels[r.then], s);
+    });
+    return levels;
   }
 
   drawCons() {
@@ -388,12 +483,12 @@ export class FuzzyEditor {
     const ctx = f.cached(`${W}|${wmax}|${d.fuzzy.consequents.join(',')}|${this.selected}`, (c) => this.drawConsStatic(c));
     const n = d.fuzzy.sets.length;
     const act = this.app.frame.act;
+    const levels = this.consLevels(act);
     d.fuzzy.consequents.forEach((y, i) => {
-      const color = setColor(i, n);
+      const color = setColor(i, Math.max(n, d.fuzzy.consequents.length));
       const sel = i === this.selected;
       const x = f.px(y);
-      const mu = act ? act.mu[i] : 0;
-      ctx.beginPath(); ctx.moveTo(x, f.py(0)); ctx.lineTo(x, f.py(mu));
+      ctx.beginPath(); ctx.moveTo(x, f.py(0)); ctx.lineTo(x, f.py(levels[i]));
       ctx.strokeStyle = color; ctx.lineWidth = sel ? 4 : 3; ctx.stroke();
       ctx.beginPath(); ctx.arc(x, f.py(1), sel ? 6 : 4.5, 0, 2 * Math.PI);
       ctx.fillStyle = sel ? color : '#fff'; ctx.fill();
@@ -406,7 +501,7 @@ export class FuzzyEditor {
       ctx.fillStyle = COLORS.fuzzy; ctx.fill();
       ctx.font = '700 11px system-ui, sans-serif';
       ctx.textAlign = x > f.w / 2 ? 'right' : 'left'; ctx.textBaseline = 'middle';
-      ctx.fillText(` ω = ${fmt(act.omega, 4)} `, x + (x > f.w / 2 ? -8 : 8), f.py(0.55));
+      ctx.fillText(` ω = ${shown(act.omega, 4)} `, x + (x > f.w / 2 ? -8 : 8), f.py(0.55));
     }
   }
 
@@ -419,7 +514,7 @@ export class FuzzyEditor {
     const st = niceStep(W / 3);
     const ticks = tickValues(-W, W, st).map((v) => [v, fmt(v, 3).replace('-', '−')]);
     f.axes(ticks, [[0, '0'], [1, '1']], 'ω [rad/s]', 'μ');
-    const n = d.fuzzy.sets.length;
+    const n = Math.max(d.fuzzy.sets.length, d.fuzzy.consequents.length);
     // ±ω_max (the output is clamped there).
     ctx.setLineDash([4, 4]);
     ctx.strokeStyle = PALETTE.inkMuted;
@@ -430,15 +525,28 @@ export class FuzzyEditor {
     ctx.setLineDash([]);
     ctx.font = '10px system-ui, sans-serif';
     ctx.fillStyle = PALETTE.inkMuted;
-    ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-    ctx.fillText('−ω_max', f.px(-wmax), M.t - 11);
-    ctx.fillText('+ω_max', f.px(wmax), M.t - 11);
-    this.consLabels = ['−ω_max', '+ω_max'].map((text, k) => {
-      const tw = ctx.measureText(text).width;
-      return { text, x: f.px(k ? wmax : -wmax) - tw / 2, y: M.t - 11, w: tw, h: 10 };
-    });
-    d.fuzzy.consequents.forEach((y, i) => {
-      const x = f.px(y);
+    ctx.textBaseline = 'top';
+    // Each label sits outside its line (−ω_max to the left, +ω_max to the
+    // right); when the lines are too close for both, one "±ω_max" label
+    // between them (issue 14, defect 5: a consequent far beyond ω_max
+    // squeezes the lines together).
+    const y = M.t - 11;
+    const lw = ctx.measureText('−ω_max').width;
+    const xl = f.px(-wmax), xr = f.px(wmax);
+    const fit = (x, w) => clamp(x, 0, f.w - w);
+    let boxes;
+    if (xr - xl >= 6) {
+      boxes = [{ text: '−ω_max', x: fit(xl - lw - 3, lw), y, w: lw, h: 10 }, { text: '+ω_max', x: fit(xr + 3, lw), y, w: lw, h: 10 }];
+    }
+    if (!boxes || boxes[0].x + boxes[0].w + 4 > boxes[1].x) {
+      const tw = ctx.measureText('±ω_max').width;
+      boxes = [{ text: '±ω_max', x: fit((xl + xr) / 2 - tw / 2, tw), y, w: tw, h: 10 }];
+    }
+    ctx.textAlign = 'left';
+    for (const b of boxes) ctx.fillText(b.text, b.x, b.y);
+    this.consLabels = boxes;
+    d.fuzzy.consequents.forEach((v, i) => {
+      const x = f.px(v);
       ctx.beginPath(); ctx.moveTo(x, f.py(0)); ctx.lineTo(x, f.py(1));
       ctx.strokeStyle = setColor(i, n); ctx.globalAlpha = 0.25; ctx.lineWidth = 1; ctx.stroke();
       ctx.globalAlpha = 1;
@@ -517,23 +625,34 @@ export class FuzzyEditor {
     ctx.restore();
   }
 
-  // ---- table and Eq. 9 -------------------------------------------------------------
+  // ---- sets table -------------------------------------------------------------
 
+  /** One row per set: label, shape selector, the shape's parameters (whose
+   *  names come from the core), the consequent y_i and μ now. */
   buildRows() {
     const d = this.app.doc;
     const L = this.app.limits;
     const n = d.fuzzy.sets.length;
-    this.rowCount = n;
+    this.rowsShape = this.setsShape(d);
     const rows = d.fuzzy.sets.map((s, i) => {
-      const num = (field, step, min, max, aria) => h('input', {
-        type: 'number', step, min, max, 'aria-label': aria, 'data-field': field, 'data-index': String(i),
-      });
+      const shape = s.shape ?? 'gaussian';
+      const params = this.shapes.find((x) => x.name === shape)?.params ?? [];
+      const select = h('select', { 'aria-label': `shape of set ${i + 1}`, 'data-field': 'shape', 'data-index': String(i) },
+        ...this.shapes.map((x) => h('option', { value: x.name, text: x.name })));
+      select.value = shape;
+      const fields = h('span', { class: 'params' }, ...params.map((p) => h('label', { class: 'param' },
+        h('span', { class: 'param-name', text: p === 'center' ? 'c' : p === 'width' ? (shape === 'gaussian' ? 'σ' : 'w') : p }),
+        h('input', { type: 'number', step: p === 'slope' ? '0.1' : '0.01', 'aria-label': `${p} of set ${i + 1}`, 'data-field': p, 'data-param': 'true', 'data-index': String(i) }))));
+      const y = i < d.fuzzy.consequents.length
+        ? h('input', { type: 'number', step: '0.01', min: -L.max_omega, max: L.max_omega, 'aria-label': `consequent y${i + 1} in rad/s`, 'data-field': 'y', 'data-index': String(i) })
+        : h('span', { class: 'muted', text: '—' });
       const tr = h('tr', { 'data-index': String(i) },
-        h('td', {}, h('span', { class: 'swatch', 'data-set': String(i) }), String(i + 1)),
+        h('td', {}, h('span', { class: 'swatch', 'data-set': String(i) }), String(i + 1),
+          h('span', { class: 'outside-flag', text: ' ⚠', title: 'centre outside the input universe [−π/2, π/2]' })),
         h('td', {}, h('input', { type: 'text', maxlength: String(L.max_name_chars), 'aria-label': `label of set ${i + 1}`, 'data-field': 'label', 'data-index': String(i), spellcheck: 'false' })),
-        h('td', {}, num('center', '0.01', -Math.PI, Math.PI, `centre of set ${i + 1} in radians`)),
-        h('td', {}, num('width', '0.01', 0.005, Math.PI, `width of set ${i + 1} in radians`)),
-        h('td', {}, num('y', '0.01', -L.max_omega, L.max_omega, `consequent of rule ${i + 1} in rad/s`)),
+        h('td', {}, select),
+        h('td', {}, fields),
+        h('td', {}, y),
         h('td', { class: 'mu-cell' }, h('span', { class: 'mu-bar' }, h('span', { class: 'mu-fill' })), h('span', { class: 'mu-num', text: '0' })),
       );
       tr.addEventListener('pointerdown', () => this.select(i));
@@ -543,9 +662,22 @@ export class FuzzyEditor {
     this.tbody.replaceChildren(...rows);
     for (const sw of this.tbody.querySelectorAll('.swatch')) sw.style.background = setColor(Number(sw.dataset.set), n);
     for (const input of this.tbody.querySelectorAll('input')) {
-      input.addEventListener('input', () => this.fieldInput(input, false));
+      if (input.dataset.field === 'label') input.addEventListener('input', () => this.fieldInput(input, false));
       input.addEventListener('change', () => this.fieldInput(input, true));
     }
+    for (const sel of this.tbody.querySelectorAll('select')) sel.addEventListener('change', () => this.shapeInput(sel));
+  }
+
+  /** What the sets table's structure depends on: the count and every shape. */
+  setsShape(d) {
+    return `${d.fuzzy.sets.map((s) => s.shape ?? 'gaussian').join(',')}|${d.fuzzy.consequents.length}`;
+  }
+
+  shapeInput(sel) {
+    const i = Number(sel.dataset.index);
+    const next = this.app.w.setWithShape(this.app.doc.fuzzy.sets[i], sel.value);
+    this.app.edit((d) => { d.fuzzy.sets[i] = next; });
+    this.syncRows(true);
   }
 
   fieldInput(input, final) {
@@ -559,9 +691,10 @@ export class FuzzyEditor {
     }
     const v = input.valueAsNumber;
     if (!Number.isFinite(v)) { if (final) this.syncRows(true); return; }
+    // Parameters go to the core as typed: a value it refuses (a vertex past
+    // its neighbour, a width ≤ 0) is answered by its message naming the field.
     this.app.edit((d) => {
-      if (field === 'center') d.fuzzy.sets[i].center = clamp(v, -Math.PI, Math.PI);
-      else if (field === 'width') d.fuzzy.sets[i].width = clamp(v, 0.005, Math.PI);
+      if (input.dataset.param) d.fuzzy.sets[i][field] = v;
       else d.fuzzy.consequents[i] = clamp(v, -L.max_omega, L.max_omega);
     });
     if (final) this.syncRows(true);
@@ -569,11 +702,12 @@ export class FuzzyEditor {
 
   syncRows(force = false) {
     const d = this.app.doc;
-    if (d.fuzzy.sets.length !== this.rowCount) this.buildRows();
+    if (this.setsShape(d) !== this.rowsShape) this.buildRows();
+    if (this.rulesShape(d) !== this.ruleShape) this.buildRuleRows();
     const act = this.app.frame.act;
     const active = document.activeElement;
     // While only the activations change (a run playing), touch only the μ cells.
-    const key = `${this.app.docVersion}|${this.selected}|${this.rowCount}`;
+    const key = `${this.app.docVersion}|${this.selected}|${this.rowsShape}`;
     if (!force && key === this.rowsKey && active === this.rowsActive) {
       this.syncMu(act);
       return;
@@ -581,90 +715,211 @@ export class FuzzyEditor {
     this.rowsKey = key;
     this.rowsActive = active;
     this.muCells = null;
+    this.ruleCells = null;
     this.tbody.querySelectorAll('tr').forEach((tr, i) => {
       const s = d.fuzzy.sets[i];
       tr.classList.toggle('selected', i === this.selected);
+      const out = this.outside(i);
+      if (out) tr.dataset.outside = 'true'; else delete tr.dataset.outside;
       for (const input of tr.querySelectorAll('input')) {
         if (input === active && !force) continue;
         const f = input.dataset.field;
-        const value = f === 'label' ? s.label : f === 'center' ? fmt(s.center, 4) : f === 'width' ? fmt(s.width, 4) : fmt(d.fuzzy.consequents[i], 4);
+        const value = f === 'label' ? s.label : f === 'y' ? fmt(d.fuzzy.consequents[i], 4) : fmt(s[f], 4);
         if (input.value !== value) input.value = value;
+        if (input.dataset.param) {
+          const exact = String(s[f]);
+          input.title = out ? `${exact} — the centre ${shown(this.geo[i].center, 3)} rad is outside the input universe [−π/2, π/2]: e never reaches it, so this set fires only near the edge or through the fallback` : exact;
+        }
       }
+      const sel = tr.querySelector('select');
+      if (sel && sel !== active && sel.value !== (s.shape ?? 'gaussian')) sel.value = s.shape ?? 'gaussian';
     });
+    this.syncRuleRows(force);
     this.syncMu(act);
     document.getElementById('btn-remove-set').disabled = d.fuzzy.sets.length <= 1;
     document.getElementById('btn-add-set').disabled = d.fuzzy.sets.length >= this.app.limits.max_sets;
     const s = d.fuzzy.sets[this.selected];
     const note = document.getElementById('width-note');
     if (s) {
-      note.replaceChildren(
-        'Width is Eq. 8\'s σ in μ = exp(−((e − c)/σ)²), ', h('strong', { text: 'without' }),
-        ' the factor 2 of MATLAB\'s ', h('code', { text: 'gaussmf' }), ': MATLAB σ = width/√2. ',
-        h('span', { class: 'muted', text: `Selected “${s.label}”: width ${fmt(s.width, 4)} rad → gaussmf σ = ${fmt(s.width / Math.SQRT2, 4)} rad.` }),
-      );
+      const shape = s.shape ?? 'gaussian';
+      const parts = SHAPE_NOTES[shape] ?? [];
+      const nodes = parts.map((t, k) => (k % 2 === 1 ? h(shape === 'gaussian' && k === 1 ? 'strong' : 'code', { text: t }) : t));
+      if (shape === 'gaussian') {
+        nodes.push(' ', h('span', { class: 'muted', text: `Selected “${s.label}”: width ${fmt(s.width, 4)} rad → gaussmf σ = ${fmt(s.width / Math.SQRT2, 4)} rad.` }));
+      } else {
+        nodes.push(' ', h('span', { class: 'muted', text: `Selected “${s.label}”.` }));
+      }
+      note.replaceChildren(...nodes);
     }
   }
 
-  /** The μ-now column of the rule table: bar, number, firing class. */
+  /** The μ-now column of the sets table and the strength column of the rule table. */
   syncMu(act) {
     if (!this.muCells) {
       this.muCells = [...this.tbody.querySelectorAll('tr')].map((tr) => ({
         tr, fill: tr.querySelector('.mu-fill'), num: tr.querySelector('.mu-num'), width: null, text: null, firing: null,
       }));
     }
-    this.muCells.forEach((c, i) => {
-      const mu = act ? act.mu[i] : 0;
+    const bar = (c, mu) => {
       const width = `${(clamp(mu, 0, 1) * 100).toFixed(1)}%`;
       if (width !== c.width) { c.width = width; c.fill.style.width = width; }
       const text = mu >= 0.0005 ? mu.toFixed(3) : '0';
       if (text !== c.text) { c.text = text; c.num.textContent = text; }
       const firing = mu >= 0.05;
       if (firing !== c.firing) { c.firing = firing; c.tr.classList.toggle('firing', firing); }
-    });
+    };
+    this.muCells.forEach((c, i) => bar(c, act ? act.mu[i] ?? 0 : 0));
+    if (!this.ruleCells) {
+      this.ruleCells = [...this.rbody.querySelectorAll('tr')].map((tr) => ({
+        tr, fill: tr.querySelector('.mu-fill'), num: tr.querySelector('.mu-num'), width: null, text: null, firing: null,
+      }));
+    }
+    this.ruleCells.forEach((c, k) => bar(c, act ? act.strength?.[k] ?? 0 : 0));
   }
+
+  // ---- rule table -------------------------------------------------------------
+
+  rulesShape(d) {
+    return `${effectiveRules(d.fuzzy).length}|${d.fuzzy.sets.map((s) => s.label).join('\u0001')}|${d.fuzzy.consequents.join(',')}|${!!d.fuzzy.rules}`;
+  }
+
+  /** One row per rule in force: if e is [set] then ω = [consequent], weight,
+   *  strength now, remove. Without explicit rules it shows set i → y_i; the
+   *  first edit writes them out as explicit rules. */
+  buildRuleRows() {
+    const d = this.app.doc;
+    this.ruleShape = this.rulesShape(d);
+    const rules = effectiveRules(d.fuzzy);
+    const rows = rules.map((r, k) => {
+      const ifSel = h('select', { 'aria-label': `set of rule ${k + 1}`, 'data-field': 'if', 'data-rule': String(k) },
+        ...d.fuzzy.sets.map((s, i) => h('option', { value: String(i), text: `${i + 1} ${s.label}` })));
+      const thenSel = h('select', { 'aria-label': `consequent of rule ${k + 1}`, 'data-field': 'then', 'data-rule': String(k) },
+        ...d.fuzzy.consequents.map((y, j) => h('option', { value: String(j), text: `y${j + 1} = ${fmt(y, 3)}` })));
+      const weight = h('input', { type: 'number', step: '0.05', min: '0', max: '1', 'aria-label': `weight of rule ${k + 1}`, 'data-field': 'weight', 'data-rule': String(k) });
+      const remove = h('button', { type: 'button', class: 'icon-btn', 'data-action': 'remove-rule', 'data-rule': String(k), 'aria-label': `remove rule ${k + 1}`, text: '×' });
+      const tr = h('tr', { 'data-rule': String(k) },
+        h('td', { text: String(k + 1) }),
+        h('td', {}, 'if e is ', ifSel),
+        h('td', {}, 'then ω = ', thenSel),
+        h('td', {}, weight),
+        h('td', { class: 'mu-cell' }, h('span', { class: 'mu-bar' }, h('span', { class: 'mu-fill' })), h('span', { class: 'mu-num', text: '0' })),
+        h('td', {}, remove),
+      );
+      ifSel.addEventListener('change', () => this.ruleInput(k, 'if', Number(ifSel.value)));
+      thenSel.addEventListener('change', () => this.ruleInput(k, 'then', Number(thenSel.value)));
+      weight.addEventListener('change', () => {
+        const v = weight.valueAsNumber;
+        if (Number.isFinite(v)) this.ruleInput(k, 'weight', clamp(v, 0, 1)); else this.syncRuleRows(true);
+      });
+      remove.addEventListener('click', () => this.removeRule(k));
+      return tr;
+    });
+    this.rbody.replaceChildren(...rows);
+    this.ruleCells = null;
+    this.syncRuleRows(true);
+  }
+
+  syncRuleRows(force = false) {
+    const d = this.app.doc;
+    const rules = effectiveRules(d.fuzzy);
+    const active = document.activeElement;
+    this.rbody.querySelectorAll('tr').forEach((tr, k) => {
+      const r = rules[k];
+      if (!r) return;
+      for (const el of tr.querySelectorAll('select, input')) {
+        if (el === active && !force) continue;
+        const v = el.dataset.field === 'weight' ? fmt(r.weight, 4) : String(r[el.dataset.field]);
+        if (el.value !== v) el.value = v;
+      }
+    });
+    const head = document.getElementById('rules-mode');
+    if (head) head.textContent = d.fuzzy.rules ? `${rules.length} explicit rules (SPEC §8's weighted average)` : 'one rule per set (the paper\'s): edit one to write them out';
+    document.getElementById('btn-implicit-rules').disabled = !d.fuzzy.rules || d.fuzzy.sets.length !== d.fuzzy.consequents.length;
+    document.getElementById('btn-add-rule').disabled = rules.length >= (this.app.w.fuzzyLimits?.().max_rules ?? 1024);
+  }
+
+  /** Applies `mutate` to the explicit rules (written out first if implicit). */
+  editRules(mutate) {
+    this.app.edit((d) => {
+      const rules = effectiveRules(d.fuzzy);
+      mutate(rules, d);
+      d.fuzzy.rules = rules;
+    });
+    this.syncRows(true);
+  }
+
+  ruleInput(k, field, v) {
+    this.editRules((rules) => { rules[k][field] = v; });
+  }
+
+  addRule() {
+    const i = this.selected;
+    this.editRules((rules, d) => { rules.push({ if: i, then: Math.min(i, d.fuzzy.consequents.length - 1), weight: 1 }); });
+  }
+
+  removeRule(k) {
+    this.editRules((rules) => { rules.splice(k, 1); });
+  }
+
+  /** Back to the paper's one rule per set (only when sets and consequents pair up). */
+  implicitRules() {
+    this.app.edit((d) => { delete d.fuzzy.rules; });
+    this.syncRows(true);
+  }
+
+  // ---- Eq. 9 readout -------------------------------------------------------------
 
   drawEq() {
     const act = this.app.frame.act;
     const d = this.app.doc;
     if (!act) { this.eq.replaceChildren(); this.eqShape = null; return; }
     const robot = d.controllers[this.app.explain] ?? d.controllers[0];
+    const rules = effectiveRules(d.fuzzy);
+    const explicit = !!d.fuzzy.rules;
     const terms = [];
-    act.mu.forEach((m, i) => {
-      if (m >= 0.001) terms.push(`${m.toFixed(3)}·(${fmt(d.fuzzy.consequents[i], 3)})`);
+    rules.forEach((r, k) => {
+      const st = act.strength?.[k] ?? 0;
+      if (st >= 0.001) terms.push(`${st.toFixed(3)}·(${fmt(d.fuzzy.consequents[r.then], 3)})`);
     });
-    const shown = terms.length > 6 ? [...terms.slice(0, 6), `… ${terms.length - 6} more`] : terms;
+    const list = terms.length > 6 ? [...terms.slice(0, 6), `… ${terms.length - 6} more`] : terms;
     const raw = act.sum_mu > 0 ? act.sum_mu_y / act.sum_mu : NaN;
     const clamped = Number.isFinite(raw) && Math.abs(raw) > d.robot.omega_max + 1e-12;
-    const texts = [`e = ${fmt(act.e, 4)} rad (${fmtDeg(act.e)}) — the ${robot} robot's planner, clamped to [−π/2, π/2]`];
+    const near = act.nearest !== null && act.nearest !== undefined ? d.fuzzy.sets[act.nearest]?.label ?? '' : '';
+    const texts = [`e = ${shown(act.e, 4)} rad (${fmtDeg(Math.abs(act.e) < 5e-5 ? 0 : act.e)}) — the ${robot} robot's planner, clamped to [−π/2, π/2]`];
     if (act.fallback) {
-      texts.push(`Σμ = ${fmt(act.sum_mu, 4)}: no rule fires, so ω is the consequent of the set whose centre is nearest e: ω = ${fmt(act.omega, 4)} rad/s`);
+      texts.push(`Σ${explicit ? 'wμ' : 'μ'} = ${shown(act.sum_mu, 4)}: no rule fires, so ω comes from the set whose centre is nearest e (“${near}”)${explicit ? ', the weighted mean of its rules\' consequents (0 if it has none)' : ''}: ω = ${shown(act.omega, 4)} rad/s`);
     } else {
-      texts.push(shown.join(' + ') || '0', ` / ${fmt(act.sum_mu, 4)} = ${fmt(act.sum_mu_y, 4)} / ${fmt(act.sum_mu, 4)}`,
-        `ω = ${fmt(act.omega, 4)} rad/s`, clamped ? ` (Eq. 9 gives ${fmt(raw, 4)}, clamped to ±ω_max)` : '');
+      texts.push(list.join(' + ') || '0', ` / ${shown(act.sum_mu, 4)} = ${shown(act.sum_mu_y, 4)} / ${shown(act.sum_mu, 4)}`,
+        `ω = ${shown(act.omega, 4)} rad/s`, clamped ? ` (Eq. 9 gives ${shown(raw, 4)}, clamped to ±ω_max)` : '');
     }
+    // Exact values, for the tooltips of the lines.
+    const exact = [`e = ${act.e} rad`, `Σ = ${act.sum_mu}, Σ·y = ${act.sum_mu_y}`, `ω = ${act.omega} rad/s`];
     // The lines are built once per shape; each frame only their texts change.
-    const shape = act.fallback ? 'fallback' : 'rules';
+    const shape = `${act.fallback ? 'fallback' : 'rules'}|${explicit}`;
     if (shape !== this.eqShape) {
       this.eqShape = shape;
       this.eqNodes = texts.map(() => document.createTextNode(''));
       const t = this.eqNodes;
-      const lines = [h('div', { class: 'eq-line' }, h('span', { class: 'eq-label', text: 'input ' }), t[0])];
+      this.eqLines = [h('div', { class: 'eq-line' }, h('span', { class: 'eq-label', text: 'input ' }), t[0])];
       if (act.fallback) {
-        lines.push(h('div', { class: 'eq-line' }, h('span', { class: 'eq-label', text: 'Eq. 9 ' }), t[1]));
+        this.eqLines.push(h('div', { class: 'eq-line' }, h('span', { class: 'eq-label', text: 'Eq. 9 ' }), t[1]));
       } else {
-        const terms = h('span', { class: 'eq-terms' });
-        terms.append(t[1]);
+        const termsEl = h('span', { class: 'eq-terms' });
+        termsEl.append(t[1]);
         const result = h('strong');
         result.append(t[3]);
-        lines.push(h('div', { class: 'eq-line' }, h('span', { class: 'eq-label', text: 'Eq. 9 ' }),
-          'ω = Σμᵢyᵢ / Σμᵢ = (', terms, ')', t[2]));
-        lines.push(h('div', { class: 'eq-line eq-result' }, h('span', { class: 'eq-label', text: 'output ' }), result, t[4]));
+        this.eqLines.push(h('div', { class: 'eq-line' }, h('span', { class: 'eq-label', text: explicit ? 'rules ' : 'Eq. 9 ' }),
+          explicit ? 'ω = Σ wᵣμᵣyᵣ / Σ wᵣμᵣ = (' : 'ω = Σμᵢyᵢ / Σμᵢ = (', termsEl, ')', t[2]));
+        this.eqLines.push(h('div', { class: 'eq-line eq-result' }, h('span', { class: 'eq-label', text: 'output ' }), result, t[4]));
       }
-      this.eq.replaceChildren(...lines);
+      this.eq.replaceChildren(...this.eqLines);
     }
     texts.forEach((text, i) => { if (this.eqNodes[i].data !== text) this.eqNodes[i].data = text; });
+    this.eqLines.forEach((line, i) => {
+      const title = exact[Math.min(i, exact.length - 1)];
+      if (line.title !== title) line.title = title;
+    });
   }
-
 
   // ---- editing ---------------------------------------------------------------------
 
@@ -689,53 +944,76 @@ export class FuzzyEditor {
     if (!dir) return;
     e.preventDefault();
     const horizontal = e.key === 'ArrowLeft' || e.key === 'ArrowRight';
-    this.app.edit((doc) => {
-      if (which === 'cons') doc.fuzzy.consequents[i] = clamp(doc.fuzzy.consequents[i] + dir * 0.005 * big, -this.app.limits.max_omega, this.app.limits.max_omega);
-      else if (horizontal) doc.fuzzy.sets[i].center = clamp(doc.fuzzy.sets[i].center + dir * 0.01 * big, -HALF_PI, HALF_PI);
-      else doc.fuzzy.sets[i].width = clamp(doc.fuzzy.sets[i].width + dir * 0.005 * big, 0.005, Math.PI);
-    });
+    const L = this.app.limits;
+    if (which === 'cons') {
+      if (i >= d.fuzzy.consequents.length) return;
+      this.app.edit((doc) => { doc.fuzzy.consequents[i] = clamp(doc.fuzzy.consequents[i] + dir * 0.005 * big, -L.max_omega, L.max_omega); });
+      return;
+    }
+    // Left/right move the set, up/down widen or narrow it (about its centre).
+    const s = d.fuzzy.sets[i];
+    const next = horizontal ? this.app.w.shiftSet(s, dir * 0.01 * big) : this.app.w.scaleSet(s, 1 + dir * 0.02 * big);
+    this.app.edit((doc) => { doc.fuzzy.sets[i] = next; });
   }
 
+  /** A new set in the middle of the widest gap between the centres inside
+   *  the input universe (a centre outside it counts as its edge), so it lands
+   *  where it can be seen and used (issue 14, defect 6); in the selected
+   *  set's shape, with the spread of a Gaussian of width π/12. */
   addSet() {
     const d = this.app.doc;
     if (d.fuzzy.sets.length >= this.app.limits.max_sets) return;
-    // New set in the middle of the widest gap between centres.
-    const cs = [-HALF_PI, ...d.fuzzy.sets.map((s) => s.center), HALF_PI].sort((a, b) => a - b);
+    const inside = this.geo.map((g) => clamp(g.center, -HALF_PI, HALF_PI));
+    const cs = [-HALF_PI, ...inside, HALF_PI].sort((a, b) => a - b);
     let at = 0; let gap = -1;
     for (let k = 1; k < cs.length; k += 1) if (cs[k] - cs[k - 1] > gap) { gap = cs[k] - cs[k - 1]; at = (cs[k] + cs[k - 1]) / 2; }
     const n = d.fuzzy.sets.length;
+    const shape = d.fuzzy.sets[this.selected]?.shape ?? 'gaussian';
+    let set = { label: `S${n + 1}`, center: at, width: Math.PI / 12 };
+    if (shape !== 'gaussian') set = this.app.w.setWithShape(set, shape);
     this.app.edit((doc) => {
-      doc.fuzzy.sets.push({ label: `S${n + 1}`, center: at, width: Math.PI / 12 });
+      const m = doc.fuzzy.consequents.length;
+      doc.fuzzy.sets.push(set);
       doc.fuzzy.consequents.push(0);
+      if (doc.fuzzy.rules) doc.fuzzy.rules.push({ if: n, then: m, weight: 1 });
     });
     this.selected = n;
     this.app.invalidate('fuzzy');
   }
 
+  /** Removes the selected set, its consequent (same index) and the rules
+   *  that use either; the other rules are renumbered. */
   removeSet() {
     const d = this.app.doc;
     if (d.fuzzy.sets.length <= 1) return;
     const i = this.selected;
     this.app.edit((doc) => {
+      const dropY = i < doc.fuzzy.consequents.length;
       doc.fuzzy.sets.splice(i, 1);
-      doc.fuzzy.consequents.splice(i, 1);
+      if (dropY) doc.fuzzy.consequents.splice(i, 1);
+      if (doc.fuzzy.rules) {
+        doc.fuzzy.rules = doc.fuzzy.rules
+          .filter((r) => r.if !== i && !(dropY && r.then === i))
+          .map((r) => ({ ...r, if: r.if > i ? r.if - 1 : r.if, then: dropY && r.then > i ? r.then - 1 : r.then }));
+      }
     });
     this.selected = Math.max(0, i - 1);
     this.app.invalidate('fuzzy');
   }
 
-  /** Test hooks: what the editor drew last (label boxes in canvas pixels). */
+  /** Test hooks: what the editor drew last (label boxes in canvas pixels)
+   *  and where each handle of a set is on screen. */
   testHooks() {
     return {
       mfLabels: this.mfLabels ?? [], consLabels: this.consLabels ?? [],
       mfSize: { w: this.mf.w, h: this.mf.h }, consSize: { w: this.cons.w, h: this.cons.h },
+      handleClients: (i) => (this.geo[i]?.handles ?? []).map((hd) => ({ ...hd, ...this.mf.toClient(hd.e, hd.mu) })),
     };
   }
 
   /** Test hook: client coordinates of set i's centre handle on the MF plot. */
   centerHandleClient(i) {
-    const s = this.app.doc.fuzzy.sets[i];
-    return this.mf.toClient(s.center, 1);
+    return this.mf.toClient(this.geo[i]?.center ?? 0, 1);
   }
 
   render() {
