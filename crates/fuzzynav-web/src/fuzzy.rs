@@ -79,7 +79,8 @@ pub fn scale_set(set: JsValue, factor: f64) -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_name = setWithShape)]
 pub fn set_with_shape(set: JsValue, shape: &str) -> Result<JsValue, JsError> {
     let mut s = set_from_js(set)?;
-    let shape = Shape::from_name(shape).ok_or_else(|| js_error(format!("unknown shape \"{shape}\"")))?;
+    let shape =
+        Shape::from_name(shape).ok_or_else(|| js_error(format!("unknown shape \"{shape}\"")))?;
     s.membership = s.membership.with_shape(shape);
     to_js(&s)
 }

@@ -557,7 +557,7 @@ fn handles_lie_on_the_curve_and_keep_order() {
     ];
     for m in sets {
         let hs = m.handles();
-        assert_eq!(hs.len(), m.shape().params().len().max(3).min(4));
+        assert_eq!(hs.len(), m.shape().params().len().clamp(3, 4));
         for (i, h) in hs.iter().enumerate() {
             assert!(
                 (m.eval(h.e) - h.mu).abs() < 1e-12,
