@@ -24,6 +24,9 @@ pub mod batch;
 /// The timeline (issue 10, SPEC §11): seek, the step shown, the one history.
 pub mod timeline;
 
+/// The fuzzy editor's set geometry (issue 9): handles, drags, shape changes.
+pub mod fuzzy;
+
 #[wasm_bindgen]
 extern "C" {
     #[wasm_bindgen(js_namespace = console, js_name = error)]
