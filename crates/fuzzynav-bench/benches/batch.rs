@@ -12,7 +12,9 @@
 //! workloads, writes them as JSON to `$FUZZYNAV_BENCH_OUT` (default
 //! `target/bench/native_batch.json`). Reports figures only: no assertions.
 
-use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, Summary};
+use fuzzynav::batch::{
+    default_base, run_episode, BatchConfig, EpisodeResult, HistogramSpec, Summary,
+};
 use fuzzynav_bench::{batch_config, PlanWorkload, StepWorkload, PLAN_SIZES};
 use rayon::prelude::*;
 use serde_json::{json, Map, Value};
@@ -25,13 +27,17 @@ const RUNS: usize = 3;
 
 /// One batch as the CLI runs it, on whatever pool is current; seconds.
 fn batch_seconds(cfg: &BatchConfig) -> f64 {
+    let base = default_base();
     let t0 = Instant::now();
     let results: Vec<EpisodeResult> = (0..cfg.episodes)
         .into_par_iter()
-        .map(|i| run_episode(cfg, i))
+        .map(|i| run_episode(&base, cfg, i))
         .collect::<Result<_, _>>()
         .expect("the batch configuration is valid");
-    black_box(Summary::from_results(&results));
+    black_box(Summary::from_results(
+        &results,
+        HistogramSpec::for_route(&base),
+    ));
     t0.elapsed().as_secs_f64()
 }
 

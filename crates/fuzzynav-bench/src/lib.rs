@@ -203,7 +203,8 @@ pub fn step_scenario() -> Scenario {
         },
         ..BatchConfig::default()
     };
-    batch::episode(&config, 0).expect("the default batch configuration is valid")
+    batch::episode(&batch::default_base(), &config, 0)
+        .expect("the default batch configuration is valid")
 }
 
 /// One `World::step` of [`step_scenario`]'s world.

@@ -139,15 +139,16 @@ pub fn paper_static_run_ms(samples: usize) -> f64 {
 #[wasm_bindgen]
 pub fn batch_episodes_per_s(runs: usize) -> f64 {
     let cfg = batch_config();
+    let base = batch::default_base();
     let warm = BatchConfig {
         episodes: 100,
         ..cfg.clone()
     };
-    black_box(batch::run_batch(&warm).expect("the batch configuration is valid"));
+    black_box(batch::run_batch(&base, &warm).expect("the batch configuration is valid"));
     let mut rates: Vec<f64> = (0..runs.max(1))
         .map(|_| {
             let t0 = now();
-            black_box(batch::run_batch(&cfg).expect("the batch configuration is valid"));
+            black_box(batch::run_batch(&base, &cfg).expect("the batch configuration is valid"));
             BATCH_EPISODES as f64 / ((now() - t0) / 1e3)
         })
         .collect();

@@ -7,7 +7,7 @@
 //! instead of panicking on the broken pipe the way `println!` would.
 
 use clap::{Parser, Subcommand};
-use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, Summary};
+use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, HistogramSpec, Summary};
 use fuzzynav::controller::ControllerKind;
 use fuzzynav::scenario::{limits, preset, PRESETS};
 use fuzzynav::world::{World, TRACE_CSV_HEADER};
@@ -106,6 +106,11 @@ enum Command {
         /// --seed and --episodes override its values.
         #[arg(long, value_name = "FILE.json")]
         config: Option<PathBuf>,
+        /// The base scenario (file or preset name, default paper-static):
+        /// its robot, planner, timing, fuzzy controller and saturation
+        /// boundary run on random fields along its start → goal route.
+        #[arg(long)]
+        scenario: Option<String>,
     },
 }
 
@@ -174,7 +179,15 @@ fn dispatch(command: Command) -> Result<()> {
             episodes,
             threads,
             config,
-        } => batch(&mut out, seed, episodes, threads, config.as_deref())?,
+            scenario,
+        } => batch(
+            &mut out,
+            seed,
+            episodes,
+            threads,
+            config.as_deref(),
+            scenario.as_deref(),
+        )?,
     }
     out.flush().map_err(stdout_error)
 }
@@ -420,11 +433,13 @@ fn plan(out: &mut impl Write, scenario: &str, x: f64, y: f64, heading: f64, t: f
     writeln!(out, "{json}").map_err(stdout_error)
 }
 
-/// What `batch` prints: the configuration that was run (so the output alone
-/// reproduces it) and its summary. The thread count is deliberately absent:
-/// it cannot change the result.
+/// What `batch` prints: the base scenario's name, the configuration that was
+/// run with its route-dependent defaults filled in (so the output and the
+/// scenario reproduce it) and its summary. The thread count is deliberately
+/// absent: it cannot change the result.
 #[derive(Serialize)]
 struct BatchOutput<'a> {
+    scenario: &'a str,
     config: &'a BatchConfig,
     summary: Summary,
 }
@@ -435,7 +450,9 @@ fn batch(
     episodes: Option<u64>,
     threads: Option<usize>,
     config: Option<&Path>,
+    scenario: Option<&str>,
 ) -> Result<()> {
+    let base = load(scenario.unwrap_or(DEFAULT_SCENARIO))?;
     let mut cfg = match config {
         Some(path) => {
             let text = read_document(path)?;
@@ -462,7 +479,7 @@ fn batch(
         // how the episodes were scheduled.
         (0..cfg.episodes)
             .into_par_iter()
-            .map(|i| run_episode(&cfg, i))
+            .map(|i| run_episode(&base, &cfg, i))
             .collect()
     };
     let results = match threads {
@@ -482,8 +499,9 @@ fn batch(
     }
     .map_err(|e| Fail::Input(e.to_string()))?;
     let output = BatchOutput {
-        config: &cfg,
-        summary: Summary::from_results(&results),
+        scenario: &base.name,
+        config: &cfg.resolved(&base),
+        summary: Summary::from_results(&results, HistogramSpec::for_route(&base)),
     };
     let json = serde_json::to_string_pretty(&output)
         .map_err(|e| format!("cannot serialize the summary: {e}"))?;

@@ -670,7 +670,7 @@ fn batch_is_reproducible_for_any_thread_count() {
         episodes: 40,
         ..Default::default()
     };
-    let serial = fuzzynav::batch::run_batch(&cfg).unwrap();
+    let serial = fuzzynav::batch::run_batch(&fuzzynav::batch::default_base(), &cfg).unwrap();
     assert_eq!(*summary, serde_json::to_value(&serial).unwrap());
     for c in summary["controllers"].as_array().unwrap() {
         let reached = c["reached"].as_u64().unwrap();

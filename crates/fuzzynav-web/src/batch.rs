@@ -12,7 +12,8 @@
 //! configurations, results and summaries across the JS boundary.
 
 use super::{js_error, to_js};
-use fuzzynav::batch::{self, BatchConfig, EpisodeResult, Summary};
+use fuzzynav::batch::{self, BatchConfig, EpisodeResult, HistogramSpec, Summary};
+use fuzzynav::Scenario;
 use fuzzynav::{ControllerKind, Metrics};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -57,23 +58,42 @@ pub fn batch_limits() -> Result<JsValue, JsError> {
 }
 
 /// Validates a batch configuration and returns it with every default filled
-/// in; an `Error` naming the field otherwise.
+/// in (`field_y` from the base `scenario`'s route, `paper-static` when
+/// omitted); an `Error` naming the field otherwise.
 #[wasm_bindgen(js_name = validateBatchConfig)]
-pub fn validate_batch_config(config: JsValue) -> Result<JsValue, JsError> {
-    to_js(&config_from_js(config)?)
+pub fn validate_batch_config(config: JsValue, scenario: JsValue) -> Result<JsValue, JsError> {
+    let base = base_from_js(scenario)?;
+    to_js(&config_from_js(config)?.resolved(&base))
+}
+
+/// The base scenario of a batch: the given document (validated like any
+/// scenario), or `paper-static` when it is `undefined` or `null`.
+fn base_from_js(scenario: JsValue) -> Result<Scenario, JsError> {
+    if scenario.is_undefined() || scenario.is_null() {
+        Ok(batch::default_base())
+    } else {
+        crate::scenario_from_js(scenario)
+    }
 }
 
 /// Runs episodes `start .. start + count` of `config` (clipped to
-/// `config.episodes`) on this thread and returns their results, in index
-/// order, as plain objects `{index, obstacles, robots: [metrics…]}`.
+/// `config.episodes`) on the base `scenario` (SPEC §9; `paper-static` when
+/// omitted) on this thread and returns their results, in index order, as
+/// plain objects `{index, obstacles, robots: [metrics…]}`.
 #[wasm_bindgen(js_name = runEpisodes)]
-pub fn run_episodes(config: JsValue, start: f64, count: f64) -> Result<JsValue, JsError> {
+pub fn run_episodes(
+    config: JsValue,
+    start: f64,
+    count: f64,
+    scenario: JsValue,
+) -> Result<JsValue, JsError> {
     let config = config_from_js(config)?;
+    let base = base_from_js(scenario)?;
     let start = index_arg("start", start)?;
     let count = index_arg("count", count)?;
     let end = start.saturating_add(count).min(config.episodes);
     let results = (start..end)
-        .map(|i| batch::run_episode(&config, i))
+        .map(|i| batch::run_episode(&base, &config, i))
         .collect::<Result<Vec<_>, _>>()
         .map_err(js_error)?;
     to_js(&results)
@@ -141,11 +161,16 @@ impl From<EpisodeIn> for EpisodeResult {
 /// Reduces episode results (the concatenation of [`run_episodes`]' answers,
 /// in any order) with the core's `Summary::from_results`, which sorts by
 /// index first: `{episodes, mean_obstacles, controllers: [...]}`, exactly the
-/// CLI's `summary`.
+/// CLI's `summary`. The histogram's bins follow the base `scenario`'s route
+/// (`paper-static` when omitted), as the CLI's do.
 #[wasm_bindgen]
-pub fn summarize(results: JsValue) -> Result<JsValue, JsError> {
+pub fn summarize(results: JsValue, scenario: JsValue) -> Result<JsValue, JsError> {
+    let base = base_from_js(scenario)?;
     let results: Vec<EpisodeIn> =
         serde_wasm_bindgen::from_value(results).map_err(|e| js_error(format!("results: {e}")))?;
     let results: Vec<EpisodeResult> = results.into_iter().map(Into::into).collect();
-    to_js(&Summary::from_results(&results))
+    to_js(&Summary::from_results(
+        &results,
+        HistogramSpec::for_route(&base),
+    ))
 }

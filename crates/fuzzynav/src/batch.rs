@@ -1,10 +1,21 @@
 //! Batch mode: a seeded, reproducible Monte Carlo over random obstacle fields.
 //!
-//! Each episode is a random scene built on the `paper-static` preset (its
-//! robot, start, goal, time limit, planner and fuzzy parameters) with a random
-//! set of circular obstacles placed in a field between the start and the goal.
-//! Every configured controller drives its own robot through the scene, as in
-//! any run.
+//! Each episode is a random scene built on a *base scenario* (SPEC §9): its
+//! robot, start, goal, goal tolerance, dt, time limit, planner, fuzzy
+//! controller and saturation boundary are kept, its obstacles are replaced by
+//! a random set of circular obstacles placed in a corridor along the base's
+//! own start → goal route. Every configured controller drives its own robot
+//! through the scene, as in any run. The CLI's and the page's default base is
+//! the `paper-static` preset ([`BASE_PRESET`]).
+//!
+//! **Route coordinates.** An obstacle centre is drawn as `(across, along)`:
+//! `along` is the distance from the start towards the goal, `across` the
+//! offset to the right of that direction (facing from start to goal). With
+//! `u` the unit vector from start to goal and `n = (u.y, −u.x)` its right
+//! normal, the centre is `start + along·u + across·n`. On `paper-static`
+//! (start (0, 0), goal (0, 12)) `u = (0, 1)` and `n = (1, 0)`, so
+//! `x = across` and `y = along` exactly (every product with 0 or 1 is exact):
+//! its episodes are bit for bit those of the batch before it took a base.
 //!
 //! Reproducibility is the point, so:
 //! - the random numbers come from a hand-written [`SplitMix64`], not a crate
@@ -29,7 +40,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// The preset every episode starts from.
+/// The preset the CLI and the page use as the base scenario when none is given.
 pub const BASE_PRESET: &str = "paper-static";
 
 /// Most episodes in one batch: keeps a typo from running for days.
@@ -41,14 +52,75 @@ pub const MAX_BATCH_OBSTACLES: u32 = 100;
 /// Draws per obstacle before giving up on it (see [`episode`]).
 pub const MAX_ATTEMPTS: u32 = 100;
 
-/// Lower edge of the path-length histogram, metres. The straight route of
-/// `paper-static` is 12 m (11.8 m to the edge of the goal tolerance), so a
-/// reached episode's path is rarely shorter.
+/// Lower edge of the path-length histogram on a 12 m route (`paper-static`'s),
+/// metres; on a route of length L it is `L · 10/12` ([`HistogramSpec::for_route`]).
+/// A reached episode's path is rarely shorter than the route.
 pub const HISTOGRAM_MIN: f64 = 10.0;
-/// Width of one histogram bin, metres.
+/// Width of one histogram bin on a 12 m route, metres (`L · 0.5/12` on a route
+/// of length L).
 pub const HISTOGRAM_BIN_WIDTH: f64 = 0.5;
-/// Number of histogram bins: together they cover [10 m, 30 m).
+/// Number of histogram bins: together they cover [10 m, 30 m) on a 12 m
+/// route, [5L/6, 5L/2) on a route of length L.
 pub const HISTOGRAM_BINS: usize = 40;
+
+/// Length of the route the histogram defaults are written for (`paper-static`).
+const REFERENCE_ROUTE: f64 = 12.0;
+
+/// Along-route margin kept free of obstacle centres at each end of the route
+/// by the default `field_y`, metres.
+pub const FIELD_END_MARGIN: f64 = 1.5;
+
+/// The bins of a path-length histogram.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HistogramSpec {
+    /// Lower edge of the first bin, metres.
+    pub min: f64,
+    /// Width of every bin, metres (> 0).
+    pub bin_width: f64,
+    /// Number of bins.
+    pub bins: usize,
+}
+
+impl HistogramSpec {
+    /// Bins scaled to the base scenario's straight start → goal distance L:
+    /// [`HISTOGRAM_BINS`] bins from `L·10/12` of width `L·0.5/12`, so a 12 m
+    /// route (`paper-static`) gets exactly [10 m, 30 m) in 0.5 m bins. A route
+    /// of length 0 (start on the goal) gets the 12 m route's bins.
+    pub fn for_route(base: &Scenario) -> HistogramSpec {
+        let length = route_length(base);
+        let scale = if length > 0.0 && length.is_finite() {
+            length / REFERENCE_ROUTE
+        } else {
+            1.0
+        };
+        HistogramSpec {
+            min: HISTOGRAM_MIN * scale,
+            bin_width: HISTOGRAM_BIN_WIDTH * scale,
+            bins: HISTOGRAM_BINS,
+        }
+    }
+}
+
+/// The straight-line distance from the base's start to its goal, metres.
+pub fn route_length(base: &Scenario) -> f64 {
+    base.start.position().distance(base.goal.into())
+}
+
+/// The unit vector from start to goal (the start heading's if they coincide)
+/// and its right normal: the axes of the route coordinates.
+fn route_axes(base: &Scenario) -> (DVec2, DVec2) {
+    let start = base.start.position();
+    let goal: DVec2 = base.goal.into();
+    let d = goal - start;
+    let length = d.length();
+    let u = if length > 0.0 {
+        d / length
+    } else {
+        crate::math::unit(base.start.heading)
+    };
+    (u, DVec2::new(u.y, -u.x))
+}
 
 /// SplitMix64 (Steele, Lea and Flood 2014; Vigna's reference constants).
 ///
@@ -135,10 +207,10 @@ pub struct CountRange {
 /// What a batch runs. Every field may be omitted (defaults below); unknown
 /// fields are errors, as in a scenario document.
 ///
-/// Everything not listed here — robot (0.2 m/s, ω_max 0.3 rad/s, radius
-/// 0.15 m), start (0, 0, π/2), goal (0, 12), goal tolerance, dt 0.1 s,
-/// t_max 300 s, planner (disc 0.5 m, margin 0.1 m, `paper` mode) and the fuzzy
-/// sets — is the `paper-static` preset's.
+/// Everything not listed here — robot, start, goal, goal tolerance, dt,
+/// t_max, planner, the fuzzy controller and the saturation boundary — is the
+/// base scenario's (see [`episode`]); the CLI's default base is
+/// `paper-static`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct BatchConfig {
@@ -156,12 +228,16 @@ pub struct BatchConfig {
     /// Obstacle speed, m/s (default 0..0.15, below the robot's 0.2 so it can
     /// get away; 0 ≤ min, max ≤ 100). Headings are uniform in [−π, π).
     pub speed: Range,
-    /// x of obstacle centres at t = 0, metres (default −2.5..2.5: a corridor
-    /// about the straight route x = 0; within ±1000).
+    /// Across-route offset of obstacle centres at t = 0, metres, positive to
+    /// the right of the start → goal direction (default −2.5..2.5: a corridor
+    /// about the straight route; within ±1000). On `paper-static` this is x.
     pub field_x: Range,
-    /// y of obstacle centres at t = 0, metres (default 1.5..10.5: between the
-    /// start y = 0 and the goal y = 12; within ±1000).
-    pub field_y: Range,
+    /// Along-route distance of obstacle centres from the start at t = 0,
+    /// metres (within ±1000). Default (absent): from 1.5 m after the start to
+    /// 1.5 m before the goal, `1.5..L − 1.5` for a route of length L (on
+    /// `paper-static`, 1.5..10.5, which is y); see [`BatchConfig::field_y_for`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub field_y: Option<Range>,
     /// Free space kept around the start and the goal at t = 0, metres, on top
     /// of the robot's radius (default 0.5; 0 to 100): an obstacle closer than
     /// `radius + robot.radius + clearance` to either is redrawn, so no episode
@@ -185,10 +261,7 @@ impl Default for BatchConfig {
                 min: -2.5,
                 max: 2.5,
             },
-            field_y: Range {
-                min: 1.5,
-                max: 10.5,
-            },
+            field_y: None,
             clearance: 0.5,
         }
     }
@@ -208,6 +281,31 @@ fn check_range(c: &mut Checker, path: &str, r: Range, lo: f64, lo_incl: bool, hi
 }
 
 impl BatchConfig {
+    /// The along-route range actually drawn on `base`: `field_y` if given,
+    /// else from [`FIELD_END_MARGIN`] after the start to as much before the
+    /// goal (a route shorter than twice the margin gets its midpoint).
+    pub fn field_y_for(&self, base: &Scenario) -> Range {
+        if let Some(r) = self.field_y {
+            return r;
+        }
+        let length = route_length(base);
+        let min = FIELD_END_MARGIN.min(length / 2.0);
+        Range {
+            min,
+            max: (length - FIELD_END_MARGIN).max(min),
+        }
+    }
+
+    /// This configuration with every default that depends on the base filled
+    /// in (`field_y`), as the CLI prints it, so its output alone reproduces
+    /// the batch.
+    pub fn resolved(&self, base: &Scenario) -> BatchConfig {
+        BatchConfig {
+            field_y: Some(self.field_y_for(base)),
+            ..self.clone()
+        }
+    }
+
     /// Parses and validates a JSON configuration. Errors name the field path,
     /// as [`Scenario::from_json`]'s do (`radius.min must be > 0, got 0`).
     pub fn from_json(text: &str) -> Result<BatchConfig, ScenarioError> {
@@ -264,7 +362,9 @@ impl BatchConfig {
             limits::MAX_OBSTACLE_SPEED,
         );
         check_range(&mut c, "field_x", self.field_x, -1000.0, true, 1000.0);
-        check_range(&mut c, "field_y", self.field_y, -1000.0, true, 1000.0);
+        if let Some(field_y) = self.field_y {
+            check_range(&mut c, "field_y", field_y, -1000.0, true, 1000.0);
+        }
         if !(self.clearance.is_finite() && (0.0..=100.0).contains(&self.clearance)) {
             c.fail(
                 "clearance",
@@ -276,10 +376,16 @@ impl BatchConfig {
 }
 
 /// The scene of episode `index` (0-based; any index, not only those below
-/// `config.episodes`).
+/// `config.episodes`) on the base scenario `base`.
+///
+/// The scene is `base` with its name, controllers (the configuration's) and
+/// obstacles replaced; everything else — robot, start, goal, goal tolerance,
+/// dt, t_max, planner, fuzzy controller (with its rules), saturation
+/// boundary — is the base's.
 ///
 /// Draws, from a generator seeded by [`episode_seed`]`(config.seed, index)`:
-/// the obstacle count, then for each obstacle its x, y, radius, speed and
+/// the obstacle count, then for each obstacle its across-route offset,
+/// along-route distance (the module's route coordinates), radius, speed and
 /// heading, in that order. An obstacle that would come closer than
 /// `radius + robot.radius + config.clearance` to the start or the goal is
 /// redrawn, deterministically from the same stream; after [`MAX_ATTEMPTS`]
@@ -287,29 +393,36 @@ impl BatchConfig {
 /// fewer obstacles rather than an impossible start. Static obstacles get
 /// heading 0.
 ///
-/// Fails only if `config` is invalid; the scene returned has passed
+/// Fails only if `config` or `base` is invalid; the scene returned has passed
 /// [`Scenario::validate`].
-pub fn episode(config: &BatchConfig, index: u64) -> Result<Scenario, ScenarioError> {
+pub fn episode(
+    base: &Scenario,
+    config: &BatchConfig,
+    index: u64,
+) -> Result<Scenario, ScenarioError> {
     config.validate()?;
-    let mut s = preset(BASE_PRESET).ok_or_else(|| ScenarioError {
-        path: String::new(),
-        message: format!("the base preset \"{BASE_PRESET}\" is missing"),
-    })?;
+    let mut s = base.clone();
     s.name = format!("batch seed {} episode {index}", config.seed);
     s.controllers = config.controllers.clone();
     let mut rng = SplitMix64::new(episode_seed(config.seed, index));
     let count = rng.between(config.obstacle_count.min, config.obstacle_count.max);
     let start = s.start.position();
     let goal: DVec2 = s.goal.into();
+    let (u, n) = route_axes(&s);
+    let field_y = config.field_y_for(&s);
     let keep = s.robot.radius + config.clearance;
     s.obstacles = Vec::with_capacity(count as usize);
     for _ in 0..count {
         for _ in 0..MAX_ATTEMPTS {
-            let x = rng.uniform(config.field_x.min, config.field_x.max);
-            let y = rng.uniform(config.field_y.min, config.field_y.max);
+            let across = rng.uniform(config.field_x.min, config.field_x.max);
+            let along = rng.uniform(field_y.min, field_y.max);
             let radius = rng.uniform(config.radius.min, config.radius.max);
             let speed = rng.uniform(config.speed.min, config.speed.max);
             let heading = rng.uniform(-PI, PI);
+            // Written out (not as vector sums) so the order of operations, and
+            // with it paper-static's bit-for-bit equality, is fixed here.
+            let x = start.x + along * u.x + across * n.x;
+            let y = start.y + along * u.y + across * n.y;
             let c = DVec2::new(x, y);
             if c.distance(start) < radius + keep || c.distance(goal) < radius + keep {
                 continue;
@@ -339,9 +452,13 @@ pub struct EpisodeResult {
     pub robots: Vec<Metrics>,
 }
 
-/// Builds episode `index` ([`episode`]) and runs it to the end.
-pub fn run_episode(config: &BatchConfig, index: u64) -> Result<EpisodeResult, ScenarioError> {
-    let s = episode(config, index)?;
+/// Builds episode `index` on `base` ([`episode`]) and runs it to the end.
+pub fn run_episode(
+    base: &Scenario,
+    config: &BatchConfig,
+    index: u64,
+) -> Result<EpisodeResult, ScenarioError> {
+    let s = episode(base, config, index)?;
     let obstacles = s.obstacles.len();
     let mut world = World::new(s)?;
     Ok(EpisodeResult {
@@ -351,22 +468,31 @@ pub fn run_episode(config: &BatchConfig, index: u64) -> Result<EpisodeResult, Sc
     })
 }
 
-/// Runs every episode of `config` in order, on this thread, and summarises
-/// them (what the page can call; the CLI does the same with rayon).
-pub fn run_batch(config: &BatchConfig) -> Result<Summary, ScenarioError> {
+/// Runs every episode of `config` on `base` in order, on this thread, and
+/// summarises them with the route's histogram bins (what the page can call;
+/// the CLI does the same with rayon).
+pub fn run_batch(base: &Scenario, config: &BatchConfig) -> Result<Summary, ScenarioError> {
     config.validate()?;
     let results = (0..config.episodes)
-        .map(|i| run_episode(config, i))
+        .map(|i| run_episode(base, config, i))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(Summary::from_results(&results))
+    Ok(Summary::from_results(
+        &results,
+        HistogramSpec::for_route(base),
+    ))
+}
+
+/// The default base scenario, the [`BASE_PRESET`] preset.
+pub fn default_base() -> Scenario {
+    preset(BASE_PRESET).expect("the base preset exists")
 }
 
 /// Counts of reached episodes' path lengths in fixed bins.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Histogram {
-    /// Lower edge of the first bin, metres ([`HISTOGRAM_MIN`]).
+    /// Lower edge of the first bin, metres ([`HistogramSpec::min`]).
     pub min: f64,
-    /// Width of every bin, metres ([`HISTOGRAM_BIN_WIDTH`]).
+    /// Width of every bin, metres ([`HistogramSpec::bin_width`]).
     pub bin_width: f64,
     /// `counts[k]` counts paths in [min + k·bin_width, min + (k+1)·bin_width).
     pub counts: Vec<u64>,
@@ -377,11 +503,11 @@ pub struct Histogram {
 }
 
 impl Histogram {
-    fn new() -> Self {
+    fn new(spec: HistogramSpec) -> Self {
         Histogram {
-            min: HISTOGRAM_MIN,
-            bin_width: HISTOGRAM_BIN_WIDTH,
-            counts: vec![0; HISTOGRAM_BINS],
+            min: spec.min,
+            bin_width: spec.bin_width,
+            counts: vec![0; spec.bins],
             below: 0,
             above: 0,
         }
@@ -456,7 +582,9 @@ impl Summary {
     /// Reduces episode results in index order, whatever the order of the slice
     /// (a parallel run may deliver them in any order), so the floating-point
     /// sums — and the summary — are bit-identical for any worker count.
-    pub fn from_results(results: &[EpisodeResult]) -> Summary {
+    /// Path lengths are binned by `histogram` (usually
+    /// [`HistogramSpec::for_route`] of the batch's base).
+    pub fn from_results(results: &[EpisodeResult], histogram: HistogramSpec) -> Summary {
         let mut ordered: Vec<&EpisodeResult> = results.iter().collect();
         ordered.sort_by_key(|r| r.index);
         let mut accs: Vec<Acc> = Vec::new();
@@ -476,7 +604,7 @@ impl Summary {
                             time_sum: 0.0,
                             tv_sum: 0.0,
                             flips_sum: 0,
-                            histogram: Histogram::new(),
+                            histogram: Histogram::new(histogram),
                         });
                         accs.len() - 1
                     }
@@ -572,17 +700,31 @@ mod tests {
     fn episodes_are_deterministic_and_independent() {
         let c = small(42, 10);
         for i in [0, 1, 9, 1_000_000] {
-            assert_eq!(episode(&c, i).unwrap(), episode(&c, i).unwrap());
+            assert_eq!(
+                episode(&default_base(), &c, i).unwrap(),
+                episode(&default_base(), &c, i).unwrap()
+            );
         }
         // Episode i does not depend on how many episodes the batch has.
         let bigger = small(42, 5000);
-        let a = episode(&c, 3).unwrap();
-        let b = episode(&bigger, 3).unwrap();
+        let a = episode(&default_base(), &c, 3).unwrap();
+        let b = episode(&default_base(), &bigger, 3).unwrap();
         assert_eq!(a.obstacles, b.obstacles);
         // Neighbouring indices and seeds give different scenes.
-        assert_ne!(a.obstacles, episode(&c, 4).unwrap().obstacles);
-        assert_ne!(a.obstacles, episode(&small(43, 10), 3).unwrap().obstacles);
-        assert_eq!(run_episode(&c, 2).unwrap(), run_episode(&c, 2).unwrap());
+        assert_ne!(
+            a.obstacles,
+            episode(&default_base(), &c, 4).unwrap().obstacles
+        );
+        assert_ne!(
+            a.obstacles,
+            episode(&default_base(), &small(43, 10), 3)
+                .unwrap()
+                .obstacles
+        );
+        assert_eq!(
+            run_episode(&default_base(), &c, 2).unwrap(),
+            run_episode(&default_base(), &c, 2).unwrap()
+        );
     }
 
     #[test]
@@ -590,7 +732,7 @@ mod tests {
         let c = small(9, 500);
         let mut counts = std::collections::BTreeSet::new();
         for i in 0..c.episodes {
-            let s = episode(&c, i).unwrap();
+            let s = episode(&default_base(), &c, i).unwrap();
             s.validate().unwrap();
             assert!(s.warnings().is_empty(), "episode {i}: {:?}", s.warnings());
             let n = s.obstacles.len() as u32;
@@ -603,7 +745,8 @@ mod tests {
                 let p = DVec2::new(o.x, o.y);
                 assert!(p.distance(start) >= keep && p.distance(goal) >= keep);
                 assert!((c.field_x.min..c.field_x.max).contains(&o.x));
-                assert!((c.field_y.min..c.field_y.max).contains(&o.y));
+                let fy = c.field_y_for(&s);
+                assert!((fy.min..fy.max).contains(&o.y));
                 assert!((c.radius.min..c.radius.max).contains(&o.radius));
                 assert!((c.speed.min..c.speed.max).contains(&o.speed));
             }
@@ -617,14 +760,14 @@ mod tests {
         // A field that reaches over the start and the goal, so many draws are
         // rejected; each is redrawn, so the count drawn first is kept.
         let c = BatchConfig {
-            field_y: Range {
+            field_y: Some(Range {
                 min: -3.0,
                 max: 15.0,
-            },
+            }),
             ..small(11, 200)
         };
         for i in 0..c.episodes {
-            let s = episode(&c, i).unwrap();
+            let s = episode(&default_base(), &c, i).unwrap();
             let drawn = SplitMix64::new(episode_seed(c.seed, i))
                 .between(c.obstacle_count.min, c.obstacle_count.max);
             assert_eq!(s.obstacles.len() as u32, drawn, "episode {i}");
@@ -637,10 +780,10 @@ mod tests {
         // The field is the start itself: every draw is rejected.
         let c = BatchConfig {
             field_x: Range { min: 0.0, max: 0.0 },
-            field_y: Range { min: 0.0, max: 0.0 },
+            field_y: Some(Range { min: 0.0, max: 0.0 }),
             ..BatchConfig::default()
         };
-        let s = episode(&c, 0).unwrap();
+        let s = episode(&default_base(), &c, 0).unwrap();
         assert!(s.obstacles.is_empty());
     }
 
@@ -691,6 +834,7 @@ mod tests {
             "obstacle_count.max must be >= min (5), got 4"
         );
         assert!(episode(
+            &default_base(),
             &BatchConfig {
                 clearance: -1.0,
                 ..d()
@@ -728,18 +872,18 @@ mod tests {
     fn summary_is_independent_of_result_order() {
         let c = small(3, 24);
         let results: Vec<EpisodeResult> = (0..c.episodes)
-            .map(|i| run_episode(&c, i).unwrap())
+            .map(|i| run_episode(&default_base(), &c, i).unwrap())
             .collect();
-        let forward = Summary::from_results(&results);
+        let forward = Summary::from_results(&results, HistogramSpec::for_route(&default_base()));
         let mut shuffled = results.clone();
         shuffled.reverse();
         shuffled.swap(2, 17);
-        let back = Summary::from_results(&shuffled);
+        let back = Summary::from_results(&shuffled, HistogramSpec::for_route(&default_base()));
         assert_eq!(
             serde_json::to_string(&forward).unwrap(),
             serde_json::to_string(&back).unwrap()
         );
-        assert_eq!(forward, run_batch(&c).unwrap());
+        assert_eq!(forward, run_batch(&default_base(), &c).unwrap());
         assert_eq!(forward.episodes, 24);
         assert_eq!(forward.controllers.len(), 3);
         for cs in &forward.controllers {
@@ -755,7 +899,7 @@ mod tests {
 
     #[test]
     fn histogram_bins_edges() {
-        let mut h = Histogram::new();
+        let mut h = Histogram::new(HistogramSpec::for_route(&default_base()));
         for v in [9.99, 10.0, 10.49, 10.5, 29.99, 30.0, f64::NAN] {
             h.add(v);
         }
@@ -768,9 +912,59 @@ mod tests {
 
     #[test]
     fn empty_summary() {
-        let s = Summary::from_results(&[]);
+        let s = Summary::from_results(&[], HistogramSpec::for_route(&default_base()));
         assert_eq!(s.episodes, 0);
         assert!(s.controllers.is_empty());
         assert_eq!(s.mean_obstacles, 0.0);
+    }
+}
+
+#[cfg(test)]
+mod route_tests {
+    use super::*;
+    use crate::scenario::Point;
+
+    #[test]
+    fn fields_follow_a_rotated_route() {
+        // paper-static's route turned by 90° clockwise about the start: the
+        // goal at (12, 0), heading 0. Route coordinates turn with it, so each
+        // obstacle is paper-static's turned the same way: (x, y) → (y, −x).
+        let c = BatchConfig {
+            seed: 6,
+            ..BatchConfig::default()
+        };
+        let mut turned = default_base();
+        turned.goal = Point { x: 12.0, y: 0.0 };
+        turned.start.heading = 0.0;
+        for i in 0..20 {
+            let a = episode(&default_base(), &c, i).unwrap();
+            let b = episode(&turned, &c, i).unwrap();
+            assert_eq!(a.obstacles.len(), b.obstacles.len());
+            for (p, q) in a.obstacles.iter().zip(&b.obstacles) {
+                assert!((q.x - p.y).abs() < 1e-12 && (q.y + p.x).abs() < 1e-12);
+                assert_eq!(p.radius, q.radius);
+            }
+        }
+    }
+
+    #[test]
+    fn the_base_scenario_is_kept_but_its_obstacles() {
+        let mut base = crate::scenario::preset("paper-dynamic").unwrap();
+        base.fuzzy.consequents[0] = -0.25;
+        base.planner.disc_radius = 1.5;
+        base.saturation.boundary = 0.4;
+        let s = episode(&base, &BatchConfig::default(), 3).unwrap();
+        assert_eq!(s.fuzzy, base.fuzzy);
+        assert_eq!(s.planner, base.planner);
+        assert_eq!(s.saturation, base.saturation);
+        assert_eq!(
+            (s.start, s.goal, s.robot),
+            (base.start, base.goal, base.robot)
+        );
+        assert_ne!(s.obstacles, base.obstacles);
+        // Default along-route field: 1.5 m from each end of the √164 m route.
+        let f = BatchConfig::default().field_y_for(&base);
+        assert_eq!(f.min, 1.5);
+        assert_eq!(f.max, 164f64.sqrt() - 1.5);
     }
 }
