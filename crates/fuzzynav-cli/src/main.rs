@@ -19,6 +19,8 @@ use std::io::{self, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod tune;
+
 /// Most samples `surface` accepts: enough for any plot, small enough that a
 /// typo cannot fill the disk.
 const MAX_SAMPLES: usize = 1_000_000;
@@ -112,6 +114,33 @@ enum Command {
         #[arg(long)]
         scenario: Option<String>,
     },
+    /// Search the fuzzy controller's parameters on seeded random fields
+    /// (SPEC §9) and print the JSON report (identical for any --threads).
+    Tune {
+        /// A scenario JSON file, or a preset name if no such file exists.
+        scenario: String,
+        /// Training seed (a whole number); validation uses seed + 1000000.
+        #[arg(long, allow_hyphen_values = true)]
+        seed: String,
+        /// Training episodes per candidate (and validation episodes), 1 to 10000.
+        #[arg(long, allow_hyphen_values = true)]
+        episodes: String,
+        /// Candidate evaluations, 1 to 10000 (default 300).
+        #[arg(long, allow_hyphen_values = true)]
+        budget: Option<String>,
+        /// Worker threads (default: one per CPU).
+        #[arg(long, allow_hyphen_values = true)]
+        threads: Option<String>,
+        /// consequents (default), centers, widths or all.
+        #[arg(long, allow_hyphen_values = true)]
+        params: Option<String>,
+        /// Keep ω odd in e (the left half of the sets mirrors the right).
+        #[arg(long)]
+        symmetric: bool,
+        /// Write the scenario with only `fuzzy` replaced by the best found.
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+    },
 }
 
 /// Why a command stopped early.
@@ -187,6 +216,28 @@ fn dispatch(command: Command) -> Result<()> {
             threads,
             config.as_deref(),
             scenario.as_deref(),
+        )?,
+        Command::Tune {
+            scenario,
+            seed,
+            episodes,
+            budget,
+            threads,
+            params,
+            symmetric,
+            out: out_file,
+        } => tune::tune(
+            &mut out,
+            tune::TuneArgs {
+                scenario,
+                seed,
+                episodes,
+                budget,
+                threads,
+                params,
+                symmetric,
+                out: out_file,
+            },
         )?,
     }
     out.flush().map_err(stdout_error)

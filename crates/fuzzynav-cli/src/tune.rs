@@ -1,0 +1,269 @@
+//! `fuzzynav tune` (SPEC §9): drives the pure `fuzzynav-tune` ask/tell loop,
+//! evaluating each round's jobs episode by episode on a rayon pool.
+//!
+//! Every flag's value is parsed here rather than by clap, so a bad value is
+//! one line `error: --flag …` with exit status 1, like every other bad input.
+//! The thread count cannot change a byte of the output: each round's
+//! (job, episode) pairs are collected in index order and each job's outcomes
+//! are reduced in index order by the tuner.
+
+use crate::{load, stdout_error, Fail, Result, MAX_THREADS};
+use fuzzynav_tune::{
+    evaluate, validation_seed, Job, Outcome, ParamKind, Phase, TuneOptions, Tuner, MAX_BUDGET,
+    MAX_EPISODES,
+};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::Arc;
+
+/// The raw flags of `tune`.
+pub struct TuneArgs {
+    pub scenario: String,
+    pub seed: String,
+    pub episodes: String,
+    pub budget: Option<String>,
+    pub threads: Option<String>,
+    pub params: Option<String>,
+    pub symmetric: bool,
+    pub out: Option<PathBuf>,
+}
+
+/// A whole number flag within `lo..=hi`.
+fn whole(flag: &str, v: &str, lo: u64, hi: u64) -> Result<u64> {
+    match v.trim().parse::<u64>() {
+        Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+        _ => Err(Fail::Input(format!(
+            "{flag} must be a whole number between {lo} and {hi}, got {v}"
+        ))),
+    }
+}
+
+/// Maps a tuner option error to the flag it came from.
+fn option_error(e: fuzzynav::ScenarioError) -> Fail {
+    match e.path.as_str() {
+        "episodes" | "budget" | "params" | "symmetric" | "seed" => {
+            Fail::Input(format!("--{} {}", e.path, e.message))
+        }
+        _ => Fail::Input(e.to_string()),
+    }
+}
+
+/// Progress on stderr: a bar on a terminal, a plain line per tenth otherwise.
+struct Progress {
+    bar: Option<ProgressBar>,
+    budget: u64,
+    last_tenth: u64,
+}
+
+impl Progress {
+    fn new(budget: u64) -> Progress {
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let b = ProgressBar::new(budget);
+            b.set_style(
+                ProgressStyle::with_template(
+                    "tune {bar:30} {pos}/{len} evaluations, best {msg} [{elapsed_precise}]",
+                )
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            b
+        });
+        Progress {
+            bar,
+            budget,
+            last_tenth: 0,
+        }
+    }
+
+    fn update(&mut self, t: &Tuner) {
+        let p = t.progress();
+        let best = p
+            .best_objective
+            .map_or_else(|| "-".to_string(), |b| format!("{b:.3}"));
+        match &self.bar {
+            Some(b) => {
+                b.set_position(p.evaluations);
+                b.set_message(best);
+            }
+            None => {
+                let tenth = p.evaluations * 10 / self.budget.max(1);
+                if tenth > self.last_tenth || (p.evaluations == 1 && self.last_tenth == 0) {
+                    self.last_tenth = tenth.max(self.last_tenth);
+                    eprintln!(
+                        "tune: {}/{} evaluations, best objective {best}",
+                        p.evaluations, self.budget
+                    );
+                }
+            }
+        }
+    }
+
+    fn say(&self, line: &str) {
+        match &self.bar {
+            Some(b) => b.println(line),
+            None => eprintln!("{line}"),
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+/// Evaluates one round's jobs: every (job, episode) pair on the current rayon
+/// pool, collected in order, then grouped back per job.
+fn evaluate_round(jobs: &[Job]) -> std::result::Result<Vec<Vec<Outcome>>, fuzzynav::ScenarioError> {
+    let pairs: Vec<(usize, u64)> = jobs
+        .iter()
+        .enumerate()
+        .flat_map(|(k, j)| (0..j.config.episodes).map(move |i| (k, i)))
+        .collect();
+    let flat: Vec<Outcome> = pairs
+        .into_par_iter()
+        .map(|(k, i)| evaluate(&jobs[k], i, i + 1).map(|mut v| v.remove(0)))
+        .collect::<std::result::Result<_, _>>()?;
+    let mut grouped: Vec<Vec<Outcome>> = jobs.iter().map(|_| Vec::new()).collect();
+    let mut it = flat.into_iter();
+    for (k, j) in jobs.iter().enumerate() {
+        grouped[k].extend(it.by_ref().take(j.config.episodes as usize));
+    }
+    Ok(grouped)
+}
+
+pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
+    // Flags first, in the order of the usage line, each named in its error.
+    let seed = whole(
+        "--seed",
+        &a.seed,
+        0,
+        u64::MAX - fuzzynav_tune::VALIDATION_OFFSET,
+    )?;
+    let episodes = whole("--episodes", &a.episodes, 1, MAX_EPISODES)?;
+    let budget = match &a.budget {
+        Some(b) => whole("--budget", b, 1, MAX_BUDGET)?,
+        None => fuzzynav_tune::DEFAULT_BUDGET,
+    };
+    let threads = match &a.threads {
+        Some(t) => Some(whole("--threads", t, 1, MAX_THREADS as u64)? as usize),
+        None => None,
+    };
+    let params = match &a.params {
+        Some(p) => ParamKind::parse(p.trim()).ok_or_else(|| {
+            Fail::Input(format!(
+                "--params must be one of consequents, centers, widths, all, got {p}"
+            ))
+        })?,
+        None => ParamKind::Consequents,
+    };
+    if let Some(path) = &a.out {
+        check_out(path)?;
+    }
+    let base = load(&a.scenario)?;
+    let options = TuneOptions {
+        seed,
+        episodes,
+        budget,
+        params,
+        symmetric: a.symmetric,
+    };
+    let mut tuner = Tuner::new(base, options).map_err(option_error)?;
+
+    // Ctrl-C once: stop searching, validate and write the best so far.
+    // Twice: leave at once.
+    let interrupts = Arc::new(AtomicU32::new(0));
+    {
+        let n = Arc::clone(&interrupts);
+        // A second handler cannot be set (only in tests running the function
+        // twice in one process); tuning then simply cannot be interrupted.
+        let _ = ctrlc::set_handler(move || {
+            if n.fetch_add(1, Ordering::SeqCst) >= 1 {
+                let _ = writeln!(
+                    std::io::stderr(),
+                    "error: interrupted twice, nothing written"
+                );
+                std::process::exit(130);
+            }
+        });
+    }
+
+    let pool = match threads {
+        Some(t) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .map_err(|e| format!("cannot start {t} worker threads: {e}"))?,
+        ),
+        None => None,
+    };
+    let mut progress = Progress::new(budget);
+    let mut announced_stop = false;
+    let mut announced_validation = false;
+    loop {
+        if interrupts.load(Ordering::SeqCst) > 0 && !announced_stop {
+            announced_stop = true;
+            tuner.stop();
+            progress.say("tune: interrupted, validating the best controller so far");
+        }
+        if tuner.phase() == Phase::Validation && !announced_validation {
+            announced_validation = true;
+            progress.say(&format!(
+                "tune: validating on seed {}",
+                validation_seed(seed)
+            ));
+        }
+        let jobs = tuner.ask();
+        if jobs.is_empty() {
+            break;
+        }
+        let results = match &pool {
+            Some(p) => p.install(|| evaluate_round(&jobs)),
+            None => evaluate_round(&jobs),
+        }
+        .map_err(|e| Fail::Input(e.to_string()))?;
+        for (job, outcomes) in jobs.iter().zip(results) {
+            tuner
+                .tell(job.id, &outcomes)
+                .map_err(|e| Fail::Input(e.to_string()))?;
+        }
+        progress.update(&tuner);
+    }
+    progress.finish();
+    let report = tuner
+        .report()
+        .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?;
+    eprintln!("tune: {}", report.message);
+    if let Some(path) = &a.out {
+        let s = tuner
+            .tuned_scenario()
+            .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?;
+        let shown = path.display();
+        std::fs::write(path, format!("{}\n", s.to_json_pretty()))
+            .map_err(|e| format!("cannot write {shown}: {e}"))?;
+    }
+    let json = serde_json::to_string_pretty(&report)
+        .map_err(|e| format!("cannot serialize the report: {e}"))?;
+    writeln!(out, "{json}").map_err(stdout_error)
+}
+
+/// `--out` must name a file in an existing directory, checked before the
+/// tune so a typo does not cost a minute of work.
+fn check_out(path: &Path) -> Result<()> {
+    let shown = path.display();
+    if path.is_dir() {
+        return Err(Fail::Input(format!("--out {shown} is a directory")));
+    }
+    let parent = path.parent().filter(|p| !p.as_os_str().is_empty());
+    if let Some(dir) = parent {
+        if !dir.is_dir() {
+            return Err(Fail::Input(format!(
+                "--out {shown}: directory {} does not exist",
+                dir.display()
+            )));
+        }
+    }
+    Ok(())
+}
