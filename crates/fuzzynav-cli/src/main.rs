@@ -137,6 +137,11 @@ enum Command {
         /// Keep ω odd in e (the left half of the sets mirrors the right).
         #[arg(long)]
         symmetric: bool,
+        /// Safety margin, a share of the episodes (0 to 0.5, default 0.01): a
+        /// candidate must collide in that many fewer training episodes than
+        /// sign to count as safe.
+        #[arg(long, allow_hyphen_values = true)]
+        margin: Option<String>,
         /// Write the scenario with only `fuzzy` replaced by the best found.
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
@@ -225,6 +230,7 @@ fn dispatch(command: Command) -> Result<()> {
             threads,
             params,
             symmetric,
+            margin,
             out: out_file,
         } => tune::tune(
             &mut out,
@@ -236,6 +242,7 @@ fn dispatch(command: Command) -> Result<()> {
                 threads,
                 params,
                 symmetric,
+                margin,
                 out: out_file,
             },
         )?,

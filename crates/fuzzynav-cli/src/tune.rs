@@ -28,6 +28,7 @@ pub struct TuneArgs {
     pub threads: Option<String>,
     pub params: Option<String>,
     pub symmetric: bool,
+    pub margin: Option<String>,
     pub out: Option<PathBuf>,
 }
 
@@ -44,7 +45,7 @@ fn whole(flag: &str, v: &str, lo: u64, hi: u64) -> Result<u64> {
 /// Maps a tuner option error to the flag it came from.
 fn option_error(e: fuzzynav::ScenarioError) -> Fail {
     match e.path.as_str() {
-        "episodes" | "budget" | "params" | "symmetric" | "seed" => {
+        "episodes" | "budget" | "params" | "symmetric" | "seed" | "margin" => {
             Fail::Input(format!("--{} {}", e.path, e.message))
         }
         _ => Fail::Input(e.to_string()),
@@ -159,6 +160,17 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         })?,
         None => ParamKind::Consequents,
     };
+    let margin = match &a.margin {
+        Some(m) => match m.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() && (0.0..=0.5).contains(&v) => v,
+            _ => {
+                return Err(Fail::Input(format!(
+                    "--margin must be a number between 0 and 0.5, got {m}"
+                )))
+            }
+        },
+        None => fuzzynav_tune::DEFAULT_MARGIN,
+    };
     if let Some(path) = &a.out {
         check_out(path)?;
     }
@@ -169,6 +181,7 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         budget,
         params,
         symmetric: a.symmetric,
+        margin,
     };
     let mut tuner = Tuner::new(base, options).map_err(option_error)?;
 

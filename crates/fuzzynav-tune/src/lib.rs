@@ -78,7 +78,17 @@ pub struct TuneOptions {
     pub params: ParamKind,
     /// Keep ω odd in e (default false).
     pub symmetric: bool,
+    /// Safety margin, a share of the episodes in [0, 0.5] (default
+    /// [`DEFAULT_MARGIN`]): a candidate counts as safe only if it collides in
+    /// at least `⌈margin · episodes⌉` fewer training episodes than `sign`
+    /// ([`Objective`]). Selecting the best of hundreds of candidates on one
+    /// set of fields favours those that were lucky there; the margin keeps
+    /// that luck from being paid for with collisions on new fields.
+    pub margin: f64,
 }
+
+/// The default safety margin: 1 % of the episodes (2 of 200).
+pub const DEFAULT_MARGIN: f64 = 0.01;
 
 impl Default for TuneOptions {
     fn default() -> Self {
@@ -88,6 +98,7 @@ impl Default for TuneOptions {
             budget: DEFAULT_BUDGET,
             params: ParamKind::Consequents,
             symmetric: false,
+            margin: DEFAULT_MARGIN,
         }
     }
 }
@@ -106,6 +117,12 @@ impl TuneOptions {
         }
         if !(1..=MAX_BUDGET).contains(&self.budget) {
             return fail("budget", MAX_BUDGET, self.budget);
+        }
+        if !(self.margin.is_finite() && (0.0..=0.5).contains(&self.margin)) {
+            return Err(ScenarioError {
+                path: "margin".into(),
+                message: format!("must be between 0 and 0.5, got {}", self.margin),
+            });
         }
         Ok(())
     }
@@ -195,7 +212,9 @@ pub struct Report {
     pub improved: bool,
     /// One sentence saying what the tune found.
     pub message: String,
-    /// The objective's safety reference and weight.
+    /// The training objective: its safety reference (sign on the training
+    /// episodes), margin and weight. The validation table uses the same
+    /// margin and weight with sign on the validation episodes as reference.
     pub objective: Objective,
     /// The four controllers on the training episodes.
     pub training: Table,
@@ -501,6 +520,7 @@ impl Tuner {
                         &sign,
                         self.base.robot.omega_max,
                         self.base.steps(),
+                        (self.options.margin * self.options.episodes as f64).ceil() as u64,
                     ));
                     self.phase = if self.stopped {
                         Phase::Validation
@@ -564,7 +584,17 @@ impl Tuner {
             sign: t(&self.references[&ControllerKind::Sign]),
             saturation: t(&self.references[&ControllerKind::Saturation]),
         };
-        let v = |w: &str| t(&self.validation[w]);
+        // The validation table is scored against sign on the validation
+        // episodes (same margin and weight), so its excess says whether the
+        // tuned controller stayed as safe as sign on fields it never saw.
+        let vsign = &self.validation["sign"];
+        let vobjective = Objective::new(
+            vsign,
+            self.base.robot.omega_max,
+            self.base.steps(),
+            objective.margin,
+        );
+        let v = |w: &str| vobjective.terms(&self.validation[w]);
         let validation = Table {
             seed: validation_seed(self.options.seed),
             start: v("start"),

@@ -1,7 +1,11 @@
 //! The objective: safety first, then smoothness (SPEC §9).
 //!
 //! A candidate's *excess* is how many more training episodes it collides in
-//! than `sign`, plus how many more it times out in (each clipped at 0). The
+//! than `sign` less a safety margin m, plus how many more it times out in
+//! (each clipped at 0): `max(0, collisions − (sign − m)) + max(0, timeouts −
+//! sign's)`. Excess grows with collisions, so with any margin a candidate
+//! that collides more often than `sign` has more excess than one that does
+//! not. The
 //! objective orders candidates by excess first and mean ω total variation
 //! second, so a candidate that collides or times out more often than `sign`
 //! loses to one that does not, whatever its smoothness. As one number (what
@@ -24,6 +28,8 @@ pub struct Objective {
     pub sign_collisions: u64,
     /// Episodes in which `sign` timed out.
     pub sign_timeouts: u64,
+    /// Safety margin m, episodes.
+    pub margin: u64,
     /// The weight P of one episode of excess.
     pub penalty: f64,
 }
@@ -33,7 +39,7 @@ pub struct Objective {
 pub struct Terms {
     /// `excess · penalty + mean_omega_total_variation` (smaller is better).
     pub objective: f64,
-    /// Collisions beyond `sign`'s plus timeouts beyond `sign`'s (≥ 0).
+    /// Collisions beyond `sign`'s less the margin, plus timeouts beyond `sign`'s (≥ 0).
     pub excess: u64,
     /// The figures it was computed from.
     #[serde(flatten)]
@@ -43,17 +49,19 @@ pub struct Terms {
 impl Objective {
     /// The objective for a scenario with `steps` steps and `omega_max`, with
     /// `sign`'s training score as the safety reference.
-    pub fn new(sign: &Score, omega_max: f64, steps: usize) -> Objective {
+    /// The safety margin `margin` is in episodes.
+    pub fn new(sign: &Score, omega_max: f64, steps: usize, margin: u64) -> Objective {
         Objective {
             sign_collisions: sign.collisions,
             sign_timeouts: sign.timeouts,
+            margin,
             penalty: 2.0 * omega_max * steps as f64 + 1.0,
         }
     }
 
-    /// Collisions and timeouts beyond `sign`'s.
+    /// Collisions beyond `sign`'s less the margin, plus timeouts beyond `sign`'s.
     pub fn excess(&self, s: &Score) -> u64 {
-        s.collisions.saturating_sub(self.sign_collisions)
+        (s.collisions + self.margin).saturating_sub(self.sign_collisions)
             + s.timeouts.saturating_sub(self.sign_timeouts)
     }
 

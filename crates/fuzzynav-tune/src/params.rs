@@ -16,7 +16,12 @@
 //! consequents are clamped to ±ω_max (beyond it the ω clamp makes them
 //! indistinguishable), centres to the input universe [−π/2, π/2] and put back
 //! in ascending order (the sets keep their labels, NL stays leftmost), widths
-//! to [w₀/20, π]. With `symmetric`, only the sets at and right of the middle
+//! to [w₀/20, π]. A start controller whose consequents rise with the sets
+//! (every sensible steering law: the larger the error to the left, the
+//! harder the turn left; SPEC §3's default) keeps them rising: the decoded
+//! consequents are put back in ascending order too. Without this the search
+//! finds controllers that barely turn at |e| = π/2, which look smooth on the
+//! training fields and collide on others (docs/tuner.md). With `symmetric`, only the sets at and right of the middle
 //! are free and the left half mirrors them (ω odd in e: y₋ᵢ = −yᵢ,
 //! c₋ᵢ = −cᵢ, w₋ᵢ = wᵢ); a middle set keeps centre 0 and consequent 0.
 
@@ -141,6 +146,7 @@ pub struct Space {
     omega_max: f64,
     kind: ParamKind,
     symmetric: bool,
+    monotone: bool,
     coords: Vec<Coord>,
 }
 
@@ -274,11 +280,13 @@ impl Space {
                 ),
             ));
         }
+        let monotone = start.consequents.windows(2).all(|w| w[0] <= w[1]);
         Ok(Space {
             start: start.clone(),
             omega_max,
             kind,
             symmetric,
+            monotone,
             coords,
         })
     }
@@ -291,6 +299,11 @@ impl Space {
     /// Which parameters are searched.
     pub fn kind(&self) -> ParamKind {
         self.kind
+    }
+
+    /// Whether the consequents are kept in ascending order (the start's are).
+    pub fn monotone(&self) -> bool {
+        self.monotone
     }
 
     /// Whether ω is kept odd in e.
@@ -344,6 +357,11 @@ impl Space {
                     }
                 }
             }
+        }
+        if self.monotone && self.kind.has(Part::Consequent) {
+            // A rising controller stays rising (the start is sorted, so the
+            // origin still decodes to it exactly).
+            f.consequents.sort_by(f64::total_cmp);
         }
         if self.kind.has(Part::Center) {
             // Set order: centres ascending, labels and widths staying in place.

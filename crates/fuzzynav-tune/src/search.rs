@@ -18,11 +18,35 @@
 
 use argmin::core::{CostFunction, Error, IterState, Problem, Solver, State as _};
 use argmin::solver::neldermead::NelderMead;
+use argmin_math::{ArgminAdd, ArgminMul, ArgminSub};
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::rc::Rc;
 
-type State = IterState<Vec<f64>, (), (), (), (), f64>;
+/// A point of the search space, with the vector arithmetic Nelder–Mead
+/// needs (argmin-math's own `Vec<f64>` impls would bring rand along).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point(pub Vec<f64>);
+
+impl ArgminAdd<Point, Point> for Point {
+    fn add(&self, other: &Point) -> Point {
+        Point(self.0.iter().zip(&other.0).map(|(a, b)| a + b).collect())
+    }
+}
+
+impl ArgminSub<Point, Point> for Point {
+    fn sub(&self, other: &Point) -> Point {
+        Point(self.0.iter().zip(&other.0).map(|(a, b)| a - b).collect())
+    }
+}
+
+impl ArgminMul<f64, Point> for Point {
+    fn mul(&self, f: &f64) -> Point {
+        Point(self.0.iter().map(|a| a * f).collect())
+    }
+}
+
+type State = IterState<Point, (), (), (), (), f64>;
 
 /// Costs told so far, keyed by the bits of the point.
 type Cache = Rc<RefCell<BTreeMap<Vec<u64>, f64>>>;
@@ -38,14 +62,14 @@ struct Lookup {
 }
 
 impl CostFunction for Lookup {
-    type Param = Vec<f64>;
+    type Param = Point;
     type Output = f64;
 
     fn cost(&self, p: &Self::Param) -> Result<f64, Error> {
-        if let Some(&v) = self.cache.borrow().get(&key(p)) {
+        if let Some(&v) = self.cache.borrow().get(&key(&p.0)) {
             return Ok(v);
         }
-        *self.missing.borrow_mut() = Some(p.clone());
+        *self.missing.borrow_mut() = Some(p.0.clone());
         Err(Error::msg("not evaluated yet"))
     }
 }
@@ -61,7 +85,7 @@ pub struct Search {
     dim: usize,
     cache: Cache,
     missing: Rc<RefCell<Option<Vec<f64>>>>,
-    solver: Option<(NelderMead<Vec<f64>, f64>, State)>,
+    solver: Option<(NelderMead<Point, f64>, State)>,
     simplex: Vec<Vec<f64>>,
     step: f64,
     restarts: u32,
@@ -154,7 +178,7 @@ impl Search {
                     self.recent.extend(missing.iter().cloned());
                     return missing;
                 }
-                let mut nm = NelderMead::new(self.simplex.clone());
+                let mut nm = NelderMead::new(self.simplex.iter().cloned().map(Point).collect());
                 let mut problem = Problem::new(self.lookup());
                 match nm.init(&mut problem, State::new()) {
                     Ok((state, _)) => self.solver = Some((nm, state)),

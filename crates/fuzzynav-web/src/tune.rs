@@ -1,0 +1,153 @@
+//! The tuner for the page (issue 8): the `fuzzynav-tune` ask/tell loop across
+//! the JS boundary, so the page's worker pool can evaluate its jobs.
+//!
+//! The main thread owns a [`Tuner`]: `ask()` returns jobs (plain objects
+//! `{id, role, scenario, config}`), workers run any episode ranges of a job
+//! with [`evaluate_job`] and post the outcomes back, the main thread
+//! concatenates a job's outcomes (any order) and calls `tell(id, outcomes)`.
+//! Outcomes are reduced in index order inside the tuner, so the report is the
+//! same for any number of workers and equals `fuzzynav tune`'s (`reportJson`
+//! is byte for byte the CLI's stdout without its final newline).
+//!
+//! Like the rest of this crate it owns no physics and no search logic.
+
+use super::{js_error, to_js};
+use fuzzynav_tune::{self as tune, Job, Outcome, TuneOptions};
+use wasm_bindgen::prelude::*;
+
+/// Tune options from JS: `{seed, episodes, budget, params, symmetric}`, every
+/// field optional; unknown fields are errors; errors name the field.
+fn options_from_js(options: JsValue) -> Result<TuneOptions, JsError> {
+    if options.is_undefined() || options.is_null() {
+        return Ok(TuneOptions::default());
+    }
+    let o: TuneOptions = serde_wasm_bindgen::from_value(options)
+        .map_err(|e| js_error(format!("tune options: {e}")))?;
+    o.validate().map_err(js_error)?;
+    Ok(o)
+}
+
+/// A tuner of a scenario's fuzzy controller (see the module documentation).
+#[wasm_bindgen]
+pub struct Tuner {
+    inner: tune::Tuner,
+}
+
+#[wasm_bindgen]
+impl Tuner {
+    /// A tuner for `scenario` (validated like any scenario) with `options`
+    /// (`{seed, episodes, budget, params, symmetric}`, defaults as the CLI's).
+    /// Throws an `Error` naming the field (`budget must be between 1 and
+    /// 10000, got 0`, `params: …`, `symmetric needs …`).
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario: JsValue, options: JsValue) -> Result<Tuner, JsError> {
+        let base = crate::scenario_from_js(scenario)?;
+        let options = options_from_js(options)?;
+        Ok(Tuner {
+            inner: tune::Tuner::new(base, options).map_err(js_error)?,
+        })
+    }
+
+    /// The jobs to evaluate now, `[{id, role, scenario, config}]`; `[]` when
+    /// done. While some job has not been told, returns the untold jobs again.
+    pub fn ask(&mut self) -> Result<JsValue, JsError> {
+        to_js(&self.inner.ask())
+    }
+
+    /// Records job `id`'s outcomes: the concatenation, in any order, of
+    /// `evaluateJob` answers whose ranges cover its episodes exactly once.
+    pub fn tell(&mut self, id: f64, outcomes: JsValue) -> Result<(), JsError> {
+        let outcomes: Vec<Outcome> = serde_wasm_bindgen::from_value(outcomes)
+            .map_err(|e| js_error(format!("outcomes: {e}")))?;
+        self.inner.tell(id as u64, &outcomes).map_err(js_error)
+    }
+
+    /// Stops the search (the page's cancel): the next `ask()` validates the
+    /// best so far, then the report is ready.
+    pub fn stop(&mut self) {
+        self.inner.stop();
+    }
+
+    /// `{phase, evaluations, budget, best_objective}`.
+    pub fn progress(&self) -> Result<JsValue, JsError> {
+        to_js(&self.inner.progress())
+    }
+
+    /// Candidates evaluated from number `from` on (so the page can fetch only
+    /// the new ones): `[{evaluation, training: {objective, excess, episodes,
+    /// collisions, timeouts, collision_rate, mean_omega_total_variation,
+    /// mean_path_length}, fuzzy}]`.
+    pub fn candidates(&self, from: f64) -> Result<JsValue, JsError> {
+        let all = self.inner.candidates();
+        let from = (from.max(0.0) as usize).min(all.len());
+        to_js(&all[from..])
+    }
+
+    /// The report (the CLI's JSON as an object), or `null` until done.
+    pub fn report(&self) -> Result<JsValue, JsError> {
+        to_js(&self.inner.report())
+    }
+
+    /// The report as the CLI prints it (pretty JSON, same bytes without the
+    /// final newline), or `null` until done.
+    #[wasm_bindgen(js_name = reportJson)]
+    pub fn report_json(&self) -> Option<String> {
+        self.inner
+            .report()
+            .map(|r| serde_json::to_string_pretty(&r).expect("a report serializes"))
+    }
+
+    /// The scenario with only `fuzzy` replaced by the best (what the CLI's
+    /// `--out` writes), or `null` until done.
+    #[wasm_bindgen(js_name = tunedScenario)]
+    pub fn tuned_scenario(&self) -> Result<JsValue, JsError> {
+        to_js(&self.inner.tuned_scenario())
+    }
+}
+
+/// Runs episodes `start .. end` (clipped to the job's count) of a job from
+/// `Tuner.ask()` on this thread: `[{index, reached, collided,
+/// omega_total_variation, path_length}]` in index order.
+#[wasm_bindgen(js_name = evaluateJob)]
+pub fn evaluate_job(job: JsValue, start: f64, end: f64) -> Result<JsValue, JsError> {
+    let job: Job =
+        serde_wasm_bindgen::from_value(job).map_err(|e| js_error(format!("job: {e}")))?;
+    job.scenario.validate().map_err(js_error)?;
+    job.config.validate().map_err(js_error)?;
+    let start = whole("start", start)?;
+    let end = whole("end", end)?;
+    to_js(&tune::evaluate(&job, start, end).map_err(js_error)?)
+}
+
+fn whole(name: &str, v: f64) -> Result<u64, JsError> {
+    if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v <= 9_007_199_254_740_991.0 {
+        Ok(v as u64)
+    } else {
+        Err(js_error(format!(
+            "{name} must be a whole number >= 0, got {v}"
+        )))
+    }
+}
+
+/// The tuner's limits and defaults, for the page's inputs: `{max_episodes,
+/// max_budget, default_episodes, default_budget, validation_offset, params}`.
+#[wasm_bindgen(js_name = tuneLimits)]
+pub fn tune_limits() -> Result<JsValue, JsError> {
+    #[derive(serde::Serialize)]
+    struct Limits {
+        max_episodes: u64,
+        max_budget: u64,
+        default_episodes: u64,
+        default_budget: u64,
+        validation_offset: u64,
+        params: Vec<&'static str>,
+    }
+    to_js(&Limits {
+        max_episodes: tune::MAX_EPISODES,
+        max_budget: tune::MAX_BUDGET,
+        default_episodes: tune::DEFAULT_EPISODES,
+        default_budget: tune::DEFAULT_BUDGET,
+        validation_offset: tune::VALIDATION_OFFSET,
+        params: tune::ParamKind::ALL.iter().map(|k| k.name()).collect(),
+    })
+}
