@@ -7,7 +7,9 @@
 #    evaluation, planning with 5/50/500 obstacles, one world step, a full
 #    paper-static run;
 # 2. native, hand-timed (benches/batch.rs): 1,000 batch episodes on every core
-#    with rayon, and the speed-up over one thread;
+#    with rayon, and the speed-up over one thread; and `tune_default_s`, the
+#    wall time of the release binary's `fuzzynav tune paper-static --seed 11
+#    --episodes 200` with the default budget on every core (issue 8);
 # 3. the same workloads compiled to wasm32 and timed inside wasm in headless
 #    Chromium (crates/fuzzynav-bench/src/wasm.rs), and their wasm/native ratios;
 # 4. the page's size: `trunk build --release` into target/bench/dist, every
@@ -57,7 +59,7 @@ measure() {
 
 mkdir -p "$OUT"
 # Stale results must not pass for this run's.
-rm -rf "$OUT/report.json" "$OUT/context.json" "$OUT/native_batch.json" "$OUT/pkg" "$OUT/dist"
+rm -rf "$OUT/report.json" "$OUT/context.json" "$OUT/native_batch.json" "$OUT/native_tune.json" "$OUT/pkg" "$OUT/dist"
 for id in fuzzy_eval plan_5 plan_50 plan_500 world_step paper_static_run; do
   rm -rf "target/criterion/$id/new"
 done
@@ -69,6 +71,19 @@ logged "$OUT/criterion.log" measure cargo bench -p fuzzynav-bench --bench native
 say "native: batch throughput, all cores and one thread"
 FUZZYNAV_BENCH_OUT="$PWD/$OUT/native_batch.json" \
   logged "$OUT/batch.log" measure cargo bench -p fuzzynav-bench --bench batch
+
+say "native: tune_default_s (fuzzynav tune paper-static --seed 11 --episodes 200)"
+if logged "$OUT/tune-build.log" cargo build --release -p fuzzynav-cli; then
+  t0=$(date +%s.%N)
+  if logged "$OUT/tune.log" measure target/release/fuzzynav tune paper-static \
+    --seed 11 --episodes 200 --out "$OUT/tune_out.json"; then
+    t1=$(date +%s.%N)
+    awk -v a="$t0" -v b="$t1" -v l="$(cut -d' ' -f1-3 /proc/loadavg)" -v n="$(nproc)" 'BEGIN {
+      printf "{\"figures\": {\"tune_default_s\": {\"value\": %.3f, \"unit\": \"s\"}}, ", b - a
+      printf "\"context\": {\"command\": \"fuzzynav tune paper-static --seed 11 --episodes 200\", \"threads\": %d, \"loadavg_after\": \"%s\"}}\n", n, l
+    }' >"$OUT/native_tune.json"
+  fi
+fi
 
 say "wasm: build and bind the benchmark module"
 logged "$OUT/wasm-build.log" cargo build --release --target wasm32-unknown-unknown -p fuzzynav-bench &&

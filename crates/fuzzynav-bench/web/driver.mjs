@@ -110,6 +110,15 @@ async function native() {
       figure(n, null, u, `no batch figures at ${relative(ROOT, file)}: ${errorText(e)}`);
     }
   }
+  // tune_default_s: timed by scripts/bench.sh around the release binary.
+  const tuneFile = join(ROOT, 'target', 'bench', 'native_tune.json');
+  try {
+    const doc = JSON.parse(await readFile(tuneFile, 'utf8'));
+    for (const [name, f] of Object.entries(doc.figures)) figure(name, f.value, f.unit);
+    context.native_tune = doc.context;
+  } catch (e) {
+    figure('tune_default_s', null, 's', `no tune figure at ${relative(ROOT, tuneFile)}: ${errorText(e)}`);
+  }
 }
 
 // ---- sizes -----------------------------------------------------------------
