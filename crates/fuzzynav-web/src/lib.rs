@@ -27,6 +27,9 @@ pub mod timeline;
 /// The fuzzy editor's set geometry (issue 9): handles, drags, shape changes.
 pub mod fuzzy;
 
+/// The tuner (issue 8): `Tuner` (ask/tell) and `evaluateJob` for the pool.
+pub mod tune;
+
 #[wasm_bindgen]
 extern "C" {
     #[wasm_bindgen(js_namespace = console, js_name = error)]
