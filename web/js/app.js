@@ -10,6 +10,7 @@ import { History } from './history.js';
 import { Scene, ARROW_SECONDS } from './scene.js';
 import { FuzzyEditor } from './fuzzy.js';
 import { TimePlots } from './plots.js';
+import { UndoStack } from './undo.js';
 import { Panels } from './panels.js';
 import { fmtFixed } from './format.js';
 import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './persist.js';
@@ -62,6 +63,8 @@ export class App {
     this.plots = new TimePlots(this);
     this.panels = new Panels(this);
     this.bindToolbar();
+    this.undoStack = new UndoStack((doc, kind) => this.putBack(doc, kind), () => this.undoStack.syncButtons());
+    this.undoStack.bind({ undoButton: document.getElementById('btn-undo'), redoButton: document.getElementById('btn-redo') });
     this.fillPresets();
     for (const p of init.problems) this.showUnreadable(p, init.source);
     if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;
@@ -128,7 +131,7 @@ export class App {
     const next = structuredClone(this.doc);
     mutate(next);
     try {
-      this.commit(next);
+      this.commit(next, { transient });
     } catch (err) {
       this.notice('error', 'That edit was refused', err.message || String(err));
       return false;
@@ -137,10 +140,11 @@ export class App {
     return true;
   }
 
-  commit(next) {
+  commit(next, { transient = false } = {}) {
     const reset = this.sim.update(next);
     const before = this.doc;
     this.doc = this.sim.scenario();
+    this.undoStack.record(before, this.doc, { transient });
     if (reset || this.doc.controllers.join() !== before.controllers.join()) {
       this.histories = this.doc.controllers.map(() => new History());
       this.acc = 0;
@@ -154,7 +158,9 @@ export class App {
     const sim = new this.w.Sim(doc); // throws on an invalid document, before anything changes
     this.sim.free();
     this.sim = sim;
+    const before = this.doc;
     this.doc = sim.scenario();
+    this.undoStack.record(before, this.doc, { kind: 'replace' });
     if (this.presetList.some((p) => p.name === this.doc.name)) {
       this.lastPreset = this.doc.name;
       document.getElementById('preset-select').value = this.lastPreset;
@@ -165,6 +171,17 @@ export class App {
     this.plots.resetAxis();
     this.afterDocChange({ persist });
     if (fit) this.scene.fit();
+  }
+
+  /** Puts back a document from the undo stack, the way it was made: an edit
+   *  through Sim.update, a replacement as a fresh run. */
+  putBack(doc, kind) {
+    if (kind === 'replace') {
+      this.pause();
+      this.replaceDoc(doc);
+    } else {
+      this.commit(doc);
+    }
   }
 
   afterDocChange({ persist = true } = {}) {
@@ -495,6 +512,12 @@ export class App {
         this.persistNow();
         this.render();
       },
+      /** Takes back the last scenario edit (a drag is one edit); whether there was one. */
+      undo: () => { const r = this.undoStack.undo(); this.render(); return r; },
+      /** Puts back the last edit taken back; whether there was one. */
+      redo: () => { const r = this.undoStack.redo(); this.render(); return r; },
+      /** How many edits can be undone and redone. */
+      undoState: () => ({ undo: this.undoStack.done.length, redo: this.undoStack.undone.length }),
       /** Metrics of every robot, as the CLI's `robots`. */
       metrics: () => this.sim.metrics(),
       time: () => this.sim.time(),

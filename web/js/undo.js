@@ -1,0 +1,136 @@
+// Undo and redo of scenario edits (issue 8).
+//
+// Every change of the scenario document goes through App.commit (edits) or
+// App.replaceDoc (preset, import, link, setScenario), and both report it here
+// with the document before and after. An entry keeps both documents, so undo
+// puts `before` back and redo puts `after` back, through the same two paths
+// (an edit undoes as an edit, keeping the run where it can; a replacement
+// undoes as a replacement, a fresh run at t = 0).
+//
+// A drag sends many transient edits, one per pointer move: they are folded
+// into one entry, which stays open until the gesture ends (`seal`, called on
+// pointerup/pointercancel and whenever the app persists after an edit), so a
+// drag is one undo step. Likewise, typing in a field edits on every
+// keystroke; those edits fold into one entry per field, sealed when the field
+// commits its value (change) or loses focus. An edit that changes nothing (the validator's
+// normalised document is equal) is not recorded.
+//
+// Keys: Ctrl+Z (⌘Z) undoes, Ctrl+Shift+Z and Ctrl+Y redo, except while the
+// focus is in a text field, where the browser's own text undo is left alone.
+
+const LIMIT = 200;
+
+function same(a, b) {
+  return JSON.stringify(a) === JSON.stringify(b);
+}
+
+/** Whether keyboard focus is somewhere the browser undoes text itself. */
+function editsText(target) {
+  if (!(target instanceof Element)) return false;
+  if (target.isContentEditable) return true;
+  if (target instanceof HTMLTextAreaElement) return true;
+  if (target instanceof HTMLInputElement) {
+    return !['checkbox', 'radio', 'button', 'submit', 'reset', 'range', 'color', 'file', 'image'].includes(target.type);
+  }
+  return false;
+}
+
+export class UndoStack {
+  /**
+   * @param apply `(doc, kind) => void`: puts a document back (kind 'edit' or
+   *   'replace'); it must not call `record` (the stack is muted meanwhile).
+   * @param onChange called after every change of what can be undone.
+   */
+  constructor(apply, onChange = () => {}) {
+    this.apply = apply;
+    this.onChange = onChange;
+    this.done = [];
+    this.undone = [];
+    this.muted = false;
+  }
+
+  get canUndo() { return this.done.length > 0; }
+  get canRedo() { return this.undone.length > 0; }
+
+  /** Records a change from `before` to `after`. Transient changes extend the
+   *  open entry of the same kind (a drag) instead of starting a new one. */
+  record(before, after, { kind = 'edit', transient = false } = {}) {
+    if (this.muted) return;
+    const top = this.done[this.done.length - 1];
+    const focus = document.activeElement;
+    const source = transient ? 'gesture' : kind === 'edit' && editsText(focus) ? focus : null;
+    if (source && top && top.open && top.kind === kind && top.source === source) {
+      top.after = structuredClone(after);
+      if (same(top.before, top.after)) this.done.pop();
+    } else {
+      this.seal();
+      if (same(before, after)) return;
+      this.done.push({ kind, before: structuredClone(before), after: structuredClone(after), open: source !== null, source });
+      if (this.done.length > LIMIT) this.done.shift();
+    }
+    this.undone = [];
+    this.onChange();
+  }
+
+  /** Ends the open gesture, if any: the next edit starts a new entry. */
+  seal() {
+    const top = this.done[this.done.length - 1];
+    if (top) top.open = false;
+  }
+
+  /** Takes back the last change. Returns whether there was one. */
+  undo() {
+    this.seal();
+    const e = this.done.pop();
+    if (!e) return false;
+    if (!this.put(e.before, e.kind)) { this.done.push(e); return false; }
+    this.undone.push(e);
+    this.onChange();
+    return true;
+  }
+
+  /** Puts back the last change taken back. Returns whether there was one. */
+  redo() {
+    this.seal();
+    const e = this.undone.pop();
+    if (!e) return false;
+    if (!this.put(e.after, e.kind)) { this.undone.push(e); return false; }
+    this.done.push(e);
+    this.onChange();
+    return true;
+  }
+
+  put(doc, kind) {
+    this.muted = true;
+    try {
+      this.apply(structuredClone(doc), kind);
+      return true;
+    } finally {
+      this.muted = false;
+    }
+  }
+
+  /** Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y on the document, the two buttons, and
+   *  sealing at the end of every pointer gesture. */
+  bind({ undoButton, redoButton } = {}) {
+    this.buttons = { undoButton, redoButton };
+    undoButton?.addEventListener('click', () => this.undo());
+    redoButton?.addEventListener('click', () => this.redo());
+    document.addEventListener('keydown', (ev) => {
+      if (!(ev.ctrlKey || ev.metaKey) || ev.altKey || editsText(ev.target)) return;
+      const key = ev.key.toLowerCase();
+      if (key === 'z' && !ev.shiftKey) { ev.preventDefault(); this.undo(); }
+      else if ((key === 'z' && ev.shiftKey) || (key === 'y' && !ev.shiftKey)) { ev.preventDefault(); this.redo(); }
+    });
+    for (const type of ['pointerup', 'pointercancel']) window.addEventListener(type, () => this.seal(), true);
+    // Bubbling, so that a field's own change handler (its final edit) runs first.
+    for (const type of ['change', 'focusout']) window.addEventListener(type, () => this.seal());
+    this.syncButtons();
+  }
+
+  syncButtons() {
+    const { undoButton, redoButton } = this.buttons || {};
+    if (undoButton) undoButton.disabled = !this.canUndo;
+    if (redoButton) redoButton.disabled = !this.canRedo;
+  }
+}
