@@ -147,14 +147,5 @@ test('Cancel stops a long batch, shows "cancelled", and the page stays responsiv
   assert.deepEqual(again, summaries.pool);
 });
 
-test('timing (figures only): 1000 episodes with the pool and with 1 worker', async (t) => {
-  // The first run of a pool size includes starting its workers (fetching and
-  // compiling the wasm in each); the second reuses them.
-  for (const workers of [undefined, 1]) {
-    for (const run of ['cold', 'warm']) {
-      await page.evaluate(({ workers, ALL }) => playground.batch({ seed: 7, episodes: 1000, workers, controllers: ALL }), { workers, ALL });
-      const st = await page.evaluate(() => playground.batchState());
-      t.diagnostic(`1000 episodes on ${st.workers} worker(s), ${run} pool: ${st.ms.toFixed(0)} ms`);
-    }
-  }
-});
+// The timing figures (1,000 episodes with the pool and with 1 worker) are
+// benchmarks, not tests: crates/fuzzynav-bench/web/driver.mjs, page_batch_ms_*.

@@ -398,6 +398,45 @@ async function pageFigures(browser, base, scenarioJson) {
   });
 }
 
+// The page's batch worker pool: 1,000 episodes (seed 7, all three
+// controllers) through playground.batch, with the page's default pool
+// (navigator.hardwareConcurrency workers) and with one worker. The first run
+// of a pool size includes starting its workers (fetching and compiling the
+// wasm in each), the second reuses them. This was the e2e test "timing
+// (figures only)", which asserted nothing (issue 8 moved it here).
+const POOL_EPISODES = 1000;
+const POOL_NAMES = [
+  ['page_batch_ms_pool_cold', 'ms'], ['page_batch_ms_pool_warm', 'ms'],
+  ['page_batch_ms_1worker_cold', 'ms'], ['page_batch_ms_1worker_warm', 'ms'],
+];
+
+async function poolFigures(browser, base) {
+  const { ctx, page, errors } = await openPage(browser, `${base}/page/index.html`);
+  try {
+    await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
+    const workers = await page.evaluate(() => navigator.hardwareConcurrency);
+    context.page_batch = {
+      episodes: POOL_EPISODES,
+      seed: 7,
+      controllers: 'fuzzy, sign, saturation',
+      pool_workers: workers,
+      method: 'playground.batch on the page\'s scenario; time from the call to the summary (batchState().ms), cold = the first run of that pool size',
+    };
+    for (const [label, n] of [['pool', undefined], ['1worker', 1]]) {
+      for (const run of ['cold', 'warm']) {
+        const ms = await page.evaluate(async ({ n, episodes }) => {
+          await window.playground.batch({ seed: 7, episodes, workers: n, controllers: ['fuzzy', 'sign', 'saturation'] });
+          return window.playground.batchState().ms;
+        }, { n, episodes: POOL_EPISODES });
+        figure(`page_batch_ms_${label}_${run}`, ms, 'ms');
+      }
+    }
+    if (errors.length) context.page_batch.page_errors = errors;
+  } finally {
+    await ctx.close();
+  }
+}
+
 // ---- main ------------------------------------------------------------------
 
 const WASM_NAMES = WASM.map(([n, u]) => [n, u]);
@@ -439,8 +478,17 @@ async function browserFigures(haveDist) {
         for (const [n, u] of PAGE_NAMES) if (!figures.has(n)) figure(n, null, u, `page measurement failed: ${errorText(e)}`);
       }
     }
+    if (!haveDist) {
+      for (const [n, u] of POOL_NAMES) figure(n, null, u, 'no Trunk build of the page');
+    } else {
+      try {
+        await poolFigures(browser, base);
+      } catch (e) {
+        for (const [n, u] of POOL_NAMES) if (!figures.has(n)) figure(n, null, u, `page batch measurement failed: ${errorText(e)}`);
+      }
+    }
   } catch (e) {
-    for (const [n, u] of [...WASM_NAMES, ...PAGE_NAMES]) if (!figures.has(n)) figure(n, null, u, `headless Chromium failed: ${errorText(e)}`);
+    for (const [n, u] of [...WASM_NAMES, ...PAGE_NAMES, ...POOL_NAMES]) if (!figures.has(n)) figure(n, null, u, `headless Chromium failed: ${errorText(e)}`);
   } finally {
     await browser?.close();
     server.close();
@@ -486,6 +534,7 @@ const ORDER = [
   ...[...CRITERION.map(([n]) => n), 'batch_episodes_per_s', 'batch_episodes_per_s_1thread'].map((n) => `ratio_${n}`),
   'dist_gzip_bytes', 'wasm_gzip_bytes',
   ...PAGE_NAMES.map(([n]) => n),
+  ...POOL_NAMES.map(([n]) => n),
 ];
 const names = [...ORDER.filter((n) => figures.has(n)), ...[...figures.keys()].filter((n) => !ORDER.includes(n))];
 const report = {};

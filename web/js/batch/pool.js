@@ -1,5 +1,6 @@
-// A pool of batch workers (web/js/batch/worker.js) and the dispatcher that
-// shares one batch among them.
+// A pool of wasm workers (web/js/batch/worker.js) and the dispatcher that
+// shares a list of jobs among them. A job is `{fn, args}`, a call of one wasm
+// export; the batch panel and the tune panel both use it.
 //
 // The batch is cut into contiguous index ranges ("chunks") handed out one at
 // a time to whichever worker is idle, so a slow chunk does not hold the others
@@ -42,19 +43,38 @@ export function chunkSize(episodes, workers) {
 }
 
 export class CancelledError extends Error {
-  constructor() {
-    super('batch cancelled');
+  constructor(what = 'batch') {
+    super(`${what} cancelled`);
     this.name = 'CancelledError';
   }
 }
 
-export class BatchPool {
-  constructor() {
+/** Cuts episodes 0..total into contiguous [start, count] ranges. */
+export function chunks(total, workers) {
+  const size = chunkSize(total, workers);
+  const out = [];
+  for (let s = 0; s < total; s += size) out.push([s, Math.min(size, total - s)]);
+  return out;
+}
+
+/**
+ * A pool of module workers, each holding the page's wasm module. A job is
+ * `{fn, args}`: the worker calls the wasm export `fn(...args)` and posts its
+ * (structured-cloned) return value back. Batch (`runEpisodes`) and tune share
+ * the pool this way; the results of a `map` come back in job order, whatever
+ * worker ran which job, so callers that reduce them in order get the same
+ * answer for any pool size.
+ */
+export class WorkerPool {
+  constructor(name = 'fuzzynav-pool') {
+    this.name = name;
     this.workers = [];
     this.run = null;
   }
 
   get size() { return this.workers.length; }
+
+  get busy() { return this.run !== null; }
 
   /** Starts `n` workers (reusing the pool if it already has that size). */
   async ensure(n) {
@@ -64,7 +84,7 @@ export class BatchPool {
     const url = new URL('./worker.js', import.meta.url);
     const starting = [];
     for (let i = 0; i < n; i++) {
-      const w = new Worker(url, { type: 'module', name: `fuzzynav-batch-${i}` });
+      const w = new Worker(url, { type: 'module', name: `${this.name}-${i}` });
       this.workers.push(w);
       starting.push(new Promise((resolve, reject) => {
         w.onmessage = (ev) => {
@@ -83,31 +103,29 @@ export class BatchPool {
     this.workers = [];
   }
 
-  /** Cancels the run in progress, if any: its promise rejects with CancelledError. */
+  /** Cancels the map in progress, if any: its promise rejects with
+   *  CancelledError. The workers are terminated (a job cannot be interrupted
+   *  from outside); the next map starts fresh ones. */
   cancel() {
     if (!this.run) return false;
     const r = this.run;
     this.run = null;
     this.terminate();
-    r.reject(new CancelledError());
+    r.reject(new CancelledError(r.what));
     return true;
   }
 
   /**
-   * Runs episodes 0..config.episodes on `n` workers. `onProgress(done, total)`
-   * is called after every chunk. Resolves to every episode's result in index
-   * order.
+   * Runs `jobs` (each `{fn, args}`) on `n` workers, handing the next job to
+   * whichever worker is idle. `onProgress(finished, total, result, index)` is
+   * called after every job. Resolves to the results in job order.
    */
-  async runAll(config, n, onProgress = () => {}) {
-    if (this.run) throw new Error('a batch is already running');
-    const total = config.episodes;
-    const size = chunkSize(total, n);
-    const chunks = [];
-    for (let s = 0; s < total; s += size) chunks.push([s, Math.min(size, total - s)]);
-    const parts = new Array(chunks.length);
+  async map(jobs, n, onProgress = () => {}, { what = 'batch' } = {}) {
+    if (this.run) throw new Error(`a ${this.run.what} is already running`);
+    const results = new Array(jobs.length);
     let resolve, reject;
     const promise = new Promise((res, rej) => { resolve = res; reject = rej; });
-    const run = { reject };
+    const run = { reject, what };
     this.run = run;
     try {
       await this.ensure(n);
@@ -116,7 +134,8 @@ export class BatchPool {
       return promise;
     }
     if (this.run !== run) return promise; // cancelled while starting
-    let next = 0, finished = 0, done = 0;
+    if (jobs.length === 0) { this.run = null; resolve(results); return promise; }
+    let next = 0, finished = 0;
     const fail = (err) => {
       if (this.run !== run) return;
       this.run = null;
@@ -124,24 +143,22 @@ export class BatchPool {
       reject(err);
     };
     const feed = (w) => {
-      if (next >= chunks.length) return;
+      if (next >= jobs.length) return;
       const job = next++;
-      const [start, count] = chunks[job];
-      w.postMessage({ type: 'run', job, config, start, count });
+      w.postMessage({ type: 'call', job, fn: jobs[job].fn, args: jobs[job].args });
     };
     for (const w of this.workers) {
-      w.onerror = (ev) => fail(new Error(ev.message || 'a batch worker failed'));
+      w.onerror = (ev) => fail(new Error(ev.message || 'a worker failed'));
       w.onmessage = (ev) => {
         if (this.run !== run) return;
         const m = ev.data;
         if (m.type === 'error') return fail(new Error(m.message));
-        parts[m.job] = m.results;
+        results[m.job] = m.result;
         finished++;
-        done += m.results.length;
-        onProgress(done, total);
-        if (finished === chunks.length) {
+        onProgress(finished, jobs.length, m.result, m.job);
+        if (finished === jobs.length) {
           this.run = null;
-          resolve(parts.flat());
+          resolve(results);
         } else {
           feed(w);
         }
@@ -150,4 +167,24 @@ export class BatchPool {
     }
     return promise;
   }
+
+  /**
+   * Runs batch episodes 0..config.episodes on `n` workers (`runEpisodes` on
+   * contiguous ranges). `onProgress(done, total)` counts episodes. Resolves
+   * to every episode's result in index order.
+   */
+  async runAll(config, n, onProgress = () => {}) {
+    const total = config.episodes;
+    const ranges = chunks(total, n);
+    let done = 0;
+    const parts = await this.map(
+      ranges.map(([start, count]) => ({ fn: 'runEpisodes', args: [config, start, count] })),
+      n,
+      (_f, _t, result) => { done += result.length; onProgress(done, total); },
+    );
+    return parts.flat();
+  }
 }
+
+/** The batch panel's name for the pool (kept for existing imports). */
+export const BatchPool = WorkerPool;
