@@ -194,6 +194,8 @@ export class App {
     this.panels.syncDoc();
     this.invalidate('scene', 'plots', 'fuzzy', 'metrics');
     if (persist) this.persistSoon();
+    // For the panels loaded later (batch, tune): the scenario changed.
+    document.dispatchEvent(new CustomEvent('fuzzynav:doc'));
   }
 
   loadPreset(name) {

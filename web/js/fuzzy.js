@@ -459,6 +459,9 @@ export class FuzzyEditor {
       });
       ctx.restore();
     }
+    // A curve previewed from elsewhere (the Tune panel's scatter), drawn
+    // over the live one without being an edit: `overlay(ctx, frame, plotRect)`.
+    this.overlay?.(ctx, f, { l: M.l, t: M.t, r: f.w - M.r, b: f.h - M.b });
     // Legend (on top of the marker), at the offsets measured once.
     ctx.font = '600 11px system-ui, sans-serif';
     ctx.textBaseline = 'middle'; ctx.textAlign = 'left';

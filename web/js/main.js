@@ -33,7 +33,10 @@ function compileWasm(wasmUrl) {
 
 let batchLoading = null;
 function loadBatch() {
-  batchLoading ??= import('./batch/panel.js').catch((err) => console.error('batch panel failed to load:', err));
+  batchLoading ??= Promise.all([
+    import('./batch/panel.js').catch((err) => console.error('batch panel failed to load:', err)),
+    import('./tune/panel.js').catch((err) => console.error('tune panel failed to load:', err)),
+  ]);
   return batchLoading;
 }
 
@@ -44,8 +47,11 @@ function scheduleBatch() {
     : (f) => setTimeout(f, 200);
   // After the first frame has been painted, when the page is idle.
   requestAnimationFrame(() => setTimeout(() => idle(loadBatch), 0));
+  for (const el of [panel, document.getElementById('tune-panel')]) {
+    if (!el) continue;
+    for (const type of ['pointerenter', 'focusin']) el.addEventListener(type, loadBatch, { once: true });
+  }
   if (panel) {
-    for (const type of ['pointerenter', 'focusin']) panel.addEventListener(type, loadBatch, { once: true });
     if (window.IntersectionObserver) {
       const io = new IntersectionObserver((entries) => {
         if (entries.some((e) => e.isIntersecting)) { io.disconnect(); loadBatch(); }

@@ -7,6 +7,13 @@
 // Controllers: the current scenario's active ones, in the canonical order
 // fuzzy, sign, saturation (all three if none is active).
 //
+// Base scenario (SPEC §9): the scenario on screen when Run is pressed — its
+// robot, planner, dt, t_max, goal tolerance, fuzzy controller and saturation
+// boundary, with random fields along its start → goal route. The panel names
+// it, and marks the results stale when any of those (or the controllers)
+// change afterwards; the obstacles and the name do not matter to a batch.
+// Cancel keeps the previous results on show.
+//
 // Console / test API, added to window.playground once the page is ready (and
 // also on window.fuzzynavBatch):
 //   playground.batch({seed, episodes, workers, controllers, config})
@@ -17,7 +24,9 @@
 //       clamped like the inputs.
 //   playground.batchCancel()  → whether a run was cancelled.
 //   playground.batchState()   → {state: 'idle'|'running'|'done'|'cancelled'|'error',
-//                                done, total, workers, ms, config, summary, error}.
+//                                done, total, workers, ms, config, summary, error,
+//                                scenario (the base's name), stale}.
+//       After a cancel or an error, `summary` is the previous run's (null if none).
 
 import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
 import { drawHistogram } from './histogram.js';
@@ -32,6 +41,13 @@ function clampInt(v, lo, hi, fallback) {
   return Math.min(hi, Math.max(lo, n));
 }
 
+/** What a batch reads from its base scenario: everything but the obstacles
+ *  (replaced by the random fields) and the name. */
+export function batchKey(doc) {
+  const { name: _n, obstacles: _o, ...rest } = doc;
+  return JSON.stringify(rest);
+}
+
 function num(v, digits) {
   if (v === null || v === undefined) return '—';
   return Number.isFinite(v) ? v.toFixed(digits) : String(v);
@@ -44,7 +60,9 @@ class BatchPanel {
     this.limits = this.w.batchLimits();
     this.defaults = this.w.defaultBatchConfig();
     this.pool = new BatchPool();
-    this.status = { state: 'idle', done: 0, total: 0, workers: 0, ms: null, config: null, summary: null, error: null };
+    this.status = { state: 'idle', done: 0, total: 0, workers: 0, ms: null, config: null, summary: null, error: null, scenario: null, stale: false };
+    // The last completed run, kept on show through a cancel or an error.
+    this.last = null;
     this.el = {
       panel: $('batch-panel'),
       seed: $('batch-seed'),
@@ -59,6 +77,7 @@ class BatchPanel {
       hist: $('batch-hist'),
       histNote: $('batch-hist-note'),
       legend: $('batch-legend'),
+      ran: $('batch-scenario'),
     };
   }
 
@@ -91,6 +110,8 @@ class BatchPanel {
     // refresh the note on any of those (cheap), and before every run.
     document.addEventListener('change', () => this.showControllers());
     this.el.panel.addEventListener('pointerenter', () => this.showControllers());
+    // Every scenario change (edits, undo, presets, imports) fires fuzzynav:doc.
+    document.addEventListener('fuzzynav:doc', () => this.checkStale());
     this.showControllers();
     new ResizeObserver(() => drawHistogram(this.el.hist, this.status.summary)).observe(this.el.hist);
     this.render();
@@ -107,6 +128,32 @@ class BatchPanel {
     if (this.el.ctls) this.el.ctls.textContent = this.controllers().join(', ');
   }
 
+  /** Marks the shown results stale once the scenario they ran on has changed. */
+  checkStale() {
+    const last = this.last;
+    if (!last) return;
+    let stale = true;
+    try { stale = batchKey(this.pg.scenario()) !== last.key; } catch { /* no scenario */ }
+    if (stale !== this.status.stale) {
+      this.status.stale = stale;
+      this.renderRan();
+    }
+  }
+
+  renderRan() {
+    const el = this.el.ran;
+    if (!el) return;
+    const last = this.last;
+    el.dataset.stale = String(Boolean(last && this.status.stale));
+    if (!last) {
+      el.textContent = 'Runs the scenario on screen: its robot, planner, τ, t_max, goal tolerance, fuzzy controller and saturation boundary, on random fields along its start → goal route.';
+    } else if (this.status.stale) {
+      el.textContent = `These results are stale: they ran on “${last.name}” (seed ${last.config.seed}), and the scenario has changed since. Run again to update them.`;
+    } else {
+      el.textContent = `These results ran on the scenario on screen, “${last.name}” (seed ${last.config.seed}, ${last.config.episodes} episodes).`;
+    }
+  }
+
   async run(opts = {}) {
     if (this.status.state === 'running') throw new Error('a batch is already running');
     const { seed, episodes, workers } = this.el;
@@ -117,23 +164,30 @@ class BatchPanel {
     episodes.value = String(n);
     workers.value = String(k);
     this.showControllers();
+    const base = this.pg.scenario();
     const config = this.w.validateBatchConfig({
       ...this.defaults,
       ...(opts.config || {}),
       seed: s,
       episodes: n,
       controllers: opts.controllers ?? this.controllers(),
-    });
-    this.status = { state: 'running', done: 0, total: n, workers: k, ms: null, config, summary: null, error: null };
+    }, base);
+    const prev = this.last;
+    this.status = {
+      state: 'running', done: 0, total: n, workers: k, ms: null, config,
+      summary: prev?.summary ?? null, error: null, scenario: prev?.name ?? null, stale: this.status.stale,
+    };
     this.render();
     const t0 = performance.now();
     try {
       const results = await this.pool.runAll(config, k, (done) => {
         this.status.done = done;
         this.renderProgress();
-      });
-      const summary = this.w.summarize(results);
-      this.status = { ...this.status, state: 'done', done: n, ms: performance.now() - t0, summary };
+      }, base);
+      const summary = this.w.summarize(results, base);
+      this.last = { summary, config, name: base.name, key: batchKey(base) };
+      this.status = { ...this.status, state: 'done', done: n, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
+      this.checkStale();
       this.render();
       return summary;
     } catch (err) {
@@ -177,14 +231,16 @@ class BatchPanel {
     this.el.progress.value = st.state === 'done' ? st.total : st.done;
     const secs = st.ms === null ? '' : `${(st.ms / 1000).toFixed(2)} s`;
     const on = `${st.workers} worker${st.workers === 1 ? '' : 's'}`;
+    const kept = this.last ? ' The previous results are still shown.' : '';
     this.el.state.textContent = {
       idle: 'Idle — set a seed and an episode count, then Run.',
       running: '',
       done: st.config && `Done: ${st.total} episodes (seed ${st.config.seed}) in ${secs} on ${on}.`,
-      cancelled: `Cancelled after ${st.done} / ${st.total} episodes (${secs}).`,
-      error: `Error: ${st.error}`,
+      cancelled: `Cancelled after ${st.done} / ${st.total} episodes (${secs}).${kept}`,
+      error: `Error: ${st.error}${kept}`,
     }[st.state];
     if (running) this.renderProgress();
+    this.renderRan();
     this.renderTable(st.summary);
     drawHistogram(this.el.hist, st.summary);
   }

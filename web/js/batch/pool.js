@@ -169,16 +169,16 @@ export class WorkerPool {
   }
 
   /**
-   * Runs batch episodes 0..config.episodes on `n` workers (`runEpisodes` on
-   * contiguous ranges). `onProgress(done, total)` counts episodes. Resolves
-   * to every episode's result in index order.
+   * Runs batch episodes 0..config.episodes of the base scenario `base` on `n`
+   * workers (`runEpisodes` on contiguous ranges). `onProgress(done, total)`
+   * counts episodes. Resolves to every episode's result in index order.
    */
-  async runAll(config, n, onProgress = () => {}) {
+  async runAll(config, n, onProgress = () => {}, base = undefined) {
     const total = config.episodes;
     const ranges = chunks(total, n);
     let done = 0;
     const parts = await this.map(
-      ranges.map(([start, count]) => ({ fn: 'runEpisodes', args: [config, start, count] })),
+      ranges.map(([start, count]) => ({ fn: 'runEpisodes', args: [config, start, count, base] })),
       n,
       (_f, _t, result) => { done += result.length; onProgress(done, total); },
     );

@@ -1,0 +1,513 @@
+// Tune panel (issue 8, SPEC §9): searches the fuzzy controller's parameters
+// on random fields along the scenario on screen, in the page's Web Worker
+// pool, with the same tuner (crates/fuzzynav-tune through the wasm façade)
+// and the same report as `fuzzynav tune`.
+//
+// Inputs: params, episodes, budget, seed, workers, symmetric. Each is checked
+// before anything runs, and bad input is answered with one line naming the
+// field. Progress: evaluations done of budget and the best objective so far;
+// Cancel stops at once (the report so far is not kept: a cancelled tune has
+// no validation). Plots: convergence, and every candidate's collision rate
+// against its mean ω total variation, with the non-dominated front and sign,
+// saturation, the start and the best controller as labelled points. Clicking
+// a candidate previews its control curve in the fuzzy editor (not an edit).
+// Apply puts the best (or the previewed) controller into the scenario as one
+// undoable edit. Compare runs the batch on the validation seed with the
+// controller before and after Apply and shows both rows.
+//
+// Console / test API, on window.playground once the panel is loaded:
+//   playground.tune({seed, episodes, budget, workers, params, symmetric})
+//       → Promise of the CLI's report (with `scenario`); rejects with an
+//       Error naming the field on bad input, a CancelledError on cancel.
+//   playground.tuneCancel()  → whether a tune was cancelled.
+//   playground.tuneState()   → {state, done, budget, best, workers, ms, options,
+//                               report, error, evaluations, stale}.
+//   playground.tuneApply(which = 'best') → applies the best controller (or a
+//       candidate index of tuneState().evaluations) as one edit; whether it changed.
+//   playground.tunePreview(index | null)  → previews candidate `index` (null clears).
+//   playground.tuneCompare({workers}) → Promise of {before, after} summary rows.
+
+import { WorkerPool, CancelledError, defaultWorkers } from '../batch/pool.js';
+import { h } from '../dom.js';
+import { drawConvergence, drawScatter } from './plots.js';
+import { Preview } from './preview.js';
+import * as driver from './driver.js';
+
+const MAX_WORKERS = 64;
+
+function num(v, digits) {
+  if (v === null || v === undefined) return '—';
+  return Number.isFinite(v) ? v.toFixed(digits) : String(v);
+}
+
+function pct(v) {
+  return Number.isFinite(v) ? `${(100 * v).toFixed(1)} %` : '—';
+}
+
+/** Why an input's text is not a whole number in [lo, hi], in one line naming `field`; null if it is. */
+export function checkInt(field, text, lo, hi) {
+  const t = String(text ?? '').trim();
+  const v = Number(t);
+  if (t === '' || !Number.isFinite(v) || !Number.isInteger(v)) return `${field} must be a whole number, got ${JSON.stringify(String(text ?? ''))}`;
+  if (v < lo || v > hi) return `${field} must be between ${lo} and ${hi}, got ${v}`;
+  return null;
+}
+
+class TunePanel {
+  constructor(pg) {
+    this.pg = pg;
+    this.app = pg._app;
+    this.w = pg.wasm;
+    this.pool = new WorkerPool('fuzzynav-tune');
+    this.preview = new Preview(this.app);
+    this.limits = driver.limits(this.w);
+    this.defaults = driver.defaults(this.w);
+    this.evaluations = [];
+    this.history = [];
+    this.screen = [];
+    this.selected = null;
+    this.compare = null;
+    this.status = { state: 'idle', done: 0, budget: 0, best: null, workers: 0, ms: null, options: null, report: null, error: null, stale: false };
+  }
+
+  // ---- DOM -------------------------------------------------------------------
+
+  build() {
+    const panel = document.getElementById('tune-panel');
+    this.panel = panel;
+    const input = (id, attrs = {}) => h('input', { id, type: 'number', step: '1', inputmode: 'numeric', ...attrs });
+    const field = (label, control, cls = 'field') => h('label', { class: cls }, h('span', { text: label }), control);
+    this.el = {
+      params: h('select', { id: 'tune-params' }, ...driver.PARAMS.map((p) => h('option', { value: p, text: p }))),
+      episodes: input('tune-episodes', { min: '1' }),
+      budget: input('tune-budget', { min: '1' }),
+      seed: input('tune-seed', { min: '0' }),
+      workers: input('tune-workers', { min: '1' }),
+      symmetric: h('input', { id: 'tune-symmetric', type: 'checkbox' }),
+      run: h('button', { id: 'tune-run', type: 'button', class: 'primary', text: 'Tune' }),
+      cancel: h('button', { id: 'tune-cancel', type: 'button', text: 'Cancel', disabled: true }),
+      error: h('p', { id: 'tune-error', class: 'tune-error', role: 'alert', hidden: true }),
+      progress: h('progress', { id: 'tune-progress', max: '1', value: '0', 'aria-label': 'Tune progress' }),
+      state: h('output', { id: 'tune-status', class: 'batch-status', 'aria-live': 'polite', 'data-state': 'idle' }),
+      conv: h('canvas', { id: 'tune-convergence', class: 'tune-canvas', 'aria-label': 'Convergence: best objective per evaluation' }),
+      scatter: h('canvas', { id: 'tune-scatter', class: 'tune-canvas tune-scatter', tabindex: '0', 'aria-label': 'Every candidate: collision rate against mean ω total variation; click a point to preview it' }),
+      previewLine: h('div', { id: 'tune-preview', class: 'tune-preview', 'data-active': 'false', 'aria-live': 'polite' }),
+      apply: h('button', { id: 'tune-apply', type: 'button', class: 'primary', text: 'Apply best', disabled: true, title: 'Put the tuned controller into the scenario (one edit; Undo takes it back)' }),
+      compareBtn: h('button', { id: 'tune-compare', type: 'button', text: 'Compare on validation seed', disabled: true, title: 'Run the batch on the validation seed with the controller before and after' }),
+      note: h('p', { id: 'tune-note', class: 'tune-note', 'data-stale': 'false' }),
+      report: h('tbody'),
+      compareBody: h('tbody'),
+    };
+    const e = this.el;
+    const head = (...cols) => h('thead', {}, h('tr', {}, ...cols.map((c) => h('th', { scope: 'col', text: c }))));
+    panel.replaceChildren(
+      h('div', { class: 'panel-head' },
+        h('h2', { id: 'tune-title' }, 'Tune ', h('span', { class: 'muted', text: '(search the fuzzy controller on random fields along this scenario\'s route, as fuzzynav tune)' }))),
+      h('div', { class: 'batch-form tune-form', role: 'group', 'aria-label': 'Tuner' },
+        field('Parameters', e.params),
+        field('Episodes', e.episodes),
+        field('Budget (evaluations)', e.budget),
+        field('Seed', e.seed),
+        field('Workers', e.workers, 'field narrow'),
+        h('label', { class: 'check', title: 'Keep ω odd in e: ω(−e) = −ω(e)' }, e.symmetric, ' symmetric'),
+        h('div', { class: 'batch-buttons' }, e.run, e.cancel)),
+      e.error,
+      h('div', { class: 'batch-progress-row' }, e.progress, e.state),
+      h('div', { class: 'tune-plots' },
+        h('figure', { class: 'tune-fig' }, h('figcaption', { text: 'Convergence: best objective so far (line), each evaluation (dots); lower is better' }), e.conv),
+        h('figure', { class: 'tune-fig' }, h('figcaption', { text: 'Safety vs smoothness on the training episodes: every candidate, the non-dominated front, and the references. Click a point to preview its control curve in the fuzzy editor.' }), e.scatter)),
+      e.previewLine,
+      h('div', { class: 'tune-actions' }, e.apply, e.compareBtn),
+      e.note,
+      h('div', { class: 'tune-tables' },
+        h('div', { class: 'table-wrap' },
+          h('h3', { text: 'Report (training and validation episodes)' }),
+          h('table', { id: 'tune-report', class: 'tune-table' },
+            head('controller', 'objective', 'collisions (train)', 'timeouts (train)', 'ω TV (train)', 'collisions (valid.)', 'timeouts (valid.)', 'ω TV (valid.)'),
+            e.report)),
+        h('div', { class: 'table-wrap' },
+          h('h3', { text: 'Compare: batch on the validation seed' }),
+          h('table', { id: 'tune-compare-table', class: 'tune-table' },
+            head('fuzzy', 'success', 'collisions', 'timeouts', 'mean path [m]', 'mean ω TV [rad/s]'),
+            e.compareBody))),
+    );
+  }
+
+  start() {
+    this.build();
+    const e = this.el;
+    const d = this.defaults;
+    e.params.value = d.params;
+    e.episodes.value = String(d.episodes);
+    e.episodes.max = String(this.limits.max_episodes);
+    e.budget.value = String(d.budget);
+    e.budget.max = String(this.limits.max_budget);
+    e.seed.value = String(d.seed);
+    e.seed.max = String(this.limits.max_seed);
+    e.workers.value = String(defaultWorkers());
+    e.workers.max = String(MAX_WORKERS);
+    e.symmetric.checked = Boolean(d.symmetric);
+    // Say what is wrong as soon as a value is committed, but never change it.
+    for (const el of [e.episodes, e.budget, e.seed, e.workers]) el.addEventListener('change', () => this.showError(this.readForm().error));
+    e.run.addEventListener('click', () => this.run().catch(() => { /* shown in the panel */ }));
+    e.cancel.addEventListener('click', () => this.cancel());
+    e.apply.addEventListener('click', () => this.apply(this.selected ?? 'best'));
+    e.compareBtn.addEventListener('click', () => this.runCompare().catch(() => { /* shown */ }));
+    this.panel.addEventListener('keydown', (ev) => {
+      if (ev.key === 'Enter' && ev.target instanceof HTMLInputElement && ev.target.type === 'number' && !e.run.disabled) e.run.click();
+    });
+    e.scatter.addEventListener('click', (ev) => this.pick(ev));
+    document.addEventListener('fuzzynav:doc', () => this.checkStale());
+    new ResizeObserver(() => this.draw()).observe(e.scatter);
+    this.render();
+  }
+
+  // ---- inputs --------------------------------------------------------------------
+
+  /** The form's values, or the first bad one's message. */
+  readForm() {
+    const e = this.el;
+    return this.check({
+      params: e.params.value,
+      episodes: e.episodes.value,
+      budget: e.budget.value,
+      seed: e.seed.value,
+      workers: e.workers.value,
+      symmetric: e.symmetric.checked,
+    });
+  }
+
+  /** Checks options given as text or numbers; `{options}` or `{error}` (one line naming the field). */
+  check(o) {
+    const L = this.limits;
+    const d = this.defaults;
+    const pick = (k, def) => (o[k] === undefined || o[k] === null ? def : o[k]);
+    const params = pick('params', d.params);
+    if (!driver.PARAMS.includes(params)) return { error: `params must be one of ${driver.PARAMS.join(', ')}, got ${JSON.stringify(params)}` };
+    const symmetric = pick('symmetric', d.symmetric);
+    if (typeof symmetric !== 'boolean') return { error: `symmetric must be true or false, got ${JSON.stringify(symmetric)}` };
+    const ints = [
+      ['episodes', pick('episodes', d.episodes), 1, L.max_episodes],
+      ['budget', pick('budget', d.budget), 1, L.max_budget],
+      ['seed', pick('seed', d.seed), 0, L.max_seed],
+      ['workers', pick('workers', defaultWorkers()), 1, MAX_WORKERS],
+    ];
+    const out = { params, symmetric };
+    for (const [name, v, lo, hi] of ints) {
+      const err = checkInt(name, v, lo, hi);
+      if (err) return { error: err };
+      out[name] = Number(v);
+    }
+    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric'].includes(k));
+    if (unknown.length) return { error: `unknown tune option ${JSON.stringify(unknown[0])}` };
+    return { options: out };
+  }
+
+  showError(msg) {
+    this.el.error.hidden = !msg;
+    this.el.error.textContent = msg ? `error: ${msg}` : '';
+  }
+
+  // ---- running ---------------------------------------------------------------------
+
+  async run(opts = null) {
+    if (this.status.state === 'running') throw new Error('a tune is already running');
+    if (this.pool.busy) throw new Error('a comparison is running');
+    const { options, error } = opts ? this.check(opts) : this.readForm();
+    if (error) {
+      this.showError(error);
+      throw new Error(error);
+    }
+    const scenario = this.pg.scenario();
+    const issue = driver.validate(this.w, scenario, options);
+    if (issue) {
+      this.showError(issue);
+      throw new Error(issue);
+    }
+    this.showError(null);
+    const e = this.el;
+    e.params.value = options.params;
+    e.episodes.value = String(options.episodes);
+    e.budget.value = String(options.budget);
+    e.seed.value = String(options.seed);
+    e.workers.value = String(options.workers);
+    e.symmetric.checked = options.symmetric;
+    this.preview.clear();
+    this.selected = null;
+    this.compare = null;
+    this.evaluations = [];
+    this.history = [];
+    this.scenario = scenario;
+    this.key = JSON.stringify(scenario);
+    this.status = { state: 'running', done: 0, budget: options.budget, best: null, workers: options.workers, ms: null, options, report: null, error: null, stale: false };
+    this.render();
+    const t0 = performance.now();
+    let lastDraw = 0;
+    try {
+      const report = await driver.run(this.w, this.pool, scenario, options, {
+        onEvaluation: (ev) => {
+          this.evaluations.push(ev);
+          const prev = this.history.length ? this.history[this.history.length - 1] : Infinity;
+          this.history.push(Math.min(prev, ev.objective));
+        },
+        onProgress: (done, best) => {
+          this.status.done = done;
+          this.status.best = best;
+          const now = performance.now();
+          this.renderProgress();
+          if (now - lastDraw > 120) { lastDraw = now; this.draw(); }
+        },
+      });
+      this.status = { ...this.status, state: 'done', done: this.evaluations.length, ms: performance.now() - t0, report };
+      this.checkStale();
+      this.render();
+      return report;
+    } catch (err) {
+      const cancelled = err instanceof CancelledError;
+      this.status = { ...this.status, state: cancelled ? 'cancelled' : 'error', ms: performance.now() - t0, error: cancelled ? null : (err.message || String(err)) };
+      this.render();
+      throw err;
+    }
+  }
+
+  cancel() {
+    return this.pool.cancel();
+  }
+
+  state() {
+    return structuredClone({ ...this.status, evaluations: this.evaluations.map(({ fuzzy: _f, ...rest }) => rest) });
+  }
+
+  checkStale() {
+    if (!this.status.report) return;
+    let stale = true;
+    try {
+      const now = this.pg.scenario();
+      // Applying the result changes only `fuzzy`: that is not stale.
+      stale = JSON.stringify({ ...now, fuzzy: this.scenario.fuzzy }) !== this.key;
+    } catch { /* no scenario */ }
+    if (stale !== this.status.stale) {
+      this.status.stale = stale;
+      this.renderNote();
+    }
+  }
+
+  // ---- preview, apply, compare ----------------------------------------------------
+
+  /** The candidate under a click on the scatter (within 10 px), previewed. */
+  pick(ev) {
+    const r = this.el.scatter.getBoundingClientRect();
+    const x = ev.clientX - r.left - this.el.scatter.clientLeft, y = ev.clientY - r.top - this.el.scatter.clientTop;
+    let best = null, bd = 100;
+    for (const p of this.screen) {
+      const d = (p.sx - x) ** 2 + (p.sy - y) ** 2;
+      if (d <= bd) { bd = d; best = p; }
+    }
+    this.setPreview(best ? best.id : null);
+  }
+
+  setPreview(index) {
+    const ev = index === null || index === undefined ? null : this.evaluations[index];
+    if (!ev) {
+      this.selected = null;
+      this.preview.clear();
+    } else {
+      this.selected = index;
+      this.preview.show(ev.fuzzy, `candidate ${index + 1}`);
+    }
+    this.renderPreview();
+    this.draw();
+    return Boolean(ev);
+  }
+
+  /** Puts a controller into the scenario as one edit: the best of the report, or candidate `which`. */
+  apply(which = 'best') {
+    const fuzzy = which === 'best' ? this.status.report && driver.bestFuzzy(this.status.report) : this.evaluations[which]?.fuzzy;
+    if (!fuzzy) throw new Error(which === 'best' ? 'no tune result to apply' : `no candidate ${which}`);
+    this.before = this.pg.scenario().fuzzy;
+    const ok = this.app.edit((d) => { d.fuzzy = structuredClone(fuzzy); });
+    if (ok) {
+      this.applied = structuredClone(fuzzy);
+      this.preview.clear();
+      this.selected = null;
+      this.app.render();
+    }
+    this.render();
+    return ok;
+  }
+
+  /** The batch on the validation seed, with the start controller and with the tuned one. */
+  async runCompare(opts = {}) {
+    const report = this.status.report;
+    if (!report) throw new Error('run the tuner first');
+    if (this.status.state === 'running' || this.pool.busy) throw new Error('the tuner is busy');
+    const k = opts.workers ?? this.status.options.workers;
+    const err = checkInt('workers', k, 1, MAX_WORKERS);
+    if (err) throw new Error(err);
+    const v = driver.validation(report);
+    const now = this.pg.scenario();
+    const before = { ...now, fuzzy: this.scenario.fuzzy, controllers: ['fuzzy'] };
+    const after = { ...now, fuzzy: driver.bestFuzzy(report), controllers: ['fuzzy'] };
+    this.compare = { state: 'running', seed: v.seed, episodes: v.episodes };
+    this.render();
+    try {
+      const rows = {};
+      for (const [key, base] of [['before', before], ['after', after]]) {
+        const config = this.w.validateBatchConfig({ ...this.w.defaultBatchConfig(), seed: v.seed, episodes: v.episodes, controllers: ['fuzzy'] }, base);
+        const results = await this.pool.runAll(config, Number(k), () => {}, base);
+        rows[key] = this.w.summarize(results, base).controllers[0];
+      }
+      this.compare = { state: 'done', seed: v.seed, episodes: v.episodes, ...rows };
+      this.render();
+      return structuredClone(rows);
+    } catch (e) {
+      this.compare = { state: e instanceof CancelledError ? 'cancelled' : 'error', error: e.message || String(e) };
+      this.render();
+      throw e;
+    }
+  }
+
+  // ---- drawing ---------------------------------------------------------------------
+
+  renderProgress() {
+    const st = this.status;
+    const e = this.el;
+    e.progress.max = Math.max(1, st.budget);
+    e.progress.value = st.state === 'done' ? st.budget : st.done;
+    if (st.state === 'running') {
+      e.state.textContent = `Running: ${st.done} / ${st.budget} evaluations · best objective so far ${st.best === null ? '—' : num(st.best, 4)} · ${st.workers} worker${st.workers === 1 ? '' : 's'}`;
+    }
+  }
+
+  render() {
+    const st = this.status;
+    const e = this.el;
+    const running = st.state === 'running';
+    this.panel.dataset.state = st.state;
+    e.state.dataset.state = st.state;
+    e.run.disabled = running;
+    e.cancel.disabled = !running && this.compare?.state !== 'running';
+    const secs = st.ms === null ? '' : `${(st.ms / 1000).toFixed(1)} s`;
+    e.state.textContent = {
+      idle: 'Idle — choose what to tune and a budget, then Tune.',
+      running: '',
+      done: st.report && `Done: ${st.done} evaluations in ${secs}; best objective ${num(driver.bestObjective(st.report), 4)}${driver.improved(st.report) ? '' : ' — no candidate beat the start controller, which is kept'}.`,
+      cancelled: `Cancelled after ${st.done} / ${st.budget} evaluations (${secs}); nothing was changed.`,
+      error: `Error: ${st.error}`,
+    }[st.state];
+    this.renderProgress();
+    e.apply.disabled = running || !st.report;
+    e.compareBtn.disabled = running || !st.report || this.compare?.state === 'running';
+    this.renderPreview();
+    this.renderNote();
+    this.renderReport();
+    this.renderCompare();
+    this.draw();
+  }
+
+  renderPreview() {
+    const e = this.el;
+    const ev = this.selected === null ? null : this.evaluations[this.selected];
+    e.previewLine.dataset.active = String(Boolean(ev));
+    e.apply.textContent = ev ? `Apply candidate ${this.selected + 1}` : 'Apply best';
+    if (!ev) {
+      e.previewLine.replaceChildren(this.evaluations.length ? 'Click a point on the scatter to preview its control curve in the fuzzy editor.' : '');
+      return;
+    }
+    e.previewLine.replaceChildren(
+      `Previewing candidate ${this.selected + 1} in the fuzzy editor (dashed): collision rate ${pct(ev.collision_rate)}, mean ω TV ${num(ev.omega_tv, 3)} rad/s, objective ${num(ev.objective, 4)}. Nothing is changed until you apply it.`,
+      h('button', { type: 'button', id: 'tune-preview-clear', text: 'Stop preview', onclick: () => this.setPreview(null) }),
+    );
+  }
+
+  renderNote() {
+    const st = this.status;
+    const n = this.el.note;
+    n.dataset.stale = String(Boolean(st.report && st.stale));
+    if (!st.report) {
+      n.textContent = `Trains on the seed's episodes, validates on episodes of another seed, and reports both (the same report as fuzzynav tune on the exported scenario, whatever the worker count).`;
+    } else if (st.stale) {
+      n.textContent = `This result was tuned on “${this.scenario.name}” as it was; the scenario has changed since. Apply still only replaces the fuzzy controller.`;
+    } else {
+      const v = driver.validation(st.report);
+      n.textContent = `Tuned on “${this.scenario.name}”: training seed ${st.options.seed} (${st.options.episodes} episodes), validation seed ${v.seed} (${v.episodes} episodes).`;
+    }
+  }
+
+  renderReport() {
+    const body = this.el.report;
+    body.replaceChildren();
+    const rows = this.status.report ? driver.rows(this.status.report) : [];
+    if (!rows.length) {
+      body.append(h('tr', {}, h('td', { colspan: '8', class: 'tune-empty', text: this.status.state === 'running' ? 'Running…' : 'No tune yet.' })));
+      return;
+    }
+    for (const r of rows) {
+      const t = r.training, v = r.validation;
+      body.append(h('tr', { 'data-row': r.key },
+        h('th', { scope: 'row', text: r.label }),
+        h('td', { text: num(r.objective, 4) }),
+        h('td', { text: pct(t?.collision_rate) }), h('td', { text: pct(t?.timeout_rate) }), h('td', { text: num(t?.omega_tv, 3) }),
+        h('td', { text: pct(v?.collision_rate) }), h('td', { text: pct(v?.timeout_rate) }), h('td', { text: num(v?.omega_tv, 3) })));
+    }
+  }
+
+  renderCompare() {
+    const body = this.el.compareBody;
+    body.replaceChildren();
+    const c = this.compare;
+    if (!c || c.state !== 'done') {
+      const text = !c ? 'Press Compare after a tune.' : c.state === 'running' ? `Running the batch on seed ${c.seed}…` : c.state === 'cancelled' ? 'Cancelled.' : `Error: ${c.error}`;
+      body.append(h('tr', {}, h('td', { colspan: '6', class: 'tune-empty', text })));
+      return;
+    }
+    for (const [key, label] of [['before', `before (seed ${c.seed})`], ['after', `after (seed ${c.seed})`]]) {
+      const s = c[key];
+      body.append(h('tr', { 'data-row': key },
+        h('th', { scope: 'row', text: label }),
+        h('td', { text: pct(s.success_rate) }),
+        h('td', { text: String(s.collisions) }),
+        h('td', { text: String(s.timeouts) }),
+        h('td', { text: num(s.mean_path_length, 3) }),
+        h('td', { text: num(s.mean_omega_total_variation, 3) })));
+    }
+  }
+
+  draw() {
+    const e = this.el;
+    if (!e) return;
+    drawConvergence(e.conv, this.history, this.evaluations.map((v) => v.objective), this.status.budget || null);
+    const points = this.evaluations.map((v, i) => ({ id: i, x: v.omega_tv, y: v.collision_rate }));
+    const refs = this.status.report ? driver.references(this.status.report) : [];
+    this.screen = drawScatter(e.scatter, points, refs, this.selected);
+  }
+}
+
+async function install() {
+  let pg = window.playground;
+  if (!pg || !pg.ready) {
+    await new Promise((resolve) => addEventListener('TrunkApplicationStarted', resolve, { once: true }));
+    pg = window.playground;
+  }
+  await pg.ready;
+  const panel = new TunePanel(pg);
+  panel.start();
+  Object.assign(pg, {
+    tune: (opts = {}) => panel.run(opts),
+    tuneCancel: () => panel.cancel(),
+    tuneState: () => panel.state(),
+    tuneApply: (which = 'best') => panel.apply(which),
+    tunePreview: (index) => panel.setPreview(index),
+    tuneCompare: (opts) => panel.runCompare(opts),
+    /** Client coordinates of candidate i on the scatter (test hook). */
+    tunePointClient: (i) => {
+      const p = panel.screen.find((s) => s.id === i);
+      if (!p) return null;
+      const r = panel.el.scatter.getBoundingClientRect();
+      return { x: r.left + panel.el.scatter.clientLeft + p.sx, y: r.top + panel.el.scatter.clientTop + p.sy };
+    },
+  });
+  document.body.dataset.tuneReady = 'true';
+}
+
+install().catch((err) => console.error('tune panel failed to start:', err));

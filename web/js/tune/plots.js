@@ -1,0 +1,215 @@
+// The Tune panel's two canvases: the convergence plot (best objective so far
+// against evaluations) and the safety–smoothness scatter (collision rate
+// against mean ω total variation of every evaluated candidate, with the
+// non-dominated front and the reference controllers labelled). Nothing is
+// computed here but screen positions: the numbers are the tuner's.
+
+import { fitCanvas } from '../dom.js';
+import { COLORS, PALETTE } from '../theme.js';
+
+const PAD = { l: 52, r: 12, t: 12, b: 34 };
+
+function niceStep(raw) {
+  if (!(raw > 0) || !Number.isFinite(raw)) return 1;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const f = raw / p;
+  return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * p;
+}
+
+function fmtTick(v, step) {
+  const digits = Math.max(0, Math.min(6, -Math.floor(Math.log10(step) + 1e-9)));
+  return v.toFixed(digits).replace('-', '−');
+}
+
+/** Starts a plot: sizes the canvas, clears it, returns the drawing context and the plot area. */
+function begin(canvas) {
+  const { w, h, dpr } = fitCanvas(canvas);
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.fillStyle = PALETTE.plotBg;
+  ctx.fillRect(0, 0, w, h);
+  return { ctx, w, h, pw: w - PAD.l - PAD.r, ph: h - PAD.t - PAD.b };
+}
+
+function placeholder(ctx, w, h, text) {
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.fillStyle = PALETTE.inkMuted;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(text, w / 2, h / 2);
+}
+
+/** Axes with nice ticks over [x0, x1] × [y0, y1]; returns the mapping. */
+function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle) {
+  const X = (v) => PAD.l + ((v - x0) / (x1 - x0)) * pw;
+  const Y = (v) => PAD.t + ph - ((v - y0) / (y1 - y0)) * ph;
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.lineWidth = 1;
+  const xs = niceStep((x1 - x0) / Math.max(2, Math.floor(pw / 70)));
+  ctx.textAlign = 'center'; ctx.textBaseline = 'top';
+  for (let v = Math.ceil(x0 / xs) * xs; v <= x1 + xs * 1e-9; v += xs) {
+    const x = Math.round(X(v)) + 0.5;
+    ctx.beginPath(); ctx.moveTo(x, PAD.t); ctx.lineTo(x, PAD.t + ph);
+    ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
+    ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(fmtTick(v, xs), x, PAD.t + ph + 4);
+  }
+  const ys = niceStep((y1 - y0) / Math.max(2, Math.floor(ph / 40)));
+  ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
+  for (let v = Math.ceil(y0 / ys) * ys; v <= y1 + ys * 1e-9; v += ys) {
+    const y = Math.round(Y(v)) + 0.5;
+    ctx.beginPath(); ctx.moveTo(PAD.l, y); ctx.lineTo(PAD.l + pw, y);
+    ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
+    ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(fmtTick(v, ys), PAD.l - 5, y);
+  }
+  ctx.strokeStyle = PALETTE.gridAxis;
+  ctx.strokeRect(PAD.l + 0.5, PAD.t + 0.5, pw - 1, ph - 1);
+  ctx.font = '600 11px system-ui, sans-serif';
+  ctx.fillStyle = PALETTE.ink;
+  ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
+  ctx.fillText(xTitle, PAD.l + pw, h - 1);
+  ctx.save();
+  ctx.translate(11, PAD.t + ph / 2);
+  ctx.rotate(-Math.PI / 2);
+  ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
+  ctx.fillText(yTitle, 0, 0);
+  ctx.restore();
+  return { X, Y };
+}
+
+function range(values, { zero = false, pad = 0.06 } = {}) {
+  const v = values.filter(Number.isFinite);
+  let lo = v.length ? Math.min(...v) : 0;
+  let hi = v.length ? Math.max(...v) : 1;
+  if (zero) lo = Math.min(0, lo);
+  if (hi - lo < 1e-9) { hi = lo + (Math.abs(lo) || 1) * 0.5; lo -= zero ? 0 : (Math.abs(lo) || 1) * 0.5; if (zero) lo = Math.min(0, lo); }
+  const span = hi - lo;
+  return [zero && lo >= 0 ? lo : lo - span * pad, hi + span * pad];
+}
+
+/**
+ * Convergence: `history` is one number per evaluation, the best objective
+ * found up to it (smaller is better), drawn as a step line; `all` (optional)
+ * each evaluation's own objective, as faint dots.
+ */
+export function drawConvergence(canvas, history, all = [], budget = null) {
+  const { ctx, w, h, pw, ph } = begin(canvas);
+  if (!history.length || pw < 30 || ph < 30) {
+    placeholder(ctx, w, h, 'Run the tuner to see its best objective per evaluation');
+    return;
+  }
+  const n = Math.max(history.length, budget || 0);
+  const finite = [...history, ...all].filter(Number.isFinite);
+  // The first evaluations can be far worse than the rest: clip the axis at
+  // the worst of the best-so-far curve plus a margin, so the descent shows.
+  const [y0, y1] = range(finite.length ? [Math.min(...finite), Math.max(...history.filter(Number.isFinite))] : [0, 1]);
+  const { X, Y } = axes(ctx, w, h, pw, ph, [0, n], [y0, y1], 'evaluations', 'objective');
+  ctx.save();
+  ctx.beginPath(); ctx.rect(PAD.l, PAD.t, pw, ph); ctx.clip();
+  ctx.fillStyle = 'rgba(86,97,115,0.35)';
+  all.forEach((v, i) => {
+    if (!Number.isFinite(v)) return;
+    ctx.beginPath(); ctx.arc(X(i + 1), Math.max(PAD.t, Y(v)), 1.8, 0, 2 * Math.PI); ctx.fill();
+  });
+  ctx.beginPath();
+  history.forEach((v, i) => {
+    const x = X(i + 1), y = Y(v);
+    if (i === 0) ctx.moveTo(X(0), y);
+    else ctx.lineTo(x, Y(history[i - 1]));
+    ctx.lineTo(x, y);
+  });
+  ctx.strokeStyle = COLORS.fuzzy; ctx.lineWidth = 2; ctx.stroke();
+  ctx.restore();
+}
+
+/** The non-dominated subset of points (minimising both x and y), sorted by x. */
+export function front(points) {
+  const sorted = points.filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y)).slice().sort((a, b) => a.x - b.x || a.y - b.y);
+  const out = [];
+  let best = Infinity;
+  for (const p of sorted) if (p.y < best) { out.push(p); best = p.y; }
+  return out;
+}
+
+const REF_STYLE = {
+  sign: { color: COLORS.sign, shape: 'square' },
+  saturation: { color: COLORS.saturation, shape: 'diamond' },
+  start: { color: PALETTE.ink, shape: 'triangle' },
+  best: { color: '#138a4a', shape: 'star' },
+};
+
+function marker(ctx, x, y, shape, r) {
+  ctx.beginPath();
+  if (shape === 'square') ctx.rect(x - r, y - r, 2 * r, 2 * r);
+  else if (shape === 'diamond') { ctx.moveTo(x, y - r * 1.3); ctx.lineTo(x + r * 1.3, y); ctx.lineTo(x, y + r * 1.3); ctx.lineTo(x - r * 1.3, y); ctx.closePath(); }
+  else if (shape === 'triangle') { ctx.moveTo(x, y - r * 1.3); ctx.lineTo(x + r * 1.2, y + r); ctx.lineTo(x - r * 1.2, y + r); ctx.closePath(); }
+  else if (shape === 'star') {
+    for (let k = 0; k < 10; k++) {
+      const a = -Math.PI / 2 + (k * Math.PI) / 5, rr = k % 2 ? r * 0.5 : r * 1.5;
+      if (k === 0) ctx.moveTo(x + rr * Math.cos(a), y + rr * Math.sin(a)); else ctx.lineTo(x + rr * Math.cos(a), y + rr * Math.sin(a));
+    }
+    ctx.closePath();
+  } else ctx.arc(x, y, r, 0, 2 * Math.PI);
+}
+
+/**
+ * The scatter. `points`: `{x: mean ω TV, y: collision rate, id}` of every
+ * candidate; `refs`: `{key, label, x, y}` reference points (sign, saturation,
+ * start, best); `selected`: the id of the previewed candidate. Returns the
+ * screen positions of the candidates, for hit-testing clicks.
+ */
+export function drawScatter(canvas, points, refs = [], selected = null) {
+  const { ctx, w, h, pw, ph } = begin(canvas);
+  if ((!points.length && !refs.length) || pw < 30 || ph < 30) {
+    placeholder(ctx, w, h, 'Every evaluated candidate appears here');
+    return [];
+  }
+  const all = [...points, ...refs];
+  const xr = range(all.map((p) => p.x), { zero: true });
+  const yr = range(all.map((p) => p.y), { zero: true });
+  if (yr[1] < 0.05) yr[1] = 0.05;
+  const { X, Y } = axes(ctx, w, h, pw, ph, xr, yr, 'mean ω total variation [rad/s]', 'collision rate');
+  ctx.save();
+  ctx.beginPath(); ctx.rect(PAD.l, PAD.t, pw, ph); ctx.clip();
+  const screen = [];
+  ctx.fillStyle = 'rgba(0,114,178,0.30)';
+  for (const p of points) {
+    const sx = X(p.x), sy = Y(p.y);
+    screen.push({ id: p.id, sx, sy });
+    ctx.beginPath(); ctx.arc(sx, sy, 3, 0, 2 * Math.PI); ctx.fill();
+  }
+  // The front: a staircase through the non-dominated candidates.
+  const f = front(points);
+  if (f.length) {
+    ctx.beginPath();
+    f.forEach((p, i) => {
+      if (i === 0) ctx.moveTo(X(p.x), PAD.t);
+      ctx.lineTo(X(p.x), Y(p.y));
+      const next = f[i + 1];
+      ctx.lineTo(next ? X(next.x) : PAD.l + pw, Y(p.y));
+    });
+    ctx.strokeStyle = COLORS.fuzzy; ctx.lineWidth = 1.6; ctx.stroke();
+    ctx.fillStyle = COLORS.fuzzy;
+    for (const p of f) { ctx.beginPath(); ctx.arc(X(p.x), Y(p.y), 3.6, 0, 2 * Math.PI); ctx.fill(); }
+  }
+  const sel = points.find((p) => p.id === selected);
+  if (sel) {
+    ctx.beginPath(); ctx.arc(X(sel.x), Y(sel.y), 7, 0, 2 * Math.PI);
+    ctx.strokeStyle = PALETTE.select; ctx.lineWidth = 2.5; ctx.stroke();
+  }
+  ctx.restore();
+  ctx.font = '600 11px system-ui, sans-serif';
+  ctx.textBaseline = 'middle';
+  for (const r of refs) {
+    if (!Number.isFinite(r.x) || !Number.isFinite(r.y)) continue;
+    const st = REF_STYLE[r.key] ?? REF_STYLE.start;
+    const sx = X(r.x), sy = Y(r.y);
+    marker(ctx, sx, sy, st.shape, 5);
+    ctx.fillStyle = st.color; ctx.fill();
+    ctx.strokeStyle = '#fff'; ctx.lineWidth = 1.2; ctx.stroke();
+    const right = sx < PAD.l + pw - 90;
+    ctx.textAlign = right ? 'left' : 'right';
+    ctx.fillStyle = st.color;
+    ctx.fillText(r.label, sx + (right ? 9 : -9), sy - 8);
+  }
+  return screen;
+}

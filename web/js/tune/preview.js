@@ -1,0 +1,74 @@
+// Previewing a tuned candidate in the fuzzy editor without editing anything:
+// the candidate's control curve e → ω is drawn dashed over the editor's
+// control-curve plot (FuzzyEditor.overlay), computed by the wasm `curves`
+// with the candidate's `fuzzy` in place of the scenario's. The scenario, the
+// run and the undo history are untouched; Apply is what makes it an edit.
+
+import { PALETTE } from '../theme.js';
+
+const HALF_PI = Math.PI / 2;
+const SAMPLES = 361;
+
+export class Preview {
+  constructor(app) {
+    this.app = app;
+    this.fuzzy = null;
+    this.label = '';
+    this.cache = null;
+  }
+
+  get active() { return this.fuzzy !== null; }
+
+  /** Shows `fuzzy` (a scenario's `fuzzy` object) as a dashed curve labelled `label`. */
+  show(fuzzy, label) {
+    this.fuzzy = structuredClone(fuzzy);
+    this.label = label;
+    this.cache = null;
+    this.app.fuzzy.overlay = (ctx, frame, rect) => this.draw(ctx, frame, rect);
+    this.app.invalidate('fuzzy');
+  }
+
+  clear() {
+    if (!this.active) return;
+    this.fuzzy = null;
+    this.cache = null;
+    this.app.fuzzy.overlay = null;
+    this.app.invalidate('fuzzy');
+  }
+
+  /** The candidate's curve on the current robot (ω_max clamps it), recomputed when the scenario changes. */
+  curve() {
+    const app = this.app;
+    if (this.cache && this.cache.version === app.docVersion) return this.cache.data;
+    let data = null;
+    try {
+      data = app.w.curves({ ...app.doc, fuzzy: this.fuzzy }, -HALF_PI, HALF_PI, SAMPLES);
+    } catch {
+      data = null; // e.g. the candidate does not fit the scenario any more
+    }
+    this.cache = { version: app.docVersion, data };
+    return data;
+  }
+
+  draw(ctx, f, rect) {
+    const data = this.curve();
+    if (!data) return;
+    ctx.save();
+    ctx.beginPath(); ctx.rect(rect.l, rect.t, rect.r - rect.l, rect.b - rect.t); ctx.clip();
+    ctx.beginPath();
+    for (let k = 0; k < data.e.length; k += 1) {
+      const x = f.px(data.e[k]), y = f.py(data.fuzzy[k]);
+      if (k === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+    }
+    ctx.strokeStyle = PALETTE.select;
+    ctx.lineWidth = 2.5;
+    ctx.setLineDash([7, 4]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.font = '600 11px system-ui, sans-serif';
+    ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
+    ctx.fillStyle = PALETTE.select;
+    ctx.fillText(`preview: ${this.label}`, rect.r - 6, rect.b - 6);
+    ctx.restore();
+  }
+}
