@@ -147,5 +147,58 @@ test('Cancel stops a long batch, shows "cancelled", and the page stays responsiv
   assert.deepEqual(again, summaries.pool);
 });
 
+test('the batch runs the scenario on screen, names it, marks it stale, and keeps it through a cancel', async () => {
+  // Steeper consequents and a saturation boundary of its own, on a route of its own.
+  const base = await page.evaluate(() => playground.wasm.preset('paper-static'));
+  const mine = structuredClone(base);
+  mine.name = 'steep & moved';
+  mine.fuzzy.consequents = mine.fuzzy.consequents.map((y) => 1.5 * y);
+  mine.goal = { x: 3, y: 11 };
+  await page.evaluate((doc) => playground.setScenario(doc), mine);
+  const got = await page.evaluate((ALL) => playground.batch({ seed: 5, episodes: 60, workers: 2, controllers: ALL }), ALL);
+  const dir = fs.mkdtempSync(path.join(ROOT, 'target', 'e2e-batch-'));
+  const file = path.join(dir, 'mine.json');
+  fs.writeFileSync(file, await page.evaluate(() => playground.wasm.scenarioToJson(playground.scenario())));
+  const cli = JSON.parse(execFileSync(CLI, ['batch', '--scenario', file, '--seed', '5', '--episodes', '60'], { encoding: 'utf8' }));
+  fs.rmSync(dir, { recursive: true, force: true });
+  assert.deepEqual(got, cli.summary, 'the page batch equals `fuzzynav batch --scenario FILE`');
+  const paper = cliSummary(5, 60).summary;
+  const fz = (s) => s.controllers.find((c) => c.controller === 'fuzzy');
+  assert.notDeepEqual(fz(got), fz(paper), 'the edited fuzzy controller changed the fuzzy figures');
+  // The panel names the scenario it ran, and says when that is no longer the one on screen.
+  const ran = () => page.evaluate(() => ({ text: document.getElementById('batch-scenario').textContent, stale: document.getElementById('batch-scenario').dataset.stale, st: playground.batchState() }));
+  let r = await ran();
+  assert.match(r.text, /steep & moved/);
+  assert.equal(r.stale, 'false');
+  assert.equal(r.st.scenario, 'steep & moved');
+  // Moving an obstacle does not matter to a batch (its fields are random)...
+  await page.evaluate(() => { const d = playground.scenario(); d.obstacles[0].x += 1; playground.setScenario(d); });
+  assert.equal((await ran()).stale, 'false', 'obstacles are not part of a batch');
+  // ...the robot does.
+  await page.evaluate(() => { const d = playground.scenario(); d.robot.speed = 0.25; playground.setScenario(d); });
+  r = await ran();
+  assert.equal(r.stale, 'true');
+  assert.equal(r.st.stale, true);
+  assert.match(r.text, /stale/);
+  // Undo brings the scenario back: the results are current again.
+  await page.evaluate(() => playground.undo());
+  assert.equal((await ran()).stale, 'false', 'undo makes them current again');
+  // A cancelled run leaves the previous results on show.
+  const rowsBefore = await page.$$eval('#batch-table tbody tr', (trs) => trs.map((tr) => tr.textContent));
+  await page.evaluate(async () => {
+    const p = playground.batch({ seed: 9, episodes: 500000 });
+    await new Promise((res) => setTimeout(res, 300));
+    playground.batchCancel();
+    await p.catch(() => {});
+  });
+  r = await ran();
+  assert.equal(r.st.state, 'cancelled');
+  assert.deepEqual(r.st.summary, got, 'the previous summary is kept');
+  assert.deepEqual(await page.$$eval('#batch-table tbody tr', (trs) => trs.map((tr) => tr.textContent)), rowsBefore);
+  assert.match(await page.textContent('#batch-status'), /previous results are still shown/);
+  assert.match(r.text, /steep & moved/);
+  await page.evaluate(() => playground.setScenario(playground.wasm.preset('paper-static')));
+});
+
 // The timing figures (1,000 episodes with the pool and with 1 worker) are
 // benchmarks, not tests: crates/fuzzynav-bench/web/driver.mjs, page_batch_ms_*.

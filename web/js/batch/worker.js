@@ -10,7 +10,7 @@
 let wasm = null;
 
 /** The exports a job may call: pure functions of their arguments. */
-const CALLABLE = new Set(['runEpisodes', 'tuneEvaluate', 'tuneEpisodes']);
+const CALLABLE = new Set(['runEpisodes', 'evaluateJob']);
 
 self.onmessage = async (ev) => {
   const m = ev.data;

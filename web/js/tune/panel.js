@@ -20,6 +20,8 @@
 //       → Promise of the CLI's report (with `scenario`); rejects with an
 //       Error naming the field on bad input, a CancelledError on cancel.
 //   playground.tuneCancel()  → whether a tune was cancelled.
+//   playground.tuneStop()    → stops the search early; the promise resolves to
+//       the report of the best so far (validated), as after Ctrl-C in the CLI.
 //   playground.tuneState()   → {state, done, budget, best, workers, ms, options,
 //                               report, error, evaluations, stale}.
 //   playground.tuneApply(which = 'best') → applies the best controller (or a
@@ -78,14 +80,15 @@ class TunePanel {
     const input = (id, attrs = {}) => h('input', { id, type: 'number', step: '1', inputmode: 'numeric', ...attrs });
     const field = (label, control, cls = 'field') => h('label', { class: cls }, h('span', { text: label }), control);
     this.el = {
-      params: h('select', { id: 'tune-params' }, ...driver.PARAMS.map((p) => h('option', { value: p, text: p }))),
+      params: h('select', { id: 'tune-params' }, ...this.limits.params.map((p) => h('option', { value: p, text: p }))),
       episodes: input('tune-episodes', { min: '1' }),
       budget: input('tune-budget', { min: '1' }),
       seed: input('tune-seed', { min: '0' }),
       workers: input('tune-workers', { min: '1' }),
       symmetric: h('input', { id: 'tune-symmetric', type: 'checkbox' }),
       run: h('button', { id: 'tune-run', type: 'button', class: 'primary', text: 'Tune' }),
-      cancel: h('button', { id: 'tune-cancel', type: 'button', text: 'Cancel', disabled: true }),
+      stop: h('button', { id: 'tune-stop', type: 'button', text: 'Stop early', disabled: true, title: 'Stop the search now and validate the best controller found so far (as Ctrl-C does for fuzzynav tune)' }),
+      cancel: h('button', { id: 'tune-cancel', type: 'button', text: 'Cancel', disabled: true, title: 'Abandon the tune; nothing is changed' }),
       error: h('p', { id: 'tune-error', class: 'tune-error', role: 'alert', hidden: true }),
       progress: h('progress', { id: 'tune-progress', max: '1', value: '0', 'aria-label': 'Tune progress' }),
       state: h('output', { id: 'tune-status', class: 'batch-status', 'aria-live': 'polite', 'data-state': 'idle' }),
@@ -110,7 +113,7 @@ class TunePanel {
         field('Seed', e.seed),
         field('Workers', e.workers, 'field narrow'),
         h('label', { class: 'check', title: 'Keep ω odd in e: ω(−e) = −ω(e)' }, e.symmetric, ' symmetric'),
-        h('div', { class: 'batch-buttons' }, e.run, e.cancel)),
+        h('div', { class: 'batch-buttons' }, e.run, e.stop, e.cancel)),
       e.error,
       h('div', { class: 'batch-progress-row' }, e.progress, e.state),
       h('div', { class: 'tune-plots' },
@@ -151,6 +154,7 @@ class TunePanel {
     for (const el of [e.episodes, e.budget, e.seed, e.workers]) el.addEventListener('change', () => this.showError(this.readForm().error));
     e.run.addEventListener('click', () => this.run().catch(() => { /* shown in the panel */ }));
     e.cancel.addEventListener('click', () => this.cancel());
+    e.stop.addEventListener('click', () => this.stop());
     e.apply.addEventListener('click', () => this.apply(this.selected ?? 'best'));
     e.compareBtn.addEventListener('click', () => this.runCompare().catch(() => { /* shown */ }));
     this.panel.addEventListener('keydown', (ev) => {
@@ -183,7 +187,7 @@ class TunePanel {
     const d = this.defaults;
     const pick = (k, def) => (o[k] === undefined || o[k] === null ? def : o[k]);
     const params = pick('params', d.params);
-    if (!driver.PARAMS.includes(params)) return { error: `params must be one of ${driver.PARAMS.join(', ')}, got ${JSON.stringify(params)}` };
+    if (!L.params.includes(params)) return { error: `params must be one of ${L.params.join(', ')}, got ${JSON.stringify(params)}` };
     const symmetric = pick('symmetric', d.symmetric);
     if (typeof symmetric !== 'boolean') return { error: `symmetric must be true or false, got ${JSON.stringify(symmetric)}` };
     const ints = [
@@ -243,6 +247,7 @@ class TunePanel {
     this.render();
     const t0 = performance.now();
     let lastDraw = 0;
+    this.control = { stop: false };
     try {
       const report = await driver.run(this.w, this.pool, scenario, options, {
         onEvaluation: (ev) => {
@@ -250,14 +255,15 @@ class TunePanel {
           const prev = this.history.length ? this.history[this.history.length - 1] : Infinity;
           this.history.push(Math.min(prev, ev.objective));
         },
-        onProgress: (done, best) => {
+        onProgress: (done, best, phase) => {
           this.status.done = done;
           this.status.best = best;
+          this.status.phase = phase;
           const now = performance.now();
           this.renderProgress();
           if (now - lastDraw > 120) { lastDraw = now; this.draw(); }
         },
-      });
+      }, this.control);
       this.status = { ...this.status, state: 'done', done: this.evaluations.length, ms: performance.now() - t0, report };
       this.checkStale();
       this.render();
@@ -270,8 +276,18 @@ class TunePanel {
     }
   }
 
+  /** Abandons the tune (or the comparison): nothing is kept or changed. */
   cancel() {
+    if (this.control) this.control.stop = false;
     return this.pool.cancel();
+  }
+
+  /** Stops the search and goes on to validate the best so far. */
+  stop() {
+    if (this.status.state !== 'running' || !this.control) return false;
+    this.control.stop = true;
+    if (this.status.phase === 'search' || this.status.phase === 'references' || !this.status.phase) this.pool.cancel();
+    return true;
   }
 
   state() {
@@ -374,7 +390,9 @@ class TunePanel {
     const e = this.el;
     e.progress.max = Math.max(1, st.budget);
     e.progress.value = st.state === 'done' ? st.budget : st.done;
-    if (st.state === 'running') {
+    if (st.state === 'running' && st.phase === 'validation') {
+      e.state.textContent = `Validating the start, the best, sign and saturation on the validation seed… (${st.done} evaluations done; best objective ${num(st.best, 4)})`;
+    } else if (st.state === 'running') {
       e.state.textContent = `Running: ${st.done} / ${st.budget} evaluations · best objective so far ${st.best === null ? '—' : num(st.best, 4)} · ${st.workers} worker${st.workers === 1 ? '' : 's'}`;
     }
   }
@@ -387,6 +405,7 @@ class TunePanel {
     e.state.dataset.state = st.state;
     e.run.disabled = running;
     e.cancel.disabled = !running && this.compare?.state !== 'running';
+    e.stop.disabled = !running;
     const secs = st.ms === null ? '' : `${(st.ms / 1000).toFixed(1)} s`;
     e.state.textContent = {
       idle: 'Idle — choose what to tune and a budget, then Tune.',
@@ -495,6 +514,7 @@ async function install() {
   Object.assign(pg, {
     tune: (opts = {}) => panel.run(opts),
     tuneCancel: () => panel.cancel(),
+    tuneStop: () => panel.stop(),
     tuneState: () => panel.state(),
     tuneApply: (which = 'best') => panel.apply(which),
     tunePreview: (index) => panel.setPreview(index),

@@ -40,7 +40,7 @@ function placeholder(ctx, w, h, text) {
 }
 
 /** Axes with nice ticks over [x0, x1] × [y0, y1]; returns the mapping. */
-function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle) {
+function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle, log = false) {
   const X = (v) => PAD.l + ((v - x0) / (x1 - x0)) * pw;
   const Y = (v) => PAD.t + ph - ((v - y0) / (y1 - y0)) * ph;
   ctx.font = '11px system-ui, sans-serif';
@@ -53,13 +53,14 @@ function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle) {
     ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
     ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(fmtTick(v, xs), x, PAD.t + ph + 4);
   }
-  const ys = niceStep((y1 - y0) / Math.max(2, Math.floor(ph / 40)));
+  const ys = log ? Math.max(1, Math.round(niceStep((y1 - y0) / Math.max(2, Math.floor(ph / 40))))) : niceStep((y1 - y0) / Math.max(2, Math.floor(ph / 40)));
   ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
   for (let v = Math.ceil(y0 / ys) * ys; v <= y1 + ys * 1e-9; v += ys) {
     const y = Math.round(Y(v)) + 0.5;
     ctx.beginPath(); ctx.moveTo(PAD.l, y); ctx.lineTo(PAD.l + pw, y);
     ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
-    ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(fmtTick(v, ys), PAD.l - 5, y);
+    ctx.fillStyle = PALETTE.inkMuted;
+    ctx.fillText(log ? (10 ** v >= 1000 || 10 ** v < 0.01 ? `1e${Math.round(v)}` : String(Number((10 ** v).toPrecision(2)))) : fmtTick(v, ys), PAD.l - 5, y);
   }
   ctx.strokeStyle = PALETTE.gridAxis;
   ctx.strokeRect(PAD.l + 0.5, PAD.t + 0.5, pw - 1, ph - 1);
@@ -99,10 +100,15 @@ export function drawConvergence(canvas, history, all = [], budget = null) {
   }
   const n = Math.max(history.length, budget || 0);
   const finite = [...history, ...all].filter(Number.isFinite);
-  // The first evaluations can be far worse than the rest: clip the axis at
-  // the worst of the best-so-far curve plus a margin, so the descent shows.
-  const [y0, y1] = range(finite.length ? [Math.min(...finite), Math.max(...history.filter(Number.isFinite))] : [0, 1]);
-  const { X, Y } = axes(ctx, w, h, pw, ph, [0, n], [y0, y1], 'evaluations', 'objective');
+  // One episode of excess collisions or timeouts costs more than any
+  // smoothness (the objective's penalty), so the values span decades: a log
+  // axis when they are all positive and far apart.
+  const lo = Math.min(...finite), hi = Math.max(...finite);
+  const log = lo > 0 && hi / lo > 30;
+  const t = log ? Math.log10 : (v) => v;
+  const [y0, y1] = range([t(lo), t(hi)]);
+  const { X, Y: Yl } = axes(ctx, w, h, pw, ph, [0, n], [y0, y1], 'evaluations', log ? 'objective (log)' : 'objective', log);
+  const Y = (v) => Yl(t(v));
   ctx.save();
   ctx.beginPath(); ctx.rect(PAD.l, PAD.t, pw, ph); ctx.clip();
   ctx.fillStyle = 'rgba(86,97,115,0.35)';

@@ -1,0 +1,145 @@
+// The page's side of the tuner's ask/tell loop (crates/fuzzynav-tune through
+// the wasm façade, /work/notes/TUNE_API.md): the wasm `Tuner` on this thread
+// says which jobs to evaluate (a job is one controller on one seed's
+// episodes), the worker pool runs them cut into episode ranges (the pure
+// export `evaluateJob(job, start, end)`), and the outcomes are told back job
+// by job in the order they were asked. The tuner reduces each job's outcomes
+// in index order, so the report does not depend on the number of workers or
+// on which worker ran which range, and equals `fuzzynav tune`'s.
+//
+// Everything about the report's shape that the panel needs is read here, in
+// one place: rows, references, validation seed, best controller.
+
+import { chunks } from '../batch/pool.js';
+
+/** The façade's limits (the CLI's): `{max_episodes, max_budget, max_seed,
+ *  params}`. The seed's limit is the largest a JS number holds exactly (the
+ *  validation seed, seed + validation_offset, must be exact too). */
+export function limits(w) {
+  const l = w.tuneLimits();
+  return {
+    max_episodes: l.max_episodes,
+    max_budget: l.max_budget,
+    max_seed: Number.MAX_SAFE_INTEGER - l.validation_offset,
+    params: l.params,
+  };
+}
+
+/** The CLI's defaults: `{seed, episodes, budget, params, symmetric}`. */
+export function defaults(w) {
+  const l = w.tuneLimits();
+  return { seed: 1, episodes: l.default_episodes, budget: l.default_budget, params: l.params[0], symmetric: false };
+}
+
+/** The core's own check of the options on this scenario (params it lacks, …): one line, or null. */
+export function validate(w, scenario, options) {
+  if (typeof w.Tuner !== 'function') return 'this build of the page has no tuner';
+  try {
+    new w.Tuner(scenario, tunerOptions(options)).free();
+    return null;
+  } catch (err) {
+    return String(err.message || err);
+  }
+}
+
+function tunerOptions(o) {
+  return { seed: o.seed, episodes: o.episodes, budget: o.budget, params: o.params, symmetric: o.symmetric };
+}
+
+/**
+ * Runs the whole tune. `hooks.onEvaluation(candidate)` gets every evaluated
+ * candidate `{index, objective, collision_rate, omega_tv, excess, fuzzy}` in
+ * evaluation order; `hooks.onProgress(done, best)` after every finished range.
+ * `control.stop` (set by the caller) asks the tuner to stop the search and
+ * validate the best so far. Resolves to the report.
+ */
+export async function run(w, pool, scenario, options, hooks, control = {}) {
+  const tuner = new w.Tuner(scenario, tunerOptions(options));
+  const n = options.workers;
+  let seen = 0;
+  const publish = () => {
+    const cands = tuner.candidates(seen);
+    for (const c of cands) {
+      hooks.onEvaluation({
+        index: c.evaluation,
+        objective: c.training.objective,
+        excess: c.training.excess,
+        collision_rate: c.training.collision_rate,
+        timeout_rate: c.training.timeouts / Math.max(1, c.training.episodes),
+        omega_tv: c.training.mean_omega_total_variation,
+        fuzzy: c.fuzzy,
+      });
+    }
+    seen += cands.length;
+    const p = tuner.progress();
+    hooks.onProgress(p.evaluations, p.best_objective ?? null, p.phase);
+  };
+  try {
+    for (;;) {
+      if (control.stop) tuner.stop();
+      const jobs = tuner.ask();
+      if (!jobs.length) break;
+      const tasks = [];
+      for (const [j, job] of jobs.entries()) {
+        for (const [start, count] of chunks(job.config.episodes, n)) tasks.push({ job: j, fn: 'evaluateJob', args: [job, start, start + count] });
+      }
+      let parts;
+      try {
+        parts = await pool.map(tasks, n, () => {}, { what: 'tune' });
+      } catch (err) {
+        // Stop: the candidates in flight are dropped (the tuner's rule, so
+        // the report does not depend on which had finished); go on to the
+        // validation of the best so far.
+        if (control.stop && err.name === 'CancelledError') continue;
+        throw err;
+      }
+      const outcomes = jobs.map(() => []);
+      tasks.forEach((t, k) => { for (const o of parts[k]) outcomes[t.job].push(o); });
+      jobs.forEach((job, j) => tuner.tell(job.id, outcomes[j]));
+      publish();
+    }
+    return tuner.report();
+  } finally {
+    tuner.free();
+  }
+}
+
+/** The tuned controller of a report. */
+export function bestFuzzy(report) {
+  return report.best;
+}
+
+export function bestObjective(report) {
+  return report.training.best.objective;
+}
+
+export function improved(report) {
+  return report.improved;
+}
+
+export function validation(report) {
+  return { seed: report.validation.seed, episodes: report.options.episodes };
+}
+
+function terms(t) {
+  if (!t) return null;
+  return { collision_rate: t.collision_rate, timeout_rate: t.timeouts / Math.max(1, t.episodes), omega_tv: t.mean_omega_total_variation, objective: t.objective };
+}
+
+/** The report's four rows: start, best, sign, saturation, training and validation. */
+export function rows(report) {
+  return [['start', 'fuzzy (start)'], ['best', 'fuzzy (tuned)'], ['sign', 'sign'], ['saturation', 'saturation']].map(([key, label]) => ({
+    key, label,
+    objective: report.training[key]?.objective,
+    training: terms(report.training[key]),
+    validation: terms(report.validation[key]),
+  }));
+}
+
+/** The scatter's labelled reference points (training episodes). */
+export function references(report) {
+  const t = report.training;
+  return [
+    ['sign', 'sign'], ['saturation', 'saturation'], ['start', 'current (start)'], ['best', 'tuned'],
+  ].map(([key, label]) => ({ key, label, x: t[key].mean_omega_total_variation, y: t[key].collision_rate }));
+}
