@@ -68,8 +68,8 @@ test('params, symmetric and a scenario of its own: still the CLI\'s report', asy
   await page.evaluate((d) => playground.setScenario(d), doc);
   const file = path.join(tmp, 'mine.json');
   fs.writeFileSync(file, await page.evaluate(() => playground.wasm.scenarioToJson(playground.scenario())));
-  const want = JSON.parse(cli(['tune', file, '--seed', '2', '--episodes', '8', '--budget', '6', '--params', 'all', '--symmetric']));
-  const got = await page.evaluate(() => playground.tune({ seed: 2, episodes: 8, budget: 6, params: 'all', symmetric: true, workers: 2 }));
+  const want = JSON.parse(cli(['tune', file, '--seed', '2', '--episodes', '8', '--budget', '6', '--params', 'all', '--symmetric', '--margin', '0.2']));
+  const got = await page.evaluate(() => playground.tune({ seed: 2, episodes: 8, budget: 6, params: 'all', symmetric: true, margin: 0.2, workers: 2 }));
   assert.equal(got.scenario, 'dynamic, mine');
   assert.deepEqual(got, want);
   await page.evaluate(() => playground.undo()); // back to paper-static
@@ -86,6 +86,7 @@ test('bad input: one line naming the field, nothing runs', async () => {
     [{ workers: 0 }, /^workers must be between 1 and 64, got 0$/],
     [{ params: 'rules' }, /^params must be one of consequents, centers, widths, all, got "rules"$/],
     [{ symmetric: 'yes' }, /^symmetric must be true or false/],
+    [{ margin: 0.9 }, /^margin must be a number between 0 and 0.5, got "0.9"$/],
     [{ budgett: 3 }, /^unknown tune option "budgett"$/],
   ]) {
     const msg = await reject(opts);
@@ -94,10 +95,10 @@ test('bad input: one line naming the field, nothing runs', async () => {
     assert.ok(!msg.includes('\n'), 'one line');
   }
   // The form says it too, in the panel, and nothing starts.
-  await page.fill('#tune-budget', 'abc');
+  await page.fill('#tune-budget', '2.5');
   await page.click('#tune-run');
   assert.equal(await page.isVisible('#tune-error'), true);
-  assert.match(await page.textContent('#tune-error'), /^error: budget must be a whole number/);
+  assert.equal(await page.textContent('#tune-error'), 'error: budget must be a whole number, got "2.5"');
   assert.equal((await page.evaluate(() => playground.tuneState())).state, 'done', 'the last result stays');
   await page.fill('#tune-budget', String(ARGS.budget));
   await page.locator('#tune-budget').dispatchEvent('change');
@@ -111,17 +112,21 @@ test('a click on the scatter previews a candidate without editing; Apply is one 
   await page.fill('#tune-episodes', String(ARGS.episodes));
   await page.fill('#tune-budget', String(ARGS.budget));
   await page.fill('#tune-workers', '2');
+  await page.setChecked('#tune-symmetric', false);
+  await page.fill('#tune-margin', '');
   await page.click('#tune-run');
   await page.waitForFunction(() => playground.tuneState().state === 'done', null, { timeout: 60000 });
   assert.deepEqual((await page.evaluate(() => playground.tuneState())).report, report, 'the Tune button = the CLI');
   const before = await page.evaluate(() => playground.scenario());
   const undo0 = await page.evaluate(() => playground.undoState());
   // Preview: a real click on candidate 3's point.
+  await page.locator('#tune-scatter').scrollIntoViewIfNeeded();
   const pt = await page.evaluate(() => playground.tunePointClient(3));
   assert.ok(pt, 'candidate 3 is on the scatter');
   await page.mouse.click(pt.x, pt.y);
   assert.equal(await page.getAttribute('#tune-preview', 'data-active'), 'true');
   assert.match(await page.textContent('#tune-preview'), /Previewing candidate/);
+  assert.notEqual((await page.evaluate(() => playground.tuneState())).selected, null);
   assert.deepEqual(await page.evaluate(() => playground.scenario()), before, 'a preview is not an edit');
   assert.deepEqual(await page.evaluate(() => playground.undoState()), undo0);
   await page.click('#tune-preview-clear');

@@ -43,7 +43,9 @@ export function validate(w, scenario, options) {
 }
 
 function tunerOptions(o) {
-  return { seed: o.seed, episodes: o.episodes, budget: o.budget, params: o.params, symmetric: o.symmetric };
+  const t = { seed: o.seed, episodes: o.episodes, budget: o.budget, params: o.params, symmetric: o.symmetric };
+  if (o.margin !== undefined) t.margin = o.margin;
+  return t;
 }
 
 /**

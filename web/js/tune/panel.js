@@ -16,14 +16,14 @@
 // controller before and after Apply and shows both rows.
 //
 // Console / test API, on window.playground once the panel is loaded:
-//   playground.tune({seed, episodes, budget, workers, params, symmetric})
+//   playground.tune({seed, episodes, budget, workers, params, symmetric, margin})
 //       → Promise of the CLI's report (with `scenario`); rejects with an
 //       Error naming the field on bad input, a CancelledError on cancel.
 //   playground.tuneCancel()  → whether a tune was cancelled.
 //   playground.tuneStop()    → stops the search early; the promise resolves to
 //       the report of the best so far (validated), as after Ctrl-C in the CLI.
 //   playground.tuneState()   → {state, done, budget, best, workers, ms, options,
-//                               report, error, evaluations, stale}.
+//                               report, error, evaluations, stale, selected}.
 //   playground.tuneApply(which = 'best') → applies the best controller (or a
 //       candidate index of tuneState().evaluations) as one edit; whether it changed.
 //   playground.tunePreview(index | null)  → previews candidate `index` (null clears).
@@ -86,6 +86,7 @@ class TunePanel {
       seed: input('tune-seed', { min: '0' }),
       workers: input('tune-workers', { min: '1' }),
       symmetric: h('input', { id: 'tune-symmetric', type: 'checkbox' }),
+      margin: h('input', { id: 'tune-margin', type: 'number', step: '0.01', min: '0', max: '0.5', placeholder: 'default', title: 'A candidate must collide in this share of the training episodes fewer than sign to count as safe (0 to 0.5; empty: the CLI\'s default)' }),
       run: h('button', { id: 'tune-run', type: 'button', class: 'primary', text: 'Tune' }),
       stop: h('button', { id: 'tune-stop', type: 'button', text: 'Stop early', disabled: true, title: 'Stop the search now and validate the best controller found so far (as Ctrl-C does for fuzzynav tune)' }),
       cancel: h('button', { id: 'tune-cancel', type: 'button', text: 'Cancel', disabled: true, title: 'Abandon the tune; nothing is changed' }),
@@ -112,6 +113,7 @@ class TunePanel {
         field('Budget (evaluations)', e.budget),
         field('Seed', e.seed),
         field('Workers', e.workers, 'field narrow'),
+        field('Safety margin', e.margin, 'field narrow'),
         h('label', { class: 'check', title: 'Keep ω odd in e: ω(−e) = −ω(e)' }, e.symmetric, ' symmetric'),
         h('div', { class: 'batch-buttons' }, e.run, e.stop, e.cancel)),
       e.error,
@@ -151,7 +153,7 @@ class TunePanel {
     e.workers.max = String(MAX_WORKERS);
     e.symmetric.checked = Boolean(d.symmetric);
     // Say what is wrong as soon as a value is committed, but never change it.
-    for (const el of [e.episodes, e.budget, e.seed, e.workers]) el.addEventListener('change', () => this.showError(this.readForm().error));
+    for (const el of [e.episodes, e.budget, e.seed, e.workers, e.margin]) el.addEventListener('change', () => this.showError(this.readForm().error));
     e.run.addEventListener('click', () => this.run().catch(() => { /* shown in the panel */ }));
     e.cancel.addEventListener('click', () => this.cancel());
     e.stop.addEventListener('click', () => this.stop());
@@ -178,6 +180,7 @@ class TunePanel {
       seed: e.seed.value,
       workers: e.workers.value,
       symmetric: e.symmetric.checked,
+      margin: e.margin.value.trim() === '' ? undefined : e.margin.value,
     });
   }
 
@@ -197,12 +200,19 @@ class TunePanel {
       ['workers', pick('workers', defaultWorkers()), 1, MAX_WORKERS],
     ];
     const out = { params, symmetric };
+    const margin = o.margin;
+    if (margin !== undefined && margin !== null) {
+      const t = String(margin).trim();
+      const m = Number(t);
+      if (t === '' || !Number.isFinite(m) || m < 0 || m > 0.5) return { error: `margin must be a number between 0 and 0.5, got ${JSON.stringify(String(margin))}` };
+      out.margin = m;
+    }
     for (const [name, v, lo, hi] of ints) {
       const err = checkInt(name, v, lo, hi);
       if (err) return { error: err };
       out[name] = Number(v);
     }
-    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric'].includes(k));
+    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric', 'margin'].includes(k));
     if (unknown.length) return { error: `unknown tune option ${JSON.stringify(unknown[0])}` };
     return { options: out };
   }
@@ -236,6 +246,7 @@ class TunePanel {
     e.seed.value = String(options.seed);
     e.workers.value = String(options.workers);
     e.symmetric.checked = options.symmetric;
+    e.margin.value = options.margin === undefined ? '' : String(options.margin);
     this.preview.clear();
     this.selected = null;
     this.compare = null;
@@ -291,7 +302,7 @@ class TunePanel {
   }
 
   state() {
-    return structuredClone({ ...this.status, evaluations: this.evaluations.map(({ fuzzy: _f, ...rest }) => rest) });
+    return structuredClone({ ...this.status, selected: this.selected, evaluations: this.evaluations.map(({ fuzzy: _f, ...rest }) => rest) });
   }
 
   checkStale() {
