@@ -17,6 +17,8 @@ function niceStep(raw) {
 }
 
 function fmtTick(v, step) {
+  // Compact thousands, so that the y labels fit beside the axis title.
+  if (Math.abs(v) >= 10000 && step >= 1000) return `${(v / 1000).toFixed(step >= 10000 ? 0 : 1).replace(/\.0$/, '')}k`.replace('-', '−');
   const digits = Math.max(0, Math.min(6, -Math.floor(Math.log10(step) + 1e-9)));
   return v.toFixed(digits).replace('-', '−');
 }
@@ -40,18 +42,24 @@ function placeholder(ctx, w, h, text) {
 }
 
 /** Axes with nice ticks over [x0, x1] × [y0, y1]; returns the mapping. */
-function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle, log = false) {
+const logLabel = (v) => {
+  const x = 10 ** v;
+  return x >= 10000 || x < 0.01 ? `1e${Math.round(v)}` : String(Number(x.toPrecision(2)));
+};
+
+function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle, log = false, logX = false) {
   const X = (v) => PAD.l + ((v - x0) / (x1 - x0)) * pw;
   const Y = (v) => PAD.t + ph - ((v - y0) / (y1 - y0)) * ph;
   ctx.font = '11px system-ui, sans-serif';
   ctx.lineWidth = 1;
-  const xs = niceStep((x1 - x0) / Math.max(2, Math.floor(pw / 70)));
+  const xsRaw = niceStep((x1 - x0) / Math.max(2, Math.floor(pw / 70)));
+  const xs = logX ? Math.max(1, Math.round(xsRaw)) : xsRaw;
   ctx.textAlign = 'center'; ctx.textBaseline = 'top';
   for (let v = Math.ceil(x0 / xs) * xs; v <= x1 + xs * 1e-9; v += xs) {
     const x = Math.round(X(v)) + 0.5;
     ctx.beginPath(); ctx.moveTo(x, PAD.t); ctx.lineTo(x, PAD.t + ph);
     ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
-    ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(fmtTick(v, xs), x, PAD.t + ph + 4);
+    ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(logX ? logLabel(v) : fmtTick(v, xs), x, PAD.t + ph + 4);
   }
   const ys = log ? Math.max(1, Math.round(niceStep((y1 - y0) / Math.max(2, Math.floor(ph / 40))))) : niceStep((y1 - y0) / Math.max(2, Math.floor(ph / 40)));
   ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
@@ -60,7 +68,7 @@ function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle, log = false
     ctx.beginPath(); ctx.moveTo(PAD.l, y); ctx.lineTo(PAD.l + pw, y);
     ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
     ctx.fillStyle = PALETTE.inkMuted;
-    ctx.fillText(log ? (10 ** v >= 1000 || 10 ** v < 0.01 ? `1e${Math.round(v)}` : String(Number((10 ** v).toPrecision(2)))) : fmtTick(v, ys), PAD.l - 5, y);
+    ctx.fillText(log ? logLabel(v) : fmtTick(v, ys), PAD.l - 5, y);
   }
   ctx.strokeStyle = PALETTE.gridAxis;
   ctx.strokeRect(PAD.l + 0.5, PAD.t + 0.5, pw - 1, ph - 1);
@@ -170,10 +178,18 @@ export function drawScatter(canvas, points, refs = [], selected = null) {
     return [];
   }
   const all = [...points, ...refs];
-  const xr = range(all.map((p) => p.x), { zero: true });
+  // sign's total variation is typically an order of magnitude above the
+  // candidates': a log axis then, so the candidates do not huddle at 0.
+  const xv = all.map((p) => p.x).filter(Number.isFinite);
+  const xlo = Math.min(...xv), xhi = Math.max(...xv);
+  const logX = xlo > 0 && xhi / xlo > 20;
+  const tx = logX ? Math.log10 : (v) => v;
+  const xr = logX ? range([tx(xlo), tx(xhi)]) : range(xv, { zero: true });
   const yr = range(all.map((p) => p.y), { zero: true });
   if (yr[1] < 0.05) yr[1] = 0.05;
-  const { X, Y } = axes(ctx, w, h, pw, ph, xr, yr, 'mean ω total variation [rad/s]', 'collision rate');
+  const ax = axes(ctx, w, h, pw, ph, xr, yr, logX ? 'mean ω total variation [rad/s] (log)' : 'mean ω total variation [rad/s]', 'collision rate', false, logX);
+  const X = (v) => ax.X(tx(v));
+  const Y = ax.Y;
   ctx.save();
   ctx.beginPath(); ctx.rect(PAD.l, PAD.t, pw, ph); ctx.clip();
   const screen = [];
@@ -200,7 +216,7 @@ export function drawScatter(canvas, points, refs = [], selected = null) {
   const sel = points.find((p) => p.id === selected);
   if (sel) {
     ctx.beginPath(); ctx.arc(X(sel.x), Y(sel.y), 7, 0, 2 * Math.PI);
-    ctx.strokeStyle = PALETTE.select; ctx.lineWidth = 2.5; ctx.stroke();
+    ctx.strokeStyle = '#009E73'; ctx.lineWidth = 2.5; ctx.stroke(); // the preview's colour (preview.js)
   }
   ctx.restore();
   ctx.font = '600 11px system-ui, sans-serif';

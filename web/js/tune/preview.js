@@ -4,7 +4,8 @@
 // with the candidate's `fuzzy` in place of the scenario's. The scenario, the
 // run and the undo history are untouched; Apply is what makes it an edit.
 
-import { PALETTE } from '../theme.js';
+// Okabe–Ito bluish green: apart from the three controllers' colours.
+const PREVIEW = '#009E73';
 
 const HALF_PI = Math.PI / 2;
 const SAMPLES = 361;
@@ -60,14 +61,14 @@ export class Preview {
       const x = f.px(data.e[k]), y = f.py(data.fuzzy[k]);
       if (k === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
     }
-    ctx.strokeStyle = PALETTE.select;
+    ctx.strokeStyle = PREVIEW;
     ctx.lineWidth = 2.5;
     ctx.setLineDash([7, 4]);
     ctx.stroke();
     ctx.setLineDash([]);
     ctx.font = '600 11px system-ui, sans-serif';
     ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
-    ctx.fillStyle = PALETTE.select;
+    ctx.fillStyle = PREVIEW;
     ctx.fillText(`preview: ${this.label}`, rect.r - 6, rect.b - 6);
     ctx.restore();
   }
