@@ -129,6 +129,14 @@ test('a click on the scatter previews a candidate without editing; Apply is one 
   assert.notEqual((await page.evaluate(() => playground.tuneState())).selected, null);
   assert.deepEqual(await page.evaluate(() => playground.scenario()), before, 'a preview is not an edit');
   assert.deepEqual(await page.evaluate(() => playground.undoState()), undo0);
+  // The keyboard walks the candidates, Escape stops.
+  const sel = (await page.evaluate(() => playground.tuneState())).selected;
+  await page.keyboard.press('ArrowRight');
+  assert.equal((await page.evaluate(() => playground.tuneState())).selected, (sel + 1) % report.evaluations);
+  await page.keyboard.press('Escape');
+  assert.equal((await page.evaluate(() => playground.tuneState())).selected, null);
+  await page.keyboard.press('ArrowLeft');
+  assert.equal((await page.evaluate(() => playground.tuneState())).selected, report.evaluations - 1);
   await page.click('#tune-preview-clear');
   assert.equal(await page.getAttribute('#tune-preview', 'data-active'), 'false');
   // Apply the best: one edit that changes only `fuzzy`.

@@ -94,7 +94,7 @@ class TunePanel {
       progress: h('progress', { id: 'tune-progress', max: '1', value: '0', 'aria-label': 'Tune progress' }),
       state: h('output', { id: 'tune-status', class: 'batch-status', 'aria-live': 'polite', 'data-state': 'idle' }),
       conv: h('canvas', { id: 'tune-convergence', class: 'tune-canvas', 'aria-label': 'Convergence: best objective per evaluation' }),
-      scatter: h('canvas', { id: 'tune-scatter', class: 'tune-canvas tune-scatter', tabindex: '0', 'aria-label': 'Every candidate: collision rate against mean ω total variation; click a point to preview it' }),
+      scatter: h('canvas', { id: 'tune-scatter', class: 'tune-canvas tune-scatter', tabindex: '0', 'aria-label': 'Every candidate: collision rate against mean ω total variation; click a point (or use the arrow keys) to preview it, Escape stops the preview' }),
       previewLine: h('div', { id: 'tune-preview', class: 'tune-preview', 'data-active': 'false', 'aria-live': 'polite' }),
       apply: h('button', { id: 'tune-apply', type: 'button', class: 'primary', text: 'Apply best', disabled: true, title: 'Put the tuned controller into the scenario (one edit; Undo takes it back)' }),
       compareBtn: h('button', { id: 'tune-compare', type: 'button', text: 'Compare on validation seed', disabled: true, title: 'Run the batch on the validation seed with the controller before and after' }),
@@ -163,6 +163,19 @@ class TunePanel {
       if (ev.key === 'Enter' && ev.target instanceof HTMLInputElement && ev.target.type === 'number' && !e.run.disabled) e.run.click();
     });
     e.scatter.addEventListener('click', (ev) => this.pick(ev));
+    // Keyboard: ←/→ preview the previous/next candidate, Esc stops the preview.
+    e.scatter.addEventListener('keydown', (ev) => {
+      const n = this.evaluations.length;
+      if (!n) return;
+      if (ev.key === 'ArrowRight' || ev.key === 'ArrowLeft') {
+        ev.preventDefault();
+        const step = ev.key === 'ArrowRight' ? 1 : -1;
+        const i = this.selected === null ? (step > 0 ? 0 : n - 1) : (this.selected + step + n) % n;
+        this.setPreview(i);
+      } else if (ev.key === 'Escape') {
+        this.setPreview(null);
+      }
+    });
     document.addEventListener('fuzzynav:doc', () => this.checkStale());
     new ResizeObserver(() => this.draw()).observe(e.scatter);
     this.render();
