@@ -427,7 +427,7 @@ class TunePanel {
     const running = st.state === 'running';
     this.panel.dataset.state = st.state;
     e.state.dataset.state = st.state;
-    e.run.disabled = running;
+    e.run.disabled = running || this.compare?.state === 'running';
     e.cancel.disabled = !running && this.compare?.state !== 'running';
     e.stop.disabled = !running;
     const secs = st.ms === null ? '' : `${(st.ms / 1000).toFixed(1)} s`;
