@@ -19,13 +19,15 @@ use std::io::{self, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod files;
+
 /// Most samples `surface` accepts: enough for any plot, small enough that a
 /// typo cannot fill the disk.
 const MAX_SAMPLES: usize = 1_000_000;
 
 /// Preset used by `surface` when no scenario is given: its fuzzy controller is
 /// SPEC §3's default and its ω_max the paper's 0.3 rad/s.
-const DEFAULT_SCENARIO: &str = "paper-static";
+pub(crate) const DEFAULT_SCENARIO: &str = "paper-static";
 
 /// Most worker threads `batch` accepts.
 const MAX_THREADS: usize = 1024;
@@ -107,18 +109,42 @@ enum Command {
         #[arg(long, value_name = "FILE.json")]
         config: Option<PathBuf>,
     },
+    /// Read a MATLAB .fis or fuzzylite .fll controller and print the scenario
+    /// with its fuzzy controller replaced (warnings on stderr). Accepted:
+    /// zero-order Sugeno, one input, one output, constant consequents,
+    /// weighted average, one antecedent per rule. Gaussian σ reads as
+    /// width = σ·√2 (MATLAB's and fuzzylite's σ is our width/√2); parameters
+    /// are taken as written (radians, rad/s), never rescaled.
+    Import {
+        /// The .fis or .fll file (format from the extension, else the first line).
+        file: PathBuf,
+        /// Scenario file or preset whose fuzzy controller is replaced
+        /// (default: paper-static).
+        #[arg(long, value_name = "SCENARIO")]
+        into: Option<String>,
+    },
+    /// Print the scenario's fuzzy controller as a .fis or .fll file (input
+    /// range [-π/2, π/2], output range ±omega_max, full precision; Gaussian
+    /// σ = width/√2).
+    Export {
+        /// A scenario JSON file, or a preset name if no such file exists.
+        scenario: String,
+        /// fis (MATLAB) or fll (fuzzylite).
+        #[arg(long, value_enum)]
+        format: files::FileFormat,
+    },
 }
 
 /// Why a command stopped early.
 #[derive(Debug)]
-enum Fail {
+pub(crate) enum Fail {
     /// Bad input or an I/O failure: printed as `error: …`, exit status 1.
     Input(String),
     /// The reader of stdout went away (e.g. `| head -1`): nothing more to say.
     BrokenPipe,
 }
 
-type Result<T> = std::result::Result<T, Fail>;
+pub(crate) type Result<T> = std::result::Result<T, Fail>;
 
 impl From<String> for Fail {
     fn from(s: String) -> Fail {
@@ -127,7 +153,7 @@ impl From<String> for Fail {
 }
 
 /// Maps a failed write to stdout.
-fn stdout_error(e: io::Error) -> Fail {
+pub(crate) fn stdout_error(e: io::Error) -> Fail {
     if e.kind() == io::ErrorKind::BrokenPipe {
         Fail::BrokenPipe
     } else {
@@ -175,6 +201,8 @@ fn dispatch(command: Command) -> Result<()> {
             threads,
             config,
         } => batch(&mut out, seed, episodes, threads, config.as_deref())?,
+        Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
+        Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
     }
     out.flush().map_err(stdout_error)
 }
@@ -239,7 +267,7 @@ fn document_error(path: &Path, e: ScenarioError) -> Fail {
 }
 
 /// SCENARIO is a file if one exists by that name, else a preset name.
-fn load(arg: &str) -> Result<Scenario> {
+pub(crate) fn load(arg: &str) -> Result<Scenario> {
     let path = Path::new(arg);
     if path.exists() {
         let text = read_document(path)?;

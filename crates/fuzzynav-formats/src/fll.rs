@@ -1,0 +1,596 @@
+//! fuzzylite's FLL format (`Engine:`, `InputVariable:`, `OutputVariable:`,
+//! `RuleBlock:`), both dialects: fuzzylite 5's `accumulation:` and
+//! `activation: <TNorm>` read exactly like fuzzylite 6's `aggregation:` and
+//! `implication:`; `WeightedAverage` reads alike with `TakagiSugeno`,
+//! `Automatic` or no type (all mean Takagi–Sugeno for constant terms).
+//!
+//! Accepted as written: `#` comments, CRLF, `description:`, `enabled: true`,
+//! `lock-range:` (either value: the playground clamps e to [−π/2, π/2] and ω
+//! to ±omega_max anyway), `lock-previous:`/`lock-valid:` and `default:`
+//! (with a warning, since the playground's no-set-fires fallback replaces
+//! them), any `conjunction:`/`disjunction:`/`implication:` (nothing to act
+//! on with one antecedent), `activation: General` or none, terms with an
+//! explicit height of 1, and parenthesised antecedents. Refused with the line
+//! and the reason: anything else, in particular hedges, `not`, `and`/`or`,
+//! several variables or rule blocks, `Linear`/`Function` outputs, other
+//! defuzzifiers and activations, and an aggregation other than a sum when two
+//! rules share a consequent (fuzzylite ≥ 7 groups those with the aggregation
+//! operator, fuzzylite 6 does not: the file means different things to them).
+
+use crate::model::{Constant, Model, Rule, Set, Shape, Variable};
+use crate::text::{self, clip, number, MAX_RULES, MAX_TERMS};
+use crate::{Error, Warning};
+use std::f64::consts::SQRT_2;
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Block {
+    Input,
+    Output,
+    Rules,
+}
+
+/// A rule before its names are resolved: (line, input, set, output, consequent, weight).
+type RawRule = (usize, String, String, String, String, f64);
+
+fn boolean(v: &str, ln: usize, key: &str) -> Result<bool, Error> {
+    match v {
+        "true" => Ok(true),
+        "false" => Ok(false),
+        _ => Err(Error::new(
+            ln,
+            format!("{key}: expected true or false, got \"{}\"", clip(v)),
+        )),
+    }
+}
+
+fn range(v: &str, ln: usize) -> Result<(f64, f64), Error> {
+    let t: Vec<&str> = v.split_whitespace().collect();
+    if t.len() != 2 {
+        return Err(Error::new(
+            ln,
+            format!("range: expected two numbers, got \"{}\"", clip(v)),
+        ));
+    }
+    let (a, b) = (number(t[0], ln, "range")?, number(t[1], ln, "range")?);
+    if a >= b {
+        return Err(Error::new(
+            ln,
+            format!("range must have min < max, got {a} {b}"),
+        ));
+    }
+    Ok((a, b))
+}
+
+/// The hedges fuzzylite knows; a rule using one is refused by name.
+const HEDGES: &[&str] = &["not", "very", "somewhat", "extremely", "seldom", "any"];
+
+/// Fuzzylite's S-norms that make grouped degrees add up like our Σ.
+fn is_sum(snorm: &str) -> bool {
+    matches!(snorm, "none" | "" | "UnboundedSum")
+}
+
+/// `if IN is A then OUT is B [with W]`, one antecedent.
+fn rule(v: &str, ln: usize) -> Result<RawRule, Error> {
+    let spaced = v.replace('(', " ( ").replace(')', " ) ");
+    let mut toks: Vec<&str> = spaced.split_whitespace().collect();
+    let form = || {
+        Error::new(
+            ln,
+            format!(
+                "expected a rule like `if e is A then omega is B [with w]`, got \"{}\"",
+                clip(v)
+            ),
+        )
+    };
+    if toks.first() != Some(&"if") {
+        return Err(form());
+    }
+    let then = toks.iter().position(|t| *t == "then").ok_or_else(form)?;
+    for t in &toks {
+        if *t == "and" || *t == "or" {
+            return Err(Error::new(
+                ln,
+                format!("`{t}` in a rule is unsupported: one antecedent, one consequent"),
+            ));
+        }
+        if HEDGES.contains(t) {
+            return Err(Error::new(
+                ln,
+                format!("hedge `{t}` in a rule is unsupported"),
+            ));
+        }
+    }
+    // Parentheses around the single proposition mean nothing more.
+    let ante: Vec<&str> = toks[1..then].to_vec();
+    let ante: Vec<&str> = if ante.len() == 5 && ante[0] == "(" && ante[4] == ")" {
+        ante[1..4].to_vec()
+    } else {
+        ante
+    };
+    if ante.len() != 3 || ante[1] != "is" {
+        return Err(form());
+    }
+    let mut weight = 1.0;
+    let with = toks.iter().position(|t| *t == "with");
+    if let Some(w) = with {
+        if w + 2 != toks.len() || w < then {
+            return Err(form());
+        }
+        weight = text::weight(toks[w + 1], ln)?;
+        toks.truncate(w);
+    }
+    let cons = &toks[then + 1..];
+    if cons.len() != 3 || cons[1] != "is" {
+        return Err(form());
+    }
+    Ok((
+        ln,
+        ante[0].into(),
+        ante[2].into(),
+        cons[0].into(),
+        cons[2].into(),
+        weight,
+    ))
+}
+
+/// `NAME Class p1 p2 …`, the class and parameters split off.
+fn term(v: &str, ln: usize) -> Result<(String, String, Vec<f64>), Error> {
+    let t: Vec<&str> = v.split_whitespace().collect();
+    if t.len() < 2 {
+        return Err(Error::new(
+            ln,
+            format!(
+                "term: expected `name Class parameters`, got \"{}\"",
+                clip(v)
+            ),
+        ));
+    }
+    let class = t[1].to_string();
+    // Functions take an expression, not numbers: refuse before parsing them.
+    if class == "Function" || class == "Linear" {
+        return Ok((text::label(t[0], ln)?, class, Vec::new()));
+    }
+    let p = t[2..]
+        .iter()
+        .map(|x| number(x, ln, &format!("{class} parameter")))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((text::label(t[0], ln)?, class, p))
+}
+
+/// Exactly `n` parameters, or `n + 1` with a height of 1.
+fn params(class: &str, p: &[f64], n: usize, ln: usize) -> Result<(), Error> {
+    if p.len() == n + 1 {
+        if p[n] != 1.0 {
+            return Err(Error::new(
+                ln,
+                format!("{class} with height {}: only height 1 is supported", p[n]),
+            ));
+        }
+    } else if p.len() != n {
+        return Err(Error::new(
+            ln,
+            format!("{class} takes {n} parameters, got {}", p.len()),
+        ));
+    }
+    Ok(())
+}
+
+fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Shape, Error> {
+    let s =
+        match class {
+            "Gaussian" => {
+                params(class, p, 2, ln)?;
+                Shape::Gaussian {
+                    center: p[0],
+                    width: p[1] * SQRT_2,
+                }
+            }
+            "Triangle" => {
+                params(class, p, 3, ln)?;
+                Shape::Triangle {
+                    a: p[0],
+                    b: p[1],
+                    c: p[2],
+                }
+            }
+            "Trapezoid" => {
+                params(class, p, 4, ln)?;
+                Shape::Trapezoid {
+                    a: p[0],
+                    b: p[1],
+                    c: p[2],
+                    d: p[3],
+                }
+            }
+            "Bell" => {
+                params(class, p, 3, ln)?;
+                Shape::Bell {
+                    center: p[0],
+                    width: p[1],
+                    slope: p[2],
+                }
+            }
+            _ => return Err(Error::new(
+                ln,
+                format!(
+                    "term class {} is unsupported (supported: Gaussian, Triangle, Trapezoid, Bell)",
+                    clip(class)
+                ),
+            )),
+        };
+    if let Some(p) = s.problem() {
+        return Err(Error::new(ln, format!("{class}: {p}")));
+    }
+    Ok(s)
+}
+
+fn output_constant(class: &str, p: &[f64], ln: usize) -> Result<f64, Error> {
+    match class {
+        "Constant" => {
+            if p.len() != 1 {
+                return Err(Error::new(
+                    ln,
+                    format!("Constant takes 1 parameter, got {}", p.len()),
+                ));
+            }
+            Ok(p[0])
+        }
+        "Linear" | "Function" => Err(Error::new(
+            ln,
+            format!(
+                "{class} consequents are unsupported: only Constant (zero-order Takagi–Sugeno)"
+            ),
+        )),
+        _ => Err(Error::new(
+            ln,
+            format!(
+                "output term class {} is unsupported: only Constant (zero-order Takagi–Sugeno)",
+                clip(class)
+            ),
+        )),
+    }
+}
+
+/// Parses an FLL file. Warnings are returned beside the model.
+pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
+    let lines = text::lines(src)?;
+    let mut warnings = Vec::new();
+    let mut name = String::new();
+    let mut block: Option<Block> = None;
+    let mut block_lines: Vec<(Block, usize)> = Vec::new();
+    let mut in_name = String::new();
+    let mut out_name = String::new();
+    let mut in_range: Option<(f64, f64)> = None;
+    let mut out_range: Option<(f64, f64)> = None;
+    let mut sets: Vec<(usize, Set)> = Vec::new();
+    let mut consequents: Vec<(usize, Constant)> = Vec::new();
+    let mut defuzzifier: Option<usize> = None;
+    let mut aggregation: Option<(usize, String)> = None;
+    let mut rules: Vec<RawRule> = Vec::new();
+    let mut any = false;
+
+    for &(ln, raw) in &lines {
+        let l = raw.split('#').next().unwrap_or("").trim();
+        if l.is_empty() {
+            continue;
+        }
+        any = true;
+        let (key, value) = l
+            .split_once(':')
+            .ok_or_else(|| Error::new(ln, format!("expected `key: value`, got \"{}\"", clip(l))))?;
+        let (key, value) = (key.trim(), value.trim());
+        let start = match key {
+            "InputVariable" => Some(Block::Input),
+            "OutputVariable" => Some(Block::Output),
+            "RuleBlock" => Some(Block::Rules),
+            _ => None,
+        };
+        if let Some(b) = start {
+            if let Some((_, first)) = block_lines.iter().find(|(x, _)| *x == b) {
+                let what = match b {
+                    Block::Input => {
+                        "a second InputVariable: only one input (the heading error e) is supported"
+                    }
+                    Block::Output => "a second OutputVariable: only one output (ω) is supported",
+                    Block::Rules => "a second RuleBlock is unsupported",
+                };
+                return Err(Error::new(
+                    ln,
+                    format!("{what} (the first is on line {first})"),
+                ));
+            }
+            block_lines.push((b, ln));
+            block = Some(b);
+            match b {
+                Block::Input => in_name = text::label(value, ln)?,
+                Block::Output => out_name = text::label(value, ln)?,
+                Block::Rules => {}
+            }
+            continue;
+        }
+        match (block, key) {
+            (None, "Engine") => name = text::label(value, ln)?,
+            (_, "description") => {}
+            (None, _) => {
+                return Err(Error::new(ln, format!("`{}:` outside any block (expected Engine, InputVariable, OutputVariable or RuleBlock)", clip(key))))
+            }
+            (Some(_), "enabled") => {
+                if !boolean(value, ln, key)? {
+                    return Err(Error::new(ln, "enabled: false is unsupported (a disabled variable or rule block)".into()));
+                }
+            }
+            (Some(Block::Input), "range") => in_range = Some(range(value, ln)?),
+            (Some(Block::Output), "range") => out_range = Some(range(value, ln)?),
+            (Some(Block::Input | Block::Output), "lock-range") => {
+                boolean(value, ln, key)?;
+            }
+            (Some(Block::Output), "lock-previous" | "lock-valid") => {
+                if boolean(value, ln, key)? {
+                    warnings.push(Warning::new(ln, format!(
+                        "{key}: true is ignored: when no rule fires the playground uses the nearest set's rule (SPEC §3)"
+                    )));
+                }
+            }
+            (Some(Block::Output), "default") => {
+                if !value.eq_ignore_ascii_case("nan") {
+                    number(value, ln, "default")?;
+                    warnings.push(Warning::new(ln, format!(
+                        "default: {value} is ignored: when no rule fires the playground uses the nearest set's rule (SPEC §3)"
+                    )));
+                }
+            }
+            (Some(Block::Output), "defuzzifier") => {
+                let t: Vec<&str> = value.split_whitespace().collect();
+                match t.as_slice() {
+                    ["WeightedAverage"] | ["WeightedAverage", "TakagiSugeno" | "Automatic"] => defuzzifier = Some(ln),
+                    ["WeightedAverage", "Tsukamoto"] => {
+                        return Err(Error::new(ln, "WeightedAverage Tsukamoto is unsupported: only Takagi–Sugeno".into()))
+                    }
+                    ["WeightedSum", ..] => {
+                        return Err(Error::new(ln, "WeightedSum (Σwz without dividing by Σw) is unsupported: only WeightedAverage".into()))
+                    }
+                    _ => {
+                        return Err(Error::new(
+                            ln,
+                            format!("defuzzifier {} is unsupported: only WeightedAverage (zero-order Takagi–Sugeno)", clip(value)),
+                        ))
+                    }
+                }
+            }
+            (Some(Block::Output), "aggregation" | "accumulation") => aggregation = Some((ln, value.to_string())),
+            (Some(Block::Input), "term") => {
+                if sets.len() >= MAX_TERMS {
+                    return Err(Error::new(ln, format!("more than {MAX_TERMS} terms on the input")));
+                }
+                let (label, class, p) = term(value, ln)?;
+                let shape = input_shape(&class, &p, ln)?;
+                sets.push((ln, Set { label, shape }));
+            }
+            (Some(Block::Output), "term") => {
+                if consequents.len() >= MAX_TERMS {
+                    return Err(Error::new(ln, format!("more than {MAX_TERMS} terms on the output")));
+                }
+                let (label, class, p) = term(value, ln)?;
+                let value = output_constant(&class, &p, ln)?;
+                consequents.push((ln, Constant { label, value }));
+            }
+            // Nothing to conjoin or disjoin with one antecedent, and a
+            // Takagi–Sugeno average does not use the implication.
+            (Some(Block::Rules), "conjunction" | "disjunction" | "implication") => {}
+            (Some(Block::Rules), "activation") => {
+                let t = value.split_whitespace().next().unwrap_or("");
+                match t {
+                    "" | "none" | "General" => {}
+                    "First" | "Last" | "Highest" | "Lowest" | "Proportional" | "Threshold" => {
+                        return Err(Error::new(
+                            ln,
+                            format!("activation {} is unsupported: only General (every rule fires)", clip(value)),
+                        ))
+                    }
+                    // fuzzylite 5 wrote the implication T-norm here.
+                    _ => {}
+                }
+            }
+            (Some(Block::Rules), "rule") => {
+                if rules.len() >= MAX_RULES {
+                    return Err(Error::new(ln, format!("more than {MAX_RULES} rules")));
+                }
+                rules.push(rule(value, ln)?);
+            }
+            (Some(b), _) => {
+                let bname = match b {
+                    Block::Input => "InputVariable",
+                    Block::Output => "OutputVariable",
+                    Block::Rules => "RuleBlock",
+                };
+                return Err(Error::new(ln, format!("unknown key `{}` in {bname}", clip(key))));
+            }
+        }
+    }
+
+    let end = text::end_line(&lines);
+    if !any {
+        return Err(Error::new(1, "the file is empty".into()));
+    }
+    let bl = |b: Block| block_lines.iter().find(|(x, _)| *x == b).map(|(_, l)| *l);
+    let in_line = bl(Block::Input).ok_or_else(|| Error::new(end, "no InputVariable".into()))?;
+    let out_line = bl(Block::Output).ok_or_else(|| Error::new(end, "no OutputVariable".into()))?;
+    let rb_line = bl(Block::Rules).ok_or_else(|| Error::new(end, "no RuleBlock".into()))?;
+    if defuzzifier.is_none() {
+        return Err(Error::new(
+            out_line,
+            "the OutputVariable has no defuzzifier (only WeightedAverage is supported)".into(),
+        ));
+    }
+    let in_range =
+        in_range.ok_or_else(|| Error::new(in_line, "the InputVariable has no range".into()))?;
+    let out_range =
+        out_range.ok_or_else(|| Error::new(out_line, "the OutputVariable has no range".into()))?;
+    if sets.is_empty() {
+        return Err(Error::new(in_line, "the InputVariable has no terms".into()));
+    }
+    if consequents.is_empty() {
+        return Err(Error::new(
+            out_line,
+            "the OutputVariable has no terms".into(),
+        ));
+    }
+    if rules.is_empty() {
+        return Err(Error::new(
+            rb_line,
+            "no rules: the controller needs at least one".into(),
+        ));
+    }
+    let find = |names: Vec<&str>, want: &str, ln: usize, what: &str| -> Result<usize, Error> {
+        let hits: Vec<usize> = (0..names.len()).filter(|&i| names[i] == want).collect();
+        match hits.as_slice() {
+            [i] => Ok(*i),
+            [] => Err(Error::new(
+                ln,
+                format!("rule names {what} `{}`, which is not defined", clip(want)),
+            )),
+            _ => Err(Error::new(
+                ln,
+                format!(
+                    "rule names {what} `{}`, which is defined more than once",
+                    clip(want)
+                ),
+            )),
+        }
+    };
+    let mut out_rules = Vec::new();
+    for (ln, vi, s, vo, c, weight) in &rules {
+        if *vi != in_name {
+            return Err(Error::new(
+                *ln,
+                format!(
+                    "rule names input `{}`, but the input is `{in_name}`",
+                    clip(vi)
+                ),
+            ));
+        }
+        if *vo != out_name {
+            return Err(Error::new(
+                *ln,
+                format!(
+                    "rule names output `{}`, but the output is `{out_name}`",
+                    clip(vo)
+                ),
+            ));
+        }
+        out_rules.push(Rule {
+            set: find(
+                sets.iter().map(|x| x.1.label.as_str()).collect(),
+                s,
+                *ln,
+                "input term",
+            )?,
+            consequent: find(
+                consequents.iter().map(|x| x.1.label.as_str()).collect(),
+                c,
+                *ln,
+                "output term",
+            )?,
+            weight: *weight,
+        });
+    }
+    if let Some((ln, agg)) = &aggregation {
+        if !is_sum(agg) {
+            for (i, r) in out_rules.iter().enumerate() {
+                if out_rules[..i].iter().any(|q| q.consequent == r.consequent) {
+                    return Err(Error::new(*ln, format!(
+                        "aggregation {} with two rules sharing the consequent `{}` (line {}): fuzzylite 7 combines them with it, fuzzylite 6 adds them; only none or UnboundedSum is unambiguous",
+                        clip(agg), consequents[r.consequent].1.label, rules[i].0
+                    )));
+                }
+            }
+        }
+    }
+    let (set_lines, sets): (Vec<usize>, Vec<Set>) = sets.into_iter().unzip();
+    Ok((
+        Model {
+            name,
+            input: Variable {
+                name: in_name,
+                range: in_range,
+            },
+            output: Variable {
+                name: out_name,
+                range: out_range,
+            },
+            sets,
+            consequents: consequents.into_iter().map(|c| c.1).collect(),
+            rules: out_rules,
+            set_lines,
+        },
+        warnings,
+    ))
+}
+
+/// Prints a model as an FLL file (fuzzylite 6 dialect, which fuzzylite 6, 7
+/// and pyfuzzylite 8 read). Both `lock-range`s are on, so fuzzylite clamps
+/// e to the input range and ω to the output range exactly as the playground
+/// does; `aggregation: none` makes its grouping of rules that share a
+/// consequent a plain sum, our Σ.
+pub fn write(m: &Model) -> String {
+    use std::fmt::Write as _;
+    let set_names = text::safe_names(m.sets.iter().map(|s| s.label.as_str()), "mf");
+    let out_names = text::safe_names(m.consequents.iter().map(|c| c.label.as_str()), "y");
+    let in_name = text::safe_names([m.input.name.as_str()], "in").remove(0);
+    let mut out_name = text::safe_names([m.output.name.as_str()], "out").remove(0);
+    if out_name == in_name {
+        out_name.push_str("_out");
+    }
+    let mut s = String::new();
+    let _ = writeln!(s, "Engine: {}", text::safe_title(&m.name));
+    let _ = writeln!(s, "InputVariable: {in_name}");
+    let _ = writeln!(s, "  enabled: true");
+    let _ = writeln!(s, "  range: {} {}", m.input.range.0, m.input.range.1);
+    let _ = writeln!(s, "  lock-range: true");
+    for (set, name) in m.sets.iter().zip(&set_names) {
+        let (class, p) = match set.shape {
+            Shape::Gaussian { center, width } => {
+                ("Gaussian", vec![center, crate::fis::sigma_of(width)])
+            }
+            Shape::Triangle { a, b, c } => ("Triangle", vec![a, b, c]),
+            Shape::Trapezoid { a, b, c, d } => ("Trapezoid", vec![a, b, c, d]),
+            Shape::Bell {
+                center,
+                width,
+                slope,
+            } => ("Bell", vec![center, width, slope]),
+        };
+        let p: Vec<String> = p.iter().map(|v| format!("{v}")).collect();
+        let _ = writeln!(s, "  term: {name} {class} {}", p.join(" "));
+    }
+    let _ = writeln!(s, "OutputVariable: {out_name}");
+    let _ = writeln!(s, "  enabled: true");
+    let _ = writeln!(s, "  range: {} {}", m.output.range.0, m.output.range.1);
+    let _ = writeln!(s, "  lock-range: true");
+    let _ = writeln!(s, "  aggregation: none");
+    let _ = writeln!(s, "  defuzzifier: WeightedAverage TakagiSugeno");
+    let _ = writeln!(s, "  default: nan");
+    let _ = writeln!(s, "  lock-previous: false");
+    for (c, name) in m.consequents.iter().zip(&out_names) {
+        let _ = writeln!(s, "  term: {name} Constant {}", c.value);
+    }
+    let _ = writeln!(s, "RuleBlock: rules");
+    let _ = writeln!(s, "  enabled: true");
+    let _ = writeln!(s, "  conjunction: none");
+    let _ = writeln!(s, "  disjunction: none");
+    let _ = writeln!(s, "  implication: none");
+    let _ = writeln!(s, "  activation: General");
+    for r in &m.rules {
+        let w = if r.weight == 1.0 {
+            String::new()
+        } else {
+            format!(" with {}", r.weight)
+        };
+        let _ = writeln!(
+            s,
+            "  rule: if {in_name} is {} then {out_name} is {}{w}",
+            set_names[r.set], out_names[r.consequent]
+        );
+    }
+    s
+}

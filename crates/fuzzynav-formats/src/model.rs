@@ -1,0 +1,190 @@
+//! The files' common meaning: one input, one output, constant consequents,
+//! weighted rules with one antecedent each.
+//!
+//! Both parsers produce a [`Model`] and both writers print one, so FIS and FLL
+//! agree by construction; only `core.rs` knows how a model maps onto the
+//! simulation core's controller. Abscissae are in the file's units (radians
+//! for e) and Gaussians carry *our* width, `σ·√2`, already.
+
+/// A controller as the files describe it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// The engine's or system's name (informative only).
+    pub name: String,
+    /// The input variable's name and range.
+    pub input: Variable,
+    /// The output variable's name and range.
+    pub output: Variable,
+    /// The input terms, in file order.
+    pub sets: Vec<Set>,
+    /// The output's constant terms, in file order.
+    pub consequents: Vec<Constant>,
+    /// The rules, in file order.
+    pub rules: Vec<Rule>,
+    /// Line of each set's definition (1-based; 0 when built, not parsed), for
+    /// error messages about that set found after parsing.
+    pub set_lines: Vec<usize>,
+}
+
+/// A variable's name and `[min, max]` range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    /// Its name as written in the file.
+    pub name: String,
+    /// `(min, max)`.
+    pub range: (f64, f64),
+}
+
+/// One input term.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Set {
+    /// The term's name.
+    pub label: String,
+    /// Its membership function.
+    pub shape: Shape,
+}
+
+/// A membership function, in the core's parameterisation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    /// `exp(−((e − center)/width)²)`: MATLAB's and fuzzylite's σ is `width/√2`.
+    Gaussian {
+        /// Centre, radians.
+        center: f64,
+        /// Width (= σ·√2), radians.
+        width: f64,
+    },
+    /// MATLAB `trimf [a b c]`, fuzzylite `Triangle a b c`.
+    Triangle {
+        /// Left foot.
+        a: f64,
+        /// Peak.
+        b: f64,
+        /// Right foot.
+        c: f64,
+    },
+    /// MATLAB `trapmf [a b c d]`, fuzzylite `Trapezoid a b c d`.
+    Trapezoid {
+        /// Left foot.
+        a: f64,
+        /// Left shoulder.
+        b: f64,
+        /// Right shoulder.
+        c: f64,
+        /// Right foot.
+        d: f64,
+    },
+    /// `1/(1 + |(e − center)/width|^(2·slope))`: MATLAB `gbellmf [width
+    /// slope center]`, fuzzylite `Bell center width slope`.
+    Bell {
+        /// Centre.
+        center: f64,
+        /// Half width at μ = 1/2.
+        width: f64,
+        /// Slope exponent.
+        slope: f64,
+    },
+}
+
+/// One constant output term.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Constant {
+    /// The term's name.
+    pub label: String,
+    /// Its value, rad/s.
+    pub value: f64,
+}
+
+/// `if input is sets[set] then output is consequents[consequent] with weight`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rule {
+    /// Index into [`Model::sets`].
+    pub set: usize,
+    /// Index into [`Model::consequents`].
+    pub consequent: usize,
+    /// In [0, 1].
+    pub weight: f64,
+}
+
+impl Shape {
+    /// The shape's name in the scenario document.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Shape::Gaussian { .. } => "gaussian",
+            Shape::Triangle { .. } => "triangle",
+            Shape::Trapezoid { .. } => "trapezoid",
+            Shape::Bell { .. } => "bell",
+        }
+    }
+
+    /// Why these parameters are not a valid set, if they are not. Every
+    /// parameter must be finite; the orderings are those of SPEC §8.
+    pub fn problem(&self) -> Option<String> {
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        match *self {
+            Shape::Gaussian { center, width } => {
+                if !finite(&[center, width]) {
+                    Some("parameters must be finite".into())
+                } else if width <= 0.0 {
+                    Some(format!(
+                        "the Gaussian's σ must be > 0, got {}",
+                        width / std::f64::consts::SQRT_2
+                    ))
+                } else {
+                    None
+                }
+            }
+            Shape::Triangle { a, b, c } => {
+                if !finite(&[a, b, c]) {
+                    Some("parameters must be finite".into())
+                } else if !(a <= b && b <= c) || a == c {
+                    Some(format!(
+                        "the triangle needs a ≤ b ≤ c and a < c, got {a} {b} {c}"
+                    ))
+                } else {
+                    None
+                }
+            }
+            Shape::Trapezoid { a, b, c, d } => {
+                if !finite(&[a, b, c, d]) {
+                    Some("parameters must be finite".into())
+                } else if !(a <= b && b <= c && c <= d) || a == d {
+                    Some(format!(
+                        "the trapezoid needs a ≤ b ≤ c ≤ d and a < d, got {a} {b} {c} {d}"
+                    ))
+                } else {
+                    None
+                }
+            }
+            Shape::Bell {
+                center,
+                width,
+                slope,
+            } => {
+                if !finite(&[center, width, slope]) {
+                    Some("parameters must be finite".into())
+                } else if width <= 0.0 || slope <= 0.0 {
+                    Some(format!(
+                        "the bell needs width > 0 and slope > 0, got width {width}, slope {slope}"
+                    ))
+                } else {
+                    None
+                }
+            }
+        }
+    }
+}
+
+impl Model {
+    /// Whether the rules are exactly "set i → consequent i, weight 1" for
+    /// every i, the core's implicit rule base (a document without `rules`).
+    pub fn rules_are_identity(&self) -> bool {
+        self.sets.len() == self.consequents.len()
+            && self.rules.len() == self.sets.len()
+            && self
+                .rules
+                .iter()
+                .enumerate()
+                .all(|(i, r)| r.set == i && r.consequent == i && r.weight == 1.0)
+    }
+}
