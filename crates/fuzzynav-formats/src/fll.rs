@@ -176,48 +176,49 @@ fn params(class: &str, p: &[f64], n: usize, ln: usize) -> Result<(), Error> {
 }
 
 fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Shape, Error> {
-    let s =
-        match class {
-            "Gaussian" => {
-                params(class, p, 2, ln)?;
-                Shape::Gaussian {
-                    center: p[0],
-                    width: p[1] * SQRT_2,
-                }
+    let s = match class {
+        "Gaussian" => {
+            params(class, p, 2, ln)?;
+            Shape::Gaussian {
+                center: p[0],
+                width: p[1] * SQRT_2,
             }
-            "Triangle" => {
-                params(class, p, 3, ln)?;
-                Shape::Triangle {
-                    a: p[0],
-                    b: p[1],
-                    c: p[2],
-                }
+        }
+        "Triangle" => {
+            params(class, p, 3, ln)?;
+            Shape::Triangle {
+                a: p[0],
+                b: p[1],
+                c: p[2],
             }
-            "Trapezoid" => {
-                params(class, p, 4, ln)?;
-                Shape::Trapezoid {
-                    a: p[0],
-                    b: p[1],
-                    c: p[2],
-                    d: p[3],
-                }
+        }
+        "Trapezoid" => {
+            params(class, p, 4, ln)?;
+            Shape::Trapezoid {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
             }
-            "Bell" => {
-                params(class, p, 3, ln)?;
-                Shape::Bell {
-                    center: p[0],
-                    width: p[1],
-                    slope: p[2],
-                }
+        }
+        "Bell" => {
+            params(class, p, 3, ln)?;
+            Shape::Bell {
+                center: p[0],
+                width: p[1],
+                slope: p[2],
             }
-            _ => return Err(Error::new(
+        }
+        _ => {
+            return Err(Error::new(
                 ln,
                 format!(
                     "term class {} is unsupported (supported: Gaussian, Triangle, Trapezoid, Bell)",
                     clip(class)
                 ),
-            )),
-        };
+            ))
+        }
+    };
     if let Some(p) = s.problem() {
         return Err(Error::new(ln, format!("{class}: {p}")));
     }

@@ -1,0 +1,959 @@
+//! The formats' contract (SPEC §10): golden files per shape, round trips,
+//! evaluations against formulas written here from MATLAB's and fuzzylite's
+//! definitions (not the engine's), both FLL dialects alike, and hostile
+//! files refused with their line.
+
+use fuzzynav::scenario::preset;
+use fuzzynav::Scenario;
+use fuzzynav_formats::model::{Constant, Model, Rule, Set, Shape, Variable};
+use fuzzynav_formats::{export, import_into, Format};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI, SQRT_2};
+use std::path::PathBuf;
+
+fn data(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+fn read(name: &str) -> Vec<u8> {
+    std::fs::read(data(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn base() -> Scenario {
+    preset("paper-static").expect("preset")
+}
+
+fn import(bytes: &[u8], name: &str) -> Result<fuzzynav_formats::Imported, String> {
+    import_into(bytes, name, &base()).map_err(|e| e.to_string())
+}
+
+fn set(label: &str, shape: Shape) -> Set {
+    Set {
+        label: label.into(),
+        shape,
+    }
+}
+
+fn constant(label: &str, value: f64) -> Constant {
+    Constant {
+        label: label.into(),
+        value,
+    }
+}
+
+fn model(name: &str, sets: Vec<Set>, consequents: Vec<Constant>, rules: Vec<Rule>) -> Model {
+    let n = sets.len();
+    Model {
+        name: name.into(),
+        input: Variable {
+            name: "e".into(),
+            range: (-FRAC_PI_2, FRAC_PI_2),
+        },
+        output: Variable {
+            name: "omega".into(),
+            range: (-0.3, 0.3),
+        },
+        sets,
+        consequents,
+        rules,
+        set_lines: vec![0; n],
+    }
+}
+
+fn identity(n: usize) -> Vec<Rule> {
+    (0..n)
+        .map(|i| Rule {
+            set: i,
+            consequent: i,
+            weight: 1.0,
+        })
+        .collect()
+}
+
+/// One controller per shape (and the rules a rule table can express), the
+/// golden files' content.
+fn golden_models() -> Vec<(&'static str, Model)> {
+    vec![
+        (
+            "gaussian",
+            model(
+                "gaussian",
+                vec![
+                    set(
+                        "N",
+                        Shape::Gaussian {
+                            center: -FRAC_PI_3,
+                            width: PI / 12.0,
+                        },
+                    ),
+                    set(
+                        "Z",
+                        Shape::Gaussian {
+                            center: 0.0,
+                            width: 0.3,
+                        },
+                    ),
+                    set(
+                        "P",
+                        Shape::Gaussian {
+                            center: FRAC_PI_3,
+                            width: PI / 12.0,
+                        },
+                    ),
+                ],
+                vec![constant("N", -0.3), constant("Z", 0.0), constant("P", 0.3)],
+                identity(3),
+            ),
+        ),
+        (
+            "triangle",
+            model(
+                "triangle",
+                vec![
+                    // a = b: a left shoulder, μ(a) = 1.
+                    set(
+                        "N",
+                        Shape::Triangle {
+                            a: -FRAC_PI_2,
+                            b: -FRAC_PI_2,
+                            c: 0.0,
+                        },
+                    ),
+                    set(
+                        "Z",
+                        Shape::Triangle {
+                            a: -0.5,
+                            b: 0.0,
+                            c: 0.5,
+                        },
+                    ),
+                    set(
+                        "P",
+                        Shape::Triangle {
+                            a: 0.0,
+                            b: FRAC_PI_2,
+                            c: FRAC_PI_2,
+                        },
+                    ),
+                ],
+                vec![
+                    constant("left", -0.25),
+                    constant("right", 0.25),
+                    constant("zero", 0.0),
+                ],
+                vec![
+                    Rule {
+                        set: 0,
+                        consequent: 0,
+                        weight: 1.0,
+                    },
+                    Rule {
+                        set: 1,
+                        consequent: 2,
+                        weight: 0.5,
+                    },
+                    Rule {
+                        set: 2,
+                        consequent: 1,
+                        weight: 1.0,
+                    },
+                ],
+            ),
+        ),
+        (
+            "trapezoid",
+            model(
+                "trapezoid",
+                vec![
+                    set(
+                        "N",
+                        Shape::Trapezoid {
+                            a: -2.0,
+                            b: -FRAC_PI_2,
+                            c: -0.7,
+                            d: -0.1,
+                        },
+                    ),
+                    set(
+                        "Z",
+                        Shape::Trapezoid {
+                            a: -0.4,
+                            b: -0.1,
+                            c: 0.1,
+                            d: 0.4,
+                        },
+                    ),
+                    set(
+                        "P",
+                        Shape::Trapezoid {
+                            a: 0.1,
+                            b: 0.7,
+                            c: FRAC_PI_2,
+                            d: 2.0,
+                        },
+                    ),
+                ],
+                vec![constant("N", -0.2), constant("Z", 0.0), constant("P", 0.2)],
+                identity(3),
+            ),
+        ),
+        (
+            "bell",
+            model(
+                "bell",
+                vec![
+                    set(
+                        "N",
+                        Shape::Bell {
+                            center: -1.0,
+                            width: 0.4,
+                            slope: 2.5,
+                        },
+                    ),
+                    set(
+                        "Z",
+                        Shape::Bell {
+                            center: 0.0,
+                            width: 0.25,
+                            slope: 1.0,
+                        },
+                    ),
+                    set(
+                        "P",
+                        Shape::Bell {
+                            center: 1.0,
+                            width: 0.4,
+                            slope: 2.5,
+                        },
+                    ),
+                ],
+                vec![constant("N", -0.3), constant("Z", 0.0), constant("P", 0.3)],
+                vec![
+                    Rule {
+                        set: 0,
+                        consequent: 0,
+                        weight: 0.75,
+                    },
+                    Rule {
+                        set: 1,
+                        consequent: 1,
+                        weight: 1.0,
+                    },
+                    Rule {
+                        set: 2,
+                        consequent: 2,
+                        weight: 0.75,
+                    },
+                    // A second rule to the same consequent: Σ over rules.
+                    Rule {
+                        set: 1,
+                        consequent: 2,
+                        weight: 0.125,
+                    },
+                ],
+            ),
+        ),
+    ]
+}
+
+/// The writers print exactly the golden files, and the parsers read them
+/// back to the same model. `FUZZYNAV_BLESS=1` rewrites the files.
+#[test]
+fn golden_files_per_shape() {
+    for (name, m) in golden_models() {
+        for f in [Format::Fis, Format::Fll] {
+            let file = format!("golden/{name}.{}", f.extension());
+            let text = f.write(&m);
+            if std::env::var_os("FUZZYNAV_BLESS").is_some() {
+                std::fs::write(data(&file), &text).unwrap();
+            }
+            let golden = String::from_utf8(read(&file)).unwrap();
+            assert_eq!(text, golden, "{file}: the writer's output changed");
+            let (back, warnings) = f.parse(&golden).unwrap_or_else(|e| panic!("{file}: {e}"));
+            assert!(warnings.is_empty(), "{file}: {warnings:?}");
+            assert_eq!(back.sets, m.sets, "{file}");
+            assert_eq!(back.consequents, m.consequents, "{file}");
+            assert_eq!(back.rules, m.rules, "{file}");
+            assert_eq!(back.input.range, m.input.range, "{file}");
+        }
+    }
+}
+
+/// Gaussians are written with σ = width/√2 (MATLAB: `[σ c]`, fuzzylite:
+/// `c σ`).
+#[test]
+fn gaussian_sigma_is_width_over_sqrt2() {
+    let fis = String::from_utf8(read("golden/gaussian.fis")).unwrap();
+    let sigma = (PI / 12.0) / SQRT_2;
+    assert!(
+        fis.contains(&format!("MF1='N':'gaussmf',[{sigma} {}]", -FRAC_PI_3)),
+        "{fis}"
+    );
+    let fll = String::from_utf8(read("golden/gaussian.fll")).unwrap();
+    assert!(
+        fll.contains(&format!("term: N Gaussian {} {sigma}", -FRAC_PI_3)),
+        "{fll}"
+    );
+}
+
+/// Pseudo-random controllers (a fixed LCG, so failures reproduce).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Scenario → FIS/FLL → scenario is the identity for every preset and for
+/// 500 random Gaussian controllers: bit for bit, except a Gaussian width
+/// that no σ = width/√2 can reproduce, which comes back within one ulp; and
+/// the file it exports again is byte for byte the same file.
+#[test]
+fn scenario_round_trips_bit_for_bit() {
+    let mut docs: Vec<Scenario> = fuzzynav::scenario::PRESETS
+        .iter()
+        .map(|(n, _)| preset(n).unwrap())
+        .collect();
+    let mut rng = Lcg(9);
+    for k in 0..500 {
+        let mut s = base();
+        let n = 1 + (rng.next() * 32.0) as usize;
+        s.fuzzy.sets = (0..n)
+            .map(|i| fuzzynav::FuzzySet {
+                label: format!("s{i}"),
+                center: (rng.next() - 0.5) * 4.0,
+                width: 1e-3 + rng.next() * (if k % 2 == 0 { 1.0 } else { 1e3 }),
+            })
+            .collect();
+        s.fuzzy.consequents = (0..n).map(|_| (rng.next() - 0.5) * 0.6).collect();
+        docs.push(s);
+    }
+    let (mut exact, mut total) = (0usize, 0usize);
+    for s in &docs {
+        for f in [Format::Fis, Format::Fll] {
+            let text = export(s, f);
+            let back = import_into(text.as_bytes(), &format!("x.{}", f.extension()), s)
+                .unwrap_or_else(|e| panic!("{}: {e}\n{text}", s.name));
+            let (a, b) = (&back.scenario.fuzzy, &s.fuzzy);
+            assert_eq!(a.consequents, b.consequents, "{} via {f:?}", s.name);
+            for (x, y) in a.sets.iter().zip(&b.sets) {
+                assert_eq!(
+                    (&x.label, x.center),
+                    (&y.label, y.center),
+                    "{} via {f:?}",
+                    s.name
+                );
+                // σ·√2 cannot reach every double (√2 > 1 spreads a binade):
+                // when no σ gives the width back exactly, one ulp is the best.
+                let ulps = (x.width.to_bits() as i64 - y.width.to_bits() as i64).abs();
+                assert!(
+                    ulps <= 1,
+                    "{} via {f:?}: width {} became {}",
+                    s.name,
+                    y.width,
+                    x.width
+                );
+                exact += usize::from(ulps == 0);
+                total += 1;
+            }
+            assert!(back.warnings.is_empty(), "{:?}", back.warnings);
+            // And the re-imported scenario exports the very same file.
+            assert_eq!(export(&back.scenario, f), text);
+        }
+    }
+    // Every preset's widths (π/12 and friends) come back bit for bit; of the
+    // random ones, about 1 − (1 − 1/√2) ≈ 71 % can.
+    eprintln!("widths back bit for bit: {exact} of {total}");
+    assert!(exact * 10 > total * 6, "{exact} of {total}");
+}
+
+/// FIS → scenario → FIS (and FLL likewise): a file not in our writer's
+/// layout reads to a scenario whose export reads to the same scenario.
+#[test]
+fn file_round_trips() {
+    for name in [
+        "matlab-style.fis",
+        "fuzzylite-export.fis",
+        "fuzzylite5.fll",
+        "fuzzylite6.fll",
+    ] {
+        let first = import(&read(name), name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        for f in [Format::Fis, Format::Fll] {
+            let text = export(&first.scenario, f);
+            let again = import_into(
+                text.as_bytes(),
+                &format!("x.{}", f.extension()),
+                &first.scenario,
+            )
+            .unwrap();
+            assert_eq!(
+                again.scenario.fuzzy, first.scenario.fuzzy,
+                "{name} via {f:?}"
+            );
+        }
+    }
+}
+
+/// MATLAB's gaussmf, `exp(−(x − c)²/(2σ²))`, with σ and c as written in the
+/// file, and the weighted average Σwμz/Σwμ: written from MATLAB's
+/// documentation, not from the engine.
+fn matlab_sugeno(e: f64, mfs: &[(f64, f64)], z: &[f64]) -> f64 {
+    let mut num = 0.0;
+    let mut den = 0.0;
+    for ((sigma, c), z) in mfs.iter().zip(z) {
+        let mu = (-(e - c) * (e - c) / (2.0 * sigma * sigma)).exp();
+        num += mu * z;
+        den += mu;
+    }
+    num / den
+}
+
+#[test]
+fn evaluations_match_matlab_formula() {
+    let imported = import(&read("matlab-style.fis"), "matlab-style.fis").unwrap();
+    let f = &imported.scenario.fuzzy;
+    let mfs = [(0.4, -1.0472), (0.25, 0.0), (0.4, 1.0472)];
+    let z = [-0.25, 0.0, 0.25];
+    for k in 0..=200 {
+        let e = -FRAC_PI_2 + PI * k as f64 / 200.0;
+        let want = matlab_sugeno(e, &mfs, &z);
+        let got = f.output(e);
+        assert!(
+            (got - want).abs() <= 1e-12,
+            "e = {e}: engine {got}, formula {want}"
+        );
+    }
+    // One point by hand: at e = 0 only symmetry matters, ω = 0.
+    assert_eq!(f.output(0.0).abs(), 0.0);
+}
+
+/// Both dialects and both formats of the same controller read alike.
+#[test]
+fn dialects_read_alike() {
+    let a = import(&read("fuzzylite5.fll"), "fuzzylite5.fll")
+        .unwrap()
+        .scenario
+        .fuzzy;
+    let b = import(&read("fuzzylite6.fll"), "fuzzylite6.fll")
+        .unwrap()
+        .scenario
+        .fuzzy;
+    let c = import(&read("fuzzylite-export.fis"), "fuzzylite-export.fis")
+        .unwrap()
+        .scenario
+        .fuzzy;
+    assert_eq!(a, b);
+    // FIS labels the same sets the same way; the numbers are the same text.
+    assert_eq!(a, c);
+}
+
+#[test]
+fn input_range_other_than_half_pi_warns_and_is_not_rescaled() {
+    let src = String::from_utf8(read("fuzzylite6.fll"))
+        .unwrap()
+        .replace("range: -1.571 1.571", "range: 0 10");
+    let got = import(src.as_bytes(), "x.fll").unwrap();
+    assert_eq!(got.warnings.len(), 1, "{:?}", got.warnings);
+    let w = got.warnings[0].to_string();
+    assert!(
+        w.contains("[0, 10] is not [−π/2, π/2]") && w.contains("unscaled"),
+        "{w}"
+    );
+    assert_eq!(got.scenario.fuzzy.sets[0].center, -1.047);
+    // ±1.5708 (4 decimals) is the playground's range: no warning.
+    let ok = import(&read("matlab-style.fis"), "m.fis").unwrap();
+    assert!(ok.warnings.is_empty(), "{:?}", ok.warnings);
+}
+
+#[test]
+fn lock_previous_and_default_warn() {
+    let src = String::from_utf8(read("fuzzylite6.fll"))
+        .unwrap()
+        .replace("lock-previous: false", "lock-previous: true")
+        .replace("default: nan", "default: 0");
+    let got = import(src.as_bytes(), "x.fll").unwrap();
+    let w: Vec<String> = got.warnings.iter().map(|w| w.to_string()).collect();
+    assert!(
+        w.iter().any(|w| w.starts_with("20: default: 0 is ignored")),
+        "{w:?}"
+    );
+    assert!(
+        w.iter()
+            .any(|w| w.starts_with("21: lock-previous: true is ignored")),
+        "{w:?}"
+    );
+}
+
+/// Every refusal is one line `LINE: reason`.
+fn refused(src: &[u8], name: &str, line: usize, needle: &str) {
+    let e = match import(src, name) {
+        Ok(_) => panic!("{name}: accepted, expected `{line}: …{needle}…`"),
+        Err(e) => e,
+    };
+    assert!(!e.contains('\n'), "{e}");
+    assert!(
+        e.starts_with(&format!("{line}: ")),
+        "{name}: `{e}` should start with line {line}"
+    );
+    assert!(e.contains(needle), "{name}: `{e}` should say `{needle}`");
+}
+
+fn fis_with(from: &str, to: &str) -> Vec<u8> {
+    let src = String::from_utf8(read("fuzzylite-export.fis")).unwrap();
+    assert!(src.contains(from), "{from}");
+    src.replacen(from, to, 1).into_bytes()
+}
+
+fn fll_with(from: &str, to: &str) -> Vec<u8> {
+    let src = String::from_utf8(read("fuzzylite6.fll")).unwrap();
+    assert!(src.contains(from), "{from}");
+    src.replacen(from, to, 1).into_bytes()
+}
+
+#[test]
+fn hostile_files_are_refused_with_their_line() {
+    refused(b"", "x.fis", 1, "empty");
+    refused(b"\n  \n% only a comment\n", "x.fis", 1, "empty");
+    refused(b"", "x.fll", 1, "empty");
+    refused(b"", "x.txt", 1, "empty");
+    refused(b"[System]\nName='a\0b'\n", "x.fis", 2, "binary data");
+    refused(b"Engine: x\n\xff\xfe\x00\x01", "x.fll", 2, "not UTF-8");
+    let mut long = b"[System]\nName='".to_vec();
+    long.extend(std::iter::repeat(b'a').take(2 << 20));
+    refused(&long, "x.fis", 2, "the file is longer than");
+    let mut long_line = b"[System]\nName='".to_vec();
+    long_line.extend(std::iter::repeat(b'a').take(100_000));
+    refused(&long_line, "x.fis", 2, "line of 100006 characters");
+    refused(b"hello world\n", "x.txt", 1, "neither a FIS file");
+
+    // FIS.
+    refused(
+        &fis_with(
+            "MF1='N':'gaussmf',[0.400 -1.047]",
+            "MF1='N':'gaussmf',[NaN -1.047]",
+        ),
+        "x.fis",
+        23,
+        "NaN",
+    );
+    refused(
+        &fis_with(
+            "MF1='N':'gaussmf',[0.400 -1.047]",
+            "MF1='N':'gaussmf',[Inf -1.047]",
+        ),
+        "x.fis",
+        23,
+        "finite",
+    );
+    refused(
+        &fis_with(
+            "MF1='N':'gaussmf',[0.400 -1.047]",
+            "MF1='N':'gaussmf',[-0.4 -1.047]",
+        ),
+        "x.fis",
+        23,
+        "σ must be > 0",
+    );
+    refused(
+        &fis_with("NumMFs=3\nMF1='N'", "NumMFs=1000000000\nMF1='N'"),
+        "x.fis",
+        22,
+        "NumMFs 1000000000 is out of range",
+    );
+    refused(
+        &fis_with("NumRules=3", "NumRules=1e12"),
+        "x.fis",
+        11,
+        "NumRules 1e12 is out of range",
+    );
+    refused(
+        &fis_with("NumRules=3", "NumRules=4"),
+        "x.fis",
+        11,
+        "NumRules=4 but [Rules] lists 3",
+    );
+    refused(
+        &fis_with("NumInputs=1", "NumInputs=2"),
+        "x.fis",
+        9,
+        "NumInputs=2 is unsupported",
+    );
+    refused(
+        &fis_with("NumOutputs=1", "NumOutputs=3"),
+        "x.fis",
+        10,
+        "NumOutputs=3 is unsupported",
+    );
+    refused(
+        &fis_with("[Output1]", "[Input2]"),
+        "x.fis",
+        27,
+        "only one input",
+    );
+    refused(
+        &fis_with("[Rules]", "[Output2]"),
+        "x.fis",
+        39,
+        "only one output",
+    );
+    refused(
+        &fis_with("Type='sugeno'", "Type='mamdani'"),
+        "x.fis",
+        7,
+        "mamdani",
+    );
+    refused(
+        &fis_with("DefuzzMethod='wtaver'", "DefuzzMethod='wtsum'"),
+        "x.fis",
+        16,
+        "wtsum",
+    );
+    refused(
+        &fis_with("DefuzzMethod='wtaver'", "DefuzzMethod='centroid'"),
+        "x.fis",
+        16,
+        "only 'wtaver'",
+    );
+    refused(
+        &fis_with(
+            "MF2='zero':'constant',[0.000]",
+            "MF2='zero':'linear',[0.5 0.000]",
+        ),
+        "x.fis",
+        36,
+        "'linear' consequents",
+    );
+    refused(
+        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'sigmf',[2 0]"),
+        "x.fis",
+        24,
+        "'sigmf' is unsupported",
+    );
+    refused(
+        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'trimf',[1 0 2]"),
+        "x.fis",
+        24,
+        "a ≤ b ≤ c",
+    );
+    refused(
+        &fis_with(
+            "MF2='Z':'gaussmf',[0.250 0.000]",
+            "MF2='Z':'gaussmf',[0.250]",
+        ),
+        "x.fis",
+        24,
+        "takes 2 parameters",
+    );
+    refused(
+        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z' gaussmf 0.25 0"),
+        "x.fis",
+        24,
+        "expected a membership function",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "-2.000 , 2.000 (1.000) : 1"),
+        "x.fis",
+        41,
+        "`not`",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "2.300 , 2.000 (1.000) : 1"),
+        "x.fis",
+        41,
+        "hedge",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "0 , 2.000 (1.000) : 1"),
+        "x.fis",
+        41,
+        "rule input index 0",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "2 1 , 2 (1) : 1"),
+        "x.fis",
+        41,
+        "2 antecedents",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 1 (1) : 1"),
+        "x.fis",
+        41,
+        "2 consequents",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "4, 2 (1) : 1"),
+        "x.fis",
+        41,
+        "[Input1] has 3 MFs",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 (1.5) : 1"),
+        "x.fis",
+        41,
+        "outside [0, 1]",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 (1) : 3"),
+        "x.fis",
+        41,
+        "connective",
+    );
+    refused(
+        &fis_with("2.000 , 2.000 (1.000) : 1", "2 2 1 1"),
+        "x.fis",
+        41,
+        "expected a rule like",
+    );
+    refused(
+        &fis_with(
+            "2.000 , 2.000 (1.000) : 1",
+            "If (e is Z) and (e is N) then (omega is zero) (1)",
+        ),
+        "x.fis",
+        41,
+        "`and`/`or`",
+    );
+    refused(
+        &fis_with(
+            "2.000 , 2.000 (1.000) : 1",
+            "If (e is not Z) then (omega is zero) (1)",
+        ),
+        "x.fis",
+        41,
+        "`not`",
+    );
+    refused(
+        &fis_with("Version=6.0\nNumInputs", "Colour=blue\nNumInputs"),
+        "x.fis",
+        8,
+        "unknown key Colour",
+    );
+    refused(
+        &fis_with("Enabled=1\nName='e'", "Enabled=0\nName='e'"),
+        "x.fis",
+        19,
+        "Enabled=0",
+    );
+    refused(
+        &fis_with("Name='fl-style'", "Name='fl-style'\n[System]"),
+        "x.fis",
+        7,
+        "appears twice",
+    );
+    refused(
+        &fis_with("[System]", "Name='x'\n[System]"),
+        "x.fis",
+        5,
+        "before the first section",
+    );
+    refused(
+        &fis_with(
+            "MF3='P':'gaussmf',[0.400 1.047]",
+            "MF4='P':'gaussmf',[0.400 1.047]",
+        ),
+        "x.fis",
+        25,
+        "MF4 without MF3",
+    );
+
+    // FLL.
+    refused(
+        &fll_with(
+            "term: N Gaussian -1.047 0.400",
+            "term: N Gaussian nan 0.400",
+        ),
+        "x.fll",
+        11,
+        "NaN",
+    );
+    refused(
+        &fll_with(
+            "term: N Gaussian -1.047 0.400",
+            "term: N Sigmoid -1.047 0.400",
+        ),
+        "x.fll",
+        11,
+        "Sigmoid is unsupported",
+    );
+    refused(
+        &fll_with(
+            "term: N Gaussian -1.047 0.400",
+            "term: N Gaussian -1.047 0.400 0.5",
+        ),
+        "x.fll",
+        11,
+        "height 0.5",
+    );
+    refused(
+        &fll_with("term: zero Constant 0.000", "term: zero Linear 0.5 0"),
+        "x.fll",
+        23,
+        "Linear consequents",
+    );
+    refused(
+        &fll_with("term: zero Constant 0.000", "term: zero Function sin(e)"),
+        "x.fll",
+        23,
+        "Function consequents",
+    );
+    refused(
+        &fll_with(
+            "OutputVariable: omega",
+            "InputVariable: e2\nOutputVariable: omega",
+        ),
+        "x.fll",
+        14,
+        "a second InputVariable",
+    );
+    refused(
+        &fll_with(
+            "RuleBlock: mamdani",
+            "OutputVariable: w2\nRuleBlock: mamdani",
+        ),
+        "x.fll",
+        25,
+        "a second OutputVariable",
+    );
+    refused(
+        &fll_with(
+            "defuzzifier: WeightedAverage TakagiSugeno",
+            "defuzzifier: Centroid 100",
+        ),
+        "x.fll",
+        19,
+        "Centroid 100 is unsupported",
+    );
+    refused(
+        &fll_with(
+            "defuzzifier: WeightedAverage TakagiSugeno",
+            "defuzzifier: WeightedSum",
+        ),
+        "x.fll",
+        19,
+        "WeightedSum",
+    );
+    refused(
+        &fll_with("rule: if e is Z then", "rule: if e is very Z then"),
+        "x.fll",
+        32,
+        "hedge `very`",
+    );
+    refused(
+        &fll_with("rule: if e is Z then", "rule: if e is not Z then"),
+        "x.fll",
+        32,
+        "hedge `not`",
+    );
+    refused(
+        &fll_with("rule: if e is Z then", "rule: if e is Z or e is N then"),
+        "x.fll",
+        32,
+        "`or`",
+    );
+    refused(
+        &fll_with("rule: if e is Z then", "rule: if e is Q then"),
+        "x.fll",
+        32,
+        "input term `Q`, which is not defined",
+    );
+    refused(
+        &fll_with(
+            "rule: if e is Z then omega is zero",
+            "rule: if e is Z then omega is zero with 2",
+        ),
+        "x.fll",
+        32,
+        "outside [0, 1]",
+    );
+    refused(
+        &fll_with(
+            "rule: if e is Z then omega is zero",
+            "rule: if e is Z then omega is zero and w2 is x",
+        ),
+        "x.fll",
+        32,
+        "`and`",
+    );
+    refused(
+        &fll_with("  activation: General", "  activation: Highest 2"),
+        "x.fll",
+        30,
+        "Highest 2 is unsupported",
+    );
+    refused(
+        &fll_with(
+            "enabled: true\n  range: -1.571",
+            "enabled: false\n  range: -1.571",
+        ),
+        "x.fll",
+        8,
+        "enabled: false",
+    );
+    refused(
+        &fll_with("lock-range: false", "lock-range: maybe"),
+        "x.fll",
+        10,
+        "true or false",
+    );
+    refused(
+        &fll_with("lock-range: false", "colour: blue"),
+        "x.fll",
+        10,
+        "unknown key `colour`",
+    );
+    refused(
+        &fll_with(
+            "  term: P Gaussian 1.047 0.400",
+            "  term P Gaussian 1.047 0.400",
+        ),
+        "x.fll",
+        13,
+        "expected `key: value`",
+    );
+    // Maximum aggregation is harmless until two rules share a consequent.
+    refused(
+        &fll_with(
+            "rule: if e is Z then omega is zero",
+            "rule: if e is Z then omega is left",
+        ),
+        "x.fll",
+        18,
+        "aggregation Maximum with two rules sharing the consequent `left`",
+    );
+}
+
+/// No error message is ever more than one line, whatever the input.
+#[test]
+fn random_bytes_never_panic() {
+    let seeds: Vec<Vec<u8>> = vec![
+        read("fuzzylite-export.fis"),
+        read("fuzzylite6.fll"),
+        read("matlab-style.fis"),
+    ];
+    let mut rng = Lcg(1);
+    for k in 0..3000 {
+        let mut b = seeds[k % seeds.len()].clone();
+        for _ in 0..1 + (rng.next() * 8.0) as usize {
+            let i = (rng.next() * b.len() as f64) as usize % b.len();
+            match (rng.next() * 3.0) as u32 {
+                0 => b[i] = (rng.next() * 256.0) as u8,
+                1 => {
+                    b.remove(i);
+                }
+                _ => b.insert(i, b" ,:()[]=.-01e#%\n'"[(rng.next() * 17.0) as usize % 17]),
+            }
+        }
+        let name = if k % 2 == 0 { "x.fis" } else { "x.fll" };
+        if let Err(e) = import(&b, name) {
+            assert!(
+                !e.contains('\n') && e.split(':').next().unwrap().parse::<usize>().is_ok(),
+                "{e}"
+            );
+        }
+    }
+}
