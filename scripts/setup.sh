@@ -55,4 +55,10 @@ if [ -f tests/package.json ]; then
     (cd tests && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
   fi
 fi
+# pyfuzzylite (fuzzylite's Python port) is the third-party engine that
+# scripts/third-party-surface.py checks our .fll exports against.
+if command -v python3 >/dev/null && ! python3 -c 'import fuzzylite' 2>/dev/null; then
+  say "installing pyfuzzylite 8.0.6 (third-party surface check)"
+  python3 -m pip install --user --quiet pyfuzzylite==8.0.6 || say "pyfuzzylite could not be installed: the third-party check will be skipped"
+fi
 say "toolchain ready"

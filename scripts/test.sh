@@ -31,6 +31,8 @@ if [ -f tests/package.json ]; then
   step "release build of the CLI and the page"
   cargo build --release --locked -p fuzzynav-cli
   trunk build --release
+  step "exported controllers in a third-party engine (pyfuzzylite)"
+  python3 scripts/third-party-surface.py target/release/fuzzynav
   step "end-to-end tests in headless Chromium"
   node --test tests/e2e/
 fi

@@ -14,7 +14,7 @@
 //! and the reason: anything else, in particular hedges, `not`, `and`/`or`,
 //! several variables or rule blocks, `Linear`/`Function` outputs, other
 //! defuzzifiers and activations, and an aggregation other than a sum when two
-//! rules share a consequent (fuzzylite ≥ 7 groups those with the aggregation
+//! rules share a consequent (recent fuzzylite and pyfuzzylite 8 group those with the aggregation
 //! operator, fuzzylite 6 does not: the file means different things to them).
 
 use crate::model::{Constant, Model, Rule, Set, Shape, Variable};
@@ -500,7 +500,7 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
             for (i, r) in out_rules.iter().enumerate() {
                 if out_rules[..i].iter().any(|q| q.consequent == r.consequent) {
                     return Err(Error::new(*ln, format!(
-                        "aggregation {} with two rules sharing the consequent `{}` (line {}): fuzzylite 7 combines them with it, fuzzylite 6 adds them; only none or UnboundedSum is unambiguous",
+                        "aggregation {} with two rules sharing the consequent `{}` (line {}): fuzzylite 7+ and pyfuzzylite 8 combine them with it, fuzzylite 6 adds them; only none or UnboundedSum is unambiguous",
                         clip(agg), consequents[r.consequent].1.label, rules[i].0
                     )));
                 }
