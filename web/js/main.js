@@ -71,6 +71,9 @@ async function boot() {
   const app = new App(bindings);
   app.start();
   Object.assign(window.playground, app.api());
+  // Controller files (.fis/.fll): a small module of its own (web/js/files.js).
+  const { ControllerFiles } = await import('./files.js');
+  Object.assign(window.playground, new ControllerFiles(app).api());
   document.body.dataset.ready = 'true';
   dispatchEvent(new CustomEvent('TrunkApplicationStarted', { detail: { wasm: instance } }));
   resolveReady(window.playground);

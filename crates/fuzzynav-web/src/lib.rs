@@ -22,6 +22,9 @@ use wasm_bindgen::prelude::*;
 /// Batch mode (issue 4): `runEpisodes` / `summarize` for the page's worker pool.
 pub mod batch;
 
+/// Controller files (issue 9): `importController` / `exportController`.
+pub mod files;
+
 #[wasm_bindgen]
 extern "C" {
     #[wasm_bindgen(js_namespace = console, js_name = error)]

@@ -1,0 +1,150 @@
+// Controller files in the page (issue 9, SPEC §10): Export FIS/FLL and
+// playground.exportController give the CLI's bytes; Import (button, drop,
+// playground.importController) gives the CLI's scenario, or the CLI's error
+// message with nothing changed.
+//
+// Needs a release build of the page and of the CLI (scripts/test.sh does both):
+//   trunk build --release && cargo build --release -p fuzzynav-cli
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { ROOT, startServer, launch, openPage } from './helpers.mjs';
+
+const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
+const DATA = path.join(ROOT, 'crates', 'fuzzynav-formats', 'tests', 'data');
+
+function cli(...args) {
+  if (!fs.existsSync(CLI)) throw new Error(`${CLI} is missing: run \`cargo build --release -p fuzzynav-cli\` first`);
+  const r = spawnSync(CLI, args, { encoding: 'utf8' });
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+const dataFiles = () => [
+  ...fs.readdirSync(DATA).filter((f) => /\.f(is|ll)$/.test(f)).map((f) => path.join(DATA, f)),
+  ...fs.readdirSync(path.join(DATA, 'golden')).map((f) => path.join(DATA, 'golden', f)),
+];
+
+let server, browser, page, log, tmp;
+
+before(async () => {
+  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-files-'));
+  server = await startServer();
+  browser = await launch();
+  ({ page, log } = await openPage(browser, server.url, { viewport: { width: 1400, height: 900 } }));
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
+});
+
+async function setPreset(name) {
+  const doc = JSON.parse(cli('show', name).stdout);
+  await page.evaluate((d) => playground.setScenario(d), doc);
+  return doc;
+}
+
+test('exportController gives the bytes of `fuzzynav export` for every preset and both formats', async () => {
+  const presets = cli('presets').stdout.split('\n').filter(Boolean);
+  for (const name of presets) {
+    await setPreset(name);
+    for (const format of ['fis', 'fll']) {
+      const want = cli('export', name, '--format', format).stdout;
+      const got = await page.evaluate((f) => playground.exportController(f), format);
+      assert.equal(got, want, `${name} as ${format}`);
+    }
+  }
+  await assert.rejects(page.evaluate(() => playground.exportController('xml')), /format must be "fis" or "fll"/);
+});
+
+test('importController gives the scenario of `fuzzynav import`, or its error message and no change', async () => {
+  let accepted = 0;
+  for (const file of dataFiles()) {
+    const name = path.basename(file);
+    const before = await setPreset('paper-static');
+    const text = fs.readFileSync(file, 'utf8');
+    const r = cli('import', file);
+    if (r.status === 0) {
+      const warnings = await page.evaluate(({ text, name }) => playground.importController(text, name), { text, name });
+      assert.deepEqual(await page.evaluate(() => playground.scenario()), JSON.parse(r.stdout), name);
+      assert.deepEqual(warnings, r.stderr.split('\n').filter(Boolean).map((l) => l.replace(/^warning: /, '')), name);
+      accepted += 1;
+    } else {
+      assert.equal(r.status, 1, name);
+      const msg = await page.evaluate(({ text, name }) => {
+        try { playground.importController(text, name); return null; } catch (e) { return e.message; }
+      }, { text, name });
+      assert.equal(`error: ${msg}\n`, r.stderr, name);
+      assert.deepEqual(await page.evaluate(() => playground.scenario()), before, `${name} changed nothing`);
+    }
+  }
+  assert.ok(accepted >= 4, `${accepted} files imported`);
+});
+
+test('hostile files: the page throws the CLI message and changes nothing', async () => {
+  const cases = {
+    'empty.fis': '',
+    'mamdani.fis': fs.readFileSync(path.join(DATA, 'fuzzylite-export.fis'), 'utf8').replace("Type='sugeno'", "Type='mamdani'"),
+    'nan.fll': fs.readFileSync(path.join(DATA, 'fuzzylite6.fll'), 'utf8').replace('Gaussian -1.047', 'Gaussian nan'),
+    'two-inputs.fll': fs.readFileSync(path.join(DATA, 'fuzzylite6.fll'), 'utf8').replace('OutputVariable: omega', 'InputVariable: e2\nOutputVariable: omega'),
+    'linear.fis': fs.readFileSync(path.join(DATA, 'fuzzylite-export.fis'), 'utf8').replace("'constant',[0.000]", "'linear',[1 0]"),
+    'noext': 'hello\n',
+  };
+  const before = await setPreset('paper-dynamic');
+  for (const [name, text] of Object.entries(cases)) {
+    const file = path.join(tmp, name);
+    fs.writeFileSync(file, text);
+    const r = cli('import', file);
+    assert.equal(r.status, 1, name);
+    const msg = await page.evaluate(({ text, name }) => {
+      try { playground.importController(text, name); return null; } catch (e) { return e.message; }
+    }, { text, name });
+    assert.equal(`error: ${msg}\n`, r.stderr, name);
+    assert.match(msg, /^\d+: /, name);
+  }
+  assert.deepEqual(await page.evaluate(() => playground.scenario()), before);
+});
+
+test('the Import button and a dropped file import; the Export buttons download the CLI bytes', async () => {
+  const file = path.join(DATA, 'matlab-style.fis');
+  const want = JSON.parse(cli('import', file).stdout);
+  await setPreset('paper-static');
+  await page.setInputFiles('#file-import-controller', file);
+  await page.waitForFunction((w) => JSON.stringify(playground.scenario().fuzzy) === w, JSON.stringify(want.fuzzy));
+
+  // A file that is not UTF-8, through the button: the CLI's message, shown.
+  const bad = path.join(tmp, 'latin1.fis');
+  fs.writeFileSync(bad, Buffer.from('[System]\nName=\'caf\xe9\'\n', 'latin1'));
+  const badMsg = cli('import', bad).stderr.replace(/^error: /, '').trim();
+  const keep = await page.evaluate(() => playground.scenario());
+  await page.setInputFiles('#file-import-controller', bad);
+  await page.waitForFunction((m) => [...document.querySelectorAll('#notices .notice-message')].some((n) => n.textContent === m), badMsg);
+  assert.deepEqual(await page.evaluate(() => playground.scenario()), keep);
+
+  await setPreset('paper-static');
+  const fll = fs.readFileSync(path.join(DATA, 'fuzzylite5.fll'), 'utf8');
+  const wantDrop = JSON.parse(cli('import', path.join(DATA, 'fuzzylite5.fll')).stdout);
+  await page.evaluate((text) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], 'fuzzylite5.fll', { type: 'text/plain' }));
+    document.querySelector('#scene').dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    document.querySelector('#scene').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, fll);
+  await page.waitForFunction((w) => JSON.stringify(playground.scenario().fuzzy) === w, JSON.stringify(wantDrop.fuzzy));
+
+  for (const format of ['fis', 'fll']) {
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click(`#btn-export-${format}`)]);
+    const saved = path.join(tmp, `out.${format}`);
+    await download.saveAs(saved);
+    const doc = path.join(tmp, 'doc.json');
+    fs.writeFileSync(doc, JSON.stringify(await page.evaluate(() => playground.scenario())));
+    assert.equal(fs.readFileSync(saved, 'utf8'), cli('export', doc, '--format', format).stdout, format);
+    assert.equal(download.suggestedFilename(), `paper-static.${format}`);
+  }
+  assert.deepEqual(log.errors, []);
+});

@@ -1,0 +1,118 @@
+// Controller files (issue 9, SPEC §10): import a MATLAB .fis or fuzzylite .fll
+// file by button or by dropping it on the page, export the fuzzy controller as
+// FIS or FLL, and the console API playground.importController /
+// playground.exportController. Parsing and printing happen in wasm, in the
+// code `fuzzynav import` / `fuzzynav export` run, so the page's bytes are the
+// CLI's; this module only moves files and shows messages.
+
+import { download, safeFileName } from './dom.js';
+
+const EXTENSIONS = /\.(fis|fll)$/i;
+
+export class ControllerFiles {
+  constructor(app) {
+    this.app = app;
+    const $ = (id) => document.getElementById(id);
+    $('btn-export-fis')?.addEventListener('click', () => this.download('fis'));
+    $('btn-export-fll')?.addEventListener('click', () => this.download('fll'));
+    const input = $('file-import-controller');
+    input?.addEventListener('change', async () => {
+      const f = input.files?.[0];
+      input.value = '';
+      if (f) this.importFile(f);
+    });
+    // Dropping a .fis/.fll anywhere on the page imports it; other files are
+    // left to the browser's default only if they are not files at all.
+    document.addEventListener('dragover', (e) => {
+      if (e.dataTransfer?.types?.includes('Files')) {
+        e.preventDefault();
+        e.dataTransfer.dropEffect = 'copy';
+        document.body.classList.add('dropping');
+      }
+    });
+    document.addEventListener('dragleave', (e) => {
+      if (e.target === document.documentElement || e.relatedTarget === null) document.body.classList.remove('dropping');
+    });
+    document.addEventListener('drop', (e) => {
+      if (!e.dataTransfer?.files?.length) return;
+      e.preventDefault();
+      document.body.classList.remove('dropping');
+      const f = e.dataTransfer.files[0];
+      if (EXTENSIONS.test(f.name)) {
+        this.importFile(f);
+      } else {
+        app.notice('error', `Could not import ${f.name}`, 'Drop a MATLAB .fis or fuzzylite .fll controller file here (a scenario .json loads with Import JSON).');
+      }
+    });
+  }
+
+  /** A file from the button or a drop: its bytes go to wasm as they are, so
+   *  a file that is not UTF-8 is refused with the CLI's message. */
+  async importFile(file) {
+    let bytes;
+    try {
+      bytes = new Uint8Array(await file.arrayBuffer());
+    } catch (err) {
+      this.app.notice('error', `Could not read ${file.name}`, err.message || String(err));
+      return;
+    }
+    try {
+      const warnings = this.apply(bytes, file.name);
+      const extra = warnings.length ? ` Warnings: ${warnings.join(' · ')}` : '';
+      this.app.notice(warnings.length ? 'warn' : 'info', 'Imported', `Fuzzy controller from ${file.name}.${extra}`, { timeout: warnings.length ? 0 : 4000 });
+    } catch (err) {
+      this.app.notice('error', `Could not import ${file.name}`, err.message || String(err));
+    }
+  }
+
+  /** Imports into the current scenario as one edit; throws the CLI's message
+   *  (`LINE: what is wrong`) and changes nothing on failure. */
+  apply(bytes, fileName) {
+    let result;
+    try {
+      result = this.app.w.importController(this.app.doc, bytes, String(fileName ?? ''));
+    } catch (err) {
+      throw new Error(err.message || String(err));
+    }
+    const next = result.scenario;
+    const ok = this.app.edit((d) => {
+      for (const k of Object.keys(d)) delete d[k];
+      Object.assign(d, next);
+    });
+    if (!ok) throw new Error('the imported controller was refused by the scenario');
+    this.app.persistNow();
+    this.app.render();
+    return result.warnings;
+  }
+
+  /** The file the CLI's `fuzzynav export SCENARIO --format F` prints. */
+  text(format) {
+    try {
+      return this.app.w.exportController(this.app.doc, String(format));
+    } catch (err) {
+      throw new Error(err.message || String(err));
+    }
+  }
+
+  download(format) {
+    try {
+      download(safeFileName(this.app.doc.name, `.${format}`), this.text(format), 'text/plain');
+    } catch (err) {
+      this.app.notice('error', `Could not export ${format.toUpperCase()}`, err.message || String(err));
+    }
+  }
+
+  /** The console API's part (window.playground). */
+  api() {
+    return {
+      /** Applies a .fis/.fll file's text as one edit; returns its warnings.
+       *  Throws the CLI's message and changes nothing on failure. */
+      importController: (text, fileName) => {
+        if (typeof text !== 'string') throw new Error('importController: text must be a string');
+        return this.apply(new TextEncoder().encode(text), fileName);
+      },
+      /** The current controller as 'fis' or 'fll' text (the CLI's bytes). */
+      exportController: (format) => this.text(format),
+    };
+  }
+}
