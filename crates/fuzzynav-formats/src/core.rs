@@ -4,7 +4,7 @@
 
 use crate::model::{Constant, Model, Rule, Set, Shape, Variable};
 use crate::{text, Error, Format, Warning};
-use fuzzynav::{FuzzyController, FuzzySet, Scenario};
+use fuzzynav::{FuzzyController, FuzzySet, Membership, Scenario};
 use std::f64::consts::FRAC_PI_2;
 
 /// A scenario with an imported controller, and what the user should know.
@@ -39,16 +39,15 @@ pub fn import_into(bytes: &[u8], file_name: &str, into: &Scenario) -> Result<Imp
     let src = text::decode(bytes)?;
     let format = Format::detect(file_name, src)?;
     let (model, mut warnings) = format.parse(src)?;
-    let fuzzy = to_core(&model)?;
     let mut scenario = into.clone();
-    scenario.fuzzy = fuzzy;
+    scenario.fuzzy = to_core(&model);
+    scenario.raise_version();
     if let Err(e) = scenario.validate() {
-        // The parsers check every bound they know of; this only catches a
-        // core limit they do not, and says which set it is about.
-        let line = model.set_lines.first().copied().unwrap_or(1);
+        // The parsers check the bounds the files' formats imply; this catches
+        // the core's own limits (e.g. a bell's slope), on the set's line.
         return Err(Error::new(
-            line,
-            format!("the core refuses this controller: {e}"),
+            error_line(&model, &e.path),
+            format!("the playground refuses this controller: {e}"),
         ));
     }
     let (lo, hi) = model.input.range;
@@ -76,11 +75,12 @@ pub fn import_into(bytes: &[u8], file_name: &str, into: &Scenario) -> Result<Imp
 }
 
 /// The scenario's controller as a model: input e on [−π/2, π/2], output ω
-/// on ±omega_max, and the rules explicit (set i → consequent i when the
-/// document has none).
+/// on ±omega_max, and the rules explicit (set i → consequent i, weight 1
+/// when the document has none).
 pub fn model_of(scenario: &Scenario) -> Model {
     let f = &scenario.fuzzy;
     let w = scenario.robot.omega_max;
+    let implicit = f.rules.is_none();
     Model {
         name: scenario.name.clone(),
         input: Variable {
@@ -96,28 +96,44 @@ pub fn model_of(scenario: &Scenario) -> Model {
             .iter()
             .map(|s| Set {
                 label: s.label.clone(),
-                shape: Shape::Gaussian {
-                    center: s.center,
-                    width: s.width,
+                shape: match s.membership {
+                    Membership::Gaussian { center, width } => Shape::Gaussian { center, width },
+                    Membership::Triangle { a, b, c } => Shape::Triangle { a, b, c },
+                    Membership::Trapezoid { a, b, c, d } => Shape::Trapezoid { a, b, c, d },
+                    Membership::Bell {
+                        center,
+                        width,
+                        slope,
+                    } => Shape::Bell {
+                        center,
+                        width,
+                        slope,
+                    },
                 },
             })
             .collect(),
-        // Without explicit rules the consequents are one per set: name them
-        // after their sets, as the rule viewer does.
+        // Consequents have no labels in the document. With implicit rules
+        // there is one per set: name it after its set, as the rule viewer
+        // does; otherwise y1, y2, …
         consequents: f
             .consequents
             .iter()
-            .zip(&f.sets)
-            .map(|(y, s)| Constant {
-                label: s.label.clone(),
+            .enumerate()
+            .map(|(j, y)| Constant {
+                label: match (implicit, f.sets.get(j)) {
+                    (true, Some(s)) => s.label.clone(),
+                    _ => format!("y{}", j + 1),
+                },
                 value: *y,
             })
             .collect(),
-        rules: (0..f.sets.len().min(f.consequents.len()))
-            .map(|i| Rule {
-                set: i,
-                consequent: i,
-                weight: 1.0,
+        rules: f
+            .effective_rules()
+            .into_iter()
+            .map(|r| Rule {
+                set: r.set,
+                consequent: r.consequent,
+                weight: r.weight,
             })
             .collect(),
         set_lines: vec![0; f.sets.len()],
@@ -130,37 +146,61 @@ pub fn export(scenario: &Scenario, format: Format) -> String {
     format.write(&model_of(scenario))
 }
 
-/// A model as the core's controller, or why the core cannot hold it.
-fn to_core(m: &Model) -> Result<FuzzyController, Error> {
-    let mut sets = Vec::with_capacity(m.sets.len());
-    for (i, s) in m.sets.iter().enumerate() {
-        let line = m.set_lines.get(i).copied().unwrap_or(1);
-        match s.shape {
-            Shape::Gaussian { center, width } => sets.push(FuzzySet {
-                label: s.label.clone(),
-                center,
-                width,
-            }),
-            other => {
-                return Err(Error::new(
-                    line,
-                    format!(
-                        "{} sets are not supported by this build's core (only Gaussian)",
-                        other.name()
-                    ),
-                ))
-            }
-        }
-    }
-    if !m.rules_are_identity() {
-        let line = m.set_lines.first().copied().unwrap_or(1);
-        return Err(Error::new(
-            line,
-            "rules other than set i → consequent i with weight 1 are not supported by this build's core".into(),
-        ));
-    }
-    Ok(FuzzyController {
+/// A model as the core's controller. Rules that are exactly "set i →
+/// consequent i, weight 1" for every set become the implicit rules (no
+/// `rules` field): the same controller, on the core's fast path, and the
+/// document the playground's own export came from.
+fn to_core(m: &Model) -> FuzzyController {
+    let sets = m
+        .sets
+        .iter()
+        .map(|s| FuzzySet {
+            label: s.label.clone(),
+            membership: match s.shape {
+                Shape::Gaussian { center, width } => Membership::Gaussian { center, width },
+                Shape::Triangle { a, b, c } => Membership::Triangle { a, b, c },
+                Shape::Trapezoid { a, b, c, d } => Membership::Trapezoid { a, b, c, d },
+                Shape::Bell {
+                    center,
+                    width,
+                    slope,
+                } => Membership::Bell {
+                    center,
+                    width,
+                    slope,
+                },
+            },
+        })
+        .collect();
+    let rules = if m.rules_are_identity() {
+        None
+    } else {
+        Some(
+            m.rules
+                .iter()
+                .map(|r| fuzzynav::Rule {
+                    set: r.set,
+                    consequent: r.consequent,
+                    weight: r.weight,
+                })
+                .collect(),
+        )
+    };
+    FuzzyController {
         sets,
         consequents: m.consequents.iter().map(|c| c.value).collect(),
-    })
+        rules,
+    }
+}
+
+/// The line a core validation error is about: the set's, when the error
+/// names `sets[i]`; else the first set's.
+fn error_line(m: &Model, path: &str) -> usize {
+    let first = m.set_lines.first().copied().unwrap_or(1).max(1);
+    path.split_once("sets[")
+        .and_then(|(_, r)| r.split(']').next())
+        .and_then(|i| i.parse::<usize>().ok())
+        .and_then(|i| m.set_lines.get(i).copied())
+        .filter(|&l| l > 0)
+        .unwrap_or(first)
 }

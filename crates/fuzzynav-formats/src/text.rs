@@ -9,7 +9,7 @@ pub const MAX_FILE_BYTES: usize = 1 << 20;
 /// few dozen characters; this only stops a pasted blob from being scanned.
 pub const MAX_LINE_CHARS: usize = 4096;
 /// Most terms on either variable (the core's limit on sets).
-pub const MAX_TERMS: usize = fuzzynav::scenario::limits::MAX_SETS;
+pub const MAX_TERMS: usize = fuzzynav::fuzzy::limits::MAX_SETS;
 /// Most rules: every set to every consequent.
 pub const MAX_RULES: usize = MAX_TERMS * MAX_TERMS;
 
@@ -159,7 +159,7 @@ pub fn weight(tok: &str, line: usize) -> Result<f64, Error> {
 
 /// A term or variable name: at most the core's label length.
 pub fn label(name: &str, line: usize) -> Result<String, Error> {
-    let max = fuzzynav::scenario::limits::MAX_NAME_CHARS;
+    let max = fuzzynav::fuzzy::limits::MAX_LABEL_CHARS;
     let n = name.chars().count();
     if n > max {
         return Err(Error::new(

@@ -4,7 +4,7 @@
 //! files refused with their line.
 
 use fuzzynav::scenario::preset;
-use fuzzynav::Scenario;
+use fuzzynav::{FuzzySet, Membership, Scenario};
 use fuzzynav_formats::model::{Constant, Model, Rule, Set, Shape, Variable};
 use fuzzynav_formats::{export, import_into, Format};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI, SQRT_2};
@@ -138,9 +138,9 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                     ),
                 ],
                 vec![
-                    constant("left", -0.25),
-                    constant("right", 0.25),
-                    constant("zero", 0.0),
+                    constant("y1", -0.25),
+                    constant("y2", 0.25),
+                    constant("y3", 0.0),
                 ],
                 vec![
                     Rule {
@@ -228,7 +228,11 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                         },
                     ),
                 ],
-                vec![constant("N", -0.3), constant("Z", 0.0), constant("P", 0.3)],
+                vec![
+                    constant("y1", -0.3),
+                    constant("y2", 0.0),
+                    constant("y3", 0.3),
+                ],
                 vec![
                     Rule {
                         set: 0,
@@ -309,31 +313,114 @@ impl Lcg {
     }
 }
 
-/// Scenario → FIS/FLL → scenario is the identity for every preset and for
-/// 500 random Gaussian controllers: bit for bit, except a Gaussian width
-/// that no σ = width/√2 can reproduce, which comes back within one ulp; and
-/// the file it exports again is byte for byte the same file.
+/// The playground's export of each golden file's controller is the golden
+/// file itself, byte for byte: the goldens are what the playground writes.
 #[test]
-fn scenario_round_trips_bit_for_bit() {
+fn golden_files_are_the_playgrounds_exports() {
+    for (name, _) in golden_models() {
+        for f in [Format::Fis, Format::Fll] {
+            let file = format!("golden/{name}.{}", f.extension());
+            let mut into = base();
+            into.name = name.into();
+            let got =
+                import_into(&read(&file), &file, &into).unwrap_or_else(|e| panic!("{file}: {e}"));
+            assert!(got.warnings.is_empty(), "{file}: {:?}", got.warnings);
+            assert_eq!(
+                export(&got.scenario, f),
+                String::from_utf8(read(&file)).unwrap(),
+                "{file}"
+            );
+            // Shapes or explicit rules make it a version 2 document.
+            assert_eq!(
+                got.scenario.version,
+                if name == "gaussian" { 1 } else { 2 },
+                "{file}"
+            );
+        }
+    }
+}
+
+fn random_membership(rng: &mut Lcg, wide: bool) -> Membership {
+    let c = (rng.next() - 0.5) * 4.0;
+    let w = 1e-3 + rng.next() * if wide { 1e3 } else { 1.0 };
+    let mut v = [
+        c,
+        c + rng.next(),
+        c + 2.0 * rng.next(),
+        c + 3.0 * rng.next(),
+    ];
+    v.sort_by(f64::total_cmp);
+    match (rng.next() * 4.0) as u32 {
+        0 => Membership::Gaussian {
+            center: c,
+            width: w,
+        },
+        1 => Membership::Triangle {
+            a: v[0],
+            b: v[1],
+            c: v[3],
+        },
+        2 => Membership::Trapezoid {
+            a: v[0],
+            b: v[1],
+            c: v[2],
+            d: v[3],
+        },
+        _ => Membership::Bell {
+            center: c,
+            width: w,
+            slope: 0.1 + rng.next() * 10.0,
+        },
+    }
+}
+
+fn same_width(a: f64, b: f64) -> bool {
+    (a.to_bits() as i64 - b.to_bits() as i64).abs() <= 1
+}
+
+/// Scenario → FIS/FLL → scenario is the identity for every preset and for
+/// 600 random controllers of every shape, half with explicit weighted rules:
+/// bit for bit, except a Gaussian width that no σ = width/√2 can reproduce,
+/// which comes back within one ulp; and the re-imported scenario exports
+/// the very same file.
+#[test]
+fn scenario_round_trips() {
     let mut docs: Vec<Scenario> = fuzzynav::scenario::PRESETS
         .iter()
         .map(|(n, _)| preset(n).unwrap())
         .collect();
     let mut rng = Lcg(9);
-    for k in 0..500 {
+    for k in 0..600 {
         let mut s = base();
         let n = 1 + (rng.next() * 32.0) as usize;
         s.fuzzy.sets = (0..n)
-            .map(|i| fuzzynav::FuzzySet {
+            .map(|i| FuzzySet {
                 label: format!("s{i}"),
-                center: (rng.next() - 0.5) * 4.0,
-                width: 1e-3 + rng.next() * (if k % 2 == 0 { 1.0 } else { 1e3 }),
+                membership: random_membership(&mut rng, k % 2 == 0),
             })
             .collect();
-        s.fuzzy.consequents = (0..n).map(|_| (rng.next() - 0.5) * 0.6).collect();
+        if k % 2 == 0 {
+            s.fuzzy.consequents = (0..n).map(|_| (rng.next() - 0.5) * 0.6).collect();
+        } else {
+            let m = 1 + (rng.next() * 32.0) as usize;
+            s.fuzzy.consequents = (0..m).map(|_| (rng.next() - 0.5) * 0.6).collect();
+            let r = 1 + (rng.next() * 64.0) as usize;
+            s.fuzzy.rules = Some(
+                (0..r)
+                    .map(|_| fuzzynav::Rule {
+                        set: (rng.next() * n as f64) as usize,
+                        consequent: (rng.next() * m as f64) as usize,
+                        weight: if rng.next() < 0.5 { 1.0 } else { rng.next() },
+                    })
+                    .collect(),
+            );
+        }
+        s.raise_version();
+        s.validate()
+            .unwrap_or_else(|e| panic!("random controller {k}: {e}"));
         docs.push(s);
     }
-    let (mut exact, mut total) = (0usize, 0usize);
+    let (mut exact, mut gaussians) = (0usize, 0usize);
     for s in &docs {
         for f in [Format::Fis, Format::Fll] {
             let text = export(s, f);
@@ -341,35 +428,122 @@ fn scenario_round_trips_bit_for_bit() {
                 .unwrap_or_else(|e| panic!("{}: {e}\n{text}", s.name));
             let (a, b) = (&back.scenario.fuzzy, &s.fuzzy);
             assert_eq!(a.consequents, b.consequents, "{} via {f:?}", s.name);
+            assert_eq!(a.rules, b.rules, "{} via {f:?}", s.name);
+            assert_eq!(back.scenario.version, s.version);
             for (x, y) in a.sets.iter().zip(&b.sets) {
-                assert_eq!(
-                    (&x.label, x.center),
-                    (&y.label, y.center),
-                    "{} via {f:?}",
-                    s.name
-                );
-                // σ·√2 cannot reach every double (√2 > 1 spreads a binade):
-                // when no σ gives the width back exactly, one ulp is the best.
-                let ulps = (x.width.to_bits() as i64 - y.width.to_bits() as i64).abs();
-                assert!(
-                    ulps <= 1,
-                    "{} via {f:?}: width {} became {}",
-                    s.name,
-                    y.width,
-                    x.width
-                );
-                exact += usize::from(ulps == 0);
-                total += 1;
+                assert_eq!(x.label, y.label);
+                match (x.membership, y.membership) {
+                    (
+                        Membership::Gaussian {
+                            center: c1,
+                            width: w1,
+                        },
+                        Membership::Gaussian {
+                            center: c2,
+                            width: w2,
+                        },
+                    ) => {
+                        // σ·√2 cannot reach every double (√2 > 1 spreads a
+                        // binade): when no σ gives the width back, one ulp.
+                        assert_eq!(c1, c2);
+                        assert!(
+                            same_width(w1, w2),
+                            "{} via {f:?}: width {w2} became {w1}",
+                            s.name
+                        );
+                        exact += usize::from(w1 == w2);
+                        gaussians += 1;
+                    }
+                    (p, q) => assert_eq!(p, q, "{} via {f:?}", s.name),
+                }
             }
             assert!(back.warnings.is_empty(), "{:?}", back.warnings);
-            // And the re-imported scenario exports the very same file.
             assert_eq!(export(&back.scenario, f), text);
         }
     }
-    // Every preset's widths (π/12 and friends) come back bit for bit; of the
-    // random ones, about 1 − (1 − 1/√2) ≈ 71 % can.
-    eprintln!("widths back bit for bit: {exact} of {total}");
-    assert!(exact * 10 > total * 6, "{exact} of {total}");
+    eprintln!("Gaussian widths back bit for bit: {exact} of {gaussians}");
+    assert!(exact * 10 > gaussians * 6, "{exact} of {gaussians}");
+}
+
+/// Evaluations of the non-Gaussian golden files against MATLAB's and
+/// fuzzylite's definitions (trimf, trapmf, gbellmf; Σwμz/Σwμ over rules),
+/// with the numbers as the files print them.
+#[test]
+fn evaluations_of_every_shape_match_the_definitions() {
+    fn tri(x: f64, a: f64, b: f64, c: f64) -> f64 {
+        if x < a || x > c {
+            0.0
+        } else if x == b {
+            1.0
+        } else if x < b {
+            (x - a) / (b - a)
+        } else {
+            (c - x) / (c - b)
+        }
+    }
+    fn trap(x: f64, a: f64, b: f64, c: f64, d: f64) -> f64 {
+        if x < a || x > d {
+            0.0
+        } else if x < b {
+            (x - a) / (b - a)
+        } else if x <= c {
+            1.0
+        } else {
+            (d - x) / (d - c)
+        }
+    }
+    fn bell(x: f64, a: f64, b: f64, c: f64) -> f64 {
+        1.0 / (1.0 + ((x - c) / a).abs().powf(2.0 * b))
+    }
+    let avg = |terms: &[(f64, f64)]| {
+        let den: f64 = terms.iter().map(|t| t.0).sum();
+        terms.iter().map(|t| t.0 * t.1).sum::<f64>() / den
+    };
+    let h = FRAC_PI_2;
+    for k in 0..=400 {
+        let e = -h + PI * k as f64 / 400.0;
+        let cases: [(&str, f64); 3] = [
+            (
+                "triangle",
+                avg(&[
+                    (tri(e, -h, -h, 0.0), -0.25),
+                    (0.5 * tri(e, -0.5, 0.0, 0.5), 0.0),
+                    (tri(e, 0.0, h, h), 0.25),
+                ]),
+            ),
+            (
+                "trapezoid",
+                avg(&[
+                    (trap(e, -2.0, -h, -0.7, -0.1), -0.2),
+                    (trap(e, -0.4, -0.1, 0.1, 0.4), 0.0),
+                    (trap(e, 0.1, 0.7, h, 2.0), 0.2),
+                ]),
+            ),
+            (
+                "bell",
+                avg(&[
+                    (0.75 * bell(e, 0.4, 2.5, -1.0), -0.3),
+                    (bell(e, 0.25, 1.0, 0.0), 0.0),
+                    (0.75 * bell(e, 0.4, 2.5, 1.0), 0.3),
+                    (0.125 * bell(e, 0.25, 1.0, 0.0), 0.3),
+                ]),
+            ),
+        ];
+        for (name, want) in cases {
+            if !want.is_finite() {
+                continue; // no rule fires: the playground's fallback, not Eq. 9
+            }
+            for f in ["fis", "fll"] {
+                let file = format!("golden/{name}.{f}");
+                let s = import(&read(&file), &file).unwrap().scenario;
+                let got = s.fuzzy.output(e);
+                assert!(
+                    (got - want).abs() <= 1e-12,
+                    "{file} at e = {e}: engine {got}, formula {want}"
+                );
+            }
+        }
+    }
 }
 
 /// FIS → scenario → FIS (and FLL likewise): a file not in our writer's
@@ -464,7 +638,7 @@ fn input_range_other_than_half_pi_warns_and_is_not_rescaled() {
         w.contains("[0, 10] is not [−π/2, π/2]") && w.contains("unscaled"),
         "{w}"
     );
-    assert_eq!(got.scenario.fuzzy.sets[0].center, -1.047);
+    assert_eq!(got.scenario.fuzzy.sets[0].membership.center(), -1.047);
     // ±1.5708 (4 decimals) is the playground's range: no warning.
     let ok = import(&read("matlab-style.fis"), "m.fis").unwrap();
     assert!(ok.warnings.is_empty(), "{:?}", ok.warnings);
