@@ -118,7 +118,8 @@ impl Shape {
     }
 
     /// Why these parameters are not a valid set, if they are not. Every
-    /// parameter must be finite; the orderings are those of SPEC §8.
+    /// parameter must be finite; the orderings are those of SPEC §8 (equal
+    /// vertices allowed: degenerate edges follow fuzzylite, μ = 1 there).
     pub fn problem(&self) -> Option<String> {
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         match *self {
@@ -137,9 +138,9 @@ impl Shape {
             Shape::Triangle { a, b, c } => {
                 if !finite(&[a, b, c]) {
                     Some("parameters must be finite".into())
-                } else if !(a <= b && b <= c) || a == c {
+                } else if !(a <= b && b <= c) {
                     Some(format!(
-                        "the triangle needs a ≤ b ≤ c and a < c, got {a} {b} {c}"
+                        "the triangle needs a ≤ b ≤ c, got {a} {b} {c}"
                     ))
                 } else {
                     None
@@ -148,9 +149,9 @@ impl Shape {
             Shape::Trapezoid { a, b, c, d } => {
                 if !finite(&[a, b, c, d]) {
                     Some("parameters must be finite".into())
-                } else if !(a <= b && b <= c && c <= d) || a == d {
+                } else if !(a <= b && b <= c && c <= d) {
                     Some(format!(
-                        "the trapezoid needs a ≤ b ≤ c ≤ d and a < d, got {a} {b} {c} {d}"
+                        "the trapezoid needs a ≤ b ≤ c ≤ d, got {a} {b} {c} {d}"
                     ))
                 } else {
                     None
