@@ -26,6 +26,9 @@ enum Section {
     Rules,
 }
 
+/// A membership function as read: (line, name, type, parameters).
+type RawMf = (usize, String, String, Vec<f64>);
+
 /// A variable section being read.
 #[derive(Default)]
 struct Var {
@@ -721,11 +724,7 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
 }
 
 /// The MFs of a variable in index order, checked against `NumMFs`.
-fn collect_mfs(
-    var: &Var,
-    sec_line: usize,
-    sname: &str,
-) -> Result<Vec<(usize, String, String, Vec<f64>)>, Error> {
+fn collect_mfs(var: &Var, sec_line: usize, sname: &str) -> Result<Vec<RawMf>, Error> {
     let mut mfs: Vec<_> = var.mfs.iter().collect();
     mfs.sort_by_key(|m| m.0);
     if mfs.is_empty() {

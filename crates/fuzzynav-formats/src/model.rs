@@ -139,9 +139,7 @@ impl Shape {
                 if !finite(&[a, b, c]) {
                     Some("parameters must be finite".into())
                 } else if !(a <= b && b <= c) {
-                    Some(format!(
-                        "the triangle needs a ≤ b ≤ c, got {a} {b} {c}"
-                    ))
+                    Some(format!("the triangle needs a ≤ b ≤ c, got {a} {b} {c}"))
                 } else {
                     None
                 }

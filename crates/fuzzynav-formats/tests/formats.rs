@@ -588,6 +588,8 @@ fn matlab_sugeno(e: f64, mfs: &[(f64, f64)], z: &[f64]) -> f64 {
 }
 
 #[test]
+// The numbers are the file's, as written (1.0472, not π/3).
+#[allow(clippy::approx_constant)]
 fn evaluations_match_matlab_formula() {
     let imported = import(&read("matlab-style.fis"), "matlab-style.fis").unwrap();
     let f = &imported.scenario.fuzzy;
@@ -1135,10 +1137,15 @@ fn random_bytes_never_panic() {
 /// MATLAB's verbose and symbolic rule texts read like the indexed form.
 #[test]
 fn verbose_and_symbolic_rules_read_like_indexed_ones() {
-    let indexed = import(&read("fuzzylite-export.fis"), "a.fis").unwrap().scenario;
+    let indexed = import(&read("fuzzylite-export.fis"), "a.fis")
+        .unwrap()
+        .scenario;
     let src = String::from_utf8(read("fuzzylite-export.fis")).unwrap();
     let verbose = src
-        .replace("1.000 , 1.000 (1.000) : 1", "If (e is N) then (omega is left) (1)")
+        .replace(
+            "1.000 , 1.000 (1.000) : 1",
+            "If (e is N) then (omega is left) (1)",
+        )
         .replace("2.000 , 2.000 (1.000) : 1", "if e is Z then omega is zero")
         .replace("3.000 , 3.000 (1.000) : 1", "(e==P) => (omega=right) (1)");
     let got = import(verbose.as_bytes(), "b.fis").unwrap().scenario;
@@ -1147,13 +1154,18 @@ fn verbose_and_symbolic_rules_read_like_indexed_ones() {
     let got = import(weighted.as_bytes(), "c.fis").unwrap().scenario;
     assert_eq!(got.fuzzy.rules.as_ref().map(|r| r[2].weight), Some(0.5));
     refused(
-        src.replace("3.000 , 3.000 (1.000) : 1", "(e==P) => (omega=nowhere) (1)").as_bytes(),
+        src.replace("3.000 , 3.000 (1.000) : 1", "(e==P) => (omega=nowhere) (1)")
+            .as_bytes(),
         "d.fis",
         42,
         "output MF \"nowhere\", which is not defined",
     );
     refused(
-        src.replace("3.000 , 3.000 (1.000) : 1", "(e==P) | (e==N) => (omega=right) (1)").as_bytes(),
+        src.replace(
+            "3.000 , 3.000 (1.000) : 1",
+            "(e==P) | (e==N) => (omega=right) (1)",
+        )
+        .as_bytes(),
         "d.fis",
         42,
         "`and`/`or`",
@@ -1167,5 +1179,10 @@ fn format_detection() {
     assert!(import(&read("matlab-style.fis"), "controller.txt").is_ok());
     assert!(import(&read("fuzzylite6.fll"), "CONTROLLER.FLL").is_ok());
     // A name that says FIS wins over FLL content: refused, not tried both ways.
-    refused(&read("fuzzylite6.fll"), "x.fis", 4, "text before the first section");
+    refused(
+        &read("fuzzylite6.fll"),
+        "x.fis",
+        4,
+        "text before the first section",
+    );
 }
