@@ -17,8 +17,9 @@ pub struct Imported {
 }
 
 /// How far a file's input range may be from ±π/2 and still count as the
-/// playground's universe: files written with 4 decimals (±1.5708) do.
-const RANGE_TOLERANCE: f64 = 1e-4;
+/// playground's universe: fuzzylite prints 3 decimals (±1.571) and MATLAB
+/// users type 4 (±1.5708); both are within half a unit of the third decimal.
+const RANGE_TOLERANCE: f64 = 5e-4;
 
 /// Reads a `.fis` or `.fll` file (format from `file_name`'s extension, else
 /// from its first line) and puts its controller into a copy of `into`.
@@ -59,6 +60,29 @@ pub fn import_into(bytes: &[u8], file_name: &str, into: &Scenario) -> Result<Imp
             ),
         ));
     }
+    if let Some(ln) = model.input.lock {
+        if lo > -FRAC_PI_2 + RANGE_TOLERANCE || hi < FRAC_PI_2 - RANGE_TOLERANCE {
+            warnings.push(Warning::new(
+                ln,
+                format!("the file clamps e to its range [{lo}, {hi}]; the playground clamps e to [−π/2, π/2] instead"),
+            ));
+        }
+    }
+    if let Some(ln) = model.output.lock {
+        let (olo, ohi) = model.output.range;
+        if model
+            .consequents
+            .iter()
+            .any(|c| c.value < olo || c.value > ohi)
+        {
+            warnings.push(Warning::new(
+                ln,
+                format!(
+                    "the file clamps ω to its range [{olo}, {ohi}], which some consequents exceed; the playground clamps ω to ±omega_max instead"
+                ),
+            ));
+        }
+    }
     let omega_max = scenario.robot.omega_max;
     for c in &model.consequents {
         if c.value.abs() > omega_max {
@@ -86,10 +110,12 @@ pub fn model_of(scenario: &Scenario) -> Model {
         input: Variable {
             name: "e".into(),
             range: (-FRAC_PI_2, FRAC_PI_2),
+            lock: None,
         },
         output: Variable {
             name: "omega".into(),
             range: (-w, w),
+            lock: None,
         },
         sets: f
             .sets

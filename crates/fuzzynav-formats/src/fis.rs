@@ -35,6 +35,7 @@ struct Var {
     name: Option<String>,
     range: Option<(f64, f64)>,
     num_mfs: Option<(usize, usize)>,
+    lock: Option<usize>,
     /// (index k of `MFk`, line, name, type, parameters).
     mfs: Vec<(usize, usize, String, String, Vec<f64>)>,
 }
@@ -514,7 +515,7 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
                         }
                     }
                     "lockrange" => {
-                        switch(value, ln, "LockRange")?;
+                        var.lock = switch(value, ln, "LockRange")?.then_some(ln);
                     }
                     "lockprevious" | "lockvalid" if !is_in => {
                         if switch(value, ln, key_raw)? {
@@ -709,10 +710,12 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
             input: Variable {
                 name: in_name,
                 range: in_range,
+                lock: input.lock,
             },
             output: Variable {
                 name: out_name,
                 range: out_range,
+                lock: output.lock,
             },
             sets,
             consequents,

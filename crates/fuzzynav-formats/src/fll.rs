@@ -262,6 +262,8 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
     let mut in_name = String::new();
     let mut out_name = String::new();
     let mut in_range: Option<(f64, f64)> = None;
+    let mut in_lock: Option<usize> = None;
+    let mut out_lock: Option<usize> = None;
     let mut out_range: Option<(f64, f64)> = None;
     let mut sets: Vec<(usize, Set)> = Vec::new();
     let mut consequents: Vec<(usize, Constant)> = Vec::new();
@@ -322,8 +324,13 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
             }
             (Some(Block::Input), "range") => in_range = Some(range(value, ln)?),
             (Some(Block::Output), "range") => out_range = Some(range(value, ln)?),
-            (Some(Block::Input | Block::Output), "lock-range") => {
-                boolean(value, ln, key)?;
+            (Some(b @ (Block::Input | Block::Output)), "lock-range") => {
+                let on = boolean(value, ln, key)?.then_some(ln);
+                if b == Block::Input {
+                    in_lock = on;
+                } else {
+                    out_lock = on;
+                }
             }
             (Some(Block::Output), "lock-previous" | "lock-valid") => {
                 if boolean(value, ln, key)? {
@@ -514,10 +521,12 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
             input: Variable {
                 name: in_name,
                 range: in_range,
+                lock: in_lock,
             },
             output: Variable {
                 name: out_name,
                 range: out_range,
+                lock: out_lock,
             },
             sets,
             consequents: consequents.into_iter().map(|c| c.1).collect(),

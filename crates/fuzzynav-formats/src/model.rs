@@ -33,6 +33,9 @@ pub struct Variable {
     pub name: String,
     /// `(min, max)`.
     pub range: (f64, f64),
+    /// The line that turns the tools' clamp to the range on (fuzzylite's
+    /// `lock-range: true`, `LockRange=1`), if one does.
+    pub lock: Option<usize>,
 }
 
 /// One input term.

@@ -49,10 +49,12 @@ fn model(name: &str, sets: Vec<Set>, consequents: Vec<Constant>, rules: Vec<Rule
         input: Variable {
             name: "e".into(),
             range: (-FRAC_PI_2, FRAC_PI_2),
+            lock: None,
         },
         output: Variable {
             name: "omega".into(),
             range: (-0.3, 0.3),
+            lock: None,
         },
         sets,
         consequents,
@@ -1184,5 +1186,37 @@ fn format_detection() {
         "x.fis",
         4,
         "text before the first section",
+    );
+}
+
+/// A clamp the file asks for that the playground does not do is said.
+#[test]
+fn lock_range_that_acts_warns() {
+    let src = String::from_utf8(read("fuzzylite6.fll")).unwrap();
+    // Input clamp to [-1.571, 1.571] ⊇ [−π/2, π/2] and output clamp around
+    // every consequent: nothing to say.
+    let quiet = src.replacen("lock-range: false", "lock-range: true", 2);
+    assert!(import(quiet.as_bytes(), "q.fll")
+        .unwrap()
+        .warnings
+        .is_empty());
+    let loud = quiet
+        .replace("range: -1.571 1.571", "range: -1 1")
+        .replace("range: -0.300 0.300", "range: -0.2 0.2");
+    let w: Vec<String> = import(loud.as_bytes(), "l.fll")
+        .unwrap()
+        .warnings
+        .iter()
+        .map(|w| w.to_string())
+        .collect();
+    assert!(
+        w.iter()
+            .any(|w| w.starts_with("10: the file clamps e to its range [-1, 1]")),
+        "{w:?}"
+    );
+    assert!(
+        w.iter()
+            .any(|w| w.starts_with("17: the file clamps ω to its range [-0.2, 0.2]")),
+        "{w:?}"
     );
 }
