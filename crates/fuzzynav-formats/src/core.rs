@@ -105,6 +105,7 @@ pub fn model_of(scenario: &Scenario) -> Model {
     let f = &scenario.fuzzy;
     let w = scenario.robot.omega_max;
     let implicit = f.rules.is_none();
+    let set_names = text::safe_names(f.sets.iter().map(|s| s.label.as_str()), text::SET_PREFIX);
     Model {
         name: scenario.name.clone(),
         input: Variable {
@@ -139,15 +140,16 @@ pub fn model_of(scenario: &Scenario) -> Model {
             })
             .collect(),
         // Consequents have no labels in the document. With implicit rules
-        // there is one per set: name it after its set, as the rule viewer
-        // does; otherwise y1, y2, …
+        // there is one per set: name it as its set is written in the file
+        // (the label made safe, so the name is the same on every export);
+        // otherwise y1, y2, …
         consequents: f
             .consequents
             .iter()
             .enumerate()
             .map(|(j, y)| Constant {
-                label: match (implicit, f.sets.get(j)) {
-                    (true, Some(s)) => s.label.clone(),
+                label: match (implicit, set_names.get(j)) {
+                    (true, Some(s)) => s.clone(),
                     _ => format!("y{}", j + 1),
                 },
                 value: *y,

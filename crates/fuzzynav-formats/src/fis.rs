@@ -829,7 +829,7 @@ fn output_constant(t: &str, p: &[f64], ln: usize) -> Result<f64, Error> {
 /// (see [`text::safe_names`]).
 pub fn write(m: &Model) -> String {
     use std::fmt::Write as _;
-    let set_names = text::safe_names(m.sets.iter().map(|s| s.label.as_str()), "mf");
+    let set_names = text::safe_names(m.sets.iter().map(|s| s.label.as_str()), text::SET_PREFIX);
     let out_names = text::safe_names(m.consequents.iter().map(|c| c.label.as_str()), "y");
     let in_name = text::safe_names([m.input.name.as_str()], "in").remove(0);
     let out_name = text::safe_names([m.output.name.as_str()], "out").remove(0);

@@ -544,7 +544,7 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
 /// consequent a plain sum, our Σ.
 pub fn write(m: &Model) -> String {
     use std::fmt::Write as _;
-    let set_names = text::safe_names(m.sets.iter().map(|s| s.label.as_str()), "mf");
+    let set_names = text::safe_names(m.sets.iter().map(|s| s.label.as_str()), text::SET_PREFIX);
     let out_names = text::safe_names(m.consequents.iter().map(|c| c.label.as_str()), "y");
     let in_name = text::safe_names([m.input.name.as_str()], "in").remove(0);
     let mut out_name = text::safe_names([m.output.name.as_str()], "out").remove(0);

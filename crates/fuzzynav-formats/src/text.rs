@@ -179,6 +179,9 @@ pub fn clip(s: &str) -> String {
     out
 }
 
+/// What a set name that is not safe as it is gets made of (`mf1`, `mf_2x`).
+pub const SET_PREFIX: &str = "mf";
+
 /// Words a rule parser reads as syntax (fuzzylite's keywords and hedges), so
 /// a term must not be named after one.
 const KEYWORDS: &[&str] = &[

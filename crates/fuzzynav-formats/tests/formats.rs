@@ -1220,3 +1220,22 @@ fn lock_range_that_acts_warns() {
         "{w:?}"
     );
 }
+
+/// Found by the `formats` fuzz target (crash-6531433c…): a set label that is
+/// not a safe name (`^`) gave its implicit consequent another name on the
+/// second export than on the first. Export must be a fixed point.
+#[test]
+fn fuzz_regression_unsafe_label_exports_stably() {
+    let src = String::from_utf8(read("golden/gaussian.fis"))
+        .unwrap()
+        .replace("MF1='N':'gaussmf'", "MF1='^':'gaussmf'");
+    let first = import(src.as_bytes(), "x.fis").unwrap().scenario;
+    for f in [Format::Fis, Format::Fll] {
+        let t1 = export(&first, f);
+        let again = import_into(t1.as_bytes(), &format!("x.{}", f.extension()), &base())
+            .unwrap()
+            .scenario;
+        assert_eq!(export(&again, f), t1, "{f:?}");
+        assert!(t1.contains("mf1"), "{t1}");
+    }
+}
