@@ -85,6 +85,9 @@ async function boot() {
   } catch (err) {
     console.error('lesson mode failed to load:', err);
   }
+  // Controller files (.fis/.fll): a small module of its own (web/js/files.js).
+  const { ControllerFiles } = await import('./files.js');
+  Object.assign(window.playground, new ControllerFiles(app).api());
   document.body.dataset.ready = 'true';
   dispatchEvent(new CustomEvent('TrunkApplicationStarted', { detail: { wasm: instance } }));
   resolveReady(window.playground);

@@ -30,6 +30,9 @@ pub mod fuzzy;
 /// The tuner (issue 8): `Tuner` (ask/tell) and `evaluateJob` for the pool.
 pub mod tune;
 
+/// Controller files (issue 9): `importController` / `exportController`.
+pub mod files;
+
 #[wasm_bindgen]
 extern "C" {
     #[wasm_bindgen(js_namespace = console, js_name = error)]
