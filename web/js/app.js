@@ -13,8 +13,15 @@ import { TimePlots } from './plots.js';
 import { Panels } from './panels.js';
 import { fmtFixed } from './format.js';
 import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './persist.js';
+import { withSubject } from './messages.js';
+import { describeSelection } from './scene-keys.js';
+import { freeSpot } from './placement.js';
 
 const DEFAULT_PRESET = 'paper-static';
+/** The preset menu's entry for a scenario that is not (or no longer) a preset. */
+const CUSTOM = '__custom';
+/** At most this many notices are shown at once; the oldest go first. */
+const MAX_NOTICES = 3;
 
 export class App {
   constructor(wasm) {
@@ -65,7 +72,6 @@ export class App {
     this.fillPresets();
     for (const p of init.problems) this.showUnreadable(p, init.source);
     if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;
-    document.getElementById('preset-select').value = this.lastPreset;
     this.afterDocChange({ persist: false });
     this.scene.fit();
     window.addEventListener('hashchange', () => this.onHashChange());
@@ -75,8 +81,11 @@ export class App {
 
   fillPresets() {
     const select = document.getElementById('preset-select');
-    select.replaceChildren(...this.presetList.map((p) => h('option', { value: p.name, title: p.description, text: p.name })));
-    select.addEventListener('change', () => this.loadPreset(select.value));
+    select.replaceChildren(
+      ...this.presetList.map((p) => h('option', { value: p.name, title: p.description, text: p.name })),
+      h('option', { value: CUSTOM, text: 'custom', disabled: true, title: 'This scenario is not one of the presets (edited, imported or from a link)' }),
+    );
+    select.addEventListener('change', () => { if (select.value !== CUSTOM) this.loadPreset(select.value); });
   }
 
   bindToolbar() {
@@ -88,7 +97,10 @@ export class App {
     this.speed = Number(speed.value);
     speed.addEventListener('change', () => { this.speed = Number(speed.value); });
     $('btn-add-obstacle').addEventListener('click', () => {
-      const [x, y] = this.scene.toWorld(this.scene.w / 2, this.scene.h / 2);
+      // Near the view's centre, but not on top of another obstacle, the
+      // start, the goal or a robot (issue 14).
+      const r = this.newObstacleRadius();
+      const [x, y] = freeSpot(this, r);
       this.addObstacle(x, y);
     });
     $('btn-delete').addEventListener('click', () => this.deleteSelected());
@@ -100,12 +112,15 @@ export class App {
       $('fig-e').hidden = !e.target.checked;
       this.invalidate('plots');
     });
-    $('btn-reset-preset').addEventListener('click', () => this.loadPreset(this.lastPreset));
+    $('btn-reset-preset').addEventListener('click', () => this.loadPreset(this.lastPreset, { reset: true }));
     $('btn-export').addEventListener('click', () => {
       download(safeFileName(this.doc.name, '.json'), this.w.scenarioToJson(this.doc) + '\n');
     });
     $('btn-share').addEventListener('click', () => this.copyLink());
     const file = $('file-import');
+    // A real button opens the file picker, so keyboard focus lands on
+    // something visible (the input itself is hidden and out of the tab order).
+    $('btn-import').addEventListener('click', () => file.click());
     file.addEventListener('change', async () => {
       const f = file.files?.[0];
       file.value = '';
@@ -155,10 +170,7 @@ export class App {
     this.sim.free();
     this.sim = sim;
     this.doc = sim.scenario();
-    if (this.presetList.some((p) => p.name === this.doc.name)) {
-      this.lastPreset = this.doc.name;
-      document.getElementById('preset-select').value = this.lastPreset;
-    }
+    if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;
     this.histories = this.doc.controllers.map(() => new History());
     this.selection = null;
     this.acc = 0;
@@ -172,28 +184,65 @@ export class App {
     if (this.explain >= this.doc.controllers.length) this.explain = 0;
     if (this.selection?.kind === 'obstacle' && this.selection.index >= this.doc.obstacles.length) this.selection = null;
     this.warningsList = this.w.warnings(this.doc);
-    document.getElementById('preset-select').title = this.presetList.find((p) => p.name === this.lastPreset)?.description ?? '';
+    this.syncPresetMenu();
     this.computeFrame();
     this.panels.syncDoc();
     this.invalidate('scene', 'plots', 'fuzzy', 'metrics');
     if (persist) this.persistSoon();
   }
 
-  loadPreset(name) {
-    this.lastPreset = name;
-    document.getElementById('preset-select').value = name;
+  /** The preset the document is, unedited (its normalised form), or null. */
+  presetOf(doc) {
+    if (!this.presetJson) {
+      this.presetJson = new Map(this.presetList.map((p) => [p.name, JSON.stringify(this.w.validate(this.w.preset(p.name)))]));
+    }
+    const json = JSON.stringify(doc);
+    return this.presetList.find((p) => this.presetJson.get(p.name) === json)?.name ?? null;
+  }
+
+  /** The preset menu says which preset this is, or "custom" (issue 14, defect 3). */
+  syncPresetMenu() {
+    const select = document.getElementById('preset-select');
+    const name = this.presetOf(this.doc);
+    select.value = name ?? CUSTOM;
+    const reset = document.getElementById('btn-reset-preset');
+    reset.title = `Load the preset “${this.lastPreset}” (the browser's Back button brings this scenario back)`;
+    select.title = name ? (this.presetList.find((p) => p.name === name)?.description ?? '')
+      : `Custom scenario (edited, imported or from a link); Reset to preset loads “${this.lastPreset}”`;
+  }
+
+  /** Replaces the scenario by a user's choice (preset, reset, import) so that
+   *  nothing is lost: the current document stays in the browser history
+   *  (its URL hash), the new one gets a history entry of its own, and Back
+   *  brings the old one back (web/README.md, "Keeping and sharing"). */
+  replaceKeepingHistory(doc) {
+    const before = this.doc;
+    this.persistNow(); // the current entry's URL holds the current document
     this.pause();
-    this.replaceDoc(this.w.preset(name));
+    this.replaceDoc(doc);
+    const changed = JSON.stringify(before) !== JSON.stringify(this.doc);
+    if (changed) this.persistNow({ push: true });
+    return changed;
+  }
+
+  loadPreset(name, { reset = false } = {}) {
+    this.lastPreset = name;
+    const custom = this.presetOf(this.doc) === null;
+    const changed = this.replaceKeepingHistory(this.w.preset(name));
+    if (reset && changed && custom) {
+      this.notice('info', `Loaded the preset “${name}”`, 'The previous scenario is one step back in the browser history.', {
+        id: 'reset-preset', timeout: 8000, action: { text: 'Bring it back', onclick: () => history.back() },
+      });
+    }
   }
 
   importText(text, fileName) {
     try {
       const doc = this.w.parseScenario(text);
-      this.pause();
-      this.replaceDoc(doc);
-      this.notice('info', 'Imported', `Loaded “${doc.name}” from ${fileName}.`, { timeout: 4000 });
+      this.replaceKeepingHistory(doc);
+      this.notice('info', 'Imported', `Loaded “${doc.name}” from ${fileName}.`, { timeout: 4000, id: 'imported' });
     } catch (err) {
-      this.notice('error', `Could not import ${fileName}`, err.message || String(err), { raw: text, rawName: 'unreadable-import.json' });
+      this.notice('error', `Could not import ${fileName}`, withSubject(err.message || String(err), 'the file'), { raw: text, rawName: 'unreadable-import.json' });
     }
   }
 
@@ -204,14 +253,19 @@ export class App {
     this.persistTimer = setTimeout(() => this.persistNow(), 150);
   }
 
-  persistNow() {
+  /** Saves now. `push`: the document gets a new browser-history entry
+   *  (a replaced scenario), instead of updating the current one (an edit). */
+  persistNow({ push = false } = {}) {
     clearTimeout(this.persistTimer);
     if (!this.doc) return;
     const json = JSON.stringify(this.doc);
     writeStorage(json);
     const hash = hashFor(json);
     this.ownHash = hash;
-    if (location.hash !== hash) history.replaceState(null, '', hash);
+    if (location.hash !== hash) {
+      if (push) history.pushState(null, '', hash);
+      else history.replaceState(null, '', hash);
+    }
   }
 
   onHashChange() {
@@ -243,12 +297,28 @@ export class App {
   // ---- notices ---------------------------------------------------------------------
 
   /** A dismissible notice. Text only (textContent); `raw` adds a copy/download box. */
-  notice(kind, title, message, { raw = null, rawName = 'unreadable.txt', timeout = 0, id = null } = {}) {
+  notice(kind, title, message, { raw = null, rawName = 'unreadable.txt', timeout = 0, id = null, action = null } = {}) {
     const host = document.getElementById('notices');
     if (id) host.querySelector(`[data-notice-id="${id}"]`)?.remove();
+    // The same notice again (eight failed imports of one file) is counted,
+    // not stacked; and at most MAX_NOTICES are shown, so they never push the
+    // app off the screen (issue 14).
+    const same = [...host.children].find((b) => b.dataset.title === title && b.dataset.message === message);
+    if (same) {
+      const n = Number(same.dataset.count || 1) + 1;
+      same.dataset.count = String(n);
+      same.querySelector('.notice-count').textContent = ` (×${n})`;
+      host.append(same);
+      return same;
+    }
     const box = h('div', { class: `banner banner-${kind}`, role: kind === 'error' || kind === 'warn' ? 'alert' : 'status', 'data-notice-id': id ?? undefined });
+    box.dataset.title = title;
+    box.dataset.message = message;
     const close = h('button', { type: 'button', class: 'close', 'aria-label': 'Dismiss', text: '×', onclick: () => box.remove() });
-    box.append(close, h('strong', { text: title + ': ' }), h('span', { class: 'notice-message', text: message }));
+    box.append(close, h('strong', { text: title + ': ' }), h('span', { class: 'notice-message', text: message }), h('span', { class: 'notice-count' }));
+    if (action) {
+      box.append(h('div', { class: 'banner-actions' }, h('button', { type: 'button', text: action.text, onclick: () => { box.remove(); action.onclick(); } })));
+    }
     if (raw !== null) {
       const area = h('textarea', { class: 'raw-text', readonly: true, rows: '3', spellcheck: 'false', 'aria-label': 'Unreadable text' });
       area.value = raw;
@@ -261,17 +331,20 @@ export class App {
       );
     }
     host.append(box);
+    while (host.children.length > MAX_NOTICES) host.firstElementChild.remove();
     if (timeout) setTimeout(() => box.remove(), timeout);
     return box;
   }
 
   showUnreadable(p, loaded) {
-    const where = p.source === 'link' ? 'The scenario in the link (URL #s=…)' : 'The scenario saved in this browser (localStorage)';
+    const link = p.source === 'link';
+    const where = link ? 'The scenario in the link (URL #s=…)' : 'The scenario saved in this browser (localStorage)';
     const fallback = loaded === 'storage' ? 'the scenario saved in this browser was loaded instead'
       : loaded === 'current' ? 'the current scenario was kept'
         : `the default scenario “${DEFAULT_PRESET}” was loaded instead`;
     const kept = p.source === 'storage' ? ` The unreadable text is kept below (and in localStorage as “${CORRUPT_KEY}”).` : ' The unreadable text is kept below.';
-    this.notice('warn', 'Could not read the saved scenario', `${where} is unreadable: ${p.error}. So ${fallback}.${kept}`, {
+    const why = withSubject(p.error, 'it');
+    this.notice('warn', link ? 'Could not read the link' : 'Could not read the saved scenario', `${where} is unreadable: ${why}. So ${fallback}.${kept}`, {
       raw: p.raw, rawName: p.source === 'link' ? 'unreadable-link.txt' : 'unreadable-saved-scenario.json', id: `unreadable-${p.source}`,
     });
   }
@@ -282,6 +355,21 @@ export class App {
     this.selection = sel;
     this.panels.syncInspector();
     this.invalidate('scene');
+    const status = document.getElementById('scene-status');
+    if (status) status.textContent = describeSelection(this, sel);
+  }
+
+  /** Time stepping from the scene's keyboard when nothing is selected
+   *  (←/→, Home/End; see scene-keys.js). The replay feature overrides this;
+   *  returning false means "not handled". */
+  timeKey(event) {
+    void event;
+    return false;
+  }
+
+  /** Radius of a new obstacle: 1 m, or smaller when zoomed out so it does not cover the view. */
+  newObstacleRadius() {
+    return Number(Math.max(0.1, Math.min(1, 30 / this.scene.view.scale)).toFixed(2));
   }
 
   setExplain(i) {
@@ -325,9 +413,9 @@ export class App {
       this.notice('warn', 'Too many obstacles', `At most ${this.limits.max_obstacles} are allowed.`, { timeout: 4000 });
       return;
     }
-    const r = Math.max(0.1, Math.min(1, 30 / this.scene.view.scale));
+    const r = this.newObstacleRadius();
     const ok = this.edit((d) => {
-      d.obstacles.push({ x: 0, y: 0, radius: Number(r.toFixed(2)), heading: 0, speed: 0 });
+      d.obstacles.push({ x: 0, y: 0, radius: r, heading: 0, speed: 0 });
       this.placeObstacle(d, d.obstacles.length - 1, x, y);
     });
     if (ok) this.select({ kind: 'obstacle', index: this.doc.obstacles.length - 1 });
@@ -368,8 +456,7 @@ export class App {
 
   pause() {
     this.playing = false;
-    // The time plots draw the obstacles' lines lazily while playing; one
-    // more update draws them up to now.
+    // One more plot update, so the plots show everything up to now.
     this.invalidate('plots');
     const b = document.getElementById('btn-play');
     if (b) {

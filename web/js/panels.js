@@ -7,14 +7,17 @@
 import { h } from './dom.js';
 import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
 import { COLORS, CONTROLLERS } from './theme.js';
+import { fieldName, clampNote, installDecimalComma } from './numbers.js';
 
 function clamp(v, lo, hi) {
   return Math.min(hi, Math.max(lo, v));
 }
 
 /** Binds a number input to a document field. `get(doc)` → display value;
- *  `set(doc, v)` writes the clamped value. */
-function bindNumber(app, id, { get, set, min, max, resets = false }) {
+ *  `set(doc, v)` writes the clamped value. `commit`: apply on Enter/blur
+ *  only, not on each keystroke. `check(v)`: a reason to refuse v, or null.
+ *  A committed value outside [min, max] is clamped and says so. */
+function bindNumber(app, id, { get, set, min, max, resets = false, commit = resets, check = null }) {
   const input = document.getElementById(id);
   const lo = typeof min === 'function' ? min : () => min;
   const hi = typeof max === 'function' ? max : () => max;
@@ -24,11 +27,21 @@ function bindNumber(app, id, { get, set, min, max, resets = false }) {
     const v = input.valueAsNumber;
     if (!Number.isFinite(v)) { if (final) sync(true); return; }
     const c = clamp(v, lo(), hi());
+    const refused = final && check ? check(c) : null;
+    if (refused) {
+      app.notice('warn', `${fieldName(input)} not changed`, refused, { id: `field-${id}`, timeout: 10000 });
+      sync(true);
+      return;
+    }
     app.edit((d) => set(d, c));
-    if (final) sync(true);
+    if (final) {
+      if (c !== v) app.notice('info', `${fieldName(input)} clamped`, clampNote(v, c, lo(), hi()), { id: `field-${id}`, timeout: 8000 });
+      sync(true);
+    }
   };
-  // Fields that reset the run apply on commit (Enter/blur), not on each keystroke.
-  if (!resets) input.addEventListener('input', () => apply(false));
+  // Fields that reset the run, or end it (t_max), apply on commit
+  // (Enter/blur), not on each keystroke: typing "120" must not pass through 1.
+  if (!commit) input.addEventListener('input', () => apply(false));
   input.addEventListener('change', () => apply(true));
   const sync = (force = false) => {
     if (document.activeElement === input && !force) return;
@@ -43,6 +56,7 @@ function bindNumber(app, id, { get, set, min, max, resets = false }) {
 export class Panels {
   constructor(app) {
     this.app = app;
+    installDecimalComma(app);
     const L = app.limits;
     const syncs = [];
     this.syncs = syncs;
@@ -69,6 +83,12 @@ export class Panels {
     syncs.push(bindNumber(app, 'in-tmax', {
       get: (d) => d.t_max, set: (d, v) => { d.t_max = v; },
       min: 0.1, max: () => Math.min(L.max_t_max, app.doc.dt * L.max_steps),
+      commit: true,
+      // A t_max below "now" would end the run on the spot (issue 14, defect 1).
+      check: (v) => {
+        const t = app.sim.time();
+        return v < t ? `t_max = ${fmt(v, 4)} s is below the current time t = ${fmtFixed(t, 1)} s and would end the run at once. Choose at least ${fmtFixed(Math.ceil(t * 10) / 10, 1)} s, or Reset to t = 0 first.` : null;
+      },
     }));
     syncs.push(bindNumber(app, 'in-boundary', {
       get: (d) => d.saturation.boundary * DEG, set: (d, v) => { d.saturation.boundary = v / DEG; },
@@ -148,7 +168,10 @@ export class Panels {
       const i = Number(el.dataset.robot);
       const status = fd.poses[4 * i + 3];
       const m = metrics?.[i];
-      const text = status === 1 ? ` ✓ ${fmtFixed(m?.time_to_goal, 1)} s` : status === 2 ? ' timed out' : '';
+      // A robot that touched an obstacle did not succeed, even if it arrived.
+      const hit = m?.collided ? ' ✗ collided' : '';
+      const text = status === 1 ? (hit ? `${hit}, arrived ${fmtFixed(m?.time_to_goal, 1)} s` : ` ✓ ${fmtFixed(m?.time_to_goal, 1)} s`)
+        : status === 2 ? `${hit ? `${hit},` : ''} timed out` : hit;
       if (el.textContent !== text) el.textContent = text;
     }
   }
@@ -178,7 +201,12 @@ export class Panels {
         const apply = (final) => {
           const v = input.valueAsNumber;
           if (Number.isFinite(v)) app.edit((doc) => set(doc, clamp(v, min, max)));
-          if (final) { input.value = fmt(get(app.doc), 5); }
+          if (final) {
+            if (Number.isFinite(v) && clamp(v, min, max) !== v) {
+              app.notice('info', `${label} clamped`, clampNote(v, clamp(v, min, max), min, max), { id: 'field-inspector', timeout: 8000 });
+            }
+            input.value = fmt(get(app.doc), 5);
+          }
         };
         input.addEventListener('input', () => apply(false));
         input.addEventListener('change', () => apply(true));
@@ -248,7 +276,7 @@ export class Panels {
     switch (plan.case) {
       case 0:
         why = plan.unseen.length
-          ? `Case 0: no blocked interval, although obstacle ${plan.unseen.join(', ')} overlaps C — ${d.planner.mode === 'paper' ? 'it lies wholly inside C, where the paper\'s Eq. 5 (C\'s boundary points only) cannot see it: the blind spot' : 'the robot is inside its inflated radius'}. So e is the bearing of the goal (Eq. 3 with atan2).`
+          ? `Case 0: no blocked interval, although ${unseenWhy(plan, d.planner.mode)}. So e is the bearing of the goal (Eq. 3 with atan2).`
           : 'Case 0: the sensing disc C meets no (inflated) obstacle, so e is the bearing of the goal (Eq. 3 with atan2).';
         break;
       case 1:
@@ -271,7 +299,7 @@ export class Panels {
     if (plan.case !== 0) rows.push(['φ', deg(plan.phi)], ['e = (θ_I + φ)/2', `${deg(plan.e)} (${fmt(plan.e, 4)} rad)`]);
     else rows.push(['e (goal bearing)', `${deg(plan.e)} (${fmt(plan.e, 4)} rad)`]);
     rows.push(['γ = α + e', deg(plan.gamma)]);
-    if (plan.unseen.length) rows.push(['not seen', `obstacle ${plan.unseen.join(', ')} overlaps C but gives no interval (${d.planner.mode === 'paper' ? 'the paper mode only uses C\'s boundary points — try extent mode' : 'it contains the robot or C'})`]);
+    if (plan.unseen.length) rows.push(['not seen', `obstacle ${plan.unseen.map((i) => `#${i}`).join(', ')} overlaps C but gives no interval`]);
     lines.push(h('dl', { class: 'kv' }, ...rows.flatMap(([k, v]) => [h('dt', { text: k }), h('dd', { text: v })])));
     this.explain.replaceChildren(...lines);
   }
@@ -295,6 +323,34 @@ export class Panels {
     this.metricsBody.replaceChildren(...rows);
     void app;
   }
+}
+
+/** Why each unseen obstacle gives no interval, in words (the core says
+ *  which way it overlaps C: Sim.planNow's unseen_why). */
+function unseenWhy(plan, mode) {
+  const groups = new Map();
+  plan.unseen.forEach((i, k) => {
+    const why = plan.unseen_why?.[k] ?? 'overlaps';
+    if (!groups.has(why)) groups.set(why, []);
+    groups.get(why).push(`#${i}`);
+  });
+  const parts = [];
+  for (const [why, list] of groups) {
+    const subject = `${list.length > 1 ? 'obstacles' : 'obstacle'} ${list.join(', ')}`;
+    const verb = list.length > 1 ? 'lie' : 'lies';
+    if (why === 'inside_c') {
+      parts.push(mode === 'paper'
+        ? `${subject} ${verb} wholly inside C, where the paper's Eq. 5 (C's boundary points only) cannot see it: the blind spot (extent mode sees it)`
+        : `${subject} ${verb} wholly inside C`);
+    } else if (why === 'contains_c') {
+      parts.push(`${subject} ${list.length > 1 ? 'contain' : 'contains'} all of C, the robot included (inflated radius): C's boundary never crosses ${list.length > 1 ? 'their' : 'its'} edge, so there is no edge to steer by — the robot is inside an obstacle`);
+    } else if (why === 'contains_robot') {
+      parts.push(`the robot is inside the inflated radius of ${subject}, which gives no interval`);
+    } else {
+      parts.push(`${subject} ${list.length > 1 ? 'overlap' : 'overlaps'} C`);
+    }
+  }
+  return parts.join('; ');
 }
 
 export { COLORS };

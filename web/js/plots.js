@@ -1,7 +1,9 @@
 // Time plots on a shared time axis: ω(t) (the paper's Figs. 14–15), x(t) and
 // y(t) of robots and obstacles (Fig. 13), and e(t). Each plot keeps an
-// offscreen data layer that only gets the new segments each frame; it is
-// redrawn in full only when an axis changes or the run is reset.
+// offscreen data layer; each frame redraws only its strip from just before
+// the previous "now" to the right edge (as a full redraw would draw it
+// there); it is redrawn in full when an axis changes, after an edit, or when
+// the run is reset.
 
 import { fitCanvas } from './dom.js';
 import { niceStep, niceCeil, piLabel, fmt, ticks as tickValues } from './format.js';
@@ -18,7 +20,7 @@ class TimePlot {
     this.layer = document.createElement('canvas');
     this.lctx = this.layer.getContext('2d');
     this.key = '';
-    this.drawn = [];
+    this.prevT = NaN;
     this.y0 = -1;
     this.y1 = 1;
     this.w = 1; this.h = 1; this.dpr = 1;
@@ -70,15 +72,24 @@ class TimePlot {
       ctx.fillStyle = PALETTE.inkMuted;
       ctx.fillText(text, M.l - 5, y);
     }
-    // t ticks
+    // t ticks. The axis title sits in the bottom-left corner, under the y
+    // labels, so no tick label can run into it; a label that would stick
+    // out of the right edge ("1500" at the end of the axis) is moved in,
+    // and one that would touch its neighbour is left out (issue 14, defect 12).
     const ts = niceStep(tAxis / Math.max(2, Math.floor((w - M.l - M.r) / 70)));
-    ctx.textAlign = 'center'; ctx.textBaseline = 'top';
+    ctx.textAlign = 'left'; ctx.textBaseline = 'top';
+    let lastRight = -Infinity;
     for (const t of tickValues(0, tAxis, ts)) {
       const x = Math.round(this.px(t, tAxis)) + 0.5;
       ctx.beginPath(); ctx.moveTo(x, M.t); ctx.lineTo(x, h - M.b);
       ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
+      const text = fmt(t, 2);
+      const tw = ctx.measureText(text).width;
+      const left = Math.min(x - tw / 2, w - 2 - tw);
+      if (left < lastRight + 6) continue;
+      lastRight = left + tw;
       ctx.fillStyle = PALETTE.inkMuted;
-      ctx.fillText(fmt(t, 2), x, h - M.b + 4);
+      ctx.fillText(text, left, h - M.b + 4);
     }
     if (this.kind === 'omega' && this.omegaMax) {
       // The ±ω_max saturation levels.
@@ -94,7 +105,7 @@ class TimePlot {
     ctx.fillStyle = PALETTE.ink;
     ctx.font = '600 11px system-ui, sans-serif';
     ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
-    ctx.fillText('t [s]', w - M.r, h - 1);
+    ctx.fillText('t [s]', M.l - 8, h - 1);
     ctx.save();
     ctx.translate(11, M.t + (h - M.t - M.b) / 2);
     ctx.rotate(-Math.PI / 2);
@@ -165,105 +176,96 @@ class TimePlot {
     }
     const versions = hist.map((hs) => hs.version).join(',');
     const key = [w, h, dpr, tAxis, this.y0, this.y1, versions, app.docVersion].join('|');
-    const full = force || key !== this.key;
+    const full = force || key !== this.key || !(this.prevT <= app.frame.t);
     this.w = w; this.h = h; this.dpr = dpr;
-    // Left edge (CSS px) of what changes on the data layer this frame: the
-    // new segments start at the last drawn point, the obstacles' at lastT.
-    let dirtyFrom = this.prevNowX ?? 0;
+    const fd = app.frame;
+    // What is drawn on the data layer must be what was simulated, whatever
+    // the frame rate (issue 14, defect 2: at ×16 on a long axis each frame
+    // adds a fraction of a pixel, and stroking those slivers one by one
+    // left the near-flat ω lines of fuzzy and saturation faint to
+    // invisible). So each update redraws, from scratch, the strip from a
+    // little before the previous "now" to the right edge: background,
+    // grid, and every robot's and obstacle's line within it, exactly as a
+    // full redraw would draw them there.
+    let x0 = M.l;
     if (full) {
       this.key = key;
       this.layer.width = this.canvas.width;
       this.layer.height = this.canvas.height;
       this.lctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       this.redrawAxes(this.lctx, tAxis);
-      this.drawn = hist.map(() => 0);
+    } else {
+      x0 = Math.max(M.l, Math.floor(this.px(this.prevT, tAxis)) - 2);
     }
-    // Clip data to the plot area.
-    this.lctx.save();
-    this.lctx.beginPath();
-    this.lctx.rect(M.l, M.t, w - M.l - M.r, h - M.t - M.b);
-    this.lctx.clip();
+    const ctx = this.lctx;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(x0, M.t, w - M.r - x0, h - M.t - M.b);
+    ctx.clip();
+    if (!full) this.redrawAxes(ctx, tAxis);
+    // Time at the strip's left edge; rows before it are already drawn.
+    const tFrom = ((x0 - M.l) / (w - M.l - M.r)) * tAxis;
     hist.forEach((hs, i) => {
-      const from = this.drawn[i] ?? 0;
-      if (hs.len > from) {
-        dirtyFrom = Math.min(dirtyFrom, this.px(hs.t[Math.max(0, from - 1)], tAxis));
-        this.segment(hs, from, hs.len, tAxis, COLORS[d.controllers[i]]);
-      }
-      this.drawn[i] = hs.len;
+      if (hs.len === 0) return;
+      const k0 = full ? 0 : firstAtOrAfter(hs.t, hs.len, tFrom);
+      if (k0 < hs.len) this.segment(hs, k0, hs.len, tAxis, COLORS[d.controllers[i]]);
     });
-    const fd = app.frame;
-    if ((this.kind === 'x' || this.kind === 'y') && d.obstacles.length) {
-      // Obstacles move in straight lines, so the part from the last frame to
-      // this one is one more piece of a straight line from t = 0; its dash
-      // offset continues the pattern. Any edit redraws the layer (docVersion).
+    if ((this.kind === 'x' || this.kind === 'y') && d.obstacles.length && fd.t > 0) {
+      // Obstacles move in straight lines from t = 0: one dashed subpath each
+      // (the dash pattern restarts at every subpath, so each line's dashes
+      // are the same whichever strip draws them).
       const k = this.kind === 'x' ? 0 : 1;
-      const n = d.obstacles.length;
-      // Each obstacle's line is drawn up to its own lastT: while playing, a
-      // piece shorter than about a pixel waits for the next frames (each
-      // stroke is a dashed path of its own, 2 × 100 of them a frame
-      // otherwise); paused or stepped, everything is drawn up to now.
-      if (full || !this.lastT || this.lastT.length !== n) {
-        this.lastT = new Float64Array(n);
-        this.lastObs = Float64Array.from(fd.obs0);
-      }
-      const lazy = app.playing && !full;
       const xa = this.px(0, tAxis), xc = this.px(fd.t, tAxis);
-      const ctx = this.lctx;
-      let styled = false;
-      for (let i = 0; i < n; i += 1) {
-        const t0 = this.lastT[i];
-        if (!(fd.t > t0)) continue;
-        const xb = this.px(t0, tAxis);
-        if (lazy && xc - xb < 1 + (i % 4) * 0.25) continue;
-        if (!styled) {
-          styled = true;
-          ctx.setLineDash([2, 3]);
-          ctx.strokeStyle = PALETTE.obstacleStroke;
-          ctx.lineWidth = 1.2;
-        }
-        dirtyFrom = Math.min(dirtyFrom, xb);
-        const ya = this.py(fd.obs0[2 * i + k]), yb = this.py(this.lastObs[2 * i + k]), yc = this.py(fd.obs[2 * i + k]);
-        ctx.lineDashOffset = -Math.hypot(xb - xa, yb - ya);
-        ctx.beginPath();
-        ctx.moveTo(xb, yb);
-        ctx.lineTo(xc, yc);
-        ctx.stroke();
-        this.lastT[i] = fd.t;
-        this.lastObs[2 * i] = fd.obs[2 * i];
-        this.lastObs[2 * i + 1] = fd.obs[2 * i + 1];
+      ctx.beginPath();
+      for (let i = 0; i < d.obstacles.length; i += 1) {
+        ctx.moveTo(xa, this.py(fd.obs0[2 * i + k]));
+        ctx.lineTo(xc, this.py(fd.obs[2 * i + k]));
       }
-      if (styled) {
-        ctx.setLineDash([]);
-        ctx.lineDashOffset = 0;
-      }
+      ctx.setLineDash([2, 3]);
+      ctx.strokeStyle = PALETTE.obstacleStroke;
+      ctx.lineWidth = 1.2;
+      ctx.stroke();
+      ctx.setLineDash([]);
     }
-    this.lctx.restore();
+    ctx.restore();
+    this.prevT = fd.t;
+    const dirtyFrom = x0;
 
     // Compose: data layer, then what changes every frame. After a full
     // redraw the whole layer is copied; otherwise only the strip from the
     // previous "now" line and the new segments to the current one.
-    const ctx = this.ctx;
+    const mctx = this.ctx;
     const xNow = this.px(fd.t, tAxis);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    mctx.setTransform(1, 0, 0, 1, 0, 0);
     if (full || !this.composed) {
-      ctx.drawImage(this.layer, 0, 0);
+      mctx.drawImage(this.layer, 0, 0);
       this.composed = true;
     } else {
       const W = this.canvas.width, H = this.canvas.height;
       const x0 = Math.max(0, Math.floor((Math.min(dirtyFrom, xNow) - 3) * dpr));
       const x1 = Math.min(W, Math.ceil((Math.max(this.prevNowX ?? xNow, xNow) + 3) * dpr));
-      if (x1 > x0) ctx.drawImage(this.layer, x0, 0, x1 - x0, H, x0, 0, x1 - x0, H);
+      if (x1 > x0) mctx.drawImage(this.layer, x0, 0, x1 - x0, H, x0, 0, x1 - x0, H);
     }
     this.prevNowX = xNow;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.save();
-    ctx.beginPath();
-    ctx.rect(M.l, M.t, w - M.l - M.r, h - M.t - M.b);
-    ctx.clip();
-    ctx.beginPath(); ctx.moveTo(xNow, M.t); ctx.lineTo(xNow, h - M.b);
-    ctx.strokeStyle = 'rgba(27,35,48,0.35)'; ctx.lineWidth = 1; ctx.stroke();
-    ctx.restore();
+    mctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    mctx.save();
+    mctx.beginPath();
+    mctx.rect(M.l, M.t, w - M.l - M.r, h - M.t - M.b);
+    mctx.clip();
+    mctx.beginPath(); mctx.moveTo(xNow, M.t); mctx.lineTo(xNow, h - M.b);
+    mctx.strokeStyle = 'rgba(27,35,48,0.35)'; mctx.lineWidth = 1; mctx.stroke();
+    mctx.restore();
   }
+}
+
+/** Index of the first of the first `len` (ascending) times that is ≥ t, or len. */
+function firstAtOrAfter(ts, len, t) {
+  let lo = 0, hi = len;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (ts[mid] < t) lo = mid + 1; else hi = mid;
+  }
+  return lo;
 }
 
 export class TimePlots {

@@ -7,11 +7,17 @@
 import { fitCanvas } from './dom.js';
 import { fmtDeg, niceStep } from './format.js';
 import { COLORS, PALETTE } from './theme.js';
+import { handleSceneKey } from './scene-keys.js';
+import { LabelPlacer } from './labels.js';
+import { claimTouches } from './touch.js';
 
 /** The velocity arrow shows where a moving obstacle will be this many seconds ahead. */
 export const ARROW_SECONDS = 10;
 
 const HANDLE_PX = 7;
+
+/** The placer of this frame's labels (set by Scene.draw). */
+let placer = null;
 
 export class Scene {
   constructor(canvas, app) {
@@ -26,6 +32,11 @@ export class Scene {
     this.drag = null;
     this.pinch = null;
     this.hoverCursor = '';
+    // False until the user pans or zooms: while false, the view refits when
+    // the canvas is resized or rotated, and follows the robots (issue 14).
+    this.userView = false;
+    this.refit = false;
+    this.labels = new LabelPlacer();
 
     canvas.addEventListener('pointerdown', (e) => this.onDown(e));
     canvas.addEventListener('pointermove', (e) => this.onMove(e));
@@ -35,7 +46,20 @@ export class Scene {
     canvas.addEventListener('dblclick', (e) => this.onDouble(e));
     canvas.addEventListener('wheel', (e) => this.onWheel(e), { passive: false });
     canvas.addEventListener('keydown', (e) => this.onKey(e));
-    new ResizeObserver(() => this.app.invalidate('scene')).observe(canvas);
+    // A touch on an item (or a pinch) is the scene's; any other touch may
+    // scroll the page vertically (touch-action: pan-y).
+    claimTouches(canvas, (e) => {
+      if (e.touches.length >= 2) return true;
+      const t = e.changedTouches[0];
+      if (!t || this.app.failed) return false;
+      const [sx, sy] = this.eventPos(t);
+      return this.hit(sx, sy, true) !== null;
+    });
+    new ResizeObserver(() => {
+      // Refit on the next draw, when the canvas's new size is known.
+      if (!this.userView) this.refit = true;
+      this.app.invalidate('scene');
+    }).observe(canvas);
   }
 
   // ---- transforms -------------------------------------------------------
@@ -64,9 +88,12 @@ export class Scene {
     return [e.clientX - r.left - c.clientLeft, e.clientY - r.top - c.clientTop];
   }
 
-  /** Fits start, goal and the obstacles at t = 0 into the canvas. */
+  /** Fits start, goal, the obstacles at t = 0 and the robots now into the
+   *  canvas, below the legend; the view then follows the robots again. */
   fit() {
     fitCanvasSize(this);
+    this.userView = false;
+    this.refit = false;
     const d = this.app.doc;
     let x0 = Math.min(d.start.x, d.goal.x), x1 = Math.max(d.start.x, d.goal.x);
     let y0 = Math.min(d.start.y, d.goal.y), y1 = Math.max(d.start.y, d.goal.y);
@@ -74,18 +101,43 @@ export class Scene {
       x0 = Math.min(x0, o.x - o.radius); x1 = Math.max(x1, o.x + o.radius);
       y0 = Math.min(y0, o.y - o.radius); y1 = Math.max(y1, o.y + o.radius);
     }
+    const poses = this.app.frame?.poses;
+    if (poses) {
+      for (let i = 0; i + 3 < poses.length; i += 4) {
+        x0 = Math.min(x0, poses[i]); x1 = Math.max(x1, poses[i]);
+        y0 = Math.min(y0, poses[i + 1]); y1 = Math.max(y1, poses[i + 1]);
+      }
+    }
     const pad = 1 + 0.06 * Math.max(x1 - x0, y1 - y0);
     x0 -= pad; x1 += pad; y0 -= pad; y1 += pad;
-    // Leave room for the axis labels (left, bottom) and the legend (top).
-    const availW = Math.max(50, this.w - 60), availH = Math.max(50, this.h - 70);
+    // Leave room for the axis labels (left 36 px, bottom 30 px), the labels
+    // right of things (right 16 px) and the legend on top (its real height:
+    // it wraps to two rows on a phone).
+    const legend = document.getElementById('legend');
+    const top = legend && legend.offsetHeight ? legend.offsetTop + legend.offsetHeight + 6 : 40;
+    const left = 36, right = 16, bottom = 30;
+    const availW = Math.max(50, this.w - left - right), availH = Math.max(50, this.h - top - bottom);
     const scale = Math.min(availW / (x1 - x0), availH / (y1 - y0));
     this.view.scale = clamp(scale, 0.5, 2000);
-    this.view.cx = (x0 + x1) / 2 - 18 / this.view.scale;
-    this.view.cy = (y0 + y1) / 2 + 8 / this.view.scale;
+    // Centre the box in the free area: shift by half the margins' difference.
+    this.view.cx = (x0 + x1) / 2 - (left - right) / 2 / this.view.scale;
+    this.view.cy = (y0 + y1) / 2 + (top - bottom) / 2 / this.view.scale;
     this.app.invalidate('scene');
   }
 
+  /** While the view is automatic and the run plays, refit when a robot is
+   *  about to leave the view (long runs, far goals). */
+  follow() {
+    if (this.userView || !this.app.playing) return;
+    const poses = this.app.frame.poses;
+    for (let i = 0; i + 3 < poses.length; i += 4) {
+      const [sx, sy] = this.toCanvas(poses[i], poses[i + 1]);
+      if (sx < 40 || sy < 40 || sx > this.w - 20 || sy > this.h - 34) { this.fit(); return; }
+    }
+  }
+
   zoomAt(sx, sy, factor) {
+    this.userView = true;
     const [wx, wy] = this.toWorld(sx, sy);
     this.view.scale = clamp(this.view.scale * factor, 0.5, 2000);
     const [nx, ny] = this.toWorld(sx, sy);
@@ -235,6 +287,7 @@ export class Scene {
       this.view.cx -= (mid[0] - this.pinch.mid[0]) / this.view.scale;
       this.view.cy += (mid[1] - this.pinch.mid[1]) / this.view.scale;
       this.pinch = { dist, mid };
+      this.userView = true;
       this.app.invalidate('scene');
       return;
     }
@@ -244,12 +297,17 @@ export class Scene {
       return;
     }
     e.preventDefault();
-    const [wx, wy] = this.toWorld(sx, sy);
+    // Whatever is dragged stays inside the canvas: an obstacle dropped
+    // outside it would be lost off-screen (issue 14).
+    const inset = 6;
+    const [wx, wy] = dr.kind === 'pan' ? this.toWorld(sx, sy)
+      : this.toWorld(clamp(sx, inset, this.w - inset), clamp(sy, inset, this.h - inset));
     const app = this.app;
     const L = app.limits;
     const c = (v) => clamp(v, -L.max_coord, L.max_coord);
     switch (dr.kind) {
       case 'pan':
+        this.userView = true;
         this.view.cx -= (sx - dr.last[0]) / this.view.scale;
         this.view.cy += (sy - dr.last[1]) / this.view.scale;
         dr.last = [sx, sy];
@@ -327,26 +385,7 @@ export class Scene {
   }
 
   onKey(e) {
-    const app = this.app;
-    const sel = app.selection;
-    const step = e.shiftKey ? 1 : 0.1;
-    const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
-    if ((e.key === 'Delete' || e.key === 'Backspace') && sel?.kind === 'obstacle') {
-      e.preventDefault();
-      app.deleteSelected();
-    } else if (e.key === 'Escape') {
-      app.select(null);
-    } else if (e.key === '+' || e.key === '=') {
-      this.zoomAt(this.w / 2, this.h / 2, 1.25);
-    } else if (e.key === '-') {
-      this.zoomAt(this.w / 2, this.h / 2, 0.8);
-    } else if (e.key === 'f' || e.key === 'F') {
-      this.fit();
-    } else if (moves[e.key] && sel) {
-      e.preventDefault();
-      const [dx, dy] = moves[e.key];
-      app.nudgeSelected(dx, dy);
-    }
+    handleSceneKey(this, e);
   }
 
   // ---- drawing --------------------------------------------------------------
@@ -363,6 +402,10 @@ export class Scene {
       ctx.fillRect(0, 0, this.w, this.h);
       return;
     }
+    if (this.refit) this.fit();
+    this.follow();
+    placer = this.labels;
+    placer.clear(this.w, this.h);
     this.drawBackground();
     const showOverlay = app.showOverlay;
     const plan = showOverlay ? fd.plan : null;
@@ -374,6 +417,7 @@ export class Scene {
     this.drawRobots(d, fd);
     this.drawSelection(d, fd);
     this.drawAxesTitles();
+    placer = null;
   }
 
   /** Background and grid: drawn into an offscreen layer only when the view
@@ -542,6 +586,14 @@ export class Scene {
     }
     ctx.strokeStyle = PALETTE.velocity; ctx.lineWidth = 2; ctx.stroke(shafts);
     ctx.fillStyle = PALETTE.velocity; ctx.fill(heads);
+    // Small obstacles get their number beside them when the explanation
+    // names them (blocked or unseen) or they are selected (issue 14).
+    const named = new Set([...(plan ? plan.blocked.map((b) => b.obstacle) : []), ...unseen]);
+    if (this.app.selection?.kind === 'obstacle') named.add(this.app.selection.index);
+    for (const [i, x, y, r] of vis) {
+      if (r >= 13 || !named.has(i)) continue;
+      label(ctx, `#${i}`, x + r * Math.SQRT1_2 + 3, y - r * Math.SQRT1_2 - 6, PALETTE.obstacleLabel, 'left', '600 10px system-ui, sans-serif');
+    }
     ctx.font = '10px system-ui, sans-serif';
     ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
     for (const [i, x, y, r, o] of vis) {
@@ -813,9 +865,10 @@ function arrowInto(shafts, heads, x0, y0, x1, y1, head) {
   heads.closePath();
 }
 
-function label(ctx, text, x, y, color, align) {
-  ctx.font = '600 12px system-ui, sans-serif';
+function label(ctx, text, x, y, color, align, font = '600 12px system-ui, sans-serif') {
+  ctx.font = font;
   ctx.textAlign = align; ctx.textBaseline = 'middle';
+  if (placer) ({ x, y } = placer.place(text, x, y, ctx.measureText(text).width, 14, align));
   ctx.lineWidth = 3; ctx.strokeStyle = 'rgba(255,255,255,0.9)';
   ctx.strokeText(text, x, y);
   ctx.fillStyle = color;
@@ -825,6 +878,7 @@ function label(ctx, text, x, y, color, align) {
 function badge(ctx, text, x, y, color) {
   ctx.font = '600 11px system-ui, sans-serif';
   const w = ctx.measureText(text).width + 10;
+  if (placer) ({ x, y } = placer.place(text, x, y, w, 18, 'left'));
   ctx.beginPath();
   ctx.roundRect(x, y - 9, w, 18, 4);
   ctx.fillStyle = '#fff'; ctx.fill();

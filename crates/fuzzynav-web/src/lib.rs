@@ -473,8 +473,12 @@ impl Sim {
     /// What robot `i`'s planner sees now: the plan for its current pose with
     /// the obstacles at the current time, i.e. the plan of its next step
     /// (unlike [`Sim::plan`], which is the one of its last step), plus
-    /// `unseen`: obstacles overlapping C that gave no blocked interval. The
-    /// scene's teaching overlay uses it, so an edit made while paused shows at once.
+    /// `unseen`: obstacles overlapping C that gave no blocked interval, and
+    /// `unseen_why`, one word each saying how it overlaps: `inside_c` (the
+    /// inflated obstacle lies wholly inside C: the paper's blind spot),
+    /// `contains_c` (it covers all of C, robot included), `contains_robot`
+    /// (the robot is inside it) or `overlaps`. The scene's teaching overlay
+    /// uses it, so an edit made while paused shows at once.
     #[wasm_bindgen(js_name = planNow)]
     pub fn plan_now(&self, i: usize) -> Result<JsValue, JsError> {
         let r = self
@@ -484,7 +488,8 @@ impl Sim {
             .ok_or_else(|| js_error(format!("no robot {i}")))?;
         let s = self.world.scenario();
         let t = self.world.time();
-        let plan = s.plan_at(r.pose.position(), r.pose.heading, t);
+        let r_pos = r.pose.position();
+        let plan = s.plan_at(r_pos, r.pose.heading, t);
         // Obstacles whose inflated circle overlaps C but which produced no
         // blocked interval: the paper's blind spot, which the page must show.
         let unseen: Vec<usize> = s
@@ -498,15 +503,37 @@ impl Sim {
             })
             .map(|(i, _)| i)
             .collect();
+        // The explanation must not call an obstacle that contains C a blind
+        // spot inside C (issue 14): say which way they overlap.
+        let unseen_why: Vec<&str> = unseen
+            .iter()
+            .map(|&i| {
+                let o = &s.obstacles[i];
+                let r = o.radius + s.robot.radius + s.planner.safety_margin;
+                let c = o.center_at(t);
+                let d = c.distance(plan.disc_center);
+                if d + r <= plan.disc_radius {
+                    "inside_c"
+                } else if d + plan.disc_radius <= r {
+                    "contains_c"
+                } else if c.distance(r_pos) < r {
+                    "contains_robot"
+                } else {
+                    "overlaps"
+                }
+            })
+            .collect();
         #[derive(Serialize)]
         struct PlanNow<'a> {
             #[serde(flatten)]
             plan: &'a fuzzynav::Plan,
             unseen: Vec<usize>,
+            unseen_why: Vec<&'a str>,
         }
         to_js(&PlanNow {
             plan: &plan,
             unseen,
+            unseen_why,
         })
     }
 

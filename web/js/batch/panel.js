@@ -92,7 +92,7 @@ class BatchPanel {
     document.addEventListener('change', () => this.showControllers());
     this.el.panel.addEventListener('pointerenter', () => this.showControllers());
     this.showControllers();
-    new ResizeObserver(() => drawHistogram(this.el.hist, this.status.summary)).observe(this.el.hist);
+    new ResizeObserver(() => drawHistogram(this.el.hist, this.shownSummary())).observe(this.el.hist);
     this.render();
   }
 
@@ -124,6 +124,9 @@ class BatchPanel {
       episodes: n,
       controllers: opts.controllers ?? this.controllers(),
     });
+    // The last finished run's results stay on screen if this one is
+    // cancelled or fails (issue 14: cancelling wiped them).
+    if (this.status.state === 'done') this.previous = { summary: this.status.summary, config: this.status.config };
     this.status = { state: 'running', done: 0, total: n, workers: k, ms: null, config, summary: null, error: null };
     this.render();
     const t0 = performance.now();
@@ -186,10 +189,19 @@ class BatchPanel {
     }[st.state];
     if (running) this.renderProgress();
     this.renderTable(st.summary);
-    drawHistogram(this.el.hist, st.summary);
+    drawHistogram(this.el.hist, this.shownSummary());
+  }
+
+  /** The summary on screen: this run's, or after a cancel or an error the previous run's. */
+  shownSummary() {
+    const st = this.status;
+    if (st.summary) return st.summary;
+    return this.previous && (st.state === 'cancelled' || st.state === 'error') ? this.previous.summary : null;
   }
 
   renderTable(summary) {
+    const kept = !summary && this.previous && (this.status.state === 'cancelled' || this.status.state === 'error');
+    if (kept) summary = this.previous.summary;
     const body = this.el.body;
     body.replaceChildren();
     this.el.legend.replaceChildren();
@@ -236,7 +248,8 @@ class BatchPanel {
       if (hg.above) notes.push(`${c.controller} ${hg.above} beyond ${top} m`);
     }
     const off = notes.length ? ` Reached paths off the histogram's axis: ${notes.join(', ')}.` : '';
-    this.el.histNote.textContent = `Mean obstacles per episode: ${num(summary.mean_obstacles, 2)}. Mean path and the histogram count reached episodes only; ω TV is over all episodes.${off}`;
+    const prev = kept ? `Shown: the previous run (seed ${this.previous.config.seed}, ${this.previous.config.episodes} episodes). ` : '';
+    this.el.histNote.textContent = `${prev}Reached = the robot got to the goal by t_max, whether or not it touched an obstacle on the way; collisions count the episodes with any contact, reached or not. Mean obstacles per episode: ${num(summary.mean_obstacles, 2)}. Mean path and the histogram count reached episodes only; ω TV is over all episodes.${off}`;
   }
 }
 

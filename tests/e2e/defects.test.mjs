@@ -1,0 +1,374 @@
+// Regression tests of issue 14 ("What a new user trips over on the page
+// today"), one per numbered defect, with real mouse, keyboard and touch input
+// in headless Chromium. Each of these failed on the page before its fix.
+// Run from the repo root after `trunk build --release`:
+//   node --test tests/e2e/defects.test.mjs
+
+import { describe, it, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, launch, openPage, base64url } from './helpers.mjs';
+
+let server;
+let browser;
+
+before(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** Waits for two animation frames (the page draws in requestAnimationFrame). */
+const nextFrames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const statuses = (page) => page.evaluate(() => window.playground.state().robots.map((r) => r.status));
+const playing = async (page) => (await page.getAttribute('#btn-play', 'aria-pressed')) === 'true';
+
+/** Ink columns of a canvas's pixel rows [y0, y1): for each x whether any pixel is darker than the background. */
+async function inkColumns(page, id, y0, y1) {
+  return page.evaluate(([id, y0, y1]) => {
+    const c = document.getElementById(id);
+    const dpr = c.width / c.getBoundingClientRect().width;
+    const ctx = c.getContext('2d');
+    const W = c.width;
+    const img = ctx.getImageData(0, Math.round(y0 * dpr), W, Math.max(1, Math.round((y1 - y0) * dpr))).data;
+    const cols = new Array(Math.ceil(W / dpr)).fill(false);
+    for (let y = 0; y < img.length / (4 * W); y += 1) {
+      for (let x = 0; x < W; x += 1) {
+        const o = 4 * (y * W + x);
+        if (img[o] + img[o + 1] + img[o + 2] < 3 * 150) cols[Math.floor(x / dpr)] = true;
+      }
+    }
+    return cols;
+  }, [id, y0, y1]);
+}
+
+/** Runs of true in a boolean array, merging gaps shorter than `gap`: [[x0, x1], …]. */
+function runs(cols, gap) {
+  const out = [];
+  for (let x = 0; x < cols.length; x += 1) {
+    if (!cols[x]) continue;
+    const last = out.at(-1);
+    if (last && x - last[1] <= gap) last[1] = x;
+    else out.push([x, x]);
+  }
+  return out;
+}
+
+describe('issue 14 defects', () => {
+  it('1: t_max applies when committed, not per keystroke; below "now" it is refused with a note', async () => {
+    const { page, ctx, log } = await openPage(browser, server.url);
+    await page.selectOption('#speed-select', '0.25');
+    await page.evaluate(() => window.playground.step(300)); // t = 30 s of paper-static (t_max 300 s)
+    await page.click('#btn-play');
+    assert.equal(await playing(page), true);
+    const field = page.locator('#in-tmax');
+    await field.scrollIntoViewIfNeeded();
+    await field.click();
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('1');
+    // After the "1": nothing applied yet, the run goes on.
+    assert.deepEqual((await statuses(page)).filter((s) => s === 'timedout'), []);
+    assert.equal(await playing(page), true, 'typing a digit must not stop the run');
+    assert.equal(await page.evaluate(() => window.playground.scenario().t_max), 300);
+    await page.keyboard.type('20');
+    await page.keyboard.press('Enter');
+    assert.equal(await page.evaluate(() => window.playground.scenario().t_max), 120);
+    assert.equal(await playing(page), true);
+    // A t_max below the current time is refused, with a note naming the field.
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('5');
+    await page.keyboard.press('Enter');
+    assert.equal(await page.evaluate(() => window.playground.scenario().t_max), 120);
+    assert.equal(await playing(page), true);
+    assert.equal(await field.inputValue(), '120');
+    const note = page.locator('#notices .banner', { hasText: 'below the current time' });
+    assert.equal(await note.count(), 1);
+    assert.match(await note.textContent(), /t\s*max/);
+    assert.deepEqual(log.errors, []);
+    await ctx.close();
+  });
+
+  it('2: the ω(t) plot keeps every trace when frames add less than a pixel each', async () => {
+    const { page, ctx } = await openPage(browser, server.url);
+    await page.evaluate(() => {
+      const pgd = window.playground;
+      const d = pgd.wasm.preset('crossing');
+      d.goal.y = 250;
+      d.t_max = 3600;
+      pgd.setScenario(d);
+      pgd.step(4000); // t = 400 s: the axis is 0…600 s
+    });
+    await page.locator('#plot-omega').scrollIntoViewIfNeeded();
+    // Frames of a run at ×16 and 60 frames/s: 0.3 s (3 steps) of simulation each, under a pixel.
+    const range = await page.evaluate(async () => {
+      const pgd = window.playground;
+      const t0 = pgd.time();
+      for (let k = 0; k < 600; k += 1) pgd.step(3);
+      const c = document.getElementById('plot-omega');
+      const w = c.getBoundingClientRect().width - 2;
+      const tAxis = pgd._app.plots.tAxis;
+      const px = (t) => 48 + (t / tAxis) * (w - 48 - 10);
+      return { x0: Math.ceil(px(t0)) + 2, x1: Math.floor(px(pgd.time())) - 2, h: c.getBoundingClientRect().height - 2 };
+    });
+    assert.ok(range.x1 - range.x0 > 50, JSON.stringify(range));
+    // Pixels of the fuzzy robot's colour (#0072b2) in the new part of the plot.
+    const countFuzzy = () => page.evaluate(({ x0, x1, h }) => {
+      const c = document.getElementById('plot-omega');
+      const dpr = c.width / (c.getBoundingClientRect().width - 2);
+      const img = c.getContext('2d').getImageData(Math.round(x0 * dpr), 0, Math.round((x1 - x0) * dpr), Math.round(h * dpr)).data;
+      let n = 0;
+      for (let i = 0; i < img.length; i += 4) {
+        if (Math.abs(img[i] - 0x00) < 40 && Math.abs(img[i + 1] - 0x72) < 40 && Math.abs(img[i + 2] - 0xb2) < 40) n += 1;
+      }
+      return n;
+    }, range);
+    const incremental = await countFuzzy();
+    // What a full redraw (a window resize) shows of the same data.
+    await page.evaluate(() => { window.playground._app.plots.update(true); });
+    const full = await countFuzzy();
+    assert.ok(full > 40, `the fuzzy ω line is on the plot after a full redraw (${full} px)`);
+    assert.ok(incremental >= 0.8 * full, `incremental drawing shows ${incremental} px of the fuzzy line, a full redraw ${full}`);
+    await ctx.close();
+  });
+
+  it('3: a custom scenario from a link shows "custom"; Reset to preset keeps it one Back away', async () => {
+    const { page: p0, ctx: c0 } = await openPage(browser, server.url);
+    const custom = await p0.evaluate(() => {
+      const d = window.playground.wasm.preset('paper-static');
+      d.name = 'my lecture';
+      d.obstacles[1].x = -1.4;
+      d.obstacles.push({ x: 1.5, y: 3.5, radius: 0.3, heading: 0, speed: 0 });
+      return JSON.stringify(window.playground.wasm.validate(d));
+    });
+    await c0.close();
+    const { page, ctx } = await openPage(browser, `${server.url}#s=${base64url(custom)}`);
+    assert.equal(await page.evaluate(() => window.playground.scenario().name), 'my lecture');
+    const shown = await page.$eval('#preset-select', (s) => s.selectedOptions[0]?.textContent);
+    assert.equal(shown, 'custom', 'the preset menu says the scenario is custom');
+    await page.click('#btn-reset-preset');
+    assert.equal(await page.evaluate(() => window.playground.scenario().name), 'paper-static');
+    assert.equal(await page.$eval('#preset-select', (s) => s.value), 'paper-static');
+    // The browser's Back brings the link's scenario back, on the same page.
+    await page.goBack();
+    await page.waitForFunction(() => window.playground?.scenario?.().name === 'my lecture', null, { timeout: 5000 });
+    assert.deepEqual(await page.evaluate(() => window.playground.scenario()), JSON.parse(custom));
+    assert.equal(await page.$eval('#preset-select', (s) => s.selectedOptions[0]?.textContent), 'custom');
+    // And Forward the preset again.
+    await page.goForward();
+    await page.waitForFunction(() => window.playground.scenario().name === 'paper-static', null, { timeout: 5000 });
+    await ctx.close();
+  });
+
+  it('7: a robot inside an obstacle is not explained as a blind spot inside C, and the labels do not overlap', async () => {
+    const { page, ctx } = await openPage(browser, server.url);
+    // Obstacle 0 of paper-static at (0.3, 2.5) with radius 3 contains the start and all of C.
+    await page.evaluate(() => {
+      const d = window.playground.scenario();
+      d.obstacles[0].radius = 3;
+      window.playground.setScenario(d);
+    });
+    // Select obstacle 0 with a real click, so its "drag to set velocity" handle shows too.
+    const at = await page.evaluate(() => window.playground.worldToClient(0.3, 2.5 + 1.5));
+    await page.mouse.click(at.x, at.y);
+    await nextFrames(page);
+    const text = await page.locator('#explain').textContent();
+    assert.doesNotMatch(text, /wholly inside C/);
+    assert.match(text, /contains all of C/);
+    const boxes = await page.evaluate(() => window.playground._app.scene.labels.boxes);
+    const names = boxes.map((b) => b.text);
+    for (const n of ['not seen by the planner', 'drag to set velocity']) assert.ok(names.includes(n), `${n} in ${names}`);
+    assert.ok(names.some((n) => n.startsWith('case')), names.join());
+    for (let i = 0; i < boxes.length; i += 1) {
+      for (let j = i + 1; j < boxes.length; j += 1) {
+        const a = boxes[i], b = boxes[j];
+        const hit = a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+        assert.ok(!hit, `labels “${a.text}” and “${b.text}” overlap`);
+      }
+    }
+    await ctx.close();
+  });
+
+  it('8: Tab reaches Import JSON with a visible focus ring, and Enter opens the file picker', async () => {
+    const { page, ctx } = await openPage(browser, server.url);
+    await page.focus('#btn-export');
+    await page.keyboard.press('Tab');
+    const focus = await page.evaluate(() => {
+      const el = document.activeElement;
+      const r = el.getBoundingClientRect();
+      const cs = getComputedStyle(el);
+      return { text: el.textContent.trim(), w: r.width, h: r.height, outline: cs.outlineStyle, outlineWidth: parseFloat(cs.outlineWidth), visible: el.matches(':focus-visible') };
+    });
+    assert.equal(focus.text, 'Import JSON');
+    assert.ok(focus.w > 20 && focus.h > 10, `the focused element is visible (${focus.w}×${focus.h})`);
+    assert.ok(focus.visible && focus.outline !== 'none' && focus.outlineWidth >= 2, JSON.stringify(focus));
+    const doc = await page.evaluate(() => { const d = window.playground.wasm.preset('gap'); d.name = 'from the keyboard'; return JSON.stringify(d); });
+    const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.keyboard.press('Enter')]);
+    await chooser.setFiles({ name: 'k.json', mimeType: 'application/json', buffer: Buffer.from(doc) });
+    await page.waitForFunction(() => window.playground.scenario().name === 'from the keyboard');
+    await ctx.close();
+  });
+
+  it('9: the scene works from the keyboard: select, move, delete, deselect, play; no key scrolls the page', async () => {
+    const { page, ctx } = await openPage(browser, server.url);
+    // Tab into the canvas: it shows a focus ring.
+    await page.focus('#speed-select');
+    await page.keyboard.press('Tab');
+    const focus = await page.evaluate(() => {
+      const el = document.activeElement;
+      const cs = getComputedStyle(el);
+      return { id: el.id, visible: el.matches(':focus-visible'), outline: cs.outlineStyle, width: parseFloat(cs.outlineWidth) };
+    });
+    assert.equal(focus.id, 'scene');
+    assert.ok(focus.visible && focus.outline !== 'none' && focus.width >= 2, JSON.stringify(focus));
+    const inspector = () => page.locator('#inspector h3').first().textContent().catch(() => '');
+    const scrollY = () => page.evaluate(() => window.scrollY);
+    const y0 = await scrollY();
+    // N cycles start → goal → obstacle 0 → …; Shift+N goes back.
+    await page.keyboard.press('n');
+    assert.match(await inspector(), /Start/);
+    await page.keyboard.press('n');
+    assert.match(await inspector(), /Goal/);
+    await page.keyboard.press('n');
+    assert.match(await inspector(), /Obstacle 0/);
+    await page.keyboard.press('Shift+N');
+    assert.match(await inspector(), /Goal/);
+    await page.keyboard.press('3');
+    assert.match(await inspector(), /Obstacle 3/);
+    // Arrows move it (0.1 m, Shift: 1 m).
+    const o3 = await page.evaluate(() => window.playground.scenario().obstacles[3]);
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('Shift+ArrowRight');
+    const o3b = await page.evaluate(() => window.playground.scenario().obstacles[3]);
+    assert.ok(Math.abs(o3b.y - (o3.y - 0.1)) < 1e-9 && Math.abs(o3b.x - (o3.x + 1)) < 1e-9, JSON.stringify([o3, o3b]));
+    // Delete removes it; Escape deselects.
+    const n = await page.evaluate(() => window.playground.scenario().obstacles.length);
+    await page.keyboard.press('Delete');
+    assert.equal(await page.evaluate(() => window.playground.scenario().obstacles.length), n - 1);
+    await page.keyboard.press('g');
+    assert.match(await inspector(), /Goal/);
+    await page.keyboard.press('Escape');
+    assert.equal(await page.locator('#inspector h3').count(), 0, 'nothing selected');
+    // With nothing selected, arrows, Home/End and Space do not scroll the page.
+    for (const k of ['ArrowDown', 'ArrowDown', 'ArrowUp', 'ArrowLeft', 'ArrowRight', 'End', 'Home']) await page.keyboard.press(k);
+    assert.equal(await scrollY(), y0, 'arrows/Home/End on the scene do not scroll');
+    assert.equal(await page.evaluate(() => window.playground.time()), 0, 'no key moved time by default');
+    await page.keyboard.press(' ');
+    assert.equal(await playing(page), true, 'Space plays');
+    await page.keyboard.press(' ');
+    assert.equal(await playing(page), false, 'Space pauses');
+    assert.equal(await scrollY(), y0, 'Space does not scroll');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'scene');
+    await ctx.close();
+  });
+
+  it('10: error messages name their subject; a bad link is called a link', async () => {
+    const { page, ctx } = await openPage(browser, server.url);
+    await page.setInputFiles('#file-import', { name: 'notjson.json', mimeType: 'application/json', buffer: Buffer.from('this is not json') });
+    const err = page.locator('.banner-error');
+    await err.waitFor();
+    const text = (await err.textContent()).replace(/\s+/g, ' ');
+    assert.match(text, /notjson\.json/);
+    assert.doesNotMatch(text, /:\s*is invalid/, text);
+    assert.match(text, /the file is not valid JSON/, text);
+    await ctx.close();
+    const bad = await openPage(browser, `${server.url}#s=${base64url('{"name": "half a docu')}`);
+    const warn = bad.page.locator('.banner-warn');
+    const title = await warn.locator('strong').first().textContent();
+    assert.match(title, /link/i);
+    assert.doesNotMatch(title, /saved scenario/);
+    const body = (await warn.locator('.notice-message').textContent()).replace(/\s+/g, ' ');
+    assert.doesNotMatch(body, /unreadable:\s*is invalid/, body);
+    assert.match(body, /unreadable: it is not valid JSON/, body);
+    await bad.ctx.close();
+  });
+
+  it('11: on a phone, vertical swipes that start on the canvases scroll the page; a touch on an obstacle still drags it', async () => {
+    const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
+    const { page } = await openPage(browser, server.url, { context });
+    const cdp = await context.newCDPSession(page);
+    const swipe = async (x, y, dy) => {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+      for (let i = 1; i <= 10; i += 1) {
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y + (dy * i) / 10 }] });
+      }
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    };
+    const scrollY = () => page.evaluate(() => window.scrollY);
+    const centreOf = async (sel) => {
+      await page.evaluate((s) => document.querySelector(s).scrollIntoView({ block: 'center' }), sel);
+      const b = await page.locator(sel).boundingBox();
+      return { x: b.x + b.width * 0.5, y: b.y + b.height * 0.5 };
+    };
+    for (const sel of ['#curve-canvas', '#mf-canvas', '#cons-canvas']) {
+      const c = await centreOf(sel);
+      const y0 = await scrollY();
+      await swipe(c.x, c.y, -150);
+      await page.waitForFunction((y) => window.scrollY > y + 50, y0, { timeout: 3000 }).catch(() => {});
+      assert.ok((await scrollY()) > y0 + 50, `a swipe up on ${sel} scrolls the page (${y0} → ${await scrollY()})`);
+    }
+    // The scene: empty space scrolls, an obstacle is dragged.
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.evaluate(() => window.playground.fit());
+    await nextFrames(page);
+    const empty = await page.evaluate(() => {
+      const d = window.playground.scenario();
+      return window.playground.worldToClient(d.start.x + 3, d.start.y + 1);
+    });
+    let y0 = await scrollY();
+    await swipe(empty.x, empty.y, -150);
+    await page.waitForFunction((y) => window.scrollY > y + 50, y0, { timeout: 3000 }).catch(() => {});
+    assert.ok((await scrollY()) > y0 + 50, `a swipe up on the scene's empty space scrolls (${y0} → ${await scrollY()})`);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.waitForFunction(() => window.scrollY === 0);
+    const o = await page.evaluate(() => window.playground.scenario().obstacles[2]);
+    const at = await page.evaluate(([x, y]) => window.playground.worldToClient(x, y), [o.x, o.y]);
+    y0 = await scrollY();
+    await swipe(at.x, at.y, -40);
+    const o2 = await page.evaluate(() => window.playground.scenario().obstacles[2]);
+    assert.equal(await scrollY(), y0, 'dragging an obstacle does not scroll');
+    assert.ok(o2.y > o.y + 0.3, `the obstacle moved up (${o.y} → ${o2.y})`);
+    // The batch status line is not cut off.
+    await page.waitForSelector('body[data-batch-ready="true"]', { timeout: 10000 });
+    const cut = await page.$eval('#batch-status', (el) => ({ sw: el.scrollWidth, cw: el.clientWidth, text: el.textContent }));
+    assert.ok(cut.text.length > 10 && cut.sw <= cut.cw, JSON.stringify(cut));
+    await context.close();
+  });
+
+  it('12: the x(t)/y(t) tick labels are not clipped at the right edge and do not touch the axis title', async () => {
+    const { page, ctx } = await openPage(browser, server.url);
+    // Robots that never move, so the run lasts to t_max = 1500 s: the t axis ends at 1500.
+    await page.evaluate(() => {
+      const d = window.playground.wasm.preset('paper-static');
+      d.robot.speed = 0;
+      d.t_max = 1500;
+      window.playground.setScenario(d);
+      window.playground.step(15000);
+    });
+    assert.equal(await page.evaluate(() => window.playground._app.plots.tAxis), 1500);
+    const widest = await page.evaluate(() => {
+      const ctx = document.createElement('canvas').getContext('2d');
+      ctx.font = '11px system-ui, sans-serif';
+      return Math.max(...['0', '500', '1000', '1500'].map((t) => ctx.measureText(t).width));
+    });
+    for (const id of ['plot-x', 'plot-y']) {
+      await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+      const box = await page.locator(`#${id}`).boundingBox();
+      const h = box.height - 2;
+      // The tick-label band under the plot area (M.b = 24 px).
+      const cols = await inkColumns(page, id, h - 20, h - 1);
+      const W = cols.length;
+      assert.equal(cols[W - 1] || cols[W - 2], false, `${id}: ink at the right edge (a clipped label)`);
+      // Right of the y labels, every run of ink is one label: none is wider than the widest tick text.
+      for (const [a, b] of runs(cols.slice(48), 4)) {
+        assert.ok(b - a + 1 <= widest + 3, `${id}: labels run together at x ${48 + a}…${48 + b} (${b - a + 1} px > ${widest.toFixed(1)})`);
+      }
+      // The "1500" is still shown.
+      const right = runs(cols, 4).at(-1);
+      assert.ok(right && right[0] > W - 60, `${id}: the last tick label is shown`);
+    }
+    await ctx.close();
+  });
+});

@@ -1,0 +1,53 @@
+// Text labels on the scene that do not overlap (issue 14, defect 7: "not seen
+// by the planner", "drag to set velocity" and the case badge piled up when a
+// big obstacle contained the sensing disc). Each frame starts an empty list
+// of placed boxes; a label goes where it was asked if that is free, else to
+// the nearest free slot above or below, else where it was asked.
+
+const SLOTS = [0, 16, -16, 32, -32, 48, -48];
+
+export class LabelPlacer {
+  constructor() {
+    /** Boxes placed this frame: {text, x0, y0, x1, y1} in canvas CSS pixels. */
+    this.boxes = [];
+  }
+
+  /** Starts a frame on a canvas of w × h CSS pixels (labels are kept inside it). */
+  clear(w = Infinity, h = Infinity) {
+    this.boxes = [];
+    this.w = w;
+    this.h = h;
+  }
+
+  /** Reserves a box without moving it (things drawn that labels must avoid). */
+  reserve(x0, y0, x1, y1, text = '') {
+    this.boxes.push({ text, x0, y0, x1, y1 });
+  }
+
+  /**
+   * Where to put a text of `width` × `height` whose anchor is (x, y) with
+   * `align` ('left' | 'center' | 'right') and a middle baseline: returns
+   * the anchor {x, y} to draw at, and records the box. A label that would
+   * stick out of the canvas is moved inside it.
+   */
+  place(text, x, y, width, height, align) {
+    let x0 = align === 'left' ? x : align === 'right' ? x - width : x - width / 2;
+    const shift = Math.max(0, 3 - x0) - Math.max(0, x0 + width - (this.w - 3));
+    x0 += shift;
+    x += shift;
+    y = Math.min(Math.max(y, height / 2 + 2), (this.h ?? Infinity) - height / 2 - 20);
+    const x1 = x0 + width;
+    let best = y;
+    for (const dy of SLOTS) {
+      const yy = y + dy;
+      const box = { x0: x0 - 1, y0: yy - height / 2 - 1, x1: x1 + 1, y1: yy + height / 2 + 1 };
+      if (!this.boxes.some((b) => overlaps(b, box))) { best = yy; break; }
+    }
+    this.boxes.push({ text, x0, y0: best - height / 2, x1, y1: best + height / 2 });
+    return { x, y: best };
+  }
+}
+
+export function overlaps(a, b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}

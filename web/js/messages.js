@@ -1,0 +1,16 @@
+// Error messages with a subject. The core's validator names the field at
+// fault ("obstacles[2].radius must be > 0, got -1"); when the whole document
+// is at fault (not JSON, cut short, not an object) the field path is empty
+// and the message starts with its verb: "is invalid: expected value at line
+// 1 column 1". Shown after a title, that reads "notjson.json: is invalid: …"
+// (issue 14, defect 10), so the page supplies the subject.
+
+/** `message` with `subject` in front when it has none ("is …", "must …", "expected …"). */
+export function withSubject(message, subject) {
+  const text = String(message ?? '').trim();
+  // serde's syntax errors: the text is not JSON (or is cut short).
+  const syntax = /^is invalid: ((?:expected|EOF|trailing|key must|invalid|control character|lone leading|unexpected end)[^]*\bline \d+ column \d+)$/.exec(text);
+  if (syntax) return `${subject} is not valid JSON (${syntax[1]})`;
+  if (/^(is|are|must|has|have|should|cannot|does|expected)\b/.test(text)) return `${subject} ${text}`;
+  return text;
+}
