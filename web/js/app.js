@@ -599,6 +599,7 @@ export class App {
       /** Centres the scene on (x, y) at `scale` pixels per metre. */
       view: (x, y, scale) => {
         Object.assign(this.scene.view, { cx: x, cy: y, scale: Math.min(2000, Math.max(0.5, scale ?? this.scene.view.scale)) });
+        this.scene.userView = true; // a chosen view stays put (no refit on resize)
         this.invalidate('scene');
         this.render();
       },
