@@ -91,6 +91,10 @@ describe('issue 14 defects', () => {
     await ctx.close();
   });
 
+  // The incremental drawing stroked each frame's new sliver robot by robot;
+  // the sign robot's next sliver (it starts at its previous point) then
+  // covered the smooth lines drawn in the frame before, so beyond the last
+  // full redraw they vanished under the band.
   it('2: the ω(t) plot keeps every trace when frames add less than a pixel each', async () => {
     const { page, ctx } = await openPage(browser, server.url);
     await page.evaluate(() => {
@@ -114,14 +118,21 @@ describe('issue 14 defects', () => {
       return { x0: Math.ceil(px(t0)) + 2, x1: Math.floor(px(pgd.time())) - 2, h: c.getBoundingClientRect().height - 2 };
     });
     assert.ok(range.x1 - range.x0 > 50, JSON.stringify(range));
-    // Pixels of the fuzzy robot's colour (#0072b2) in the new part of the plot.
+    // Columns of the new part of the plot with a pixel of the fuzzy (#0072B2)
+    // or saturation (#7B4FA6) line: both lie near ω = 0 on top of the sign
+    // robot's orange band (drawn in this order), anti-aliased over two rows.
+    // "Blue enough, and bluer than green" finds them and not the band or grey.
     const countFuzzy = () => page.evaluate(({ x0, x1, h }) => {
       const c = document.getElementById('plot-omega');
       const dpr = c.width / (c.getBoundingClientRect().width - 2);
-      const img = c.getContext('2d').getImageData(Math.round(x0 * dpr), 0, Math.round((x1 - x0) * dpr), Math.round(h * dpr)).data;
+      const W = Math.round((x1 - x0) * dpr), H = Math.round(h * dpr);
+      const img = c.getContext('2d').getImageData(Math.round(x0 * dpr), 0, W, H).data;
       let n = 0;
-      for (let i = 0; i < img.length; i += 4) {
-        if (Math.abs(img[i] - 0x00) < 40 && Math.abs(img[i + 1] - 0x72) < 40 && Math.abs(img[i + 2] - 0xb2) < 40) n += 1;
+      for (let x = 0; x < W; x += 1) {
+        for (let y = 0; y < H; y += 1) {
+          const i = 4 * (y * W + x);
+          if (img[i + 2] > 80 && img[i + 2] > img[i + 1] + 20) { n += 1; break; }
+        }
       }
       return n;
     }, range);
@@ -129,8 +140,8 @@ describe('issue 14 defects', () => {
     // What a full redraw (a window resize) shows of the same data.
     await page.evaluate(() => { window.playground._app.plots.update(true); });
     const full = await countFuzzy();
-    assert.ok(full > 40, `the fuzzy ω line is on the plot after a full redraw (${full} px)`);
-    assert.ok(incremental >= 0.8 * full, `incremental drawing shows ${incremental} px of the fuzzy line, a full redraw ${full}`);
+    assert.ok(full >= 0.9 * (range.x1 - range.x0), `the smooth ω lines are on the plot after a full redraw (${full} columns)`);
+    assert.ok(incremental >= 0.9 * full, `incremental drawing shows the fuzzy/saturation lines in ${incremental} columns, a full redraw in ${full}`);
     await ctx.close();
   });
 
@@ -294,6 +305,8 @@ describe('issue 14 defects', () => {
       for (let i = 1; i <= 10; i += 1) {
         await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y + (dy * i) / 10 }] });
       }
+      // Hold still before lifting the finger, so no fling carries on scrolling.
+      for (let i = 0; i < 5; i += 1) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y + dy }] });
       await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
     };
     const scrollY = () => page.evaluate(() => window.scrollY);
@@ -322,7 +335,7 @@ describe('issue 14 defects', () => {
     await page.waitForFunction((y) => window.scrollY > y + 50, y0, { timeout: 3000 }).catch(() => {});
     assert.ok((await scrollY()) > y0 + 50, `a swipe up on the scene's empty space scrolls (${y0} → ${await scrollY()})`);
     await page.evaluate(() => window.scrollTo(0, 0));
-    await page.waitForFunction(() => window.scrollY === 0);
+    await nextFrames(page);
     const o = await page.evaluate(() => window.playground.scenario().obstacles[2]);
     const at = await page.evaluate(([x, y]) => window.playground.worldToClient(x, y), [o.x, o.y]);
     y0 = await scrollY();

@@ -278,6 +278,9 @@ export class App {
       const doc = this.w.parseScenario(text);
       this.pause();
       this.replaceDoc(doc);
+      // This entry's hash is now ours: a later Back/Forward to another
+      // entry must be seen as a change.
+      this.ownHash = location.hash;
     } catch (err) {
       this.showUnreadable({ source: 'link', error: err.message || String(err), raw: text ?? location.hash }, 'current');
     }

@@ -9,7 +9,9 @@
 export function withSubject(message, subject) {
   const text = String(message ?? '').trim();
   // serde's syntax errors: the text is not JSON (or is cut short).
-  const syntax = /^is invalid: ((?:expected|EOF|trailing|key must|invalid|control character|lone leading|unexpected end)[^]*\bline \d+ column \d+)$/.exec(text);
+  // serde_path_to_error may still name the field it was reading ("name is
+  // invalid: EOF while parsing a string"), but the fault is the text's.
+  const syntax = /^(?:\S+ )?is invalid: ((?:EOF while|expected|trailing|key must|invalid escape|invalid number|invalid unicode|control character|lone leading|number out of range|recursion limit)[^]*\bline \d+ column \d+)$/.exec(text);
   if (syntax) return `${subject} is not valid JSON (${syntax[1]})`;
   if (/^(is|are|must|has|have|should|cannot|does|expected)\b/.test(text)) return `${subject} ${text}`;
   return text;
