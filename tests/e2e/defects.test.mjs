@@ -334,8 +334,16 @@ describe('issue 14 defects', () => {
     await swipe(empty.x, empty.y, -150);
     await page.waitForFunction((y) => window.scrollY > y + 50, y0, { timeout: 3000 }).catch(() => {});
     assert.ok((await scrollY()) > y0 + 50, `a swipe up on the scene's empty space scrolls (${y0} → ${await scrollY()})`);
-    await page.evaluate(() => window.scrollTo(0, 0));
-    await nextFrames(page);
+    // Wait until any scrolling has come to rest (a fling may still run).
+    await page.evaluate(async () => {
+      window.scrollTo(0, 0);
+      let last = -1, still = 0;
+      while (still < 10) {
+        await new Promise((r) => requestAnimationFrame(r));
+        still = window.scrollY === last ? still + 1 : 0;
+        last = window.scrollY;
+      }
+    });
     const o = await page.evaluate(() => window.playground.scenario().obstacles[2]);
     const at = await page.evaluate(([x, y]) => window.playground.worldToClient(x, y), [o.x, o.y]);
     y0 = await scrollY();
