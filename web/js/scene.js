@@ -406,6 +406,12 @@ export class Scene {
     this.follow();
     placer = this.labels;
     placer.clear(this.w, this.h);
+    // Labels keep off the robots (drawn later, on top of them).
+    const rr = Math.max(d.robot.radius * this.view.scale, 5) + 3;
+    for (let i = 0; i < d.controllers.length; i += 1) {
+      const [sx, sy] = this.toCanvas(fd.poses[4 * i], fd.poses[4 * i + 1]);
+      placer.reserve(sx - rr, sy - rr, sx + rr, sy + rr);
+    }
     this.drawBackground();
     const showOverlay = app.showOverlay;
     const plan = showOverlay ? fd.plan : null;
