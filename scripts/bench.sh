@@ -23,6 +23,12 @@
 # and the tools' logs to target/bench/*.log. Figures only: no step compares
 # them with a target (docs/performance.md does that, by hand).
 #
+#   bash scripts/bench.sh ratios
+#
+# runs only the wasm figures and the wasm ÷ native ratios (paired rounds,
+# ~40 s once built) into target/bench/ratios.json, e.g. to check that two
+# back-to-back runs agree.
+#
 # On a shared machine the figures move with the load (context.json records
 # the load average). BENCH_NICE=-10 runs the measuring steps at that priority
 # (negative values need root), which steadies them somewhat.
@@ -31,6 +37,11 @@ cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 
 OUT=target/bench
+MODE=${1:-all}
+case "$MODE" in
+  all | ratios) ;;
+  *) echo "usage: bash scripts/bench.sh [ratios]" >&2; exit 2 ;;
+esac
 BENCH_CRATE=crates/fuzzynav-bench
 started=$(date +%s)
 say() { printf '\033[1m[bench]\033[0m %s\n' "$*" >&2; }
@@ -56,6 +67,39 @@ measure() {
 }
 
 mkdir -p "$OUT"
+
+# The native half of the paired ratio rounds (crates/fuzzynav-bench/src/bin/rounds.rs).
+build_wasm_bench() {
+  say "native: the round server for the paired wasm ÷ native ratios"
+  logged "$OUT/rounds-build.log" cargo build --release -p fuzzynav-bench --bin rounds
+  say "wasm: build and bind the benchmark module"
+  rm -rf "$OUT/pkg"
+  logged "$OUT/wasm-build.log" cargo build --release --target wasm32-unknown-unknown -p fuzzynav-bench --lib &&
+    logged "$OUT/wasm-bindgen.log" wasm-bindgen --target web --out-dir "$OUT/pkg" \
+      target/wasm32-unknown-unknown/release/fuzzynav_bench.wasm
+}
+
+ensure_driver() {
+  # playwright-core: this crate's own (package-lock.json pins it); no browser
+  # download, the driver uses Debian's /usr/bin/chromium.
+  if [ ! -d "$BENCH_CRATE/node_modules/playwright-core" ]; then
+    say "installing the driver's npm packages (playwright-core)"
+    (cd "$BENCH_CRATE" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) >&2 ||
+      say "npm ci failed: wasm and page figures will be missing"
+  fi
+}
+
+if [ "$MODE" = ratios ]; then
+  rm -f "$OUT/ratios.json" "$OUT/ratios-context.json"
+  build_wasm_bench
+  ensure_driver
+  say "wasm figures and paired wasm ÷ native rounds in headless Chromium"
+  measure node "$BENCH_CRATE/web/driver.mjs" --root . --only ratios --pkg "$OUT/pkg" --out "$OUT/ratios.json"
+  status=$?
+  say "wrote $OUT/ratios.json and $OUT/ratios-context.json in $(($(date +%s) - started)) s"
+  exit $status
+fi
+
 # Stale results must not pass for this run's.
 rm -rf "$OUT/report.json" "$OUT/context.json" "$OUT/native_batch.json" "$OUT/pkg" "$OUT/dist"
 for id in fuzzy_eval plan_5 plan_50 plan_500 world_step paper_static_run; do
@@ -70,10 +114,7 @@ say "native: batch throughput, all cores and one thread"
 FUZZYNAV_BENCH_OUT="$PWD/$OUT/native_batch.json" \
   logged "$OUT/batch.log" measure cargo bench -p fuzzynav-bench --bench batch
 
-say "wasm: build and bind the benchmark module"
-logged "$OUT/wasm-build.log" cargo build --release --target wasm32-unknown-unknown -p fuzzynav-bench &&
-  logged "$OUT/wasm-bindgen.log" wasm-bindgen --target web --out-dir "$OUT/pkg" \
-    target/wasm32-unknown-unknown/release/fuzzynav_bench.wasm
+build_wasm_bench
 
 say "page: trunk build --release into $OUT/dist"
 if command -v trunk >/dev/null; then
@@ -82,13 +123,7 @@ else
   say "trunk is not installed (scripts/setup.sh installs it): size and page figures will be missing"
 fi
 
-# playwright-core: this crate's own (package-lock.json pins it); no browser
-# download, the driver uses Debian's /usr/bin/chromium.
-if [ ! -d "$BENCH_CRATE/node_modules/playwright-core" ]; then
-  say "installing the driver's npm packages (playwright-core)"
-  (cd "$BENCH_CRATE" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) >&2 ||
-    say "npm ci failed: wasm and page figures will be missing"
-fi
+ensure_driver
 
 say "wasm and page figures in headless Chromium, then the report"
 measure node "$BENCH_CRATE/web/driver.mjs" --root . --pkg "$OUT/pkg" --dist "$OUT/dist" --out "$OUT/report.json"

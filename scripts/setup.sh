@@ -8,6 +8,8 @@
 #   - wasm-pack (runs the wasm tests in headless Chromium)
 #   - trunk 0.21.14 (builds and serves the page; 0.22 needs a newer rustc)
 #   - the end-to-end tests' npm packages (playwright-core, no browser download)
+#   - the page's build tools (tools/package.json: binaryen, esbuild), which
+#     Trunk's post_build hook (scripts/post-build.mjs) uses
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -53,6 +55,15 @@ if [ -f tests/package.json ]; then
   if [ ! -d tests/node_modules/playwright-core ] || [ tests/package-lock.json -nt tests/node_modules/.package-lock.json ]; then
     say "installing the end-to-end tests' npm packages"
     (cd tests && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+  fi
+fi
+# A separate package from the tests' one: these are build tools that every
+# `trunk build` runs (scripts/post-build.mjs), wanted also where the e2e
+# suite is never run; both ship their binaries inside the npm package.
+if [ -f tools/package.json ]; then
+  if [ ! -d tools/node_modules/esbuild ] || [ tools/package-lock.json -nt tools/node_modules/.package-lock.json ]; then
+    say "installing the page's build tools (binaryen, esbuild)"
+    (cd tools && npm ci --no-audit --no-fund --loglevel=error)
   fi
 fi
 say "toolchain ready"

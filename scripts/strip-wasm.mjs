@@ -1,5 +1,6 @@
 // Removes the `name` and `producers` custom sections from the .wasm files in a
-// directory (Trunk's staging dist, from its post_build hook).
+// directory (Trunk's staging dist; scripts/post-build.mjs, Trunk's post_build
+// hook, calls stripDir).
 //
 // Why by hand: the function-name section is a third of the page's wasm, and
 // the binaryen on these machines (108) corrupts wasm-bindgen's externref table
@@ -10,6 +11,7 @@
 // Usage: node scripts/strip-wasm.mjs DIR   (default: $TRUNK_STAGING_DIR)
 import fs from 'node:fs';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 
 const DROP = new Set(['name', 'producers']);
 
@@ -48,15 +50,23 @@ function strip(buf) {
   return [Buffer.concat(keep), dropped];
 }
 
-const dir = process.argv[2] || process.env.TRUNK_STAGING_DIR;
-if (!dir) {
-  console.error('usage: node scripts/strip-wasm.mjs DIR');
-  process.exit(2);
+/** Strips every .wasm file directly in `dir`; logs what it removed. */
+export function stripDir(dir) {
+  for (const file of fs.readdirSync(dir)) {
+    if (!file.endsWith('.wasm')) continue;
+    const p = path.join(dir, file);
+    const [out, dropped] = strip(fs.readFileSync(p));
+    fs.writeFileSync(p, out);
+    console.log(`strip-wasm: ${file}: removed ${dropped} bytes of name/producers sections, ${out.length} left`);
+  }
 }
-for (const file of fs.readdirSync(dir)) {
-  if (!file.endsWith('.wasm')) continue;
-  const p = path.join(dir, file);
-  const [out, dropped] = strip(fs.readFileSync(p));
-  fs.writeFileSync(p, out);
-  console.log(`strip-wasm: ${file}: removed ${dropped} bytes of name/producers sections, ${out.length} left`);
+
+// Run as a script (scripts/post-build.mjs imports stripDir instead).
+if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
+  const dir = process.argv[2] || process.env.TRUNK_STAGING_DIR;
+  if (!dir) {
+    console.error('usage: node scripts/strip-wasm.mjs DIR');
+    process.exit(2);
+  }
+  stripDir(dir);
 }

@@ -23,6 +23,8 @@ use fuzzynav::{
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::hint::black_box;
 
+pub mod timing;
+
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

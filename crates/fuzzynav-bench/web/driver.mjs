@@ -26,7 +26,7 @@ import { join, extname, resolve, dirname, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { loadavg } from 'node:os';
 import { createRequire } from 'node:module';
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 
 const args = Object.fromEntries(
   process.argv.slice(2).reduce((acc, a, i, all) => (a.startsWith('--') ? [...acc, [a.slice(2), all[i + 1]]] : acc), []),
@@ -35,6 +35,11 @@ const ROOT = resolve(args.root ?? '.');
 const PKG = resolve(ROOT, args.pkg ?? 'target/bench/pkg');
 const DIST = resolve(ROOT, args.dist ?? 'target/bench/dist');
 const OUT = resolve(ROOT, args.out ?? 'target/bench/report.json');
+// The native round server (src/bin/rounds.rs), for the paired ratios.
+const ROUNDS_EXE = resolve(ROOT, args.rounds ?? 'target/release/rounds');
+// `--only ratios`: the wasm figures and the paired ratios alone (the second
+// form of scripts/bench.sh), nothing from criterion, no page.
+const ONLY_RATIOS = args.only === 'ratios';
 const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage',
@@ -124,27 +129,55 @@ async function filesUnder(dir) {
   return out.sort();
 }
 
+// Per-file gzip sizes of the build; split into first-frame and lazy by
+// splitSizes() once the page loads have said which files the first frame
+// fetched.
+let distFiles = null;
 async function sizes() {
   if (!existsSync(join(DIST, 'index.html'))) {
     const why = `no Trunk build at ${relative(ROOT, DIST)} (trunk build failed or was skipped)`;
-    figure('dist_gzip_bytes', null, 'bytes', why);
-    figure('wasm_gzip_bytes', null, 'bytes', why);
+    for (const n of ['dist_gzip_bytes', 'lazy_gzip_bytes', 'total_gzip_bytes', 'wasm_gzip_bytes']) figure(n, null, 'bytes', why);
     return false;
   }
-  let total = 0;
-  let wasm = 0;
-  const files = {};
+  distFiles = {};
   for (const f of await filesUnder(DIST)) {
     const raw = await readFile(f);
-    const gz = gzipSync(raw, { level: 9 }).length;
-    files[relative(DIST, f)] = { bytes: raw.length, gzip_bytes: gz };
-    total += gz;
-    if (f.endsWith('.wasm')) wasm += gz;
+    distFiles[relative(DIST, f).split('\\').join('/')] = { bytes: raw.length, gzip_bytes: gzipSync(raw, { level: 9 }).length };
   }
-  figure('dist_gzip_bytes', total, 'bytes');
-  figure('wasm_gzip_bytes', wasm || null, 'bytes', 'no .wasm file in the Trunk build');
-  context.dist_files = files;
+  context.dist_files = distFiles;
   return true;
+}
+
+// dist_gzip_bytes: the files the first frame needs, i.e. every file of the
+// build the page requested before its first frame was drawn (the document and
+// its resource-timing entries, over all the first-frame loads);
+// lazy_gzip_bytes: every other file (batch panel, workers, what loads on
+// demand); wasm_gzip_bytes: the first frame's .wasm files.
+function splitSizes(firstFrameFiles) {
+  if (!distFiles) return;
+  const all = Object.entries(distFiles);
+  figure('total_gzip_bytes', all.reduce((t, [, f]) => t + f.gzip_bytes, 0), 'bytes');
+  if (!firstFrameFiles) {
+    const why = 'the page loads did not run, so which files the first frame needs is unknown';
+    for (const n of ['dist_gzip_bytes', 'lazy_gzip_bytes', 'wasm_gzip_bytes']) figure(n, null, 'bytes', why);
+    return;
+  }
+  let first = 0;
+  let lazy = 0;
+  let wasm = 0;
+  for (const [name, f] of all) {
+    if (firstFrameFiles.has(name)) {
+      first += f.gzip_bytes;
+      if (name.endsWith('.wasm')) wasm += f.gzip_bytes;
+    } else {
+      lazy += f.gzip_bytes;
+    }
+  }
+  figure('dist_gzip_bytes', first, 'bytes');
+  figure('lazy_gzip_bytes', lazy, 'bytes');
+  figure('wasm_gzip_bytes', wasm || null, 'bytes', 'the first frame fetched no .wasm file');
+  context.first_frame_files = [...firstFrameFiles].filter((n) => distFiles[n]).sort();
+  context.lazy_files = all.map(([n]) => n).filter((n) => !firstFrameFiles.has(n)).sort();
 }
 
 // ---- a static server ---------------------------------------------------------
@@ -185,23 +218,67 @@ function serve() {
 
 // ---- wasm ------------------------------------------------------------------
 
-// Per-operation figures are taken in ROUNDS rounds over all of them, each call
-// timing SAMPLES batches of >= 50 ms (src/wasm.rs); the figure is the median
-// of its calls' medians, so a disturbance of a second or two (another process
-// on the shared machine) spoils one round of some figures, not a whole figure.
-const ROUNDS = 3;
-const SAMPLES = 7;
-const WASM_OPS = [
-  ['wasm_fuzzy_eval_ns', 'ns', (m, k) => m.fuzzy_eval_ns(k)],
-  ['wasm_plan_ns_5', 'ns', (m, k) => m.plan_ns(5, k)],
-  ['wasm_plan_ns_50', 'ns', (m, k) => m.plan_ns(50, k)],
-  ['wasm_plan_ns_500', 'ns', (m, k) => m.plan_ns(500, k)],
-  ['wasm_world_step_ns', 'ns', (m, k) => m.world_step_ns(k)],
-  ['wasm_paper_static_run_ms', 'ms', (m, k) => m.paper_static_run_ms(k)],
+// The wasm figures and the wasm ÷ native ratios come from paired rounds: in
+// each of ROUNDS rounds every figure is taken once natively (by the round
+// server, src/bin/rounds.rs) and once in wasm (src/wasm.rs), back to back,
+// alternating which goes first. Both sides prepare the same workload with the
+// same code (src/timing.rs: build, calibrate, warm up) and then run the same
+// number of calls SAMPLES times; a run is timed by the CPU time of the thread
+// that ran it (natively CLOCK_THREAD_CPUTIME_ID; in Chromium the renderer
+// main thread's ThreadTime from the DevTools protocol, less the cost of an
+// empty call), so the time the scheduler gives to other processes on a shared
+// machine is not counted. A side's figure in a round is the median of its
+// samples. The runs of the two sides alternate, and each wasm run is divided
+// by the native run next to it; the ratio is the median of all these pairs
+// (ROUNDS × SAMPLES), and `ratio_*_spread` is the range, max − min, of the
+// rounds' own medians in % of it.
+const ROUNDS = 5;
+const SAMPLES = 4;
+/** CPU time of one run, natively, that the iteration count aims at, ms. */
+const RUN_MS = 40;
+/** Episodes of one batch call (crates/fuzzynav-bench/src/lib.rs, BATCH_EPISODES). */
+const BATCH_EPISODES = 1000;
+// [figure, unit, value from ns per call]
+const OPS = [
+  ['fuzzy_eval_ns', 'ns', (ns) => ns], ['plan_ns_5', 'ns', (ns) => ns], ['plan_ns_50', 'ns', (ns) => ns],
+  ['plan_ns_500', 'ns', (ns) => ns], ['world_step_ns', 'ns', (ns) => ns], ['paper_static_run_ms', 'ms', (ns) => ns / 1e6],
 ];
-// Batch throughput: one call, the median of 3 batches of 1,000 episodes.
-const WASM_BATCH = ['wasm_batch_episodes_per_s', 'episodes/s', (m) => m.batch_episodes_per_s(3)];
-const WASM = [...WASM_OPS, WASM_BATCH];
+const BATCH = ['batch_episodes_per_s', 'episodes/s', (ns) => BATCH_EPISODES / (ns / 1e9)];
+const WASM = [...OPS, BATCH].map(([n, u]) => [`wasm_${n}`, u]);
+const RATIO_NAMES = [
+  ...OPS.map(([n]) => [`ratio_${n}`, 'x']), ...OPS.map(([n]) => [`ratio_${n}_spread`, '%']),
+  ['ratio_batch_episodes_per_s', 'x'], ['ratio_batch_episodes_per_s_1thread', 'x'], ['ratio_batch_episodes_per_s_1thread_spread', '%'],
+];
+
+/** The native round server: one request line in, one number out. */
+function roundServer(exe) {
+  const child = spawn(exe, [], { stdio: ['pipe', 'pipe', 'inherit'] });
+  const waiting = [];
+  let buffer = '';
+  child.stdout.setEncoding('utf8');
+  child.stdout.on('data', (chunk) => {
+    buffer += chunk;
+    let nl;
+    while ((nl = buffer.indexOf('\n')) >= 0) {
+      const line = buffer.slice(0, nl);
+      buffer = buffer.slice(nl + 1);
+      waiting.shift()?.resolve(Number(line));
+    }
+  });
+  const failAll = (e) => { while (waiting.length) waiting.shift().reject(e); };
+  child.on('error', failAll);
+  child.on('exit', (code) => failAll(new Error(`the round server exited (${code})`)));
+  return {
+    ask: (line) => new Promise((resolve, reject) => {
+      waiting.push({ resolve, reject });
+      child.stdin.write(line + '\n');
+    }),
+    close: () => child.stdin.end(),
+  };
+}
+
+/** Range of `v` in % of `mid`. */
+const spread = (v, mid) => (v.length > 1 && mid ? ((Math.max(...v) - Math.min(...v)) / mid) * 100 : null);
 
 async function wasmFigures(browser, base) {
   const ctx = await browser.newContext();
@@ -212,38 +289,115 @@ async function wasmFigures(browser, base) {
     await m.default();
     window.fb = m;
   });
+  const cdp = await ctx.newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const threadMs = async () => (await cdp.send('Performance.getMetrics')).metrics.find((x) => x.name === 'ThreadTime').value * 1e3;
   context.wasm = {
     where: 'main thread of a blank page, one thread (batch: the core\'s serial run_batch)',
-    method: `${ROUNDS} rounds over the per-operation figures, each call the median of ${SAMPLES} batches of >= 50 ms; figure = median of the rounds`,
+    method: `${ROUNDS} paired rounds; per figure and round, each side (native src/bin/rounds.rs, wasm src/wasm.rs; the order alternates) prepares the workload (src/timing.rs) and runs the same number of calls (about ${RUN_MS} ms of native CPU) ${SAMPLES} times, the two sides' runs alternating, each run timed by its thread's CPU time (native CLOCK_THREAD_CPUTIME_ID, Chromium renderer main thread ThreadTime via the DevTools protocol, minus an empty call); side figure = median of its samples; wasm figure = median of its rounds; ratio = median over all rounds of each wasm run / the native run next to it (throughputs: wasm/native of episodes/s); spread = (max - min) of the rounds' median ratios / the ratio`,
     user_agent: await page.evaluate(() => navigator.userAgent),
+    load_average_before: loadavg(),
     plan_sensed_share: {},
   };
   for (const n of [5, 50, 500]) {
     context.wasm.plan_sensed_share[n] = await page.evaluate((k) => window.fb.plan_sensed_share(k), n);
   }
-  // The function's source runs in the page, where `window.fb` is the module.
-  const call = (fn, arg) => page.evaluate(`(${fn.toString()})(window.fb, ${JSON.stringify(arg)})`);
-  const rounds = Object.fromEntries(WASM_OPS.map(([name]) => [name, []]));
-  const failed = {};
-  for (let r = 0; r < ROUNDS; r += 1) {
-    for (const [name, , fn] of WASM_OPS) {
-      if (failed[name]) continue;
-      try {
-        rounds[name].push(await call(fn, SAMPLES));
-      } catch (e) {
-        failed[name] = `wasm call failed: ${errorText(e)}`;
+  // CPU ms of one run of `iters` calls in the page, less an empty call's.
+  const emptyCall = async () => { const t0 = await threadMs(); await page.evaluate(() => 0); return (await threadMs()) - t0; };
+  const wasmSide = {
+    prepare: (name) => page.evaluate((n) => window.fb.bench_prepare(n), name),
+    run: async (iters, overhead) => {
+      const t0 = await threadMs();
+      await page.evaluate((k) => window.fb.bench_run(k), iters);
+      return (await threadMs()) - t0 - overhead;
+    },
+  };
+  let native = null;
+  if (ROUNDS_EXE && existsSync(ROUNDS_EXE)) native = roundServer(ROUNDS_EXE);
+  else context.wasm.native_rounds_missing = `no round server at ${ROUNDS_EXE} (cargo build --release -p fuzzynav-bench --bin rounds)`;
+  const nativeSide = native && {
+    prepare: (name) => native.ask(`prepare ${name}`),
+    run: (iters) => native.ask(`run ${iters}`),
+  };
+  // One round of a figure: both sides prepare the workload, then their runs
+  // alternate (native, wasm, native, … or the other way round), and each
+  // wasm run is divided by the native run next to it, so a pair shares the
+  // machine's state of the same second or so. Returns ns per call on each
+  // side (medians of the runs) and the pairs' ratios of times.
+  const pairedRound = async (name, iters, overhead, nativeFirst) => {
+    for (const s of nativeSide ? [nativeSide, wasmSide] : [wasmSide]) {
+      if (!Number.isFinite(await s.prepare(name))) throw new Error(`unknown workload ${name}`);
+    }
+    const w = [];
+    const n = [];
+    const pairs = [];
+    for (let i = 0; i < SAMPLES; i += 1) {
+      let a;
+      let b = null;
+      if (nativeSide && (nativeFirst !== (i % 2 === 1))) {
+        b = await nativeSide.run(iters);
+        a = await wasmSide.run(iters, overhead);
+      } else {
+        a = await wasmSide.run(iters, overhead);
+        if (nativeSide) b = await nativeSide.run(iters);
+      }
+      w.push((a * 1e6) / iters);
+      if (b !== null) {
+        n.push((b * 1e6) / iters);
+        pairs.push(a / b);
       }
     }
-  }
-  for (const [name, unit] of WASM_OPS) {
-    figure(name, failed[name] ? null : median(rounds[name]), unit, failed[name]);
-  }
-  context.wasm.rounds = Object.fromEntries(Object.entries(rounds).map(([k, v]) => [k, v.map(round)]));
+    return { w: median(w), n: n.length ? median(n) : null, pairs };
+  };
+  const all = [...OPS, BATCH];
+  const rounds = Object.fromEntries(all.map(([n]) => [n, { iters: null, wasm: [], native: [], ratio: [], pairs: [] }]));
+  const failed = {};
   try {
-    figure(WASM_BATCH[0], await call(WASM_BATCH[2], null), WASM_BATCH[1]);
-  } catch (e) {
-    figure(WASM_BATCH[0], null, WASM_BATCH[1], `wasm call failed: ${errorText(e)}`);
+    for (let r = 0; r < ROUNDS; r += 1) {
+      const e = [await emptyCall(), await emptyCall(), await emptyCall()];
+      const overhead = median(e);
+      (context.wasm.empty_call_cpu_ms ??= []).push(round(overhead));
+      for (const [name, , conv] of all) {
+        if (failed[name]) continue;
+        const rec = rounds[name];
+        try {
+          if (rec.iters === null) {
+            // The same count on both sides, from the native estimate if any.
+            const est = await (nativeSide ?? wasmSide).prepare(name);
+            rec.iters = Math.max(1, Math.round((RUN_MS * 1e6) / est));
+          }
+          const { w, n, pairs } = await pairedRound(name, rec.iters, overhead, r % 2 === 1);
+          rec.wasm.push(conv(w));
+          if (n !== null) {
+            rec.native.push(conv(n));
+            // Times: wasm / native (> 1: wasm slower); the batch throughput
+            // wasm / native of episodes per second (< 1: wasm slower).
+            const q = pairs.map((x) => (name === BATCH[0] ? 1 / x : x));
+            rec.pairs.push(...q);
+            rec.ratio.push(median(q));
+          }
+        } catch (err) {
+          failed[name] = `round ${r + 1} failed: ${errorText(err)}`;
+        }
+      }
+    }
+  } finally {
+    native?.close();
   }
+  const noNative = native ? undefined : context.wasm.native_rounds_missing;
+  for (const [name, unit] of all) {
+    const rec = rounds[name];
+    const why = failed[name];
+    figure(`wasm_${name}`, why ? null : median(rec.wasm), unit, why);
+    const rname = name === BATCH[0] ? 'ratio_batch_episodes_per_s_1thread' : `ratio_${name}`;
+    const mid = rec.pairs.length ? median(rec.pairs) : null;
+    figure(rname, why || noNative ? null : mid, 'x', why ?? noNative);
+    figure(`${rname}_spread`, why || noNative ? null : spread(rec.ratio, mid), '%', why ?? noNative);
+  }
+  context.wasm.rounds = Object.fromEntries(Object.entries(rounds).map(([k, v]) => [k, {
+    iters: v.iters, wasm: v.wasm.map(round), native: v.native.map(round), round_ratios: v.ratio.map(round), pairs: v.pairs.map(round),
+  }]));
+  context.wasm.load_average_after = loadavg();
   const json = await page.evaluate(() => window.fb.page_scenario_json());
   await ctx.close();
   return json;
@@ -320,6 +474,9 @@ async function openPage(browser, url) {
   return { ctx, page, errors };
 }
 
+/** Build files the first frame requested (filled by pageFigures). */
+let firstFrameFiles = null;
+
 async function pageFigures(browser, base, scenarioJson) {
   const url = `${base}/page/index.html#s=${base64url(scenarioJson)}`;
   const expected = JSON.parse(scenarioJson);
@@ -331,6 +488,7 @@ async function pageFigures(browser, base, scenarioJson) {
   };
 
   // first_frame_ms: cold loads.
+  firstFrameFiles = new Set();
   const firsts = [];
   const milestones = [];
   for (let i = 0; i < FIRST_FRAME_LOADS; i += 1) {
@@ -339,8 +497,17 @@ async function pageFigures(browser, base, scenarioJson) {
     const m = await page.evaluate(() => {
       const p = window.__fbProbe;
       const nav = performance.getEntriesByType('navigation')[0];
-      return { first: p.first, wasm: p.wasm, ready: p.ready, dcl: nav?.domContentLoadedEventEnd ?? null };
+      // Files of the build requested before the first frame ended.
+      const fetched = performance.getEntriesByType('resource')
+        .filter((e) => e.startTime <= p.first).map((e) => e.name);
+      return { first: p.first, wasm: p.wasm, ready: p.ready, dcl: nav?.domContentLoadedEventEnd ?? null, fetched };
     });
+    firstFrameFiles.add('index.html');
+    for (const u of m.fetched) {
+      const path = new URL(u).pathname;
+      if (path.startsWith('/page/')) firstFrameFiles.add(decodeURIComponent(path.slice('/page/'.length)));
+    }
+    delete m.fetched;
     firsts.push(m.first);
     milestones.push(m);
     if (i === 0) {
@@ -400,7 +567,9 @@ async function pageFigures(browser, base, scenarioJson) {
 
 // ---- main ------------------------------------------------------------------
 
-const WASM_NAMES = WASM.map(([n, u]) => [n, u]);
+// Figures of the paired rounds, missing together if the rounds cannot run
+// (ratio_batch_episodes_per_s is derived afterwards, by ratios()).
+const WASM_NAMES = [...WASM, ...RATIO_NAMES.filter(([n]) => n !== 'ratio_batch_episodes_per_s')];
 const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms']];
 
 async function browserFigures(haveDist) {
@@ -428,7 +597,9 @@ async function browserFigures(haveDist) {
     } else {
       for (const [n, u] of WASM_NAMES) figure(n, null, u, `no wasm-bindgen output at ${relative(ROOT, PKG)}`);
     }
-    if (!haveDist) {
+    if (ONLY_RATIOS) {
+      // The ratio part alone: no page figures at all.
+    } else if (!haveDist) {
       for (const [n, u] of PAGE_NAMES) figure(n, null, u, 'no Trunk build of the page');
     } else if (scenarioJson === null) {
       for (const [n, u] of PAGE_NAMES) figure(n, null, u, 'the page scene comes from the bench wasm module, which did not load');
@@ -447,24 +618,19 @@ async function browserFigures(haveDist) {
   }
 }
 
+// The one ratio not taken in the paired rounds: wasm on one thread against
+// native on every core (rayon, benches/batch.rs), which has no wasm twin.
 function ratios() {
-  const pairs = [
-    ...CRITERION.map(([n]) => [`ratio_${n}`, `wasm_${n}`, n]),
-    ['ratio_batch_episodes_per_s', 'wasm_batch_episodes_per_s', 'batch_episodes_per_s'],
-    ['ratio_batch_episodes_per_s_1thread', 'wasm_batch_episodes_per_s', 'batch_episodes_per_s_1thread'],
-  ];
-  for (const [name, w, n] of pairs) {
-    const a = figures.get(w)?.value;
-    const b = figures.get(n)?.value;
-    if (a != null && b != null && b !== 0) figure(name, a / b, 'x');
-    else figure(name, null, 'x', `needs ${w} and ${n}`);
-  }
+  const a = figures.get(`wasm_${BATCH[0]}`)?.value;
+  const b = figures.get(BATCH[0])?.value;
+  if (a != null && b != null && b !== 0) figure('ratio_batch_episodes_per_s', a / b, 'x');
+  else figure('ratio_batch_episodes_per_s', null, 'x', `needs wasm_${BATCH[0]} and ${BATCH[0]}`);
 }
 
 // Growth of the planner's cost from 50 to 500 obstacles: the exponent k in
 // cost ∝ n^k (n log n would give 1 + log10(log 500 / log 50) ≈ 1.20).
 function growth() {
-  for (const prefix of ['', 'wasm_']) {
+  for (const prefix of ONLY_RATIOS ? ['wasm_'] : ['', 'wasm_']) {
     const a = figures.get(`${prefix}plan_ns_50`)?.value;
     const b = figures.get(`${prefix}plan_ns_500`)?.value;
     const name = `${prefix}plan_growth_exponent`;
@@ -473,21 +639,25 @@ function growth() {
   }
 }
 
-await native();
-const haveDist = await sizes();
+if (!ONLY_RATIOS) await native();
+const haveDist = ONLY_RATIOS ? false : await sizes();
 await browserFigures(haveDist);
-ratios();
+if (!ONLY_RATIOS) {
+  splitSizes(firstFrameFiles);
+  ratios();
+}
 growth();
 
 const ORDER = [
   'fuzzy_eval_ns', 'plan_ns_5', 'plan_ns_50', 'plan_ns_500', 'world_step_ns', 'paper_static_run_ms',
   'plan_growth_exponent', 'batch_episodes_per_s', 'batch_episodes_per_s_1thread', 'batch_speedup',
-  ...WASM_NAMES.map(([n]) => n), 'wasm_plan_growth_exponent',
-  ...[...CRITERION.map(([n]) => n), 'batch_episodes_per_s', 'batch_episodes_per_s_1thread'].map((n) => `ratio_${n}`),
-  'dist_gzip_bytes', 'wasm_gzip_bytes',
+  ...WASM.map(([n]) => n), 'wasm_plan_growth_exponent',
+  ...RATIO_NAMES.map(([n]) => n),
+  'dist_gzip_bytes', 'wasm_gzip_bytes', 'lazy_gzip_bytes', 'total_gzip_bytes',
   ...PAGE_NAMES.map(([n]) => n),
 ];
-const names = [...ORDER.filter((n) => figures.has(n)), ...[...figures.keys()].filter((n) => !ORDER.includes(n))];
+const names = [...new Set(ORDER)].filter((n) => figures.has(n));
+names.push(...[...figures.keys()].filter((n) => !ORDER.includes(n)));
 const report = {};
 for (const n of names) {
   const f = figures.get(n);
@@ -496,4 +666,4 @@ for (const n of names) {
 }
 await mkdir(dirname(OUT), { recursive: true });
 await writeFile(OUT, JSON.stringify(report, null, 2) + '\n');
-await writeFile(join(dirname(OUT), 'context.json'), JSON.stringify(context, null, 2) + '\n');
+await writeFile(join(dirname(OUT), ONLY_RATIOS ? 'ratios-context.json' : 'context.json'), JSON.stringify(context, null, 2) + '\n');

@@ -9,7 +9,7 @@
 use clap::{Parser, Subcommand};
 use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, Summary};
 use fuzzynav::controller::ControllerKind;
-use fuzzynav::scenario::{limits, preset, PRESETS};
+use fuzzynav::scenario::{self, limits, preset, PRESETS};
 use fuzzynav::world::{World, TRACE_CSV_HEADER};
 use fuzzynav::{DVec2, Metrics, Scenario, ScenarioError};
 use rayon::prelude::*;
@@ -20,8 +20,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Most samples `surface` accepts: enough for any plot, small enough that a
-/// typo cannot fill the disk.
-const MAX_SAMPLES: usize = 1_000_000;
+/// typo cannot fill the disk (the core's bound, shared with the page).
+const MAX_SAMPLES: usize = limits::MAX_SAMPLES;
 
 /// Preset used by `surface` when no scenario is given: its fuzzy controller is
 /// SPEC §3's default and its ω_max the paper's 0.3 rad/s.
@@ -331,27 +331,6 @@ fn bounded(flag: &str, v: f64, bound: f64) -> Result<f64> {
     Ok(v)
 }
 
-/// The i-th of n ≥ 2 points evenly spaced from `from` to `to`, endpoints exact.
-///
-/// The interior formula is the wasm `curves` one, so the page and the CLI
-/// sample the same e; if `to − from` overflows (both near ±f64::MAX) the
-/// weighted form is used instead, which cannot.
-fn sample(from: f64, to: f64, i: usize, n: usize) -> f64 {
-    if i == 0 {
-        return from;
-    }
-    if i + 1 == n {
-        return to;
-    }
-    let d = to - from;
-    if d.is_finite() {
-        from + d * i as f64 / (n - 1) as f64
-    } else {
-        let s = i as f64 / (n - 1) as f64;
-        from * (1.0 - s) + to * s
-    }
-}
-
 fn surface(
     out: &mut impl Write,
     scenario: Option<&str>,
@@ -375,7 +354,7 @@ fn surface(
     let w = s.robot.omega_max;
     writeln!(out, "e,fuzzy,sign").map_err(stdout_error)?;
     for i in 0..samples {
-        let e = sample(from, to, i, samples);
+        let e = scenario::grid_point(from, to, i, samples);
         // `{}` prints the shortest text that parses back to the same f64.
         writeln!(out, "{},{},{}", e, fuzzy.omega(e, w), sign.omega(e, w)).map_err(stdout_error)?;
     }

@@ -13,6 +13,7 @@
 
 use super::{js_error, to_js};
 use fuzzynav::batch::{self, BatchConfig, EpisodeResult, Summary};
+use fuzzynav::scenario::limits;
 use fuzzynav::{ControllerKind, Metrics};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -50,9 +51,9 @@ pub fn batch_limits() -> Result<JsValue, JsError> {
         max_seed: f64,
     }
     to_js(&Limits {
-        max_episodes: batch::MAX_EPISODES,
-        max_obstacles: batch::MAX_BATCH_OBSTACLES,
-        max_seed: 9_007_199_254_740_991.0,
+        max_episodes: limits::MAX_EPISODES,
+        max_obstacles: limits::MAX_BATCH_OBSTACLES,
+        max_seed: limits::MAX_EXACT_INTEGER,
     })
 }
 
@@ -81,7 +82,7 @@ pub fn run_episodes(config: JsValue, start: f64, count: f64) -> Result<JsValue, 
 
 /// A non-negative whole number from JS, as an episode index or count.
 fn index_arg(name: &str, v: f64) -> Result<u64, JsError> {
-    if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v <= 9_007_199_254_740_991.0 {
+    if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v <= limits::MAX_EXACT_INTEGER {
         Ok(v as u64)
     } else {
         Err(js_error(format!(

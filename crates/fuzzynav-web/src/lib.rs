@@ -20,6 +20,8 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// Batch mode (issue 4): `runEpisodes` / `summarize` for the page's worker pool.
+/// Not needed by the first frame, so only in the whole module (feature `lazy`).
+#[cfg(feature = "lazy")]
 pub mod batch;
 
 #[wasm_bindgen]
@@ -127,7 +129,8 @@ pub fn warnings(doc: JsValue) -> Result<JsValue, JsError> {
 
 /// The control curves e → ω of every controller for a scenario's parameters:
 /// `{e: [...], fuzzy: [...], sign: [...], saturation: [...]}`, `samples`
-/// points evenly spaced from `from` to `to` inclusive.
+/// points evenly spaced from `from` to `to` inclusive (the core's one grid,
+/// `scenario::grid`, which the CLI's `surface` samples too).
 #[wasm_bindgen]
 pub fn curves(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
     let s = scenario_from_js(doc)?;
@@ -138,10 +141,8 @@ pub fn curves(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue,
         sign: Vec<f64>,
         saturation: Vec<f64>,
     }
-    let n = samples.clamp(2, 10_000) as usize;
-    let e: Vec<f64> = (0..n)
-        .map(|i| from + (to - from) * i as f64 / (n - 1) as f64)
-        .collect();
+    let n = (samples as usize).clamp(2, scenario::limits::MAX_PLOT_SAMPLES);
+    let e: Vec<f64> = scenario::grid(from, to, n).collect();
     let w = s.robot.omega_max;
     let eval = |c: Controller| e.iter().map(|&x| c.omega(x, w)).collect::<Vec<_>>();
     to_js(&Curves {
@@ -162,6 +163,7 @@ pub fn activations(doc: JsValue, e: f64) -> Result<JsValue, JsError> {
 
 /// The membership functions sampled for plotting: `{e: [...], mu: [[...], ...]}`,
 /// one row of μ_i(e) per set, `samples` points from `from` to `to` inclusive
+/// (`scenario::grid`)
 /// (the MF editor draws these instead of evaluating Eq. 8 itself).
 #[wasm_bindgen]
 pub fn memberships(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
@@ -171,10 +173,8 @@ pub fn memberships(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsV
         e: Vec<f64>,
         mu: Vec<Vec<f64>>,
     }
-    let n = samples.clamp(2, 10_000) as usize;
-    let e: Vec<f64> = (0..n)
-        .map(|i| from + (to - from) * i as f64 / (n - 1) as f64)
-        .collect();
+    let n = (samples as usize).clamp(2, scenario::limits::MAX_PLOT_SAMPLES);
+    let e: Vec<f64> = scenario::grid(from, to, n).collect();
     let mu = (0..s.fuzzy.sets.len())
         .map(|k| e.iter().map(|&x| s.fuzzy.membership(k, x)).collect())
         .collect();
@@ -218,8 +218,7 @@ pub fn limits() -> Result<JsValue, JsError> {
         max_sets: l::MAX_SETS,
         max_name_chars: l::MAX_NAME_CHARS,
         max_coord: l::MAX_COORD,
-        // The validator requires 0 < saturation.boundary <= π.
-        max_boundary: std::f64::consts::PI,
+        max_boundary: l::MAX_BOUNDARY,
     })
 }
 

@@ -32,11 +32,10 @@ use std::f64::consts::PI;
 /// The preset every episode starts from.
 pub const BASE_PRESET: &str = "paper-static";
 
-/// Most episodes in one batch: keeps a typo from running for days.
-pub const MAX_EPISODES: u64 = 1_000_000;
-
-/// Most obstacles per episode.
-pub const MAX_BATCH_OBSTACLES: u32 = 100;
+/// Most episodes in one batch and most obstacles per episode: the bounds
+/// live with every other bound in [`limits`]; re-exported here, where
+/// batch code has always found them.
+pub use crate::scenario::limits::{MAX_BATCH_OBSTACLES, MAX_EPISODES};
 
 /// Draws per obstacle before giving up on it (see [`episode`]).
 pub const MAX_ATTEMPTS: u32 = 100;

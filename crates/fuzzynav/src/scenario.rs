@@ -225,6 +225,53 @@ pub mod limits {
     /// Largest |coordinate| and |length|, metres: beyond this f64 positions
     /// lose the millimetre precision the geometry relies on.
     pub const MAX_COORD: f64 = 1e6;
+    /// Largest saturation boundary b, radians (0 < b ≤ π): a heading error is
+    /// never larger than π, so a wider linear band would be meaningless.
+    pub const MAX_BOUNDARY: f64 = std::f64::consts::PI;
+    /// Most episodes in one batch: keeps a typo from running for days.
+    pub const MAX_EPISODES: u64 = 1_000_000;
+    /// Most obstacles per batch episode.
+    pub const MAX_BATCH_OBSTACLES: u32 = 100;
+    /// Largest whole number a JS number (an f64) holds exactly, 2⁵³ − 1: the
+    /// largest seed, episode index or count the page can pass without
+    /// rounding (the core itself accepts any u64 seed).
+    pub const MAX_EXACT_INTEGER: f64 = 9_007_199_254_740_991.0;
+    /// Most points of a sampled curve (`fuzzynav surface --samples`, the
+    /// page's control curves and membership plots).
+    pub const MAX_SAMPLES: usize = 1_000_000;
+    /// Most points of one curve the page's wasm plots (`curves`,
+    /// `memberships`); a request for more gets this many, since a plot never
+    /// needs more and each point crosses the JS boundary.
+    pub const MAX_PLOT_SAMPLES: usize = 10_000;
+}
+
+/// The `i`-th of `n` ≥ 2 points evenly spaced from `from` to `to`, both
+/// endpoints exact: the one sampling grid of the CLI's `surface` and the
+/// page's curves and membership plots, so both sample the same e.
+///
+/// Interior points are `from + (to − from)·i/(n − 1)`; if `to − from`
+/// overflows (both near ±f64::MAX) the weighted form
+/// `from·(1 − s) + to·s` is used instead, which cannot.
+pub fn grid_point(from: f64, to: f64, i: usize, n: usize) -> f64 {
+    if i == 0 {
+        return from;
+    }
+    if i + 1 >= n {
+        return to;
+    }
+    let d = to - from;
+    if d.is_finite() {
+        from + d * i as f64 / (n - 1) as f64
+    } else {
+        let s = i as f64 / (n - 1) as f64;
+        from * (1.0 - s) + to * s
+    }
+}
+
+/// The whole grid of [`grid_point`]: `n` points from `from` to `to` (`n` < 2
+/// gives just `from`, `n` = 0 nothing).
+pub fn grid(from: f64, to: f64, n: usize) -> impl Iterator<Item = f64> {
+    (0..n).map(move |i| grid_point(from, to, i, n))
 }
 
 /// Formats a number the way JSON (and JavaScript) would print it.
@@ -469,7 +516,7 @@ impl Scenario {
             self.saturation.boundary,
             0.0,
             false,
-            std::f64::consts::PI,
+            limits::MAX_BOUNDARY,
         );
         c.controllers("controllers", &self.controllers);
         c.finish()

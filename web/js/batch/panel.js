@@ -22,6 +22,7 @@
 import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
 import { drawHistogram } from './histogram.js';
 import { CONTROLLERS } from '../theme.js';
+import { loadFullWasm } from '../wasm-full.js';
 
 const MAX_WORKERS = 64;
 const $ = (id) => document.getElementById(id);
@@ -38,9 +39,11 @@ function num(v, digits) {
 }
 
 class BatchPanel {
-  constructor(pg) {
+  /** `w`: the whole wasm module's bindings (batch functions are not in the
+   *  lean first-frame module, see ../wasm-full.js). */
+  constructor(pg, w) {
     this.pg = pg;
-    this.w = pg.wasm;
+    this.w = w;
     this.limits = this.w.batchLimits();
     this.defaults = this.w.defaultBatchConfig();
     this.pool = new BatchPool();
@@ -247,7 +250,7 @@ async function install() {
     pg = window.playground;
   }
   await pg.ready;
-  const panel = new BatchPanel(pg);
+  const panel = new BatchPanel(pg, await loadFullWasm());
   panel.start();
   const api = {
     batch: (opts) => panel.run(opts),

@@ -12,16 +12,17 @@
 // outside, and termination is what makes Cancel immediate); the next run
 // starts a fresh pool.
 
-/** Where the wasm-bindgen glue and the .wasm are: Trunk's hashed names, from
- *  the data attributes of js/main.js's <script id="fz-boot"> (Trunk.toml's
- *  pattern_script), made absolute against the document. */
+import { fullWasmUrls } from '../wasm-full.js';
+
+/** Where the whole module's wasm-bindgen glue and .wasm are: the hashed
+ *  names on js/main.js's <script id="fz-boot"> (Trunk.toml's pattern_script;
+ *  data-full-* once scripts/post-build.mjs has added a lean first-frame
+ *  module, see ../wasm-full.js), made absolute against the document. */
 export function wasmUrls(doc = document) {
   const el = doc.getElementById('fz-boot');
   if (el && el.dataset.bindings && el.dataset.wasm) {
-    return {
-      bindings: new URL(el.dataset.bindings, doc.baseURI).href,
-      wasm: new URL(el.dataset.wasm, doc.baseURI).href,
-    };
+    // Workers run batch functions, which only the whole module has.
+    return fullWasmUrls(doc);
   }
   // Fallback: the preload links Trunk injects for the same two files.
   const js = doc.querySelector('link[rel="modulepreload"][href$=".js"]');
