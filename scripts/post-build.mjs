@@ -15,14 +15,19 @@
 //    both modules have behave identically (traces stay bit-identical).
 // 2. Custom sections: the `name` and `producers` sections are dropped from
 //    every .wasm (scripts/strip-wasm.mjs; a third of the module's bytes).
-// 3. JavaScript: esbuild (tools/package.json) bundles web/js from js/main.js
-//    and every js/**/*worker.js (a worker is started by URL, so it must stay
-//    an entry point of its own), ES modules with code splitting, minified.
-//    Dynamic imports stay dynamic, so what main.js loads after the first
-//    frame still loads after it; modules shared by several entries go to
-//    js/chunk-<hash>.js. The page's <link rel="modulepreload"> list is
+// 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), only
+//    with FUZZYNAV_WASM_OPT=1: measured on this module, `-Oz` made it
+//    smaller raw but *larger* gzipped (143.7 → 153.7 KB), and the best pass
+//    set found (`-Oz` without inlining) saved 2.5 KB gzipped for ~15 s of CPU
+//    per build (docs/performance.md).
+// 3. JavaScript: esbuild (tools/package.json) bundles web/js, ES modules with
+//    code splitting, minified. Entry points keep their paths: js/main.js,
+//    every js/**/*worker.js (a worker is started by URL) and every module
+//    imported dynamically by a literal path. Dynamic imports stay dynamic, so
+//    what main.js loads after the first frame still loads after it; modules
+//    shared by several entries go to js/chunk-<hash>.js. The page's <link rel="modulepreload"> list is
 //    rewritten to the bundles that contain the modules it named.
-//    CSS files are minified in place.
+//    wasm-bindgen's glue and the CSS files are minified in place.
 // 4. Subresource integrity: every integrity="…" in index.html is recomputed
 //    for the file it names, since steps 1–3 change files Trunk had hashed.
 //
@@ -135,10 +140,22 @@ async function bundle() {
     return say('WARNING: esbuild is not installed (bash scripts/setup.sh installs tools/); JavaScript and CSS left unminified');
   }
   const jsDir = path.join(STAGING, 'js');
-  const entries = [path.join(jsDir, 'main.js'), ...filesUnder(jsDir).filter((f) => /worker\.js$/.test(f))];
+  const sources = filesUnder(jsDir).filter((f) => f.endsWith('.js'));
+  // Entry points keep their paths: main.js, workers (started by URL), and
+  // every module imported dynamically by a literal path (loaded on demand;
+  // as entries they stay at their own URLs, so what they resolve against
+  // import.meta.url still resolves where it did).
+  const entries = new Set([path.join(jsDir, 'main.js'), ...sources.filter((f) => /worker\.js$/.test(f))]);
+  for (const f of sources) {
+    for (const m of fs.readFileSync(f, 'utf8').matchAll(/\bimport\(\s*['"](\.\.?\/[^'"]+)['"]\s*\)/g)) {
+      const target = path.resolve(path.dirname(f), m[1]);
+      if (fs.existsSync(target)) entries.add(target);
+    }
+  }
   const outDir = path.join(STAGING, '.js-bundle');
   const result = await esbuild.build({
-    entryPoints: entries,
+    entryPoints: [...entries],
+    absWorkingDir: STAGING,
     outbase: jsDir,
     outdir: outDir,
     bundle: true,
@@ -152,22 +169,26 @@ async function bundle() {
     legalComments: 'none',
   });
   // A module that resolves a URL against its own location (new URL('./x',
-  // import.meta.url)) must stay where it was; in a shared chunk it would not.
+  // import.meta.url)) must end up in a file in its own directory.
+  const bundled = (out) => path.join(jsDir, path.relative(outDir, path.resolve(STAGING, out)));
   for (const [out, info] of Object.entries(result.metafile.outputs)) {
-    if (info.entryPoint || !out.endsWith('.js')) continue;
-    if (fs.readFileSync(out, 'utf8').includes('import.meta.url')) {
-      throw new Error(`${path.basename(out)} (modules ${Object.keys(info.inputs).join(', ')}) resolves a URL against import.meta.url from a shared chunk; import such a module from one entry only`);
+    for (const input of Object.keys(info.inputs)) {
+      const src = path.resolve(STAGING, input);
+      if (!fs.readFileSync(src, 'utf8').includes('import.meta.url')) continue;
+      if (path.dirname(src) !== path.dirname(bundled(out))) {
+        throw new Error(`${path.relative(STAGING, src)} resolves URLs against import.meta.url but was bundled into ${path.relative(STAGING, bundled(out))}; import it from one entry in its own directory only`);
+      }
     }
   }
   // Which bundle holds each source module, for the modulepreload list.
   const holder = new Map();
-  const relOut = (out) => path.relative(STAGING, path.resolve(ROOT, out)).split(path.sep).join('/');
+  const relOut = (out) => path.relative(STAGING, bundled(out)).split(path.sep).join('/');
   for (const [out, info] of Object.entries(result.metafile.outputs)) {
-    for (const input of Object.keys(info.inputs)) holder.set(path.resolve(ROOT, input), relOut(out).replace(/^\.js-bundle\//, 'js/'));
+    for (const input of Object.keys(info.inputs)) holder.set(path.resolve(STAGING, input), relOut(out));
   }
   const staticDeps = new Map(Object.entries(result.metafile.outputs).map(([out, info]) => [
-    relOut(out).replace(/^\.js-bundle\//, 'js/'),
-    info.imports.filter((i) => i.kind === 'import-statement').map((i) => relOut(i.path).replace(/^\.js-bundle\//, 'js/')),
+    relOut(out),
+    info.imports.filter((i) => i.kind === 'import-statement').map((i) => relOut(i.path)),
   ]));
   const before = filesUnder(jsDir).reduce((t, f) => t + fs.statSync(f).size, 0);
   fs.rmSync(jsDir, { recursive: true });
@@ -187,6 +208,13 @@ async function bundle() {
   });
   say(`JavaScript bundled and minified: ${before} → ${after} bytes in ${filesUnder(jsDir).length} files`);
 
+  // wasm-bindgen's glue, minified in place (it is one self-contained ES
+  // module; names it exports stay, the wasm imports are looked up by string).
+  for (const f of fs.readdirSync(STAGING).filter((n) => n.endsWith('.js'))) {
+    const p = path.join(STAGING, f);
+    const code = fs.readFileSync(p, 'utf8');
+    fs.writeFileSync(p, (await esbuild.transform(code, { loader: 'js', format: 'esm', minify: true, legalComments: 'none' })).code);
+  }
   for (const f of fs.readdirSync(STAGING).filter((n) => n.endsWith('.css'))) {
     const p = path.join(STAGING, f);
     const css = fs.readFileSync(p, 'utf8');
@@ -209,8 +237,25 @@ function integrity() {
   });
 }
 
+// ---- 2b. wasm-opt ---------------------------------------------------------
+
+function wasmOpt() {
+  if (process.env.FUZZYNAV_WASM_OPT !== '1') return;
+  const bin = path.join(ROOT, 'tools', 'node_modules', 'binaryen', 'bin', 'wasm-opt');
+  if (!fs.existsSync(bin)) return say('WARNING: FUZZYNAV_WASM_OPT=1 but binaryen is not installed (bash scripts/setup.sh)');
+  const features = ['reference-types', 'bulk-memory', 'nontrapping-float-to-int', 'sign-ext', 'mutable-globals', 'multivalue'].map((f) => `--enable-${f}`);
+  for (const f of fs.readdirSync(STAGING).filter((n) => n.endsWith('.wasm'))) {
+    const p = path.join(STAGING, f);
+    const before = fs.statSync(p).size;
+    execFileSync(process.execPath, [bin, ...features, '-Oz', '--inlining-optimizing=0', '-fimfs=0', '-aimfs=0',
+      '--one-caller-inline-max-function-size=0', '--strip-debug', '--strip-producers', p, '-o', p], { stdio: 'inherit' });
+    say(`wasm-opt: ${f}: ${before} → ${fs.statSync(p).size} bytes`);
+  }
+}
+
 leanWasm();
 stripDir(STAGING);
+wasmOpt();
 await bundle();
 integrity();
 fs.writeFileSync(HTML, html);
