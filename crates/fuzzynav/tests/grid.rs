@@ -5,19 +5,21 @@ use fuzzynav::scenario::{grid, grid_point, limits};
 
 #[test]
 fn endpoints_are_exact_and_interior_points_evenly_spaced() {
-    // 0.1 → 0.7 in 7 points: from + (to − from)·6/6 would give
-    // 0.7000000000000001, the grid gives 0.7 itself.
-    let v: Vec<f64> = grid(0.1, 0.7, 7).collect();
-    assert_eq!(v.len(), 7);
-    assert_eq!(v[0], 0.1);
-    assert_eq!(v[6], 0.7);
+    // 0.2 → 0.9 in 8 points: from + (to − from)·7/7 gives
+    // 0.8999999999999999, the grid gives 0.9 itself.
+    let (from, to, n) = (0.2, 0.9, 8);
+    let v: Vec<f64> = grid(from, to, n).collect();
+    assert_eq!(v.len(), n);
+    assert_eq!(v[0], from);
+    assert_eq!(v[n - 1], to);
+    let last = (n - 1) as f64;
     assert_ne!(
-        0.1 + (0.7 - 0.1) * 6.0 / 6.0,
-        0.7,
+        from + (to - from) * last / last,
+        to,
         "the case the exact endpoint is for"
     );
-    for (i, &x) in v.iter().enumerate().skip(1).take(5) {
-        assert_eq!(x, 0.1 + (0.7 - 0.1) * i as f64 / 6.0);
+    for (i, &x) in v.iter().enumerate().take(n - 1).skip(1) {
+        assert_eq!(x, from + (to - from) * i as f64 / last);
     }
 }
 
