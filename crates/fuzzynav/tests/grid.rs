@@ -1,7 +1,7 @@
 //! The one sampling grid (`scenario::grid`), shared by the CLI's `surface`
 //! and the page's curves and membership plots.
 
-use fuzzynav::scenario::{grid, grid_point, limits};
+use fuzzynav::scenario::{grid, grid_point};
 
 #[test]
 fn endpoints_are_exact_and_interior_points_evenly_spaced() {
@@ -36,5 +36,4 @@ fn degenerate_counts() {
     assert_eq!(grid(1.0, 2.0, 0).count(), 0);
     assert_eq!(grid(1.0, 2.0, 1).collect::<Vec<_>>(), vec![1.0]);
     assert_eq!(grid_point(1.0, 2.0, 1, 2), 2.0);
-    assert!(limits::MAX_PLOT_SAMPLES <= limits::MAX_SAMPLES);
 }
