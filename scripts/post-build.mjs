@@ -1,0 +1,261 @@
+// Trunk's post_build hook (Trunk.toml): makes the staged build smaller and
+// the first frame lighter, without changing what any code does.
+//
+//   node scripts/post-build.mjs [STAGING_DIR]   (default: $TRUNK_STAGING_DIR)
+//
+// 1. Lean first-frame wasm. Trunk has built the whole façade
+//    (crates/fuzzynav-web, default features). This builds it again without
+//    the `lazy` feature (batch mode and the other after-the-first-frame
+//    functions), binds it with wasm-bindgen, stages it as
+//    fuzzynav-web-lean-<hash>.{js,_bg.wasm} and points the page at it: the
+//    boot script's data-bindings/data-wasm and Trunk's preload links. The
+//    whole module stays in the build for what loads later, named by the boot
+//    script's data-full-bindings/data-full-wasm (web/js/wasm-full.js).
+//    The same Rust code is compiled with the same profile, so the functions
+//    both modules have behave identically (traces stay bit-identical).
+// 2. Custom sections: the `name` and `producers` sections are dropped from
+//    every .wasm (scripts/strip-wasm.mjs; a third of the module's bytes).
+// 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), only
+//    with FUZZYNAV_WASM_OPT=1: measured on this module, `-Oz` made it
+//    smaller raw but *larger* gzipped (143.7 → 153.7 KB), and the best pass
+//    set found (`-Oz` without inlining) saved 2.5 KB gzipped for ~15 s of CPU
+//    per build (docs/performance.md).
+// 3. JavaScript: esbuild (tools/package.json) bundles web/js, ES modules with
+//    code splitting, minified. Entry points keep their paths: js/main.js,
+//    every js/**/*worker.js (a worker is started by URL) and every module
+//    imported dynamically by a literal path. Dynamic imports stay dynamic, so
+//    what main.js loads after the first frame still loads after it; modules
+//    shared by several entries go to js/chunk-<hash>.js. The page's <link rel="modulepreload"> list is
+//    rewritten to the bundles that contain the modules it named.
+//    wasm-bindgen's glue and the CSS files are minified in place.
+// 4. Subresource integrity: every integrity="…" in index.html is recomputed
+//    for the file it names, since steps 1–3 change files Trunk had hashed.
+//
+// Switches (environment): FUZZYNAV_LEAN=0 skips step 1, FUZZYNAV_BUNDLE=0
+// skips step 3 (readable JavaScript for debugging). Without the npm tools
+// (bash scripts/setup.sh installs them into tools/node_modules) step 3 is
+// skipped with a warning: the page works, only heavier.
+//
+// The page's CSP is untouched: bundles are files from 'self', no inline
+// script is added.
+import fs from 'node:fs';
+import path from 'node:path';
+import crypto from 'node:crypto';
+import { execFileSync } from 'node:child_process';
+import { createRequire } from 'node:module';
+import { fileURLToPath } from 'node:url';
+import { stripDir } from './strip-wasm.mjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const STAGING = path.resolve(process.argv[2] || process.env.TRUNK_STAGING_DIR || '');
+const HTML = path.join(STAGING, 'index.html');
+const say = (msg) => console.log(`post-build: ${msg}`);
+
+if (!process.argv[2] && !process.env.TRUNK_STAGING_DIR) {
+  console.error('usage: node scripts/post-build.mjs STAGING_DIR');
+  process.exit(2);
+}
+let html = fs.readFileSync(HTML, 'utf8');
+
+/** Value of attribute `name` in the tag with id `id`. */
+function attrOf(id, name) {
+  const tag = html.match(new RegExp(`<[^>]*\\bid="${id}"[^>]*>`));
+  const m = tag && tag[0].match(new RegExp(`\\b${name}="([^"]*)"`));
+  return m ? m[1] : null;
+}
+
+/** File name of a staged URL as the page writes it (public_url "./"). */
+const fileOf = (href) => decodeURIComponent(href.replace(/^\.?\//, '').split(/[?#]/)[0]);
+
+const hash16 = (buf) => crypto.createHash('sha256').update(buf).digest('hex').slice(0, 16);
+
+// ---- 1. lean first-frame wasm ---------------------------------------------
+
+function leanWasm() {
+  if (process.env.FUZZYNAV_LEAN === '0') return say('FUZZYNAV_LEAN=0: the first frame loads the whole module');
+  const fullJs = attrOf('fz-boot', 'data-bindings');
+  const fullWasm = attrOf('fz-boot', 'data-wasm');
+  if (!fullJs || !fullWasm) throw new Error('index.html has no <script id="fz-boot" data-bindings data-wasm> (Trunk.toml pattern_script)');
+  const release = (process.env.TRUNK_PROFILE ?? 'release') === 'release';
+  // The profiles Trunk uses for the whole module (web/index.html's
+  // data-cargo-profile-release="web"; dev for a debug build).
+  const profile = release ? 'web' : 'dev';
+  const out = execFileSync('cargo', [
+    'build', '--profile', profile, '--target', 'wasm32-unknown-unknown', '-p', 'fuzzynav-web',
+    '--no-default-features', '--message-format=json-render-diagnostics',
+  ], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20 });
+  let wasmFile = null;
+  for (const line of out.split('\n')) {
+    if (!line.startsWith('{')) continue;
+    const msg = JSON.parse(line);
+    if (msg.reason === 'compiler-artifact' && msg.target?.name === 'fuzzynav-web') {
+      wasmFile = msg.filenames.find((f) => f.endsWith('.wasm')) ?? wasmFile;
+    }
+  }
+  if (!wasmFile) throw new Error('cargo built no fuzzynav-web .wasm for the lean module');
+  const tmp = fs.mkdtempSync(path.join(STAGING, '.lean-'));
+  try {
+    execFileSync('wasm-bindgen', ['--target', 'web', '--no-typescript', '--out-dir', tmp, '--out-name', 'lean', wasmFile], { stdio: 'inherit' });
+    const wasmBytes = fs.readFileSync(path.join(tmp, 'lean_bg.wasm'));
+    const jsText = fs.readFileSync(path.join(tmp, 'lean.js'));
+    const base = `fuzzynav-web-lean-${hash16(Buffer.concat([wasmBytes, jsText]))}`;
+    fs.writeFileSync(path.join(STAGING, `${base}_bg.wasm`), wasmBytes);
+    fs.writeFileSync(path.join(STAGING, `${base}.js`), jsText);
+    // Every reference to the whole module (boot attributes, Trunk's preload
+    // links) now names the lean one; the whole one gets attributes of its own.
+    const fullJsFile = fileOf(fullJs);
+    const fullWasmFile = fileOf(fullWasm);
+    html = html.split(fullJsFile).join(`${base}.js`).split(fullWasmFile).join(`${base}_bg.wasm`);
+    html = html.replace(/(<script[^>]*\bid="fz-boot")/, `$1 data-full-bindings="${fullJs}" data-full-wasm="${fullWasm}"`);
+    say(`first frame: ${base}_bg.wasm (${wasmBytes.length} bytes before stripping); later: ${fullWasmFile}`);
+  } finally {
+    fs.rmSync(tmp, { recursive: true, force: true });
+  }
+}
+
+// ---- 3. JavaScript and CSS -----------------------------------------------
+
+function loadEsbuild() {
+  try {
+    return createRequire(path.join(ROOT, 'tools', 'package.json'))('esbuild');
+  } catch {
+    return null;
+  }
+}
+
+function filesUnder(dir) {
+  const out = [];
+  for (const e of fs.readdirSync(dir, { withFileTypes: true })) {
+    const p = path.join(dir, e.name);
+    if (e.isDirectory()) out.push(...filesUnder(p));
+    else out.push(p);
+  }
+  return out;
+}
+
+async function bundle() {
+  if (process.env.FUZZYNAV_BUNDLE === '0') return say('FUZZYNAV_BUNDLE=0: JavaScript left as written');
+  const esbuild = loadEsbuild();
+  if (!esbuild) {
+    return say('WARNING: esbuild is not installed (bash scripts/setup.sh installs tools/); JavaScript and CSS left unminified');
+  }
+  const jsDir = path.join(STAGING, 'js');
+  const sources = filesUnder(jsDir).filter((f) => f.endsWith('.js'));
+  // Entry points keep their paths: main.js, workers (started by URL), and
+  // every module imported dynamically by a literal path (loaded on demand;
+  // as entries they stay at their own URLs, so what they resolve against
+  // import.meta.url still resolves where it did).
+  const entries = new Set([path.join(jsDir, 'main.js'), ...sources.filter((f) => /worker\.js$/.test(f))]);
+  for (const f of sources) {
+    for (const m of fs.readFileSync(f, 'utf8').matchAll(/\bimport\(\s*['"](\.\.?\/[^'"]+)['"]\s*\)/g)) {
+      const target = path.resolve(path.dirname(f), m[1]);
+      if (fs.existsSync(target)) entries.add(target);
+    }
+  }
+  const outDir = path.join(STAGING, '.js-bundle');
+  const result = await esbuild.build({
+    entryPoints: [...entries],
+    absWorkingDir: STAGING,
+    outbase: jsDir,
+    outdir: outDir,
+    bundle: true,
+    splitting: true,
+    format: 'esm',
+    target: 'es2022',
+    minify: true,
+    metafile: true,
+    chunkNames: 'chunk-[hash]',
+    logLevel: 'warning',
+    legalComments: 'none',
+  });
+  // A module that resolves a URL against its own location (new URL('./x',
+  // import.meta.url)) must end up in a file in its own directory.
+  const bundled = (out) => path.join(jsDir, path.relative(outDir, path.resolve(STAGING, out)));
+  for (const [out, info] of Object.entries(result.metafile.outputs)) {
+    for (const input of Object.keys(info.inputs)) {
+      const src = path.resolve(STAGING, input);
+      if (!fs.readFileSync(src, 'utf8').includes('import.meta.url')) continue;
+      if (path.dirname(src) !== path.dirname(bundled(out))) {
+        throw new Error(`${path.relative(STAGING, src)} resolves URLs against import.meta.url but was bundled into ${path.relative(STAGING, bundled(out))}; import it from one entry in its own directory only`);
+      }
+    }
+  }
+  // Which bundle holds each source module, for the modulepreload list.
+  const holder = new Map();
+  const relOut = (out) => path.relative(STAGING, bundled(out)).split(path.sep).join('/');
+  for (const [out, info] of Object.entries(result.metafile.outputs)) {
+    for (const input of Object.keys(info.inputs)) holder.set(path.resolve(STAGING, input), relOut(out));
+  }
+  const staticDeps = new Map(Object.entries(result.metafile.outputs).map(([out, info]) => [
+    relOut(out),
+    info.imports.filter((i) => i.kind === 'import-statement').map((i) => relOut(i.path)),
+  ]));
+  const before = filesUnder(jsDir).reduce((t, f) => t + fs.statSync(f).size, 0);
+  fs.rmSync(jsDir, { recursive: true });
+  fs.renameSync(outDir, jsDir);
+  const after = filesUnder(jsDir).reduce((t, f) => t + fs.statSync(f).size, 0);
+
+  // <link rel="modulepreload" href="js/…">: each named module becomes the
+  // bundle that holds it, plus that bundle's static imports; duplicates go.
+  const seen = new Set();
+  html = html.replace(/[ \t]*<link rel="modulepreload" href="(js\/[^"]+)">\n?/g, (tag, href) => {
+    const bundleFile = holder.get(path.join(jsDir, href.slice(3)));
+    if (!bundleFile) return '';
+    const want = [bundleFile];
+    for (let i = 0; i < want.length; i += 1) for (const d of staticDeps.get(want[i]) ?? []) if (!want.includes(d)) want.push(d);
+    const indent = tag.match(/^[ \t]*/)[0];
+    return want.filter((f) => !seen.has(f) && seen.add(f)).map((f) => `${indent}<link rel="modulepreload" href="${f}">\n`).join('');
+  });
+  say(`JavaScript bundled and minified: ${before} → ${after} bytes in ${filesUnder(jsDir).length} files`);
+
+  // wasm-bindgen's glue, minified in place (it is one self-contained ES
+  // module; names it exports stay, the wasm imports are looked up by string).
+  for (const f of fs.readdirSync(STAGING).filter((n) => n.endsWith('.js'))) {
+    const p = path.join(STAGING, f);
+    const code = fs.readFileSync(p, 'utf8');
+    fs.writeFileSync(p, (await esbuild.transform(code, { loader: 'js', format: 'esm', minify: true, legalComments: 'none' })).code);
+  }
+  for (const f of fs.readdirSync(STAGING).filter((n) => n.endsWith('.css'))) {
+    const p = path.join(STAGING, f);
+    const css = fs.readFileSync(p, 'utf8');
+    const min = (await esbuild.transform(css, { loader: 'css', minify: true, legalComments: 'none' })).code;
+    fs.writeFileSync(p, min);
+  }
+}
+
+// ---- 4. integrity --------------------------------------------------------
+
+function integrity() {
+  html = html.replace(/<(link|script)\b[^>]*>/g, (tag) => {
+    const sri = tag.match(/\bintegrity="(sha256|sha384|sha512)-[^"]*"/);
+    const ref = tag.match(/\b(?:href|src)="([^"]+)"/);
+    if (!sri || !ref) return tag;
+    const file = path.join(STAGING, fileOf(ref[1]));
+    if (!fs.existsSync(file)) return tag;
+    const digest = crypto.createHash(sri[1]).update(fs.readFileSync(file)).digest('base64');
+    return tag.replace(sri[0], `integrity="${sri[1]}-${digest}"`);
+  });
+}
+
+// ---- 2b. wasm-opt ---------------------------------------------------------
+
+function wasmOpt() {
+  if (process.env.FUZZYNAV_WASM_OPT !== '1') return;
+  const bin = path.join(ROOT, 'tools', 'node_modules', 'binaryen', 'bin', 'wasm-opt');
+  if (!fs.existsSync(bin)) return say('WARNING: FUZZYNAV_WASM_OPT=1 but binaryen is not installed (bash scripts/setup.sh)');
+  const features = ['reference-types', 'bulk-memory', 'nontrapping-float-to-int', 'sign-ext', 'mutable-globals', 'multivalue'].map((f) => `--enable-${f}`);
+  for (const f of fs.readdirSync(STAGING).filter((n) => n.endsWith('.wasm'))) {
+    const p = path.join(STAGING, f);
+    const before = fs.statSync(p).size;
+    execFileSync(process.execPath, [bin, ...features, '-Oz', '--inlining-optimizing=0', '-fimfs=0', '-aimfs=0',
+      '--one-caller-inline-max-function-size=0', '--strip-debug', '--strip-producers', p, '-o', p], { stdio: 'inherit' });
+    say(`wasm-opt: ${f}: ${before} → ${fs.statSync(p).size} bytes`);
+  }
+}
+
+leanWasm();
+stripDir(STAGING);
+wasmOpt();
+await bundle();
+integrity();
+fs.writeFileSync(HTML, html);
