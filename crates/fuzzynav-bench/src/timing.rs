@@ -106,9 +106,11 @@ pub fn prepare(name: &str, now: impl Fn() -> f64) -> Option<Prepared> {
         }
         "batch_episodes_per_s" => {
             let cfg = crate::batch_config();
+            let base = fuzzynav::batch::default_base();
             Box::new(move || {
                 black_box(
-                    fuzzynav::batch::run_batch(&cfg).expect("the batch configuration is valid"),
+                    fuzzynav::batch::run_batch(&base, &cfg)
+                        .expect("the batch configuration is valid"),
                 );
             })
         }

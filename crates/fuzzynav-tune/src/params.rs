@@ -26,7 +26,7 @@
 //! c₋ᵢ = −cᵢ, w₋ᵢ = wᵢ); a middle set keeps centre 0 and consequent 0.
 
 use fuzzynav::math::exp;
-use fuzzynav::{FuzzyController, FuzzySet, ScenarioError};
+use fuzzynav::{FuzzyController, FuzzySet, Membership, ScenarioError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -97,28 +97,52 @@ struct Coord {
     mirror: Option<usize>,
 }
 
-/// The centre of a set (the SCHEMA's `Membership::center()`).
+/// The centre of a set ([`Membership::center`]).
 pub fn center_of(s: &FuzzySet) -> f64 {
-    s.center
+    s.membership.center()
 }
 
-/// A set moved so its centre is `c` (the SCHEMA's `shifted(c − center())`).
+/// A set moved so its centre is `c`: a Gaussian's or bell's `center` is set
+/// to `c` exactly; a triangle or trapezoid is shifted whole.
 pub fn with_center(s: &FuzzySet, c: f64) -> FuzzySet {
+    let membership = match s.membership {
+        Membership::Gaussian { width, .. } => Membership::Gaussian { center: c, width },
+        Membership::Bell { width, slope, .. } => Membership::Bell {
+            center: c,
+            width,
+            slope,
+        },
+        m => m.shifted(c - m.center()),
+    };
     FuzzySet {
-        center: c,
+        membership,
         ..s.clone()
     }
 }
 
-/// The width of a set, if its shape has one (every set today).
+/// The width of a set: a Gaussian's or bell's `width`, a triangle's or
+/// trapezoid's half-width at μ = ½ ([`Membership::half_width`]).
 pub fn width_of(s: &FuzzySet) -> Option<f64> {
-    Some(s.width)
+    match s.membership {
+        Membership::Gaussian { width, .. } | Membership::Bell { width, .. } => Some(width),
+        m => Some(m.half_width()),
+    }
 }
 
-/// A set with width `w` (the SCHEMA's `scaled(w / width)`).
+/// A set with width `w`: set exactly for a Gaussian or bell, by scaling the
+/// vertices about the centre for a triangle or trapezoid.
 pub fn with_width(s: &FuzzySet, w: f64) -> FuzzySet {
+    let membership = match s.membership {
+        Membership::Gaussian { center, .. } => Membership::Gaussian { center, width: w },
+        Membership::Bell { center, slope, .. } => Membership::Bell {
+            center,
+            width: w,
+            slope,
+        },
+        m => m.scaled(w / m.half_width()),
+    };
     FuzzySet {
-        width: w,
+        membership,
         ..s.clone()
     }
 }
@@ -406,13 +430,13 @@ mod tests {
             assert!((a + b).abs() < 1e-12, "ω({e}) = {a}, ω(−e) = {b}");
         }
         for w in f.sets.windows(2) {
-            assert!(w[0].center <= w[1].center);
+            assert!(center_of(&w[0]) <= center_of(&w[1]));
         }
         assert!(f.consequents.iter().all(|y| y.abs() <= 0.3));
         assert!(f
             .sets
             .iter()
-            .all(|s| s.width > 0.0 && s.center.abs() <= FRAC_PI_2));
+            .all(|s| width_of(s).unwrap() > 0.0 && center_of(s).abs() <= FRAC_PI_2));
     }
 
     #[test]
@@ -428,12 +452,9 @@ mod tests {
         assert_eq!(e.path, "params");
         assert!(e.message.contains("ascending"), "{e}");
         let one = FuzzyController {
-            sets: vec![FuzzySet {
-                label: "Z".into(),
-                center: 0.0,
-                width: 0.5,
-            }],
+            sets: vec![FuzzySet::gaussian("Z", 0.0, 0.5)],
             consequents: vec![0.0],
+            rules: None,
         };
         // One set centred on 0, symmetric: nothing but its width can move.
         let e = Space::new(&one, 0.3, ParamKind::Consequents, true).unwrap_err();

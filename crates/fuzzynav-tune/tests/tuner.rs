@@ -206,7 +206,9 @@ fn every_candidate_passes_the_scenario_validator() {
                 job.scenario.validate().unwrap();
                 let f = &job.scenario.fuzzy;
                 assert!(
-                    f.sets.windows(2).all(|w| w[0].center <= w[1].center),
+                    f.sets
+                        .windows(2)
+                        .all(|w| w[0].membership.center() <= w[1].membership.center()),
                     "{params:?}"
                 );
                 assert!(f
