@@ -127,11 +127,14 @@ function drawPlot(app, kind, ctx, w, h) {
       ctx.stroke();
       ctx.setLineDash([]);
     }
-    app.histories.forEach((hs, i) => {
+    // Last controller first, so the first (fuzzy, by default) is on top of
+    // the others' chattering.
+    for (let i = app.histories.length - 1; i >= 0; i -= 1) {
+      const hs = app.histories[i];
       const c = d.controllers[i];
       ctx.setLineDash(FIGURE_DASH[c] ?? []);
       plot.segment(hs, 0, hs.len, tAxis, COLORS[c]);
-    });
+    }
     ctx.setLineDash([]);
     ctx.restore();
     const entries = controllerEntries(d).map(([c, dash, text]) => [c, dash, text, 1.6]);
