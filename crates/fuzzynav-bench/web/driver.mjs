@@ -559,8 +559,7 @@ const ORDER = [
   'dist_gzip_bytes', 'wasm_gzip_bytes',
   ...PAGE_NAMES.map(([n]) => n),
 ];
-const names = [...ORDER.filter((n) => figures.has(n)), ...[...figures.keys()].filter((n) => !ORDER.includes(n))]
-  .filter((n) => ONLY !== 'seek' || n === 'seek_ms_p95');
+const names = [...ORDER.filter((n) => figures.has(n)), ...[...figures.keys()].filter((n) => !ORDER.includes(n))];
 const report = {};
 for (const n of names) {
   const f = figures.get(n);
