@@ -23,6 +23,8 @@ use wasm_bindgen::prelude::*;
 pub mod batch;
 
 /// The tuner (issue 8): `Tuner` (ask/tell) and `evaluateJob` for the pool.
+/// Behind the default feature `tune` (see Cargo.toml for its size).
+#[cfg(feature = "tune")]
 pub mod tune;
 
 #[wasm_bindgen]
