@@ -30,6 +30,8 @@ pub mod timeline;
 pub mod fuzzy;
 
 /// The tuner (issue 8): `Tuner` (ask/tell) and `evaluateJob` for the pool.
+/// Behind the default feature `tune` (see Cargo.toml for its size).
+#[cfg(feature = "tune")]
 pub mod tune;
 
 /// Controller files (issue 9): `importController` / `exportController`.
