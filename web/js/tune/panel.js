@@ -30,6 +30,7 @@
 //   playground.tuneCompare({workers}) → Promise of {before, after} summary rows.
 
 import { WorkerPool, CancelledError, defaultWorkers } from '../batch/pool.js';
+import { loadFullWasm } from '../wasm-full.js';
 import { h } from '../dom.js';
 import { drawConvergence, drawScatter } from './plots.js';
 import { Preview } from './preview.js';
@@ -56,10 +57,12 @@ export function checkInt(field, text, lo, hi) {
 }
 
 class TunePanel {
-  constructor(pg) {
+  /** `w`: the whole wasm module (the tuner is not in the lean first-frame
+   *  one, see ../wasm-full.js). */
+  constructor(pg, w) {
     this.pg = pg;
     this.app = pg._app;
-    this.w = pg.wasm;
+    this.w = w;
     this.pool = new WorkerPool('fuzzynav-tune');
     this.preview = new Preview(this.app);
     this.limits = driver.limits(this.w);
@@ -533,7 +536,7 @@ async function install() {
     pg = window.playground;
   }
   await pg.ready;
-  const panel = new TunePanel(pg);
+  const panel = new TunePanel(pg, await loadFullWasm());
   panel.start();
   Object.assign(pg, {
     tune: (opts = {}) => panel.run(opts),
