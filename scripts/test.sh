@@ -20,6 +20,11 @@ cargo clippy --workspace --all-targets --locked -- -D warnings
 step "native tests"
 cargo test --workspace --locked
 
+# The fuzz crate is outside the workspace (cargo-fuzz wants nightly to run
+# it); compiling it here on stable keeps its targets from rotting unseen.
+step "the fuzz targets compile"
+cargo check --manifest-path fuzz/Cargo.toml
+
 # One suite, two targets: the core's tests run again compiled to wasm32, in a
 # real headless Chromium, and so do the step API's own wasm tests.
 for crate in crates/fuzzynav crates/fuzzynav-web; do
