@@ -393,3 +393,58 @@ describe('issue 14 defects', () => {
     await ctx.close();
   });
 });
+
+describe('issue 14 friction', () => {
+  it('a decimal comma, a clamped value, repeated notices, Add obstacle, a collided robot in the legend', async () => {
+    const { page, ctx, log } = await openPage(browser, server.url);
+    // "1,5" is 1.5, not 15; a value over the limit is clamped with a note.
+    const f = page.locator('#in-speed');
+    await f.click();
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('0,15');
+    await page.keyboard.press('Enter');
+    assert.equal(await page.evaluate(() => window.playground.scenario().robot.speed), 0.15);
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('99');
+    await page.keyboard.press('Enter');
+    const max = await page.evaluate(() => window.playground.wasm.limits().max_speed);
+    assert.equal(await page.evaluate(() => window.playground.scenario().robot.speed), max);
+    assert.match(await page.locator('#notices').textContent(), new RegExp(`Speed V.*clamped: 99 is above the maximum ${max}`));
+    // Eight failed imports of one file: one notice, counted; never more than three notices.
+    for (let i = 0; i < 8; i += 1) {
+      await page.setInputFiles('#file-import', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('nope') });
+    }
+    await page.waitForFunction(() => document.querySelector('#notices')?.textContent.includes('(×8)'));
+    assert.ok((await page.locator('#notices > .banner').count()) <= 3);
+    // Add obstacle puts each new one clear of the others, the start and the goal.
+    for (let i = 0; i < 3; i += 1) await page.click('#btn-add-obstacle');
+    const d = await page.evaluate(() => window.playground.scenario());
+    const gap = d.robot.radius + d.planner.safety_margin;
+    for (let i = d.obstacles.length - 3; i < d.obstacles.length; i += 1) {
+      const a = d.obstacles[i];
+      for (let j = 0; j < d.obstacles.length; j += 1) {
+        if (j === i) continue;
+        const b = d.obstacles[j];
+        assert.ok(Math.hypot(a.x - b.x, a.y - b.y) >= a.radius + b.radius + gap, `new obstacle ${i} overlaps obstacle ${j}`);
+      }
+      assert.ok(Math.hypot(a.x - d.goal.x, a.y - d.goal.y) > a.radius + d.goal_tolerance);
+      assert.ok(Math.hypot(a.x - d.start.x, a.y - d.start.y) > a.radius + d.robot.radius);
+    }
+    // A robot that collided and then arrived is not shown with a bare ✓.
+    await page.evaluate(() => {
+      const s = window.playground.wasm.preset('paper-static');
+      Object.assign(s.obstacles[0], { x: 0, y: 1.2, radius: 0.3 });
+      s.planner.disc_radius = 0.2;
+      window.playground.setScenario(s);
+      window.playground.step(3000);
+    });
+    await nextFrames(page);
+    const m = await page.evaluate(() => window.playground.metrics());
+    assert.ok(m.every((r) => r.collided && r.reached), JSON.stringify(m.map((r) => [r.collided, r.reached])));
+    const legend = await page.locator('#legend').textContent();
+    assert.match(legend, /collided, arrived/);
+    assert.doesNotMatch(legend, /✓/);
+    assert.deepEqual(log.errors, []);
+    await ctx.close();
+  });
+});
