@@ -195,8 +195,9 @@ describe('issue 14 defects', () => {
     for (let i = 0; i < boxes.length; i += 1) {
       for (let j = i + 1; j < boxes.length; j += 1) {
         const a = boxes[i], b = boxes[j];
+        if (!a.text && !b.text) continue; // two robots' reserved boxes may overlap; labels may not
         const hit = a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
-        assert.ok(!hit, `labels “${a.text}” and “${b.text}” overlap`);
+        assert.ok(!hit, `labels “${a.text}” and “${b.text || 'a robot'}” overlap`);
       }
     }
     await ctx.close();
