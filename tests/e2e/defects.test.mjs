@@ -217,7 +217,12 @@ describe('issue 14 defects', () => {
     assert.ok(focus.w > 20 && focus.h > 10, `the focused element is visible (${focus.w}×${focus.h})`);
     assert.ok(focus.visible && focus.outline !== 'none' && focus.outlineWidth >= 2, JSON.stringify(focus));
     const doc = await page.evaluate(() => { const d = window.playground.wasm.preset('gap'); d.name = 'from the keyboard'; return JSON.stringify(d); });
-    const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.keyboard.press('Enter')]);
+    // Listen first, and let the listener's set-up reach the browser (one
+    // round trip) before the key: else the picker can open unintercepted.
+    const chooserP = page.waitForEvent('filechooser');
+    await page.evaluate(() => 0);
+    await page.keyboard.press('Enter');
+    const chooser = await chooserP;
     await chooser.setFiles({ name: 'k.json', mimeType: 'application/json', buffer: Buffer.from(doc) });
     await page.waitForFunction(() => window.playground.scenario().name === 'from the keyboard');
     await ctx.close();
