@@ -607,7 +607,9 @@ export class Scene {
       // Keep the index clear of the arrow shaft.
       const up = o.speed > 0 && Math.sin(o.heading) < 0 ? -1 : 1;
       ctx.fillStyle = PALETTE.obstacleLabel;
-      ctx.fillText(String(i), x - (o.speed > 0 ? 6 : 0), y + (o.speed > 0 ? 6 * up : 0));
+      const nx = x - (o.speed > 0 ? 6 : 0), ny = y + (o.speed > 0 ? 6 * up : 0);
+      ctx.fillText(String(i), nx, ny);
+      placer?.reserve(nx - 7, ny - 7, nx + 7, ny + 7); // labels keep off the number
     }
     for (const i of unseen) {
       const o = d.obstacles[i];
