@@ -83,12 +83,16 @@ function leanWasm() {
   const out = execFileSync('cargo', [
     'build', '--profile', profile, '--target', 'wasm32-unknown-unknown', '-p', 'fuzzynav-web',
     '--no-default-features', '--message-format=json-render-diagnostics',
+    // A target directory of its own: a cdylib's file name carries no hash of
+    // its features, so in Trunk's target directory the two builds would
+    // overwrite each other's .wasm and cargo would take one for the other.
+    '--target-dir', path.join(ROOT, 'target', 'lean'),
   ], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20 });
   let wasmFile = null;
   for (const line of out.split('\n')) {
     if (!line.startsWith('{')) continue;
     const msg = JSON.parse(line);
-    if (msg.reason === 'compiler-artifact' && msg.target?.name === 'fuzzynav-web') {
+    if (msg.reason === 'compiler-artifact' && msg.target?.name?.replace(/-/g, '_') === 'fuzzynav_web') {
       wasmFile = msg.filenames.find((f) => f.endsWith('.wasm')) ?? wasmFile;
     }
   }
