@@ -16,10 +16,12 @@
 // 2. Custom sections: the `name` and `producers` sections are dropped from
 //    every .wasm (scripts/strip-wasm.mjs; a third of the module's bytes).
 // 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), only
-//    with FUZZYNAV_WASM_OPT=1: measured on this module, `-Oz` made it
-//    smaller raw but *larger* gzipped (143.7 → 153.7 KB), and the best pass
-//    set found (`-Oz` without inlining) saved 2.5 KB gzipped for ~15 s of CPU
-//    per build (docs/performance.md).
+//    with FUZZYNAV_WASM_OPT=1: measured on this module, plain `-Oz` made it
+//    smaller raw but *larger* gzipped (143.7 → 153.7 KB); the best pass set
+//    found (`-Oz` without inlining, below) takes the lean module from 125.7
+//    to 123.1 KB gzipped (the whole one 143.7 → 141.2) for ~20 s of CPU per
+//    build. Its output passes the page, determinism and batch e2e suites
+//    (binaryen 108's broke wasm-bindgen's externref table).
 // 3. JavaScript: esbuild (tools/package.json) bundles web/js, ES modules with
 //    code splitting, minified. Entry points keep their paths: js/main.js,
 //    every js/**/*worker.js (a worker is started by URL) and every module
