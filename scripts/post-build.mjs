@@ -16,10 +16,12 @@
 // 2. Custom sections: the `name` and `producers` sections are dropped from
 //    every .wasm (scripts/strip-wasm.mjs; a third of the module's bytes).
 // 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), only
-//    with FUZZYNAV_WASM_OPT=1: measured on this module, `-Oz` made it
-//    smaller raw but *larger* gzipped (143.7 → 153.7 KB), and the best pass
-//    set found (`-Oz` without inlining) saved 2.5 KB gzipped for ~15 s of CPU
-//    per build (docs/performance.md).
+//    with FUZZYNAV_WASM_OPT=1: measured on this module, plain `-Oz` made it
+//    smaller raw but *larger* gzipped (143.7 → 153.7 KB); the best pass set
+//    found (`-Oz` without inlining, below) takes the lean module from 125.7
+//    to 123.1 KB gzipped (the whole one 143.7 → 141.2) for ~20 s of CPU per
+//    build. Its output passes the page, determinism and batch e2e suites
+//    (binaryen 108's broke wasm-bindgen's externref table).
 // 3. JavaScript: esbuild (tools/package.json) bundles web/js, ES modules with
 //    code splitting, minified. Entry points keep their paths: js/main.js,
 //    every js/**/*worker.js (a worker is started by URL) and every module
@@ -83,12 +85,16 @@ function leanWasm() {
   const out = execFileSync('cargo', [
     'build', '--profile', profile, '--target', 'wasm32-unknown-unknown', '-p', 'fuzzynav-web',
     '--no-default-features', '--message-format=json-render-diagnostics',
+    // A target directory of its own: a cdylib's file name carries no hash of
+    // its features, so in Trunk's target directory the two builds would
+    // overwrite each other's .wasm and cargo would take one for the other.
+    '--target-dir', path.join(ROOT, 'target', 'lean'),
   ], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20 });
   let wasmFile = null;
   for (const line of out.split('\n')) {
     if (!line.startsWith('{')) continue;
     const msg = JSON.parse(line);
-    if (msg.reason === 'compiler-artifact' && msg.target?.name === 'fuzzynav-web') {
+    if (msg.reason === 'compiler-artifact' && msg.target?.name?.replace(/-/g, '_') === 'fuzzynav_web') {
       wasmFile = msg.filenames.find((f) => f.endsWith('.wasm')) ?? wasmFile;
     }
   }
