@@ -204,11 +204,25 @@ describe('set shapes in the editor', () => {
     const hs = await page.evaluate(() => window.playground.fuzzyEditor().handleClients(1));
     assert.deepEqual(hs.map((h) => h.kind), ['center', 'width', 'slope']);
     const slope = hs[2];
-    await drag(page, slope, { x: slope.x - 12, y: slope.y });
-    const b = (await page.evaluate(() => window.playground.scenario())).fuzzy.sets[1];
+    // Towards the centre: flatter.
+    await drag(page, slope, { x: slope.x + 6, y: slope.y });
+    let b = (await page.evaluate(() => window.playground.scenario())).fuzzy.sets[1];
     assert.equal(b.center, -0.5);
     assert.equal(b.width, 0.2);
-    assert.ok(b.slope < 2, `slope ${b.slope} should flatten when its handle moves to the centre's far side`);
+    assert.ok(b.slope < 2, `slope ${b.slope} should flatten when its handle moves towards the centre`);
+    // Away from the centre, towards the half-height: steeper (within the limit).
+    const hs2 = await page.evaluate(() => window.playground.fuzzyEditor().handleClients(1));
+    await drag(page, hs2[2], { x: hs2[2].x - 10, y: hs2[2].y });
+    b = (await page.evaluate(() => window.playground.scenario())).fuzzy.sets[1];
+    assert.ok(b.slope > 2 && b.slope <= 1000, `slope ${b.slope} should steepen`);
+    // The width handle changes only the width.
+    const hs3 = await page.evaluate(() => window.playground.fuzzyEditor().handleClients(1));
+    const slopeNow = b.slope;
+    await drag(page, hs3[1], { x: hs3[1].x + 15, y: hs3[1].y });
+    b = (await page.evaluate(() => window.playground.scenario())).fuzzy.sets[1];
+    assert.ok(b.width > 0.2, `width ${b.width}`);
+    assert.equal(b.slope, slopeNow);
+    assert.equal(b.center, -0.5);
     assert.deepEqual(log.errors, []);
     await ctx.close();
   });
