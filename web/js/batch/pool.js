@@ -82,7 +82,10 @@ export class WorkerPool {
     if (this.workers.length === n) return;
     this.terminate();
     const urls = wasmUrls();
-    const url = new URL('./worker.js', import.meta.url);
+    // Against the document, not this module: the batch and tune panels both
+    // import this file, so the bundler puts it in a shared chunk elsewhere,
+    // while the worker stays at js/batch/worker.js (scripts/post-build.mjs).
+    const url = new URL('js/batch/worker.js', document.baseURI);
     const starting = [];
     for (let i = 0; i < n; i++) {
       const w = new Worker(url, { type: 'module', name: `${this.name}-${i}` });
