@@ -127,7 +127,7 @@ def main() -> int:
                     continue
                 if math.isnan(float(b)):
                     # No rule fires: fuzzylite gives its `default: nan`, the
-                    # playground the nearest set's rule (SPEC §3). Not Eq. 9.
+                    # playground the nearest set's rule (spec §3). Not Eq. 9.
                     no_fire += 1
                     continue
                 d = abs(a - float(b))

@@ -1,4 +1,4 @@
-// Controller files in the page (issue 9, SPEC §10): Export FIS/FLL and
+// Controller files in the page (issue 9, spec §10): Export FIS/FLL and
 // playground.exportController give the CLI's bytes; Import (button, drop,
 // playground.importController) gives the CLI's scenario, or the CLI's error
 // message with nothing changed.

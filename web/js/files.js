@@ -1,4 +1,4 @@
-// Controller files (issue 9, SPEC §10): import a MATLAB .fis or fuzzylite .fll
+// Controller files (issue 9, spec §10): import a MATLAB .fis or fuzzylite .fll
 // file by button or by dropping it on the page, export the fuzzy controller as
 // FIS or FLL, and the console API playground.importController /
 // playground.exportController. Parsing and printing happen in wasm, in the

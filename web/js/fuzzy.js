@@ -836,7 +836,7 @@ export class FuzzyEditor {
       }
     });
     const head = document.getElementById('rules-mode');
-    if (head) head.textContent = d.fuzzy.rules ? `${rules.length} explicit rules (SPEC §8's weighted average)` : 'one rule per set (the paper\'s): edit one to write them out';
+    if (head) head.textContent = d.fuzzy.rules ? `${rules.length} explicit rules (spec §8's weighted average)` : 'one rule per set (the paper\'s): edit one to write them out';
     document.getElementById('btn-implicit-rules').disabled = !d.fuzzy.rules || d.fuzzy.sets.length !== d.fuzzy.consequents.length;
     document.getElementById('btn-add-rule').disabled = rules.length >= (this.app.w.fuzzyLimits?.().max_rules ?? 1024);
   }

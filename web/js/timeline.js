@@ -1,4 +1,4 @@
-// The timeline (SPEC §11): the page keeps the step SHOWN (Sim.shownStep,
+// The timeline (spec §11): the page keeps the step SHOWN (Sim.shownStep,
 // Sim.time) apart from the step SIMULATED (Sim.headStep). A scrubber under
 // the scene goes from 0 to the furthest simulated time; dragging it, clicking
 // or dragging on a time plot, or the time keys on the scene (←/→ one step,

@@ -64,7 +64,7 @@ impl FuzzyWorkload {
     /// Number of distinct heading errors cycled through.
     pub const INPUTS: usize = 64;
 
-    /// The default fuzzy controller (SPEC §3) with `paper-static`'s ω_max.
+    /// The default fuzzy controller (spec §3) with `paper-static`'s ω_max.
     pub fn new() -> Self {
         let inputs = (0..Self::INPUTS)
             // Slightly beyond ±π/2 at the ends, so the clamp is exercised too.

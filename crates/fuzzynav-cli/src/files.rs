@@ -1,4 +1,4 @@
-//! `fuzzynav import` and `fuzzynav export` (SPEC §10): controller files in
+//! `fuzzynav import` and `fuzzynav export` (spec §10): controller files in
 //! MATLAB's `.fis` and fuzzylite's `.fll` formats, via `fuzzynav-formats`,
 //! the same code the page runs.
 

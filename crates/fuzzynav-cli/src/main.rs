@@ -1,4 +1,4 @@
-//! The native `fuzzynav` command-line runner (SPEC §7).
+//! The native `fuzzynav` command-line runner (spec §7).
 //!
 //! Exit status: 0 on success, 1 on bad input (the one line `error: …` on
 //! stderr names the field or path), 2 on bad arguments (clap prints the usage).
@@ -27,7 +27,7 @@ mod tune;
 const MAX_SAMPLES: usize = limits::MAX_SAMPLES;
 
 /// Preset used by `surface` when no scenario is given: its fuzzy controller is
-/// SPEC §3's default and its ω_max the paper's 0.3 rad/s.
+/// spec §3's default and its ω_max the paper's 0.3 rad/s.
 pub(crate) const DEFAULT_SCENARIO: &str = "paper-static";
 
 /// Most worker threads `batch` accepts.
@@ -76,7 +76,7 @@ enum Command {
         #[arg(long)]
         samples: usize,
     },
-    /// Print the planner's output (SPEC §2) for one pose as JSON.
+    /// Print the planner's output (spec §2) for one pose as JSON.
     Plan {
         /// A scenario JSON file, or a preset name if no such file exists.
         scenario: String,
@@ -116,7 +116,7 @@ enum Command {
         scenario: Option<String>,
     },
     /// Search the fuzzy controller's parameters on seeded random fields
-    /// (SPEC §9) and print the JSON report (identical for any --threads).
+    /// (spec §9) and print the JSON report (identical for any --threads).
     Tune {
         /// A scenario JSON file, or a preset name if no such file exists.
         scenario: String,
@@ -459,7 +459,7 @@ fn surface(
     Ok(())
 }
 
-/// What `plan` prints: SPEC §7's keys.
+/// What `plan` prints: spec §7's keys.
 #[derive(Serialize)]
 struct PlanOutput {
     theta: Vec<f64>,

@@ -1,4 +1,4 @@
-//! `fuzzynav tune` (SPEC §9): drives the pure `fuzzynav-tune` ask/tell loop,
+//! `fuzzynav tune` (spec §9): drives the pure `fuzzynav-tune` ask/tell loop,
 //! evaluating each round's jobs episode by episode on a rayon pool.
 //!
 //! Every flag's value is parsed here rather than by clap, so a bad value is

@@ -1,4 +1,4 @@
-//! `fuzzynav batch --scenario` (SPEC §9): the batch runs the given scenario's
+//! `fuzzynav batch --scenario` (spec §9): the batch runs the given scenario's
 //! controllers on random fields along its own route.
 
 use serde_json::Value;

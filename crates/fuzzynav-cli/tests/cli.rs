@@ -1,5 +1,5 @@
 //! Drives the real `fuzzynav` binary and checks the values it prints
-//! (SPEC §7), not just that it runs.
+//! (spec §7), not just that it runs.
 
 use serde_json::Value;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_6, PI};
@@ -165,7 +165,7 @@ fn min_clearance_is_null_without_obstacles() {
     }
 }
 
-/// SPEC §3 computed here from the formulas, not from the crate.
+/// spec §3 computed here from the formulas, not from the crate.
 fn eq9(e: f64, omega_max: f64) -> f64 {
     let centers = [
         -FRAC_PI_2, -FRAC_PI_3, -FRAC_PI_6, 0.0, FRAC_PI_6, FRAC_PI_3, FRAC_PI_2,
@@ -299,7 +299,7 @@ fn surface_survives_a_closed_pipe() {
     assert!(stderr.is_empty(), "{stderr}");
 }
 
-/// Bearing of `n` from the robot at the origin heading north, as SPEC §2.
+/// Bearing of `n` from the robot at the origin heading north, as spec §2.
 fn bearing_north(n: (f64, f64)) -> f64 {
     n.1.atan2(n.0) - FRAC_PI_2
 }

@@ -1,4 +1,4 @@
-//! `fuzzynav import` and `fuzzynav export` (SPEC §10), through the real
+//! `fuzzynav import` and `fuzzynav export` (spec §10), through the real
 //! binary: stdout, stderr and exit statuses.
 
 use std::path::PathBuf;

@@ -1,4 +1,4 @@
-//! `fuzzynav tune` (SPEC §9): same bytes for any --threads, only `fuzzy`
+//! `fuzzynav tune` (spec §9): same bytes for any --threads, only `fuzzy`
 //! changes in --out, and every bad flag is one line naming it, exit 1.
 
 use serde_json::Value;

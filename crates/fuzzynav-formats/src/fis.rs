@@ -520,7 +520,7 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
                     "lockprevious" | "lockvalid" if !is_in => {
                         if switch(value, ln, key_raw)? {
                             warnings.push(Warning::new(ln, format!(
-                                "{key_raw}=1 is ignored: when no rule fires the playground uses the nearest set's rule (SPEC §3)"
+                                "{key_raw}=1 is ignored: when no rule fires the playground uses the nearest set's rule (spec §3)"
                             )));
                         }
                     }
@@ -529,7 +529,7 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
                         if !v.eq_ignore_ascii_case("nan") {
                             number(v, ln, "Default")?;
                             warnings.push(Warning::new(ln, format!(
-                                "Default={v} is ignored: when no rule fires the playground uses the nearest set's rule (SPEC §3)"
+                                "Default={v} is ignored: when no rule fires the playground uses the nearest set's rule (spec §3)"
                             )));
                         }
                     }

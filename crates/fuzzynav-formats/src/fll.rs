@@ -335,7 +335,7 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
             (Some(Block::Output), "lock-previous" | "lock-valid") => {
                 if boolean(value, ln, key)? {
                     warnings.push(Warning::new(ln, format!(
-                        "{key}: true is ignored: when no rule fires the playground uses the nearest set's rule (SPEC §3)"
+                        "{key}: true is ignored: when no rule fires the playground uses the nearest set's rule (spec §3)"
                     )));
                 }
             }
@@ -343,7 +343,7 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
                 if !value.eq_ignore_ascii_case("nan") {
                     number(value, ln, "default")?;
                     warnings.push(Warning::new(ln, format!(
-                        "default: {value} is ignored: when no rule fires the playground uses the nearest set's rule (SPEC §3)"
+                        "default: {value} is ignored: when no rule fires the playground uses the nearest set's rule (spec §3)"
                     )));
                 }
             }

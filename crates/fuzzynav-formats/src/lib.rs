@@ -1,4 +1,4 @@
-//! # fuzzynav-formats — controller files in and out (SPEC §10)
+//! # fuzzynav-formats — controller files in and out (spec §10)
 //!
 //! MATLAB's text `.fis` ([`fis`]) and fuzzylite's `.fll` ([`fll`]): parsers
 //! and writers on `&str`, hand-written, with no I/O and no dependency beyond

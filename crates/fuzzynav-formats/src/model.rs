@@ -121,7 +121,7 @@ impl Shape {
     }
 
     /// Why these parameters are not a valid set, if they are not. Every
-    /// parameter must be finite; the orderings are those of SPEC §8 (equal
+    /// parameter must be finite; the orderings are those of spec §8 (equal
     /// vertices allowed: degenerate edges follow fuzzylite, μ = 1 there).
     pub fn problem(&self) -> Option<String> {
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());

@@ -1,4 +1,4 @@
-//! The formats' contract (SPEC §10): golden files per shape, round trips,
+//! The formats' contract (spec §10): golden files per shape, round trips,
 //! evaluations against formulas written here from MATLAB's and fuzzylite's
 //! definitions (not the engine's), both FLL dialects alike, and hostile
 //! files refused with their line.

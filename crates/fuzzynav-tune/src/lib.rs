@@ -1,4 +1,4 @@
-//! # fuzzynav-tune — search the fuzzy controller's parameters (SPEC §9)
+//! # fuzzynav-tune — search the fuzzy controller's parameters (spec §9)
 //!
 //! A pure, seeded ask/tell loop over the core's batch: no I/O, no threads, no
 //! clocks, and it builds for wasm32, so the CLI (with rayon) and the page

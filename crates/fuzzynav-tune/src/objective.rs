@@ -1,4 +1,4 @@
-//! The objective: safety first, then smoothness (SPEC §9).
+//! The objective: safety first, then smoothness (spec §9).
 //!
 //! A candidate's *excess* is how many more training episodes it collides in
 //! than `sign` less a safety margin m, plus how many more it times out in

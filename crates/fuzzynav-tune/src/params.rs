@@ -18,7 +18,7 @@
 //! in ascending order (the sets keep their labels, NL stays leftmost), widths
 //! to [w₀/20, π]. A start controller whose consequents rise with the sets
 //! (every sensible steering law: the larger the error to the left, the
-//! harder the turn left; SPEC §3's default) keeps them rising: the decoded
+//! harder the turn left; spec §3's default) keeps them rising: the decoded
 //! consequents are put back in ascending order too. Without this the search
 //! finds controllers that barely turn at |e| = π/2, which look smooth on the
 //! training fields and collide on others (docs/tuner.md). With `symmetric`, only the sets at and right of the middle

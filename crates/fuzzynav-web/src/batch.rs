@@ -78,7 +78,7 @@ fn base_from_js(scenario: JsValue) -> Result<Scenario, JsError> {
 }
 
 /// Runs episodes `start .. start + count` of `config` (clipped to
-/// `config.episodes`) on the base `scenario` (SPEC §9; `paper-static` when
+/// `config.episodes`) on the base `scenario` (spec §9; `paper-static` when
 /// omitted) on this thread and returns their results, in index order, as
 /// plain objects `{index, obstacles, robots: [metrics…]}`.
 #[wasm_bindgen(js_name = runEpisodes)]

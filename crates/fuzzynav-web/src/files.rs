@@ -1,4 +1,4 @@
-//! Controller files for the page (SPEC §10): `importController` and
+//! Controller files for the page (spec §10): `importController` and
 //! `exportController`, the very functions `fuzzynav import` and `fuzzynav
 //! export` call (crate `fuzzynav-formats`), so the page's results are the
 //! CLI's bytes. Like the rest of this crate it only moves values across.

@@ -1,4 +1,4 @@
-//! The fuzzy editor's geometry (SPEC §8): the page draws and drags every set
+//! The fuzzy editor's geometry (spec §8): the page draws and drags every set
 //! shape with these, so it knows no shape formula. Each takes a set as the
 //! document writes it (`{label, shape?, …parameters}`) and returns plain
 //! objects in the same shape.

@@ -4,7 +4,7 @@
 //! every number the page shows comes from the core through here. Its rules:
 //!
 //! - JS values cross the boundary with serde-wasm-bindgen, as plain objects in
-//!   the shapes of the scenario document (SPEC §6) and the CLI's JSON.
+//!   the shapes of the scenario document (spec §6) and the CLI's JSON.
 //! - Every document, whatever its source (import, URL hash, localStorage,
 //!   `playground.setScenario`, a live edit), goes through the core's one
 //!   validator; a failure becomes a JS `Error` whose message names the field
@@ -23,7 +23,7 @@ use wasm_bindgen::prelude::*;
 /// Not needed by the first frame, so only in the whole module (feature `lazy`).
 #[cfg(feature = "lazy")]
 pub mod batch;
-/// The timeline (issue 10, SPEC §11): seek, the step shown, the one history.
+/// The timeline (issue 10, spec §11): seek, the step shown, the one history.
 pub mod timeline;
 
 /// The fuzzy editor's set geometry (issue 9): handles, drags, shape changes.

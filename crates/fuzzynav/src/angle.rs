@@ -6,7 +6,7 @@ use std::f64::consts::{PI, TAU};
 ///
 /// Uses `rem_euclid` so the result does not depend on how many turns the
 /// input is away from the range; the upper end is closed so that `wrap(π)`
-/// and `wrap(−π)` are both π, as SPEC requires.
+/// and `wrap(−π)` are both π, as the spec requires.
 #[inline]
 pub fn wrap(a: f64) -> f64 {
     if a > -PI && a <= PI {

@@ -1,6 +1,6 @@
 //! Batch mode: a seeded, reproducible Monte Carlo over random obstacle fields.
 //!
-//! Each episode is a random scene built on a *base scenario* (SPEC §9): its
+//! Each episode is a random scene built on a *base scenario* (spec §9): its
 //! robot, start, goal, goal tolerance, dt, time limit, planner, fuzzy
 //! controller and saturation boundary are kept, its obstacles are replaced by
 //! a random set of circular obstacles placed in a corridor along the base's

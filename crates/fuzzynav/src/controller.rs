@@ -1,4 +1,4 @@
-//! Controllers: the map from heading error e to angular velocity ω (SPEC §3).
+//! Controllers: the map from heading error e to angular velocity ω (spec §3).
 //!
 //! Every controller sees the same planner output; they differ only here.
 

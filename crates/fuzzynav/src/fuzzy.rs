@@ -1,4 +1,4 @@
-//! The fuzzy controller as a document (SPEC §3 and §8): input sets of several
+//! The fuzzy controller as a document (spec §3 and §8): input sets of several
 //! shapes, constant consequents and optional explicit weighted rules, their
 //! limits and validation, and the compiled evaluator ([`FuzzyEngine`]) the
 //! simulation runs.
@@ -202,7 +202,7 @@ pub struct Rule {
 ///
 /// Without `rules`, rule i maps set i to consequent i with weight 1 (the
 /// paper's controller, and the sets and consequents must pair up); with them,
-/// `ω = Σ_r w_r μ_{if r} y_{then r} / Σ_r w_r μ_{if r}` (SPEC §8).
+/// `ω = Σ_r w_r μ_{if r} y_{then r} / Σ_r w_r μ_{if r}` (spec §8).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FuzzyController {
@@ -216,7 +216,7 @@ pub struct FuzzyController {
 }
 
 impl Default for FuzzyController {
-    /// Our reading of the paper's Figs. 7–8, which give no numbers (SPEC §3):
+    /// Our reading of the paper's Figs. 7–8, which give no numbers (spec §3):
     /// seven sets π/6 apart of width π/12, consequents −0.3…0.3 rad/s.
     fn default() -> Self {
         let labels = ["NL", "NM", "NS", "Z", "PS", "PM", "PL"];

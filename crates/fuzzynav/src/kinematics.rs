@@ -1,4 +1,4 @@
-//! Differential-drive kinematics (paper §3.A, with SPEC §4's sign fix).
+//! Differential-drive kinematics (paper §3.A, with spec §4's sign fix).
 
 use crate::angle::wrap;
 use crate::math::{cos, sin};
@@ -19,7 +19,7 @@ pub struct Pose {
 /// Wheel speeds (V_L, V_R) for forward speed `v` and angular velocity `omega`.
 ///
 /// The paper's Eq. 4 has the signs swapped, which with its Eq. 1 would give
-/// α̇ = −ω; SPEC §4 uses V_R = V + Lω/2, V_L = V − Lω/2 so that α̇ = ω.
+/// α̇ = −ω; spec §4 uses V_R = V + Lω/2, V_L = V − Lω/2 so that α̇ = ω.
 #[inline]
 pub fn wheel_speeds(v: f64, omega: f64, wheel_base: f64) -> (f64, f64) {
     (v - wheel_base * omega / 2.0, v + wheel_base * omega / 2.0)

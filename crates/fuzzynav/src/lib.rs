@@ -9,7 +9,7 @@
 //! keeps the [`metrics`]. The [`scenario`] module holds the JSON document that
 //! makes a run reproducible, its validator, and the presets.
 //!
-//! The contract is `SPEC.md` (shared with the project). This crate knows
+//! The contract is `the spec.md` (shared with the project). This crate knows
 //! nothing of wasm-bindgen, the DOM or files: it is plain, deterministic `f64`
 //! arithmetic, so the same document gives the same trace natively and in wasm.
 

@@ -1,4 +1,4 @@
-//! Per-robot metrics (SPEC §5), accumulated step by step.
+//! Per-robot metrics (spec §5), accumulated step by step.
 
 use crate::controller::ControllerKind;
 use serde::Serialize;

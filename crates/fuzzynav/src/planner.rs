@@ -1,4 +1,4 @@
-//! The planner of the paper's §3.B (Eqs. 5–7), as fixed by SPEC §2.
+//! The planner of the paper's §3.B (Eqs. 5–7), as fixed by spec §2.
 //!
 //! A sensing disc C of radius R sits ahead of the robot, touching it. Every
 //! obstacle, inflated by the robot's radius and a safety margin, that cuts
@@ -74,7 +74,7 @@ pub struct PlanPoint {
     pub y: f64,
 }
 
-/// The full explanation of one planning step (SPEC §2), for display and tests.
+/// The full explanation of one planning step (spec §2), for display and tests.
 ///
 /// A `Plan` is reusable: [`PlannerConfig::plan_into`] clears and refills it,
 /// so a running simulation does not allocate once its buffers have grown.
@@ -108,7 +108,7 @@ pub struct Plan {
 
 /// Intersections of two circles, if their boundaries cross at two points.
 ///
-/// The strict inequalities follow SPEC: tangent circles (one common point)
+/// The strict inequalities follow the spec: tangent circles (one common point)
 /// and nested circles give nothing.
 #[inline]
 fn circle_intersections(c0: DVec2, r0: f64, c1: DVec2, r1: f64) -> Option<(DVec2, DVec2)> {

@@ -1,4 +1,4 @@
-//! A run that can be shown again at any past step (SPEC §11).
+//! A run that can be shown again at any past step (spec §11).
 //!
 //! [`World::update`] overwrites the scenario, so a run with mid-run edits
 //! cannot be reproduced from its final document alone. A [`Recording`] keeps
@@ -121,7 +121,7 @@ impl Track {
     }
 }
 
-/// A row of the trace CSV (SPEC §7's `t,controller,x,y,heading,omega,e,case`).
+/// A row of the trace CSV (spec §7's `t,controller,x,y,heading,omega,e,case`).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct TraceRow {
     /// Time t = k·τ.

@@ -1,4 +1,4 @@
-//! The scenario document (SPEC §6): everything needed to reproduce a run,
+//! The scenario document (spec §6): everything needed to reproduce a run,
 //! its one validator, and the presets.
 //!
 //! Every entry point — CLI files, the page's import, URL hash and
@@ -106,7 +106,7 @@ fn default_controllers() -> Vec<ControllerKind> {
     vec![ControllerKind::Fuzzy, ControllerKind::Sign]
 }
 
-/// A whole scenario document (SPEC §6).
+/// A whole scenario document (spec §6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
@@ -135,10 +135,10 @@ pub struct Scenario {
     pub planner: PlannerConfig,
     /// Obstacles at t = 0.
     pub obstacles: Vec<Obstacle>,
-    /// The fuzzy controller (defaults to SPEC §3's seven sets).
+    /// The fuzzy controller (defaults to spec §3's seven sets).
     #[serde(default)]
     pub fuzzy: FuzzyController,
-    /// The `saturation` baseline's boundary layer (an extension of SPEC §6).
+    /// The `saturation` baseline's boundary layer (an extension of spec §6).
     #[serde(default)]
     pub saturation: SaturationParams,
     /// Which controllers run, one robot each, in this order.

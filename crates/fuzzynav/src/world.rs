@@ -1,5 +1,5 @@
 //! The world: one robot per controller, stepped through the same obstacle
-//! motion in exactly SPEC §1's order.
+//! motion in exactly spec §1's order.
 
 use crate::controller::{Controller, ControllerKind};
 use crate::kinematics::{wheel_speeds, Pose};
@@ -199,7 +199,7 @@ impl World {
             .collect()
     }
 
-    /// Performs step k for every running robot (SPEC §1, items 1–6) and
+    /// Performs step k for every running robot (spec §1, items 1–6) and
     /// advances k. Returns `false` once every robot is done.
     pub fn step(&mut self) -> bool {
         self.step_with(|_| {})
@@ -294,7 +294,7 @@ impl World {
     }
 }
 
-/// Header of the trace CSV (SPEC §7's `--trace`).
+/// Header of the trace CSV (spec §7's `--trace`).
 pub const TRACE_CSV_HEADER: &str = "t,controller,x,y,heading,omega,e,case";
 
 impl StepRecord {

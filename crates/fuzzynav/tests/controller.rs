@@ -1,4 +1,4 @@
-//! Controller values (SPEC §3), computed by hand.
+//! Controller values (spec §3), computed by hand.
 //!
 //! The default fuzzy controller has centres kπ/6 (k = −3..3) and width π/12,
 //! so at an error e the set with centre c has z = (e − c)/(π/12), a whole or
@@ -41,10 +41,9 @@ fn sets(spec: &[(f64, f64, f64)]) -> FuzzyController {
     }
 }
 
-/// The default controller is SPEC §3's: NL..PL at −π/2..π/2 step π/6,
+/// The default controller is spec §3's: NL..PL at −π/2..π/2 step π/6,
 /// width π/12, consequents −0.3..0.3 step 0.1.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn default_controller_is_the_specs() {
     let f = FuzzyController::default();
     let labels: Vec<&str> = f.sets.iter().map(|s| s.label.as_str()).collect();
@@ -66,8 +65,7 @@ fn default_controller_is_the_specs() {
 
 /// Eq. 8 has no factor 2: one width away from the centre μ = e^−1, two
 /// widths away e^−4.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn membership_has_no_factor_two() {
     let f = FuzzyController::default();
     // Set 4 is PS, centre π/6, width π/12.
@@ -98,8 +96,7 @@ fn membership_has_no_factor_two() {
 /// consequents are linear in the centre, so the symmetric pairs around PS
 /// (Z/PM: 0 and 0.2, NS/PL: −0.1 and 0.3) average to PS's 0.1; only the far
 /// NL/NM terms (e^−64, e^−36) pull it off, by less than 1e−15.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn eq9_at_ps_centre() {
     let num =
         -0.3 * ex(64.0) - 0.2 * ex(36.0) - 0.1 * ex(16.0) + 0.1 + 0.2 * ex(4.0) + 0.3 * ex(16.0);
@@ -115,8 +112,7 @@ fn eq9_at_ps_centre() {
 /// μ = e^−49, e^−25, e^−9, e^−1, e^−1, e^−9, e^−25;
 /// ω = (−0.3e^−49 − 0.2e^−25 − 0.1e^−9 + 0 + 0.1e^−1 + 0.2e^−9 + 0.3e^−25)
 ///   / (e^−49 + 2e^−25 + 2e^−9 + 2e^−1) ≈ 0.05.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn eq9_between_z_and_ps() {
     let num = -0.3 * ex(49.0) - 0.2 * ex(25.0) - 0.1 * ex(9.0)
         + 0.1 * ex(1.0)
@@ -132,8 +128,7 @@ fn eq9_between_z_and_ps() {
 /// μ = e^−9, e^−1, e^−1, e^−9, e^−25, e^−49, e^−81;
 /// ω = (−0.3e^−9 − 0.2e^−1 − 0.1e^−1 + 0 + 0.1e^−25 + 0.2e^−49 + 0.3e^−81)
 ///   / (2e^−9 + 2e^−1 + e^−25 + e^−49 + e^−81) ≈ −0.15.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn eq9_between_nm_and_ns() {
     let num = -0.3 * ex(9.0) - 0.2 * ex(1.0) - 0.1 * ex(1.0)
         + 0.1 * ex(25.0)
@@ -146,8 +141,7 @@ fn eq9_between_nm_and_ns() {
 }
 
 /// At e = 0 the rule base is symmetric: ω = 0 (up to rounding).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn eq9_at_zero_is_zero() {
     close(fuzzy().omega(0.0, 0.3), 0.0, "ω(0)");
 }
@@ -156,8 +150,7 @@ fn eq9_at_zero_is_zero() {
 /// and ω(π/2) is by hand (z = 12, 10, 8, 6, 4, 2, 0 for NL..PL):
 /// (−0.3e^−144 − 0.2e^−100 − 0.1e^−64 + 0 + 0.1e^−16 + 0.2e^−4 + 0.3)
 /// / (e^−144 + e^−100 + e^−64 + e^−36 + e^−16 + e^−4 + 1) ≈ 0.29820.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn error_is_clamped_to_half_pi() {
     let num =
         -0.3 * ex(144.0) - 0.2 * ex(100.0) - 0.1 * ex(64.0) + 0.1 * ex(16.0) + 0.2 * ex(4.0) + 0.3;
@@ -177,8 +170,7 @@ fn error_is_clamped_to_half_pi() {
 
 /// ω is clamped to ±omega_max: with omega_max = 0.1 the ≈0.298 at π/2 becomes
 /// 0.1, while ω(π/12) ≈ 0.05 is untouched.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn omega_is_clamped() {
     let c = fuzzy();
     assert_eq!(c.omega(FRAC_PI_2, 0.1), 0.1);
@@ -191,8 +183,7 @@ fn omega_is_clamped() {
 
 /// One set far from e with a tiny width: μ = exp(−(1/0.001)²) = exp(−10⁶)
 /// underflows to 0, Σμ = 0, so ω = the consequent of the nearest centre.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn fallback_when_no_set_fires() {
     let one = sets(&[(1.0, 1e-3, 0.25)]);
     assert_eq!(one.membership(0, 0.0), 0.0, "μ underflows");
@@ -207,8 +198,7 @@ fn fallback_when_no_set_fires() {
 
 /// Fallback tie: centres −0.5 and 0.5 are both 0.5 from e = 0 → the lowest
 /// index wins, ω = −0.2.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn fallback_tie_goes_to_lowest_index() {
     let f = sets(&[(-0.5, 1e-3, -0.2), (0.5, 1e-3, 0.15)]);
     assert_eq!(Controller::fuzzy(&f).omega(0.0, 0.3), -0.2);
@@ -219,16 +209,14 @@ fn fallback_tie_goes_to_lowest_index() {
 /// The fallback uses the clamped e: centres 1 and 3, e = 5 → clamped to
 /// π/2 ≈ 1.571, which is 0.571 from 1 and 1.429 from 3 → consequent of set 0
 /// (the unclamped 5 would pick set 1).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn fallback_uses_clamped_error() {
     let f = sets(&[(1.0, 1e-3, 0.1), (3.0, 1e-3, 0.2)]);
     assert_eq!(Controller::fuzzy(&f).omega(5.0, 0.3), 0.1);
 }
 
 /// sign: ω = omega_max · sign(e), sign(0) = 0 (also for −0).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn sign_law() {
     let s = Controller::Sign;
     assert_eq!(s.omega(0.0, 0.3), 0.0);
@@ -241,8 +229,7 @@ fn sign_law() {
 
 /// saturation: ω = omega_max · clamp(e/b, −1, 1). b = π/6, omega_max = 0.3:
 /// e = π/12 → 0.15; e = −π/12 → −0.15; e = π/6 → 0.3; e = 1 → 0.3; e = −3 → −0.3.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn saturation_law() {
     let s = Controller::Saturation {
         boundary: FRAC_PI_6,
@@ -264,8 +251,7 @@ fn saturation_law() {
 /// the implementation gave 0.294, 0.5 and 0 instead of 0.3 (0.5 is outside the
 /// consequents' range). Weights relative to the largest one,
 /// exp(z_min² − z_i²), keep Eq. 9 exact in value.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn eq9_with_subnormal_memberships() {
     let f = Controller::fuzzy(&sets(&[(0.0, 0.05, 0.3)]));
     for z2 in [700.0f64, 730.0, 740.0, 744.0, 745.0, 746.0] {
@@ -282,8 +268,7 @@ fn eq9_with_subnormal_memberships() {
 /// e clamped, ω bit-identical to `Controller::omega`, Σμy/Σμ equal to ω where a
 /// set fires, and the fallback flagged exactly where no set fires (one set of
 /// width 1e-3 at 0: at e = 1, z² = 10⁶ and every μ is 0).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn explanation_matches_the_controller() {
     let f = FuzzyController::default();
     let c = Controller::fuzzy(&f.clone());

@@ -52,8 +52,7 @@ fn run_checked(s: Scenario) -> World {
 /// 2 µm. At (0, 2.2499995) facing +y, C spans y ∈ [2.2499995, 2.2500015] and
 /// meets the inflated circle (whose bottom is y = 2.25): case 1–4. At y = 2.2
 /// it sees nothing (case 0) and aims at the goal. The run still ends cleanly.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn tiny_disc_sees_only_at_contact() {
     let mut s = ahead();
     s.planner.disc_radius = 1e-6;
@@ -71,8 +70,7 @@ fn tiny_disc_sees_only_at_contact() {
 /// lies wholly inside C (|c − Ω| = 97 < R − r' = 99.25), so `paper` mode
 /// sees nothing while `extent` mode sees it through the tangent points, which
 /// from (0, 0) are at bearings ±asin(0.75/3) = ±0.2527 rad.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn huge_disc_is_blind_in_paper_mode_and_sees_in_extent_mode() {
     let mut s = ahead();
     s.planner.disc_radius = 100.0;
@@ -94,8 +92,7 @@ fn huge_disc_is_blind_in_paper_mode_and_sees_in_extent_mode() {
 /// Two overlapping obstacles across the route act as one wall: their blocked
 /// intervals merge, so θ_T has two edges, not four, and every robot gets
 /// round without a collision.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn overlapping_obstacles_merge_and_are_avoided() {
     let mut s = ahead();
     s.obstacles = vec![still(-0.3, 3.0, 0.5), still(0.3, 3.0, 0.5)];
@@ -117,8 +114,7 @@ fn overlapping_obstacles_merge_and_are_avoided() {
 
 /// A goal inside a static obstacle is valid but warned about; the run ends
 /// cleanly, and a robot that does get within tolerance must have collided.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn goal_inside_an_obstacle_warns_and_ends_cleanly() {
     let mut s = ahead();
     s.obstacles = vec![still(0.0, 6.0, 0.6)];
@@ -136,8 +132,7 @@ fn goal_inside_an_obstacle_warns_and_ends_cleanly() {
 /// Far from every set no rule fires (every μ underflows to 0): ω is the
 /// consequent of the nearest centre, never NaN. One set at 0 of width 1e-3:
 /// at e = 1.0, z² = 10⁶ and exp(−10⁶) = 0, so ω = that set's 0.25.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn e_far_from_every_set_uses_the_fallback_in_a_run() {
     let mut s = ahead();
     s.fuzzy.sets.truncate(1);

@@ -1,4 +1,4 @@
-//! Kinematics values (SPEC §4), computed by hand.
+//! Kinematics values (spec §4), computed by hand.
 
 use fuzzynav::angle::wrap;
 use fuzzynav::kinematics::{body_velocity, wheel_speeds};
@@ -35,8 +35,7 @@ fn at(p: Pose, x: f64, y: f64, heading: f64) {
 
 /// A full circle: V = 0.5, ω = 0.25 → radius V/ω = 2, period T = 2π/ω = 8π.
 /// After T the robot is back at its start with its start heading.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn full_circle_returns_to_start() {
     let start = pose(1.0, 2.0, 0.3);
     at(start.integrate(0.5, 0.25, TAU / 0.25), 1.0, 2.0, 0.3);
@@ -46,8 +45,7 @@ fn full_circle_returns_to_start() {
 
 /// A full circle in N equal steps also closes, and every intermediate pose is
 /// on the circle: centre = start + (V/ω)(−sin α, cos α) = (1, 2) + 2(−sin 0.3, cos 0.3).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn stepped_circle_stays_on_circle() {
     let start = pose(1.0, 2.0, 0.3);
     let (cx, cy) = (1.0 - 2.0 * 0.3f64.sin(), 2.0 + 2.0 * 0.3f64.cos());
@@ -72,8 +70,7 @@ fn stepped_circle_stays_on_circle() {
 /// (2, 2) facing +y. Turning right (ω < 0): centre (0, −2), lands at (2, −2)
 /// facing −y. From (3, 1) facing +y turning left: centre (1, 1), lands at
 /// (1, 3) facing −x (heading π, the closed end of (−π, π]).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn quarter_turns_land_on_hand_points() {
     at(
         pose(0.0, 0.0, 0.0).integrate(1.0, 0.5, PI),
@@ -94,8 +91,7 @@ fn quarter_turns_land_on_hand_points() {
 
 /// Straight line when ω = 0 (and when |ω| ≤ 1e-12): V = 2, τ = 0.5, α = π/6
 /// from (1, 1): (1 + cos π/6, 1 + sin π/6) = (1 + √3/2, 1.5).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn straight_line_when_omega_is_zero() {
     let start = pose(1.0, 1.0, FRAC_PI_6);
     let want = (1.0 + 3f64.sqrt() / 2.0, 1.5);
@@ -110,8 +106,7 @@ fn straight_line_when_omega_is_zero() {
 
 /// Just above the straight-line threshold the arc formula is used and agrees
 /// with the straight line to within the arc's sagitta (V τ)²ω/2 ≈ 1e−12 m.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn small_omega_arc_is_continuous_with_line() {
     let start = pose(0.0, 0.0, 0.0);
     let arc = start.integrate(1.0, 1e-9, 1.0);
@@ -120,8 +115,7 @@ fn small_omega_arc_is_continuous_with_line() {
 }
 
 /// Heading wraps: 3 + 0.5·1 = 3.5 → 3.5 − 2π.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn heading_wraps() {
     let p = pose(0.0, 0.0, 3.0).integrate(0.0, 0.5, 1.0);
     close(p.heading, 3.5 - TAU, "heading");
@@ -132,8 +126,7 @@ fn heading_wraps() {
 /// Wheel speeds: V = 0.2, ω = 0.3, L = 0.3 → Lω/2 = 0.045,
 /// V_R = 0.245, V_L = 0.155 (returned as (V_L, V_R)); and back by Eq. 1:
 /// V = (V_R + V_L)/2 = 0.2, ω = (V_R − V_L)/L = 0.3.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn wheel_speeds_follow_spec_signs() {
     let (vl, vr) = wheel_speeds(0.2, 0.3, 0.3);
     close(vl, 0.155, "V_L");
@@ -150,8 +143,7 @@ fn wheel_speeds_follow_spec_signs() {
 /// α̇ = ω, counter-clockwise positive: a robot facing +x with ω > 0 turns
 /// left (heading up, y up); with ω < 0 it turns right. The faster right wheel
 /// (V_R > V_L) is the one on the outside of a left turn.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn positive_omega_turns_counter_clockwise() {
     let start = pose(0.0, 0.0, 0.0);
     let left = start.integrate(0.2, 0.3, 0.1);

@@ -1,5 +1,5 @@
 //! A document without `shape` or `rules` gives bit for bit today's traces
-//! (SPEC §8). `fixtures/legacy-digests.txt` was written by this very test
+//! (spec §8). `fixtures/legacy-digests.txt` was written by this very test
 //! (`FUZZYNAV_WRITE_LEGACY=1`) on the engine *before* set shapes and rules
 //! existed (commit "Record pre-shapes trace digests"), so any change to the
 //! Gaussian path, the fallback or the clamp shows up here as a digest change.

@@ -1,4 +1,4 @@
-//! Planner values (SPEC §2) on hand-built geometry.
+//! Planner values (spec §2) on hand-built geometry.
 //!
 //! Construction used throughout: the robot is at p with heading α, the sensing
 //! disc C has radius R and centre Ω = p + R(cos α, sin α). A point of C's
@@ -124,8 +124,7 @@ fn check(
 
 /// Case 1: one interval [10°, 40°]. |θ| = 10°, 40° → I = 1 (odd, = 1),
 /// φ = −90°, e = (10° − 90°)/2 = −40°. α = 30° → γ = −10°.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn case_1_nearest_edge_is_first() {
     let rig = Rig::new(DVec2::new(1.0, -2.0), deg(30.0), 0.5);
     let obs = [rig.blocking(deg(10.0), deg(40.0))];
@@ -146,8 +145,7 @@ fn case_1_nearest_edge_is_first() {
 /// Case 2: intervals [−60°, −30°] and [5°, 35°]: θ = [−60, −30, 5, 35],
 /// |θ| = 60, 30, 5, 35 → I = 3 (odd ≠ 1), φ = θ_2 = −30°,
 /// e = (5° − 30°)/2 = −12.5°. α = −100° → γ = −112.5°.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn case_2_nearest_edge_is_odd_not_first() {
     let rig = Rig::new(DVec2::new(-3.0, 4.0), deg(-100.0), 1.0);
     let obs = [
@@ -169,8 +167,7 @@ fn case_2_nearest_edge_is_odd_not_first() {
 
 /// Case 3: one interval [−40°, −10°]: I = 2 = n2 (even, last), φ = +90°,
 /// e = (−10° + 90°)/2 = 40°. α = 170° → γ = 210° = −150° after wrapping.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn case_3_nearest_edge_is_last() {
     let rig = Rig::new(DVec2::new(0.0, 0.0), deg(170.0), 0.5);
     let obs = [rig.blocking(deg(-40.0), deg(-10.0))];
@@ -190,8 +187,7 @@ fn case_3_nearest_edge_is_last() {
 /// Case 4: intervals [−35°, −5°] and [30°, 60°]: θ = [−35, −5, 30, 60],
 /// I = 2 (even ≠ n2 = 4), φ = θ_3 = 30°, e = (−5° + 30°)/2 = 12.5°.
 /// α = 0 → γ = 12.5°.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn case_4_nearest_edge_is_even_not_last() {
     let rig = Rig::new(DVec2::new(2.0, 2.0), 0.0, 2.0);
     let obs = [
@@ -215,8 +211,7 @@ fn case_4_nearest_edge_is_even_not_last() {
 /// p = (1, 1), α = 0, goal = (0, 2): goal − p = (−1, 1), behind-left;
 /// atan2(1, −1) = 3π/4, so e = 3π/4, γ = 3π/4. The paper's arctan(1/−1) = −π/4
 /// would send the robot the wrong way.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn nothing_sensed_aims_at_goal_behind_left() {
     let rig = Rig::new(DVec2::new(1.0, 1.0), 0.0, 0.5);
     let plan = rig.plan(DVec2::new(0.0, 2.0), &[]);
@@ -234,8 +229,7 @@ fn nothing_sensed_aims_at_goal_behind_left() {
 /// atan2(−1, −3) = −π + atan(1/3); minus π/2 gives −3π/2 + atan(1/3), which
 /// wraps to π/2 + atan(1/3) ≈ 1.8925 (goal behind-left of a robot facing +y).
 /// γ = wrap(π/2 + π/2 + atan(1/3)) = −π + atan(1/3).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn nothing_sensed_wraps_the_error() {
     let rig = Rig::new(DVec2::ZERO, FRAC_PI_2, 0.5);
     // A far obstacle is not sensed either.
@@ -257,8 +251,7 @@ fn nothing_sensed_wraps_the_error() {
 /// are inside C. Their bearings are ψ ± asin(r'/d), ψ = atan2(0.1√3, 1.1),
 /// d = √(1.1² + 0.03) = √1.24. |ψ − β| < |ψ + β| (ψ > 0), so I = 1, case 1,
 /// φ = −π/2, e = (ψ − β − π/2)/2.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn blind_spot_paper_misses_extent_sees_tangents() {
     let mut rig = Rig::new(DVec2::ZERO, 0.0, 1.0);
     let c = DVec2::new(1.1, 0.1 * 3f64.sqrt());
@@ -313,8 +306,7 @@ fn blind_spot_paper_misses_extent_sees_tangents() {
 /// bearings around ψ = atan2(2, 0.05) − π/2 = −atan(0.05/2), β = asin(0.5/d),
 /// d = √(0.05² + 4). |ψ + β| < |ψ − β| since ψ < 0: I = 2 = n2, case 3,
 /// φ = π/2, e = (ψ + β + π/2)/2.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn blind_spot_preset_geometry() {
     let mut s = fuzzynav::scenario::preset("blind-spot").expect("preset exists");
     let obs: Vec<(DVec2, f64)> = s
@@ -356,8 +348,7 @@ fn blind_spot_preset_geometry() {
 /// Sorted by lower end: A, D, B, C → A∪D∪B = [−30°, 40°], then C.
 /// θ = [−30, 40, 60, 80]; |θ| smallest is 30 at k = 1 → case 1,
 /// φ = −90°, e = (−30° − 90°)/2 = −60°.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn overlapping_intervals_merge() {
     let rig = Rig::new(DVec2::new(0.5, 0.5), deg(45.0), 1.5);
     let obs = [
@@ -392,8 +383,7 @@ fn overlapping_intervals_merge() {
 /// case 1, φ = −90°, e = (−20° − 90°)/2 = −55° (I = 2 would give case 3 and
 /// e = +55°). The geometry is exactly symmetric (heading 0 along +x, centre on
 /// the x-axis), so the two bearings are exact negatives.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn argmin_tie_goes_to_lowest_index() {
     let rig = Rig::new(DVec2::ZERO, 0.0, 1.0);
     // Centre on C at angle 0 around Ω: (2, 0); inflated radius 2 sin 20°.
@@ -418,8 +408,7 @@ fn argmin_tie_goes_to_lowest_index() {
 
 /// Intersection points lie on both circles: |N − Ω| = R and |N − c| = r', and
 /// their bearings are the interval's ends.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn intersection_points_lie_on_both_circles() {
     let rig = Rig::new(DVec2::new(-1.0, 3.0), deg(200.0), 0.8);
     let obs = [
@@ -455,8 +444,7 @@ fn intersection_points_lie_on_both_circles() {
 /// condition is strict. R = 1, Ω = (1, 0); obstacle centre (3, 0) with
 /// r' = 0.25 + 0.25 + 0.5 = 1 (all exact in binary): |c − Ω| = 2 = R + r'.
 /// Internally tangent too: centre (1.5, 0), r' = 0.5: |c − Ω| = 0.5 = R − r'.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn tangent_circles_give_no_interval() {
     let cfg = PlannerConfig {
         disc_radius: 1.0,
@@ -490,8 +478,7 @@ fn tangent_circles_give_no_interval() {
 /// atan2(N − p) of a rounding-noise vector, so it got an arbitrary value
 /// (here 0 or ±2.x): e.g. robot at (0.3, 1.1), obstacle (0.3, 1.6), r' 0.5
 /// gave θ = [−1.326, 1.107], case 3, e = +1.339 — steering INTO the obstacle.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn obstacle_boundary_through_robot() {
     let rig = Rig::new(DVec2::ZERO, 0.0, 1.0);
     let goal = DVec2::new(10.0, 0.0);

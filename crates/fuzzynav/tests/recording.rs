@@ -1,4 +1,4 @@
-//! The recording (SPEC §11): any past step is rebuilt exactly, even with
+//! The recording (spec §11): any past step is rebuilt exactly, even with
 //! mid-run edits; seeking changes nothing; playing on from a past step
 //! continues the same run bit for bit.
 
@@ -77,8 +77,7 @@ fn edited_run(limit: usize) -> (Recording, Vec<String>) {
     (rec, seen)
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn every_past_step_is_rebuilt_bit_for_bit_with_mid_run_edits() {
     let (rec, seen) = edited_run(600);
     assert!(rec.k() >= 600, "the run went past every edit");
@@ -100,8 +99,7 @@ fn every_past_step_is_rebuilt_bit_for_bit_with_mid_run_edits() {
     assert_eq!(bits(&rec.world_at(rec.k() + 50)), bits(rec.head()));
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn playing_on_from_a_past_step_is_the_same_run() {
     let (rec, _) = edited_run(600);
     for k in [
@@ -152,8 +150,7 @@ fn playing_on_from_a_past_step_is_the_same_run() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn recorded_trace_is_the_cli_trace_and_seeking_changes_nothing() {
     for name in ["paper-static", "paper-dynamic"] {
         let s = preset(name).unwrap();
@@ -192,8 +189,7 @@ fn recorded_trace_is_the_cli_trace_and_seeking_changes_nothing() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn resets_and_edits_before_the_first_step_start_the_recording_over() {
     let s = preset("paper-static").unwrap();
     let mut rec = Recording::new(s.clone()).unwrap();

@@ -45,8 +45,7 @@ fn round_trips(text: &str) {
 /// default controller's NM centre (−π/3, printed "-1.0471975511965979") did
 /// not survive the round trip. Fixed by serde_json's `float_roundtrip`
 /// feature.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn fuzz_26f0cdb9_float_text_round_trip() {
     for center in ["-1.0471975511965978", "-1.0471975511965979"] {
         let fuzzy = format!(
@@ -73,8 +72,7 @@ fn fuzz_26f0cdb9_float_text_round_trip() {
 
 /// The whole crashing input, verbatim: the `crossing` preset with the NM
 /// centre's last digit changed.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn fuzz_26f0cdb9_verbatim() {
     // The artifact is byte for byte the preset's export with that one digit
     // changed (checked against the artifact when this test was written).

@@ -1,4 +1,4 @@
-//! Scenario documents (SPEC §6): validation messages, defaults, presets.
+//! Scenario documents (spec §6): validation messages, defaults, presets.
 
 use fuzzynav::controller::ControllerKind;
 use fuzzynav::scenario::{limits, preset, PRESETS};
@@ -44,8 +44,7 @@ fn invalid(s: &Scenario) -> String {
     s.validate().expect_err("must be rejected").to_string()
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn negative_radius_names_path_and_value() {
     let text = edited(
         r#""x": 2, "y": 4, "radius": 0.5"#,
@@ -56,8 +55,7 @@ fn negative_radius_names_path_and_value() {
     assert_eq!(e.to_string(), "obstacles[2].radius must be > 0, got -1");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn nan_and_infinity_via_struct_edit() {
     let mut s = minimal();
     s.obstacles[1].x = f64::NAN;
@@ -89,8 +87,7 @@ fn nan_and_infinity_via_struct_edit() {
 }
 
 /// JSON cannot spell NaN; a number too big for f64 is a parse error at its path.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn out_of_range_number_names_path() {
     let e = err_of(&edited(r#""dt": 0.1"#, r#""dt": 1e400"#));
     assert_eq!(e.path, "dt");
@@ -99,8 +96,7 @@ fn out_of_range_number_names_path() {
     assert!(e.to_string().starts_with("dt "), "{e}");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn unknown_field_is_rejected_with_path() {
     let e = err_of(&edited(
         r#""radius": 0.15 }"#,
@@ -121,8 +117,7 @@ fn unknown_field_is_rejected_with_path() {
     assert!(e.message.contains("spead"), "{e}");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn duplicate_and_unknown_controllers() {
     let text = MINIMAL.replacen(
         "\n}",
@@ -139,8 +134,7 @@ fn duplicate_and_unknown_controllers() {
     assert_eq!(e.path, "controllers[1]");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn set_count_limits() {
     let mut s = minimal();
     s.fuzzy.sets = (0..33)
@@ -156,8 +150,7 @@ fn set_count_limits() {
     assert_eq!(invalid(&s), "fuzzy.sets must have 1 to 32 sets, got 0");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn consequent_count_mismatch() {
     let mut s = minimal();
     s.fuzzy.consequents.pop();
@@ -167,8 +160,7 @@ fn consequent_count_mismatch() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn too_many_steps() {
     // 36000 / 0.01 = 3.6e6 steps > 1e6.
     let mut s = minimal();
@@ -186,8 +178,7 @@ fn too_many_steps() {
     assert_eq!(invalid(&s), "t_max must be <= 36000, got 36001");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn name_length_counts_characters() {
     let mut s = minimal();
     s.name = "é".repeat(200); // 200 characters, 400 bytes: allowed
@@ -204,8 +195,7 @@ fn name_length_counts_characters() {
 
 /// A document over 1 MiB is refused before parsing, even if it is valid JSON
 /// (here MINIMAL padded with spaces to 1 MiB + 1 byte).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn document_over_one_mebibyte() {
     assert_eq!(limits::MAX_DOCUMENT_BYTES, 1 << 20);
     let mut text = MINIMAL.to_string();
@@ -224,8 +214,7 @@ fn document_over_one_mebibyte() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn range_messages() {
     let mut s = minimal();
     s.dt = 0.0;
@@ -250,10 +239,9 @@ fn range_messages() {
     assert_eq!(e.path, "");
 }
 
-/// Omitted `fuzzy` → SPEC §3's seven sets; omitted `controllers` → fuzzy and
+/// Omitted `fuzzy` → spec §3's seven sets; omitted `controllers` → fuzzy and
 /// sign; omitted obstacle heading/speed → 0 (static); omitted mode → paper.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn omitted_fields_take_spec_defaults() {
     let s = minimal();
     assert_eq!(s.controllers, [ControllerKind::Fuzzy, ControllerKind::Sign]);
@@ -275,9 +263,8 @@ fn omitted_fields_take_spec_defaults() {
     assert_eq!(s.fuzzy.consequents, [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3]);
 }
 
-/// SPEC §6's example document is valid as printed.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+/// spec §6's example document is valid as printed.
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn spec_example_document_is_valid() {
     let text = r#"{
   "name": "paper-static",
@@ -295,7 +282,7 @@ fn spec_example_document_is_valid() {
   },
   "controllers": ["fuzzy", "sign"]
 }"#;
-    let s = Scenario::from_json(text).expect("SPEC example is valid");
+    let s = Scenario::from_json(text).expect("the spec example is valid");
     assert_eq!(s.steps(), 3000);
     assert_eq!(s.fuzzy.sets.len(), 1);
     assert_eq!(s.obstacles.len(), 1);
@@ -303,8 +290,7 @@ fn spec_example_document_is_valid() {
 
 /// Every preset validates and round-trips through to_json_pretty/from_json
 /// unchanged (and its JSON is stable).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn presets_validate_and_round_trip() {
     let names: Vec<&str> = PRESETS.iter().map(|(n, _)| *n).collect();
     for required in ["paper-static", "paper-dynamic", "blind-spot"] {
@@ -322,9 +308,8 @@ fn presets_validate_and_round_trip() {
     assert!(preset("no-such-preset").is_none());
 }
 
-/// The paper presets' fixed facts (SPEC §6).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+/// The paper presets' fixed facts (spec §6).
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn paper_preset_facts() {
     let s = preset("paper-static").unwrap();
     assert_eq!((s.start.x, s.start.y), (0.0, 0.0));

@@ -1,4 +1,4 @@
-//! Set shapes and explicit rules (SPEC §8): golden files computed outside the
+//! Set shapes and explicit rules (spec §8): golden files computed outside the
 //! engine (fixtures/shapes/generate.py), formulas written here independently
 //! of the engine, the validator's messages, rule semantics, the schema
 //! version, and the editor's handles.
@@ -31,8 +31,7 @@ fn error(fuzzy: &str) -> String {
 
 macro_rules! golden {
     ($name:ident, $file:literal) => {
-        #[cfg_attr(not(target_family = "wasm"), test)]
-        #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+        #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
         fn $name() {
             let g: serde_json::Value =
                 serde_json::from_str(include_str!(concat!("fixtures/shapes/", $file))).unwrap();
@@ -70,8 +69,7 @@ golden!(golden_mixed_shapes_with_rules, "mixed-rules.json");
 /// Each shape against a formula written here, not copied from the engine:
 /// triangles and trapezoids as min/max of their flanks, the bell with std's
 /// `powf`, the Gaussian with std's `exp`.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn memberships_match_independent_formulas() {
     let tri = |a: f64, b: f64, c: f64, x: f64| ((x - a) / (b - a)).min((c - x) / (c - b)).max(0.0);
     let trap = |a: f64, b: f64, c: f64, d: f64, x: f64| {
@@ -124,8 +122,7 @@ fn memberships_match_independent_formulas() {
 
 /// Degenerate edges follow fuzzylite: a = b gives μ(a) = 1, c = d gives
 /// μ(d) = 1, and a point triangle is 1 at its point and 0 elsewhere.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn degenerate_edges_follow_fuzzylite() {
     let left = Membership::Triangle {
         a: 0.0,
@@ -171,8 +168,7 @@ fn degenerate_edges_follow_fuzzylite() {
 }
 
 /// Validator messages for every new field: one line naming the path.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn validator_names_every_new_field() {
     let cases: &[(&str, &str)] = &[
         (
@@ -253,8 +249,7 @@ fn validator_names_every_new_field() {
 }
 
 /// Parse errors name the set and say what the shape takes.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn parse_errors_name_the_set() {
     let cases: &[(&str, &str)] = &[
         (
@@ -300,9 +295,8 @@ fn parse_errors_name_the_set() {
     assert!(got.starts_with("fuzzy.rules[0].if is invalid"), "{got}");
 }
 
-/// SPEC §8's weighted average: ω = Σ w μ y / Σ w μ, computed by hand here.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+/// spec §8's weighted average: ω = Σ w μ y / Σ w μ, computed by hand here.
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn rules_are_a_weighted_average() {
     let s = scenario(
         r#"{"sets":[{"label":"L","shape":"triangle","a":-1,"b":0,"c":1},
@@ -336,8 +330,7 @@ fn rules_are_a_weighted_average() {
 
 /// Explicit identity rules (i → i, weight 1) run the paper's path: the trace
 /// is bit for bit the rule-less one. Rules that differ do change it.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn identity_rules_are_bit_identical_to_no_rules() {
     let base = preset("paper-static").unwrap();
     let mut ruled = base.clone();
@@ -385,8 +378,7 @@ fn identity_rules_are_bit_identical_to_no_rules() {
 
 /// The no-set-fires fallback with rules: the nearest set's rules' weighted
 /// mean consequent; a set without rules gives 0; an empty rule list gives 0.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn fallback_with_rules() {
     let s = scenario(
         r#"{"sets":[{"label":"L","shape":"triangle","a":-1.5,"b":-1.2,"c":-0.9},
@@ -430,8 +422,7 @@ fn fallback_with_rules() {
 
 /// Schema version: absent = 1 and not written; shapes or rules raise it to 2;
 /// a newer one is refused.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn schema_version() {
     let plain = preset("paper-static").unwrap();
     assert_eq!(plain.version, 1);
@@ -466,8 +457,7 @@ fn schema_version() {
 
 /// Serialization: Gaussians are written exactly as before shapes existed;
 /// every shape round-trips.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn sets_round_trip() {
     let g = FuzzySet::gaussian("Z", 0.0, 0.25);
     assert_eq!(
@@ -530,8 +520,7 @@ fn sets_round_trip() {
 
 /// The editor's handles lie on the curve, and dragging a handle to where it
 /// already is gives the same set back; drags keep vertices in order.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn handles_lie_on_the_curve_and_keep_order() {
     let sets = [
         Membership::Gaussian {
@@ -671,8 +660,7 @@ fn handles_lie_on_the_curve_and_keep_order() {
 }
 
 /// Changing the shape keeps the centre and the half-height crossings.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn with_shape_keeps_centre_and_half_height() {
     let g = Membership::Gaussian {
         center: 0.3,
@@ -699,8 +687,7 @@ fn with_shape_keeps_centre_and_half_height() {
 }
 
 /// Mixed shapes run in a world, natively as in wasm; ω stays within ±ω_max.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn mixed_shapes_run() {
     let g: serde_json::Value =
         serde_json::from_str(include_str!("fixtures/shapes/mixed-rules.json")).unwrap();

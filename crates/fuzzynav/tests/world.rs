@@ -1,4 +1,4 @@
-//! World stepping and metrics (SPEC §1, §5) on hand-checkable runs.
+//! World stepping and metrics (spec §1, §5) on hand-checkable runs.
 
 use fuzzynav::controller::ControllerKind;
 use fuzzynav::scenario::{preset, Point, RobotParams, SaturationParams};
@@ -83,8 +83,7 @@ fn run_with_trace(s: Scenario) -> (World, Vec<StepRecord>) {
 /// goal at step k is 1 − 0.02k: 0.06 > 0.05 at k = 47, 0.04 ≤ 0.05 at k = 48.
 /// So: arrival at t = 48·0.1, 48 commands, path 48·0.02 = 0.96 m, TV = 0,
 /// no flips, no clearance (no obstacles).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn straight_run_to_goal_ahead() {
     let (w, trace) = run_with_trace(tiny());
     assert!(w.finished());
@@ -128,8 +127,7 @@ fn straight_run_to_goal_ahead() {
 /// t_max = 4.8 → n = round(4.8/0.1) = 48: the robot arrives at k = 48 = n and
 /// counts as arrived. t_max = 4.7 → n = 47: it is still 0.06 m away at k = 47,
 /// times out after 47 commands.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn arrival_at_last_step_counts() {
     let mut s = tiny();
     s.t_max = 4.8;
@@ -154,8 +152,7 @@ fn arrival_at_last_step_counts() {
 /// sensed (|c − Ω| ≥ 5 > R + r' = 0.5 + 0.75), so the path is the straight
 /// run above; the closest sample is at k = 25, p = (0.5, 0):
 /// clearance = 5 − 0.5 − 0.15 = 4.35.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn min_clearance_with_one_far_obstacle() {
     let mut s = tiny();
     s.obstacles = vec![still(0.5, 5.0, 0.5)];
@@ -171,8 +168,7 @@ fn min_clearance_with_one_far_obstacle() {
 /// Start inside an obstacle: obstacle (−0.1, 0), radius 0.3, robot radius
 /// 0.15 at (0, 0): the t = 0 sample is 0.1 − 0.3 − 0.15 = −0.35, a collision;
 /// the run goes on.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn start_inside_obstacle_collides_and_goes_on() {
     let mut s = tiny();
     s.obstacles = vec![still(-0.1, 0.0, 0.3)];
@@ -202,8 +198,7 @@ fn start_inside_obstacle_collides_and_goes_on() {
 
 /// Zero speed: the robot never moves; t_max = 1, τ = 0.1 → n = 10 commands
 /// (k = 0..9), then at k = n it times out. Path 0, not reached.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn zero_speed_times_out_cleanly() {
     let mut s = tiny();
     s.robot.speed = 0.0;
@@ -223,12 +218,11 @@ fn zero_speed_times_out_cleanly() {
     }
 }
 
-/// Step order (SPEC §1): clearance is sampled, then arrival is checked, before
+/// Step order (spec §1): clearance is sampled, then arrival is checked, before
 /// planning. A robot starting 0.03 m from the goal (tolerance 0.05) arrives at
 /// t = 0 with 0 commands, yet its clearance sample at t = 0 is recorded:
 /// obstacle (1, 0) radius 0.5 → 1 − 0.5 − 0.15 = 0.35.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn arrival_is_checked_before_planning() {
     let mut s = tiny();
     s.goal = Point { x: 0.03, y: 0.0 };
@@ -253,9 +247,8 @@ fn arrival_is_checked_before_planning() {
 /// moving at 1 m/s heading π (towards −x), radius 0.5; a robot standing still
 /// at the origin (V = 0), radius 0.15; t_max = 2, τ = 0.1 → n = 20. The last
 /// sample is at k = n = 20, t = 2: centre (3, 0), clearance 3 − 0.65 = 2.35
-/// (the k = n sample counts: SPEC §1 samples before the time-out check).
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+/// (the k = n sample counts: spec §1 samples before the time-out check).
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn moving_obstacle_positions_and_clearance() {
     let mut s = tiny();
     s.robot.speed = 0.0;
@@ -296,8 +289,7 @@ fn fuzzy_at_half_pi() -> f64 {
 /// steps new fuzzy parameters (one wide set, consequent 0.123: Σμy/Σμ = 0.123
 /// for any e) apply from the next step without a reset: k, pose and metrics
 /// are kept and the next ω is 0.123. A new dt resets to t = 0.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn update_applies_params_mid_run_and_resets_on_dt() {
     let mut s = tiny();
     s.goal = Point { x: 0.0, y: 5.0 };
@@ -357,8 +349,7 @@ fn update_applies_params_mid_run_and_resets_on_dt() {
 
 /// On both paper presets every controller reaches the goal without collision,
 /// and the fuzzy controller's ω total variation is at most a fifth of sign's.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn paper_presets_reach_without_collision_and_fuzzy_is_smooth() {
     for name in ["paper-static", "paper-dynamic"] {
         let s = preset(name).expect("preset exists");
@@ -387,8 +378,7 @@ fn paper_presets_reach_without_collision_and_fuzzy_is_smooth() {
 }
 
 /// Every preset runs the same twice, bit for bit.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn presets_are_deterministic() {
     for (name, _) in fuzzynav::scenario::PRESETS {
         let s = preset(name).unwrap();

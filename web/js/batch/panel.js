@@ -7,7 +7,7 @@
 // Controllers: the current scenario's active ones, in the canonical order
 // fuzzy, sign, saturation (all three if none is active).
 //
-// Base scenario (SPEC §9): the scenario on screen when Run is pressed — its
+// Base scenario (spec §9): the scenario on screen when Run is pressed — its
 // robot, planner, dt, t_max, goal tolerance, fuzzy controller and saturation
 // boundary, with random fields along its start → goal route. The panel names
 // it, and marks the results stale when any of those (or the controllers)

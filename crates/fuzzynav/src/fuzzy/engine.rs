@@ -6,7 +6,7 @@
 //!   pre-shapes engine's arithmetic, operation for operation, so such
 //!   documents keep their traces bit for bit, on flat arrays sized for the
 //!   validator's 32 sets;
-//! - **rules**: any shapes, explicit weighted rules, SPEC §8's weighted
+//! - **rules**: any shapes, explicit weighted rules, spec §8's weighted
 //!   average. When every set is Gaussian it too weighs relative to the
 //!   strongest set, so it stays exact where every μ is subnormal.
 
@@ -312,7 +312,7 @@ impl FuzzyEngine {
     ///
     /// If no rule fires (Σ w μ is 0 or not finite), ω is taken from the set
     /// whose centre is nearest `e` (ties → lowest index): its rules' weighted
-    /// mean consequent, 0 if no rule reads it (SPEC §3, §8). So ω is always
+    /// mean consequent, 0 if no rule reads it (spec §3, §8). So ω is always
     /// defined and never NaN.
     #[inline]
     pub fn output(&self, e: f64) -> f64 {

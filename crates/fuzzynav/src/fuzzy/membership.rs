@@ -1,4 +1,4 @@
-//! Membership functions μ(e) of the input sets (SPEC §8), and the geometry
+//! Membership functions μ(e) of the input sets (spec §8), and the geometry
 //! the page's editor needs to draw and drag them (handles), so that the page
 //! itself knows no shape formula.
 

@@ -1,4 +1,4 @@
-//! The presets (SPEC §6). Their names are part of the interface.
+//! The presets (spec §6). Their names are part of the interface.
 //!
 //! The paper gives no obstacle layout, only the start, the goal and (for the
 //! dynamic case) the obstacles' initial motion, so layouts and radii here are
