@@ -83,6 +83,19 @@ describe('native CLI and wasm agree', () => {
     const base = await page.evaluate(() => window.playground.wasm.preset('paper-static'));
     const dyn = await page.evaluate(() => window.playground.wasm.preset('paper-dynamic'));
     docs.push(edited(base, 1), edited(dyn, 2), edited(base, 3));
+    // Every set shape and explicit weighted rules (SPEC §8): the rules path.
+    docs.push({ ...structuredClone(base), name: 'mixed-shapes', fuzzy: {
+      sets: [
+        { label: 'NL', center: -1.2, width: 0.3 },
+        { label: 'NS', shape: 'bell', center: -0.5, width: 0.2, slope: 2 },
+        { label: 'Z', shape: 'triangle', a: -0.3, b: 0, c: 0.3 },
+        { label: 'PS', shape: 'trapezoid', a: 0.2, b: 0.45, c: 0.7, d: 1 },
+        { label: 'PL', center: 1.3, width: 0.3 },
+      ],
+      consequents: [-0.3, -0.1, 0, 0.1, 0.3, 0.2],
+      rules: [{ if: 0, then: 0 }, { if: 1, then: 1, weight: 0.8 }, { if: 2, then: 2 }, { if: 3, then: 3, weight: 0.7 },
+        { if: 3, then: 5, weight: 0.3 }, { if: 4, then: 4 }],
+    } });
     for (const doc of docs) {
       // The edited document must be valid (the page's own validator says so).
       const valid = await page.evaluate((d) => window.playground.wasm.validate(d), doc);
