@@ -83,7 +83,7 @@ describe('native CLI and wasm agree', () => {
     const base = await page.evaluate(() => window.playground.wasm.preset('paper-static'));
     const dyn = await page.evaluate(() => window.playground.wasm.preset('paper-dynamic'));
     docs.push(edited(base, 1), edited(dyn, 2), edited(base, 3));
-    // Every set shape and explicit weighted rules (SPEC §8): the rules path.
+    // Every set shape and explicit weighted rules (spec §8): the rules path.
     docs.push({ ...structuredClone(base), name: 'mixed-shapes', fuzzy: {
       sets: [
         { label: 'NL', center: -1.2, width: 0.3 },
