@@ -114,10 +114,16 @@ test('Cancel stops a long batch, shows "cancelled", and the page stays responsiv
     const clickAt = performance.now();
     setTimeout(() => btn.click(), 0);
     const progressAt0 = playground.batchState().done;
+    let finished = false;
     function finish() {
+      if (finished) return;
+      finished = true;
       btn.remove();
       resolve({ frames, clickDelay, progressed: playground.batchState().done - progressAt0 });
     }
+    // If animation frames stop altogether, fail on the frame count below
+    // instead of hanging until the runner's timeout.
+    setTimeout(finish, 5000);
     requestAnimationFrame(tick);
   }));
   assert.ok(probe.frames >= 20, `rAF kept firing during the batch (${probe.frames} frames in 1 s)`);
