@@ -39,5 +39,6 @@ if [ -f tests/package.json ]; then
   step "exported controllers in a third-party engine (pyfuzzylite)"
   python3 scripts/third-party-surface.py target/release/fuzzynav
   step "end-to-end tests in headless Chromium"
-  node --test tests/e2e/
+  # A test that hangs fails after 5 minutes instead of holding CI to its limit.
+  node --test --test-timeout=300000 tests/e2e/
 fi

@@ -176,13 +176,13 @@ class BatchPanel {
       controllers: opts.controllers ?? this.controllers(),
     }, base);
     const prev = this.last;
+    // The last finished run's results stay on screen if this one is
+    // cancelled or fails (issue 14: cancelling wiped them).
+    if (this.status.state === 'done') this.previous = { summary: this.status.summary, config: this.status.config };
     this.status = {
       state: 'running', done: 0, total: n, workers: k, ms: null, config,
       summary: prev?.summary ?? null, error: null, scenario: prev?.name ?? null, stale: this.status.stale,
     };
-    // The last finished run's results stay on screen if this one is
-    // cancelled or fails (issue 14: cancelling wiped them).
-    if (prev && this.status.state === 'done') this.previous = { summary: this.status.summary, config: this.status.config };
     this.render();
     const t0 = performance.now();
     try {
