@@ -525,8 +525,13 @@ export class App {
     const sim = this.sim;
     const t = sim.time();
     const plan = this.doc.controllers.length ? sim.planNow(Math.min(this.explain, this.doc.controllers.length - 1)) : null;
+    // The time plots draw the whole recorded run (up to the head) with a
+    // cursor at the step shown, so they need the head's time and obstacles.
+    const tHead = sim.headTime();
     this.frame = {
       t,
+      tHead,
+      obsHead: tHead === t ? null : sim.obstaclesAt(tHead),
       poses: sim.poses(),
       obs: sim.obstaclesAt(t),
       obs0: sim.obstaclesAt(0),

@@ -166,7 +166,7 @@ class TimePlot {
       let lo = this.kind === 'x' ? Math.min(d.start.x, d.goal.x) : Math.min(d.start.y, d.goal.y);
       let hi = this.kind === 'x' ? Math.max(d.start.x, d.goal.x) : Math.max(d.start.y, d.goal.y);
       for (let i = 0; i < d.obstacles.length; i += 1) {
-        for (const a of [fd.obs0, fd.obs]) { lo = Math.min(lo, a[2 * i + key]); hi = Math.max(hi, a[2 * i + key]); }
+        for (const a of [fd.obs0, fd.obs, fd.obsHead ?? fd.obs]) { lo = Math.min(lo, a[2 * i + key]); hi = Math.max(hi, a[2 * i + key]); }
       }
       const col = this.kind;
       const [hlo, hhi] = this.scanned(hist, (hs, k, r) => { const v = hs[col][k]; if (v < r[0]) r[0] = v; if (v > r[1]) r[1] = v; }, Infinity);
@@ -176,9 +176,13 @@ class TimePlot {
     }
     const versions = hist.map((hs) => hs.version).join(',');
     const key = [w, h, dpr, tAxis, this.y0, this.y1, versions, app.docVersion].join('|');
-    const full = force || key !== this.key || !(this.prevT <= app.frame.t);
-    this.w = w; this.h = h; this.dpr = dpr;
     const fd = app.frame;
+    // The data layer holds the whole recorded run, up to the head; only the
+    // cursor follows the step shown, so seeking redraws no data.
+    const tHead = fd.tHead ?? fd.t;
+    const obsHead = fd.obsHead ?? fd.obs;
+    const full = force || key !== this.key || !(this.prevT <= tHead);
+    this.w = w; this.h = h; this.dpr = dpr;
     // What is drawn on the data layer must be what was simulated, whatever
     // the frame rate (issue 14, defect 2: at ×16 on a long axis each frame
     // adds a fraction of a pixel, and stroking those slivers one by one
@@ -210,16 +214,16 @@ class TimePlot {
       const k0 = full ? 0 : firstAtOrAfter(hs.t, hs.len, tFrom);
       if (k0 < hs.len) this.segment(hs, k0, hs.len, tAxis, COLORS[d.controllers[i]]);
     });
-    if ((this.kind === 'x' || this.kind === 'y') && d.obstacles.length && fd.t > 0) {
+    if ((this.kind === 'x' || this.kind === 'y') && d.obstacles.length && tHead > 0) {
       // Obstacles move in straight lines from t = 0: one dashed subpath each
       // (the dash pattern restarts at every subpath, so each line's dashes
       // are the same whichever strip draws them).
       const k = this.kind === 'x' ? 0 : 1;
-      const xa = this.px(0, tAxis), xc = this.px(fd.t, tAxis);
+      const xa = this.px(0, tAxis), xc = this.px(tHead, tAxis);
       ctx.beginPath();
       for (let i = 0; i < d.obstacles.length; i += 1) {
         ctx.moveTo(xa, this.py(fd.obs0[2 * i + k]));
-        ctx.lineTo(xc, this.py(fd.obs[2 * i + k]));
+        ctx.lineTo(xc, this.py(obsHead[2 * i + k]));
       }
       ctx.setLineDash([2, 3]);
       ctx.strokeStyle = PALETTE.obstacleStroke;
@@ -228,8 +232,9 @@ class TimePlot {
       ctx.setLineDash([]);
     }
     ctx.restore();
-    this.prevT = fd.t;
+    this.prevT = tHead;
     const dirtyFrom = x0;
+    const xHead = this.px(tHead, tAxis);
 
     // Compose: data layer, then what changes every frame. After a full
     // redraw the whole layer is copied; otherwise only the strip from the
@@ -242,8 +247,9 @@ class TimePlot {
       this.composed = true;
     } else {
       const W = this.canvas.width, H = this.canvas.height;
-      const x0 = Math.max(0, Math.floor((Math.min(dirtyFrom, xNow) - 3) * dpr));
-      const x1 = Math.min(W, Math.ceil((Math.max(this.prevNowX ?? xNow, xNow) + 3) * dpr));
+      // The redrawn data strip (up to the head) and the old and new cursors.
+      const x0 = Math.max(0, Math.floor((Math.min(dirtyFrom, xNow, this.prevNowX ?? xNow) - 3) * dpr));
+      const x1 = Math.min(W, Math.ceil((Math.max(this.prevNowX ?? xNow, xNow, xHead) + 3) * dpr));
       if (x1 > x0) mctx.drawImage(this.layer, x0, 0, x1 - x0, H, x0, 0, x1 - x0, H);
     }
     this.prevNowX = xNow;
@@ -292,7 +298,7 @@ export class TimePlots {
 
   update(force = false) {
     const app = this.app;
-    const t = app.frame.t;
+    const t = app.frame.tHead ?? app.frame.t;
     let grown = false;
     if (t > this.tAxis) {
       this.tAxis = Math.min(app.doc.t_max, niceCeil(t * 1.5));
