@@ -234,6 +234,22 @@ describe('timeline', () => {
     await ctx.close();
   });
 
+  it('leaving a field unchanged while a past step is shown drops nothing', async () => {
+    const { page, ctx } = await openPage(browser, server.url);
+    const pg = (fn, ...a) => page.evaluate(fn, ...a);
+    await pg(() => window.playground.seek(19));
+    const head = await pg(() => window.playground.headTime());
+    await pg(() => window.playground.seek(12));
+    // Focus the disc radius field and leave it without typing: its change
+    // handler re-applies the same value.
+    await page.focus('#in-disc');
+    await page.locator('#in-disc').dispatchEvent('change');
+    await page.locator('#in-disc').blur();
+    assert.equal(await pg(() => window.playground.headTime()), head, 'no step after t = 12 s was dropped');
+    assert.doesNotMatch(await page.locator('#notices').textContent(), /Edited at t/);
+    await ctx.close();
+  });
+
   it('axe-core finds no serious or critical violations', async () => {
     const { page, ctx } = await openPage(browser, server.url);
     await page.evaluate(() => window.playground.seek(20));

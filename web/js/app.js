@@ -163,7 +163,10 @@ export class App {
   commit(next, { transient = false } = {}) {
     const past = !this.sim.atHead();
     const shownT = this.sim.time();
-    const reset = this.sim.update(next);
+    // A field that loses focus re-applies its value even when unchanged; handing
+    // that to the Sim while a past step is shown would drop the steps after it.
+    const same = JSON.stringify(next) === JSON.stringify(this.doc);
+    const reset = same ? false : this.sim.update(next);
     const before = this.doc;
     this.doc = this.sim.scenario();
     this.undoStack.record(before, this.doc, { transient });
@@ -173,7 +176,7 @@ export class App {
       this.plots.resetAxis();
     }
     // An edit while a past step is shown continues the run from that step.
-    if (past && !reset) this.timeline.editedInPast(shownT);
+    if (past && !reset && !same) this.timeline.editedInPast(shownT);
     this.histories.forEach((hs, i) => hs.sync(this.sim, i));
     this.afterDocChange();
   }
