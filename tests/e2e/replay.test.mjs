@@ -281,4 +281,17 @@ describe('timeline', () => {
     assert.deepEqual(bad, [], JSON.stringify(bad, null, 1));
     await ctx.close();
   });
+
+  it('axe-core finds no serious or critical violations on a phone (390×844)', async () => {
+    const { page, ctx } = await openPage(browser, server.url, { viewport: { width: 390, height: 844 } });
+    await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
+    await page.evaluate(fs.readFileSync(AXE, 'utf8'));
+    const result = await page.evaluate(async () => {
+      const r = await window.axe.run(document, { resultTypes: ['violations'] });
+      return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.map((n) => n.target.join(' ')).slice(0, 5) }));
+    });
+    const bad = result.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    assert.deepEqual(bad, [], JSON.stringify(bad, null, 1));
+    await ctx.close();
+  });
 });
