@@ -117,36 +117,7 @@ enum Command {
     },
     /// Search the fuzzy controller's parameters on seeded random fields
     /// (spec §9) and print the JSON report (identical for any --threads).
-    Tune {
-        /// A scenario JSON file, or a preset name if no such file exists.
-        scenario: String,
-        /// Training seed (a whole number); validation uses seed + 1000000.
-        #[arg(long, allow_hyphen_values = true)]
-        seed: String,
-        /// Training episodes per candidate (and validation episodes), 1 to 10000.
-        #[arg(long, allow_hyphen_values = true)]
-        episodes: String,
-        /// Candidate evaluations, 1 to 10000 (default 300).
-        #[arg(long, allow_hyphen_values = true)]
-        budget: Option<String>,
-        /// Worker threads (default: one per CPU).
-        #[arg(long, allow_hyphen_values = true)]
-        threads: Option<String>,
-        /// consequents (default), centers, widths or all.
-        #[arg(long, allow_hyphen_values = true)]
-        params: Option<String>,
-        /// Keep ω odd in e (the left half of the sets mirrors the right).
-        #[arg(long)]
-        symmetric: bool,
-        /// Safety margin, a share of the episodes (0 to 0.5, default 0.01): a
-        /// candidate must collide in that many fewer training episodes than
-        /// sign to count as safe.
-        #[arg(long, allow_hyphen_values = true)]
-        margin: Option<String>,
-        /// Write the scenario with only `fuzzy` replaced by the best found.
-        #[arg(long, value_name = "FILE")]
-        out: Option<PathBuf>,
-    },
+    Tune(tune::TuneArgs),
     /// Read a MATLAB .fis or fuzzylite .fll controller and print the scenario
     /// with its fuzzy controller replaced (warnings on stderr). Accepted:
     /// zero-order Sugeno, one input, one output, constant consequents,
@@ -247,30 +218,7 @@ fn dispatch(command: Command) -> Result<()> {
             config.as_deref(),
             scenario.as_deref(),
         )?,
-        Command::Tune {
-            scenario,
-            seed,
-            episodes,
-            budget,
-            threads,
-            params,
-            symmetric,
-            margin,
-            out: out_file,
-        } => tune::tune(
-            &mut out,
-            tune::TuneArgs {
-                scenario,
-                seed,
-                episodes,
-                budget,
-                threads,
-                params,
-                symmetric,
-                margin,
-                out: out_file,
-            },
-        )?,
+        Command::Tune(args) => tune::tune(&mut out, args)?,
         Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
         Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
     }

@@ -19,16 +19,37 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::Arc;
 
-/// The raw flags of `tune`.
+/// The raw flags of `tune`, validated by [`tune`] so that every bad value
+/// is one line naming its flag.
+#[derive(clap::Args, Debug)]
 pub struct TuneArgs {
+    /// A scenario JSON file, or a preset name if no such file exists.
     pub scenario: String,
+    /// Training seed (a whole number); validation uses seed + 1000000.
+    #[arg(long, allow_hyphen_values = true)]
     pub seed: String,
+    /// Training episodes per candidate (and validation episodes), 1 to 10000.
+    #[arg(long, allow_hyphen_values = true)]
     pub episodes: String,
+    /// Candidate evaluations, 1 to 10000 (default 300).
+    #[arg(long, allow_hyphen_values = true)]
     pub budget: Option<String>,
+    /// Worker threads (default: one per CPU).
+    #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<String>,
+    /// consequents (default), centers, widths or all.
+    #[arg(long, allow_hyphen_values = true)]
     pub params: Option<String>,
+    /// Keep ω odd in e (the left half of the sets mirrors the right).
+    #[arg(long)]
     pub symmetric: bool,
+    /// Safety margin, a share of the episodes (0 to 0.5, default 0.01): a
+    /// candidate must collide in that many fewer training episodes than
+    /// sign to count as safe.
+    #[arg(long, allow_hyphen_values = true)]
     pub margin: Option<String>,
+    /// Write the scenario with only `fuzzy` replaced by the best found.
+    #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
 }
 
