@@ -221,6 +221,22 @@ describe('timeline', () => {
     await ctx.close();
   });
 
+  it('a burst of downloads past Chromium\'s ten a second all arrive', async () => {
+    // Chromium drops a page's eleventh download within a second without a
+    // word; the page spaces them out instead.
+    const { page, ctx, log } = await openPage(browser, server.url);
+    const names = [];
+    page.on('download', (dl) => names.push(dl.suggestedFilename()));
+    const clicks = 13;
+    for (let i = 0; i < clicks; i++) await page.click('#btn-trace-csv');
+    const deadline = Date.now() + 20000;
+    while (names.length < clicks && Date.now() < deadline) await new Promise((r) => setTimeout(r, 100));
+    assert.equal(names.length, clicks, `${names.length} of ${clicks} downloads arrived`);
+    assert.ok(names.every((n) => n.endsWith('-trace.csv')));
+    assert.deepEqual(log.errors, []);
+    await ctx.close();
+  });
+
   it('an edit while a past step is shown continues the run from there', async () => {
     const { page, ctx } = await openPage(browser, server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);

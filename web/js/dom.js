@@ -60,14 +60,38 @@ export function fitCanvas(canvas) {
   return { w, h: hgt, dpr, changed };
 }
 
-/** Triggers a download of `text` as a file. */
-export function download(filename, text, type = 'application/json') {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+// Chromium drops, without a word, any download past the tenth a page starts
+// within one second. Saving every figure in turn can get there, so downloads
+// past that rate wait for the window to clear instead of being lost.
+const DOWNLOADS_PER_WINDOW = 10;
+const DOWNLOAD_WINDOW_MS = 1000;
+const recentDownloads = [];
+
+function startDownload(filename, blob) {
+  const url = URL.createObjectURL(blob);
   const a = h('a', { href: url, download: filename });
   document.body.append(a);
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/**
+ * Triggers a download of `text` (a string or Blob) as a file. The Blob is made
+ * now, so a download that has to wait for Chromium's rate still saves what
+ * was asked for at the click.
+ */
+export function download(filename, text, type = 'application/json') {
+  const blob = text instanceof Blob ? text : new Blob([text], { type });
+  const now = performance.now();
+  while (recentDownloads.length && now - recentDownloads[0] >= DOWNLOAD_WINDOW_MS) recentDownloads.shift();
+  // Slots are booked ahead, so several waiting downloads leave in order.
+  const at = recentDownloads.length < DOWNLOADS_PER_WINDOW
+    ? now
+    : recentDownloads[recentDownloads.length - DOWNLOADS_PER_WINDOW] + DOWNLOAD_WINDOW_MS + 50;
+  recentDownloads.push(at);
+  if (at <= now) startDownload(filename, blob);
+  else setTimeout(() => startDownload(filename, blob), at - now);
 }
 
 /** A file name made of safe characters only. */
