@@ -76,8 +76,8 @@ test('importController gives the scenario of `fuzzynav import`, or its error mes
       accepted += 1;
     } else {
       assert.equal(r.status, 1, name);
-      const msg = await page.evaluate(({ text, name }) => {
-        try { playground.importController(text, name); return null; } catch (e) { return e.message; }
+      const msg = await page.evaluate(async ({ text, name }) => {
+        try { await playground.importController(text, name); return null; } catch (e) { return e.message; }
       }, { text, name });
       assert.equal(`error: ${msg}\n`, r.stderr, name);
       assert.deepEqual(await page.evaluate(() => playground.scenario()), before, `${name} changed nothing`);
@@ -101,8 +101,8 @@ test('hostile files: the page throws the CLI message and changes nothing', async
     fs.writeFileSync(file, text);
     const r = cli('import', file);
     assert.equal(r.status, 1, name);
-    const msg = await page.evaluate(({ text, name }) => {
-      try { playground.importController(text, name); return null; } catch (e) { return e.message; }
+    const msg = await page.evaluate(async ({ text, name }) => {
+      try { await playground.importController(text, name); return null; } catch (e) { return e.message; }
     }, { text, name });
     assert.equal(`error: ${msg}\n`, r.stderr, name);
     assert.match(msg, /^\d+: /, name);

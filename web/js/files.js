@@ -3,9 +3,13 @@
 // FIS or FLL, and the console API playground.importController /
 // playground.exportController. Parsing and printing happen in wasm, in the
 // code `fuzzynav import` / `fuzzynav export` run, so the page's bytes are the
-// CLI's; this module only moves files and shows messages.
+// CLI's; this module only moves files and shows messages. The formats are in
+// the whole wasm module, not the lean first-frame one, so the first import or
+// export loads it (loadFullWasm) and the console API's two functions return
+// promises.
 
 import { download, safeFileName } from './dom.js';
+import { loadFullWasm } from './wasm-full.js';
 
 const EXTENSIONS = /\.(fis|fll)$/i;
 
@@ -57,7 +61,7 @@ export class ControllerFiles {
       return;
     }
     try {
-      const warnings = this.apply(bytes, file.name);
+      const warnings = await this.apply(bytes, file.name);
       const extra = warnings.length ? ` Warnings: ${warnings.join(' · ')}` : '';
       this.app.notice(warnings.length ? 'warn' : 'info', 'Imported', `Fuzzy controller from ${file.name}.${extra}`, { timeout: warnings.length ? 0 : 4000 });
     } catch (err) {
@@ -67,10 +71,11 @@ export class ControllerFiles {
 
   /** Imports into the current scenario as one edit; throws the CLI's message
    *  (`LINE: what is wrong`) and changes nothing on failure. */
-  apply(bytes, fileName) {
+  async apply(bytes, fileName) {
+    const w = await loadFullWasm();
     let result;
     try {
-      result = this.app.w.importController(this.app.doc, bytes, String(fileName ?? ''));
+      result = w.importController(this.app.doc, bytes, String(fileName ?? ''));
     } catch (err) {
       throw new Error(err.message || String(err));
     }
@@ -86,17 +91,18 @@ export class ControllerFiles {
   }
 
   /** The file the CLI's `fuzzynav export SCENARIO --format F` prints. */
-  text(format) {
+  async text(format) {
+    const w = await loadFullWasm();
     try {
-      return this.app.w.exportController(this.app.doc, String(format));
+      return w.exportController(this.app.doc, String(format));
     } catch (err) {
       throw new Error(err.message || String(err));
     }
   }
 
-  download(format) {
+  async download(format) {
     try {
-      download(safeFileName(this.app.doc.name, `.${format}`), this.text(format), 'text/plain');
+      download(safeFileName(this.app.doc.name, `.${format}`), await this.text(format), 'text/plain');
     } catch (err) {
       this.app.notice('error', `Could not export ${format.toUpperCase()}`, err.message || String(err));
     }
@@ -105,13 +111,13 @@ export class ControllerFiles {
   /** The console API's part (window.playground). */
   api() {
     return {
-      /** Applies a .fis/.fll file's text as one edit; returns its warnings.
-       *  Throws the CLI's message and changes nothing on failure. */
-      importController: (text, fileName) => {
+      /** Applies a .fis/.fll file's text as one edit; resolves to its
+       *  warnings. Rejects with the CLI's message and changes nothing on failure. */
+      importController: async (text, fileName) => {
         if (typeof text !== 'string') throw new Error('importController: text must be a string');
         return this.apply(new TextEncoder().encode(text), fileName);
       },
-      /** The current controller as 'fis' or 'fll' text (the CLI's bytes). */
+      /** Resolves to the current controller as 'fis' or 'fll' text (the CLI's bytes). */
       exportController: (format) => this.text(format),
     };
   }

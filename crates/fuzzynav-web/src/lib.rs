@@ -35,6 +35,9 @@ pub mod fuzzy;
 pub mod tune;
 
 /// Controller files (issue 9): `importController` / `exportController`.
+/// Only in the whole module (feature `lazy`): the page loads it on the
+/// first import or export (web/js/files.js).
+#[cfg(feature = "lazy")]
 pub mod files;
 
 #[wasm_bindgen]
