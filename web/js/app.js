@@ -213,7 +213,7 @@ export class App {
     this.docVersion += 1;
     if (this.explain >= this.doc.controllers.length) this.explain = 0;
     if (this.selection?.kind === 'obstacle' && this.selection.index >= this.doc.obstacles.length) this.selection = null;
-    this.warningsList = this.w.warnings(this.doc);
+    this.warningsList = this.sim.warnings();
     this.syncPresetMenu();
     this.computeFrame();
     this.panels.syncDoc();

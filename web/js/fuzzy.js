@@ -223,7 +223,7 @@ export class FuzzyEditor {
     const mfKey = JSON.stringify(d.fuzzy.sets);
     if (mfKey !== this.mfKey) {
       this.mfKey = mfKey;
-      this.mfData = app.w.memberships(d, -HALF_PI, HALF_PI, 241);
+      this.mfData = app.sim.memberships(-HALF_PI, HALF_PI, 241);
       // Handle positions and centres come from the core: the page knows no
       // shape formula.
       this.geo = d.fuzzy.sets.map((s) => app.w.setHandles(s));
@@ -231,7 +231,7 @@ export class FuzzyEditor {
     const curveKey = JSON.stringify(d.fuzzy) + '|' + d.robot.omega_max + '|' + d.saturation.boundary;
     if (curveKey !== this.curveKey) {
       this.curveKey = curveKey;
-      this.curveData = app.w.curves(d, -HALF_PI, HALF_PI, 361);
+      this.curveData = app.sim.curves(-HALF_PI, HALF_PI, 361);
     }
     if (this.selected >= d.fuzzy.sets.length) this.selected = d.fuzzy.sets.length - 1;
   }

@@ -137,7 +137,8 @@ pub fn scenario_to_json(doc: JsValue) -> Result<String, JsError> {
     Ok(scenario_from_js(doc)?.to_json_pretty())
 }
 
-/// Warnings for a valid but suspicious scenario (e.g. a goal inside an obstacle).
+/// Warnings for a valid but suspicious scenario (e.g. a goal inside an
+/// obstacle). For the loaded scenario, `Sim.warnings` does not parse again.
 #[wasm_bindgen]
 pub fn warnings(doc: JsValue) -> Result<JsValue, JsError> {
     to_js(&scenario_from_js(doc)?.warnings())
@@ -149,7 +150,10 @@ pub fn warnings(doc: JsValue) -> Result<JsValue, JsError> {
 /// `scenario::grid`, which the CLI's `surface` samples too).
 #[wasm_bindgen]
 pub fn curves(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
-    let s = scenario_from_js(doc)?;
+    curves_of(&scenario_from_js(doc)?, from, to, samples)
+}
+
+fn curves_of(s: &Scenario, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct Curves {
         e: Vec<f64>,
@@ -157,8 +161,7 @@ pub fn curves(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue,
         sign: Vec<f64>,
         saturation: Vec<f64>,
     }
-    let n = (samples as usize).clamp(2, scenario::limits::MAX_PLOT_SAMPLES);
-    let e: Vec<f64> = scenario::grid(from, to, n).collect();
+    let e = plot_grid(from, to, samples);
     let w = s.robot.omega_max;
     let eval = |c: Controller| e.iter().map(|&x| c.omega(x, w)).collect::<Vec<_>>();
     to_js(&Curves {
@@ -167,6 +170,13 @@ pub fn curves(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue,
         saturation: eval(s.controller(ControllerKind::Saturation)),
         e,
     })
+}
+
+/// The abscissae of a plotted curve: the core's one grid, with at most
+/// `limits::MAX_PLOT_SAMPLES` points.
+fn plot_grid(from: f64, to: f64, samples: u32) -> Vec<f64> {
+    let n = (samples as usize).clamp(2, scenario::limits::MAX_PLOT_SAMPLES);
+    scenario::grid(from, to, n).collect()
 }
 
 /// The rule viewer at heading error `e`: each rule's activation μ_i, their
@@ -183,14 +193,16 @@ pub fn activations(doc: JsValue, e: f64) -> Result<JsValue, JsError> {
 /// (the MF editor draws these instead of evaluating Eq. 8 itself).
 #[wasm_bindgen]
 pub fn memberships(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
-    let s = scenario_from_js(doc)?;
+    memberships_of(&scenario_from_js(doc)?, from, to, samples)
+}
+
+fn memberships_of(s: &Scenario, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct Mf {
         e: Vec<f64>,
         mu: Vec<Vec<f64>>,
     }
-    let n = (samples as usize).clamp(2, scenario::limits::MAX_PLOT_SAMPLES);
-    let e: Vec<f64> = scenario::grid(from, to, n).collect();
+    let e = plot_grid(from, to, samples);
     let mu = (0..s.fuzzy.sets.len())
         .map(|k| e.iter().map(|&x| s.fuzzy.membership(k, x)).collect())
         .collect();
@@ -244,14 +256,7 @@ pub fn limits() -> Result<JsValue, JsError> {
 /// Returns `[x0, y0]`.
 #[wasm_bindgen(js_name = obstacleOrigin)]
 pub fn obstacle_origin(x: f64, y: f64, heading: f64, speed: f64, t: f64) -> Vec<f64> {
-    let o = fuzzynav::Obstacle {
-        x,
-        y,
-        radius: 1.0,
-        heading,
-        speed,
-    };
-    let c = o.center_at(-t);
+    let c = fuzzynav::Obstacle::origin_at(DVec2::new(x, y), heading, speed, t);
     vec![c.x, c.y]
 }
 
@@ -361,8 +366,9 @@ impl Sim {
     /// later steps were made without this edit and are dropped). An invalid
     /// document throws and changes nothing.
     pub fn update(&mut self, doc: JsValue) -> Result<bool, JsError> {
+        // Parsed and validated once (scenario_from_js); the caller's warnings
+        // come from `Sim.warnings`, so a drag parses each document once.
         let s = scenario_from_js(doc)?;
-        s.validate().map_err(js_error)?;
         self.rec.truncate(self.world.k());
         let reset = self.rec.update(s).map_err(js_error)?;
         self.world = self.rec.head().clone();
@@ -372,6 +378,25 @@ impl Sim {
     /// The scenario in force, as a plain object.
     pub fn scenario(&self) -> Result<JsValue, JsError> {
         to_js(self.world.scenario())
+    }
+
+    /// Warnings for the loaded scenario: the latest one, which the page
+    /// edits, also while a past step is shown (the free `warnings`, without
+    /// parsing a document again).
+    pub fn warnings(&self) -> Result<JsValue, JsError> {
+        to_js(&self.rec.head().scenario().warnings())
+    }
+
+    /// The control curves of the loaded (latest) scenario: the free
+    /// `curves`, without parsing a document again.
+    pub fn curves(&self, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
+        curves_of(self.rec.head().scenario(), from, to, samples)
+    }
+
+    /// The membership functions of the loaded (latest) scenario, sampled:
+    /// the free `memberships`, without parsing a document again.
+    pub fn memberships(&self, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
+        memberships_of(self.rec.head().scenario(), from, to, samples)
     }
 
     /// Current time t.
@@ -489,7 +514,8 @@ impl Sim {
     /// `unseen_why`, one word each saying how it overlaps: `inside_c` (the
     /// inflated obstacle lies wholly inside C: the paper's blind spot),
     /// `contains_c` (it covers all of C, robot included), `contains_robot`
-    /// (the robot is inside it) or `overlaps`. The scene's teaching overlay
+    /// (the robot is inside it) or `overlaps` (the core's `Plan::unseen`, as
+    /// two parallel lists). The scene's teaching overlay
     /// uses it, so an edit made while paused shows at once.
     #[wasm_bindgen(js_name = planNow)]
     pub fn plan_now(&self, i: usize) -> Result<JsValue, JsError> {
@@ -500,47 +526,18 @@ impl Sim {
             .ok_or_else(|| js_error(format!("no robot {i}")))?;
         let s = self.world.scenario();
         let t = self.world.time();
-        let r_pos = r.pose.position();
-        let plan = s.plan_at(r_pos, r.pose.heading, t);
-        // Obstacles whose inflated circle overlaps C but which produced no
-        // blocked interval: the paper's blind spot, which the page must show.
-        let unseen: Vec<usize> = s
-            .obstacles
-            .iter()
-            .enumerate()
-            .filter(|(i, o)| {
-                let r = o.radius + s.robot.radius + s.planner.safety_margin;
-                o.center_at(t).distance(plan.disc_center) < plan.disc_radius + r
-                    && !plan.blocked.iter().any(|b| b.obstacle == *i)
-            })
-            .map(|(i, _)| i)
-            .collect();
-        // The explanation must not call an obstacle that contains C a blind
-        // spot inside C (issue 14): say which way they overlap.
-        let unseen_why: Vec<&str> = unseen
-            .iter()
-            .map(|&i| {
-                let o = &s.obstacles[i];
-                let r = o.radius + s.robot.radius + s.planner.safety_margin;
-                let c = o.center_at(t);
-                let d = c.distance(plan.disc_center);
-                if d + r <= plan.disc_radius {
-                    "inside_c"
-                } else if d + plan.disc_radius <= r {
-                    "contains_c"
-                } else if c.distance(r_pos) < r {
-                    "contains_robot"
-                } else {
-                    "overlaps"
-                }
-            })
-            .collect();
+        let mut plan = s.plan_at(r.pose.position(), r.pose.heading, t);
+        // The page's shape: the core's unseen obstacles as two parallel lists
+        // (taken out of the plan, which then writes no `unseen` of its own).
+        let list = std::mem::take(&mut plan.unseen);
+        let unseen = list.iter().map(|u| u.obstacle).collect();
+        let unseen_why = list.iter().map(|u| u.why).collect();
         #[derive(Serialize)]
         struct PlanNow<'a> {
             #[serde(flatten)]
             plan: &'a fuzzynav::Plan,
             unseen: Vec<usize>,
-            unseen_why: Vec<&'a str>,
+            unseen_why: Vec<fuzzynav::Overlap>,
         }
         to_js(&PlanNow {
             plan: &plan,

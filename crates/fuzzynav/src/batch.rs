@@ -351,7 +351,14 @@ impl BatchConfig {
                 format!("must be >= min ({}), got {}", count.min, count.max),
             );
         }
-        check_range(&mut c, "radius", self.radius, 0.0, false, 10.0);
+        check_range(
+            &mut c,
+            "radius",
+            self.radius,
+            0.0,
+            false,
+            limits::MAX_BATCH_RADIUS,
+        );
         check_range(
             &mut c,
             "speed",
@@ -360,14 +367,34 @@ impl BatchConfig {
             true,
             limits::MAX_OBSTACLE_SPEED,
         );
-        check_range(&mut c, "field_x", self.field_x, -1000.0, true, 1000.0);
+        check_range(
+            &mut c,
+            "field_x",
+            self.field_x,
+            -limits::MAX_BATCH_FIELD,
+            true,
+            limits::MAX_BATCH_FIELD,
+        );
         if let Some(field_y) = self.field_y {
-            check_range(&mut c, "field_y", field_y, -1000.0, true, 1000.0);
+            check_range(
+                &mut c,
+                "field_y",
+                field_y,
+                -limits::MAX_BATCH_FIELD,
+                true,
+                limits::MAX_BATCH_FIELD,
+            );
         }
-        if !(self.clearance.is_finite() && (0.0..=100.0).contains(&self.clearance)) {
+        if !(self.clearance.is_finite()
+            && (0.0..=limits::MAX_BATCH_CLEARANCE).contains(&self.clearance))
+        {
             c.fail(
                 "clearance",
-                format!("must be between 0 and 100, got {}", self.clearance),
+                format!(
+                    "must be between 0 and {}, got {}",
+                    limits::MAX_BATCH_CLEARANCE,
+                    self.clearance
+                ),
             );
         }
         c.finish()

@@ -30,7 +30,7 @@ pub use controller::{Controller, ControllerKind};
 pub use fuzzy::{FuzzyController, FuzzyEngine, FuzzySet, Membership, Rule, Shape};
 pub use kinematics::Pose;
 pub use metrics::Metrics;
-pub use planner::{Plan, PlannerConfig, PlannerMode};
+pub use planner::{Overlap, Plan, PlannerConfig, PlannerMode, Unseen};
 pub use recording::{Recording, TraceRow};
 pub use scenario::{Obstacle, Scenario, ScenarioError};
 pub use world::{StepRecord, World};

@@ -74,6 +74,30 @@ pub struct PlanPoint {
     pub y: f64,
 }
 
+/// How an obstacle the planner cannot see overlaps the sensing disc C.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Overlap {
+    /// The inflated obstacle lies wholly inside C: the paper's blind spot.
+    InsideC,
+    /// The inflated obstacle covers all of C, robot included.
+    ContainsC,
+    /// The robot is inside the inflated obstacle.
+    ContainsRobot,
+    /// Any other overlap that gave fewer than two points.
+    Overlaps,
+}
+
+/// An obstacle whose inflated circle overlaps C but which gave no blocked
+/// interval: the planner does not see it (spec §2's blind spot and its kin).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Unseen {
+    /// Index of the obstacle in the scenario.
+    pub obstacle: usize,
+    /// How it overlaps C.
+    pub why: Overlap,
+}
+
 /// The full explanation of one planning step (spec §2), for display and tests.
 ///
 /// A `Plan` is reusable: [`PlannerConfig::plan_into`] clears and refills it,
@@ -102,6 +126,11 @@ pub struct Plan {
     pub gamma: f64,
     /// Intersection and tangent points used.
     pub points: Vec<PlanPoint>,
+    /// Obstacles overlapping C that gave no blocked interval, by index (not
+    /// written when there are none, so `fuzzynav plan` prints it only when
+    /// something is unseen).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unseen: Vec<Unseen>,
     #[serde(skip)]
     scratch: Scratch,
 }
@@ -182,6 +211,7 @@ impl PlannerConfig {
         out.theta.clear();
         out.theta_abs.clear();
         out.points.clear();
+        out.unseen.clear();
 
         for (i, (c, radius)) in obstacles.into_iter().enumerate() {
             let r = radius + inflate + self.safety_margin;
@@ -236,6 +266,20 @@ impl PlannerConfig {
                     lo,
                     hi,
                 });
+            } else {
+                let d = c.distance(omega);
+                if d < r_disc + r {
+                    let why = if d + r <= r_disc {
+                        Overlap::InsideC
+                    } else if d + r_disc <= r {
+                        Overlap::ContainsC
+                    } else if c.distance(p) < r {
+                        Overlap::ContainsRobot
+                    } else {
+                        Overlap::Overlaps
+                    };
+                    out.unseen.push(Unseen { obstacle: i, why });
+                }
             }
         }
 

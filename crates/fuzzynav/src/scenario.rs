@@ -71,6 +71,15 @@ impl Obstacle {
     pub fn center_at(&self, t: f64) -> DVec2 {
         DVec2::new(self.x, self.y) + crate::math::unit(self.heading) * (self.speed * t)
     }
+
+    /// The centre at t = 0 of an obstacle moving with `heading` and `speed`
+    /// that is at `at` at time `t`: what a document stores when an obstacle
+    /// is put somewhere mid-run, so that [`Obstacle::center_at`]`(t)` is
+    /// `at` again (the same arithmetic run backwards).
+    #[inline]
+    pub fn origin_at(at: DVec2, heading: f64, speed: f64, t: f64) -> DVec2 {
+        at + crate::math::unit(heading) * (speed * -t)
+    }
 }
 
 /// Parameters of the `saturation` baseline.
@@ -222,6 +231,14 @@ pub mod limits {
     pub const MAX_EPISODES: u64 = 1_000_000;
     /// Most obstacles per batch episode.
     pub const MAX_BATCH_OBSTACLES: u32 = 100;
+    /// Largest radius of a batch episode's obstacles, metres.
+    pub const MAX_BATCH_RADIUS: f64 = 10.0;
+    /// Largest |coordinate| of a batch field's bounds (`field_x`,
+    /// `field_y`), metres.
+    pub const MAX_BATCH_FIELD: f64 = 1000.0;
+    /// Largest clearance kept free around a batch route's start and goal,
+    /// metres.
+    pub const MAX_BATCH_CLEARANCE: f64 = 100.0;
     /// Largest whole number a JS number (an f64) holds exactly, 2⁵³ − 1: the
     /// largest seed, episode index or count the page can pass without
     /// rounding (the core itself accepts any u64 seed).
