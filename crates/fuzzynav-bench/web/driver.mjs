@@ -676,13 +676,49 @@ async function poolFigures(browser, base) {
   }
 }
 
+// The page's tuner against the CLI's (issue 11): playground.tune with the
+// arguments of tune_default_s (seed 11, 200 episodes, the default budget and
+// parameters) on 2 workers, timed by the panel (tuneState().ms: from the call
+// to the validated report). The first run starts the panel's workers (cold),
+// the second reuses them (warm). ratio_tune_page_native = cold ÷
+// tune_default_s, the run a user's first click makes.
+const TUNE_NAMES = [['page_tune_s_cold', 's'], ['page_tune_s_warm', 's'], ['ratio_tune_page_native', 'x']];
+
+async function tuneFigures(browser, base) {
+  const { ctx, page, errors } = await openPage(browser, `${base}/page/index.html`);
+  try {
+    await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 60000 });
+    const runs = [];
+    for (const run of ['cold', 'warm']) {
+      const r = await page.evaluate(async () => {
+        const report = await window.playground.tune({ seed: 11, episodes: 200, workers: 2 });
+        const st = window.playground.tuneState();
+        return { ms: st.ms, evaluations: st.done, budget: st.budget, best: report?.train?.objective ?? null };
+      });
+      runs.push({ run, ...r });
+      figure(`page_tune_s_${run}`, r.ms / 1000, 's');
+    }
+    const native = figures.get('tune_default_s')?.value;
+    if (native) figure('ratio_tune_page_native', figures.get('page_tune_s_cold').value / native, 'x');
+    else figure('ratio_tune_page_native', null, 'x', 'needs tune_default_s (scripts/bench.sh times the CLI first)');
+    context.page_tune = {
+      method: 'playground.tune({seed: 11, episodes: 200, workers: 2}) in the page (default budget and parameters, as `fuzzynav tune paper-static --seed 11 --episodes 200`), timed by tuneState().ms; cold = the first run, which starts the workers',
+      runs,
+      page_errors: errors.length ? errors : undefined,
+    };
+  } finally {
+    await ctx.close();
+  }
+}
+
 // ---- main ------------------------------------------------------------------
 
 // Figures of the paired rounds, missing together if the rounds cannot run
 // (ratio_batch_episodes_per_s is derived afterwards, by ratios()).
 const WASM_NAMES = [...WASM, ...RATIO_NAMES.filter(([n]) => n !== 'ratio_batch_episodes_per_s')];
 const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms'], ['seek_ms_p95', 'ms']];
-// `--only seek` measures seek_ms_p95 alone (needs --pkg and --dist); `--only ratios` the paired rounds.
+// `--only seek` measures seek_ms_p95 alone (needs --pkg and --dist); `--only ratios` the paired rounds;
+// `--only tune` the page's tuner against the CLI's.
 const ONLY = args.only ?? null;
 
 async function browserFigures(haveDist) {
@@ -700,6 +736,10 @@ async function browserFigures(haveDist) {
   let browser;
   try {
     browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
+    if (ONLY === 'tune') {
+      await tuneFigures(browser, base);
+      return;
+    }
     let scenarioJson = null;
     if (existsSync(join(PKG, 'fuzzynav_bench.js'))) {
       try {
@@ -729,8 +769,13 @@ async function browserFigures(haveDist) {
       }
     }
     if (!haveDist) {
-      for (const [n, u] of POOL_NAMES) figure(n, null, u, 'no Trunk build of the page');
+      for (const [n, u] of [...POOL_NAMES, ...TUNE_NAMES]) figure(n, null, u, 'no Trunk build of the page');
     } else {
+      try {
+        await tuneFigures(browser, base);
+      } catch (e) {
+        for (const [n, u] of TUNE_NAMES) if (!figures.has(n)) figure(n, null, u, `page tune measurement failed: ${errorText(e)}`);
+      }
       try {
         await poolFigures(browser, base);
       } catch (e) {
@@ -738,7 +783,7 @@ async function browserFigures(haveDist) {
       }
     }
   } catch (e) {
-    for (const [n, u] of [...WASM_NAMES, ...PAGE_NAMES, ...POOL_NAMES]) if (!figures.has(n)) figure(n, null, u, `headless Chromium failed: ${errorText(e)}`);
+    for (const [n, u] of [...WASM_NAMES, ...PAGE_NAMES, ...POOL_NAMES, ...TUNE_NAMES]) if (!figures.has(n)) figure(n, null, u, `headless Chromium failed: ${errorText(e)}`);
   } finally {
     await browser?.close();
     server.close();
@@ -766,8 +811,11 @@ function growth() {
   }
 }
 
-const SEEK_ONLY = ONLY === 'seek';
+// `--only tune`: ratio_tune_page_native alone (the CLI's time from
+// target/bench/native_tune.json, the page's from --dist).
+const SEEK_ONLY = ONLY === 'seek' || ONLY === 'tune';
 if (!ONLY_RATIOS && !SEEK_ONLY) await native();
+if (ONLY === 'tune') await native();
 const haveDist = SEEK_ONLY ? existsSync(join(DIST, 'index.html')) : ONLY_RATIOS ? false : await sizes();
 await browserFigures(haveDist);
 if (!ONLY_RATIOS && !SEEK_ONLY) {
@@ -784,6 +832,7 @@ const ORDER = [
   'dist_gzip_bytes', 'wasm_gzip_bytes', 'lazy_gzip_bytes', 'total_gzip_bytes',
   ...PAGE_NAMES.map(([n]) => n),
   ...POOL_NAMES.map(([n]) => n),
+  'tune_default_s', ...TUNE_NAMES.map(([n]) => n),
 ];
 const names = [...new Set(ORDER)].filter((n) => figures.has(n));
 names.push(...[...figures.keys()].filter((n) => !ORDER.includes(n)));
