@@ -60,3 +60,55 @@ pub fn pow(x: f64, y: f64) -> f64 {
 pub fn ln(x: f64) -> f64 {
     libm::log(x)
 }
+
+/// The largest `d` for which [`exp_neg_small`] is defined: ln 2⁶⁰, so its
+/// result is at least 2⁻⁶⁰, far inside the normal range.
+pub const EXP_NEG_SMALL_MAX: f64 = 41.588_830_833_596_72;
+
+/// e⁻ᵈ for `d` in (0, [`EXP_NEG_SMALL_MAX`]]: bit for bit `libm::exp(-d)`.
+///
+/// The fuzzy engine's weights are such exps (two or three per evaluation)
+/// and dominate its cost. This is libm's FreeBSD algorithm step for step (the
+/// same reduction, constants and rational approximation, so the same IEEE
+/// operations on the same values) without what that range never needs: the
+/// overflow, underflow and NaN branches, and `scalbn`'s handling of
+/// subnormal results, since here y·2ᵏ is normal (k ≥ −61) and the scaling is
+/// one exact multiplication. `tests/exp.rs` checks it against `libm::exp`
+/// bit for bit over the whole range, natively and in wasm.
+#[inline]
+pub fn exp_neg_small(d: f64) -> f64 {
+    const LN2HI: f64 = 6.931_471_803_691_238_164_90e-1;
+    const LN2LO: f64 = 1.908_214_929_270_587_700_02e-10;
+    const INVLN2: f64 = 1.442_695_040_888_963_387_00;
+    const P1: f64 = 1.666_666_666_666_660_190_37e-1;
+    const P2: f64 = -2.777_777_777_701_559_338_42e-3;
+    const P3: f64 = 6.613_756_321_437_934_361_17e-5;
+    const P4: f64 = -1.653_390_220_546_525_153_90e-6;
+    const P5: f64 = 4.138_136_797_057_238_460_39e-8;
+    let x = -d;
+    // The high word of |x|, as libm tests it.
+    let hx = ((x.to_bits() >> 32) as u32) & 0x7fff_ffff;
+    let (hi, lo, k) = if hx > 0x3fd6_2e42 {
+        // |x| > 0.5 ln 2; x is negative, so libm adds −0.5 before truncating.
+        let k = if hx >= 0x3ff0_a2b2 {
+            (INVLN2 * x - 0.5) as i32
+        } else {
+            -1
+        };
+        (x - k as f64 * LN2HI, k as f64 * LN2LO, k)
+    } else if hx > 0x3e30_0000 {
+        (x, 0.0, 0)
+    } else {
+        return 1.0 + x;
+    };
+    let x = hi - lo;
+    let xx = x * x;
+    let c = x - xx * (P1 + xx * (P2 + xx * (P3 + xx * (P4 + xx * P5))));
+    let y = 1.0 + (x * c / (2.0 - c) - lo + hi);
+    if k == 0 {
+        y
+    } else {
+        // 2ᵏ, exact: k is in [−61, −1], a normal power of two.
+        y * f64::from_bits(((0x3ff + k) as u64) << 52)
+    }
+}

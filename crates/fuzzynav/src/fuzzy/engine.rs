@@ -12,14 +12,15 @@
 
 use super::limits::MAX_SETS;
 use super::{FuzzyController, Membership, Rule};
-use crate::math::exp;
+use crate::math::{exp, exp_neg_small};
 use serde::Serialize;
 
 /// `exp(−x)` is 0 for x above this (libm's documented underflow bound).
 const EXP_UNDERFLOW: f64 = 745.133_219_101_941_1;
 
-/// ln 2⁶⁰: relative weights `exp(−d)` with `d` above this are below 2⁻⁶⁰.
-const SKIP_BELOW: f64 = 41.588_830_833_596_72;
+/// ln 2⁶⁰: relative weights `exp(−d)` with `d` above this are below 2⁻⁶⁰;
+/// up to it, `exp_neg_small` gives libm's `exp(−d)` faster.
+const SKIP_BELOW: f64 = crate::math::EXP_NEG_SMALL_MAX;
 
 /// Whether no Gaussian set fires: Σμ = μ_max · Σ(μ_i/μ_max), the second
 /// factor in [1, m], is 0 exactly when μ_max = exp(−z_min²) underflows (NaN
@@ -123,7 +124,8 @@ impl Paper {
             } else if d > SKIP_BELOW {
                 continue;
             } else {
-                exp(-d)
+                // libm's exp(−d) bit for bit, for d in (0, SKIP_BELOW].
+                exp_neg_small(d)
             };
             num += w * y[i];
             den += w;
