@@ -77,25 +77,27 @@ pub const EXP_NEG_SMALL_MAX: f64 = 41.588_830_833_596_72;
 /// bit for bit over the whole range, natively and in wasm.
 #[inline]
 pub fn exp_neg_small(d: f64) -> f64 {
-    const LN2HI: f64 = 6.931_471_803_691_238_164_90e-1;
-    const LN2LO: f64 = 1.908_214_929_270_587_700_02e-10;
-    const INVLN2: f64 = 1.442_695_040_888_963_387_00;
-    const P1: f64 = 1.666_666_666_666_660_190_37e-1;
-    const P2: f64 = -2.777_777_777_701_559_338_42e-3;
-    const P3: f64 = 6.613_756_321_437_934_361_17e-5;
-    const P4: f64 = -1.653_390_220_546_525_153_90e-6;
-    const P5: f64 = 4.138_136_797_057_238_460_39e-8;
+    // libm's constants, by their bits (as its source comments give them);
+    // `let`, since f64::from_bits is const only from Rust 1.83.
+    let ln2hi = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    let ln2lo = f64::from_bits(0x3dea_39ef_3579_3c76);
+    let invln2 = f64::from_bits(0x3ff7_1547_652b_82fe);
+    let p1 = f64::from_bits(0x3fc5_5555_5555_553e);
+    let p2 = f64::from_bits(0xbf66_c16c_16be_bd93);
+    let p3 = f64::from_bits(0x3f11_566a_af25_de2c);
+    let p4 = f64::from_bits(0xbebb_bd41_c5d2_6bf1);
+    let p5 = f64::from_bits(0x3e66_3769_72be_a4d0);
     let x = -d;
     // The high word of |x|, as libm tests it.
     let hx = ((x.to_bits() >> 32) as u32) & 0x7fff_ffff;
     let (hi, lo, k) = if hx > 0x3fd6_2e42 {
         // |x| > 0.5 ln 2; x is negative, so libm adds −0.5 before truncating.
         let k = if hx >= 0x3ff0_a2b2 {
-            (INVLN2 * x - 0.5) as i32
+            (invln2 * x - 0.5) as i32
         } else {
             -1
         };
-        (x - k as f64 * LN2HI, k as f64 * LN2LO, k)
+        (x - k as f64 * ln2hi, k as f64 * ln2lo, k)
     } else if hx > 0x3e30_0000 {
         (x, 0.0, 0)
     } else {
@@ -103,7 +105,7 @@ pub fn exp_neg_small(d: f64) -> f64 {
     };
     let x = hi - lo;
     let xx = x * x;
-    let c = x - xx * (P1 + xx * (P2 + xx * (P3 + xx * (P4 + xx * P5))));
+    let c = x - xx * (p1 + xx * (p2 + xx * (p3 + xx * (p4 + xx * p5))));
     let y = 1.0 + (x * c / (2.0 - c) - lo + hi);
     if k == 0 {
         y
