@@ -1,3 +1,4 @@
+// @ts-check
 // The playground's state and frame loop. One scenario document (`doc`, always
 // the validator's normalised form) and one wasm `Sim`; every edit builds a new
 // document, hands it to `Sim.update` (which applies it between two steps, or
@@ -26,32 +27,65 @@ const CUSTOM = '__custom';
 /** At most this many notices are shown at once; the oldest go first. */
 const MAX_NOTICES = 3;
 
+/**
+ * What a selection in the scene is: the start, the goal or obstacle `index`.
+ * @typedef {{kind: 'start' | 'goal' | 'obstacle', index?: number}} Selection
+ */
+
+/**
+ * Everything the canvases need for the step shown, fetched from wasm once
+ * per change (`App.computeFrame`).
+ * @typedef {object} Frame
+ * @property {number} t the time shown
+ * @property {number} tHead the furthest time simulated
+ * @property {Float64Array | null} obsHead obstacle centres (x, y flat) at tHead, null when t is tHead
+ * @property {Float64Array} poses per robot x, y, heading, status (`Sim.poses`)
+ * @property {Float64Array} obs obstacle centres at t
+ * @property {Float64Array} obs0 obstacle centres at 0
+ * @property {Float64Array} obsAhead obstacle centres ARROW_SECONDS after t (the velocity arrows)
+ * @property {Plan | null} plan the explained robot's plan
+ * @property {Activations | null} act the rule viewer at the plan's e
+ * @property {number[] | null} omegas ω of each controller kind at the plan's e
+ */
+
 export class App {
+  /** @param {Wasm} wasm */
   constructor(wasm) {
     this.w = wasm;
     this.limits = wasm.limits();
     this.presetList = wasm.presets();
+    /** The scenario, always the validator's normalised form; replaced, never mutated. @type {Scenario} */
     this.doc = null;
+    /** @type {Sim} */
     this.sim = null;
+    /** One per controller: the recorded trace rows the plots draw. @type {History[]} */
     this.histories = [];
     this.playing = false;
     this.speed = 4;
     this.acc = 0;
+    /** The robot whose planner is drawn and explained (index into doc.controllers). */
     this.explain = 0;
+    /** @type {Selection | null} */
     this.selection = null;
     this.showOverlay = true;
     this.showInflated = true;
     this.failed = false;
+    /** @type {Frame} */
     this.frame = null;
+    /** What to redraw on the next frame. @type {Set<'scene' | 'plots' | 'fuzzy' | 'metrics'>} */
     this.dirty = new Set(['scene', 'plots', 'fuzzy', 'metrics']);
     this.lastMetrics = 0;
+    /** @type {any[]} */
     this.metricsCache = [];
+    /** @type {string[]} */
     this.warningsList = [];
     this.persistTimer = 0;
     this.lastTs = 0;
     this.lastPreset = DEFAULT_PRESET;
     this.ownHash = '';
     this.docVersion = 0;
+    /** Set while a lesson shows its own scenes (lesson/stage.js): nothing is saved. */
+    this.persistSuspended = false;
     onFailure(() => {
       this.failed = true;
       this.pause();
@@ -62,7 +96,7 @@ export class App {
 
   start() {
     const init = loadInitial(this.w, DEFAULT_PRESET);
-    this.scene = new Scene(document.getElementById('scene'), this);
+    this.scene = new Scene(/** @type {HTMLCanvasElement} */ (document.getElementById('scene')), this);
     this.doc = init.doc;
     this.sim = new this.w.Sim(init.doc);
     this.doc = this.sim.scenario();
@@ -75,7 +109,10 @@ export class App {
     this.timeline = new Timeline(this);
     bindFigures(this);
     this.undoStack = new UndoStack((doc, kind) => this.putBack(doc, kind), () => this.undoStack.syncButtons());
-    this.undoStack.bind({ undoButton: document.getElementById('btn-undo'), redoButton: document.getElementById('btn-redo') });
+    this.undoStack.bind({
+      undoButton: /** @type {HTMLButtonElement} */ (document.getElementById('btn-undo')),
+      redoButton: /** @type {HTMLButtonElement} */ (document.getElementById('btn-redo')),
+    });
     this.fillPresets();
     for (const p of init.problems) this.showUnreadable(p, init.source);
     if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;
@@ -88,7 +125,7 @@ export class App {
   }
 
   fillPresets() {
-    const select = document.getElementById('preset-select');
+    const select = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
     select.replaceChildren(
       ...this.presetList.map((p) => h('option', { value: p.name, title: p.description, text: p.name })),
       h('option', { value: CUSTOM, text: 'custom', disabled: true, title: 'This scenario is not one of the presets (edited, imported or from a link)' }),
@@ -101,7 +138,7 @@ export class App {
     $('btn-play').addEventListener('click', () => (this.playing ? this.pause() : this.play()));
     $('btn-step').addEventListener('click', () => this.stepN(1));
     $('btn-reset').addEventListener('click', () => this.reset());
-    const speed = $('speed-select');
+    const speed = /** @type {HTMLSelectElement} */ ($('speed-select'));
     this.speed = Number(speed.value);
     speed.addEventListener('change', () => { this.speed = Number(speed.value); });
     $('btn-add-obstacle').addEventListener('click', () => {
@@ -113,11 +150,12 @@ export class App {
     });
     $('btn-delete').addEventListener('click', () => this.deleteSelected());
     $('btn-fit').addEventListener('click', () => this.scene.fit());
-    $('chk-overlay').addEventListener('change', (e) => { this.showOverlay = e.target.checked; this.invalidate('scene'); });
-    $('chk-inflated').addEventListener('change', (e) => { this.showInflated = e.target.checked; this.invalidate('scene'); });
+    $('chk-overlay').addEventListener('change', (e) => { this.showOverlay = /** @type {HTMLInputElement} */ (e.target).checked; this.invalidate('scene'); });
+    $('chk-inflated').addEventListener('change', (e) => { this.showInflated = /** @type {HTMLInputElement} */ (e.target).checked; this.invalidate('scene'); });
     $('chk-eplot').addEventListener('change', (e) => {
-      this.plots.showE = e.target.checked;
-      $('fig-e').hidden = !e.target.checked;
+      const on = /** @type {HTMLInputElement} */ (e.target).checked;
+      this.plots.showE = on;
+      $('fig-e').hidden = !on;
       this.invalidate('plots');
     });
     $('btn-reset-preset').addEventListener('click', () => this.loadPreset(this.lastPreset, { reset: true }));
@@ -125,7 +163,7 @@ export class App {
       download(safeFileName(this.doc.name, '.json'), this.w.scenarioToJson(this.doc) + '\n');
     });
     $('btn-share').addEventListener('click', () => this.copyLink());
-    const file = $('file-import');
+    const file = /** @type {HTMLInputElement} */ ($('file-import'));
     // A real button opens the file picker, so keyboard focus lands on
     // something visible (the input itself is hidden and out of the tab order).
     $('btn-import').addEventListener('click', () => file.click());
@@ -146,7 +184,11 @@ export class App {
 
   /** Applies an edit: `mutate` changes a copy of the document; it then goes
    *  through Sim.update. An edit the validator refuses changes nothing and
-   *  says why. `transient` edits (mid-drag) are persisted when the drag ends. */
+   *  says why. `transient` edits (mid-drag) are persisted when the drag ends.
+   * @param {(doc: Scenario) => void} mutate changes the copy it is given
+   * @param {{transient?: boolean}} [options]
+   * @returns {boolean} whether the edit was taken
+   */
   edit(mutate, { transient = false } = {}) {
     const next = structuredClone(this.doc);
     mutate(next);
@@ -160,6 +202,10 @@ export class App {
     return true;
   }
 
+  /**
+   * @param {Scenario} next
+   * @param {{transient?: boolean}} [options]
+   */
   commit(next, { transient = false } = {}) {
     const past = !this.sim.atHead();
     const shownT = this.sim.time();
@@ -181,7 +227,10 @@ export class App {
     this.afterDocChange();
   }
 
-  /** Replaces the whole scenario (preset, import, link, setScenario): a fresh run at t = 0. */
+  /** Replaces the whole scenario (preset, import, link, setScenario): a fresh run at t = 0.
+   * @param {Scenario} doc
+   * @param {{fit?: boolean, persist?: boolean}} [options]
+   */
   replaceDoc(doc, { fit = true, persist = true } = {}) {
     const sim = new this.w.Sim(doc); // throws on an invalid document, before anything changes
     this.sim.free();
@@ -199,7 +248,10 @@ export class App {
   }
 
   /** Puts back a document from the undo stack, the way it was made: an edit
-   *  through Sim.update, a replacement as a fresh run. */
+   *  through Sim.update, a replacement as a fresh run.
+   * @param {Scenario} doc
+   * @param {'edit' | 'replace'} kind
+   */
   putBack(doc, kind) {
     if (kind === 'replace') {
       this.pause();
@@ -209,6 +261,7 @@ export class App {
     }
   }
 
+  /** @param {{persist?: boolean}} [options] */
   afterDocChange({ persist = true } = {}) {
     this.docVersion += 1;
     if (this.explain >= this.doc.controllers.length) this.explain = 0;
@@ -223,7 +276,10 @@ export class App {
     document.dispatchEvent(new CustomEvent('fuzzynav:doc'));
   }
 
-  /** The preset the document is, unedited (its normalised form), or null. */
+  /** The preset the document is, unedited (its normalised form), or null.
+   * @param {Scenario} doc
+   * @returns {string | null}
+   */
   presetOf(doc) {
     if (!this.presetJson) {
       this.presetJson = new Map(this.presetList.map((p) => [p.name, JSON.stringify(this.w.validate(this.w.preset(p.name)))]));
@@ -234,7 +290,7 @@ export class App {
 
   /** The preset menu says which preset this is, or "custom" (issue 14, defect 3). */
   syncPresetMenu() {
-    const select = document.getElementById('preset-select');
+    const select = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
     const name = this.presetOf(this.doc);
     select.value = name ?? CUSTOM;
     const reset = document.getElementById('btn-reset-preset');
@@ -246,7 +302,9 @@ export class App {
   /** Replaces the scenario by a user's choice (preset, reset, import) so that
    *  nothing is lost: the current document stays in the browser history
    *  (its URL hash), the new one gets a history entry of its own, and Back
-   *  brings the old one back (web/README.md, "Keeping and sharing"). */
+   *  brings the old one back (web/README.md, "Keeping and sharing").
+   * @param {Scenario} doc
+   */
   replaceKeepingHistory(doc) {
     const before = this.doc;
     this.persistNow(); // the current entry's URL holds the current document
@@ -257,6 +315,10 @@ export class App {
     return changed;
   }
 
+  /**
+   * @param {string} name
+   * @param {{reset?: boolean}} [options]
+   */
   loadPreset(name, { reset = false } = {}) {
     this.lastPreset = name;
     const custom = this.presetOf(this.doc) === null;
@@ -268,6 +330,10 @@ export class App {
     }
   }
 
+  /**
+   * @param {string} text
+   * @param {string} fileName
+   */
   importText(text, fileName) {
     try {
       const doc = this.w.parseScenario(text);
@@ -286,7 +352,9 @@ export class App {
   }
 
   /** Saves now. `push`: the document gets a new browser-history entry
-   *  (a replaced scenario), instead of updating the current one (an edit). */
+   *  (a replaced scenario), instead of updating the current one (an edit).
+   * @param {{push?: boolean}} [options]
+   */
   persistNow({ push = false } = {}) {
     clearTimeout(this.persistTimer);
     // A lesson shows its own scenes; the user's saved one must survive it.
@@ -332,14 +400,20 @@ export class App {
 
   // ---- notices ---------------------------------------------------------------------
 
-  /** A dismissible notice. Text only (textContent); `raw` adds a copy/download box. */
+  /** A dismissible notice. Text only (textContent); `raw` adds a copy/download box.
+   * @param {'info' | 'warn' | 'error'} kind
+   * @param {string} title
+   * @param {string} message
+   * @param {{raw?: string | null, rawName?: string, timeout?: number, id?: string | null, action?: {text: string, onclick: () => void} | null}} [options]
+   * @returns {HTMLElement}
+   */
   notice(kind, title, message, { raw = null, rawName = 'unreadable.txt', timeout = 0, id = null, action = null } = {}) {
     const host = document.getElementById('notices');
     if (id) host.querySelector(`[data-notice-id="${id}"]`)?.remove();
     // The same notice again (eight failed imports of one file) is counted,
     // not stacked; and at most MAX_NOTICES are shown, so they never push the
     // app off the screen (issue 14).
-    const same = [...host.children].find((b) => b.dataset.title === title && b.dataset.message === message);
+    const same = /** @type {HTMLElement[]} */ ([...host.children]).find((b) => b.dataset.title === title && b.dataset.message === message);
     if (same) {
       const n = Number(same.dataset.count || 1) + 1;
       same.dataset.count = String(n);
@@ -387,6 +461,7 @@ export class App {
 
   // ---- scene edits (semantics documented in web/README.md) ----------------------------
 
+  /** @param {Selection | null} sel */
   select(sel) {
     this.selection = sel;
     this.panels.syncInspector();
@@ -397,7 +472,10 @@ export class App {
 
   /** Time stepping from the scene's keyboard when nothing is selected
    *  (←/→, Home/End; see scene-keys.js). The replay feature overrides this;
-   *  returning false means "not handled". */
+   *  returning false means "not handled".
+   * @param {KeyboardEvent} event
+   * @returns {boolean}
+   */
   timeKey(event) {
     void event;
     return false;
@@ -408,6 +486,7 @@ export class App {
     return Number(Math.max(0.1, Math.min(1, 30 / this.scene.view.scale)).toFixed(2));
   }
 
+  /** @param {number} i */
   setExplain(i) {
     this.explain = i;
     this.computeFrame();
@@ -415,7 +494,12 @@ export class App {
     this.invalidate('scene', 'fuzzy');
   }
 
-  /** Sets obstacle i's c(0) so that it is at (x, y) now: c(0) = (x, y) − v·t (computed by wasm). */
+  /** Sets obstacle i's c(0) so that it is at (x, y) now: c(0) = (x, y) − v·t (computed by wasm).
+   * @param {Scenario} doc
+   * @param {number} i
+   * @param {number} x
+   * @param {number} y
+   */
   placeObstacle(doc, i, x, y) {
     const o = doc.obstacles[i];
     const [x0, y0] = this.w.obstacleOrigin(x, y, o.heading, o.speed, this.sim.time());
@@ -424,7 +508,12 @@ export class App {
     o.y = Math.min(L, Math.max(-L, y0));
   }
 
-  /** New velocity for obstacle i, keeping it where it is now. */
+  /** New velocity for obstacle i, keeping it where it is now.
+   * @param {Scenario} doc
+   * @param {number} i
+   * @param {number} heading
+   * @param {number} speed
+   */
   reVelocity(doc, i, heading, speed) {
     const x = this.frame.obs[2 * i], y = this.frame.obs[2 * i + 1];
     doc.obstacles[i].heading = heading;
@@ -432,10 +521,23 @@ export class App {
     this.placeObstacle(doc, i, x, y);
   }
 
+  /**
+   * @param {number} i
+   * @param {number} x
+   * @param {number} y
+   * @param {{transient?: boolean}} [opts]
+   */
   moveObstacleTo(i, x, y, opts) {
     this.edit((d) => this.placeObstacle(d, i, x, y), opts);
   }
 
+  /**
+   * @param {number} i
+   * @param {[number, number] | Float64Array | number[]} at
+   * @param {number} heading
+   * @param {number} speed
+   * @param {{transient?: boolean}} [opts]
+   */
   setObstacleVelocity(i, at, heading, speed, opts) {
     this.edit((d) => {
       d.obstacles[i].heading = heading;
@@ -444,6 +546,10 @@ export class App {
     }, opts);
   }
 
+  /**
+   * @param {number} x
+   * @param {number} y
+   */
   addObstacle(x, y) {
     if (this.doc.obstacles.length >= this.limits.max_obstacles) {
       this.notice('warn', 'Too many obstacles', `At most ${this.limits.max_obstacles} are allowed.`, { timeout: 4000 });
@@ -465,6 +571,10 @@ export class App {
     this.panels.syncInspector();
   }
 
+  /**
+   * @param {number} dx
+   * @param {number} dy
+   */
   nudgeSelected(dx, dy) {
     const sel = this.selection;
     if (!sel) return;
@@ -510,6 +620,10 @@ export class App {
     this.afterSteps();
   }
 
+  /**
+   * @param {number} n
+   * @returns {boolean} whether the run goes on
+   */
   stepN(n) {
     if (this.failed) return false;
     const running = this.sim.step(Math.max(1, Math.floor(n)));
@@ -545,6 +659,7 @@ export class App {
     };
   }
 
+  /** @param {...('scene' | 'plots' | 'fuzzy' | 'metrics')} parts */
   invalidate(...parts) {
     for (const p of parts) this.dirty.add(p);
   }
@@ -575,6 +690,10 @@ export class App {
     requestAnimationFrame((t) => this.loop(t));
   }
 
+  /**
+   * @param {number} [ts]
+   * @param {{sceneOnly?: boolean}} [options]
+   */
   render(ts = performance.now(), { sceneOnly = false } = {}) {
     const d = this.dirty;
     if (sceneOnly) {

@@ -1,3 +1,4 @@
+// @ts-check
 // Small DOM helpers. Text always goes in through textContent, never innerHTML:
 // scenario names and set labels come from imported files and links.
 

@@ -1,3 +1,4 @@
+// @ts-check
 // The failure banner: any uncaught error, rejected promise or wasm panic (the
 // panic hook logs "fuzzynav panicked: …" to console.error) shows a visible
 // banner and pauses the simulation, instead of leaving a frozen canvas.

@@ -1,3 +1,4 @@
+// @ts-check
 // Figures to keep: the scene and each time plot as PNG at 2× and as SVG,
 // with axes, labels and a legend, and the run's trace CSV. Both formats are
 // drawn by the page's own drawing functions (scene.js, plots.js) from the
@@ -27,7 +28,8 @@ export const FIGURES = [
 /** Runs `draw` with window.Path2D replaced by the SVG stand-in (drawing code builds Path2D objects). */
 function withSvgPaths(draw) {
   const real = window.Path2D;
-  window.Path2D = SvgPath2D;
+  // The stand-in has the subset of Path2D the drawing code calls.
+  window.Path2D = /** @type {typeof Path2D} */ (/** @type {unknown} */ (SvgPath2D));
   try {
     return draw();
   } finally {
@@ -63,7 +65,9 @@ function controllerEntries(doc) {
   return doc.controllers.map((c) => [COLORS[c], FIGURE_DASH[c] ?? [], c]);
 }
 
-/** Draws the scene as shown into `ctx` (w × h CSS px, transform already set). */
+/** Draws the scene as shown into `ctx` (w × h CSS px, transform already set).
+ * @param {App} app
+ */
 function drawScene(app, ctx, w, h) {
   const scene = app.scene;
   const keep = { ctx: scene.ctx, w: scene.w, h: scene.h };
@@ -97,7 +101,9 @@ function drawScene(app, ctx, w, h) {
   }
 }
 
-/** Draws time plot `kind` (the whole recorded run) into `ctx`. */
+/** Draws time plot `kind` (the whole recorded run) into `ctx`.
+ * @param {App} app
+ */
 function drawPlot(app, kind, ctx, w, h) {
   const plot = app.plots.plots.find((p) => p.kind === kind);
   const tAxis = app.plots.tAxis;
@@ -145,7 +151,9 @@ function drawPlot(app, kind, ctx, w, h) {
   }
 }
 
-/** The figure's on-screen size (CSS px). */
+/** The figure's on-screen size (CSS px).
+ * @param {App} app
+ */
 function sizeOf(app, id) {
   const canvas = id === 'scene' ? app.scene.canvas : app.plots.plots.find((p) => p.kind === id).canvas;
   const r = canvas.getBoundingClientRect();
@@ -153,12 +161,15 @@ function sizeOf(app, id) {
   return { w: Math.round(r.width) || 720, h: Math.round(r.height) || 240 };
 }
 
+/** @param {App} app */
 function draw(app, id, ctx, w, h) {
   if (id === 'scene') drawScene(app, ctx, w, h);
   else drawPlot(app, id, ctx, w, h);
 }
 
-/** The figure as SVG text. */
+/** The figure as SVG text.
+ * @param {App} app
+ */
 export function figureSvg(app, id) {
   const { w, h } = sizeOf(app, id);
   const ctx = new SvgContext(w, h);
@@ -166,7 +177,9 @@ export function figureSvg(app, id) {
   return ctx.toString();
 }
 
-/** The figure as a PNG Blob at PNG_SCALE× its on-screen size. */
+/** The figure as a PNG Blob at PNG_SCALE× its on-screen size.
+ * @param {App} app
+ */
 export function figurePng(app, id) {
   const { w, h } = sizeOf(app, id);
   const canvas = document.createElement('canvas');
@@ -178,15 +191,18 @@ export function figurePng(app, id) {
   return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the PNG could not be encoded'))), 'image/png'));
 }
 
+/** @param {App} app */
 function fileBase(app, id) {
   const t = fmtFixed(app.sim.time(), 1);
   return safeFileName(`${app.doc.name}-${id}${id === 'scene' ? `-t${t}` : ''}`, '');
 }
 
-/** Wires the figure and trace controls (#fig-select, #btn-fig-png, #btn-fig-svg, #btn-trace-csv). */
+/** Wires the figure and trace controls (#fig-select, #btn-fig-png, #btn-fig-svg, #btn-trace-csv).
+ * @param {App} app
+ */
 export function bindFigures(app) {
   const $ = (id) => document.getElementById(id);
-  const select = $('fig-select');
+  const select = /** @type {HTMLSelectElement} */ ($('fig-select'));
   const busy = (f) => async () => {
     try {
       await f();

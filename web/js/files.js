@@ -1,3 +1,4 @@
+// @ts-check
 // Controller files (issue 9, spec §10): import a MATLAB .fis or fuzzylite .fll
 // file by button or by dropping it on the page, export the fuzzy controller as
 // FIS or FLL, and the console API playground.importController /
@@ -10,12 +11,13 @@ import { download, safeFileName } from './dom.js';
 const EXTENSIONS = /\.(fis|fll)$/i;
 
 export class ControllerFiles {
+  /** @param {App} app */
   constructor(app) {
     this.app = app;
     const $ = (id) => document.getElementById(id);
     $('btn-export-fis')?.addEventListener('click', () => this.download('fis'));
     $('btn-export-fll')?.addEventListener('click', () => this.download('fll'));
-    const input = $('file-import-controller');
+    const input = /** @type {HTMLInputElement} */ ($('file-import-controller'));
     input?.addEventListener('change', async () => {
       const f = input.files?.[0];
       input.value = '';

@@ -1,7 +1,13 @@
+// @ts-check
 // Number formatting for display only (the numbers themselves come from wasm).
 
 export const DEG = 180 / Math.PI;
 
+/**
+ * @param {number | null | undefined} v
+ * @param {number} [digits] significant decimals
+ * @returns {string}
+ */
 export function fmt(v, digits = 3) {
   if (v === null || v === undefined) return '—';
   if (!Number.isFinite(v)) return String(v);
@@ -11,17 +17,30 @@ export function fmt(v, digits = 3) {
   return Number(v.toFixed(digits)).toString();
 }
 
+/**
+ * @param {number | null | undefined} v
+ * @param {number} [digits]
+ * @returns {string}
+ */
 export function fmtFixed(v, digits = 2) {
   if (v === null || v === undefined) return '—';
   return Number.isFinite(v) ? v.toFixed(digits) : String(v);
 }
 
+/**
+ * @param {number | null | undefined} rad
+ * @param {number} [digits]
+ * @returns {string}
+ */
 export function fmtDeg(rad, digits = 1) {
   if (rad === null || rad === undefined) return '—';
   return `${(rad * DEG).toFixed(digits)}°`;
 }
 
-/** A "nice" step (1, 2, 5 × 10^k) close to `raw`. */
+/** A "nice" step (1, 2, 5 × 10^k) close to `raw`.
+ * @param {number} raw
+ * @returns {number}
+ */
 export function niceStep(raw) {
   if (!(raw > 0) || !Number.isFinite(raw)) return 1;
   const p = Math.pow(10, Math.floor(Math.log10(raw)));
@@ -29,7 +48,10 @@ export function niceStep(raw) {
   return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
 }
 
-/** Smallest nice number ≥ v (1, 2, 2.5, 5 × 10^k). */
+/** Smallest nice number ≥ v (1, 2, 2.5, 5 × 10^k).
+ * @param {number} v
+ * @returns {number}
+ */
 export function niceCeil(v) {
   if (!(v > 0)) return 1;
   const p = Math.pow(10, Math.floor(Math.log10(v)));
@@ -37,7 +59,10 @@ export function niceCeil(v) {
   return 10 * p;
 }
 
-/** Label for multiples of π/4 (e.g. "−π/2"); otherwise a plain number. */
+/** Label for multiples of π/4 (e.g. "−π/2"); otherwise a plain number.
+ * @param {number} v
+ * @returns {string}
+ */
 export function piLabel(v) {
   const q = v / (Math.PI / 4);
   const r = Math.round(q);
@@ -49,7 +74,12 @@ export function piLabel(v) {
   return sign + (table[n] || `${n}π/4`);
 }
 
-/** Multiples of `step` within [lo, hi], computed without accumulating error. */
+/** Multiples of `step` within [lo, hi], computed without accumulating error.
+ * @param {number} lo
+ * @param {number} hi
+ * @param {number} step
+ * @returns {number[]}
+ */
 export function ticks(lo, hi, step) {
   const out = [];
   if (!(step > 0) || !Number.isFinite(lo) || !Number.isFinite(hi)) return out;

@@ -1,3 +1,4 @@
+// @ts-check
 // The fuzzy controller editor, after MATLAB's Fuzzy Logic Designer: the
 // membership-function editor (drag a set's centre and width on the plot), the
 // Sugeno consequents as draggable stems on the ω axis whose heights are the
@@ -150,11 +151,12 @@ const SHAPE_NOTES = {
 };
 
 export class FuzzyEditor {
+  /** @param {App} app */
   constructor(app) {
     this.app = app;
-    this.mf = new PlotFrame(document.getElementById('mf-canvas'));
-    this.cons = new PlotFrame(document.getElementById('cons-canvas'));
-    this.curve = new PlotFrame(document.getElementById('curve-canvas'));
+    this.mf = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('mf-canvas')));
+    this.cons = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('cons-canvas')));
+    this.curve = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('curve-canvas')));
     this.tbody = document.querySelector('#rules tbody');
     this.rbody = document.querySelector('#rule-table tbody');
     this.eq = document.getElementById('eq9');
@@ -168,6 +170,9 @@ export class FuzzyEditor {
     this.rowsShape = '';
     this.ruleShape = '';
     this.consRange = 0.36;
+    /** A curve previewed from elsewhere (tune/preview.js), drawn over the control curve.
+     *  @type {((ctx: CanvasRenderingContext2D, frame: PlotFrame, rect: {l: number, t: number, r: number, b: number}) => void) | null} */
+    this.overlay = null;
     this.shapes = app.w.setShapes();
     this.bindPointer(this.mf, (e) => this.mfDown(e), (e) => this.mfMove(e));
     this.bindPointer(this.cons, (e) => this.consDown(e), (e) => this.consMove(e));
@@ -663,7 +668,7 @@ export class FuzzyEditor {
       return tr;
     });
     this.tbody.replaceChildren(...rows);
-    for (const sw of this.tbody.querySelectorAll('.swatch')) sw.style.background = setColor(Number(sw.dataset.set), n);
+    for (const sw of /** @type {NodeListOf<HTMLElement>} */ (this.tbody.querySelectorAll('.swatch'))) sw.style.background = setColor(Number(sw.dataset.set), n);
     for (const input of this.tbody.querySelectorAll('input')) {
       if (input.dataset.field === 'label') input.addEventListener('input', () => this.fieldInput(input, false));
       input.addEventListener('change', () => this.fieldInput(input, true));
@@ -727,7 +732,7 @@ export class FuzzyEditor {
       for (const input of tr.querySelectorAll('input')) {
         if (input === active && !force) continue;
         const f = input.dataset.field;
-        const value = f === 'label' ? s.label : f === 'y' ? fmt(d.fuzzy.consequents[i], 4) : fmt(s[f], 4);
+        const value = f === 'label' ? s.label : f === 'y' ? fmt(d.fuzzy.consequents[i], 4) : fmt(/** @type {number} */ (s[f]), 4);
         if (input.value !== value) input.value = value;
         if (input.dataset.param) {
           const exact = String(s[f]);
@@ -739,8 +744,8 @@ export class FuzzyEditor {
     });
     this.syncRuleRows(force);
     this.syncMu(act);
-    document.getElementById('btn-remove-set').disabled = d.fuzzy.sets.length <= 1;
-    document.getElementById('btn-add-set').disabled = d.fuzzy.sets.length >= this.app.limits.max_sets;
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-remove-set')).disabled = d.fuzzy.sets.length <= 1;
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-set')).disabled = d.fuzzy.sets.length >= this.app.limits.max_sets;
     const s = d.fuzzy.sets[this.selected];
     const note = document.getElementById('width-note');
     if (s) {
@@ -829,7 +834,7 @@ export class FuzzyEditor {
     this.rbody.querySelectorAll('tr').forEach((tr, k) => {
       const r = rules[k];
       if (!r) return;
-      for (const el of tr.querySelectorAll('select, input')) {
+      for (const el of /** @type {NodeListOf<HTMLInputElement | HTMLSelectElement>} */ (tr.querySelectorAll('select, input'))) {
         if (el === active && !force) continue;
         const v = el.dataset.field === 'weight' ? fmt(r.weight, 4) : String(r[el.dataset.field]);
         if (el.value !== v) el.value = v;
@@ -837,8 +842,8 @@ export class FuzzyEditor {
     });
     const head = document.getElementById('rules-mode');
     if (head) head.textContent = d.fuzzy.rules ? `${rules.length} explicit rules (spec §8's weighted average)` : 'one rule per set (the paper\'s): edit one to write them out';
-    document.getElementById('btn-implicit-rules').disabled = !d.fuzzy.rules || d.fuzzy.sets.length !== d.fuzzy.consequents.length;
-    document.getElementById('btn-add-rule').disabled = rules.length >= (this.app.w.fuzzyLimits?.().max_rules ?? 1024);
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-implicit-rules')).disabled = !d.fuzzy.rules || d.fuzzy.sets.length !== d.fuzzy.consequents.length;
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-rule')).disabled = rules.length >= (this.app.w.fuzzyLimits?.().max_rules ?? 1024);
   }
 
   /** Applies `mutate` to the explicit rules (written out first if implicit). */
@@ -972,6 +977,7 @@ export class FuzzyEditor {
     for (let k = 1; k < cs.length; k += 1) if (cs[k] - cs[k - 1] > gap) { gap = cs[k] - cs[k - 1]; at = (cs[k] + cs[k - 1]) / 2; }
     const n = d.fuzzy.sets.length;
     const shape = d.fuzzy.sets[this.selected]?.shape ?? 'gaussian';
+    /** @type {FuzzySet} */
     let set = { label: `S${n + 1}`, center: at, width: Math.PI / 12 };
     if (shape !== 'gaussian') set = this.app.w.setWithShape(set, shape);
     this.app.edit((doc) => {

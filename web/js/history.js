@@ -1,3 +1,4 @@
+// @ts-check
 // A robot's history, kept once: in the core's recording (wasm memory). This
 // class holds views of its columns (Sim.historyView: no copy), refreshed by
 // `sync` after every call that may move them (step, edit, reset, seek) and
@@ -14,9 +15,12 @@ export class History {
     this.len = 0;
     this.shown = 0;
     this.version = 0;
+    /** @type {Sim | null} */
     this.sim = null;
     this.i = 0;
+    /** @type {Record<string, Float64Array> | null} */
     this.views = null;
+    /** @type {Uint8Array} */
     this.caseView = new Uint8Array(0);
   }
 
@@ -27,7 +31,11 @@ export class History {
     this.views = null;
   }
 
-  /** Re-reads the lengths and views of robot `i` of `sim`. Returns whether rows were added. */
+  /** Re-reads the lengths and views of robot `i` of `sim`. Returns whether rows were added.
+   * @param {Sim} sim
+   * @param {number} i
+   * @returns {boolean}
+   */
   sync(sim, i) {
     const n = sim.historyLen(i);
     const before = this.len;
@@ -43,6 +51,7 @@ export class History {
   }
 
   fetch() {
+    /** @type {Record<string, Float64Array>} */
     const v = {};
     if (this.sim && this.len > 0) {
       for (const name of NAMES) v[name] = this.sim.historyView(this.i, name);
@@ -54,6 +63,10 @@ export class History {
     this.views = v;
   }
 
+  /**
+   * @param {'t' | 'x' | 'y' | 'heading' | 'omega' | 'e'} name
+   * @returns {Float64Array}
+   */
   col(name) {
     // A detached view (wasm memory grew) has length 0.
     if (!this.views || (this.len > 0 && this.views.t.length === 0)) this.fetch();

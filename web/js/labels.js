@@ -1,3 +1,4 @@
+// @ts-check
 // Text labels on the scene that do not overlap (issue 14, defect 7: "not seen
 // by the planner", "drag to set velocity" and the case badge piled up when a
 // big obstacle contained the sensing disc). Each frame starts an empty list

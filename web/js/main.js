@@ -1,3 +1,4 @@
+// @ts-check
 // Boot: load the wasm bindings Trunk built (their hashed names are on this
 // script's data attributes, see Trunk.toml's pattern_script), start the app and
 // publish window.playground. No inline script is needed, so the page's CSP can

@@ -1,3 +1,4 @@
+// @ts-check
 // Error messages with a subject. The core's validator names the field at
 // fault ("obstacles[2].radius must be > 0, got -1"); when the whole document
 // is at fault (not JSON, cut short, not an object) the field path is empty

@@ -1,3 +1,4 @@
+// @ts-check
 // Number fields: a decimal comma, and saying so when a value is clamped
 // (issue 14: "typing 1,5 becomes 15 and is then clamped to 10 without a word").
 //
@@ -24,7 +25,9 @@ export function clampNote(typed, used, lo, hi) {
 
 let installed = false;
 
-/** Turns a typed ',' in any number field into '.', and says so once. */
+/** Turns a typed ',' in any number field into '.', and says so once.
+ * @param {App} app
+ */
 export function installDecimalComma(app) {
   if (installed) return;
   installed = true;

@@ -1,3 +1,4 @@
+// @ts-check
 // The HTML panels around the canvases: planner/robot/controller fields, the
 // robot legend, the selection inspector, the planner's explanation in words,
 // warnings and the metrics table. Every input is clamped to the validator's
@@ -16,9 +17,11 @@ function clamp(v, lo, hi) {
 /** Binds a number input to a document field. `get(doc)` → display value;
  *  `set(doc, v)` writes the clamped value. `commit`: apply on Enter/blur
  *  only, not on each keystroke. `check(v)`: a reason to refuse v, or null.
- *  A committed value outside [min, max] is clamped and says so. */
+ *  A committed value outside [min, max] is clamped and says so.
+ * @param {App} app
+ */
 function bindNumber(app, id, { get, set, min, max, resets = false, commit = resets, check = null }) {
-  const input = document.getElementById(id);
+  const input = /** @type {HTMLInputElement} */ (document.getElementById(id));
   const lo = typeof min === 'function' ? min : () => min;
   const hi = typeof max === 'function' ? max : () => max;
   input.min = String(lo());
@@ -54,6 +57,7 @@ function bindNumber(app, id, { get, set, min, max, resets = false, commit = rese
 }
 
 export class Panels {
+  /** @param {App} app */
   constructor(app) {
     this.app = app;
     installDecimalComma(app);
@@ -94,12 +98,12 @@ export class Panels {
       get: (d) => d.saturation.boundary * DEG, set: (d, v) => { d.saturation.boundary = v / DEG; },
       min: 0.5, max: L.max_boundary * DEG,
     }));
-    const mode = document.getElementById('in-mode');
-    mode.addEventListener('change', () => app.edit((d) => { d.planner.mode = mode.value; }));
+    const mode = /** @type {HTMLSelectElement} */ (document.getElementById('in-mode'));
+    mode.addEventListener('change', () => app.edit((d) => { d.planner.mode = /** @type {'paper' | 'extent'} */ (mode.value); }));
     syncs.push(() => { mode.value = app.doc.planner.mode; });
 
     for (const kind of CONTROLLERS) {
-      const box = document.getElementById(`chk-${kind}`);
+      const box = /** @type {HTMLInputElement} */ (document.getElementById(`chk-${kind}`));
       box.addEventListener('change', () => {
         app.edit((d) => {
           const on = new Set(d.controllers);
@@ -117,7 +121,7 @@ export class Panels {
       });
     }
 
-    const name = document.getElementById('scenario-name');
+    const name = /** @type {HTMLInputElement} */ (document.getElementById('scenario-name'));
     name.maxLength = L.max_name_chars;
     name.addEventListener('input', () => {
       const text = name.value.slice(0, L.max_name_chars);
@@ -164,7 +168,7 @@ export class Panels {
 
   /** Live text of the legend chips (status per robot). */
   syncLegendStatus(fd, metrics) {
-    for (const el of this.legend.querySelectorAll('.chip-status')) {
+    for (const el of /** @type {NodeListOf<HTMLElement>} */ (this.legend.querySelectorAll('.chip-status'))) {
       const i = Number(el.dataset.robot);
       const status = fd.poses[4 * i + 3];
       const m = metrics?.[i];
@@ -257,7 +261,7 @@ export class Panels {
       const v = fmt(get(app.doc), 4);
       if (force || input.value !== v) input.value = v;
     }
-    document.getElementById('btn-delete').disabled = !(sel && sel.kind === 'obstacle');
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-delete')).disabled = !(sel && sel.kind === 'obstacle');
   }
 
   /** The planner's decision in words, for the explained robot. */

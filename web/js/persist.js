@@ -1,3 +1,4 @@
+// @ts-check
 // Keeping and sharing the scenario: the URL hash (#s=<base64url of the JSON>)
 // and localStorage. Every source is parsed by the core's validator
 // (parseScenario); anything unreadable falls back, visibly, and its raw text is
@@ -10,7 +11,7 @@ export function base64urlEncode(text) {
   const bytes = new TextEncoder().encode(text);
   let bin = '';
   for (let i = 0; i < bytes.length; i += 0x8000) {
-    bin += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    bin += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
   }
   return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }

@@ -1,3 +1,4 @@
+// @ts-check
 // Where "Add obstacle" puts a new obstacle: near the centre of the view, but
 // clear of the obstacles (where they are now), the start, the goal and the
 // robots, and inside the view, so it neither lands on top of something nor
@@ -8,6 +9,7 @@
  * The first free point on a spiral around the view's centre for a new
  * obstacle of radius `r`, or the centre itself when the view is full.
  * Returns world [x, y].
+ * @param {App} app
  */
 export function freeSpot(app, r) {
   const scene = app.scene;

@@ -1,3 +1,4 @@
+// @ts-check
 // Time plots on a shared time axis: ω(t) (the paper's Figs. 14–15), x(t) and
 // y(t) of robots and obstacles (Fig. 13), and e(t). Each plot keeps an
 // offscreen data layer; each frame redraws only its strip from just before
@@ -148,6 +149,7 @@ class TimePlot {
     ctx.stroke();
   }
 
+  /** @param {App} app */
   update(app, tAxis, force) {
     const { w, h, dpr } = fitCanvas(this.canvas);
     const d = app.doc;
@@ -275,6 +277,7 @@ function firstAtOrAfter(ts, len, t) {
 }
 
 export class TimePlots {
+  /** @param {App} app */
   constructor(app) {
     this.app = app;
     this.plots = [

@@ -1,3 +1,4 @@
+// @ts-check
 // The scene canvas's keyboard (issue 14, defect 9). With the canvas focused:
 //
 //   N / Shift+N      select the next / previous item: start, goal, obstacle 0, 1, …
@@ -27,14 +28,18 @@ function sameItem(a, b) {
   return !!a && !!b && a.kind === b.kind && (a.index ?? -1) === (b.index ?? -1);
 }
 
-/** World position of a selectable item now. */
+/** World position of a selectable item now.
+ * @param {App} app
+ */
 function itemPosition(app, sel) {
   if (sel.kind === 'start') return [app.doc.start.x, app.doc.start.y];
   if (sel.kind === 'goal') return [app.doc.goal.x, app.doc.goal.y];
   return [app.frame.obs[2 * sel.index], app.frame.obs[2 * sel.index + 1]];
 }
 
-/** One line for screen readers about what is selected. */
+/** One line for screen readers about what is selected.
+ * @param {App} app
+ */
 export function describeSelection(app, sel) {
   if (!sel) return 'Nothing selected.';
   const [x, y] = itemPosition(app, sel);

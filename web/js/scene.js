@@ -1,3 +1,4 @@
+// @ts-check
 // The scene canvas: metric grid, obstacles, start, goal, robots and trails,
 // and the planner's explanation for the selected robot. Pointer events (mouse,
 // pen and touch alike) drag things, pan and zoom. Every position drawn comes
@@ -20,6 +21,10 @@ const HANDLE_PX = 7;
 let placer = null;
 
 export class Scene {
+  /**
+   * @param {HTMLCanvasElement} canvas
+   * @param {App} app
+   */
   constructor(canvas, app) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
@@ -64,17 +69,31 @@ export class Scene {
 
   // ---- transforms -------------------------------------------------------
 
+  /**
+   * @param {number} x
+   * @param {number} y
+   * @returns {[number, number]} canvas pixels
+   */
   toCanvas(x, y) {
     const v = this.view;
     return [this.w / 2 + (x - v.cx) * v.scale, this.h / 2 - (y - v.cy) * v.scale];
   }
 
+  /**
+   * @param {number} sx
+   * @param {number} sy
+   * @returns {[number, number]} metres
+   */
   toWorld(sx, sy) {
     const v = this.view;
     return [v.cx + (sx - this.w / 2) / v.scale, v.cy - (sy - this.h / 2) / v.scale];
   }
 
-  /** Client (viewport) pixel coordinates of a world point. */
+  /** Client (viewport) pixel coordinates of a world point.
+   * @param {number} x
+   * @param {number} y
+   * @returns {{x: number, y: number}}
+   */
   worldToClient(x, y) {
     const c = this.canvas;
     const r = c.getBoundingClientRect();
@@ -82,6 +101,10 @@ export class Scene {
     return { x: r.left + c.clientLeft + sx, y: r.top + c.clientTop + sy };
   }
 
+  /**
+   * @param {MouseEvent} e
+   * @returns {[number, number]} canvas pixels
+   */
   eventPos(e) {
     const c = this.canvas;
     const r = c.getBoundingClientRect();

@@ -1,3 +1,4 @@
+// @ts-check
 // A small SVG backend for the page's drawing code: an object with the part of
 // the CanvasRenderingContext2D API that scene.js and plots.js use (paths,
 // arcs, rects, text, dashes, transforms, save/restore, clip), which records

@@ -1,6 +1,8 @@
+// @ts-check
 // One palette for canvas and CSS. Controller colours are from the Okabe–Ito
 // set (distinguishable with the common colour-vision deficiencies).
 
+/** @type {ControllerKind[]} */
 export const CONTROLLERS = ['fuzzy', 'sign', 'saturation'];
 
 export const COLORS = {

@@ -1,3 +1,4 @@
+// @ts-check
 // The timeline (spec §11): the page keeps the step SHOWN (Sim.shownStep,
 // Sim.time) apart from the step SIMULATED (Sim.headStep). A scrubber under
 // the scene goes from 0 to the furthest simulated time; dragging it, clicking
@@ -35,10 +36,11 @@ export function parseTime(value, what = 't') {
 }
 
 export class Timeline {
+  /** @param {App} app */
   constructor(app) {
     this.app = app;
     const $ = (id) => document.getElementById(id);
-    this.range = $('time-scrub');
+    this.range = /** @type {HTMLInputElement} */ ($('time-scrub'));
     this.readout = $('time-shown');
     this.live = $('scene-summary');
     this.lastAnnounce = 0;

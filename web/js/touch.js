@@ -1,3 +1,4 @@
+// @ts-check
 // Touch on the canvases (issue 14, defect 11): a vertical swipe that starts on
 // a canvas scrolls the page, as it does everywhere else, unless the touch
 // starts on something the canvas drags.

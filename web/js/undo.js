@@ -1,3 +1,4 @@
+// @ts-check
 // Undo and redo of scenario edits (issue 8).
 //
 // Every change of the scenario document goes through App.commit (edits) or
@@ -27,7 +28,7 @@ function same(a, b) {
 /** Whether keyboard focus is somewhere the browser undoes text itself. */
 function editsText(target) {
   if (!(target instanceof Element)) return false;
-  if (target.isContentEditable) return true;
+  if (target instanceof HTMLElement && target.isContentEditable) return true;
   if (target instanceof HTMLTextAreaElement) return true;
   if (target instanceof HTMLInputElement) {
     return !['checkbox', 'radio', 'button', 'submit', 'reset', 'range', 'color', 'file', 'image'].includes(target.type);
@@ -112,6 +113,7 @@ export class UndoStack {
 
   /** Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y on the document, the two buttons, and
    *  sealing at the end of every pointer gesture. */
+  /** @param {{undoButton?: HTMLButtonElement, redoButton?: HTMLButtonElement}} [buttons] */
   bind({ undoButton, redoButton } = {}) {
     this.buttons = { undoButton, redoButton };
     undoButton?.addEventListener('click', () => this.undo());

@@ -1,3 +1,4 @@
+// @ts-check
 // The whole wasm module, for what loads after the first frame.
 //
 // The page boots on a lean module: the façade (crates/fuzzynav-web) built

@@ -1,3 +1,4 @@
+// @ts-check
 // Path-length histogram of a batch summary: one group of bars per bin, one bar
 // per controller, on a canvas. Axes are labelled; the bins are the core's
 // (summary.controllers[k].path_length_histogram), nothing is re-binned here.

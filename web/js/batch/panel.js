@@ -1,3 +1,4 @@
+// @ts-check
 // Batch panel (issue 4): a seeded Monte Carlo over random obstacle fields, run
 // by a pool of Web Workers (pool.js) so the page stays responsive, reduced on
 // this thread by the wasm `summarize` (the core's Summary::from_results), so
@@ -56,7 +57,10 @@ function num(v, digits) {
 
 class BatchPanel {
   /** `w`: the whole wasm module's bindings (batch functions are not in the
-   *  lean first-frame module, see ../wasm-full.js). */
+   *  lean first-frame module, see ../wasm-full.js).
+   * @param {any} pg the console API (window.playground)
+   * @param {Wasm} w
+   */
   constructor(pg, w) {
     this.pg = pg;
     this.w = w;
@@ -68,12 +72,12 @@ class BatchPanel {
     this.last = null;
     this.el = {
       panel: $('batch-panel'),
-      seed: $('batch-seed'),
-      episodes: $('batch-episodes'),
-      workers: $('batch-workers'),
-      run: $('batch-run'),
-      cancel: $('batch-cancel'),
-      progress: $('batch-progress'),
+      seed: /** @type {HTMLInputElement} */ ($('batch-seed')),
+      episodes: /** @type {HTMLInputElement} */ ($('batch-episodes')),
+      workers: /** @type {HTMLInputElement} */ ($('batch-workers')),
+      run: /** @type {HTMLButtonElement} */ ($('batch-run')),
+      cancel: /** @type {HTMLButtonElement} */ ($('batch-cancel')),
+      progress: /** @type {HTMLProgressElement} */ ($('batch-progress')),
       state: $('batch-status'),
       ctls: $('batch-controllers'),
       body: $('batch-table') && $('batch-table').querySelector('tbody'),

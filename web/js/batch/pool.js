@@ -1,3 +1,4 @@
+// @ts-check
 // A pool of wasm workers (web/js/batch/worker.js) and the dispatcher that
 // shares a list of jobs among them. A job is `{fn, args}`, a call of one wasm
 // export; the batch panel and the tune panel both use it.
@@ -26,8 +27,8 @@ export function wasmUrls(doc = document) {
     return fullWasmUrls(doc);
   }
   // Fallback: the preload links Trunk injects for the same two files.
-  const js = doc.querySelector('link[rel="modulepreload"][href$=".js"]');
-  const wasm = doc.querySelector('link[rel="preload"][href$=".wasm"]');
+  const js = /** @type {HTMLLinkElement} */ (doc.querySelector('link[rel="modulepreload"][href$=".js"]'));
+  const wasm = /** @type {HTMLLinkElement} */ (doc.querySelector('link[rel="preload"][href$=".wasm"]'));
   if (js && wasm) return { bindings: js.href, wasm: wasm.href };
   throw new Error('cannot find the wasm bindings (the page was not built by Trunk)');
 }
@@ -90,7 +91,7 @@ export class WorkerPool {
     for (let i = 0; i < n; i++) {
       const w = new Worker(url, { type: 'module', name: `${this.name}-${i}` });
       this.workers.push(w);
-      starting.push(new Promise((resolve, reject) => {
+      starting.push(new Promise(/** @param {(value?: void) => void} resolve */ (resolve, reject) => {
         w.onmessage = (ev) => {
           if (ev.data.type === 'ready') resolve();
           else reject(new Error(ev.data.message || 'worker failed to start'));
@@ -123,6 +124,11 @@ export class WorkerPool {
    * Runs `jobs` (each `{fn, args}`) on `n` workers, handing the next job to
    * whichever worker is idle. `onProgress(finished, total, result, index)` is
    * called after every job. Resolves to the results in job order.
+   * @param {{fn: string, args: any[]}[]} jobs
+   * @param {number} n
+   * @param {(finished: number, total: number, result: any, index: number) => void} [onProgress]
+   * @param {{what?: string}} [options]
+   * @returns {Promise<any[]>}
    */
   async map(jobs, n, onProgress = () => {}, { what = 'batch' } = {}) {
     if (this.run) throw new Error(`a ${this.run.what} is already running`);
@@ -176,6 +182,11 @@ export class WorkerPool {
    * Runs batch episodes 0..config.episodes of the base scenario `base` on `n`
    * workers (`runEpisodes` on contiguous ranges). `onProgress(done, total)`
    * counts episodes. Resolves to every episode's result in index order.
+   * @param {any} config the batch configuration (wasm `validateBatchConfig`)
+   * @param {number} n
+   * @param {(done: number, total: number) => void} [onProgress]
+   * @param {Scenario} [base]
+   * @returns {Promise<any[]>}
    */
   async runAll(config, n, onProgress = () => {}, base = undefined) {
     const total = config.episodes;

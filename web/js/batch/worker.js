@@ -1,3 +1,4 @@
+// @ts-check
 // One pool worker (a module worker). It instantiates the same wasm-bindgen
 // glue and .wasm that Trunk emitted for the page — the main thread sends their
 // (hashed) URLs in the 'init' message, read from js/main.js's data attributes —

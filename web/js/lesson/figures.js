@@ -1,3 +1,4 @@
+// @ts-check
 // Live figures in a lesson's text. A step never types a number: it writes a
 // placeholder such as `{sign.omega_sign_flips}` or `{plan.e:deg}`, and the
 // panel fills it from the running simulation every time the scene changes.

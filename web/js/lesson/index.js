@@ -1,3 +1,4 @@
+// @ts-check
 // Lesson mode (issue 13): a guided walk through the paper on the live
 // playground. A lesson is data (web/lessons/paper.json, format in
 // docs/lesson.md): each step sets up a scene, says what to look at with
@@ -41,6 +42,7 @@ function withLessonParam(hash, n) {
 }
 
 class LessonController {
+  /** @param {App} app */
   constructor(app, pg) {
     this.app = app;
     this.pg = pg;
@@ -314,7 +316,9 @@ class LessonController {
   }
 }
 
-/** Installs lesson mode on the app and the console API; opens `#lesson=N`. */
+/** Installs lesson mode on the app and the console API; opens `#lesson=N`.
+ * @param {App} app
+ */
 export function installLesson(app, pg) {
   const ctl = new LessonController(app, pg);
   // Step numbers from the console are checked like every other input.

@@ -1,3 +1,4 @@
+// @ts-check
 // The lesson card: title, progress, the step's text with live figures, the
 // task and its "done" text, notes when the scene or run has changed, and the
 // Back / Next / Leave buttons. DOM only; the controller (index.js) decides

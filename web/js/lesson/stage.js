@@ -1,3 +1,4 @@
+// @ts-check
 // Setting the stage for a lesson step, and giving the user their own run back
 // afterwards.
 //
@@ -16,7 +17,9 @@
 
 import { History } from '../history.js';
 
-/** Takes the user's run out of the app; returns what `restore` needs. */
+/** Takes the user's run out of the app; returns what `restore` needs.
+ * @param {App} app
+ */
 export function stash(app) {
   app.pause();
   // Whatever the user did last is saved before saving is switched off.
@@ -31,7 +34,7 @@ export function stash(app) {
     selection: app.selection,
     view: { ...app.scene.view },
     speed: app.speed,
-    speedValue: $('speed-select')?.value,
+    speedValue: /** @type {HTMLSelectElement} */ ($('speed-select'))?.value,
     overlay: app.showOverlay,
     json: JSON.stringify(app.doc),
   };
@@ -43,7 +46,9 @@ export function stash(app) {
   return saved;
 }
 
-/** Puts the stashed run back and saves it again (the same bytes as before). */
+/** Puts the stashed run back and saves it again (the same bytes as before).
+ * @param {App} app
+ */
 export function restore(app, saved) {
   app.pause();
   const $ = (id) => document.getElementById(id);
@@ -53,7 +58,7 @@ export function restore(app, saved) {
   app.doc = saved.doc;
   app.histories = saved.histories;
   app.lastPreset = saved.lastPreset;
-  const preset = $('preset-select');
+  const preset = /** @type {HTMLSelectElement} */ ($('preset-select'));
   if (preset) preset.value = saved.lastPreset;
   app.explain = saved.explain;
   app.selection = saved.selection;
@@ -71,15 +76,17 @@ export function restore(app, saved) {
   app.render();
 }
 
+/** @param {App} app */
 export function setSpeed(app, speed, value = String(speed)) {
   app.speed = speed;
-  const sel = document.getElementById('speed-select');
+  const sel = /** @type {HTMLSelectElement} */ (document.getElementById('speed-select'));
   if (sel && value !== undefined) sel.value = value;
 }
 
+/** @param {App} app */
 export function setOverlay(app, on) {
   app.showOverlay = on;
-  const box = document.getElementById('chk-overlay');
+  const box = /** @type {HTMLInputElement} */ (document.getElementById('chk-overlay'));
   if (box) box.checked = on;
   app.invalidate('scene');
 }
@@ -89,6 +96,7 @@ export function setOverlay(app, on) {
  * shown. With the timeline (issue 10) this is `playground.seek`, which
  * simulates up to t if needed. Without it, the run is simulated from t = 0
  * with the step API, which is the same state for a freshly set-up step.
+ * @param {App} app
  */
 export function seekTo(app, pg, t) {
   const d = app.doc;
@@ -101,7 +109,9 @@ export function seekTo(app, pg, t) {
 }
 
 /** Whether the run has nothing simulated beyond t = 0 (so the document in
- *  force now is the one its every step will use). */
+ *  force now is the one its every step will use).
+ * @param {App} app
+ */
 export function atRunStart(app) {
   const sim = app.sim;
   return typeof sim.headStep === 'function' ? sim.headStep() === 0 : sim.time() === 0;
@@ -110,13 +120,14 @@ export function atRunStart(app) {
 /**
  * Sets up a step's scene (see validate.js for `setup`): a fresh run of its
  * document, the robot explained, the time, the view, speed and overlay.
+ * @param {App} app
  */
 export function stage(app, pg, setup) {
   app.pause();
   app.replaceDoc(structuredClone(setup.doc), { fit: true, persist: false });
   if (setup.preset) {
     app.lastPreset = setup.preset;
-    const sel = document.getElementById('preset-select');
+    const sel = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
     if (sel) sel.value = setup.preset;
   }
   app.setExplain(Math.max(0, app.doc.controllers.indexOf(setup.explain)));

@@ -1,3 +1,4 @@
+// @ts-check
 // What a lesson step asks the student to do, and how the page notices that
 // they did it. Each kind has: the fields it takes (checked when the lesson is
 // loaded, against the scene the step sets up), a `done` test run on every

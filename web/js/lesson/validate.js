@@ -1,3 +1,4 @@
+// @ts-check
 // Reading a lesson file (docs/lesson.md): JSON text or an object → a checked,
 // normalised lesson whose every step carries the scene it sets up, already
 // through the core's validator. Every error is one line that starts with the

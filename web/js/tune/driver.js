@@ -1,3 +1,4 @@
+// @ts-check
 // The page's side of the tuner's ask/tell loop (crates/fuzzynav-tune through
 // the wasm façade, /work/notes/TUNE_API.md): the wasm `Tuner` on this thread
 // says which jobs to evaluate (a job is one controller on one seed's

@@ -1,3 +1,4 @@
+// @ts-check
 // Tune panel (issue 8, spec §9): searches the fuzzy controller's parameters
 // on random fields along the scenario on screen, in the page's Web Worker
 // pool, with the same tuner (crates/fuzzynav-tune through the wasm façade)
@@ -58,7 +59,10 @@ export function checkInt(field, text, lo, hi) {
 
 class TunePanel {
   /** `w`: the whole wasm module (the tuner is not in the lean first-frame
-   *  one, see ../wasm-full.js). */
+   *  one, see ../wasm-full.js).
+   * @param {any} pg the console API (window.playground)
+   * @param {Wasm} w
+   */
   constructor(pg, w) {
     this.pg = pg;
     this.app = pg._app;

@@ -1,3 +1,4 @@
+// @ts-check
 // The Tune panel's two canvases: the convergence plot (best objective so far
 // against evaluations) and the safety–smoothness scatter (collision rate
 // against mean ω total variation of every evaluated candidate, with the
@@ -85,6 +86,12 @@ function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle, log = false
   return { X, Y };
 }
 
+/**
+ * A padded data range `[lo, hi]` of the finite values (from 0 with `zero`).
+ * @param {number[]} values
+ * @param {{zero?: boolean, pad?: number}} [options]
+ * @returns {[number, number]}
+ */
 function range(values, { zero = false, pad = 0.06 } = {}) {
   const v = values.filter(Number.isFinite);
   let lo = v.length ? Math.min(...v) : 0;

@@ -1,3 +1,4 @@
+// @ts-check
 // Previewing a tuned candidate in the fuzzy editor without editing anything:
 // the candidate's control curve e → ω is drawn dashed over the editor's
 // control-curve plot (FuzzyEditor.overlay), computed by the wasm `curves`
@@ -11,6 +12,7 @@ const HALF_PI = Math.PI / 2;
 const SAMPLES = 361;
 
 export class Preview {
+  /** @param {App} app */
   constructor(app) {
     this.app = app;
     this.fuzzy = null;

@@ -1,0 +1,25 @@
+// Names every module of the page may use in JSDoc without importing them,
+// and what the page adds to `window`. Type-check only (web/tsconfig.json).
+
+type Scenario = import('./scenario.js').Scenario;
+type Obstacle = import('./scenario.js').Obstacle;
+type FuzzySet = import('./scenario.js').FuzzySet;
+type Rule = import('./scenario.js').Rule;
+type Limits = import('./scenario.js').Limits;
+type ControllerKind = import('./scenario.js').ControllerKind;
+type Plan = import('./scenario.js').Plan;
+type Activations = import('./scenario.js').Activations;
+/** The wasm-bindgen bindings (./wasm.d.ts). */
+type Wasm = typeof import('./wasm.js');
+type Sim = import('./wasm.js').Sim;
+/** The playground (web/js/app.js), handed to every component. */
+type App = import('../app.js').App;
+
+interface Window {
+  /** The console API (web/README.md, "Console API"). */
+  playground: any;
+  /** The boot module's bindings, for modules loaded later (wasm-full.js). */
+  wasmBindings: Wasm;
+  /** The batch panel, for debugging (batch/panel.js). */
+  fuzzynavBatch?: any;
+}

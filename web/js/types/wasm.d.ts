@@ -1,0 +1,102 @@
+// The wasm-bindgen bindings of crates/fuzzynav-web, as the page sees them:
+// every export's name and arity, hand-written for the type check
+// (web/tsconfig.json). wasm-bindgen generates a .d.ts too, but only at build
+// time, under a hashed name in Trunk's staging directory, and with `any` for
+// every value that crosses through serde; so this file names the exports and
+// gives the documents their shapes (./scenario.d.ts). Keep it in step with
+// the `#[wasm_bindgen]` items of crates/fuzzynav-web/src/*.rs: a function the
+// page calls that is missing here is a type error.
+
+import type { Scenario, FuzzySet, Limits, Plan, Activations } from './scenario.js';
+
+/** A running world (crates/fuzzynav-web/src/lib.rs and timeline.rs). */
+export class Sim {
+  constructor(doc: Scenario);
+  free(): void;
+  step(n: number): boolean;
+  reset(): void;
+  /** Applies an edited document between two steps; true when it had to reset to t = 0. */
+  update(doc: Scenario): boolean;
+  scenario(): Scenario;
+  time(): number;
+  finished(): boolean;
+  metrics(): any[];
+  state(): any;
+  /** Per robot x, y, heading (flat). */
+  poses(): Float64Array;
+  /** Per obstacle x, y at time t (flat). */
+  obstaclesAt(t: number): Float64Array;
+  planNow(i: number): Plan;
+  omegas(e: number): number[];
+  activations(e: number): Activations;
+  plan(i: number): Plan | null;
+  historyLen(i: number): number;
+  history(i: number, from: number): Float64Array;
+  seek(t: number): number;
+  seekStep(k: number): number;
+  shownStep(): number;
+  headStep(): number;
+  headTime(): number;
+  headFinished(): boolean;
+  atHead(): boolean;
+  editCount(): number;
+  rowsShown(i: number): number;
+  historyView(i: number, column: string): Float64Array;
+  historyCases(i: number): Uint8Array;
+  recordedTraceCsv(): string;
+  runTraceCsv(): string;
+}
+
+/** The tuner's ask/tell loop (crates/fuzzynav-web/src/tune.rs; the whole module only). */
+export class Tuner {
+  constructor(scenario: Scenario, options: any);
+  free(): void;
+  ask(): any;
+  tell(id: number, outcomes: any): void;
+  stop(): void;
+  progress(): any;
+  candidates(from: number): any[];
+  report(): any;
+  reportJson(): string | undefined;
+  tunedScenario(): Scenario;
+}
+
+export function presets(): { name: string; description: string }[];
+export function preset(name: string): Scenario;
+export function validate(doc: unknown): Scenario;
+export function parseScenario(text: string): Scenario;
+export function scenarioToJson(doc: Scenario): string;
+export function warnings(doc: Scenario): string[];
+export function curves(doc: Scenario, from: number, to: number, samples: number): any;
+export function activations(doc: Scenario, e: number): Activations;
+export function memberships(doc: Scenario, from: number, to: number, samples: number): any;
+export function limits(): Limits;
+export function obstacleOrigin(x: number, y: number, heading: number, speed: number, t: number): Float64Array;
+export function planAt(doc: Scenario, x: number, y: number, heading: number, t: number): Plan;
+export function traceCsv(doc: Scenario): string;
+export function runMetrics(doc: Scenario): any;
+
+// The membership editor's geometry (fuzzy.rs).
+export function setShapes(): any[];
+export function setHandles(set: FuzzySet): any[];
+export function moveHandle(set: FuzzySet, i: number, e: number): FuzzySet;
+export function shiftSet(set: FuzzySet, delta: number): FuzzySet;
+export function scaleSet(set: FuzzySet, factor: number): FuzzySet;
+export function setWithShape(set: FuzzySet, shape: string): FuzzySet;
+export function fuzzyLimits(): any;
+
+// Controller files (files.rs).
+export function importController(doc: Scenario, bytes: Uint8Array, fileName: string): any;
+export function exportController(doc: Scenario, format: string): string;
+
+// Behind the `lazy` feature: only in the whole module (web/js/wasm-full.js).
+export function defaultBatchConfig(): any;
+export function batchLimits(): any;
+export function validateBatchConfig(config: any, scenario: Scenario): any;
+export function runEpisodes(config: any, start: number, count: number, scenario: Scenario): any;
+export function summarize(results: any, scenario: Scenario): any;
+export function evaluateJob(job: any, start: number, end: number): any;
+export function tuneLimits(): any;
+
+/** Instantiates the module (wasm-bindgen's default export). */
+export default function init(module_or_path?: { module_or_path: any }): Promise<any>;
