@@ -9,7 +9,8 @@
 #   - trunk 0.21.14 (builds and serves the page; 0.22 needs a newer rustc)
 #   - the end-to-end tests' npm packages (playwright-core, no browser download)
 #   - the page's build tools (tools/package.json: binaryen, esbuild), which
-#     Trunk's post_build hook (scripts/post-build.mjs) uses
+#     Trunk's post_build hook (scripts/post-build.mjs) uses, and typescript,
+#     which scripts/test.sh type-checks the page's JavaScript with
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -67,8 +68,8 @@ fi
 # `trunk build` runs (scripts/post-build.mjs), wanted also where the e2e
 # suite is never run; both ship their binaries inside the npm package.
 if [ -f tools/package.json ]; then
-  if [ ! -d tools/node_modules/esbuild ] || [ tools/package-lock.json -nt tools/node_modules/.package-lock.json ]; then
-    say "installing the page's build tools (binaryen, esbuild)"
+  if [ ! -d tools/node_modules/esbuild ] || [ ! -d tools/node_modules/typescript ] || [ tools/package-lock.json -nt tools/node_modules/.package-lock.json ]; then
+    say "installing the page's build tools (binaryen, esbuild, typescript)"
     (cd tools && npm ci --no-audit --no-fund --loglevel=error)
   fi
 fi

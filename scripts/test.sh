@@ -17,6 +17,11 @@ step "format and lints"
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
+# tsc checks the page's plain JavaScript against its JSDoc and the
+# hand-written types in web/js/types (web/tsconfig.json; why: web/README.md).
+step "the page's JavaScript type-checks"
+node tools/node_modules/typescript/bin/tsc -p web
+
 step "native tests"
 cargo test --workspace --locked
 
