@@ -1,7 +1,7 @@
 // @ts-check
 // Figures to keep: the scene and each time plot as PNG at 2× and as SVG,
 // with axes, labels and a legend, and the run's trace CSV. Both formats are
-// drawn by the page's own drawing functions (scene.js, plots.js) from the
+// drawn by the page's own drawing functions (scene-draw.js, plots.js) from the
 // same data as the screen: PNG on a 2× canvas, SVG on the recording context
 // of svg.js. The figure shows the step shown (the scene) or the whole
 // recorded run (the plots), at the view on screen.
@@ -11,6 +11,7 @@ import { fmtFixed } from './format.js';
 import { COLORS, PALETTE } from './theme.js';
 import { PLOT_MARGINS as M } from './plots.js';
 import { SvgContext, SvgPath2D } from './svg.js';
+import { drawAxesTitles, drawGoal, drawGrid, drawObstacles, drawPlan, drawRobots, drawStart, drawTrails } from './scene-draw.js';
 
 /** Line styles per controller in figures, so they stay apart in greyscale print. */
 export const FIGURE_DASH = { fuzzy: [], sign: [7, 3], saturation: [2, 2, 7, 2] };
@@ -76,17 +77,17 @@ function drawScene(app, ctx, w, h) {
     const d = app.doc, fd = app.frame;
     ctx.fillStyle = PALETTE.sceneBg;
     ctx.fillRect(0, 0, w, h);
-    // The same calls, in the same order, as Scene.draw (minus the selection
+    // The same calls, in the same order, as scene-draw.js's drawScene (minus the selection
     // and the cached background layer).
-    scene.drawGrid();
+    drawGrid(scene);
     const plan = app.showOverlay ? fd.plan : null;
-    scene.drawGoal(d);
-    scene.drawObstacles(d, fd, plan);
-    scene.drawStart(d);
-    scene.drawTrails(d, fd);
-    if (plan) scene.drawPlan(d, fd, plan);
-    scene.drawRobots(d, fd);
-    scene.drawAxesTitles();
+    drawGoal(scene, d);
+    drawObstacles(scene, d, fd, plan);
+    drawStart(scene, d);
+    drawTrails(scene, d, fd);
+    if (plan) drawPlan(scene, d, fd, plan);
+    drawRobots(scene, d, fd);
+    drawAxesTitles(scene);
     legend(ctx, [
       ...d.controllers.map((c) => [COLORS[c], [], `${c} robot and trail`]),
       [PALETTE.obstacleStroke, [], 'obstacle'],

@@ -9,13 +9,10 @@
 import { fitCanvas, h } from './dom.js';
 import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
+import { clamp } from './numbers.js';
 
 const HALF_PI = Math.PI / 2;
 const M = { l: 44, r: 12, t: 12, b: 24 };
-
-function clamp(v, lo, hi) {
-  return Math.min(hi, Math.max(lo, v));
-}
 
 class PlotFrame {
   constructor(canvas) {

@@ -17,6 +17,16 @@ export function fieldName(input) {
   return text || input.id || 'value';
 }
 
+/** `v` limited to [lo, hi].
+ * @param {number} v
+ * @param {number} lo
+ * @param {number} hi
+ * @returns {number}
+ */
+export function clamp(v, lo, hi) {
+  return Math.min(hi, Math.max(lo, v));
+}
+
 /** "15 is above the maximum 10, so 10 is used." */
 export function clampNote(typed, used, lo, hi) {
   const why = typed > hi ? `above the maximum ${fmt(hi, 6)}` : typed < lo ? `below the minimum ${fmt(lo, 6)}` : 'out of range';

@@ -8,11 +8,7 @@
 import { h } from './dom.js';
 import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
 import { COLORS, CONTROLLERS } from './theme.js';
-import { fieldName, clampNote, installDecimalComma } from './numbers.js';
-
-function clamp(v, lo, hi) {
-  return Math.min(hi, Math.max(lo, v));
-}
+import { clamp, fieldName, clampNote, installDecimalComma } from './numbers.js';
 
 /** Binds a number input to a document field. `get(doc)` → display value;
  *  `set(doc, v)` writes the clamped value. `commit`: apply on Enter/blur

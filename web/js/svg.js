@@ -1,6 +1,6 @@
 // @ts-check
 // A small SVG backend for the page's drawing code: an object with the part of
-// the CanvasRenderingContext2D API that scene.js and plots.js use (paths,
+// the CanvasRenderingContext2D API that scene-draw.js and plots.js use (paths,
 // arcs, rects, text, dashes, transforms, save/restore, clip), which records
 // vector elements instead of pixels. The figures exporter (figures.js) runs
 // the very same drawing functions on it, so an SVG figure is drawn from the

@@ -1,0 +1,247 @@
+// @ts-check
+// The scene canvas's pointer input: mouse, pen and touch alike drag the
+// start, its heading, the goal, obstacles and their radius and velocity
+// handles, pan and pinch-zoom the view; the wheel zooms, a double click adds
+// an obstacle. Edits go through the app (App.edit and friends), the view
+// through the Scene; what is hit is found from the Scene's glyph geometry
+// (Scene.headingHandle, arrowTip, obstacleHandles). Keys: scene-keys.js.
+
+import { ARROW_SECONDS } from './scene-draw.js';
+import { clamp } from './numbers.js';
+import { claimTouches } from './touch.js';
+
+export class ScenePointer {
+  /** @param {import('./scene.js').Scene} scene */
+  constructor(scene) {
+    this.scene = scene;
+    this.app = scene.app;
+    this.canvas = scene.canvas;
+    const canvas = scene.canvas;
+    this.pointers = new Map();
+    this.drag = null;
+    this.pinch = null;
+    this.hoverCursor = '';
+    canvas.addEventListener('pointerdown', (e) => this.onDown(e));
+    canvas.addEventListener('pointermove', (e) => this.onMove(e));
+    canvas.addEventListener('pointerup', (e) => this.onUp(e));
+    canvas.addEventListener('pointercancel', (e) => this.onUp(e));
+    canvas.addEventListener('lostpointercapture', (e) => this.onUp(e));
+    canvas.addEventListener('dblclick', (e) => this.onDouble(e));
+    canvas.addEventListener('wheel', (e) => this.onWheel(e), { passive: false });
+    // A touch on an item (or a pinch) is the scene's; any other touch may
+    // scroll the page vertically (touch-action: pan-y).
+    claimTouches(canvas, (e) => {
+      if (e.touches.length >= 2) return true;
+      const t = e.changedTouches[0];
+      if (!t || this.app.failed) return false;
+      const [sx, sy] = this.scene.eventPos(t);
+      return this.hit(sx, sy, true) !== null;
+    });
+  }
+
+  /** What is under canvas point (sx, sy): a handle, the start, the goal, an obstacle, or null. */
+  hit(sx, sy, touch) {
+    const app = this.app;
+    const d = app.doc;
+    const fd = app.frame;
+    const tol = touch ? 16 : 9;
+    const near = (x, y, r) => {
+      const [px, py] = this.scene.toCanvas(x, y);
+      return Math.hypot(px - sx, py - sy) <= r;
+    };
+    const sel = app.selection;
+    if (sel && sel.kind === 'obstacle' && sel.index < d.obstacles.length) {
+      const i = sel.index;
+      const h = this.scene.obstacleHandles(i);
+      if (near(h.radius[0], h.radius[1], tol + 2)) return { kind: 'radius', index: i };
+      if (near(h.velocity[0], h.velocity[1], tol + 2)) return { kind: 'velocity', index: i };
+    }
+    const hh = this.scene.headingHandle();
+    if (Math.hypot(hh[0] - sx, hh[1] - sy) <= tol + 2) return { kind: 'heading' };
+    for (let i = d.obstacles.length - 1; i >= 0; i -= 1) {
+      const o = d.obstacles[i];
+      if (o.speed > 0) {
+        const tip = this.scene.arrowTip(i);
+        if (near(tip[0], tip[1], tol)) return { kind: 'velocity', index: i };
+      }
+    }
+    if (near(d.goal.x, d.goal.y, Math.max(tol, d.goal_tolerance * this.scene.view.scale))) return { kind: 'goal' };
+    if (near(d.start.x, d.start.y, Math.max(tol, d.robot.radius * this.scene.view.scale))) return { kind: 'start' };
+    for (let i = d.obstacles.length - 1; i >= 0; i -= 1) {
+      const x = fd.obs[2 * i], y = fd.obs[2 * i + 1];
+      if (near(x, y, Math.max(d.obstacles[i].radius * this.scene.view.scale, 6) + (touch ? 6 : 2))) {
+        return { kind: 'obstacle', index: i };
+      }
+    }
+    return null;
+  }
+
+  onDown(e) {
+    if (this.app.failed) return;
+    this.canvas.focus({ preventScroll: true });
+    const [sx, sy] = this.scene.eventPos(e);
+    this.pointers.set(e.pointerId, { sx, sy });
+    try { this.canvas.setPointerCapture(e.pointerId); } catch { /* synthetic events */ }
+    if (this.pointers.size === 2) {
+      // Second finger: pinch-zoom instead of whatever the first one was doing.
+      this.endDrag();
+      const [a, b] = [...this.pointers.values()];
+      this.pinch = { dist: Math.hypot(a.sx - b.sx, a.sy - b.sy), mid: [(a.sx + b.sx) / 2, (a.sy + b.sy) / 2] };
+      return;
+    }
+    if (this.pointers.size > 2) return;
+    e.preventDefault();
+    const target = this.hit(sx, sy, e.pointerType === 'touch');
+    const [wx, wy] = this.scene.toWorld(sx, sy);
+    const app = this.app;
+    const d = app.doc;
+    if (!target) {
+      this.drag = { kind: 'pan', last: [sx, sy] };
+      if (app.selection) app.select(null);
+      this.canvas.style.cursor = 'grabbing';
+      return;
+    }
+    const fd = app.frame;
+    switch (target.kind) {
+      case 'obstacle': {
+        const i = target.index;
+        app.select({ kind: 'obstacle', index: i });
+        this.drag = { kind: 'obstacle', index: i, off: [wx - fd.obs[2 * i], wy - fd.obs[2 * i + 1]] };
+        break;
+      }
+      case 'radius':
+        this.drag = { kind: 'radius', index: target.index, center: [fd.obs[2 * target.index], fd.obs[2 * target.index + 1]] };
+        break;
+      case 'velocity': {
+        const i = target.index;
+        app.select({ kind: 'obstacle', index: i });
+        this.drag = { kind: 'velocity', index: i, center: [fd.obs[2 * i], fd.obs[2 * i + 1]], t: fd.t };
+        break;
+      }
+      case 'start':
+        app.select({ kind: 'start' });
+        this.drag = { kind: 'start', off: [wx - d.start.x, wy - d.start.y] };
+        break;
+      case 'heading':
+        app.select({ kind: 'start' });
+        this.drag = { kind: 'heading' };
+        break;
+      case 'goal':
+        app.select({ kind: 'goal' });
+        this.drag = { kind: 'goal', off: [wx - d.goal.x, wy - d.goal.y] };
+        break;
+      default:
+        break;
+    }
+    this.canvas.style.cursor = 'grabbing';
+  }
+
+  onMove(e) {
+    const [sx, sy] = this.scene.eventPos(e);
+    const p = this.pointers.get(e.pointerId);
+    if (p) { p.sx = sx; p.sy = sy; }
+    if (this.pinch && this.pointers.size >= 2) {
+      const [a, b] = [...this.pointers.values()];
+      const dist = Math.hypot(a.sx - b.sx, a.sy - b.sy);
+      const mid = [(a.sx + b.sx) / 2, (a.sy + b.sy) / 2];
+      if (this.pinch.dist > 0) this.scene.zoomAt(mid[0], mid[1], dist / this.pinch.dist);
+      this.scene.view.cx -= (mid[0] - this.pinch.mid[0]) / this.scene.view.scale;
+      this.scene.view.cy += (mid[1] - this.pinch.mid[1]) / this.scene.view.scale;
+      this.pinch = { dist, mid };
+      this.scene.userView = true;
+      this.app.invalidate('scene');
+      return;
+    }
+    const dr = this.drag;
+    if (!dr) {
+      if (e.pointerType === 'mouse') this.updateHoverCursor(sx, sy);
+      return;
+    }
+    e.preventDefault();
+    // Whatever is dragged stays inside the canvas: an obstacle dropped
+    // outside it would be lost off-screen (issue 14).
+    const inset = 6;
+    const [wx, wy] = dr.kind === 'pan' ? this.scene.toWorld(sx, sy)
+      : this.scene.toWorld(clamp(sx, inset, this.scene.w - inset), clamp(sy, inset, this.scene.h - inset));
+    const app = this.app;
+    const L = app.limits;
+    const c = (v) => clamp(v, -L.max_coord, L.max_coord);
+    switch (dr.kind) {
+      case 'pan':
+        this.scene.userView = true;
+        this.scene.view.cx -= (sx - dr.last[0]) / this.scene.view.scale;
+        this.scene.view.cy += (sy - dr.last[1]) / this.scene.view.scale;
+        dr.last = [sx, sy];
+        app.invalidate('scene');
+        break;
+      case 'obstacle':
+        app.moveObstacleTo(dr.index, c(wx - dr.off[0]), c(wy - dr.off[1]), { transient: true });
+        break;
+      case 'radius': {
+        const r = clamp(Math.hypot(wx - dr.center[0], wy - dr.center[1]), 0.05, L.max_coord);
+        app.edit((d) => { d.obstacles[dr.index].radius = r; }, { transient: true });
+        break;
+      }
+      case 'velocity': {
+        const dx = wx - dr.center[0], dy = wy - dr.center[1];
+        const dist = Math.hypot(dx, dy);
+        // Dropping the tip back onto the centre makes the obstacle static.
+        const speed = dist * this.scene.view.scale < 8 ? 0 : clamp(dist / ARROW_SECONDS, 0, L.max_obstacle_speed);
+        const heading = speed > 0 ? Math.atan2(dy, dx) : app.doc.obstacles[dr.index].heading;
+        app.setObstacleVelocity(dr.index, dr.center, heading, speed, { transient: true });
+        break;
+      }
+      case 'start':
+        app.edit((d) => { d.start.x = c(wx - dr.off[0]); d.start.y = c(wy - dr.off[1]); }, { transient: true });
+        break;
+      case 'heading': {
+        const s = app.doc.start;
+        const heading = Math.atan2(wy - s.y, wx - s.x);
+        app.edit((d) => { d.start.heading = heading; }, { transient: true });
+        break;
+      }
+      case 'goal':
+        app.edit((d) => { d.goal.x = c(wx - dr.off[0]); d.goal.y = c(wy - dr.off[1]); }, { transient: true });
+        break;
+      default:
+        break;
+    }
+  }
+
+  onUp(e) {
+    this.pointers.delete(e.pointerId);
+    if (this.pointers.size < 2) this.pinch = null;
+    if (this.pointers.size === 0) this.endDrag();
+  }
+
+  endDrag() {
+    if (this.drag && this.drag.kind !== 'pan') this.app.persistSoon();
+    this.drag = null;
+    this.canvas.style.cursor = this.hoverCursor || '';
+  }
+
+  updateHoverCursor(sx, sy) {
+    const t = this.hit(sx, sy, false);
+    const cursor = !t ? 'grab'
+      : t.kind === 'radius' ? 'nwse-resize'
+        : t.kind === 'heading' || t.kind === 'velocity' ? 'crosshair' : 'move';
+    if (cursor !== this.hoverCursor) {
+      this.hoverCursor = cursor;
+      this.canvas.style.cursor = cursor;
+    }
+  }
+
+  onDouble(e) {
+    const [sx, sy] = this.scene.eventPos(e);
+    if (this.hit(sx, sy, false)) return;
+    const [wx, wy] = this.scene.toWorld(sx, sy);
+    this.app.addObstacle(wx, wy);
+  }
+
+  onWheel(e) {
+    e.preventDefault();
+    const [sx, sy] = this.scene.eventPos(e);
+    const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaY;
+    this.scene.zoomAt(sx, sy, Math.exp(-dy * 0.0015));
+  }
+}
