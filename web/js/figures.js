@@ -11,7 +11,8 @@ import { fmtFixed } from './format.js';
 import { COLORS, PALETTE } from './theme.js';
 import { PLOT_MARGINS as M } from './plots.js';
 import { SvgContext, SvgPath2D } from './svg.js';
-import { drawAxesTitles, drawGoal, drawGrid, drawObstacles, drawPlan, drawRobots, drawStart, drawTrails } from './scene-draw.js';
+import { drawLegend } from './plot.js';
+import { drawAxesTitles, drawGrid, drawItems } from './scene-draw.js';
 
 /** Line styles per controller in figures, so they stay apart in greyscale print. */
 export const FIGURE_DASH = { fuzzy: [], sign: [7, 3], saturation: [2, 2, 7, 2] };
@@ -38,30 +39,12 @@ function withSvgPaths(draw) {
   }
 }
 
-/** A legend box: one row per entry [colour, dash, text], top right inside (x1, y0). */
-function legend(ctx, entries, x1, y0) {
-  ctx.font = '12px system-ui, sans-serif';
-  const w = Math.max(...entries.map(([, , text]) => ctx.measureText(text).width)) + 44;
-  const h = entries.length * 17 + 8;
-  const x0 = x1 - w;
-  ctx.setLineDash([]);
-  ctx.fillStyle = 'rgba(255,255,255,0.92)';
-  ctx.fillRect(x0, y0, w, h);
-  ctx.strokeStyle = PALETTE.gridAxis; ctx.lineWidth = 1;
-  ctx.strokeRect(x0 + 0.5, y0 + 0.5, w - 1, h - 1);
-  entries.forEach(([color, dash, text, width = 2], i) => {
-    const y = y0 + 12 + i * 17;
-    ctx.beginPath();
-    ctx.moveTo(x0 + 8, y); ctx.lineTo(x0 + 34, y);
-    ctx.setLineDash(dash);
-    ctx.strokeStyle = color; ctx.lineWidth = width; ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.fillStyle = PALETTE.ink;
-    ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
-    ctx.fillText(text, x0 + 40, y);
-  });
-}
+/** @typedef {import('./plot.js').LegendEntry} LegendEntry */
 
+/**
+ * @param {Scenario} doc
+ * @returns {LegendEntry[]}
+ */
 function controllerEntries(doc) {
   return doc.controllers.map((c) => [COLORS[c], FIGURE_DASH[c] ?? [], c]);
 }
@@ -77,22 +60,18 @@ function drawScene(app, ctx, w, h) {
     const d = app.doc, fd = app.frame;
     ctx.fillStyle = PALETTE.sceneBg;
     ctx.fillRect(0, 0, w, h);
-    // The same calls, in the same order, as scene-draw.js's drawScene (minus the selection
-    // and the cached background layer).
+    // As scene-draw.js's drawScene draws the screen, minus the selection
+    // and the cached background layer.
     drawGrid(scene);
-    const plan = app.showOverlay ? fd.plan : null;
-    drawGoal(scene, d);
-    drawObstacles(scene, d, fd, plan);
-    drawStart(scene, d);
-    drawTrails(scene, d, fd);
-    if (plan) drawPlan(scene, d, fd, plan);
-    drawRobots(scene, d, fd);
+    drawItems(scene, d, fd, app.showOverlay ? fd.plan : null);
     drawAxesTitles(scene);
-    legend(ctx, [
-      ...d.controllers.map((c) => [COLORS[c], [], `${c} robot and trail`]),
+    /** @type {LegendEntry[]} */
+    const entries = [
+      ...d.controllers.map((c) => /** @type {LegendEntry} */ ([COLORS[c], [], `${c} robot and trail`])),
       [PALETTE.obstacleStroke, [], 'obstacle'],
-      ...(app.showInflated ? [[PALETTE.inflated, [4, 4], 'inflated radius', 1]] : []),
-    ], w - 8, 8);
+    ];
+    if (app.showInflated) entries.push([PALETTE.inflated, [4, 4], 'inflated radius', 1]);
+    drawLegend(ctx, entries, w - 8, 8);
     ctx.font = '600 12px system-ui, sans-serif';
     ctx.fillStyle = PALETTE.ink;
     ctx.textAlign = 'left'; ctx.textBaseline = 'top';
@@ -144,9 +123,9 @@ function drawPlot(app, kind, ctx, w, h) {
     }
     ctx.setLineDash([]);
     ctx.restore();
-    const entries = controllerEntries(d).map(([c, dash, text]) => [c, dash, text, 1.6]);
+    const entries = controllerEntries(d).map(([c, dash, text]) => /** @type {LegendEntry} */ ([c, dash, text, 1.6]));
     if ((kind === 'x' || kind === 'y') && d.obstacles.length) entries.push([PALETTE.obstacleStroke, [2, 3], 'obstacles', 1.2]);
-    legend(ctx, entries, w - M.r - 6, M.t + 6);
+    drawLegend(ctx, entries, w - M.r - 6, M.t + 6);
   } finally {
     Object.assign(plot, keep);
   }

@@ -10,6 +10,7 @@ import { fitCanvas, h } from './dom.js';
 import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
 import { clamp } from './numbers.js';
+import { beginPlot, drawAxes, ticksAt } from './plot.js';
 
 const HALF_PI = Math.PI / 2;
 const M = { l: 44, r: 12, t: 12, b: 24 };
@@ -23,13 +24,9 @@ class PlotFrame {
   }
 
   begin() {
-    const { w, h, dpr } = fitCanvas(this.canvas);
+    const { w, h, dpr } = beginPlot(this.canvas, this.ctx);
     this.w = w; this.h = h; this.dpr = dpr;
-    const ctx = this.ctx;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.fillStyle = PALETTE.plotBg;
-    ctx.fillRect(0, 0, w, h);
-    return ctx;
+    return this.ctx;
   }
 
   /** Draws the parts that only change with `key` (axes, curves) once into an
@@ -68,36 +65,14 @@ class PlotFrame {
   ix(px) { return this.x0 + ((px - M.l) / (this.w - M.l - M.r)) * (this.x1 - this.x0); }
   iy(py) { return this.y0 + (1 - (py - M.t) / (this.h - M.t - M.b)) * (this.y1 - this.y0); }
 
+  /**
+   * @param {import('./plot.js').Tick[]} xTicks
+   * @param {import('./plot.js').Tick[]} yTicks
+   * @param {string} xTitle
+   * @param {string} yTitle
+   */
   axes(xTicks, yTicks, xTitle, yTitle) {
-    const ctx = this.ctx;
-    ctx.font = '11px system-ui, sans-serif';
-    ctx.lineWidth = 1;
-    ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-    for (const [v, text] of xTicks) {
-      const x = Math.round(this.px(v)) + 0.5;
-      ctx.beginPath(); ctx.moveTo(x, M.t); ctx.lineTo(x, this.h - M.b);
-      ctx.strokeStyle = Math.abs(v) < 1e-12 ? PALETTE.gridAxis : PALETTE.gridMinor; ctx.stroke();
-      ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(text, x, this.h - M.b + 4);
-    }
-    ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-    for (const [v, text] of yTicks) {
-      const y = Math.round(this.py(v)) + 0.5;
-      ctx.beginPath(); ctx.moveTo(M.l, y); ctx.lineTo(this.w - M.r, y);
-      ctx.strokeStyle = Math.abs(v) < 1e-12 ? PALETTE.gridAxis : PALETTE.gridMinor; ctx.stroke();
-      ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(text, M.l - 5, y);
-    }
-    ctx.strokeStyle = PALETTE.gridAxis;
-    ctx.strokeRect(M.l + 0.5, M.t + 0.5, this.w - M.l - M.r - 1, this.h - M.t - M.b - 1);
-    ctx.font = '600 11px system-ui, sans-serif';
-    ctx.fillStyle = PALETTE.ink;
-    ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
-    ctx.fillText(xTitle, this.w - M.r, this.h - 1);
-    ctx.save();
-    ctx.translate(11, M.t + (this.h - M.t - M.b) / 2);
-    ctx.rotate(-Math.PI / 2);
-    ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
-    ctx.fillText(yTitle, 0, 0);
-    ctx.restore();
+    drawAxes(this.ctx, this.w, this.h, M, { xTicks, yTicks, X: (v) => this.px(v), Y: (v) => this.py(v), xTitle, yTitle });
   }
 
   pos(e) {
@@ -114,7 +89,7 @@ class PlotFrame {
   }
 }
 
-const E_TICKS = [-HALF_PI, -Math.PI / 4, 0, Math.PI / 4, HALF_PI].map((v) => [v, piLabel(v)]);
+const E_TICKS = ticksAt([-HALF_PI, -Math.PI / 4, 0, Math.PI / 4, HALF_PI], piLabel);
 
 /** The MF plot's top: μ = 1 sits low enough for two rows of labels above it. */
 const MF_TOP = 1.34;
@@ -514,7 +489,7 @@ export class FuzzyEditor {
     const wmax = d.robot.omega_max;
     const W = this.consRange;
     const st = niceStep(W / 3);
-    const ticks = tickValues(-W, W, st).map((v) => [v, fmt(v, 3).replace('-', '−')]);
+    const ticks = ticksAt(tickValues(-W, W, st), (v) => fmt(v, 3).replace('-', '−'));
     f.axes(ticks, [[0, '0'], [1, '1']], 'ω [rad/s]', 'μ');
     const n = Math.max(d.fuzzy.sets.length, d.fuzzy.consequents.length);
     // ±ω_max (the output is clamped there).
@@ -604,7 +579,7 @@ export class FuzzyEditor {
     const d = this.app.doc;
     const W = d.robot.omega_max * 1.15;
     const st = niceStep(W / 2);
-    const ticks = tickValues(-W, W, st).map((v) => [v, fmt(v, 3).replace('-', '−')]);
+    const ticks = ticksAt(tickValues(-W, W, st), (v) => fmt(v, 3).replace('-', '−'));
     f.axes(E_TICKS, ticks, 'e [rad]', 'ω [rad/s]');
     const data = this.curveData;
     ctx.save();

@@ -1,7 +1,8 @@
 // @ts-check
-// Text labels on the scene that do not overlap (issue 14, defect 7: "not seen
-// by the planner", "drag to set velocity" and the case badge piled up when a
-// big obstacle contained the sensing disc). Each frame starts an empty list
+// Text labels that do not overlap, on the scene and the tuner's scatter
+// (issue 14, defect 7: "not seen by the planner", "drag to set velocity"
+// and the case badge piled up when a big obstacle contained the sensing
+// disc). Each frame starts an empty list
 // of placed boxes; a label goes where it was asked if that is free, else to
 // the nearest free slot above or below, else where it was asked.
 

@@ -9,6 +9,7 @@
 import { fitCanvas } from './dom.js';
 import { niceStep, niceCeil, piLabel, fmt, ticks as tickValues } from './format.js';
 import { COLORS, PALETTE } from './theme.js';
+import { drawAxes, ticksAt } from './plot.js';
 
 const M = { l: 48, r: 10, t: 8, b: 24 };
 
@@ -54,44 +55,22 @@ class TimePlot {
     const w = this.w, h = this.h;
     ctx.fillStyle = PALETTE.plotBg;
     ctx.fillRect(0, 0, w, h);
-    ctx.font = '11px system-ui, sans-serif';
-    ctx.lineWidth = 1;
-    // y ticks
-    const ticks = [];
+    let yTicks;
     if (this.kind === 'e') {
       const q = this.y1 >= Math.PI - 1e-9 ? Math.PI / 2 : this.y1 >= Math.PI / 2 - 1e-9 ? Math.PI / 4 : this.y1 / 2;
-      for (const v of tickValues(-this.y1, this.y1, q)) ticks.push([v, piLabel(v)]);
+      yTicks = ticksAt(tickValues(-this.y1, this.y1, q), piLabel);
     } else {
       const st = niceStep((this.y1 - this.y0) / 4);
-      for (const v of tickValues(this.y0, this.y1, st)) ticks.push([v, fmt(v, 3).replace('-', '−')]);
+      yTicks = ticksAt(tickValues(this.y0, this.y1, st), (v) => fmt(v, 3).replace('-', '−'));
     }
-    ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-    for (const [v, text] of ticks) {
-      const y = Math.round(this.py(v)) + 0.5;
-      ctx.beginPath(); ctx.moveTo(M.l, y); ctx.lineTo(w - M.r, y);
-      ctx.strokeStyle = Math.abs(v) < 1e-12 ? PALETTE.gridAxis : PALETTE.gridMajor; ctx.stroke();
-      ctx.fillStyle = PALETTE.inkMuted;
-      ctx.fillText(text, M.l - 5, y);
-    }
-    // t ticks. The axis title sits in the bottom-left corner, under the y
-    // labels, so no tick label can run into it; a label that would stick
-    // out of the right edge ("1500" at the end of the axis) is moved in,
-    // and one that would touch its neighbour is left out (issue 14, defect 12).
+    // The t axis title sits in the bottom-left corner, under the y labels,
+    // so no tick label can run into it (issue 14, defect 12).
     const ts = niceStep(tAxis / Math.max(2, Math.floor((w - M.l - M.r) / 70)));
-    ctx.textAlign = 'left'; ctx.textBaseline = 'top';
-    let lastRight = -Infinity;
-    for (const t of tickValues(0, tAxis, ts)) {
-      const x = Math.round(this.px(t, tAxis)) + 0.5;
-      ctx.beginPath(); ctx.moveTo(x, M.t); ctx.lineTo(x, h - M.b);
-      ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
-      const text = fmt(t, 2);
-      const tw = ctx.measureText(text).width;
-      const left = Math.min(x - tw / 2, w - 2 - tw);
-      if (left < lastRight + 6) continue;
-      lastRight = left + tw;
-      ctx.fillStyle = PALETTE.inkMuted;
-      ctx.fillText(text, left, h - M.b + 4);
-    }
+    const xTicks = ticksAt(tickValues(0, tAxis, ts), (t) => fmt(t, 2));
+    drawAxes(ctx, w, h, M, {
+      xTicks, yTicks, X: (t) => this.px(t, tAxis), Y: (v) => this.py(v),
+      xTitle: 't [s]', yTitle: this.yTitle, yGrid: PALETTE.gridMajor, xTitleAt: 'corner',
+    });
     if (this.kind === 'omega' && this.omegaMax) {
       // The ±ω_max saturation levels.
       ctx.setLineDash([4, 4]);
@@ -101,18 +80,6 @@ class TimePlot {
       ctx.stroke();
       ctx.setLineDash([]);
     }
-    ctx.strokeStyle = PALETTE.gridAxis;
-    ctx.strokeRect(M.l + 0.5, M.t + 0.5, w - M.l - M.r - 1, h - M.t - M.b - 1);
-    ctx.fillStyle = PALETTE.ink;
-    ctx.font = '600 11px system-ui, sans-serif';
-    ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
-    ctx.fillText('t [s]', M.l - 8, h - 1);
-    ctx.save();
-    ctx.translate(11, M.t + (h - M.t - M.b) / 2);
-    ctx.rotate(-Math.PI / 2);
-    ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
-    ctx.fillText(this.yTitle, 0, 0);
-    ctx.restore();
   }
 
   /** Folds `visit` over every history row into [lo, hi], visiting only rows

@@ -45,22 +45,34 @@ export function drawScene(scene) {
     placer.reserve(sx - rr, sy - rr, sx + rr, sy + rr);
   }
   drawBackground(scene);
-  const showOverlay = app.showOverlay;
-  const plan = showOverlay ? fd.plan : null;
+  drawItems(scene, d, fd, app.showOverlay ? fd.plan : null);
+  drawSelection(scene, d, fd);
+  drawAxesTitles(scene);
+  placer = null;
+}
+
+/** What the scene shows over its grid, in drawing order: goal, obstacles,
+ *  start, trails, the planner overlay (`plan`, when shown) and the robots.
+ *  The screen (drawScene) and the exported figure (figures.js) both draw it.
+ * @param {import('./scene.js').Scene} scene
+ * @param {Scenario} d
+ * @param {import('./app.js').Frame} fd
+ * @param {Plan | null} plan
+ */
+export function drawItems(scene, d, fd, plan) {
   drawGoal(scene, d);
   drawObstacles(scene, d, fd, plan);
   drawStart(scene, d);
   drawTrails(scene, d, fd);
   if (plan) drawPlan(scene, d, fd, plan);
   drawRobots(scene, d, fd);
-  drawSelection(scene, d, fd);
-  drawAxesTitles(scene);
-  placer = null;
 }
 
 /** Background and grid: drawn into an offscreen layer only when the view
- *  or the canvas size changes, and copied from there every other frame. */
-export function drawBackground(scene) {
+ *  or the canvas size changes, and copied from there every other frame.
+ * @param {import('./scene.js').Scene} scene
+ */
+function drawBackground(scene) {
   const { cx, cy, scale } = scene.view;
   const key = `${scene.w}|${scene.h}|${scene.dpr}|${cx}|${cy}|${scale}`;
   const main = scene.ctx;
@@ -85,6 +97,7 @@ export function drawBackground(scene) {
   main.setTransform(scene.dpr, 0, 0, scene.dpr, 0, 0);
 }
 
+/** @param {import('./scene.js').Scene} scene */
 export function drawGrid(scene) {
   const ctx = scene.ctx;
   const s = scene.view.scale;
@@ -133,6 +146,7 @@ export function drawGrid(scene) {
   }
 }
 
+/** @param {import('./scene.js').Scene} scene */
 export function drawAxesTitles(scene) {
   const ctx = scene.ctx;
   ctx.font = '600 11px system-ui, sans-serif';
@@ -159,7 +173,8 @@ export function drawAxesTitles(scene) {
   ctx.fillText(`${step} m`, x1 - px / 2, y - 4);
 }
 
-export function drawGoal(scene, d) {
+/** @param {import('./scene.js').Scene} scene */
+function drawGoal(scene, d) {
   const ctx = scene.ctx;
   const [gx, gy] = scene.toCanvas(d.goal.x, d.goal.y);
   const r = Math.max(d.goal_tolerance * scene.view.scale, 4);
@@ -174,7 +189,8 @@ export function drawGoal(scene, d) {
   label(ctx, 'goal', gx + r + 5, gy - r - 2, PALETTE.goal, 'left');
 }
 
-export function drawObstacles(scene, d, fd, plan) {
+/** @param {import('./scene.js').Scene} scene */
+function drawObstacles(scene, d, fd, plan) {
   // Batched into a few paths: with 100 obstacles, one path per circle and
   // style would dominate the frame.
   const ctx = scene.ctx;
@@ -256,7 +272,8 @@ export function drawObstacles(scene, d, fd, plan) {
   }
 }
 
-export function drawStart(scene, d) {
+/** @param {import('./scene.js').Scene} scene */
+function drawStart(scene, d) {
   const ctx = scene.ctx;
   const [x, y] = scene.toCanvas(d.start.x, d.start.y);
   const r = Math.max(d.robot.radius * scene.view.scale, 5);
@@ -274,7 +291,8 @@ export function drawStart(scene, d) {
   label(ctx, 'start', x + r + 4, y + r + 12, PALETTE.start, 'left');
 }
 
-export function drawTrails(scene, d, fd) {
+/** @param {import('./scene.js').Scene} scene */
+function drawTrails(scene, d, fd) {
   const ctx = scene.ctx;
   const hist = scene.app.histories;
   const { cx, cy, scale } = scene.view;
@@ -302,7 +320,8 @@ export function drawTrails(scene, d, fd) {
   }
 }
 
-export function drawRobots(scene, d, fd) {
+/** @param {import('./scene.js').Scene} scene */
+function drawRobots(scene, d, fd) {
   const ctx = scene.ctx;
   const n = d.controllers.length;
   // The explained robot last, so it is on top when robots overlap.
@@ -334,7 +353,8 @@ export function drawRobots(scene, d, fd) {
   }
 }
 
-export function drawPlan(scene, d, fd, plan) {
+/** @param {import('./scene.js').Scene} scene */
+function drawPlan(scene, d, fd, plan) {
   const ctx = scene.ctx;
   const i = scene.app.explain;
   if (i >= d.controllers.length) return;
@@ -399,7 +419,8 @@ export function drawPlan(scene, d, fd, plan) {
   badge(ctx, text, sx - 14, sy + Math.max(d.robot.radius * s, 5) + 16, COLORS[d.controllers[i]]);
 }
 
-export function drawSelection(scene, d, fd) {
+/** @param {import('./scene.js').Scene} scene */
+function drawSelection(scene, d, fd) {
   const sel = scene.app.selection;
   if (!sel) return;
   const ctx = scene.ctx;

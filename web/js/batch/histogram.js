@@ -3,30 +3,16 @@
 // per controller, on a canvas. Axes are labelled; the bins are the core's
 // (summary.controllers[k].path_length_histogram), nothing is re-binned here.
 
-import { fitCanvas } from '../dom.js';
+import { ticks as tickValues } from '../format.js';
+import { beginPlot, drawAxes, niceStepUp, placeholder, ticksAt } from '../plot.js';
 import { COLORS, PALETTE } from '../theme.js';
 
-function niceStep(raw) {
-  const p = 10 ** Math.floor(Math.log10(raw));
-  const f = raw / p;
-  return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * p;
-}
-
 export function drawHistogram(canvas, summary) {
-  const { w, h, dpr } = fitCanvas(canvas);
-  const ctx = canvas.getContext('2d');
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.clearRect(0, 0, w, h);
-  ctx.fillStyle = PALETTE.plotBg;
-  ctx.fillRect(0, 0, w, h);
+  const { ctx, w, h } = beginPlot(canvas);
   const pad = { l: 46, r: 10, t: 10, b: 36 };
   const pw = w - pad.l - pad.r, ph = h - pad.t - pad.b;
-  ctx.font = '11px system-ui, sans-serif';
-  ctx.fillStyle = PALETTE.inkMuted;
   if (!summary || !summary.controllers.length || pw < 20 || ph < 20) {
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillText('Run a batch to see the path lengths of the reached episodes', w / 2, h / 2);
+    placeholder(ctx, w, h, 'Run a batch to see the path lengths of the reached episodes');
     return;
   }
   const ctls = summary.controllers;
@@ -34,21 +20,18 @@ export function drawHistogram(canvas, summary) {
   const bins = h0.counts.length;
   const x0 = h0.min, x1 = h0.min + bins * h0.bin_width;
   const maxCount = Math.max(1, ...ctls.flatMap((c) => c.path_length_histogram.counts));
-  const yStep = niceStep(maxCount / 5);
+  const yStep = niceStepUp(maxCount / 5);
   const yMax = Math.max(yStep, Math.ceil(maxCount / yStep) * yStep);
   const X = (v) => pad.l + ((v - x0) / (x1 - x0)) * pw;
   const Y = (v) => pad.t + ph - (v / yMax) * ph;
 
-  // Grid and y ticks.
-  ctx.textAlign = 'right';
-  ctx.textBaseline = 'middle';
-  ctx.lineWidth = 1;
-  for (let v = 0; v <= yMax + 1e-9; v += yStep) {
-    const y = Math.round(Y(v)) + 0.5;
-    ctx.strokeStyle = v === 0 ? PALETTE.gridAxis : PALETTE.gridMajor;
-    ctx.beginPath(); ctx.moveTo(pad.l, y); ctx.lineTo(pad.l + pw, y); ctx.stroke();
-    ctx.fillText(String(v), pad.l - 5, y);
-  }
+  // Axes under the bars: y grid lines, x ticks every 2 m from the first bin.
+  drawAxes(ctx, w, h, pad, {
+    xTicks: ticksAt(tickValues(0, x1 - x0, 2).map((v) => x0 + v), String),
+    yTicks: ticksAt(tickValues(0, yMax, yStep), String),
+    X, Y, xTitle: 'path length [m] (reached episodes)', yTitle: 'episodes',
+    yGrid: PALETTE.gridMajor, xMarks: true, frame: false, xTitleAt: 'center',
+  });
   // Bars.
   const bw = pw / bins;
   const gap = Math.min(2, bw * 0.15);
@@ -61,23 +44,4 @@ export function drawHistogram(canvas, summary) {
       ctx.fillRect(x, Y(n), Math.max(1, each - 0.5), Y(0) - Y(n));
     });
   });
-  // x ticks every 2 m.
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'top';
-  ctx.fillStyle = PALETTE.inkMuted;
-  ctx.strokeStyle = PALETTE.gridAxis;
-  for (let v = x0; v <= x1 + 1e-9; v += 2) {
-    const x = Math.round(X(v)) + 0.5;
-    ctx.beginPath(); ctx.moveTo(x, pad.t + ph); ctx.lineTo(x, pad.t + ph + 4); ctx.stroke();
-    ctx.fillText(String(v), x, pad.t + ph + 6);
-  }
-  // Axis labels.
-  ctx.fillStyle = PALETTE.ink;
-  ctx.fillText('path length [m] (reached episodes)', pad.l + pw / 2, h - 13);
-  ctx.save();
-  ctx.translate(11, pad.t + ph / 2);
-  ctx.rotate(-Math.PI / 2);
-  ctx.textBaseline = 'middle';
-  ctx.fillText('episodes', 0, 0);
-  ctx.restore();
 }

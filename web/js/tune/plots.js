@@ -5,84 +5,38 @@
 // non-dominated front and the reference controllers labelled). Nothing is
 // computed here but screen positions: the numbers are the tuner's.
 
-import { fitCanvas } from '../dom.js';
 import { COLORS, PALETTE } from '../theme.js';
+import { ticks as tickValues } from '../format.js';
+import { LabelPlacer } from '../labels.js';
+import { beginPlot, drawAxes, niceStepUp, placeholder, tickLabel, ticksAt } from '../plot.js';
 
 const PAD = { l: 52, r: 12, t: 12, b: 34 };
 
-function niceStep(raw) {
-  if (!(raw > 0) || !Number.isFinite(raw)) return 1;
-  const p = 10 ** Math.floor(Math.log10(raw));
-  const f = raw / p;
-  return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * p;
-}
-
-function fmtTick(v, step) {
-  // Compact thousands, so that the y labels fit beside the axis title.
-  if (Math.abs(v) >= 10000 && step >= 1000) return `${(v / 1000).toFixed(step >= 10000 ? 0 : 1).replace(/\.0$/, '')}k`.replace('-', '−');
-  const digits = Math.max(0, Math.min(6, -Math.floor(Math.log10(step) + 1e-9)));
-  return v.toFixed(digits).replace('-', '−');
-}
-
 /** Starts a plot: sizes the canvas, clears it, returns the drawing context and the plot area. */
 function begin(canvas) {
-  const { w, h, dpr } = fitCanvas(canvas);
-  const ctx = canvas.getContext('2d');
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.fillStyle = PALETTE.plotBg;
-  ctx.fillRect(0, 0, w, h);
+  const { ctx, w, h } = beginPlot(canvas);
   return { ctx, w, h, pw: w - PAD.l - PAD.r, ph: h - PAD.t - PAD.b };
 }
 
-function placeholder(ctx, w, h, text) {
-  ctx.font = '11px system-ui, sans-serif';
-  ctx.fillStyle = PALETTE.inkMuted;
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'middle';
-  ctx.fillText(text, w / 2, h / 2);
-}
-
-/** Axes with nice ticks over [x0, x1] × [y0, y1]; returns the mapping. */
+/** A label on a log axis whose values are log10 of the data. */
 const logLabel = (v) => {
   const x = 10 ** v;
   return x >= 10000 || x < 0.01 ? `1e${Math.round(v)}` : String(Number(x.toPrecision(2)));
 };
 
+/** Axes with nice ticks over [x0, x1] × [y0, y1]; returns the mapping. */
 function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle, log = false, logX = false) {
   const X = (v) => PAD.l + ((v - x0) / (x1 - x0)) * pw;
   const Y = (v) => PAD.t + ph - ((v - y0) / (y1 - y0)) * ph;
-  ctx.font = '11px system-ui, sans-serif';
-  ctx.lineWidth = 1;
-  const xsRaw = niceStep((x1 - x0) / Math.max(2, Math.floor(pw / 70)));
+  const xsRaw = niceStepUp((x1 - x0) / Math.max(2, Math.floor(pw / 70)));
   const xs = logX ? Math.max(1, Math.round(xsRaw)) : xsRaw;
-  ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-  for (let v = Math.ceil(x0 / xs) * xs; v <= x1 + xs * 1e-9; v += xs) {
-    const x = Math.round(X(v)) + 0.5;
-    ctx.beginPath(); ctx.moveTo(x, PAD.t); ctx.lineTo(x, PAD.t + ph);
-    ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
-    ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(logX ? logLabel(v) : fmtTick(v, xs), x, PAD.t + ph + 4);
-  }
-  const ys = log ? Math.max(1, Math.round(niceStep((y1 - y0) / Math.max(2, Math.floor(ph / 40))))) : niceStep((y1 - y0) / Math.max(2, Math.floor(ph / 40)));
-  ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-  for (let v = Math.ceil(y0 / ys) * ys; v <= y1 + ys * 1e-9; v += ys) {
-    const y = Math.round(Y(v)) + 0.5;
-    ctx.beginPath(); ctx.moveTo(PAD.l, y); ctx.lineTo(PAD.l + pw, y);
-    ctx.strokeStyle = PALETTE.gridMinor; ctx.stroke();
-    ctx.fillStyle = PALETTE.inkMuted;
-    ctx.fillText(log ? logLabel(v) : fmtTick(v, ys), PAD.l - 5, y);
-  }
-  ctx.strokeStyle = PALETTE.gridAxis;
-  ctx.strokeRect(PAD.l + 0.5, PAD.t + 0.5, pw - 1, ph - 1);
-  ctx.font = '600 11px system-ui, sans-serif';
-  ctx.fillStyle = PALETTE.ink;
-  ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
-  ctx.fillText(xTitle, PAD.l + pw, h - 1);
-  ctx.save();
-  ctx.translate(11, PAD.t + ph / 2);
-  ctx.rotate(-Math.PI / 2);
-  ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
-  ctx.fillText(yTitle, 0, 0);
-  ctx.restore();
+  const ysRaw = niceStepUp((y1 - y0) / Math.max(2, Math.floor(ph / 40)));
+  const ys = log ? Math.max(1, Math.round(ysRaw)) : ysRaw;
+  drawAxes(ctx, w, h, PAD, {
+    xTicks: ticksAt(tickValues(x0, x1, xs), (v) => (logX ? logLabel(v) : tickLabel(v, xs))),
+    yTicks: ticksAt(tickValues(y0, y1, ys), (v) => (log ? logLabel(v) : tickLabel(v, ys))),
+    X, Y, xTitle, yTitle,
+  });
   return { X, Y };
 }
 
@@ -228,6 +182,10 @@ export function drawScatter(canvas, points, refs = [], selected = null) {
   ctx.restore();
   ctx.font = '600 11px system-ui, sans-serif';
   ctx.textBaseline = 'middle';
+  // Reference points can sit close together (the start and the tuned
+  // controller often do): their labels are kept apart.
+  const labels = new LabelPlacer();
+  labels.clear(w, h);
   for (const r of refs) {
     if (!Number.isFinite(r.x) || !Number.isFinite(r.y)) continue;
     const st = REF_STYLE[r.key] ?? REF_STYLE.start;
@@ -238,7 +196,8 @@ export function drawScatter(canvas, points, refs = [], selected = null) {
     const right = sx < PAD.l + pw - 90;
     ctx.textAlign = right ? 'left' : 'right';
     ctx.fillStyle = st.color;
-    ctx.fillText(r.label, sx + (right ? 9 : -9), sy - 8);
+    const at = labels.place(r.label, sx + (right ? 9 : -9), sy - 8, ctx.measureText(r.label).width, 14, right ? 'left' : 'right');
+    ctx.fillText(r.label, at.x, at.y);
   }
   return screen;
 }
