@@ -39,3 +39,15 @@ export function loadFullWasm() {
   })();
   return loading;
 }
+
+/** The console API (window.playground) once the page is running: what a
+ *  panel loaded later installs itself into. */
+export async function playgroundReady() {
+  let pg = window.playground;
+  if (!pg || !pg.ready) {
+    await new Promise((resolve) => addEventListener('TrunkApplicationStarted', resolve, { once: true }));
+    pg = window.playground;
+  }
+  await pg.ready;
+  return pg;
+}

@@ -32,7 +32,7 @@
 import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
 import { drawHistogram } from './histogram.js';
 import { CONTROLLERS } from '../theme.js';
-import { loadFullWasm } from '../wasm-full.js';
+import { loadFullWasm, playgroundReady } from '../wasm-full.js';
 
 const MAX_WORKERS = 64;
 const $ = (id) => document.getElementById(id);
@@ -317,12 +317,7 @@ class BatchPanel {
 }
 
 async function install() {
-  let pg = window.playground;
-  if (!pg || !pg.ready) {
-    await new Promise((resolve) => addEventListener('TrunkApplicationStarted', resolve, { once: true }));
-    pg = window.playground;
-  }
-  await pg.ready;
+  const pg = await playgroundReady();
   const panel = new BatchPanel(pg, await loadFullWasm());
   panel.start();
   const api = {

@@ -31,7 +31,7 @@
 //   playground.tuneCompare({workers}) → Promise of {before, after} summary rows.
 
 import { WorkerPool, CancelledError, defaultWorkers } from '../batch/pool.js';
-import { loadFullWasm } from '../wasm-full.js';
+import { loadFullWasm, playgroundReady } from '../wasm-full.js';
 import { h } from '../dom.js';
 import { drawConvergence, drawScatter } from './plots.js';
 import { Preview } from './preview.js';
@@ -534,12 +534,7 @@ class TunePanel {
 }
 
 async function install() {
-  let pg = window.playground;
-  if (!pg || !pg.ready) {
-    await new Promise((resolve) => addEventListener('TrunkApplicationStarted', resolve, { once: true }));
-    pg = window.playground;
-  }
-  await pg.ready;
+  const pg = await playgroundReady();
   const panel = new TunePanel(pg, await loadFullWasm());
   panel.start();
   Object.assign(pg, {
