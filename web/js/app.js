@@ -51,7 +51,7 @@ const MAX_NOTICES = 3;
 export class App {
   /** @param {Wasm} wasm */
   constructor(wasm) {
-    this.w = wasm;
+    this.wasm = wasm;
     this.limits = wasm.limits();
     this.presetList = wasm.presets();
     /** The scenario, always the validator's normalised form; replaced, never mutated. @type {Scenario} */
@@ -95,10 +95,10 @@ export class App {
   // ---- start-up ----------------------------------------------------------
 
   start() {
-    const init = loadInitial(this.w, DEFAULT_PRESET);
+    const init = loadInitial(this.wasm, DEFAULT_PRESET);
     this.scene = new Scene(/** @type {HTMLCanvasElement} */ (document.getElementById('scene')), this);
     this.doc = init.doc;
-    this.sim = new this.w.Sim(init.doc);
+    this.sim = new this.wasm.Sim(init.doc);
     this.doc = this.sim.scenario();
     this.histories = this.doc.controllers.map(() => new History());
     this.computeFrame();
@@ -160,7 +160,7 @@ export class App {
     });
     $('btn-reset-preset').addEventListener('click', () => this.loadPreset(this.lastPreset, { reset: true }));
     $('btn-export').addEventListener('click', () => {
-      download(safeFileName(this.doc.name, '.json'), this.w.scenarioToJson(this.doc) + '\n');
+      download(safeFileName(this.doc.name, '.json'), this.wasm.scenarioToJson(this.doc) + '\n');
     });
     $('btn-share').addEventListener('click', () => this.copyLink());
     const file = /** @type {HTMLInputElement} */ ($('file-import'));
@@ -232,7 +232,7 @@ export class App {
    * @param {{fit?: boolean, persist?: boolean}} [options]
    */
   replaceDoc(doc, { fit = true, persist = true } = {}) {
-    const sim = new this.w.Sim(doc); // throws on an invalid document, before anything changes
+    const sim = new this.wasm.Sim(doc); // throws on an invalid document, before anything changes
     this.sim.free();
     this.sim = sim;
     const before = this.doc;
@@ -266,7 +266,7 @@ export class App {
     this.docVersion += 1;
     if (this.explain >= this.doc.controllers.length) this.explain = 0;
     if (this.selection?.kind === 'obstacle' && this.selection.index >= this.doc.obstacles.length) this.selection = null;
-    this.warningsList = this.w.warnings(this.doc);
+    this.warningsList = this.wasm.warnings(this.doc);
     this.syncPresetMenu();
     this.computeFrame();
     this.panels.syncDoc();
@@ -282,7 +282,7 @@ export class App {
    */
   presetOf(doc) {
     if (!this.presetJson) {
-      this.presetJson = new Map(this.presetList.map((p) => [p.name, JSON.stringify(this.w.validate(this.w.preset(p.name)))]));
+      this.presetJson = new Map(this.presetList.map((p) => [p.name, JSON.stringify(this.wasm.validate(this.wasm.preset(p.name)))]));
     }
     const json = JSON.stringify(doc);
     return this.presetList.find((p) => this.presetJson.get(p.name) === json)?.name ?? null;
@@ -322,7 +322,7 @@ export class App {
   loadPreset(name, { reset = false } = {}) {
     this.lastPreset = name;
     const custom = this.presetOf(this.doc) === null;
-    const changed = this.replaceKeepingHistory(this.w.preset(name));
+    const changed = this.replaceKeepingHistory(this.wasm.preset(name));
     if (reset && changed && custom) {
       this.notice('info', `Loaded the preset “${name}”`, 'The previous scenario is one step back in the browser history.', {
         id: 'reset-preset', timeout: 8000, action: { text: 'Bring it back', onclick: () => history.back() },
@@ -336,7 +336,7 @@ export class App {
    */
   importText(text, fileName) {
     try {
-      const doc = this.w.parseScenario(text);
+      const doc = this.wasm.parseScenario(text);
       this.replaceKeepingHistory(doc);
       this.notice('info', 'Imported', `Loaded “${doc.name}” from ${fileName}.`, { timeout: 4000, id: 'imported' });
     } catch (err) {
@@ -376,7 +376,7 @@ export class App {
     let text = null;
     try {
       text = base64urlDecode(decodeURIComponent(param));
-      const doc = this.w.parseScenario(text);
+      const doc = this.wasm.parseScenario(text);
       this.pause();
       this.replaceDoc(doc);
       // This entry's hash is now ours: a later Back/Forward to another
@@ -502,7 +502,7 @@ export class App {
    */
   placeObstacle(doc, i, x, y) {
     const o = doc.obstacles[i];
-    const [x0, y0] = this.w.obstacleOrigin(x, y, o.heading, o.speed, this.sim.time());
+    const [x0, y0] = this.wasm.obstacleOrigin(x, y, o.heading, o.speed, this.sim.time());
     const L = this.limits.max_coord;
     o.x = Math.min(L, Math.max(-L, x0));
     o.y = Math.min(L, Math.max(-L, y0));
@@ -734,7 +734,7 @@ export class App {
       setScenario: (obj) => {
         let doc;
         try {
-          doc = this.w.validate(obj);
+          doc = this.wasm.validate(obj);
         } catch (err) {
           throw new Error(err.message || String(err));
         }
@@ -770,7 +770,7 @@ export class App {
       reset: () => { this.reset(); this.render(); },
       step: (n = 1) => { const r = this.stepN(n); this.render(); return r; },
       /** Runs the current scenario to the end in wasm and returns the trace CSV (the CLI's --trace). */
-      traceCsv: (doc) => this.w.traceCsv(doc ?? this.doc),
+      traceCsv: (doc) => this.wasm.traceCsv(doc ?? this.doc),
       fit: () => this.scene.fit(),
       /** Centres the scene on (x, y) at `scale` pixels per metre. */
       view: (x, y, scale) => {
@@ -782,7 +782,7 @@ export class App {
       /** Selects the robot whose planner is explained (index into controllers). */
       explain: (i) => { this.setExplain(i); this.render(); },
       flush: () => this.persistNow(),
-      wasm: this.w,
+      wasm: this.wasm,
       /** The app object itself, for debugging from the console (not a stable API). */
       _app: this,
     };

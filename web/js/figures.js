@@ -54,8 +54,8 @@ function controllerEntries(doc) {
  */
 function drawScene(app, ctx, w, h) {
   const scene = app.scene;
-  const keep = { ctx: scene.ctx, w: scene.w, h: scene.h };
-  scene.ctx = ctx; scene.w = w; scene.h = h;
+  const keep = { ctx: scene.ctx, cssWidth: scene.cssWidth, cssHeight: scene.cssHeight };
+  scene.ctx = ctx; scene.cssWidth = w; scene.cssHeight = h;
   try {
     const d = app.doc, fd = app.frame;
     ctx.fillStyle = PALETTE.sceneBg;

@@ -72,7 +72,7 @@ export class ControllerFiles {
   apply(bytes, fileName) {
     let result;
     try {
-      result = this.app.w.importController(this.app.doc, bytes, String(fileName ?? ''));
+      result = this.app.wasm.importController(this.app.doc, bytes, String(fileName ?? ''));
     } catch (err) {
       throw new Error(err.message || String(err));
     }
@@ -90,7 +90,7 @@ export class ControllerFiles {
   /** The file the CLI's `fuzzynav export SCENARIO --format F` prints. */
   text(format) {
     try {
-      return this.app.w.exportController(this.app.doc, String(format));
+      return this.app.wasm.exportController(this.app.doc, String(format));
     } catch (err) {
       throw new Error(err.message || String(err));
     }

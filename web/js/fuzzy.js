@@ -145,7 +145,7 @@ export class FuzzyEditor {
     /** A curve previewed from elsewhere (tune/preview.js), drawn over the control curve.
      *  @type {((ctx: CanvasRenderingContext2D, frame: PlotFrame, rect: {l: number, t: number, r: number, b: number}) => void) | null} */
     this.overlay = null;
-    this.shapes = app.w.setShapes();
+    this.shapes = app.wasm.setShapes();
     this.bindPointer(this.mf, (e) => this.mfDown(e), (e) => this.mfMove(e));
     this.bindPointer(this.cons, (e) => this.consDown(e), (e) => this.consMove(e));
     this.mf.canvas.addEventListener('keydown', (e) => this.key(e, 'mf'));
@@ -200,15 +200,15 @@ export class FuzzyEditor {
     const mfKey = JSON.stringify(d.fuzzy.sets);
     if (mfKey !== this.mfKey) {
       this.mfKey = mfKey;
-      this.mfData = app.w.memberships(d, -HALF_PI, HALF_PI, 241);
+      this.mfData = app.wasm.memberships(d, -HALF_PI, HALF_PI, 241);
       // Handle positions and centres come from the core: the page knows no
       // shape formula.
-      this.geo = d.fuzzy.sets.map((s) => app.w.setHandles(s));
+      this.geo = d.fuzzy.sets.map((s) => app.wasm.setHandles(s));
     }
     const curveKey = JSON.stringify(d.fuzzy) + '|' + d.robot.omega_max + '|' + d.saturation.boundary;
     if (curveKey !== this.curveKey) {
       this.curveKey = curveKey;
-      this.curveData = app.w.curves(d, -HALF_PI, HALF_PI, 361);
+      this.curveData = app.wasm.curves(d, -HALF_PI, HALF_PI, 361);
     }
     if (this.selected >= d.fuzzy.sets.length) this.selected = d.fuzzy.sets.length - 1;
   }
@@ -269,7 +269,7 @@ export class FuzzyEditor {
     const i = dr.index;
     // The core moves the handle and keeps the set valid (vertex order,
     // positive widths and slopes).
-    const moved = this.app.w.moveHandle(this.app.doc.fuzzy.sets[i], dr.handle, x);
+    const moved = this.app.wasm.moveHandle(this.app.doc.fuzzy.sets[i], dr.handle, x);
     this.app.edit((d) => { d.fuzzy.sets[i] = moved; }, { transient: true });
   }
 
@@ -655,7 +655,7 @@ export class FuzzyEditor {
 
   shapeInput(sel) {
     const i = Number(sel.dataset.index);
-    const next = this.app.w.setWithShape(this.app.doc.fuzzy.sets[i], sel.value);
+    const next = this.app.wasm.setWithShape(this.app.doc.fuzzy.sets[i], sel.value);
     this.app.edit((d) => { d.fuzzy.sets[i] = next; });
     this.syncRows(true);
   }
@@ -815,7 +815,7 @@ export class FuzzyEditor {
     const head = document.getElementById('rules-mode');
     if (head) head.textContent = d.fuzzy.rules ? `${rules.length} explicit rules (spec §8's weighted average)` : 'one rule per set (the paper\'s): edit one to write them out';
     /** @type {HTMLButtonElement} */ (document.getElementById('btn-implicit-rules')).disabled = !d.fuzzy.rules || d.fuzzy.sets.length !== d.fuzzy.consequents.length;
-    /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-rule')).disabled = rules.length >= (this.app.w.fuzzyLimits?.().max_rules ?? 1024);
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-rule')).disabled = rules.length >= (this.app.wasm.fuzzyLimits?.().max_rules ?? 1024);
   }
 
   /** Applies `mutate` to the explicit rules (written out first if implicit). */
@@ -932,7 +932,7 @@ export class FuzzyEditor {
     }
     // Left/right move the set, up/down widen or narrow it (about its centre).
     const s = d.fuzzy.sets[i];
-    const next = horizontal ? this.app.w.shiftSet(s, dir * 0.01 * big) : this.app.w.scaleSet(s, 1 + dir * 0.02 * big);
+    const next = horizontal ? this.app.wasm.shiftSet(s, dir * 0.01 * big) : this.app.wasm.scaleSet(s, 1 + dir * 0.02 * big);
     this.app.edit((doc) => { doc.fuzzy.sets[i] = next; });
   }
 
@@ -951,7 +951,7 @@ export class FuzzyEditor {
     const shape = d.fuzzy.sets[this.selected]?.shape ?? 'gaussian';
     /** @type {FuzzySet} */
     let set = { label: `S${n + 1}`, center: at, width: Math.PI / 12 };
-    if (shape !== 'gaussian') set = this.app.w.setWithShape(set, shape);
+    if (shape !== 'gaussian') set = this.app.wasm.setWithShape(set, shape);
     this.app.edit((doc) => {
       const m = doc.fuzzy.consequents.length;
       doc.fuzzy.sets.push(set);

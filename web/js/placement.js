@@ -15,7 +15,7 @@ export function freeSpot(app, r) {
   const scene = app.scene;
   const d = app.doc;
   const fd = app.frame;
-  const [cx, cy] = scene.toWorld(scene.w / 2, scene.h / 2);
+  const [cx, cy] = scene.toWorld(scene.cssWidth / 2, scene.cssHeight / 2);
   const gap = 0.2 + d.robot.radius + d.planner.safety_margin;
   const keep = [];
   for (let i = 0; i < d.obstacles.length; i += 1) keep.push([fd.obs[2 * i], fd.obs[2 * i + 1], d.obstacles[i].radius + r + gap]);
@@ -24,7 +24,7 @@ export function freeSpot(app, r) {
   for (let i = 0; i < d.controllers.length; i += 1) keep.push([fd.poses[4 * i], fd.poses[4 * i + 1], r + d.robot.radius + gap]);
   const margin = 24 / scene.view.scale + r;
   const [x0, y1] = scene.toWorld(0, 0);
-  const [x1, y0] = scene.toWorld(scene.w, scene.h);
+  const [x1, y0] = scene.toWorld(scene.cssWidth, scene.cssHeight);
   const inView = (x, y) => x > x0 + margin && x < x1 - margin && y > y0 + margin && y < y1 - margin;
   const free = (x, y) => keep.every(([kx, ky, kr]) => Math.hypot(x - kx, y - ky) >= kr);
   const stepLen = Math.max(r, 0.25);

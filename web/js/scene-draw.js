@@ -31,13 +31,13 @@ export function drawScene(scene) {
   if (!d || !fd) {
     ctx.setTransform(scene.dpr, 0, 0, scene.dpr, 0, 0);
     ctx.fillStyle = PALETTE.sceneBg;
-    ctx.fillRect(0, 0, scene.w, scene.h);
+    ctx.fillRect(0, 0, scene.cssWidth, scene.cssHeight);
     return;
   }
   if (scene.refit) scene.fit();
   scene.follow();
   placer = scene.labels;
-  placer.clear(scene.w, scene.h);
+  placer.clear(scene.cssWidth, scene.cssHeight);
   // Labels keep off the robots (drawn later, on top of them).
   const rr = Math.max(d.robot.radius * scene.view.scale, 5) + 3;
   for (let i = 0; i < d.controllers.length; i += 1) {
@@ -74,7 +74,7 @@ export function drawItems(scene, d, fd, plan) {
  */
 function drawBackground(scene) {
   const { cx, cy, scale } = scene.view;
-  const key = `${scene.w}|${scene.h}|${scene.dpr}|${cx}|${cy}|${scale}`;
+  const key = `${scene.cssWidth}|${scene.cssHeight}|${scene.dpr}|${cx}|${cy}|${scale}`;
   const main = scene.ctx;
   if (!scene.bg) scene.bg = document.createElement('canvas');
   if (key !== scene.bgKey) {
@@ -84,7 +84,7 @@ function drawBackground(scene) {
     const lctx = scene.bg.getContext('2d');
     lctx.setTransform(scene.dpr, 0, 0, scene.dpr, 0, 0);
     lctx.fillStyle = PALETTE.sceneBg;
-    lctx.fillRect(0, 0, scene.w, scene.h);
+    lctx.fillRect(0, 0, scene.cssWidth, scene.cssHeight);
     scene.ctx = lctx;
     try {
       drawGrid(scene);
@@ -104,16 +104,16 @@ export function drawGrid(scene) {
   const step = niceStep(80 / s);
   const minor = step / 5;
   const [x0, y1] = scene.toWorld(0, 0);
-  const [x1, y0] = scene.toWorld(scene.w, scene.h);
+  const [x1, y0] = scene.toWorld(scene.cssWidth, scene.cssHeight);
   const lines = (st, color, width) => {
     ctx.beginPath();
     for (let x = Math.ceil(x0 / st) * st; x <= x1; x += st) {
       const [sx] = scene.toCanvas(x, 0);
-      ctx.moveTo(Math.round(sx) + 0.5, 0); ctx.lineTo(Math.round(sx) + 0.5, scene.h);
+      ctx.moveTo(Math.round(sx) + 0.5, 0); ctx.lineTo(Math.round(sx) + 0.5, scene.cssHeight);
     }
     for (let y = Math.ceil(y0 / st) * st; y <= y1; y += st) {
       const [, sy] = scene.toCanvas(0, y);
-      ctx.moveTo(0, Math.round(sy) + 0.5); ctx.lineTo(scene.w, Math.round(sy) + 0.5);
+      ctx.moveTo(0, Math.round(sy) + 0.5); ctx.lineTo(scene.cssWidth, Math.round(sy) + 0.5);
     }
     ctx.strokeStyle = color; ctx.lineWidth = width; ctx.stroke();
   };
@@ -122,26 +122,26 @@ export function drawGrid(scene) {
   // Axes through the origin.
   ctx.beginPath();
   const [ox, oy] = scene.toCanvas(0, 0);
-  ctx.moveTo(Math.round(ox) + 0.5, 0); ctx.lineTo(Math.round(ox) + 0.5, scene.h);
-  ctx.moveTo(0, Math.round(oy) + 0.5); ctx.lineTo(scene.w, Math.round(oy) + 0.5);
+  ctx.moveTo(Math.round(ox) + 0.5, 0); ctx.lineTo(Math.round(ox) + 0.5, scene.cssHeight);
+  ctx.moveTo(0, Math.round(oy) + 0.5); ctx.lineTo(scene.cssWidth, Math.round(oy) + 0.5);
   ctx.strokeStyle = PALETTE.gridAxis; ctx.lineWidth = 1; ctx.stroke();
   // Tick labels on the bottom and left edges.
   ctx.font = '11px system-ui, sans-serif';
   ctx.fillStyle = 'rgba(255,255,255,0.85)';
-  ctx.fillRect(0, scene.h - 18, scene.w, 18);
-  ctx.fillRect(0, 0, 34, scene.h - 18);
+  ctx.fillRect(0, scene.cssHeight - 18, scene.cssWidth, 18);
+  ctx.fillRect(0, 0, 34, scene.cssHeight - 18);
   ctx.fillStyle = PALETTE.inkMuted;
   ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
   const digits = step < 1 ? Math.min(3, Math.ceil(-Math.log10(step))) : 0;
   for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) {
     const [sx] = scene.toCanvas(x, 0);
-    if (sx < 44 || sx > scene.w - 62) continue;
-    ctx.fillText(fixZero(x, digits), sx, scene.h - 3);
+    if (sx < 44 || sx > scene.cssWidth - 62) continue;
+    ctx.fillText(fixZero(x, digits), sx, scene.cssHeight - 3);
   }
   ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
   for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
     const [, sy] = scene.toCanvas(0, y);
-    if (sy < 10 || sy > scene.h - 26) continue;
+    if (sy < 10 || sy > scene.cssHeight - 26) continue;
     ctx.fillText(fixZero(y, digits), 31, sy);
   }
 }
@@ -152,9 +152,9 @@ export function drawAxesTitles(scene) {
   ctx.font = '600 11px system-ui, sans-serif';
   ctx.fillStyle = PALETTE.ink;
   ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
-  ctx.fillText('x [m]', scene.w - 6, scene.h - 3);
+  ctx.fillText('x [m]', scene.cssWidth - 6, scene.cssHeight - 3);
   ctx.save();
-  ctx.translate(11, scene.h - 24);
+  ctx.translate(11, scene.cssHeight - 24);
   ctx.rotate(-Math.PI / 2);
   ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
   ctx.fillText('y [m]', 0, 0);
@@ -162,7 +162,7 @@ export function drawAxesTitles(scene) {
   // Scale bar, bottom right.
   const step = niceStep(80 / scene.view.scale);
   const px = step * scene.view.scale;
-  const x1 = scene.w - 52, y = scene.h - 26;
+  const x1 = scene.cssWidth - 52, y = scene.cssHeight - 26;
   ctx.beginPath();
   ctx.moveTo(x1 - px, y); ctx.lineTo(x1, y);
   ctx.moveTo(x1 - px, y - 4); ctx.lineTo(x1 - px, y + 2);
@@ -203,7 +203,7 @@ function drawObstacles(scene, d, fd, plan) {
     const o = d.obstacles[i];
     const [x, y] = scene.toCanvas(fd.obs[2 * i], fd.obs[2 * i + 1]);
     const reach = (o.radius + inflate) * s + 50;
-    if (x + reach < 0 || x - reach > scene.w || y + reach < 0 || y - reach > scene.h) continue;
+    if (x + reach < 0 || x - reach > scene.cssWidth || y + reach < 0 || y - reach > scene.cssHeight) continue;
     vis.push([i, x, y, Math.max(o.radius * s, 2), o]);
   }
   if (showInflated) {
@@ -296,7 +296,7 @@ function drawTrails(scene, d, fd) {
   const ctx = scene.ctx;
   const hist = scene.app.histories;
   const { cx, cy, scale } = scene.view;
-  const ox = scene.w / 2 - cx * scale, oy = scene.h / 2 + cy * scale;
+  const ox = scene.cssWidth / 2 - cx * scale, oy = scene.cssHeight / 2 + cy * scale;
   ctx.lineJoin = 'round';
   for (let i = 0; i < hist.length; i += 1) {
     const hs = hist[i];
@@ -467,7 +467,7 @@ function drawSelection(scene, d, fd) {
  */
 export function fitCanvasSize(scene) {
   const { w, h, dpr } = fitCanvas(scene.canvas);
-  scene.w = w; scene.h = h; scene.dpr = dpr;
+  scene.cssWidth = w; scene.cssHeight = h; scene.dpr = dpr;
 }
 
 function fixZero(v, digits) {

@@ -55,7 +55,7 @@ function selectAndShow(scene, sel) {
   app.select(sel);
   const [x, y] = itemPosition(app, sel);
   const [sx, sy] = scene.toCanvas(x, y);
-  if (sx < 20 || sy < 20 || sx > scene.w - 20 || sy > scene.h - 20) {
+  if (sx < 20 || sy < 20 || sx > scene.cssWidth - 20 || sy > scene.cssHeight - 20) {
     scene.view.cx = x;
     scene.view.cy = y;
     scene.userView = true;
@@ -112,8 +112,8 @@ export function handleSceneKey(scene, e) {
     if (i < app.doc.obstacles.length) selectAndShow(scene, { kind: 'obstacle', index: i });
     return used();
   }
-  if (key === '+' || key === '=') { scene.zoomAt(scene.w / 2, scene.h / 2, 1.25); scene.userView = true; return used(); }
-  if (key === '-' || key === '_') { scene.zoomAt(scene.w / 2, scene.h / 2, 0.8); scene.userView = true; return used(); }
+  if (key === '+' || key === '=') { scene.zoomAt(scene.cssWidth / 2, scene.cssHeight / 2, 1.25); scene.userView = true; return used(); }
+  if (key === '-' || key === '_') { scene.zoomAt(scene.cssWidth / 2, scene.cssHeight / 2, 0.8); scene.userView = true; return used(); }
   if (key === 'f' || key === 'F') { scene.fit(); return used(); }
   return false;
 }

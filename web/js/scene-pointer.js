@@ -162,7 +162,7 @@ export class ScenePointer {
     // outside it would be lost off-screen (issue 14).
     const inset = 6;
     const [wx, wy] = dr.kind === 'pan' ? this.scene.toWorld(sx, sy)
-      : this.scene.toWorld(clamp(sx, inset, this.scene.w - inset), clamp(sy, inset, this.scene.h - inset));
+      : this.scene.toWorld(clamp(sx, inset, this.scene.cssWidth - inset), clamp(sy, inset, this.scene.cssHeight - inset));
     const app = this.app;
     const L = app.limits;
     const c = (v) => clamp(v, -L.max_coord, L.max_coord);

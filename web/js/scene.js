@@ -24,8 +24,8 @@ export class Scene {
     this.app = app;
     this.view = { cx: 0, cy: 5, scale: 40 };
     // The canvas's size in CSS pixels and its device pixel ratio (fitCanvasSize).
-    this.w = 1;
-    this.h = 1;
+    this.cssWidth = 1;
+    this.cssHeight = 1;
     this.dpr = 1;
     // False until the user pans or zooms: while false, the view refits when
     // the canvas is resized or rotated, and follows the robots (issue 14).
@@ -53,7 +53,7 @@ export class Scene {
    */
   toCanvas(x, y) {
     const v = this.view;
-    return [this.w / 2 + (x - v.cx) * v.scale, this.h / 2 - (y - v.cy) * v.scale];
+    return [this.cssWidth / 2 + (x - v.cx) * v.scale, this.cssHeight / 2 - (y - v.cy) * v.scale];
   }
 
   /**
@@ -63,7 +63,7 @@ export class Scene {
    */
   toWorld(sx, sy) {
     const v = this.view;
-    return [v.cx + (sx - this.w / 2) / v.scale, v.cy - (sy - this.h / 2) / v.scale];
+    return [v.cx + (sx - this.cssWidth / 2) / v.scale, v.cy - (sy - this.cssHeight / 2) / v.scale];
   }
 
   /** Client (viewport) pixel coordinates of a world point.
@@ -116,7 +116,7 @@ export class Scene {
     const legend = document.getElementById('legend');
     const top = legend && legend.offsetHeight ? legend.offsetTop + legend.offsetHeight + 6 : 40;
     const left = 36, right = 16, bottom = 30;
-    const availW = Math.max(50, this.w - left - right), availH = Math.max(50, this.h - top - bottom);
+    const availW = Math.max(50, this.cssWidth - left - right), availH = Math.max(50, this.cssHeight - top - bottom);
     const scale = Math.min(availW / (x1 - x0), availH / (y1 - y0));
     this.view.scale = clamp(scale, 0.5, 2000);
     // Centre the box in the free area: shift by half the margins' difference.
@@ -132,7 +132,7 @@ export class Scene {
     const poses = this.app.frame.poses;
     for (let i = 0; i + 3 < poses.length; i += 4) {
       const [sx, sy] = this.toCanvas(poses[i], poses[i + 1]);
-      if (sx < 40 || sy < 40 || sx > this.w - 20 || sy > this.h - 34) { this.fit(); return; }
+      if (sx < 40 || sy < 40 || sx > this.cssWidth - 20 || sy > this.cssHeight - 34) { this.fit(); return; }
     }
   }
 

@@ -56,16 +56,16 @@ function num(v, digits) {
 }
 
 class BatchPanel {
-  /** `w`: the whole wasm module's bindings (batch functions are not in the
+  /** `wasm`: the whole wasm module's bindings (batch functions are not in the
    *  lean first-frame module, see ../wasm-full.js).
    * @param {any} pg the console API (window.playground)
-   * @param {Wasm} w
+   * @param {Wasm} wasm
    */
-  constructor(pg, w) {
+  constructor(pg, wasm) {
     this.pg = pg;
-    this.w = w;
-    this.limits = this.w.batchLimits();
-    this.defaults = this.w.defaultBatchConfig();
+    this.wasm = wasm;
+    this.limits = this.wasm.batchLimits();
+    this.defaults = this.wasm.defaultBatchConfig();
     this.pool = new BatchPool();
     this.status = { state: 'idle', done: 0, total: 0, workers: 0, ms: null, config: null, summary: null, error: null, scenario: null, stale: false };
     // The last completed run, kept on show through a cancel or an error.
@@ -172,7 +172,7 @@ class BatchPanel {
     workers.value = String(k);
     this.showControllers();
     const base = this.pg.scenario();
-    const config = this.w.validateBatchConfig({
+    const config = this.wasm.validateBatchConfig({
       ...this.defaults,
       ...(opts.config || {}),
       seed: s,
@@ -194,7 +194,7 @@ class BatchPanel {
         this.status.done = done;
         this.renderProgress();
       }, base);
-      const summary = this.w.summarize(results, base);
+      const summary = this.wasm.summarize(results, base);
       this.last = { summary, config, name: base.name, key: batchKey(base) };
       this.status = { ...this.status, state: 'done', done: n, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
       this.checkStale();

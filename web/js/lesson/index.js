@@ -64,8 +64,8 @@ class LessonController {
     });
     this.env = {
       presets: app.presetList.map((p) => p.name),
-      preset: (name) => app.w.preset(name),
-      validate: (doc) => app.w.validate(doc),
+      preset: (name) => app.wasm.preset(name),
+      validate: (doc) => app.wasm.validate(doc),
     };
     this.runCache = { json: null, metrics: null };
     this.setupCache = { json: null, metrics: null };
@@ -187,7 +187,7 @@ class LessonController {
   wholeRun(cache, json, doc) {
     if (cache.json !== json) {
       cache.json = json;
-      cache.metrics = this.app.w.runMetrics(doc);
+      cache.metrics = this.app.wasm.runMetrics(doc);
     }
     return cache.metrics;
   }

@@ -41,7 +41,7 @@ export function stash(app) {
   app.persistSuspended = true;
   // App.replaceDoc frees the Sim it replaces: hand it a throwaway one, so the
   // user's stays alive.
-  app.sim = new app.w.Sim(app.doc);
+  app.sim = new app.wasm.Sim(app.doc);
   app.histories = app.doc.controllers.map(() => new History());
   return saved;
 }
@@ -136,7 +136,7 @@ export function stage(app, pg, setup) {
   setOverlay(app, setup.overlay);
   if (setup.view !== 'fit') {
     const sc = app.scene;
-    const side = Math.max(50, Math.min(sc.w, sc.h));
+    const side = Math.max(50, Math.min(sc.cssWidth, sc.cssHeight));
     Object.assign(sc.view, { cx: setup.view.x, cy: setup.view.y, scale: Math.min(2000, Math.max(0.5, side / setup.view.span)) });
     app.invalidate('scene');
   }

@@ -58,19 +58,19 @@ export function checkInt(field, text, lo, hi) {
 }
 
 class TunePanel {
-  /** `w`: the whole wasm module (the tuner is not in the lean first-frame
+  /** `wasm`: the whole wasm module (the tuner is not in the lean first-frame
    *  one, see ../wasm-full.js).
    * @param {any} pg the console API (window.playground)
-   * @param {Wasm} w
+   * @param {Wasm} wasm
    */
-  constructor(pg, w) {
+  constructor(pg, wasm) {
     this.pg = pg;
     this.app = pg._app;
-    this.w = w;
+    this.wasm = wasm;
     this.pool = new WorkerPool('fuzzynav-tune');
     this.preview = new Preview(this.app);
-    this.limits = driver.limits(this.w);
-    this.defaults = driver.defaults(this.w);
+    this.limits = driver.limits(this.wasm);
+    this.defaults = driver.defaults(this.wasm);
     this.evaluations = [];
     this.history = [];
     this.screen = [];
@@ -253,7 +253,7 @@ class TunePanel {
       throw new Error(error);
     }
     const scenario = this.pg.scenario();
-    const issue = driver.validate(this.w, scenario, options);
+    const issue = driver.validate(this.wasm, scenario, options);
     if (issue) {
       this.showError(issue);
       throw new Error(issue);
@@ -280,7 +280,7 @@ class TunePanel {
     let lastDraw = 0;
     this.control = { stop: false };
     try {
-      const report = await driver.run(this.w, this.pool, scenario, options, {
+      const report = await driver.run(this.wasm, this.pool, scenario, options, {
         onEvaluation: (ev) => {
           this.evaluations.push(ev);
           const prev = this.history.length ? this.history[this.history.length - 1] : Infinity;
@@ -400,9 +400,9 @@ class TunePanel {
     try {
       const rows = {};
       for (const [key, base] of [['before', before], ['after', after]]) {
-        const config = this.w.validateBatchConfig({ ...this.w.defaultBatchConfig(), seed: v.seed, episodes: v.episodes, controllers: ['fuzzy'] }, base);
+        const config = this.wasm.validateBatchConfig({ ...this.wasm.defaultBatchConfig(), seed: v.seed, episodes: v.episodes, controllers: ['fuzzy'] }, base);
         const results = await this.pool.runAll(config, Number(k), () => {}, base);
-        rows[key] = this.w.summarize(results, base).controllers[0];
+        rows[key] = this.wasm.summarize(results, base).controllers[0];
       }
       this.compare = { state: 'done', seed: v.seed, episodes: v.episodes, ...rows };
       this.render();

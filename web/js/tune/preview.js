@@ -45,7 +45,7 @@ export class Preview {
     if (this.cache && this.cache.version === app.docVersion) return this.cache.data;
     let data = null;
     try {
-      data = app.w.curves({ ...app.doc, fuzzy: this.fuzzy }, -HALF_PI, HALF_PI, SAMPLES);
+      data = app.wasm.curves({ ...app.doc, fuzzy: this.fuzzy }, -HALF_PI, HALF_PI, SAMPLES);
     } catch {
       data = null; // e.g. the candidate does not fit the scenario any more
     }
