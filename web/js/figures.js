@@ -1,6 +1,7 @@
+// @ts-check
 // Figures to keep: the scene and each time plot as PNG at 2× and as SVG,
 // with axes, labels and a legend, and the run's trace CSV. Both formats are
-// drawn by the page's own drawing functions (scene.js, plots.js) from the
+// drawn by the page's own drawing functions (scene-draw.js, plots.js) from the
 // same data as the screen: PNG on a 2× canvas, SVG on the recording context
 // of svg.js. The figure shows the step shown (the scene) or the whole
 // recorded run (the plots), at the view on screen.
@@ -10,6 +11,8 @@ import { fmtFixed } from './format.js';
 import { COLORS, PALETTE } from './theme.js';
 import { PLOT_MARGINS as M } from './plots.js';
 import { SvgContext, SvgPath2D } from './svg.js';
+import { drawLegend } from './plot.js';
+import { drawAxesTitles, drawGrid, drawItems } from './scene-draw.js';
 
 /** Line styles per controller in figures, so they stay apart in greyscale print. */
 export const FIGURE_DASH = { fuzzy: [], sign: [7, 3], saturation: [2, 2, 7, 2] };
@@ -27,7 +30,8 @@ export const FIGURES = [
 /** Runs `draw` with window.Path2D replaced by the SVG stand-in (drawing code builds Path2D objects). */
 function withSvgPaths(draw) {
   const real = window.Path2D;
-  window.Path2D = SvgPath2D;
+  // The stand-in has the subset of Path2D the drawing code calls.
+  window.Path2D = /** @type {typeof Path2D} */ (/** @type {unknown} */ (SvgPath2D));
   try {
     return draw();
   } finally {
@@ -35,59 +39,39 @@ function withSvgPaths(draw) {
   }
 }
 
-/** A legend box: one row per entry [colour, dash, text], top right inside (x1, y0). */
-function legend(ctx, entries, x1, y0) {
-  ctx.font = '12px system-ui, sans-serif';
-  const w = Math.max(...entries.map(([, , text]) => ctx.measureText(text).width)) + 44;
-  const h = entries.length * 17 + 8;
-  const x0 = x1 - w;
-  ctx.setLineDash([]);
-  ctx.fillStyle = 'rgba(255,255,255,0.92)';
-  ctx.fillRect(x0, y0, w, h);
-  ctx.strokeStyle = PALETTE.gridAxis; ctx.lineWidth = 1;
-  ctx.strokeRect(x0 + 0.5, y0 + 0.5, w - 1, h - 1);
-  entries.forEach(([color, dash, text, width = 2], i) => {
-    const y = y0 + 12 + i * 17;
-    ctx.beginPath();
-    ctx.moveTo(x0 + 8, y); ctx.lineTo(x0 + 34, y);
-    ctx.setLineDash(dash);
-    ctx.strokeStyle = color; ctx.lineWidth = width; ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.fillStyle = PALETTE.ink;
-    ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
-    ctx.fillText(text, x0 + 40, y);
-  });
-}
+/** @typedef {import('./plot.js').LegendEntry} LegendEntry */
 
+/**
+ * @param {Scenario} doc
+ * @returns {LegendEntry[]}
+ */
 function controllerEntries(doc) {
   return doc.controllers.map((c) => [COLORS[c], FIGURE_DASH[c] ?? [], c]);
 }
 
-/** Draws the scene as shown into `ctx` (w × h CSS px, transform already set). */
+/** Draws the scene as shown into `ctx` (w × h CSS px, transform already set).
+ * @param {App} app
+ */
 function drawScene(app, ctx, w, h) {
   const scene = app.scene;
-  const keep = { ctx: scene.ctx, w: scene.w, h: scene.h };
-  scene.ctx = ctx; scene.w = w; scene.h = h;
+  const keep = { ctx: scene.ctx, cssWidth: scene.cssWidth, cssHeight: scene.cssHeight };
+  scene.ctx = ctx; scene.cssWidth = w; scene.cssHeight = h;
   try {
     const d = app.doc, fd = app.frame;
     ctx.fillStyle = PALETTE.sceneBg;
     ctx.fillRect(0, 0, w, h);
-    // The same calls, in the same order, as Scene.draw (minus the selection
-    // and the cached background layer).
-    scene.drawGrid();
-    const plan = app.showOverlay ? fd.plan : null;
-    scene.drawGoal(d);
-    scene.drawObstacles(d, fd, plan);
-    scene.drawStart(d);
-    scene.drawTrails(d, fd);
-    if (plan) scene.drawPlan(d, fd, plan);
-    scene.drawRobots(d, fd);
-    scene.drawAxesTitles();
-    legend(ctx, [
-      ...d.controllers.map((c) => [COLORS[c], [], `${c} robot and trail`]),
+    // As scene-draw.js's drawScene draws the screen, minus the selection
+    // and the cached background layer.
+    drawGrid(scene);
+    drawItems(scene, d, fd, app.showOverlay ? fd.plan : null);
+    drawAxesTitles(scene);
+    /** @type {LegendEntry[]} */
+    const entries = [
+      ...d.controllers.map((c) => /** @type {LegendEntry} */ ([COLORS[c], [], `${c} robot and trail`])),
       [PALETTE.obstacleStroke, [], 'obstacle'],
-      ...(app.showInflated ? [[PALETTE.inflated, [4, 4], 'inflated radius', 1]] : []),
-    ], w - 8, 8);
+    ];
+    if (app.showInflated) entries.push([PALETTE.inflated, [4, 4], 'inflated radius', 1]);
+    drawLegend(ctx, entries, w - 8, 8);
     ctx.font = '600 12px system-ui, sans-serif';
     ctx.fillStyle = PALETTE.ink;
     ctx.textAlign = 'left'; ctx.textBaseline = 'top';
@@ -97,7 +81,9 @@ function drawScene(app, ctx, w, h) {
   }
 }
 
-/** Draws time plot `kind` (the whole recorded run) into `ctx`. */
+/** Draws time plot `kind` (the whole recorded run) into `ctx`.
+ * @param {App} app
+ */
 function drawPlot(app, kind, ctx, w, h) {
   const plot = app.plots.plots.find((p) => p.kind === kind);
   const tAxis = app.plots.tAxis;
@@ -137,15 +123,17 @@ function drawPlot(app, kind, ctx, w, h) {
     }
     ctx.setLineDash([]);
     ctx.restore();
-    const entries = controllerEntries(d).map(([c, dash, text]) => [c, dash, text, 1.6]);
+    const entries = controllerEntries(d).map(([c, dash, text]) => /** @type {LegendEntry} */ ([c, dash, text, 1.6]));
     if ((kind === 'x' || kind === 'y') && d.obstacles.length) entries.push([PALETTE.obstacleStroke, [2, 3], 'obstacles', 1.2]);
-    legend(ctx, entries, w - M.r - 6, M.t + 6);
+    drawLegend(ctx, entries, w - M.r - 6, M.t + 6);
   } finally {
     Object.assign(plot, keep);
   }
 }
 
-/** The figure's on-screen size (CSS px). */
+/** The figure's on-screen size (CSS px).
+ * @param {App} app
+ */
 function sizeOf(app, id) {
   const canvas = id === 'scene' ? app.scene.canvas : app.plots.plots.find((p) => p.kind === id).canvas;
   const r = canvas.getBoundingClientRect();
@@ -153,12 +141,15 @@ function sizeOf(app, id) {
   return { w: Math.round(r.width) || 720, h: Math.round(r.height) || 240 };
 }
 
+/** @param {App} app */
 function draw(app, id, ctx, w, h) {
   if (id === 'scene') drawScene(app, ctx, w, h);
   else drawPlot(app, id, ctx, w, h);
 }
 
-/** The figure as SVG text. */
+/** The figure as SVG text.
+ * @param {App} app
+ */
 export function figureSvg(app, id) {
   const { w, h } = sizeOf(app, id);
   const ctx = new SvgContext(w, h);
@@ -166,7 +157,9 @@ export function figureSvg(app, id) {
   return ctx.toString();
 }
 
-/** The figure as a PNG Blob at PNG_SCALE× its on-screen size. */
+/** The figure as a PNG Blob at PNG_SCALE× its on-screen size.
+ * @param {App} app
+ */
 export function figurePng(app, id) {
   const { w, h } = sizeOf(app, id);
   const canvas = document.createElement('canvas');
@@ -178,15 +171,18 @@ export function figurePng(app, id) {
   return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the PNG could not be encoded'))), 'image/png'));
 }
 
+/** @param {App} app */
 function fileBase(app, id) {
   const t = fmtFixed(app.sim.time(), 1);
   return safeFileName(`${app.doc.name}-${id}${id === 'scene' ? `-t${t}` : ''}`, '');
 }
 
-/** Wires the figure and trace controls (#fig-select, #btn-fig-png, #btn-fig-svg, #btn-trace-csv). */
+/** Wires the figure and trace controls (#fig-select, #btn-fig-png, #btn-fig-svg, #btn-trace-csv).
+ * @param {App} app
+ */
 export function bindFigures(app) {
   const $ = (id) => document.getElementById(id);
-  const select = $('fig-select');
+  const select = /** @type {HTMLSelectElement} */ ($('fig-select'));
   const busy = (f) => async () => {
     try {
       await f();

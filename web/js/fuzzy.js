@@ -1,3 +1,4 @@
+// @ts-check
 // The fuzzy controller editor, after MATLAB's Fuzzy Logic Designer: the
 // membership-function editor (drag a set's centre and width on the plot), the
 // Sugeno consequents as draggable stems on the ω axis whose heights are the
@@ -8,13 +9,11 @@
 import { fitCanvas, h } from './dom.js';
 import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
+import { clamp } from './numbers.js';
+import { beginPlot, drawAxes, ticksAt } from './plot.js';
 
 const HALF_PI = Math.PI / 2;
 const M = { l: 44, r: 12, t: 12, b: 24 };
-
-function clamp(v, lo, hi) {
-  return Math.min(hi, Math.max(lo, v));
-}
 
 class PlotFrame {
   constructor(canvas) {
@@ -25,13 +24,9 @@ class PlotFrame {
   }
 
   begin() {
-    const { w, h, dpr } = fitCanvas(this.canvas);
+    const { w, h, dpr } = beginPlot(this.canvas, this.ctx);
     this.w = w; this.h = h; this.dpr = dpr;
-    const ctx = this.ctx;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.fillStyle = PALETTE.plotBg;
-    ctx.fillRect(0, 0, w, h);
-    return ctx;
+    return this.ctx;
   }
 
   /** Draws the parts that only change with `key` (axes, curves) once into an
@@ -70,36 +65,14 @@ class PlotFrame {
   ix(px) { return this.x0 + ((px - M.l) / (this.w - M.l - M.r)) * (this.x1 - this.x0); }
   iy(py) { return this.y0 + (1 - (py - M.t) / (this.h - M.t - M.b)) * (this.y1 - this.y0); }
 
+  /**
+   * @param {import('./plot.js').Tick[]} xTicks
+   * @param {import('./plot.js').Tick[]} yTicks
+   * @param {string} xTitle
+   * @param {string} yTitle
+   */
   axes(xTicks, yTicks, xTitle, yTitle) {
-    const ctx = this.ctx;
-    ctx.font = '11px system-ui, sans-serif';
-    ctx.lineWidth = 1;
-    ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-    for (const [v, text] of xTicks) {
-      const x = Math.round(this.px(v)) + 0.5;
-      ctx.beginPath(); ctx.moveTo(x, M.t); ctx.lineTo(x, this.h - M.b);
-      ctx.strokeStyle = Math.abs(v) < 1e-12 ? PALETTE.gridAxis : PALETTE.gridMinor; ctx.stroke();
-      ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(text, x, this.h - M.b + 4);
-    }
-    ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-    for (const [v, text] of yTicks) {
-      const y = Math.round(this.py(v)) + 0.5;
-      ctx.beginPath(); ctx.moveTo(M.l, y); ctx.lineTo(this.w - M.r, y);
-      ctx.strokeStyle = Math.abs(v) < 1e-12 ? PALETTE.gridAxis : PALETTE.gridMinor; ctx.stroke();
-      ctx.fillStyle = PALETTE.inkMuted; ctx.fillText(text, M.l - 5, y);
-    }
-    ctx.strokeStyle = PALETTE.gridAxis;
-    ctx.strokeRect(M.l + 0.5, M.t + 0.5, this.w - M.l - M.r - 1, this.h - M.t - M.b - 1);
-    ctx.font = '600 11px system-ui, sans-serif';
-    ctx.fillStyle = PALETTE.ink;
-    ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
-    ctx.fillText(xTitle, this.w - M.r, this.h - 1);
-    ctx.save();
-    ctx.translate(11, M.t + (this.h - M.t - M.b) / 2);
-    ctx.rotate(-Math.PI / 2);
-    ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
-    ctx.fillText(yTitle, 0, 0);
-    ctx.restore();
+    drawAxes(this.ctx, this.w, this.h, M, { xTicks, yTicks, X: (v) => this.px(v), Y: (v) => this.py(v), xTitle, yTitle });
   }
 
   pos(e) {
@@ -116,7 +89,7 @@ class PlotFrame {
   }
 }
 
-const E_TICKS = [-HALF_PI, -Math.PI / 4, 0, Math.PI / 4, HALF_PI].map((v) => [v, piLabel(v)]);
+const E_TICKS = ticksAt([-HALF_PI, -Math.PI / 4, 0, Math.PI / 4, HALF_PI], piLabel);
 
 /** The MF plot's top: μ = 1 sits low enough for two rows of labels above it. */
 const MF_TOP = 1.34;
@@ -150,11 +123,12 @@ const SHAPE_NOTES = {
 };
 
 export class FuzzyEditor {
+  /** @param {App} app */
   constructor(app) {
     this.app = app;
-    this.mf = new PlotFrame(document.getElementById('mf-canvas'));
-    this.cons = new PlotFrame(document.getElementById('cons-canvas'));
-    this.curve = new PlotFrame(document.getElementById('curve-canvas'));
+    this.mf = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('mf-canvas')));
+    this.cons = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('cons-canvas')));
+    this.curve = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('curve-canvas')));
     this.tbody = document.querySelector('#rules tbody');
     this.rbody = document.querySelector('#rule-table tbody');
     this.eq = document.getElementById('eq9');
@@ -168,7 +142,10 @@ export class FuzzyEditor {
     this.rowsShape = '';
     this.ruleShape = '';
     this.consRange = 0.36;
-    this.shapes = app.w.setShapes();
+    /** A curve previewed from elsewhere (tune/preview.js), drawn over the control curve.
+     *  @type {((ctx: CanvasRenderingContext2D, frame: PlotFrame, rect: {l: number, t: number, r: number, b: number}) => void) | null} */
+    this.overlay = null;
+    this.shapes = app.wasm.setShapes();
     this.bindPointer(this.mf, (e) => this.mfDown(e), (e) => this.mfMove(e));
     this.bindPointer(this.cons, (e) => this.consDown(e), (e) => this.consMove(e));
     this.mf.canvas.addEventListener('keydown', (e) => this.key(e, 'mf'));
@@ -226,7 +203,7 @@ export class FuzzyEditor {
       this.mfData = app.sim.memberships(-HALF_PI, HALF_PI, 241);
       // Handle positions and centres come from the core: the page knows no
       // shape formula.
-      this.geo = d.fuzzy.sets.map((s) => app.w.setHandles(s));
+      this.geo = d.fuzzy.sets.map((s) => app.wasm.setHandles(s));
     }
     const curveKey = JSON.stringify(d.fuzzy) + '|' + d.robot.omega_max + '|' + d.saturation.boundary;
     if (curveKey !== this.curveKey) {
@@ -292,7 +269,7 @@ export class FuzzyEditor {
     const i = dr.index;
     // The core moves the handle and keeps the set valid (vertex order,
     // positive widths and slopes).
-    const moved = this.app.w.moveHandle(this.app.doc.fuzzy.sets[i], dr.handle, x);
+    const moved = this.app.wasm.moveHandle(this.app.doc.fuzzy.sets[i], dr.handle, x);
     this.app.edit((d) => { d.fuzzy.sets[i] = moved; }, { transient: true });
   }
 
@@ -512,7 +489,7 @@ export class FuzzyEditor {
     const wmax = d.robot.omega_max;
     const W = this.consRange;
     const st = niceStep(W / 3);
-    const ticks = tickValues(-W, W, st).map((v) => [v, fmt(v, 3).replace('-', '−')]);
+    const ticks = ticksAt(tickValues(-W, W, st), (v) => fmt(v, 3).replace('-', '−'));
     f.axes(ticks, [[0, '0'], [1, '1']], 'ω [rad/s]', 'μ');
     const n = Math.max(d.fuzzy.sets.length, d.fuzzy.consequents.length);
     // ±ω_max (the output is clamped there).
@@ -602,7 +579,7 @@ export class FuzzyEditor {
     const d = this.app.doc;
     const W = d.robot.omega_max * 1.15;
     const st = niceStep(W / 2);
-    const ticks = tickValues(-W, W, st).map((v) => [v, fmt(v, 3).replace('-', '−')]);
+    const ticks = ticksAt(tickValues(-W, W, st), (v) => fmt(v, 3).replace('-', '−'));
     f.axes(E_TICKS, ticks, 'e [rad]', 'ω [rad/s]');
     const data = this.curveData;
     ctx.save();
@@ -663,7 +640,7 @@ export class FuzzyEditor {
       return tr;
     });
     this.tbody.replaceChildren(...rows);
-    for (const sw of this.tbody.querySelectorAll('.swatch')) sw.style.background = setColor(Number(sw.dataset.set), n);
+    for (const sw of /** @type {NodeListOf<HTMLElement>} */ (this.tbody.querySelectorAll('.swatch'))) sw.style.background = setColor(Number(sw.dataset.set), n);
     for (const input of this.tbody.querySelectorAll('input')) {
       if (input.dataset.field === 'label') input.addEventListener('input', () => this.fieldInput(input, false));
       input.addEventListener('change', () => this.fieldInput(input, true));
@@ -678,7 +655,7 @@ export class FuzzyEditor {
 
   shapeInput(sel) {
     const i = Number(sel.dataset.index);
-    const next = this.app.w.setWithShape(this.app.doc.fuzzy.sets[i], sel.value);
+    const next = this.app.wasm.setWithShape(this.app.doc.fuzzy.sets[i], sel.value);
     this.app.edit((d) => { d.fuzzy.sets[i] = next; });
     this.syncRows(true);
   }
@@ -727,7 +704,7 @@ export class FuzzyEditor {
       for (const input of tr.querySelectorAll('input')) {
         if (input === active && !force) continue;
         const f = input.dataset.field;
-        const value = f === 'label' ? s.label : f === 'y' ? fmt(d.fuzzy.consequents[i], 4) : fmt(s[f], 4);
+        const value = f === 'label' ? s.label : f === 'y' ? fmt(d.fuzzy.consequents[i], 4) : fmt(/** @type {number} */ (s[f]), 4);
         if (input.value !== value) input.value = value;
         if (input.dataset.param) {
           const exact = String(s[f]);
@@ -739,8 +716,8 @@ export class FuzzyEditor {
     });
     this.syncRuleRows(force);
     this.syncMu(act);
-    document.getElementById('btn-remove-set').disabled = d.fuzzy.sets.length <= 1;
-    document.getElementById('btn-add-set').disabled = d.fuzzy.sets.length >= this.app.limits.max_sets;
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-remove-set')).disabled = d.fuzzy.sets.length <= 1;
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-set')).disabled = d.fuzzy.sets.length >= this.app.limits.max_sets;
     const s = d.fuzzy.sets[this.selected];
     const note = document.getElementById('width-note');
     if (s) {
@@ -829,7 +806,7 @@ export class FuzzyEditor {
     this.rbody.querySelectorAll('tr').forEach((tr, k) => {
       const r = rules[k];
       if (!r) return;
-      for (const el of tr.querySelectorAll('select, input')) {
+      for (const el of /** @type {NodeListOf<HTMLInputElement | HTMLSelectElement>} */ (tr.querySelectorAll('select, input'))) {
         if (el === active && !force) continue;
         const v = el.dataset.field === 'weight' ? fmt(r.weight, 4) : String(r[el.dataset.field]);
         if (el.value !== v) el.value = v;
@@ -837,8 +814,8 @@ export class FuzzyEditor {
     });
     const head = document.getElementById('rules-mode');
     if (head) head.textContent = d.fuzzy.rules ? `${rules.length} explicit rules (spec §8's weighted average)` : 'one rule per set (the paper\'s): edit one to write them out';
-    document.getElementById('btn-implicit-rules').disabled = !d.fuzzy.rules || d.fuzzy.sets.length !== d.fuzzy.consequents.length;
-    document.getElementById('btn-add-rule').disabled = rules.length >= (this.app.w.fuzzyLimits?.().max_rules ?? 1024);
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-implicit-rules')).disabled = !d.fuzzy.rules || d.fuzzy.sets.length !== d.fuzzy.consequents.length;
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-rule')).disabled = rules.length >= (this.app.wasm.fuzzyLimits?.().max_rules ?? 1024);
   }
 
   /** Applies `mutate` to the explicit rules (written out first if implicit). */
@@ -955,7 +932,7 @@ export class FuzzyEditor {
     }
     // Left/right move the set, up/down widen or narrow it (about its centre).
     const s = d.fuzzy.sets[i];
-    const next = horizontal ? this.app.w.shiftSet(s, dir * 0.01 * big) : this.app.w.scaleSet(s, 1 + dir * 0.02 * big);
+    const next = horizontal ? this.app.wasm.shiftSet(s, dir * 0.01 * big) : this.app.wasm.scaleSet(s, 1 + dir * 0.02 * big);
     this.app.edit((doc) => { doc.fuzzy.sets[i] = next; });
   }
 
@@ -972,8 +949,9 @@ export class FuzzyEditor {
     for (let k = 1; k < cs.length; k += 1) if (cs[k] - cs[k - 1] > gap) { gap = cs[k] - cs[k - 1]; at = (cs[k] + cs[k - 1]) / 2; }
     const n = d.fuzzy.sets.length;
     const shape = d.fuzzy.sets[this.selected]?.shape ?? 'gaussian';
+    /** @type {FuzzySet} */
     let set = { label: `S${n + 1}`, center: at, width: Math.PI / 12 };
-    if (shape !== 'gaussian') set = this.app.w.setWithShape(set, shape);
+    if (shape !== 'gaussian') set = this.app.wasm.setWithShape(set, shape);
     this.app.edit((doc) => {
       const m = doc.fuzzy.consequents.length;
       doc.fuzzy.sets.push(set);

@@ -1,3 +1,4 @@
+// @ts-check
 // Number fields: a decimal comma, and saying so when a value is clamped
 // (issue 14: "typing 1,5 becomes 15 and is then clamped to 10 without a word").
 //
@@ -16,6 +17,16 @@ export function fieldName(input) {
   return text || input.id || 'value';
 }
 
+/** `v` limited to [lo, hi].
+ * @param {number} v
+ * @param {number} lo
+ * @param {number} hi
+ * @returns {number}
+ */
+export function clamp(v, lo, hi) {
+  return Math.min(hi, Math.max(lo, v));
+}
+
 /** "15 is above the maximum 10, so 10 is used." */
 export function clampNote(typed, used, lo, hi) {
   const why = typed > hi ? `above the maximum ${fmt(hi, 6)}` : typed < lo ? `below the minimum ${fmt(lo, 6)}` : 'out of range';
@@ -24,7 +35,9 @@ export function clampNote(typed, used, lo, hi) {
 
 let installed = false;
 
-/** Turns a typed ',' in any number field into '.', and says so once. */
+/** Turns a typed ',' in any number field into '.', and says so once.
+ * @param {App} app
+ */
 export function installDecimalComma(app) {
   if (installed) return;
   installed = true;

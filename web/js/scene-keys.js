@@ -1,3 +1,4 @@
+// @ts-check
 // The scene canvas's keyboard (issue 14, defect 9). With the canvas focused:
 //
 //   N / Shift+N      select the next / previous item: start, goal, obstacle 0, 1, …
@@ -27,14 +28,18 @@ function sameItem(a, b) {
   return !!a && !!b && a.kind === b.kind && (a.index ?? -1) === (b.index ?? -1);
 }
 
-/** World position of a selectable item now. */
+/** World position of a selectable item now.
+ * @param {App} app
+ */
 function itemPosition(app, sel) {
   if (sel.kind === 'start') return [app.doc.start.x, app.doc.start.y];
   if (sel.kind === 'goal') return [app.doc.goal.x, app.doc.goal.y];
   return [app.frame.obs[2 * sel.index], app.frame.obs[2 * sel.index + 1]];
 }
 
-/** One line for screen readers about what is selected. */
+/** One line for screen readers about what is selected.
+ * @param {App} app
+ */
 export function describeSelection(app, sel) {
   if (!sel) return 'Nothing selected.';
   const [x, y] = itemPosition(app, sel);
@@ -50,7 +55,7 @@ function selectAndShow(scene, sel) {
   app.select(sel);
   const [x, y] = itemPosition(app, sel);
   const [sx, sy] = scene.toCanvas(x, y);
-  if (sx < 20 || sy < 20 || sx > scene.w - 20 || sy > scene.h - 20) {
+  if (sx < 20 || sy < 20 || sx > scene.cssWidth - 20 || sy > scene.cssHeight - 20) {
     scene.view.cx = x;
     scene.view.cy = y;
     scene.userView = true;
@@ -107,8 +112,8 @@ export function handleSceneKey(scene, e) {
     if (i < app.doc.obstacles.length) selectAndShow(scene, { kind: 'obstacle', index: i });
     return used();
   }
-  if (key === '+' || key === '=') { scene.zoomAt(scene.w / 2, scene.h / 2, 1.25); scene.userView = true; return used(); }
-  if (key === '-' || key === '_') { scene.zoomAt(scene.w / 2, scene.h / 2, 0.8); scene.userView = true; return used(); }
+  if (key === '+' || key === '=') { scene.zoomAt(scene.cssWidth / 2, scene.cssHeight / 2, 1.25); scene.userView = true; return used(); }
+  if (key === '-' || key === '_') { scene.zoomAt(scene.cssWidth / 2, scene.cssHeight / 2, 0.8); scene.userView = true; return used(); }
   if (key === 'f' || key === 'F') { scene.fit(); return used(); }
   return false;
 }

@@ -1,3 +1,4 @@
+// @ts-check
 // The whole wasm module, for what loads after the first frame.
 //
 // The page boots on a lean module: the façade (crates/fuzzynav-web) built
@@ -37,4 +38,16 @@ export function loadFullWasm() {
     return m;
   })();
   return loading;
+}
+
+/** The console API (window.playground) once the page is running: what a
+ *  panel loaded later installs itself into. */
+export async function playgroundReady() {
+  let pg = window.playground;
+  if (!pg || !pg.ready) {
+    await new Promise((resolve) => addEventListener('TrunkApplicationStarted', resolve, { once: true }));
+    pg = window.playground;
+  }
+  await pg.ready;
+  return pg;
 }

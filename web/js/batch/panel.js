@@ -1,3 +1,4 @@
+// @ts-check
 // Batch panel (issue 4): a seeded Monte Carlo over random obstacle fields, run
 // by a pool of Web Workers (pool.js) so the page stays responsive, reduced on
 // this thread by the wasm `summarize` (the core's Summary::from_results), so
@@ -31,7 +32,7 @@
 import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
 import { drawHistogram } from './histogram.js';
 import { CONTROLLERS } from '../theme.js';
-import { loadFullWasm } from '../wasm-full.js';
+import { loadFullWasm, playgroundReady } from '../wasm-full.js';
 
 const MAX_WORKERS = 64;
 const $ = (id) => document.getElementById(id);
@@ -55,25 +56,28 @@ function num(v, digits) {
 }
 
 class BatchPanel {
-  /** `w`: the whole wasm module's bindings (batch functions are not in the
-   *  lean first-frame module, see ../wasm-full.js). */
-  constructor(pg, w) {
+  /** `wasm`: the whole wasm module's bindings (batch functions are not in the
+   *  lean first-frame module, see ../wasm-full.js).
+   * @param {any} pg the console API (window.playground)
+   * @param {Wasm} wasm
+   */
+  constructor(pg, wasm) {
     this.pg = pg;
-    this.w = w;
-    this.limits = this.w.batchLimits();
-    this.defaults = this.w.defaultBatchConfig();
+    this.wasm = wasm;
+    this.limits = this.wasm.batchLimits();
+    this.defaults = this.wasm.defaultBatchConfig();
     this.pool = new BatchPool();
     this.status = { state: 'idle', done: 0, total: 0, workers: 0, ms: null, config: null, summary: null, error: null, scenario: null, stale: false };
     // The last completed run, kept on show through a cancel or an error.
     this.last = null;
     this.el = {
       panel: $('batch-panel'),
-      seed: $('batch-seed'),
-      episodes: $('batch-episodes'),
-      workers: $('batch-workers'),
-      run: $('batch-run'),
-      cancel: $('batch-cancel'),
-      progress: $('batch-progress'),
+      seed: /** @type {HTMLInputElement} */ ($('batch-seed')),
+      episodes: /** @type {HTMLInputElement} */ ($('batch-episodes')),
+      workers: /** @type {HTMLInputElement} */ ($('batch-workers')),
+      run: /** @type {HTMLButtonElement} */ ($('batch-run')),
+      cancel: /** @type {HTMLButtonElement} */ ($('batch-cancel')),
+      progress: /** @type {HTMLProgressElement} */ ($('batch-progress')),
       state: $('batch-status'),
       ctls: $('batch-controllers'),
       body: $('batch-table') && $('batch-table').querySelector('tbody'),
@@ -168,7 +172,7 @@ class BatchPanel {
     workers.value = String(k);
     this.showControllers();
     const base = this.pg.scenario();
-    const config = this.w.validateBatchConfig({
+    const config = this.wasm.validateBatchConfig({
       ...this.defaults,
       ...(opts.config || {}),
       seed: s,
@@ -190,7 +194,7 @@ class BatchPanel {
         this.status.done = done;
         this.renderProgress();
       }, base);
-      const summary = this.w.summarize(results, base);
+      const summary = this.wasm.summarize(results, base);
       this.last = { summary, config, name: base.name, key: batchKey(base) };
       this.status = { ...this.status, state: 'done', done: n, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
       this.checkStale();
@@ -313,12 +317,7 @@ class BatchPanel {
 }
 
 async function install() {
-  let pg = window.playground;
-  if (!pg || !pg.ready) {
-    await new Promise((resolve) => addEventListener('TrunkApplicationStarted', resolve, { once: true }));
-    pg = window.playground;
-  }
-  await pg.ready;
+  const pg = await playgroundReady();
   const panel = new BatchPanel(pg, await loadFullWasm());
   panel.start();
   const api = {

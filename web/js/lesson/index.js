@@ -1,3 +1,4 @@
+// @ts-check
 // Lesson mode (issue 13): a guided walk through the paper on the live
 // playground. A lesson is data (web/lessons/paper.json, format in
 // docs/lesson.md): each step sets up a scene, says what to look at with
@@ -41,6 +42,7 @@ function withLessonParam(hash, n) {
 }
 
 class LessonController {
+  /** @param {App} app */
   constructor(app, pg) {
     this.app = app;
     this.pg = pg;
@@ -62,8 +64,8 @@ class LessonController {
     });
     this.env = {
       presets: app.presetList.map((p) => p.name),
-      preset: (name) => app.w.preset(name),
-      validate: (doc) => app.w.validate(doc),
+      preset: (name) => app.wasm.preset(name),
+      validate: (doc) => app.wasm.validate(doc),
     };
     this.runCache = { json: null, metrics: null };
     this.setupCache = { json: null, metrics: null };
@@ -185,7 +187,7 @@ class LessonController {
   wholeRun(cache, json, doc) {
     if (cache.json !== json) {
       cache.json = json;
-      cache.metrics = this.app.w.runMetrics(doc);
+      cache.metrics = this.app.wasm.runMetrics(doc);
     }
     return cache.metrics;
   }
@@ -314,7 +316,9 @@ class LessonController {
   }
 }
 
-/** Installs lesson mode on the app and the console API; opens `#lesson=N`. */
+/** Installs lesson mode on the app and the console API; opens `#lesson=N`.
+ * @param {App} app
+ */
 export function installLesson(app, pg) {
   const ctl = new LessonController(app, pg);
   // Step numbers from the console are checked like every other input.

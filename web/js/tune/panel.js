@@ -1,3 +1,4 @@
+// @ts-check
 // Tune panel (issue 8, spec §9): searches the fuzzy controller's parameters
 // on random fields along the scenario on screen, in the page's Web Worker
 // pool, with the same tuner (crates/fuzzynav-tune through the wasm façade)
@@ -30,7 +31,7 @@
 //   playground.tuneCompare({workers}) → Promise of {before, after} summary rows.
 
 import { WorkerPool, CancelledError, defaultWorkers } from '../batch/pool.js';
-import { loadFullWasm } from '../wasm-full.js';
+import { loadFullWasm, playgroundReady } from '../wasm-full.js';
 import { h } from '../dom.js';
 import { drawConvergence, drawScatter } from './plots.js';
 import { Preview } from './preview.js';
@@ -57,16 +58,19 @@ export function checkInt(field, text, lo, hi) {
 }
 
 class TunePanel {
-  /** `w`: the whole wasm module (the tuner is not in the lean first-frame
-   *  one, see ../wasm-full.js). */
-  constructor(pg, w) {
+  /** `wasm`: the whole wasm module (the tuner is not in the lean first-frame
+   *  one, see ../wasm-full.js).
+   * @param {any} pg the console API (window.playground)
+   * @param {Wasm} wasm
+   */
+  constructor(pg, wasm) {
     this.pg = pg;
     this.app = pg._app;
-    this.w = w;
+    this.wasm = wasm;
     this.pool = new WorkerPool('fuzzynav-tune');
     this.preview = new Preview(this.app);
-    this.limits = driver.limits(this.w);
-    this.defaults = driver.defaults(this.w);
+    this.limits = driver.limits(this.wasm);
+    this.defaults = driver.defaults(this.wasm);
     this.evaluations = [];
     this.history = [];
     this.screen = [];
@@ -249,7 +253,7 @@ class TunePanel {
       throw new Error(error);
     }
     const scenario = this.pg.scenario();
-    const issue = driver.validate(this.w, scenario, options);
+    const issue = driver.validate(this.wasm, scenario, options);
     if (issue) {
       this.showError(issue);
       throw new Error(issue);
@@ -276,7 +280,7 @@ class TunePanel {
     let lastDraw = 0;
     this.control = { stop: false };
     try {
-      const report = await driver.run(this.w, this.pool, scenario, options, {
+      const report = await driver.run(this.wasm, this.pool, scenario, options, {
         onEvaluation: (ev) => {
           this.evaluations.push(ev);
           const prev = this.history.length ? this.history[this.history.length - 1] : Infinity;
@@ -396,9 +400,9 @@ class TunePanel {
     try {
       const rows = {};
       for (const [key, base] of [['before', before], ['after', after]]) {
-        const config = this.w.validateBatchConfig({ ...this.w.defaultBatchConfig(), seed: v.seed, episodes: v.episodes, controllers: ['fuzzy'] }, base);
+        const config = this.wasm.validateBatchConfig({ ...this.wasm.defaultBatchConfig(), seed: v.seed, episodes: v.episodes, controllers: ['fuzzy'] }, base);
         const results = await this.pool.runAll(config, Number(k), () => {}, base);
-        rows[key] = this.w.summarize(results, base).controllers[0];
+        rows[key] = this.wasm.summarize(results, base).controllers[0];
       }
       this.compare = { state: 'done', seed: v.seed, episodes: v.episodes, ...rows };
       this.render();
@@ -530,12 +534,7 @@ class TunePanel {
 }
 
 async function install() {
-  let pg = window.playground;
-  if (!pg || !pg.ready) {
-    await new Promise((resolve) => addEventListener('TrunkApplicationStarted', resolve, { once: true }));
-    pg = window.playground;
-  }
-  await pg.ready;
+  const pg = await playgroundReady();
   const panel = new TunePanel(pg, await loadFullWasm());
   panel.start();
   Object.assign(pg, {

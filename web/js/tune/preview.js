@@ -1,3 +1,4 @@
+// @ts-check
 // Previewing a tuned candidate in the fuzzy editor without editing anything:
 // the candidate's control curve e → ω is drawn dashed over the editor's
 // control-curve plot (FuzzyEditor.overlay), computed by the wasm `curves`
@@ -11,6 +12,7 @@ const HALF_PI = Math.PI / 2;
 const SAMPLES = 361;
 
 export class Preview {
+  /** @param {App} app */
   constructor(app) {
     this.app = app;
     this.fuzzy = null;
@@ -43,7 +45,7 @@ export class Preview {
     if (this.cache && this.cache.version === app.docVersion) return this.cache.data;
     let data = null;
     try {
-      data = app.w.curves({ ...app.doc, fuzzy: this.fuzzy }, -HALF_PI, HALF_PI, SAMPLES);
+      data = app.wasm.curves({ ...app.doc, fuzzy: this.fuzzy }, -HALF_PI, HALF_PI, SAMPLES);
     } catch {
       data = null; // e.g. the candidate does not fit the scenario any more
     }
