@@ -8,17 +8,17 @@ use fuzzynav::controller::clamp_error;
 use fuzzynav::{Controller, FuzzyController, FuzzySet};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_4, FRAC_PI_6, PI};
 
+mod common;
+
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
 const TOL: f64 = 1e-14;
 
+/// `close` at this file's tighter tolerance: every value here is a short sum
+/// of exact exponentials.
 fn close(a: f64, b: f64, what: &str) {
-    assert!(
-        (a - b).abs() <= TOL,
-        "{what}: got {a}, expected {b} (diff {})",
-        a - b
-    );
+    common::close_within(a, b, TOL, what);
 }
 
 fn ex(k: f64) -> f64 {

@@ -3,21 +3,14 @@
 
 use fuzzynav::scenario::preset;
 use fuzzynav::world::Status;
-use fuzzynav::{DVec2, Obstacle, PlannerMode, Scenario, World};
+use fuzzynav::{DVec2, PlannerMode, Scenario, World};
 use std::f64::consts::FRAC_PI_2;
+
+mod common;
+use common::still;
 
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-fn still(x: f64, y: f64, radius: f64) -> Obstacle {
-    Obstacle {
-        x,
-        y,
-        radius,
-        heading: 0.0,
-        speed: 0.0,
-    }
-}
 
 /// paper-static with one obstacle straight ahead at (0, 3), radius 0.5, and
 /// the goal at (0, 6): start (0, 0) facing +y.

@@ -5,18 +5,11 @@ use fuzzynav::kinematics::{body_velocity, wheel_speeds};
 use fuzzynav::Pose;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_6, PI, TAU};
 
+mod common;
+use common::{close, close_angle};
+
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-const TOL: f64 = 1e-12;
-
-fn close(a: f64, b: f64, what: &str) {
-    assert!(
-        (a - b).abs() <= TOL,
-        "{what}: got {a}, expected {b} (diff {})",
-        a - b
-    );
-}
 
 fn pose(x: f64, y: f64, heading: f64) -> Pose {
     Pose { x, y, heading }
@@ -25,11 +18,7 @@ fn pose(x: f64, y: f64, heading: f64) -> Pose {
 fn at(p: Pose, x: f64, y: f64, heading: f64) {
     close(p.x, x, "x");
     close(p.y, y, "y");
-    assert!(
-        wrap(p.heading - heading).abs() <= TOL,
-        "heading: got {}, expected {heading}",
-        p.heading
-    );
+    close_angle(p.heading, heading, "heading");
     assert!(p.heading > -PI && p.heading <= PI, "heading not wrapped");
 }
 

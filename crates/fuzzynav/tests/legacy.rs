@@ -11,6 +11,8 @@
 use fuzzynav::scenario::{preset, PRESETS};
 use fuzzynav::{Controller, ControllerKind, Scenario};
 
+mod common;
+
 const FIXTURE: &str = include_str!("fixtures/legacy-digests.txt");
 
 fn fnv1a(bytes: &[u8], mut h: u64) -> u64 {
@@ -75,9 +77,7 @@ fn thirty_two() -> String {
 
 /// `paper-static` with all three controllers and the given fuzzy object.
 fn with_fuzzy(fuzzy: &str) -> Scenario {
-    let mut v: serde_json::Value =
-        serde_json::from_str(&preset("paper-static").unwrap().to_json_pretty()).unwrap();
-    v["fuzzy"] = serde_json::from_str(fuzzy).unwrap();
+    let mut v = common::paper_static_with_fuzzy(fuzzy);
     v["controllers"] = serde_json::json!(["fuzzy", "sign", "saturation"]);
     Scenario::from_json(&v.to_string()).unwrap()
 }

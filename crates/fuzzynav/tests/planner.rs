@@ -12,33 +12,18 @@
 //! interval is therefore exactly [m − h, m + h] in bearing. It meets the
 //! intersection condition |R − r'| < |c − Ω| = R < R + r' for 0 < h < π/2.
 
-use fuzzynav::angle::wrap;
 use fuzzynav::planner::{Plan, PlannerConfig, PlannerMode, PointKind};
 use fuzzynav::DVec2;
 use std::f64::consts::{FRAC_PI_2, PI};
 
+mod common;
+use common::{close, close_angle};
+
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
-const TOL: f64 = 1e-12;
-
 fn deg(d: f64) -> f64 {
     d * PI / 180.0
-}
-
-fn close(a: f64, b: f64, what: &str) {
-    assert!(
-        (a - b).abs() <= TOL,
-        "{what}: got {a}, expected {b} (diff {})",
-        a - b
-    );
-}
-
-fn close_angle(a: f64, b: f64, what: &str) {
-    assert!(
-        wrap(a - b).abs() <= TOL,
-        "{what}: got {a}, expected {b} (as angles)"
-    );
 }
 
 fn close_all(got: &[f64], want: &[f64], what: &str) {

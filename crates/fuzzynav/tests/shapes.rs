@@ -8,15 +8,14 @@ use fuzzynav::scenario::preset;
 use fuzzynav::{Controller, ControllerKind, FuzzyController, FuzzySet, Rule, Scenario};
 use std::f64::consts::FRAC_PI_2;
 
+mod common;
+
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
 /// `paper-static` with `fuzzy` replaced by this JSON object.
 fn doc(fuzzy: &str) -> String {
-    let mut v: serde_json::Value =
-        serde_json::from_str(&preset("paper-static").unwrap().to_json_pretty()).unwrap();
-    v["fuzzy"] = serde_json::from_str(fuzzy).expect("test JSON");
-    v.to_string()
+    common::paper_static_with_fuzzy(fuzzy).to_string()
 }
 
 fn scenario(fuzzy: &str) -> Scenario {

@@ -9,18 +9,11 @@ use fuzzynav::{
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
+mod common;
+use common::{close, still, TOL};
+
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-const TOL: f64 = 1e-12;
-
-fn close(a: f64, b: f64, what: &str) {
-    assert!(
-        (a - b).abs() <= TOL,
-        "{what}: got {a}, expected {b} (diff {})",
-        a - b
-    );
-}
 
 const ALL: [ControllerKind; 3] = [
     ControllerKind::Fuzzy,
@@ -58,16 +51,6 @@ fn tiny() -> Scenario {
         fuzzy: FuzzyController::default(),
         saturation: SaturationParams::default(),
         controllers: ALL.to_vec(),
-    }
-}
-
-fn still(x: f64, y: f64, radius: f64) -> Obstacle {
-    Obstacle {
-        x,
-        y,
-        radius,
-        heading: 0.0,
-        speed: 0.0,
     }
 }
 
