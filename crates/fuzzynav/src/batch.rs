@@ -788,50 +788,61 @@ mod tests {
 
     #[test]
     fn invalid_configs_name_the_field() {
-        let bad = |c: BatchConfig| c.validate().unwrap_err().to_string();
         let d = BatchConfig::default;
-        assert_eq!(
-            bad(BatchConfig { episodes: 0, ..d() }),
-            "episodes must be between 1 and 1000000, got 0"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                radius: Range { min: 0.0, max: 1.0 },
-                ..d()
-            }),
-            "radius.min must be > 0, got 0"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                speed: Range { min: 0.2, max: 0.1 },
-                ..d()
-            }),
-            "speed.max must be >= min (0.2), got 0.1"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                field_x: Range {
-                    min: f64::NAN,
-                    max: 1.0
+        let cases = [
+            (
+                "no episodes",
+                BatchConfig { episodes: 0, ..d() },
+                "episodes must be between 1 and 1000000, got 0",
+            ),
+            (
+                "a zero radius",
+                BatchConfig {
+                    radius: Range { min: 0.0, max: 1.0 },
+                    ..d()
                 },
-                ..d()
-            }),
-            "field_x.min must be a finite number, got NaN"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                controllers: vec![ControllerKind::Sign, ControllerKind::Sign],
-                ..d()
-            }),
-            "controllers[1] names \"sign\" twice"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                obstacle_count: CountRange { min: 5, max: 4 },
-                ..d()
-            }),
-            "obstacle_count.max must be >= min (5), got 4"
-        );
+                "radius.min must be > 0, got 0",
+            ),
+            (
+                "a speed range upside down",
+                BatchConfig {
+                    speed: Range { min: 0.2, max: 0.1 },
+                    ..d()
+                },
+                "speed.max must be >= min (0.2), got 0.1",
+            ),
+            (
+                "a NaN field edge",
+                BatchConfig {
+                    field_x: Range {
+                        min: f64::NAN,
+                        max: 1.0,
+                    },
+                    ..d()
+                },
+                "field_x.min must be a finite number, got NaN",
+            ),
+            (
+                "sign twice",
+                BatchConfig {
+                    controllers: vec![ControllerKind::Sign, ControllerKind::Sign],
+                    ..d()
+                },
+                "controllers[1] names \"sign\" twice",
+            ),
+            (
+                "a count range upside down",
+                BatchConfig {
+                    obstacle_count: CountRange { min: 5, max: 4 },
+                    ..d()
+                },
+                "obstacle_count.max must be >= min (5), got 4",
+            ),
+        ];
+        for (what, config, want) in cases {
+            let got = config.validate().expect_err(what).to_string();
+            assert_eq!(got, want, "{what}");
+        }
         assert!(episode(
             &default_base(),
             &BatchConfig {

@@ -40,8 +40,30 @@ fn err_of(text: &str) -> ScenarioError {
     Scenario::from_json(text).expect_err("must be rejected")
 }
 
-fn invalid(s: &Scenario) -> String {
-    s.validate().expect_err("must be rejected").to_string()
+/// One edit of [`minimal`] and what the validator must say of the result:
+/// its whole message, or `None` for a valid document.
+type Edit = (&'static str, fn(&mut Scenario), Option<&'static str>);
+
+/// Applies each row's edit to a fresh [`minimal`] and checks the verdict,
+/// naming the row on failure.
+fn check_edits(cases: &[Edit]) {
+    for (what, edit, want) in cases {
+        let mut s = minimal();
+        edit(&mut s);
+        match (s.validate(), want) {
+            (Ok(()), None) => {}
+            (Err(e), Some(want)) => assert_eq!(e.to_string(), *want, "{what}"),
+            (got, want) => panic!("{what}: got {got:?}, expected {want:?}"),
+        }
+    }
+}
+
+/// `n` Gaussian sets 0.1 apart from −1.5, each with consequent 0.
+fn n_sets(s: &mut Scenario, n: usize) {
+    s.fuzzy.sets = (0..n)
+        .map(|i| FuzzySet::gaussian(format!("S{i}"), -1.5 + i as f64 * 0.1, 0.1))
+        .collect();
+    s.fuzzy.consequents = vec![0.0; n];
 }
 
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
@@ -57,33 +79,33 @@ fn negative_radius_names_path_and_value() {
 
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn nan_and_infinity_via_struct_edit() {
-    let mut s = minimal();
-    s.obstacles[1].x = f64::NAN;
-    assert_eq!(
-        invalid(&s),
-        "obstacles[1].x must be a finite number, got NaN"
-    );
-    let mut s = minimal();
-    s.robot.speed = f64::INFINITY;
-    assert_eq!(
-        invalid(&s),
-        "robot.speed must be a finite number, got Infinity"
-    );
-    let mut s = minimal();
-    s.start.heading = f64::NEG_INFINITY;
-    assert_eq!(
-        invalid(&s),
-        "start.heading must be a finite number, got -Infinity"
-    );
-    let mut s = minimal();
-    s.dt = f64::NAN;
-    assert_eq!(invalid(&s), "dt must be a finite number, got NaN");
-    let mut s = minimal();
-    s.fuzzy.consequents[3] = f64::NAN;
-    assert_eq!(
-        invalid(&s),
-        "fuzzy.consequents[3] must be a finite number, got NaN"
-    );
+    check_edits(&[
+        (
+            "obstacles[1].x = NaN",
+            |s| s.obstacles[1].x = f64::NAN,
+            Some("obstacles[1].x must be a finite number, got NaN"),
+        ),
+        (
+            "robot.speed = ∞",
+            |s| s.robot.speed = f64::INFINITY,
+            Some("robot.speed must be a finite number, got Infinity"),
+        ),
+        (
+            "start.heading = −∞",
+            |s| s.start.heading = f64::NEG_INFINITY,
+            Some("start.heading must be a finite number, got -Infinity"),
+        ),
+        (
+            "dt = NaN",
+            |s| s.dt = f64::NAN,
+            Some("dt must be a finite number, got NaN"),
+        ),
+        (
+            "fuzzy.consequents[3] = NaN",
+            |s| s.fuzzy.consequents[3] = f64::NAN,
+            Some("fuzzy.consequents[3] must be a finite number, got NaN"),
+        ),
+    ]);
 }
 
 /// JSON cannot spell NaN; a number too big for f64 is a parse error at its path.
@@ -96,25 +118,36 @@ fn out_of_range_number_names_path() {
     assert!(e.to_string().starts_with("dt "), "{e}");
 }
 
+/// A misspelt field anywhere is refused: the message names it, and the path
+/// leads to where it stands.
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn unknown_field_is_rejected_with_path() {
-    let e = err_of(&edited(
-        r#""radius": 0.15 }"#,
-        r#""radius": 0.15, "sped": 1 }"#,
-    ));
-    assert!(e.path.starts_with("robot"), "path {:?}", e.path);
-    assert!(e.message.contains("sped"), "{e}");
-    let e = err_of(&edited(
-        r#""name": "minimal","#,
-        r#""name": "minimal", "colour": 1,"#,
-    ));
-    assert!(e.message.contains("colour"), "{e}");
-    let e = err_of(&edited(
-        r#"{ "x": -2, "y": 4, "radius": 0.4 }"#,
-        r#"{ "x": -2, "y": 4, "radius": 0.4, "spead": 0 }"#,
-    ));
-    assert!(e.path.starts_with("obstacles[1]"), "path {:?}", e.path);
-    assert!(e.message.contains("spead"), "{e}");
+    // (the field, MINIMAL's text, its replacement, the path's start)
+    let cases: &[(&str, &str, &str, &str)] = &[
+        (
+            "sped",
+            r#""radius": 0.15 }"#,
+            r#""radius": 0.15, "sped": 1 }"#,
+            "robot",
+        ),
+        (
+            "colour",
+            r#""name": "minimal","#,
+            r#""name": "minimal", "colour": 1,"#,
+            "",
+        ),
+        (
+            "spead",
+            r#"{ "x": -2, "y": 4, "radius": 0.4 }"#,
+            r#"{ "x": -2, "y": 4, "radius": 0.4, "spead": 0 }"#,
+            "obstacles[1]",
+        ),
+    ];
+    for (field, from, to, path) in cases {
+        let e = err_of(&edited(from, to));
+        assert!(e.path.starts_with(path), "{field}: path {:?}", e.path);
+        assert!(e.message.contains(field), "{field}: {e}");
+    }
 }
 
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
@@ -126,71 +159,73 @@ fn duplicate_and_unknown_controllers() {
     );
     let e = err_of(&text);
     assert_eq!(e.to_string(), "controllers[2] names \"fuzzy\" twice");
-    let mut s = minimal();
-    s.controllers.clear();
-    assert_eq!(invalid(&s), "controllers must name at least one controller");
+    check_edits(&[(
+        "no controllers",
+        |s| s.controllers.clear(),
+        Some("controllers must name at least one controller"),
+    )]);
     let text = MINIMAL.replacen("\n}", ",\n  \"controllers\": [\"sign\", \"pid\"]\n}", 1);
     let e = err_of(&text);
     assert_eq!(e.path, "controllers[1]");
 }
 
+/// Counts and lengths at their limits and one past: 1 to 32 sets, one
+/// consequent per set, at most 10⁶ steps and t_max ≤ 36000, names and labels
+/// of at most 200 characters (not bytes).
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
-fn set_count_limits() {
-    let mut s = minimal();
-    s.fuzzy.sets = (0..33)
-        .map(|i| FuzzySet::gaussian(format!("S{i}"), -1.5 + i as f64 * 0.1, 0.1))
-        .collect();
-    s.fuzzy.consequents = vec![0.0; 33];
-    assert_eq!(invalid(&s), "fuzzy.sets must have 1 to 32 sets, got 33");
-    s.fuzzy.sets.truncate(32);
-    s.fuzzy.consequents.truncate(32);
-    assert!(s.validate().is_ok(), "32 sets are allowed");
-    s.fuzzy.sets.clear();
-    s.fuzzy.consequents.clear();
-    assert_eq!(invalid(&s), "fuzzy.sets must have 1 to 32 sets, got 0");
-}
-
-#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
-fn consequent_count_mismatch() {
-    let mut s = minimal();
-    s.fuzzy.consequents.pop();
-    assert_eq!(
-        invalid(&s),
-        "fuzzy.consequents must have one value per set (7), got 6"
-    );
-}
-
-#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
-fn too_many_steps() {
-    // 36000 / 0.01 = 3.6e6 steps > 1e6.
-    let mut s = minimal();
-    s.t_max = 36_000.0;
-    s.dt = 0.01;
-    assert_eq!(
-        invalid(&s),
-        "t_max gives 3600000 steps at dt = 0.01, at most 1000000 allowed"
-    );
-    // 36000 / 0.036 = 1e6 steps, exactly the limit: allowed.
-    s.dt = 0.036;
-    assert!(s.validate().is_ok(), "{:?}", s.validate());
-    s.t_max = 36_001.0;
-    s.dt = 0.1;
-    assert_eq!(invalid(&s), "t_max must be <= 36000, got 36001");
-}
-
-#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
-fn name_length_counts_characters() {
-    let mut s = minimal();
-    s.name = "é".repeat(200); // 200 characters, 400 bytes: allowed
-    assert!(s.validate().is_ok());
-    s.name = "x".repeat(201);
-    assert_eq!(invalid(&s), "name must be at most 200 characters, got 201");
-    let mut s = minimal();
-    s.fuzzy.sets[2].label = "y".repeat(201);
-    assert_eq!(
-        invalid(&s),
-        "fuzzy.sets[2].label must be at most 200 characters, got 201"
-    );
+fn count_and_length_limits() {
+    check_edits(&[
+        (
+            "33 sets",
+            |s| n_sets(s, 33),
+            Some("fuzzy.sets must have 1 to 32 sets, got 33"),
+        ),
+        ("32 sets are allowed", |s| n_sets(s, 32), None),
+        (
+            "0 sets",
+            |s| n_sets(s, 0),
+            Some("fuzzy.sets must have 1 to 32 sets, got 0"),
+        ),
+        (
+            "a consequent short",
+            |s| {
+                s.fuzzy.consequents.pop();
+            },
+            Some("fuzzy.consequents must have one value per set (7), got 6"),
+        ),
+        (
+            // 36000 / 0.01 = 3.6e6 steps > 1e6.
+            "3.6e6 steps",
+            |s| (s.t_max, s.dt) = (36_000.0, 0.01),
+            Some("t_max gives 3600000 steps at dt = 0.01, at most 1000000 allowed"),
+        ),
+        (
+            // 36000 / 0.036 = 1e6 steps, exactly the limit.
+            "1e6 steps are allowed",
+            |s| (s.t_max, s.dt) = (36_000.0, 0.036),
+            None,
+        ),
+        (
+            "t_max = 36001",
+            |s| (s.t_max, s.dt) = (36_001.0, 0.1),
+            Some("t_max must be <= 36000, got 36001"),
+        ),
+        (
+            "a 200-character, 400-byte name is allowed",
+            |s| s.name = "é".repeat(200),
+            None,
+        ),
+        (
+            "a 201-character name",
+            |s| s.name = "x".repeat(201),
+            Some("name must be at most 200 characters, got 201"),
+        ),
+        (
+            "a 201-character label",
+            |s| s.fuzzy.sets[2].label = "y".repeat(201),
+            Some("fuzzy.sets[2].label must be at most 200 characters, got 201"),
+        ),
+    ]);
 }
 
 /// A document over 1 MiB is refused before parsing, even if it is valid JSON
@@ -216,24 +251,34 @@ fn document_over_one_mebibyte() {
 
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn range_messages() {
-    let mut s = minimal();
-    s.dt = 0.0;
-    assert_eq!(invalid(&s), "dt must be > 0, got 0");
-    let mut s = minimal();
-    s.robot.speed = -0.5;
-    assert_eq!(invalid(&s), "robot.speed must be >= 0, got -0.5");
-    let mut s = minimal();
-    s.obstacles[0].speed = -1.0;
-    assert_eq!(invalid(&s), "obstacles[0].speed must be >= 0, got -1");
-    let mut s = minimal();
-    s.fuzzy.sets[6].membership = fuzzynav::Membership::Gaussian {
-        center: 1.0,
-        width: 0.0,
-    };
-    assert_eq!(invalid(&s), "fuzzy.sets[6].width must be > 0, got 0");
-    let mut s = minimal();
-    s.goal.x = 2e6;
-    assert_eq!(invalid(&s), "goal.x must be within ±1000000, got 2000000");
+    check_edits(&[
+        ("dt = 0", |s| s.dt = 0.0, Some("dt must be > 0, got 0")),
+        (
+            "robot.speed = −0.5",
+            |s| s.robot.speed = -0.5,
+            Some("robot.speed must be >= 0, got -0.5"),
+        ),
+        (
+            "obstacles[0].speed = −1",
+            |s| s.obstacles[0].speed = -1.0,
+            Some("obstacles[0].speed must be >= 0, got -1"),
+        ),
+        (
+            "fuzzy.sets[6].width = 0",
+            |s| {
+                s.fuzzy.sets[6].membership = fuzzynav::Membership::Gaussian {
+                    center: 1.0,
+                    width: 0.0,
+                }
+            },
+            Some("fuzzy.sets[6].width must be > 0, got 0"),
+        ),
+        (
+            "goal.x = 2e6",
+            |s| s.goal.x = 2e6,
+            Some("goal.x must be within ±1000000, got 2000000"),
+        ),
+    ]);
     // Trailing garbage after the document is an error for the whole document.
     let e = err_of(&format!("{MINIMAL} x"));
     assert_eq!(e.path, "");

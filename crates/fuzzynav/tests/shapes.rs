@@ -226,25 +226,33 @@ fn validator_names_every_new_field() {
     for (fuzzy, want) in cases {
         assert_eq!(&error(fuzzy), want, "for {fuzzy}");
     }
-    // Too many consequents or rules, with rules present.
+    // Too many consequents or rules, with rules present: documents too long
+    // to write out, so built here.
     let many: Vec<String> = (0..33).map(|i| format!("{i}e-3")).collect();
-    assert_eq!(
-        error(&format!(
-            r#"{{"sets":[{{"label":"A","center":0,"width":1}}],"consequents":[{}],"rules":[]}}"#,
-            many.join(",")
-        )),
-        "fuzzy.consequents must have at most 32 values, got 33"
-    );
     let rules: Vec<&str> = (0..limits::MAX_RULES + 1)
         .map(|_| r#"{"if":0,"then":0}"#)
         .collect();
-    assert_eq!(
-        error(&format!(
-            r#"{{"sets":[{{"label":"A","center":0,"width":1}}],"consequents":[0],"rules":[{}]}}"#,
-            rules.join(",")
-        )),
-        "fuzzy.rules must have at most 1024 rules, got 1025"
-    );
+    let built = [
+        (
+            "33 consequents",
+            format!(
+                r#"{{"sets":[{{"label":"A","center":0,"width":1}}],"consequents":[{}],"rules":[]}}"#,
+                many.join(",")
+            ),
+            "fuzzy.consequents must have at most 32 values, got 33",
+        ),
+        (
+            "1025 rules",
+            format!(
+                r#"{{"sets":[{{"label":"A","center":0,"width":1}}],"consequents":[0],"rules":[{}]}}"#,
+                rules.join(",")
+            ),
+            "fuzzy.rules must have at most 1024 rules, got 1025",
+        ),
+    ];
+    for (what, fuzzy, want) in built {
+        assert_eq!(error(&fuzzy), want, "for {what}");
+    }
 }
 
 /// Parse errors name the set and say what the shape takes.
@@ -267,6 +275,18 @@ fn parse_errors_name_the_set() {
             r#"{"sets":[{"label":"B","shape":"bell","center":0,"width":1,"slope":2,"d":1}],"consequents":[0]}"#,
             "fuzzy.sets[0] is invalid: set \"B\" is a bell, which has no `d` (it takes center, width, slope)",
         ),
+        (
+            r#"{"sets":[{"label":"Z","center":0,"width":1,"colour":1}],"consequents":[0]}"#,
+            "fuzzy.sets[0].colour is invalid: unknown field `colour`",
+        ),
+        (
+            r#"{"sets":[{"label":"Z","center":0,"width":1}],"consequents":[0],"rules":[{"if":0,"then":0,"w":1}]}"#,
+            "fuzzy.rules[0].w is invalid: unknown field `w`",
+        ),
+        (
+            r#"{"sets":[{"label":"Z","center":0,"width":1}],"consequents":[0],"rules":[{"if":-1,"then":0}]}"#,
+            "fuzzy.rules[0].if is invalid",
+        ),
     ];
     for (fuzzy, want) in cases {
         let got = error(fuzzy);
@@ -275,23 +295,6 @@ fn parse_errors_name_the_set() {
             "for {fuzzy}:\n got {got}\nwant {want}"
         );
     }
-    let got =
-        error(r#"{"sets":[{"label":"Z","center":0,"width":1,"colour":1}],"consequents":[0]}"#);
-    assert!(
-        got.starts_with("fuzzy.sets[0].colour is invalid: unknown field `colour`"),
-        "{got}"
-    );
-    let got = error(
-        r#"{"sets":[{"label":"Z","center":0,"width":1}],"consequents":[0],"rules":[{"if":0,"then":0,"w":1}]}"#,
-    );
-    assert!(
-        got.starts_with("fuzzy.rules[0].w is invalid: unknown field `w`"),
-        "{got}"
-    );
-    let got = error(
-        r#"{"sets":[{"label":"Z","center":0,"width":1}],"consequents":[0],"rules":[{"if":-1,"then":0}]}"#,
-    );
-    assert!(got.starts_with("fuzzy.rules[0].if is invalid"), "{got}");
 }
 
 /// spec §8's weighted average: ω = Σ w μ y / Σ w μ, computed by hand here.
