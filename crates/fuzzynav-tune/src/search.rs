@@ -255,21 +255,27 @@ mod tests {
         assert!(best < 1e-6, "best {best}");
     }
 
+    /// The search is a function of the costs told, not of the order they
+    /// arrive in: the page's workers finish a round's points in any order.
+    /// A search told each round's points last first asks what one told them
+    /// in order asks (the costs here have no ties, so the best is the same).
     #[test]
-    fn the_same_costs_give_the_same_points() {
+    fn the_order_of_tells_within_a_round_does_not_matter() {
         let f = |x: &[f64]| (x[0] - 0.3).abs() + (x[1] * 2.0).sin().abs();
-        let run = || {
-            let mut s = Search::new(2);
-            let mut asked = Vec::new();
-            for _ in 0..80 {
-                for p in s.ask() {
-                    s.tell(&p, f(&p));
-                    asked.push(p);
-                }
+        let (mut forward, mut backward) = (Search::new(2), Search::new(2));
+        let mut multi = 0;
+        for round in 0..80 {
+            let points = forward.ask();
+            assert_eq!(backward.ask(), points, "round {round}");
+            multi += usize::from(points.len() > 1);
+            for p in &points {
+                forward.tell(p, f(p));
             }
-            asked
-        };
-        assert_eq!(run(), run());
+            for p in points.iter().rev() {
+                backward.tell(p, f(p));
+            }
+        }
+        assert!(multi >= 2, "rounds of several points: {multi}");
     }
 
     #[test]

@@ -93,10 +93,41 @@ fn a_job_scores_the_same_however_its_episodes_are_split() {
     assert_eq!(t.phase(), Phase::Search);
 }
 
+/// What the page's workers do: each round's jobs evaluated last first, each
+/// job's episodes in three ranges, the last range first, and then told in
+/// the order asked (as web/js/tune/driver.js and the CLI tell them: the
+/// report's convergence follows the order jobs are told in).
+fn run_split(base: fuzzynav::Scenario, options: TuneOptions) -> (Report, fuzzynav::Scenario) {
+    let mut t = Tuner::new(base, options).unwrap();
+    loop {
+        let jobs = t.ask();
+        if jobs.is_empty() {
+            break;
+        }
+        let mut outcomes: Vec<Vec<Outcome>> = jobs
+            .iter()
+            .rev()
+            .map(|job| {
+                let n = job.config.episodes;
+                let (third, two_thirds) = (n / 3, 2 * n / 3);
+                let mut o = evaluate(job, two_thirds, n).unwrap();
+                o.extend(evaluate(job, 0, third).unwrap());
+                o.extend(evaluate(job, third, two_thirds).unwrap());
+                o
+            })
+            .collect();
+        outcomes.reverse();
+        for (job, o) in jobs.iter().zip(&outcomes) {
+            t.tell(job.id, o).unwrap();
+        }
+    }
+    (t.report().unwrap(), t.tuned_scenario().unwrap())
+}
+
 #[test]
-fn the_whole_tune_is_deterministic_and_within_its_budget() {
+fn the_whole_tune_is_the_same_however_it_is_split_and_within_its_budget() {
     let (a, sa) = run(preset("paper-static").unwrap(), options(12)).unwrap();
-    let (b, sb) = run(preset("paper-static").unwrap(), options(12)).unwrap();
+    let (b, sb) = run_split(preset("paper-static").unwrap(), options(12));
     assert_eq!(a, b);
     assert_eq!(sa, sb);
     assert_eq!(a.evaluations, 12);

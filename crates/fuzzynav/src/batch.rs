@@ -695,15 +695,12 @@ mod tests {
         assert!(seen.iter().all(|&s| s), "every count is drawn");
     }
 
+    /// That the same (seed, index) gives the same episode in another process
+    /// or thread is the CLI's `batch_is_reproducible_for_any_thread_count`
+    /// and the page's batch e2e test; here, what else it must not depend on.
     #[test]
-    fn episodes_are_deterministic_and_independent() {
+    fn episodes_are_independent() {
         let c = small(42, 10);
-        for i in [0, 1, 9, 1_000_000] {
-            assert_eq!(
-                episode(&default_base(), &c, i).unwrap(),
-                episode(&default_base(), &c, i).unwrap()
-            );
-        }
         // Episode i does not depend on how many episodes the batch has.
         let bigger = small(42, 5000);
         let a = episode(&default_base(), &c, 3).unwrap();
@@ -720,9 +717,13 @@ mod tests {
                 .unwrap()
                 .obstacles
         );
+        // A far index draws from its own stream like any other: its obstacle
+        // count is that stream's first draw.
+        let far = episode(&default_base(), &c, 1_000_000).unwrap();
         assert_eq!(
-            run_episode(&default_base(), &c, 2).unwrap(),
-            run_episode(&default_base(), &c, 2).unwrap()
+            far.obstacles.len() as u32,
+            SplitMix64::new(episode_seed(42, 1_000_000))
+                .between(c.obstacle_count.min, c.obstacle_count.max)
         );
     }
 

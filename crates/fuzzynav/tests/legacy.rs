@@ -13,6 +13,9 @@ use fuzzynav::{Controller, ControllerKind, Scenario};
 
 mod common;
 
+#[cfg(target_family = "wasm")]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
 const FIXTURE: &str = include_str!("fixtures/legacy-digests.txt");
 
 fn fnv1a(bytes: &[u8], mut h: u64) -> u64 {
@@ -133,10 +136,14 @@ fn digests() -> Vec<(String, u64)> {
     out
 }
 
-#[test]
+/// Also run on wasm32 in headless Chromium, where it checks that every
+/// preset (and each controller document above) traces bit for bit as the
+/// native build recorded: the core's same-bits-on-both-targets invariant.
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn documents_without_shapes_or_rules_trace_as_before() {
     let got = digests();
     let text: String = got.iter().map(|(n, d)| format!("{n} {d:016x}\n")).collect();
+    #[cfg(not(target_family = "wasm"))]
     if std::env::var_os("FUZZYNAV_WRITE_LEGACY").is_some() {
         std::fs::write(
             concat!(

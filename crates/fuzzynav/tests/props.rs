@@ -5,8 +5,9 @@
 #![cfg(not(target_family = "wasm"))]
 
 use fuzzynav::controller::{clamp_error, ControllerKind};
+use fuzzynav::recording::Recording;
 use fuzzynav::scenario::{Point, RobotParams, SaturationParams};
-use fuzzynav::world::{trace_csv, StepRecord};
+use fuzzynav::world::{trace_csv, StepRecord, TRACE_CSV_HEADER};
 use fuzzynav::{
     Controller, DVec2, FuzzyController, FuzzySet, Obstacle, PlannerConfig, PlannerMode, Pose,
     Scenario, World,
@@ -163,24 +164,28 @@ proptest! {
         }
     }
 
-    /// The same document gives the same trace, bit for bit.
+    /// A run is the same, bit for bit, whichever way it is made: the CLI's
+    /// trace of the document exported and imported through JSON is the step
+    /// records of the original, and so is the recording the page keeps (rows
+    /// stored per robot, checkpoints); a world the recording rebuilds at a
+    /// past step plays on to the same metrics.
     #[test]
-    fn deterministic(s in scenario()) {
-        let (a, _, wa) = run(&s);
-        let (b, _, wb) = run(&s);
-        prop_assert_eq!(a.len(), b.len());
-        for (x, y) in a.iter().zip(&b) {
-            let bits = |r: &StepRecord| {
-                [r.t, r.x, r.y, r.heading, r.omega, r.e, r.v_left, r.v_right].map(f64::to_bits)
-            };
-            prop_assert_eq!(bits(x), bits(y));
-            prop_assert_eq!((x.controller, x.case), (y.controller, y.case));
+    fn every_way_of_running_gives_the_same_run(s in scenario()) {
+        let (trace, _, w) = run(&s);
+        let mut rows = format!("{TRACE_CSV_HEADER}\n");
+        for r in &trace {
+            rows.push_str(&r.csv_row());
+            rows.push('\n');
         }
-        prop_assert_eq!(wa.metrics(), wb.metrics());
-        // Through JSON too: the document, exported and imported, runs the same.
         let back = Scenario::from_json(&s.to_json_pretty()).expect("export imports");
         prop_assert_eq!(&back, &s);
-        prop_assert_eq!(trace_csv(&back).unwrap(), trace_csv(&s).unwrap());
+        prop_assert_eq!(&trace_csv(&back).unwrap(), &rows);
+        let mut rec = Recording::new(back).expect("valid");
+        while rec.step() {}
+        prop_assert_eq!(&rec.trace_csv(), &rows);
+        prop_assert_eq!(rec.head().metrics(), w.metrics());
+        let mut past = rec.world_at(rec.k() / 2);
+        prop_assert_eq!(past.run(), w.metrics());
     }
 
     /// The fuzzy robot's commands lie within [min y_i, max y_i] clamped to

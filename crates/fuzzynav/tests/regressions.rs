@@ -29,10 +29,8 @@ fn round_trips(text: &str) {
     let exported = s.to_json_pretty();
     let back = Scenario::from_json(&exported).expect("export imports");
     assert_eq!(back, s, "export/import changed the document:\n{exported}");
-    // And the two run the same.
-    let a = fuzzynav::world::trace_csv(&s).unwrap();
-    let b = fuzzynav::world::trace_csv(&back).unwrap();
-    assert_eq!(a, b);
+    // Export is a fixed point, to the bit (== would not see a zero's sign).
+    assert_eq!(back.to_json_pretty(), exported);
     let mut w = World::new(back).unwrap();
     w.run();
 }

@@ -359,15 +359,3 @@ fn paper_presets_reach_without_collision_and_fuzzy_is_smooth() {
         );
     }
 }
-
-/// Every preset runs the same twice, bit for bit.
-#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
-fn presets_are_deterministic() {
-    for (name, _) in fuzzynav::scenario::PRESETS {
-        let s = preset(name).unwrap();
-        let a = fuzzynav::world::trace_csv(&s).unwrap();
-        let b = fuzzynav::world::trace_csv(&s).unwrap();
-        assert_eq!(a, b, "{name}");
-        assert!(a.lines().count() > 1, "{name}");
-    }
-}
