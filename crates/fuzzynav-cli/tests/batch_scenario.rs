@@ -2,19 +2,9 @@
 //! controllers on random fields along its own route.
 
 use serde_json::Value;
-use std::path::PathBuf;
 
 mod common;
-use common::{fuzzynav, ok};
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!(
-        "fuzzynav-batch-scenario-{name}-{}",
-        std::process::id()
-    ));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{fuzzynav, ok, temp_dir};
 
 fn controller<'a>(v: &'a Value, name: &str) -> &'a Value {
     v["summary"]["controllers"]

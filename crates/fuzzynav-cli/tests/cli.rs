@@ -4,46 +4,13 @@
 use serde_json::Value;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_6, PI};
 use std::io::{BufRead, BufReader};
-use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 
-const BIN: &str = env!("CARGO_BIN_EXE_fuzzynav");
-
-fn fuzzynav(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .output()
-        .expect("the binary starts")
-}
-
-/// Runs a command that must succeed and returns its stdout.
-fn ok(args: &[&str]) -> String {
-    let out = fuzzynav(args);
-    assert!(
-        out.status.success(),
-        "{args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(out.stderr.is_empty(), "{args:?} wrote to stderr");
-    String::from_utf8(out.stdout).expect("stdout is UTF-8")
-}
+mod common;
+use common::{fuzzynav, input_error, ok_quiet as ok, temp_dir, BIN};
 
 fn json(args: &[&str]) -> Value {
     serde_json::from_str(&ok(args)).expect("stdout is JSON")
-}
-
-/// Runs a command that must fail on bad input: exit status 1 and exactly one
-/// stderr line `error: …`, which is returned.
-fn input_error(args: &[&str]) -> String {
-    let out = fuzzynav(args);
-    let stderr = String::from_utf8(out.stderr).expect("stderr is UTF-8");
-    assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
-    assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
-    assert!(stderr.starts_with("error: "), "{args:?}: {stderr}");
-    assert!(stderr.ends_with('\n'), "{args:?}: {stderr:?}");
-    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr:?}");
-    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
-    stderr.trim_end().to_string()
 }
 
 /// Runs a command with bad arguments: clap's usage, exit status 2.
@@ -57,14 +24,6 @@ fn usage_error(args: &[&str]) {
         "{args:?}: {stderr}"
     );
     assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
-}
-
-/// A fresh directory for this test's files, under Cargo's target tmpdir.
-fn temp_dir(test: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
 }
 
 fn write(dir: &std::path::Path, name: &str, text: &str) -> String {

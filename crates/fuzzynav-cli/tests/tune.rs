@@ -2,26 +2,9 @@
 //! changes in --out, and every bad flag is one line naming it, exit 1.
 
 use serde_json::Value;
-use std::path::PathBuf;
 
 mod common;
-use common::{fuzzynav, ok};
-
-fn input_error(args: &[&str]) -> String {
-    let out = fuzzynav(args);
-    let stderr = String::from_utf8(out.stderr).expect("stderr is UTF-8");
-    assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
-    assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
-    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr:?}");
-    assert!(stderr.starts_with("error: "), "{args:?}: {stderr}");
-    stderr.trim_end().to_string()
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("fuzzynav-tune-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{input_error, ok, temp_dir};
 
 const SMALL: [&str; 7] = [
     "tune",

@@ -2,6 +2,7 @@
 
 #![allow(dead_code)] // each test file uses its own subset
 
+use std::path::PathBuf;
 use std::process::{Command, Output};
 
 /// The `fuzzynav` binary cargo built for these tests.
@@ -25,4 +26,42 @@ pub fn ok(args: &[&str]) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8(out.stdout).expect("stdout is UTF-8")
+}
+
+/// Like [`ok`], and the command must also write nothing to stderr.
+pub fn ok_quiet(args: &[&str]) -> String {
+    let out = fuzzynav(args);
+    assert!(
+        out.status.success(),
+        "{args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stderr.is_empty(), "{args:?} wrote to stderr");
+    String::from_utf8(out.stdout).expect("stdout is UTF-8")
+}
+
+/// Runs a command that must fail on bad input: exit status 1 and exactly one
+/// stderr line `error: …`, which is returned.
+pub fn input_error(args: &[&str]) -> String {
+    let out = fuzzynav(args);
+    let stderr = String::from_utf8(out.stderr).expect("stderr is UTF-8");
+    assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+    assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
+    assert!(stderr.starts_with("error: "), "{args:?}: {stderr}");
+    assert!(stderr.ends_with('\n'), "{args:?}: {stderr:?}");
+    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr:?}");
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    stderr.trim_end().to_string()
+}
+
+/// A fresh, empty directory for one test's files, under Cargo's target
+/// tmpdir and this test binary's name (`cli`, `tune`, …).
+pub fn temp_dir(test: &str) -> PathBuf {
+    let binary = module_path!().split("::").next().expect("a crate name");
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(binary)
+        .join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
 }
