@@ -7,12 +7,12 @@
 // → Promise of the summary, playground.batchCancel(), playground.batchState()
 // (web/js/batch/panel.js).
 
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { ROOT, startServer, launch, openPage } from './helpers.mjs';
+import { ROOT, useBrowser, openPage } from './helpers.mjs';
 
 const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
 const ALL = ['fuzzy', 'sign', 'saturation'];
@@ -23,18 +23,10 @@ function cliSummary(seed, episodes) {
   return JSON.parse(out);
 }
 
-let server, browser, page, log;
-
-before(async () => {
-  server = await startServer();
-  browser = await launch();
+let page, log;
+useBrowser(async ({ browser, server }) => {
   ({ page, log } = await openPage(browser, server.url, { viewport: { width: 1400, height: 900 } }));
   await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 20000 });
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 const summaries = {};

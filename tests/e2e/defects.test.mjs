@@ -4,22 +4,11 @@
 // Run from the repo root after `trunk build --release`:
 //   node --test tests/e2e/defects.test.mjs
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, openPage, base64url } from './helpers.mjs';
+import { useBrowser, openPage, base64url } from './helpers.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const web = useBrowser();
 
 /** Waits for two animation frames (the page draws in requestAnimationFrame). */
 const nextFrames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -59,7 +48,7 @@ function runs(cols, gap) {
 
 describe('issue 14 defects', () => {
   it('1: t_max applies when committed, not per keystroke; below "now" it is refused with a note', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.selectOption('#speed-select', '0.25');
     await page.evaluate(() => window.playground.step(300)); // t = 30 s of paper-static (t_max 300 s)
     await page.click('#btn-play');
@@ -96,7 +85,7 @@ describe('issue 14 defects', () => {
   // covered the smooth lines drawn in the frame before, so beyond the last
   // full redraw they vanished under the band.
   it('2: the ω(t) plot keeps every trace when frames add less than a pixel each', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => {
       const pgd = window.playground;
       const d = pgd.wasm.preset('crossing');
@@ -146,7 +135,7 @@ describe('issue 14 defects', () => {
   });
 
   it('3: a custom scenario from a link shows "custom"; Reset to preset keeps it one Back away', async () => {
-    const { page: p0, ctx: c0 } = await openPage(browser, server.url);
+    const { page: p0, ctx: c0 } = await openPage(web.browser, web.server.url);
     const custom = await p0.evaluate(() => {
       const d = window.playground.wasm.preset('paper-static');
       d.name = 'my lecture';
@@ -155,7 +144,7 @@ describe('issue 14 defects', () => {
       return JSON.stringify(window.playground.wasm.validate(d));
     });
     await c0.close();
-    const { page, ctx } = await openPage(browser, `${server.url}#s=${base64url(custom)}`);
+    const { page, ctx } = await openPage(web.browser, `${web.server.url}#s=${base64url(custom)}`);
     assert.equal(await page.evaluate(() => window.playground.scenario().name), 'my lecture');
     const shown = await page.$eval('#preset-select', (s) => s.selectedOptions[0]?.textContent);
     assert.equal(shown, 'custom', 'the preset menu says the scenario is custom');
@@ -174,7 +163,7 @@ describe('issue 14 defects', () => {
   });
 
   it('7: a robot inside an obstacle is not explained as a blind spot inside C, and the labels do not overlap', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     // Obstacle 0 of paper-static at (0.3, 2.5) with radius 3 contains the start and all of C.
     await page.evaluate(() => {
       const d = window.playground.scenario();
@@ -204,7 +193,7 @@ describe('issue 14 defects', () => {
   });
 
   it('8: Tab reaches Import JSON with a visible focus ring, and Enter opens the file picker', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.focus('#btn-export');
     await page.keyboard.press('Tab');
     const focus = await page.evaluate(() => {
@@ -229,7 +218,7 @@ describe('issue 14 defects', () => {
   });
 
   it('9: the scene works from the keyboard: select, move, delete, deselect, play; no key scrolls the page', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     // Tab into the canvas: it shows a focus ring.
     await page.focus('#speed-select');
     await page.keyboard.press('Tab');
@@ -282,7 +271,7 @@ describe('issue 14 defects', () => {
   });
 
   it('10: error messages name their subject; a bad link is called a link', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.setInputFiles('#file-import', { name: 'notjson.json', mimeType: 'application/json', buffer: Buffer.from('this is not json') });
     const err = page.locator('.banner-error');
     await err.waitFor();
@@ -291,7 +280,7 @@ describe('issue 14 defects', () => {
     assert.doesNotMatch(text, /:\s*is invalid/, text);
     assert.match(text, /the file is not valid JSON/, text);
     await ctx.close();
-    const bad = await openPage(browser, `${server.url}#s=${base64url('{"name": "half a docu')}`);
+    const bad = await openPage(web.browser, `${web.server.url}#s=${base64url('{"name": "half a docu')}`);
     const warn = bad.page.locator('.banner-warn');
     const title = await warn.locator('strong').first().textContent();
     assert.match(title, /link/i);
@@ -303,8 +292,8 @@ describe('issue 14 defects', () => {
   });
 
   it('11: on a phone, vertical swipes that start on the canvases scroll the page; a touch on an obstacle still drags it', async () => {
-    const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
-    const { page } = await openPage(browser, server.url, { context });
+    const context = await web.browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
+    const { page } = await openPage(web.browser, web.server.url, { context });
     const cdp = await context.newCDPSession(page);
     const swipe = async (x, y, dy) => {
       await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
@@ -365,7 +354,7 @@ describe('issue 14 defects', () => {
   });
 
   it('12: the x(t)/y(t) tick labels are not clipped at the right edge and do not touch the axis title', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     // Robots that never move, so the run lasts to t_max = 1500 s: the t axis ends at 1500.
     await page.evaluate(() => {
       const d = window.playground.wasm.preset('paper-static');
@@ -402,7 +391,7 @@ describe('issue 14 defects', () => {
 
 describe('issue 14 friction', () => {
   it('a decimal comma, a clamped value, repeated notices, Add obstacle, a collided robot in the legend', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     // "1,5" is 1.5, not 15; a value over the limit is clamped with a note.
     const f = page.locator('#in-speed');
     await f.click();

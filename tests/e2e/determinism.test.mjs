@@ -9,27 +9,22 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { startServer, launch, openPage, ROOT } from './helpers.mjs';
+import { useBrowser, openPage, ROOT } from './helpers.mjs';
 
 const CLI = path.join(ROOT, 'target', 'release', process.platform === 'win32' ? 'fuzzynav.exe' : 'fuzzynav');
 
-let server;
-let browser;
 let page;
-let ctx;
 let tmp;
 
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-  ({ page, ctx } = await openPage(browser, server.url));
+useBrowser(async ({ browser, server }) => {
+  ({ page } = await openPage(browser, server.url));
+});
+
+before(() => {
   tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-e2e-'));
 });
 
-after(async () => {
-  await ctx?.close();
-  await browser?.close();
-  await server?.close();
+after(() => {
   if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
 });
 

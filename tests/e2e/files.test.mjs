@@ -12,7 +12,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { ROOT, startServer, launch, openPage } from './helpers.mjs';
+import { ROOT, useBrowser, openPage } from './helpers.mjs';
 
 const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
 const DATA = path.join(ROOT, 'crates', 'fuzzynav-formats', 'tests', 'data');
@@ -28,18 +28,17 @@ const dataFiles = () => [
   ...fs.readdirSync(path.join(DATA, 'golden')).map((f) => path.join(DATA, 'golden', f)),
 ];
 
-let server, browser, page, log, tmp;
+let page, log, tmp;
 
-before(async () => {
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-files-'));
-  server = await startServer();
-  browser = await launch();
+useBrowser(async ({ browser, server }) => {
   ({ page, log } = await openPage(browser, server.url, { viewport: { width: 1400, height: 900 } }));
 });
 
-after(async () => {
-  await browser?.close();
-  await server?.close();
+before(() => {
+  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-files-'));
+});
+
+after(() => {
   if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
 });
 

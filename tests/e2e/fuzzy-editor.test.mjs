@@ -6,24 +6,13 @@
 // SHOTS=1 also writes screenshots of the editor with mixed shapes to
 // target/screenshots/shapes-*.png.
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { startServer, launch, openPage, drag, ROOT } from './helpers.mjs';
+import { useBrowser, openPage, drag, ROOT } from './helpers.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const web = useBrowser();
 
 const HALF_PI = Math.PI / 2;
 
@@ -75,7 +64,7 @@ async function typeInto(page, selector, text) {
 
 describe('issue 14 regressions', () => {
   it('defect 4: values below display precision read 0, the exact value is in a tooltip', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => window.playground.step(0));
     const text = await page.textContent('#eq9');
     assert.ok(text.length > 20, text);
@@ -94,7 +83,7 @@ describe('issue 14 regressions', () => {
   });
 
   it('defect 5: the consequents plot labels do not collide when a consequent exceeds ω_max', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await typeInto(page, '#rules tbody tr[data-index="6"] input[data-field="y"]', '3');
     const doc = await page.evaluate(() => window.playground.scenario());
     assert.equal(doc.fuzzy.consequents[6], 3);
@@ -107,7 +96,7 @@ describe('issue 14 regressions', () => {
   });
 
   it('defect 6: Add set puts sets inside the input universe; centres outside it are flagged', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await typeInto(page, '#rules tbody tr[data-index="0"] input[data-field="center"]', '-3');
     let doc = await page.evaluate(() => window.playground.scenario());
     assert.equal(doc.fuzzy.sets[0].center, -3);
@@ -135,7 +124,7 @@ describe('issue 14 regressions', () => {
 
   it('defect 12: long set labels do not overrun their neighbours on the membership plot', async () => {
     for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
-      const { page, ctx, log } = await openPage(browser, server.url, { viewport });
+      const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport });
       await page.evaluate(() => {
         const d = window.playground.scenario();
         const long = ['NEGATIVE-LARGE', 'NEGATIVE-MEDIUM', 'NEGATIVE-SMALL', 'ZERO-ERROR', 'POSITIVE-SMALL', 'POSITIVE-MEDIUM', 'POSITIVE-LARGE'];
@@ -155,7 +144,7 @@ describe('issue 14 regressions', () => {
 
 describe('set shapes in the editor', () => {
   it('dragging a triangle vertex changes the set, its curve and ω', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await withFuzzy(page, MIXED);
     await page.locator('#mf-canvas').scrollIntoViewIfNeeded();
     const before = await page.evaluate(() => ({
@@ -197,7 +186,7 @@ describe('set shapes in the editor', () => {
   });
 
   it('bell handles: width and slope drags change only their parameter', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await withFuzzy(page, MIXED);
     await page.locator('#mf-canvas').scrollIntoViewIfNeeded();
     await page.evaluate(() => window.playground._app.fuzzy.select(1));
@@ -228,7 +217,7 @@ describe('set shapes in the editor', () => {
   });
 
   it('the shape selector converts a set and the parameter fields follow', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const sel = page.locator('#rules tbody tr[data-index="3"] select[data-field="shape"]');
     await sel.selectOption('trapezoid');
     await page.waitForTimeout(100);
@@ -253,7 +242,7 @@ describe('set shapes in the editor', () => {
   });
 
   it('the rule table edits set → consequent and weight, adds and removes rules', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     assert.equal(await page.locator('#rule-table tbody tr').count(), 7);
     const omega0 = await page.evaluate(() => window.playground._app.sim.omegas(0.4)[0]);
     // Rule 5 (PS → y5) now points at y7 (PB) with weight 0.5.
@@ -289,7 +278,7 @@ describe('set shapes in the editor', () => {
     const dir = process.env.SHOTS_DIR ?? path.join(ROOT, 'target', 'screenshots');
     fs.mkdirSync(dir, { recursive: true });
     for (const [name, viewport] of [['1280x800', { width: 1280, height: 800 }], ['390x844', { width: 390, height: 844 }]]) {
-      const { page, ctx, log } = await openPage(browser, server.url, { viewport });
+      const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport });
       await withFuzzy(page, { ...MIXED, rules: [
         { if: 0, then: 0 }, { if: 1, then: 1 }, { if: 2, then: 2 }, { if: 3, then: 3, weight: 0.7 }, { if: 4, then: 4 }, { if: 3, then: 4, weight: 0.3 },
       ] });

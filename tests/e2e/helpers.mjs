@@ -6,6 +6,7 @@ import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { before, after } from 'node:test';
 import { chromium } from 'playwright-core';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
@@ -69,6 +70,36 @@ export async function launch() {
     args: CHROMIUM_ARGS,
     headless: true,
   });
+}
+
+/**
+ * The set-up every test file shares: registers node:test hooks that start
+ * the dist/ server and Chromium before the file's tests and close both after
+ * them. Call it once, at the top level; the object it returns has `server`
+ * and `browser` set by the time any test runs:
+ *
+ *   const web = useBrowser();
+ *   it('…', async () => {
+ *     const { page, ctx } = await openPage(web.browser, web.server.url);
+ *   });
+ *
+ * Set-up that needs them (a page shared by the file's tests) goes in `then`,
+ * which runs in the same hook once both are up: Node 20 runs a file's
+ * top-level `before` hooks concurrently, so another hook cannot wait for
+ * this one.
+ */
+export function useBrowser(then = null) {
+  const web = { server: null, browser: null };
+  before(async () => {
+    web.server = await startServer();
+    web.browser = await launch();
+    if (then) await then(web);
+  });
+  after(async () => {
+    await web.browser?.close();
+    await web.server?.close();
+  });
+  return web;
 }
 
 /**

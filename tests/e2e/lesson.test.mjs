@@ -8,30 +8,22 @@
 // with one line naming the field. Screenshots of each step go to
 // /work/notes/shots/ (or $LESSON_SHOTS).
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
-import { startServer, launch, openPage, drag, ROOT } from './helpers.mjs';
+import { useBrowser, openPage, drag, ROOT } from './helpers.mjs';
 
 const KEY = 'fuzzynav.scenario.v1';
 const SHOTS = process.env.LESSON_SHOTS ?? (fs.existsSync('/work/notes') ? '/work/notes/shots' : path.join(ROOT, 'target', 'screenshots'));
 const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 const LESSON = JSON.parse(fs.readFileSync(path.join(ROOT, 'web', 'lessons', 'paper.json'), 'utf8'));
 
-let server;
-let browser;
+const web = useBrowser();
 
-before(async () => {
-  server = await startServer();
-  browser = await launch();
+before(() => {
   fs.mkdirSync(SHOTS, { recursive: true });
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 /** Two animation frames: the lesson refreshes its figures on the next one. */
@@ -238,7 +230,7 @@ async function doTask(page, s) {
 
 describe('lesson mode', () => {
   it('walks every step of the paper lesson: live figures, tasks noticed, Finish restores the user\'s run', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 20000 });
     const before = await makeUserRun(page);
     assert.ok(before.t > 0);
@@ -317,7 +309,7 @@ describe('lesson mode', () => {
   });
 
   it('follows the student: figures change with the scene, and the step says when the run is stale', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => window.playground.lessonOpen(5)); // saturation: a finished run
     const id = await page.evaluate(() => window.playground.lesson().id);
     assert.equal(id, 'saturation');
@@ -348,10 +340,10 @@ describe('lesson mode', () => {
   });
 
   it('opens from #lesson=N, steps with ←/→, leaves with Esc, and the saved scenario survives', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const before = await makeUserRun(page);
-    const url = server.url + before.hash + '&lesson=6';
-    const b = await openPage(browser, url, { context: ctx });
+    const url = web.server.url + before.hash + '&lesson=6';
+    const b = await openPage(web.browser, url, { context: ctx });
     const p = b.page;
     await p.waitForFunction(() => window.playground.lesson().open);
     let r = await p.evaluate(() => window.playground.lesson());
@@ -389,7 +381,7 @@ describe('lesson mode', () => {
   });
 
   it('loads a lesson file like a scenario file, and refuses bad ones with one line naming the field', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const bad = [
       [(l) => { l.steps[2].setup.preset = 'x'; }, 'steps[2].setup.preset: unknown preset "x" (one of paper-static, paper-dynamic, blind-spot, gap, crossing)'],
       [(l) => { l.steps[1].text += ' {sgn.omega_sign_flips}'; }, 'steps[1].text: {sgn.omega_sign_flips}: unknown source "sgn" (t, fuzzy, sign, saturation, run, setup, plan, rules, scenario, batch)'],
@@ -454,7 +446,7 @@ describe('lesson mode', () => {
 
   it('axe-core finds no serious or critical violations with the lesson open (task done, text before the change)', async () => {
     for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
-      const { page, ctx } = await openPage(browser, server.url, { viewport });
+      const { page, ctx } = await openPage(web.browser, web.server.url, { viewport });
       await page.evaluate(() => window.playground.lessonOpen(6));
       await page.selectOption('#in-mode', 'extent');
       await page.waitForFunction(() => window.playground.lesson().done);
@@ -475,7 +467,7 @@ describe('lesson mode', () => {
   });
 
   it('fits a 390×844 phone: the card, its buttons and the highlighted panel are on screen', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url, { viewport: { width: 390, height: 844 } });
+    const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport: { width: 390, height: 844 } });
     await page.evaluate(() => window.playground.lessonOpen(1));
     for (let i = 0; i < LESSON.steps.length; i += 1) {
       await page.evaluate((n) => window.playground.lessonGo(n), i + 1);

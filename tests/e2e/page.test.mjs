@@ -3,27 +3,16 @@
 // names, warnings, the failure banner, and screenshots at two sizes.
 // Run from the repo root after `trunk build --release`: node --test tests/e2e/
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { startServer, launch, openPage, drag, ROOT } from './helpers.mjs';
+import { useBrowser, openPage, drag, ROOT } from './helpers.mjs';
 
 const SHOTS = path.join(ROOT, 'target', 'screenshots');
 const XSS = '<img src=x onerror=alert(1)>';
 
-let server;
-let browser;
-
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const web = useBrowser();
 
 /** Collects CSP violations from the very start of the page. */
 const cspProbe = () => {
@@ -33,7 +22,7 @@ const cspProbe = () => {
 
 describe('loading', () => {
   it('starts with no console errors, no CSP violations and a drawn scene', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url, { init: cspProbe });
+    const { page, ctx, log } = await openPage(web.browser, web.server.url, { init: cspProbe });
     await page.evaluate(() => window.playground.step(50));
     await page.waitForTimeout(200);
     assert.deepEqual(log.consoleErrors, []);
@@ -63,7 +52,7 @@ describe('loading', () => {
   it('saves screenshots at 1280×800 and 390×844', async () => {
     fs.mkdirSync(SHOTS, { recursive: true });
     for (const [w, h] of [[1280, 800], [390, 844]]) {
-      const { page, ctx, log } = await openPage(browser, server.url, { viewport: { width: w, height: h } });
+      const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport: { width: w, height: h } });
       await page.evaluate(() => window.playground.step(420));
       await page.waitForTimeout(250);
       await page.screenshot({ path: path.join(SHOTS, `page-${w}x${h}.png`) });
@@ -81,7 +70,7 @@ describe('loading', () => {
 
 describe('scene interaction', () => {
   it('a real mouse drag of an obstacle moves it and changes the run', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     const before0 = await pg(() => window.playground.scenario().obstacles[0]);
     await pg(() => window.playground.step(5000));
@@ -102,7 +91,7 @@ describe('scene interaction', () => {
   });
 
   it('dragging a moving obstacle mid-run puts it under the pointer now: c(0) = p − v·t', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     await pg(() => window.playground.setScenario(window.playground.wasm.preset('paper-dynamic')));
     await pg(() => window.playground.step(100)); // t = 10 s
@@ -121,7 +110,7 @@ describe('scene interaction', () => {
   });
 
   it('drags the velocity arrow head, the start, its heading handle and the goal', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     const w2c = (x, y) => pg(([a, b]) => window.playground.worldToClient(a, b), [x, y]);
     await pg(() => window.playground.setScenario(window.playground.wasm.preset('paper-dynamic')));
@@ -159,7 +148,7 @@ describe('scene interaction', () => {
   });
 
   it('adds (double-click), selects, resizes (field) and deletes (Delete key) obstacles', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     const n0 = await pg(() => window.playground.scenario().obstacles.length);
     const at = await pg(() => window.playground.worldToClient(-4, 6));
@@ -205,7 +194,7 @@ describe('scene interaction', () => {
   });
 
   it('a touch drag (pointer events with pointerType "touch") moves the goal', async () => {
-    const { page, ctx } = await openPage(browser, server.url, { viewport: { width: 390, height: 844 } });
+    const { page, ctx } = await openPage(web.browser, web.server.url, { viewport: { width: 390, height: 844 } });
     const moved = await page.evaluate(() => {
       const pgd = window.playground;
       const g = pgd.scenario().goal;
@@ -228,7 +217,7 @@ describe('scene interaction', () => {
 
 describe('fuzzy editor', () => {
   it('dragging a membership centre on the plot changes the fuzzy curve and ω', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     await page.locator('#mf-canvas').scrollIntoViewIfNeeded();
     const probe = () => pg(() => {
@@ -263,7 +252,7 @@ describe('fuzzy editor', () => {
   });
 
   it('drags a consequent stem, edits fields and adds/removes sets within 1…32', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     await page.locator('#cons-canvas').scrollIntoViewIfNeeded();
     // Stem of rule 6 (y = 0.2): drag it to the left.
@@ -296,7 +285,7 @@ describe('fuzzy editor', () => {
 
 describe('console API and safety', () => {
   it('setScenario with bad input throws with the field path and changes nothing', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     const result = await page.evaluate(() => {
       const pgd = window.playground;
       pgd.step(20);
@@ -325,7 +314,7 @@ describe('console API and safety', () => {
   });
 
   it('a scenario named <img src=x onerror=alert(1)> runs nothing and shows as text', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.evaluate((xss) => {
       const d = window.playground.scenario();
       d.name = xss;
@@ -345,7 +334,7 @@ describe('console API and safety', () => {
     assert.deepEqual(log.errors, []);
     // And from a link in a fresh context.
     const url = await page.evaluate(() => { window.playground.flush(); return location.href; });
-    const fresh = await openPage(browser, url);
+    const fresh = await openPage(web.browser, url);
     assert.equal(await fresh.page.locator('#scenario-name').inputValue(), XSS);
     await fresh.page.waitForTimeout(200);
     assert.equal(await fresh.page.locator('img').count(), 0);
@@ -355,7 +344,7 @@ describe('console API and safety', () => {
   });
 
   it('the UI controls clamp to the validator limits (no invalid document from the UI)', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const L = await page.evaluate(() => window.playground.wasm.limits());
     const cases = [
       ['#in-disc', '1e9'], ['#in-disc', '-5'], ['#in-margin', '-1'], ['#in-speed', '99'],
@@ -390,7 +379,7 @@ describe('console API and safety', () => {
   });
 
   it('a goal inside an obstacle shows the core\'s warning', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => {
       const d = window.playground.scenario();
       d.obstacles[0].x = d.goal.x;
@@ -409,7 +398,7 @@ describe('console API and safety', () => {
       () => { setTimeout(() => { Promise.reject(new Error('forced failure')); }, 0); },
       () => console.error('fuzzynav panicked: forced failure'),
     ]) {
-      const { page, ctx } = await openPage(browser, server.url);
+      const { page, ctx } = await openPage(web.browser, web.server.url);
       assert.equal(await page.locator('#failure').isVisible(), false);
       await page.evaluate(() => window.playground.play());
       await page.evaluate(trigger);

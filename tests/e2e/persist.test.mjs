@@ -3,24 +3,13 @@
 // storage; unreadable hashes and storage entries fall back visibly and keep
 // their raw text; export/import round-trip in the CLI's schema.
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, openPage, base64url } from './helpers.mjs';
+import { useBrowser, openPage, base64url } from './helpers.mjs';
 
 const KEY = 'fuzzynav.scenario.v1';
 
-let server;
-let browser;
-
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const web = useBrowser();
 
 /** An edited scenario: a preset with obstacles, fuzzy sets and planner changed. */
 function edit(d) {
@@ -39,7 +28,7 @@ function edit(d) {
 
 describe('URL hash and localStorage', () => {
   it('the URL alone reproduces a scenario in a fresh context', async () => {
-    const a = await openPage(browser, server.url);
+    const a = await openPage(web.browser, web.server.url);
     const url = await a.page.evaluate((src) => {
       const d = (0, eval)(`(${src})`)(window.playground.scenario());
       window.playground.setScenario(d);
@@ -50,7 +39,7 @@ describe('URL hash and localStorage', () => {
     assert.match(url, /#s=[A-Za-z0-9_-]+$/);
     await a.ctx.close();
 
-    const b = await openPage(browser, url);
+    const b = await openPage(web.browser, url);
     assert.deepEqual(await b.page.evaluate(() => window.playground.scenario()), expected);
     const m2 = await b.page.evaluate(() => { window.playground.step(3000); return window.playground.metrics(); });
     assert.deepEqual(m2, m, 'the same run, to the bit');
@@ -60,17 +49,17 @@ describe('URL hash and localStorage', () => {
   });
 
   it('every change is saved to localStorage and restored on reload; the hash wins', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     // A change through the UI (a field), not the API.
     await page.locator('#in-disc').fill('0.95');
     await page.locator('#in-disc').press('Enter');
     await page.waitForFunction((k) => JSON.parse(localStorage.getItem(k) || '{}')?.planner?.disc_radius === 0.95, KEY);
-    await page.goto(server.url); // no hash
+    await page.goto(web.server.url); // no hash
     await page.evaluate(() => window.playground.ready);
     assert.equal(await page.evaluate(() => window.playground.scenario().planner.disc_radius), 0.95);
     // A link with another scenario beats what is stored.
     const other = await page.evaluate(() => { const d = window.playground.wasm.preset('gap'); return JSON.stringify(d); });
-    await page.goto(`${server.url}#s=${base64url(other)}`);
+    await page.goto(`${web.server.url}#s=${base64url(other)}`);
     await page.evaluate(() => window.playground.ready);
     assert.equal(await page.evaluate(() => window.playground.scenario().name), 'gap');
     await ctx.close();
@@ -82,7 +71,7 @@ describe('URL hash and localStorage', () => {
       [`#s=${base64url('{"name": "half a docu')}`, '{"name": "half a docu'],
       [`#s=${base64url('{"name":"x","dt":0.1}')}`, '{"name":"x","dt":0.1}'],
     ]) {
-      const { page, ctx, log } = await openPage(browser, server.url + hash);
+      const { page, ctx, log } = await openPage(web.browser, web.server.url + hash);
       assert.equal(await page.evaluate(() => window.playground.scenario().name), 'paper-static');
       const notice = page.locator('.banner-warn');
       assert.equal(await notice.isVisible(), true);
@@ -100,12 +89,12 @@ describe('URL hash and localStorage', () => {
   it('a corrupted localStorage entry falls back, says so and keeps the raw text', async () => {
     // Write the bad entry from another page of the same origin (the app itself
     // saves its scenario when it is left, which would overwrite it).
-    const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const ctx = await web.browser.newContext({ viewport: { width: 1280, height: 800 } });
     const setup = await ctx.newPage();
-    await setup.goto(`${server.url}favicon.svg`);
+    await setup.goto(`${web.server.url}favicon.svg`);
     await setup.evaluate((k) => localStorage.setItem(k, '{"name": "broken", "dt": -1, oops'), KEY);
     await setup.close();
-    const { page } = await openPage(browser, server.url, { context: ctx });
+    const { page } = await openPage(web.browser, web.server.url, { context: ctx });
     assert.equal(await page.evaluate(() => window.playground.scenario().name), 'paper-static');
     const notice = page.locator('.banner-warn');
     assert.equal(await notice.isVisible(), true);
@@ -123,7 +112,7 @@ describe('URL hash and localStorage', () => {
   });
 
   it('exports JSON in the CLI schema and imports it back; a bad import changes nothing', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.evaluate((src) => window.playground.setScenario((0, eval)(`(${src})`)(window.playground.scenario())), edit.toString());
     const expected = await page.evaluate(() => window.playground.scenario());
     const [download] = await Promise.all([page.waitForEvent('download'), page.click('#btn-export')]);

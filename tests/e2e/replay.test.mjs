@@ -11,25 +11,20 @@ import os from 'node:os';
 import path from 'node:path';
 import { createRequire } from 'node:module';
 import { execFileSync } from 'node:child_process';
-import { startServer, launch, openPage, ROOT, base64url } from './helpers.mjs';
+import { useBrowser, openPage, ROOT, base64url } from './helpers.mjs';
 
 const CLI = path.join(ROOT, 'target', 'release', process.platform === 'win32' ? 'fuzzynav.exe' : 'fuzzynav');
 const require = createRequire(import.meta.url);
 const AXE = require.resolve('axe-core/axe.min.js');
 
-let server;
-let browser;
+const web = useBrowser();
 let tmp;
 
-before(async () => {
-  server = await startServer();
-  browser = await launch();
+before(() => {
   tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-replay-'));
 });
 
-after(async () => {
-  await browser?.close();
-  await server?.close();
+after(() => {
   if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
 });
 
@@ -64,7 +59,7 @@ function assertStateIsRow(state, rows, t) {
 
 describe('timeline', () => {
   it('seek(t) shows the CLI trace row at t; playing on gives the CLI metrics', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     const doc = await pg(() => { window.playground.setScenario(window.playground.wasm.preset('paper-dynamic')); return window.playground.scenario(); });
     const ref = cli(doc, 'dynamic');
@@ -94,7 +89,7 @@ describe('timeline', () => {
   });
 
   it('the scene\'s time keys step back and forth; the scrubber shows the time', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     const dt = await pg(() => window.playground.scenario().dt);
     await pg(() => window.playground.seek(30));
@@ -135,33 +130,33 @@ describe('timeline', () => {
 
   it('a URL with t opens at t', async () => {
     const doc = await (async () => {
-      const { page, ctx } = await openPage(browser, server.url);
+      const { page, ctx } = await openPage(web.browser, web.server.url);
       const d = await page.evaluate(() => window.playground.wasm.preset('paper-static'));
       await ctx.close();
       return d;
     })();
     const ref = cli(doc, 'static');
-    const { page, ctx, log } = await openPage(browser, `${server.url}#s=${base64url(JSON.stringify(doc))}&t=12.3`);
+    const { page, ctx, log } = await openPage(web.browser, `${web.server.url}#s=${base64url(JSON.stringify(doc))}&t=12.3`);
     const state = await page.evaluate(() => window.playground.state());
     const t = 123 * doc.dt;
     assertStateIsRow(state, rowsAt(ref.csv, t), t);
     assert.equal(await page.locator('#time-scrub').inputValue(), '123');
     // "Copy link at t" gives a link with the time.
-    await ctx.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: server.url });
+    await ctx.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: web.server.url });
     await page.click('#btn-copy-link-t');
     const url = await page.evaluate(() => navigator.clipboard.readText());
     assert.match(url, /#s=[A-Za-z0-9_-]+&t=12\.3$/);
     assert.deepEqual(log.errors, []);
     await ctx.close();
     // A bad time says so and opens at 0.
-    const bad = await openPage(browser, `${server.url}#s=${base64url(JSON.stringify(doc))}&t=soon`);
+    const bad = await openPage(web.browser, `${web.server.url}#s=${base64url(JSON.stringify(doc))}&t=soon`);
     assert.equal(await bad.page.evaluate(() => window.playground.time()), 0);
     assert.match(await bad.page.locator('#notices').textContent(), /the link's time t must be a finite number of seconds ≥ 0, got "soon"/);
     await bad.ctx.close();
   });
 
   it('downloads figures (PNG 2×, SVG) and the trace CSV equal to the CLI\'s', async () => {
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const doc = await page.evaluate(() => window.playground.scenario());
     const shownT = await page.evaluate(() => window.playground.seek(40));
     const save = async (button) => {
@@ -224,7 +219,7 @@ describe('timeline', () => {
   it('a burst of downloads past Chromium\'s ten a second all arrive', async () => {
     // Chromium drops a page's eleventh download within a second without a
     // word; the page spaces them out instead.
-    const { page, ctx, log } = await openPage(browser, server.url);
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const names = [];
     page.on('download', (dl) => names.push(dl.suggestedFilename()));
     const clicks = 13;
@@ -238,7 +233,7 @@ describe('timeline', () => {
   });
 
   it('an edit while a past step is shown continues the run from there', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     await pg(() => window.playground.seek(30));
     const t = await pg(() => window.playground.seek(10));
@@ -251,7 +246,7 @@ describe('timeline', () => {
   });
 
   it('leaving a field unchanged while a past step is shown drops nothing', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     await pg(() => window.playground.seek(19));
     const head = await pg(() => window.playground.headTime());
@@ -267,7 +262,7 @@ describe('timeline', () => {
   });
 
   it('axe-core finds no serious or critical violations', async () => {
-    const { page, ctx } = await openPage(browser, server.url);
+    const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => window.playground.seek(20));
     // Evaluated through the devtools protocol: the page's CSP forbids inline scripts.
     await page.evaluate(fs.readFileSync(AXE, 'utf8'));
@@ -299,7 +294,7 @@ describe('timeline', () => {
   });
 
   it('axe-core finds no serious or critical violations on a phone (390×844)', async () => {
-    const { page, ctx } = await openPage(browser, server.url, { viewport: { width: 390, height: 844 } });
+    const { page, ctx } = await openPage(web.browser, web.server.url, { viewport: { width: 390, height: 844 } });
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
     await page.evaluate(fs.readFileSync(AXE, 'utf8'));
     const result = await page.evaluate(async () => {

@@ -13,7 +13,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { ROOT, startServer, launch, openPage } from './helpers.mjs';
+import { ROOT, useBrowser, openPage } from './helpers.mjs';
 
 const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
 const ARGS = { seed: 4, episodes: 16, budget: 10 };
@@ -23,19 +23,18 @@ function cli(args) {
   return execFileSync(CLI, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 }
 
-let server, browser, page, log, tmp;
+let page, log, tmp;
 
-before(async () => {
-  tmp = fs.mkdtempSync(path.join(ROOT, 'target', 'e2e-tune-'));
-  server = await startServer();
-  browser = await launch();
+useBrowser(async ({ browser, server }) => {
   ({ page, log } = await openPage(browser, server.url, { viewport: { width: 1400, height: 900 } }));
   await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 30000 });
 });
 
-after(async () => {
-  await browser?.close();
-  await server?.close();
+before(() => {
+  tmp = fs.mkdtempSync(path.join(ROOT, 'target', 'e2e-tune-'));
+});
+
+after(() => {
   if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
 });
 

@@ -4,24 +4,14 @@
 // text undo left alone inside text fields.
 // Run after `trunk build --release`: node --test tests/e2e/undo.test.mjs
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, openPage, drag } from './helpers.mjs';
+import { useBrowser, openPage, drag } from './helpers.mjs';
 
-let server, browser;
-
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const web = useBrowser();
 
 async function fresh() {
-  const opened = await openPage(browser, server.url);
+  const opened = await openPage(web.browser, web.server.url);
   const pg = (fn, arg) => opened.page.evaluate(fn, arg);
   return { ...opened, pg };
 }
