@@ -4,23 +4,16 @@
 
 use fuzzynav_web::*;
 use js_sys::Reflect;
-use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn get(v: &JsValue, key: &str) -> JsValue {
-    Reflect::get(v, &JsValue::from_str(key)).expect("object")
-}
+mod common;
+use common::{get, message};
 
 fn robot(state: &JsValue, i: u32) -> JsValue {
     Reflect::get_u32(&get(state, "robots"), i).unwrap()
-}
-
-fn message(e: wasm_bindgen::JsError) -> String {
-    let v: JsValue = e.into();
-    let err: js_sys::Error = v.dyn_into().expect("a JS Error");
-    err.message().into()
 }
 
 #[wasm_bindgen_test]

@@ -12,26 +12,8 @@ use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn get(v: &JsValue, key: &str) -> JsValue {
-    Reflect::get(v, &JsValue::from_str(key)).expect("object")
-}
-
-fn set(v: &JsValue, key: &str, value: JsValue) {
-    Reflect::set(v, &JsValue::from_str(key), &value).expect("object");
-}
-
-fn num(v: &JsValue, key: &str) -> f64 {
-    get(v, key)
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} is not a number"))
-}
-
-/// Message of a thrown JS `Error`.
-fn message(e: wasm_bindgen::JsError) -> String {
-    let v: JsValue = e.into();
-    let err: js_sys::Error = v.dyn_into().expect("a JS Error");
-    err.message().into()
-}
+mod common;
+use common::{get, message, num, set};
 
 fn paper_static() -> JsValue {
     preset("paper-static").expect("preset exists")
