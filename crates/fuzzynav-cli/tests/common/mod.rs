@@ -19,24 +19,22 @@ pub fn fuzzynav(args: &[&str]) -> Output {
 /// Runs a command that must succeed and returns its stdout (stderr may hold
 /// progress or warnings).
 pub fn ok(args: &[&str]) -> String {
-    let out = fuzzynav(args);
-    assert!(
-        out.status.success(),
-        "{args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("stdout is UTF-8")
+    stdout_of_success(args, false)
 }
 
 /// Like [`ok`], and the command must also write nothing to stderr.
 pub fn ok_quiet(args: &[&str]) -> String {
+    stdout_of_success(args, true)
+}
+
+fn stdout_of_success(args: &[&str], quiet: bool) -> String {
     let out = fuzzynav(args);
     assert!(
         out.status.success(),
         "{args:?} failed: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    assert!(out.stderr.is_empty(), "{args:?} wrote to stderr");
+    assert!(!quiet || out.stderr.is_empty(), "{args:?} wrote to stderr");
     String::from_utf8(out.stdout).expect("stdout is UTF-8")
 }
 
