@@ -722,15 +722,12 @@ mod tests {
         assert!(seen.iter().all(|&s| s), "every count is drawn");
     }
 
+    /// That the same (seed, index) gives the same episode in another process
+    /// or thread is the CLI's `batch_is_reproducible_for_any_thread_count`
+    /// and the page's batch e2e test; here, what else it must not depend on.
     #[test]
-    fn episodes_are_deterministic_and_independent() {
+    fn episodes_are_independent() {
         let c = small(42, 10);
-        for i in [0, 1, 9, 1_000_000] {
-            assert_eq!(
-                episode(&default_base(), &c, i).unwrap(),
-                episode(&default_base(), &c, i).unwrap()
-            );
-        }
         // Episode i does not depend on how many episodes the batch has.
         let bigger = small(42, 5000);
         let a = episode(&default_base(), &c, 3).unwrap();
@@ -747,9 +744,13 @@ mod tests {
                 .unwrap()
                 .obstacles
         );
+        // A far index draws from its own stream like any other: its obstacle
+        // count is that stream's first draw.
+        let far = episode(&default_base(), &c, 1_000_000).unwrap();
         assert_eq!(
-            run_episode(&default_base(), &c, 2).unwrap(),
-            run_episode(&default_base(), &c, 2).unwrap()
+            far.obstacles.len() as u32,
+            SplitMix64::new(episode_seed(42, 1_000_000))
+                .between(c.obstacle_count.min, c.obstacle_count.max)
         );
     }
 
@@ -815,50 +816,61 @@ mod tests {
 
     #[test]
     fn invalid_configs_name_the_field() {
-        let bad = |c: BatchConfig| c.validate().unwrap_err().to_string();
         let d = BatchConfig::default;
-        assert_eq!(
-            bad(BatchConfig { episodes: 0, ..d() }),
-            "episodes must be between 1 and 1000000, got 0"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                radius: Range { min: 0.0, max: 1.0 },
-                ..d()
-            }),
-            "radius.min must be > 0, got 0"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                speed: Range { min: 0.2, max: 0.1 },
-                ..d()
-            }),
-            "speed.max must be >= min (0.2), got 0.1"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                field_x: Range {
-                    min: f64::NAN,
-                    max: 1.0
+        let cases = [
+            (
+                "no episodes",
+                BatchConfig { episodes: 0, ..d() },
+                "episodes must be between 1 and 1000000, got 0",
+            ),
+            (
+                "a zero radius",
+                BatchConfig {
+                    radius: Range { min: 0.0, max: 1.0 },
+                    ..d()
                 },
-                ..d()
-            }),
-            "field_x.min must be a finite number, got NaN"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                controllers: vec![ControllerKind::Sign, ControllerKind::Sign],
-                ..d()
-            }),
-            "controllers[1] names \"sign\" twice"
-        );
-        assert_eq!(
-            bad(BatchConfig {
-                obstacle_count: CountRange { min: 5, max: 4 },
-                ..d()
-            }),
-            "obstacle_count.max must be >= min (5), got 4"
-        );
+                "radius.min must be > 0, got 0",
+            ),
+            (
+                "a speed range upside down",
+                BatchConfig {
+                    speed: Range { min: 0.2, max: 0.1 },
+                    ..d()
+                },
+                "speed.max must be >= min (0.2), got 0.1",
+            ),
+            (
+                "a NaN field edge",
+                BatchConfig {
+                    field_x: Range {
+                        min: f64::NAN,
+                        max: 1.0,
+                    },
+                    ..d()
+                },
+                "field_x.min must be a finite number, got NaN",
+            ),
+            (
+                "sign twice",
+                BatchConfig {
+                    controllers: vec![ControllerKind::Sign, ControllerKind::Sign],
+                    ..d()
+                },
+                "controllers[1] names \"sign\" twice",
+            ),
+            (
+                "a count range upside down",
+                BatchConfig {
+                    obstacle_count: CountRange { min: 5, max: 4 },
+                    ..d()
+                },
+                "obstacle_count.max must be >= min (5), got 4",
+            ),
+        ];
+        for (what, config, want) in cases {
+            let got = config.validate().expect_err(what).to_string();
+            assert_eq!(got, want, "{what}");
+        }
         assert!(episode(
             &default_base(),
             &BatchConfig {
