@@ -187,18 +187,28 @@ class TimePlot {
       // Obstacles move in straight lines from t = 0: one dashed subpath each
       // (the dash pattern restarts at every subpath, so each line's dashes
       // are the same whichever strip draws them).
+      // Only the part of each line inside the strip is stroked, with the
+      // dash offset of its distance from the line's start, so the dashes
+      // fall where a full redraw puts them: stroking the whole lines
+      // clipped to the strip rasterised every dash of 100 lines each frame
+      // (most of the frame's time on a 100-obstacle scene).
       const k = this.kind === 'x' ? 0 : 1;
       const xa = this.px(0, tAxis), xc = this.px(tHead, tAxis);
-      ctx.beginPath();
-      for (let i = 0; i < d.obstacles.length; i += 1) {
-        ctx.moveTo(xa, this.py(fd.obs0[2 * i + k]));
-        ctx.lineTo(xc, this.py(obsHead[2 * i + k]));
-      }
+      const f = full ? 0 : Math.min(1, Math.max(0, tFrom / tHead));
       ctx.setLineDash([2, 3]);
       ctx.strokeStyle = PALETTE.obstacleStroke;
       ctx.lineWidth = 1.2;
-      ctx.stroke();
+      for (let i = 0; i < d.obstacles.length; i += 1) {
+        const ya = this.py(fd.obs0[2 * i + k]), yc = this.py(obsHead[2 * i + k]);
+        const xs = xa + (xc - xa) * f, ys = ya + (yc - ya) * f;
+        ctx.lineDashOffset = Math.hypot(xs - xa, ys - ya);
+        ctx.beginPath();
+        ctx.moveTo(xs, ys);
+        ctx.lineTo(xc, yc);
+        ctx.stroke();
+      }
       ctx.setLineDash([]);
+      ctx.lineDashOffset = 0;
     }
     ctx.restore();
     this.prevT = tHead;
