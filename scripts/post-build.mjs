@@ -15,13 +15,13 @@
 //    both modules have behave identically (traces stay bit-identical).
 // 2. Custom sections: the `name` and `producers` sections are dropped from
 //    every .wasm (scripts/strip-wasm.mjs; a third of the module's bytes).
-// 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), only
-//    with FUZZYNAV_WASM_OPT=1: measured on this module, plain `-Oz` made it
-//    smaller raw but *larger* gzipped (143.7 → 153.7 KB); the best pass set
-//    found (`-Oz` without inlining, below) takes the lean module from 125.7
-//    to 123.1 KB gzipped (the whole one 143.7 → 141.2) for ~20 s of CPU per
-//    build. Its output passes the page, determinism and batch e2e suites
-//    (binaryen 108's broke wasm-bindgen's externref table).
+// 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), on by
+//    default since issue 11 (FUZZYNAV_WASM_OPT=0 skips it). Plain `-Oz`
+//    made the module smaller raw but *larger* gzipped; the pass set below
+//    (`-Oz` without inlining) measured on this round's modules: lean
+//    154.6 → 149.7 KB gzipped, whole 280.7 → 273.8 KB, for ~15 s of CPU per
+//    build. Its output passes every e2e suite, traces included (binaryen
+//    108's broke wasm-bindgen's externref table).
 // 3. JavaScript: esbuild (tools/package.json) bundles web/js, ES modules with
 //    code splitting, minified. Entry points keep their paths: js/main.js,
 //    every js/**/*worker.js (a worker is started by URL) and every module
@@ -33,7 +33,8 @@
 // 4. Subresource integrity: every integrity="…" in index.html is recomputed
 //    for the file it names, since steps 1–3 change files Trunk had hashed.
 //
-// Switches (environment): FUZZYNAV_LEAN=0 skips step 1, FUZZYNAV_BUNDLE=0
+// Switches (environment): FUZZYNAV_LEAN=0 skips step 1, FUZZYNAV_WASM_OPT=0
+// step 2b, FUZZYNAV_BUNDLE=0
 // skips step 3 (readable JavaScript for debugging). Without the npm tools
 // (bash scripts/setup.sh installs them into tools/node_modules) step 3 is
 // skipped with a warning: the page works, only heavier.
@@ -246,9 +247,9 @@ function integrity() {
 // ---- 2b. wasm-opt ---------------------------------------------------------
 
 function wasmOpt() {
-  if (process.env.FUZZYNAV_WASM_OPT !== '1') return;
+  if (process.env.FUZZYNAV_WASM_OPT === '0') return say('FUZZYNAV_WASM_OPT=0: wasm-opt skipped');
   const bin = path.join(ROOT, 'tools', 'node_modules', 'binaryen', 'bin', 'wasm-opt');
-  if (!fs.existsSync(bin)) return say('WARNING: FUZZYNAV_WASM_OPT=1 but binaryen is not installed (bash scripts/setup.sh)');
+  if (!fs.existsSync(bin)) return say('WARNING: binaryen is not installed (bash scripts/setup.sh): the wasm is not optimised, only heavier');
   const features = ['reference-types', 'bulk-memory', 'nontrapping-float-to-int', 'sign-ext', 'mutable-globals', 'multivalue'].map((f) => `--enable-${f}`);
   for (const f of fs.readdirSync(STAGING).filter((n) => n.endsWith('.wasm'))) {
     const p = path.join(STAGING, f);
