@@ -32,74 +32,38 @@
 //! This module is pure (no I/O, no threads) and builds for wasm32; the native
 //! CLI parallelises it with rayon, the page can run it serially.
 
-use crate::controller::ControllerKind;
 use crate::metrics::Metrics;
-use crate::scenario::{limits, preset, Checker, Obstacle, Scenario, ScenarioError};
+use crate::scenario::{preset, Obstacle, Scenario, ScenarioError};
 use crate::world::World;
 use glam::DVec2;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::f64::consts::PI;
 
 /// The preset the CLI and the page use as the base scenario when none is given.
 pub const BASE_PRESET: &str = "paper-static";
 
 /// Most episodes in one batch and most obstacles per episode: the bounds
-/// live with every other bound in [`limits`]; re-exported here, where
+/// live with every other bound in [`limits`](crate::scenario::limits); re-exported here, where
 /// batch code has always found them.
 pub use crate::scenario::limits::{MAX_BATCH_OBSTACLES, MAX_EPISODES};
+
+mod config;
+mod rng;
+mod summary;
+
+pub use config::{BatchConfig, CountRange, Range};
+pub use rng::{episode_seed, SplitMix64};
+pub use summary::{
+    ControllerSummary, Histogram, HistogramSpec, Summary, HISTOGRAM_BINS, HISTOGRAM_BIN_WIDTH,
+    HISTOGRAM_MIN,
+};
 
 /// Draws per obstacle before giving up on it (see [`episode`]).
 pub const MAX_ATTEMPTS: u32 = 100;
 
-/// Lower edge of the path-length histogram on a 12 m route (`paper-static`'s),
-/// metres; on a route of length L it is `L · 10/12` ([`HistogramSpec::for_route`]).
-/// A reached episode's path is rarely shorter than the route.
-pub const HISTOGRAM_MIN: f64 = 10.0;
-/// Width of one histogram bin on a 12 m route, metres (`L · 0.5/12` on a route
-/// of length L).
-pub const HISTOGRAM_BIN_WIDTH: f64 = 0.5;
-/// Number of histogram bins: together they cover [10 m, 30 m) on a 12 m
-/// route, [5L/6, 5L/2) on a route of length L.
-pub const HISTOGRAM_BINS: usize = 40;
-
-/// Length of the route the histogram defaults are written for (`paper-static`).
-const REFERENCE_ROUTE: f64 = 12.0;
-
 /// Along-route margin kept free of obstacle centres at each end of the route
 /// by the default `field_y`, metres.
 pub const FIELD_END_MARGIN: f64 = 1.5;
-
-/// The bins of a path-length histogram.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct HistogramSpec {
-    /// Lower edge of the first bin, metres.
-    pub min: f64,
-    /// Width of every bin, metres (> 0).
-    pub bin_width: f64,
-    /// Number of bins.
-    pub bins: usize,
-}
-
-impl HistogramSpec {
-    /// Bins scaled to the base scenario's straight start → goal distance L:
-    /// [`HISTOGRAM_BINS`] bins from `L·10/12` of width `L·0.5/12`, so a 12 m
-    /// route (`paper-static`) gets exactly [10 m, 30 m) in 0.5 m bins. A route
-    /// of length 0 (start on the goal) gets the 12 m route's bins.
-    pub fn for_route(base: &Scenario) -> HistogramSpec {
-        let length = route_length(base);
-        let scale = if length > 0.0 && length.is_finite() {
-            length / REFERENCE_ROUTE
-        } else {
-            1.0
-        };
-        HistogramSpec {
-            min: HISTOGRAM_MIN * scale,
-            bin_width: HISTOGRAM_BIN_WIDTH * scale,
-            bins: HISTOGRAM_BINS,
-        }
-    }
-}
 
 /// The straight-line distance from the base's start to its goal, metres.
 pub fn route_length(base: &Scenario) -> f64 {
@@ -119,286 +83,6 @@ fn route_axes(base: &Scenario) -> (DVec2, DVec2) {
         crate::math::unit(base.start.heading)
     };
     (u, DVec2::new(u.y, -u.x))
-}
-
-/// SplitMix64 (Steele, Lea and Flood 2014; Vigna's reference constants).
-///
-/// Tiny, fast, statistically fine for Monte Carlo (not cryptographic), and its
-/// output is fixed by these few lines, so a seed means the same scenes on
-/// every platform and in every future build.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct SplitMix64 {
-    state: u64,
-}
-
-/// SplitMix64's output function: a bijective 64-bit mixer.
-#[inline]
-fn mix64(mut z: u64) -> u64 {
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
-impl SplitMix64 {
-    /// A generator whose state is `seed`.
-    pub const fn new(seed: u64) -> Self {
-        SplitMix64 { state: seed }
-    }
-
-    /// The next 64 random bits.
-    #[inline]
-    pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        mix64(self.state)
-    }
-
-    /// Uniform in [0, 1): the top 53 bits scaled exactly, so every value is a
-    /// multiple of 2⁻⁵³ and the conversion cannot round up to 1.
-    #[inline]
-    pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// Uniform in [lo, hi) (just `lo` when `lo == hi`).
-    #[inline]
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next_f64()
-    }
-
-    /// Uniform integer in [lo, hi] (requires lo ≤ hi), by Lemire's
-    /// multiply-shift; the bias is below 2⁻³² for the small ranges used here.
-    #[inline]
-    pub fn between(&mut self, lo: u32, hi: u32) -> u32 {
-        let span = u64::from(hi - lo) + 1;
-        lo + ((u128::from(self.next_u64()) * u128::from(span)) >> 64) as u32
-    }
-}
-
-/// The seed of episode `index` of a batch seeded with `seed`.
-///
-/// A hash of the pair, so neighbouring indices (and neighbouring seeds) give
-/// unrelated streams; for a fixed `seed`, distinct indices give distinct
-/// seeds because [`mix64`] is a bijection.
-pub fn episode_seed(seed: u64, index: u64) -> u64 {
-    mix64(mix64(seed) ^ index)
-}
-
-/// A range of reals; values are drawn uniformly from [min, max).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Range {
-    /// Lower end (included).
-    pub min: f64,
-    /// Upper end (excluded, unless equal to `min`).
-    pub max: f64,
-}
-
-/// A range of counts; values are drawn uniformly from min..=max.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CountRange {
-    /// Fewest (included).
-    pub min: u32,
-    /// Most (included).
-    pub max: u32,
-}
-
-/// What a batch runs. Every field may be omitted (defaults below); unknown
-/// fields are errors, as in a scenario document.
-///
-/// Everything not listed here — robot, start, goal, goal tolerance, dt,
-/// t_max, planner, the fuzzy controller and the saturation boundary — is the
-/// base scenario's (see [`episode`]); the CLI's default base is
-/// `paper-static`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct BatchConfig {
-    /// Master seed (default 1). From JavaScript, seeds above 2⁵³ cannot be
-    /// given exactly.
-    pub seed: u64,
-    /// Number of episodes, 1 to [`MAX_EPISODES`] (default 100).
-    pub episodes: u64,
-    /// Controllers compared, one robot each (default: fuzzy, sign, saturation).
-    pub controllers: Vec<ControllerKind>,
-    /// Obstacles per episode (default 3..=12, at most [`MAX_BATCH_OBSTACLES`]).
-    pub obstacle_count: CountRange,
-    /// Obstacle radius, metres (default 0.2..0.8; min > 0, max ≤ 10).
-    pub radius: Range,
-    /// Obstacle speed, m/s (default 0..0.15, below the robot's 0.2 so it can
-    /// get away; 0 ≤ min, max ≤ 100). Headings are uniform in [−π, π).
-    pub speed: Range,
-    /// Across-route offset of obstacle centres at t = 0, metres, positive to
-    /// the right of the start → goal direction (default −2.5..2.5: a corridor
-    /// about the straight route; within ±1000). On `paper-static` this is x.
-    pub field_x: Range,
-    /// Along-route distance of obstacle centres from the start at t = 0,
-    /// metres (within ±1000). Default (absent): from 1.5 m after the start to
-    /// 1.5 m before the goal, `1.5..L − 1.5` for a route of length L (on
-    /// `paper-static`, 1.5..10.5, which is y); see [`BatchConfig::field_y_for`].
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub field_y: Option<Range>,
-    /// Free space kept around the start and the goal at t = 0, metres, on top
-    /// of the robot's radius (default 0.5; 0 to 100): an obstacle closer than
-    /// `radius + robot.radius + clearance` to either is redrawn, so no episode
-    /// starts in a collision or hides the goal under a static obstacle.
-    pub clearance: f64,
-}
-
-impl Default for BatchConfig {
-    fn default() -> Self {
-        BatchConfig {
-            seed: 1,
-            episodes: 100,
-            controllers: ControllerKind::ALL.to_vec(),
-            obstacle_count: CountRange { min: 3, max: 12 },
-            radius: Range { min: 0.2, max: 0.8 },
-            speed: Range {
-                min: 0.0,
-                max: 0.15,
-            },
-            field_x: Range {
-                min: -2.5,
-                max: 2.5,
-            },
-            field_y: None,
-            clearance: 0.5,
-        }
-    }
-}
-
-/// Checks a [`Range`]: finite, `lo ≤ min ≤ max ≤ hi`, and `min > lo` unless
-/// `lo_incl`, with the scenario validator's wording.
-fn check_range(c: &mut Checker, path: &str, r: Range, lo: f64, lo_incl: bool, hi: f64) {
-    c.range(&format!("{path}.min"), r.min, lo, lo_incl, hi);
-    c.range(&format!("{path}.max"), r.max, lo, lo_incl, hi);
-    if !c.failed() && r.max < r.min {
-        c.fail(
-            &format!("{path}.max"),
-            format!("must be >= min ({}), got {}", r.min, r.max),
-        );
-    }
-}
-
-impl BatchConfig {
-    /// The along-route range actually drawn on `base`: `field_y` if given,
-    /// else from [`FIELD_END_MARGIN`] after the start to as much before the
-    /// goal (a route shorter than twice the margin gets its midpoint).
-    pub fn field_y_for(&self, base: &Scenario) -> Range {
-        if let Some(r) = self.field_y {
-            return r;
-        }
-        let length = route_length(base);
-        let min = FIELD_END_MARGIN.min(length / 2.0);
-        Range {
-            min,
-            max: (length - FIELD_END_MARGIN).max(min),
-        }
-    }
-
-    /// This configuration with every default that depends on the base filled
-    /// in (`field_y`), as the CLI prints it, so its output alone reproduces
-    /// the batch.
-    pub fn resolved(&self, base: &Scenario) -> BatchConfig {
-        BatchConfig {
-            field_y: Some(self.field_y_for(base)),
-            ..self.clone()
-        }
-    }
-
-    /// Parses and validates a JSON configuration. Errors name the field path,
-    /// as [`Scenario::from_json`]'s do (`radius.min must be > 0, got 0`).
-    pub fn from_json(text: &str) -> Result<BatchConfig, ScenarioError> {
-        let c: BatchConfig = crate::scenario::parse_json(text)?;
-        c.validate()?;
-        Ok(c)
-    }
-
-    /// Parses with any serde deserializer (the page can use
-    /// serde-wasm-bindgen) and validates.
-    pub fn from_deserializer<'de, D>(de: D) -> Result<BatchConfig, ScenarioError>
-    where
-        D: serde::Deserializer<'de>,
-    {
-        let c: BatchConfig = crate::scenario::deserialize_with_path(de)?;
-        c.validate()?;
-        Ok(c)
-    }
-
-    /// Checks every field; the first failure is returned, with its path
-    /// (e.g. `radius.min must be > 0, got 0`).
-    pub fn validate(&self) -> Result<(), ScenarioError> {
-        let mut c = Checker::default();
-        if !(1..=MAX_EPISODES).contains(&self.episodes) {
-            c.fail(
-                "episodes",
-                format!(
-                    "must be between 1 and {MAX_EPISODES}, got {}",
-                    self.episodes
-                ),
-            );
-        }
-        c.controllers("controllers", &self.controllers);
-        let count = self.obstacle_count;
-        if count.max > MAX_BATCH_OBSTACLES {
-            c.fail(
-                "obstacle_count.max",
-                format!("must be <= {MAX_BATCH_OBSTACLES}, got {}", count.max),
-            );
-        }
-        if count.max < count.min {
-            c.fail(
-                "obstacle_count.max",
-                format!("must be >= min ({}), got {}", count.min, count.max),
-            );
-        }
-        check_range(
-            &mut c,
-            "radius",
-            self.radius,
-            0.0,
-            false,
-            limits::MAX_BATCH_RADIUS,
-        );
-        check_range(
-            &mut c,
-            "speed",
-            self.speed,
-            0.0,
-            true,
-            limits::MAX_OBSTACLE_SPEED,
-        );
-        check_range(
-            &mut c,
-            "field_x",
-            self.field_x,
-            -limits::MAX_BATCH_FIELD,
-            true,
-            limits::MAX_BATCH_FIELD,
-        );
-        if let Some(field_y) = self.field_y {
-            check_range(
-                &mut c,
-                "field_y",
-                field_y,
-                -limits::MAX_BATCH_FIELD,
-                true,
-                limits::MAX_BATCH_FIELD,
-            );
-        }
-        if !(self.clearance.is_finite()
-            && (0.0..=limits::MAX_BATCH_CLEARANCE).contains(&self.clearance))
-        {
-            c.fail(
-                "clearance",
-                format!(
-                    "must be between 0 and {}, got {}",
-                    limits::MAX_BATCH_CLEARANCE,
-                    self.clearance
-                ),
-            );
-        }
-        c.finish()
-    }
 }
 
 /// The scene of episode `index` (0-based; any index, not only those below
@@ -513,171 +197,10 @@ pub fn default_base() -> Scenario {
     preset(BASE_PRESET).expect("the base preset exists")
 }
 
-/// Counts of reached episodes' path lengths in fixed bins.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Histogram {
-    /// Lower edge of the first bin, metres ([`HistogramSpec::min`]).
-    pub min: f64,
-    /// Width of every bin, metres ([`HistogramSpec::bin_width`]).
-    pub bin_width: f64,
-    /// `counts[k]` counts paths in [min + k·bin_width, min + (k+1)·bin_width).
-    pub counts: Vec<u64>,
-    /// Paths shorter than `min`.
-    pub below: u64,
-    /// Paths at or beyond the last bin's upper edge.
-    pub above: u64,
-}
-
-impl Histogram {
-    fn new(spec: HistogramSpec) -> Self {
-        Histogram {
-            min: spec.min,
-            bin_width: spec.bin_width,
-            counts: vec![0; spec.bins],
-            below: 0,
-            above: 0,
-        }
-    }
-
-    fn add(&mut self, v: f64) {
-        let k = ((v - self.min) / self.bin_width).floor();
-        if k.is_nan() || k < 0.0 {
-            // Also catches NaN, which no finite run produces.
-            self.below += 1;
-        } else if k >= self.counts.len() as f64 {
-            self.above += 1;
-        } else {
-            self.counts[k as usize] += 1;
-        }
-    }
-}
-
-/// One controller's results over a batch.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct ControllerSummary {
-    /// Which controller.
-    pub controller: ControllerKind,
-    /// Episodes it ran.
-    pub episodes: u64,
-    /// Episodes in which it reached the goal.
-    pub reached: u64,
-    /// `reached / episodes`.
-    pub success_rate: f64,
-    /// Episodes in which it collided at least once (whether or not it reached).
-    pub collisions: u64,
-    /// Episodes in which it did not reach the goal by t_max.
-    pub timeouts: u64,
-    /// Mean path length over the reached episodes, metres (`None` if none).
-    pub mean_path_length: Option<f64>,
-    /// Mean time to goal over the reached episodes, seconds (`None` if none).
-    pub mean_time_to_goal: Option<f64>,
-    /// Mean total variation of ω over all its episodes, rad/s: the chattering
-    /// measure. Timed-out runs count too; they are where chattering piles up.
-    pub mean_omega_total_variation: f64,
-    /// Mean number of ω sign flips over all its episodes.
-    pub mean_omega_sign_flips: f64,
-    /// Path lengths of the reached episodes.
-    pub path_length_histogram: Histogram,
-}
-
-/// The reduction of a batch.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Summary {
-    /// Episodes summarised.
-    pub episodes: u64,
-    /// Mean obstacle count per episode.
-    pub mean_obstacles: f64,
-    /// One entry per controller, in order of first appearance.
-    pub controllers: Vec<ControllerSummary>,
-}
-
-/// Running sums for one controller, turned into means at the end.
-struct Acc {
-    kind: ControllerKind,
-    episodes: u64,
-    reached: u64,
-    collisions: u64,
-    path_sum: f64,
-    time_sum: f64,
-    tv_sum: f64,
-    flips_sum: u64,
-    histogram: Histogram,
-}
-
-impl Summary {
-    /// Reduces episode results in index order, whatever the order of the slice
-    /// (a parallel run may deliver them in any order), so the floating-point
-    /// sums — and the summary — are bit-identical for any worker count.
-    /// Path lengths are binned by `histogram` (usually
-    /// [`HistogramSpec::for_route`] of the batch's base).
-    pub fn from_results(results: &[EpisodeResult], histogram: HistogramSpec) -> Summary {
-        let mut ordered: Vec<&EpisodeResult> = results.iter().collect();
-        ordered.sort_by_key(|r| r.index);
-        let mut accs: Vec<Acc> = Vec::new();
-        let mut obstacles_sum: u64 = 0;
-        for r in &ordered {
-            obstacles_sum += r.obstacles as u64;
-            for m in &r.robots {
-                let pos = match accs.iter().position(|a| a.kind == m.controller) {
-                    Some(p) => p,
-                    None => {
-                        accs.push(Acc {
-                            kind: m.controller,
-                            episodes: 0,
-                            reached: 0,
-                            collisions: 0,
-                            path_sum: 0.0,
-                            time_sum: 0.0,
-                            tv_sum: 0.0,
-                            flips_sum: 0,
-                            histogram: Histogram::new(histogram),
-                        });
-                        accs.len() - 1
-                    }
-                };
-                let a = &mut accs[pos];
-                a.episodes += 1;
-                if m.reached {
-                    a.reached += 1;
-                    a.path_sum += m.path_length;
-                    a.time_sum += m.time_to_goal.unwrap_or(0.0);
-                    a.histogram.add(m.path_length);
-                }
-                if m.collided {
-                    a.collisions += 1;
-                }
-                a.tv_sum += m.omega_total_variation;
-                a.flips_sum += m.omega_sign_flips;
-            }
-        }
-        let n = ordered.len() as u64;
-        let mean = |sum: f64, count: u64| (count > 0).then(|| sum / count as f64);
-        Summary {
-            episodes: n,
-            mean_obstacles: mean(obstacles_sum as f64, n).unwrap_or(0.0),
-            controllers: accs
-                .into_iter()
-                .map(|a| ControllerSummary {
-                    controller: a.kind,
-                    episodes: a.episodes,
-                    reached: a.reached,
-                    success_rate: a.reached as f64 / a.episodes as f64,
-                    collisions: a.collisions,
-                    timeouts: a.episodes - a.reached,
-                    mean_path_length: mean(a.path_sum, a.reached),
-                    mean_time_to_goal: mean(a.time_sum, a.reached),
-                    mean_omega_total_variation: a.tv_sum / a.episodes as f64,
-                    mean_omega_sign_flips: a.flips_sum as f64 / a.episodes as f64,
-                    path_length_histogram: a.histogram,
-                })
-                .collect(),
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::controller::ControllerKind;
 
     fn small(seed: u64, episodes: u64) -> BatchConfig {
         BatchConfig {
