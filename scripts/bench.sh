@@ -84,11 +84,12 @@ build_wasm_bench() {
 }
 
 ensure_driver() {
-  # playwright-core: this crate's own (package-lock.json pins it); no browser
-  # download, the driver uses Debian's /usr/bin/chromium.
-  if [ ! -d "$BENCH_CRATE/node_modules/playwright-core" ]; then
-    say "installing the driver's npm packages (playwright-core)"
-    (cd "$BENCH_CRATE" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) >&2 ||
+  # The driver launches Chromium through the e2e helpers (tests/e2e/helpers.mjs),
+  # so it uses the tests' playwright-core; no browser download, Debian's
+  # /usr/bin/chromium.
+  if [ ! -d tests/node_modules/playwright-core ]; then
+    say "installing the e2e tests' npm packages (playwright-core)"
+    (cd tests && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) >&2 ||
       say "npm ci failed: wasm and page figures will be missing"
   fi
 }

@@ -25,7 +25,6 @@ import { existsSync } from 'node:fs';
 import { join, extname, resolve, dirname, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { loadavg } from 'node:os';
-import { createRequire } from 'node:module';
 import { execFileSync, spawn } from 'node:child_process';
 
 const args = Object.fromEntries(
@@ -40,11 +39,6 @@ const ROUNDS_EXE = resolve(ROOT, args.rounds ?? 'target/release/rounds');
 // `--only ratios`: the wasm figures and the paired ratios alone (the second
 // form of scripts/bench.sh), nothing from criterion, no page.
 const ONLY_RATIOS = args.only === 'ratios';
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
-const CHROMIUM_ARGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage',
-  '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync',
-];
 /** Fresh page loads averaged (median) for first_frame_ms. */
 const FIRST_FRAME_LOADS = 5;
 /** Wall time of playing recorded for the frame figures, ms. */
@@ -722,12 +716,13 @@ const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame
 const ONLY = args.only ?? null;
 
 async function browserFigures(haveDist) {
-  let chromium;
+  // The browser is launched as the e2e tests launch it (tests/e2e/helpers.mjs:
+  // Debian's Chromium, the same flags, playwright-core from tests/).
+  let launch;
   try {
-    const require = createRequire(import.meta.url);
-    ({ chromium } = require('playwright-core'));
+    ({ launch } = await import('../../../tests/e2e/helpers.mjs'));
   } catch (e) {
-    const why = `playwright-core is not installed: ${errorText(e)}`;
+    const why = `the e2e helpers or playwright-core are not installed (npm ci in tests/): ${errorText(e)}`;
     for (const [n, u] of [...WASM_NAMES, ...PAGE_NAMES]) figure(n, null, u, why);
     return;
   }
@@ -735,7 +730,7 @@ async function browserFigures(haveDist) {
   const base = `http://127.0.0.1:${server.address().port}`;
   let browser;
   try {
-    browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
+    browser = await launch();
     if (ONLY === 'tune') {
       await tuneFigures(browser, base);
       return;
