@@ -763,7 +763,9 @@ async function browserFigures(haveDist) {
         figure('seek_ms_p95', null, 'ms', `seek measurement failed: ${errorText(e)}`);
       }
     }
-    if (!haveDist) {
+    if (ONLY_RATIOS) {
+      // No page figures in the ratio part.
+    } else if (!haveDist) {
       for (const [n, u] of [...POOL_NAMES, ...TUNE_NAMES]) figure(n, null, u, 'no Trunk build of the page');
     } else {
       try {
