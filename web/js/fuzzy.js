@@ -716,8 +716,7 @@ export class FuzzyEditor {
     });
     this.syncRuleRows(force);
     this.syncMu(act);
-    /** @type {HTMLButtonElement} */ (document.getElementById('btn-remove-set')).disabled = d.fuzzy.sets.length <= 1;
-    /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-set')).disabled = d.fuzzy.sets.length >= this.app.limits.max_sets;
+    this.syncSetButtons();
     const s = d.fuzzy.sets[this.selected];
     const note = document.getElementById('width-note');
     if (s) {
@@ -959,7 +958,16 @@ export class FuzzyEditor {
       if (doc.fuzzy.rules) doc.fuzzy.rules.push({ if: n, then: m, weight: 1 });
     });
     this.selected = n;
+    this.syncSetButtons();
     this.app.invalidate('fuzzy');
+  }
+
+  /** Add and Remove follow the set count at once, not at the next frame, so
+   *  a click faster than the frame rate never meets a stale button. */
+  syncSetButtons() {
+    const n = this.app.doc.fuzzy.sets.length;
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-remove-set')).disabled = n <= 1;
+    /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-set')).disabled = n >= this.app.limits.max_sets;
   }
 
   /** Removes the selected set, its consequent (same index) and the rules
@@ -979,6 +987,7 @@ export class FuzzyEditor {
       }
     });
     this.selected = Math.max(0, i - 1);
+    this.syncSetButtons();
     this.app.invalidate('fuzzy');
   }
 
