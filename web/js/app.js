@@ -20,6 +20,7 @@ import { bindFigures } from './figures.js';
 import { withSubject } from './messages.js';
 import { describeSelection } from './scene-keys.js';
 import { freeSpot } from './placement.js';
+import { DocStore } from './store.js';
 
 const DEFAULT_PRESET = 'paper-static';
 /** The preset menu's entry for a scenario that is not (or no longer) a preset. */
@@ -54,8 +55,9 @@ export class App {
     this.wasm = wasm;
     this.limits = wasm.limits();
     this.presetList = wasm.presets();
-    /** The scenario, always the validator's normalised form; replaced, never mutated. @type {Scenario} */
-    this.doc = null;
+    /** The scenario and its version (web/js/store.js); `doc` and
+     *  `docVersion` below read it. */
+    this.store = new DocStore();
     /** @type {Sim} */
     this.sim = null;
     /** One per controller: the recorded trace rows the plots draw. @type {History[]} */
@@ -83,7 +85,6 @@ export class App {
     this.lastTs = 0;
     this.lastPreset = DEFAULT_PRESET;
     this.ownHash = '';
-    this.docVersion = 0;
     /** Set while a lesson shows its own scenes (lesson/stage.js): nothing is saved. */
     this.persistSuspended = false;
     onFailure(() => {
@@ -91,6 +92,15 @@ export class App {
       this.pause();
     });
   }
+
+  /** The scenario, always the validator's normalised form; replaced, never
+   *  mutated (the store's). @type {Scenario} */
+  get doc() { return this.store.doc; }
+
+  set doc(doc) { this.store.set(doc); }
+
+  /** Bumped by every scenario change (the store's version). */
+  get docVersion() { return this.store.version; }
 
   // ---- start-up ----------------------------------------------------------
 
@@ -102,7 +112,7 @@ export class App {
     this.doc = this.sim.scenario();
     this.histories = this.doc.controllers.map(() => new History());
     this.computeFrame();
-    this.fuzzy = new FuzzyEditor(this);
+    this.fuzzy = new FuzzyEditor(this, this.store);
     this.plots = new TimePlots(this);
     this.panels = new Panels(this);
     this.bindToolbar();
@@ -263,7 +273,6 @@ export class App {
 
   /** @param {{persist?: boolean}} [options] */
   afterDocChange({ persist = true } = {}) {
-    this.docVersion += 1;
     if (this.explain >= this.doc.controllers.length) this.explain = 0;
     if (this.selection?.kind === 'obstacle' && this.selection.index >= this.doc.obstacles.length) this.selection = null;
     this.warningsList = this.sim.warnings();
@@ -272,8 +281,9 @@ export class App {
     this.panels.syncDoc();
     this.invalidate('scene', 'plots', 'fuzzy', 'metrics');
     if (persist) this.persistSoon();
-    // For the panels loaded later (batch, tune): the scenario changed.
-    document.dispatchEvent(new CustomEvent('fuzzynav:doc'));
+    // The version moves and the subscribers (the batch and tune panels)
+    // hear of it once App's own state follows the new document.
+    this.store.publish();
   }
 
   /** The preset the document is, unedited (its normalised form), or null.

@@ -123,9 +123,14 @@ const SHAPE_NOTES = {
 };
 
 export class FuzzyEditor {
-  /** @param {App} app */
-  constructor(app) {
+  /**
+   * @param {App} app what it edits through (edit, the Sim, the wasm, the frame)
+   * @param {DocStore} store the scenario it shows: it reads the document and
+   *   its version from here, not from the App
+   */
+  constructor(app, store) {
     this.app = app;
+    this.store = store;
     this.mf = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('mf-canvas')));
     this.cons = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('cons-canvas')));
     this.curve = new PlotFrame(/** @type {HTMLCanvasElement} */ (document.getElementById('curve-canvas')));
@@ -183,20 +188,20 @@ export class FuzzyEditor {
     const [sx, sy] = frame.pos(e);
     const hit = frame === this.mf ? this.mfHit(sx, sy) : this.consHit(sx, sy);
     frame.canvas.style.cursor = hit ? 'ew-resize' : 'default';
-    if (frame === this.mf) frame.canvas.title = hit ? `${this.app.doc.fuzzy.sets[hit.index].label}: ${hit.param} = ${shown(hit.e, 4)}` : '';
+    if (frame === this.mf) frame.canvas.title = hit ? `${this.store.doc.fuzzy.sets[hit.index].label}: ${hit.param} = ${shown(hit.e, 4)}` : '';
   }
 
   // ---- data -------------------------------------------------------------
 
   refreshData() {
     const app = this.app;
-    const d = app.doc;
-    // The document only changes through afterDocChange, which bumps docVersion.
-    if (this.dataVersion === app.docVersion && this.mfData) {
+    const d = this.store.doc;
+    // The document only changes through the store, whose version every change bumps.
+    if (this.dataVersion === this.store.version && this.mfData) {
       if (this.selected >= d.fuzzy.sets.length) this.selected = d.fuzzy.sets.length - 1;
       return;
     }
-    this.dataVersion = app.docVersion;
+    this.dataVersion = this.store.version;
     const mfKey = JSON.stringify(d.fuzzy.sets);
     if (mfKey !== this.mfKey) {
       this.mfKey = mfKey;
@@ -269,7 +274,7 @@ export class FuzzyEditor {
     const i = dr.index;
     // The core moves the handle and keeps the set valid (vertex order,
     // positive widths and slopes).
-    const moved = this.app.wasm.moveHandle(this.app.doc.fuzzy.sets[i], dr.handle, x);
+    const moved = this.app.wasm.moveHandle(this.store.doc.fuzzy.sets[i], dr.handle, x);
     this.app.edit((d) => { d.fuzzy.sets[i] = moved; }, { transient: true });
   }
 
@@ -277,7 +282,7 @@ export class FuzzyEditor {
     const f = this.mf;
     f.x0 = -HALF_PI; f.x1 = HALF_PI; f.y0 = 0; f.y1 = MF_TOP;
     const ctx = f.cached(`${this.mfKey}|${this.selected}`, (c) => this.drawMfStatic(c));
-    const n = this.app.doc.fuzzy.sets.length;
+    const n = this.store.doc.fuzzy.sets.length;
     const act = this.app.frame.act;
     // The live marker: e of the explained robot and each set's μ at it.
     if (act) {
@@ -300,7 +305,7 @@ export class FuzzyEditor {
   drawMfStatic(ctx) {
     const f = this.mf;
     f.axes(E_TICKS, [[0, '0'], [0.5, '0.5'], [1, '1']], 'e [rad]', 'μ');
-    const d = this.app.doc;
+    const d = this.store.doc;
     const data = this.mfData;
     const n = d.fuzzy.sets.length;
     ctx.save();
@@ -365,7 +370,7 @@ export class FuzzyEditor {
    *  sets are left out (the table names every set). */
   drawMfLabels(ctx) {
     const f = this.mf;
-    const d = this.app.doc;
+    const d = this.store.doc;
     const n = d.fuzzy.sets.length;
     const lo = M.l + 2, hi = f.w - M.r - 2;
     const rowsY = [f.py(1) - 8, f.py(1) - 8 - (LABEL_FONT + 3)];
@@ -407,7 +412,7 @@ export class FuzzyEditor {
   // ---- consequents -------------------------------------------------------------
 
   consHit(sx, sy) {
-    const d = this.app.doc;
+    const d = this.store.doc;
     const f = this.cons;
     let best = null; let bestD = 10;
     d.fuzzy.consequents.forEach((y, i) => {
@@ -422,7 +427,7 @@ export class FuzzyEditor {
     const [sx, sy] = this.cons.pos(e);
     const hit = this.consHit(sx, sy);
     if (!hit) return;
-    if (hit.index < this.app.doc.fuzzy.sets.length) this.select(hit.index);
+    if (hit.index < this.store.doc.fuzzy.sets.length) this.select(hit.index);
     this.drag = { frame: 'cons', index: hit.index, range: this.consRange };
   }
 
@@ -437,7 +442,7 @@ export class FuzzyEditor {
   /** Each consequent's stem height now: the strongest rule that concludes it
    *  (without explicit rules, μ of its set). */
   consLevels(act) {
-    const d = this.app.doc;
+    const d = this.store.doc;
     const levels = d.fuzzy.consequents.map(() => 0);
     if (!act) return levels;
     effectiveRules(d.fuzzy).forEach((r, k) => {
@@ -449,7 +454,7 @@ export class FuzzyEditor {
 
   drawCons() {
     const f = this.cons;
-    const d = this.app.doc;
+    const d = this.store.doc;
     const wmax = d.robot.omega_max;
     if (!this.drag) {
       const big = Math.max(wmax, ...d.fuzzy.consequents.map(Math.abs));
@@ -485,7 +490,7 @@ export class FuzzyEditor {
   /** Axes, ±ω_max and the faint full-height stems (cached until the consequents change). */
   drawConsStatic(ctx) {
     const f = this.cons;
-    const d = this.app.doc;
+    const d = this.store.doc;
     const wmax = d.robot.omega_max;
     const W = this.consRange;
     const st = niceStep(W / 3);
@@ -534,7 +539,7 @@ export class FuzzyEditor {
 
   drawCurve() {
     const f = this.curve;
-    const d = this.app.doc;
+    const d = this.store.doc;
     const W = d.robot.omega_max * 1.15;
     f.x0 = -HALF_PI; f.x1 = HALF_PI; f.y0 = -W; f.y1 = W;
     const ctx = f.cached(`${this.curveKey}|${d.controllers.join(',')}`, (c) => this.drawCurveStatic(c));
@@ -576,7 +581,7 @@ export class FuzzyEditor {
   /** Axes and the three control curves (cached until their parameters change). */
   drawCurveStatic(ctx) {
     const f = this.curve;
-    const d = this.app.doc;
+    const d = this.store.doc;
     const W = d.robot.omega_max * 1.15;
     const st = niceStep(W / 2);
     const ticks = ticksAt(tickValues(-W, W, st), (v) => fmt(v, 3).replace('-', '−'));
@@ -610,7 +615,7 @@ export class FuzzyEditor {
   /** One row per set: label, shape selector, the shape's parameters (whose
    *  names come from the core), the consequent y_i and μ now. */
   buildRows() {
-    const d = this.app.doc;
+    const d = this.store.doc;
     const L = this.app.limits;
     const n = d.fuzzy.sets.length;
     this.rowsShape = this.setsShape(d);
@@ -655,7 +660,7 @@ export class FuzzyEditor {
 
   shapeInput(sel) {
     const i = Number(sel.dataset.index);
-    const next = this.app.wasm.setWithShape(this.app.doc.fuzzy.sets[i], sel.value);
+    const next = this.app.wasm.setWithShape(this.store.doc.fuzzy.sets[i], sel.value);
     this.app.edit((d) => { d.fuzzy.sets[i] = next; });
     this.syncRows(true);
   }
@@ -681,13 +686,13 @@ export class FuzzyEditor {
   }
 
   syncRows(force = false) {
-    const d = this.app.doc;
+    const d = this.store.doc;
     if (this.setsShape(d) !== this.rowsShape) this.buildRows();
     if (this.rulesShape(d) !== this.ruleShape) this.buildRuleRows();
     const act = this.app.frame.act;
     const active = document.activeElement;
     // While only the activations change (a run playing), touch only the μ cells.
-    const key = `${this.app.docVersion}|${this.selected}|${this.rowsShape}`;
+    const key = `${this.store.version}|${this.selected}|${this.rowsShape}`;
     if (!force && key === this.rowsKey && active === this.rowsActive) {
       this.syncMu(act);
       return;
@@ -766,7 +771,7 @@ export class FuzzyEditor {
    *  strength now, remove. Without explicit rules it shows set i → y_i; the
    *  first edit writes them out as explicit rules. */
   buildRuleRows() {
-    const d = this.app.doc;
+    const d = this.store.doc;
     this.ruleShape = this.rulesShape(d);
     const rules = effectiveRules(d.fuzzy);
     const rows = rules.map((r, k) => {
@@ -799,7 +804,7 @@ export class FuzzyEditor {
   }
 
   syncRuleRows(force = false) {
-    const d = this.app.doc;
+    const d = this.store.doc;
     const rules = effectiveRules(d.fuzzy);
     const active = document.activeElement;
     this.rbody.querySelectorAll('tr').forEach((tr, k) => {
@@ -850,7 +855,7 @@ export class FuzzyEditor {
 
   drawEq() {
     const act = this.app.frame.act;
-    const d = this.app.doc;
+    const d = this.store.doc;
     if (!act) { this.eq.replaceChildren(); this.eqShape = null; return; }
     const robot = d.controllers[this.app.explain] ?? d.controllers[0];
     const rules = effectiveRules(d.fuzzy);
@@ -910,7 +915,7 @@ export class FuzzyEditor {
 
   key(e, which) {
     const i = this.selected;
-    const d = this.app.doc;
+    const d = this.store.doc;
     if (i < 0 || i >= d.fuzzy.sets.length) return;
     const big = e.shiftKey ? 10 : 1;
     if (e.key === 'Tab') return;
@@ -940,7 +945,7 @@ export class FuzzyEditor {
    *  where it can be seen and used (issue 14, defect 6); in the selected
    *  set's shape, with the spread of a Gaussian of width π/12. */
   addSet() {
-    const d = this.app.doc;
+    const d = this.store.doc;
     if (d.fuzzy.sets.length >= this.app.limits.max_sets) return;
     const inside = this.geo.map((g) => clamp(g.center, -HALF_PI, HALF_PI));
     const cs = [-HALF_PI, ...inside, HALF_PI].sort((a, b) => a - b);
@@ -965,7 +970,7 @@ export class FuzzyEditor {
   /** Add and Remove follow the set count at once, not at the next frame, so
    *  a click faster than the frame rate never meets a stale button. */
   syncSetButtons() {
-    const n = this.app.doc.fuzzy.sets.length;
+    const n = this.store.doc.fuzzy.sets.length;
     /** @type {HTMLButtonElement} */ (document.getElementById('btn-remove-set')).disabled = n <= 1;
     /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-set')).disabled = n >= this.app.limits.max_sets;
   }
@@ -973,7 +978,7 @@ export class FuzzyEditor {
   /** Removes the selected set, its consequent (same index) and the rules
    *  that use either; the other rules are renumbered. */
   removeSet() {
-    const d = this.app.doc;
+    const d = this.store.doc;
     if (d.fuzzy.sets.length <= 1) return;
     const i = this.selected;
     this.app.edit((doc) => {

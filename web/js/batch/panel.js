@@ -117,8 +117,8 @@ class BatchPanel {
     // refresh the note on any of those (cheap), and before every run.
     document.addEventListener('change', () => this.showControllers());
     this.el.panel.addEventListener('pointerenter', () => this.showControllers());
-    // Every scenario change (edits, undo, presets, imports) fires fuzzynav:doc.
-    document.addEventListener('fuzzynav:doc', () => this.checkStale());
+    // Every scenario change (edits, undo, presets, imports) goes through the store.
+    this.pg._app.store.subscribe(() => this.checkStale());
     this.showControllers();
     new ResizeObserver(() => drawHistogram(this.el.hist, this.shownSummary())).observe(this.el.hist);
     this.render();

@@ -183,7 +183,7 @@ class TunePanel {
         this.setPreview(null);
       }
     });
-    document.addEventListener('fuzzynav:doc', () => this.checkStale());
+    this.app.store.subscribe(() => this.checkStale());
     new ResizeObserver(() => this.draw()).observe(e.scatter);
     this.render();
   }
