@@ -71,6 +71,10 @@ async function boot() {
   compiled.catch(() => { /* awaited below */ });
   const appModule = import('./app.js');
   appModule.catch(() => { /* awaited below */ });
+  const lessonModule = import('./lesson/index.js');
+  lessonModule.catch(() => { /* awaited below */ });
+  const filesModule = import('./files.js');
+  filesModule.catch(() => { /* awaited below */ });
   const bindings = await import(bindingsUrl);
   const instance = await bindings.default({ module_or_path: await compiled });
   window.wasmBindings = bindings;
@@ -81,20 +85,8 @@ async function boot() {
   // The app has rendered its first frame's state and asked for the frame:
   // body[data-ready] marks that (the bench's first_frame_ms is the end of
   // the next animation frame). The console API is complete, and
-  // playground.ready resolves, once the lesson and file modules are in,
-  // after that frame.
+  // playground.ready resolves, once the lesson and file modules are in.
   document.body.dataset.ready = 'true';
-  // The lesson and file modules are not needed to draw: they load once the
-  // first frame is painted (a lesson link then opens its step).
-  // (A hidden tab paints no frames, so at most 200 ms are waited for one.)
-  await new Promise((resolve) => {
-    requestAnimationFrame(() => setTimeout(resolve, 0));
-    setTimeout(resolve, 200);
-  });
-  const lessonModule = import('./lesson/index.js');
-  lessonModule.catch(() => { /* awaited below */ });
-  const filesModule = import('./files.js');
-  filesModule.catch(() => { /* awaited below */ });
   // Lesson mode is optional: the playground runs without it.
   try {
     (await lessonModule).installLesson(app, window.playground);
