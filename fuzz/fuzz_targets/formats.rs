@@ -14,7 +14,7 @@
 #![no_main]
 
 use fuzzynav::scenario::preset;
-use fuzzynav_formats::model::{Model, Shape};
+use fuzzynav_formats::model::{Model, Membership};
 use fuzzynav_formats::{export, import_into, Format};
 use libfuzzer_sys::fuzz_target;
 
@@ -22,9 +22,9 @@ fn ulps(a: f64, b: f64) -> u64 {
     (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
 }
 
-fn same_shape(a: &Shape, b: &Shape) -> bool {
+fn same_shape(a: &Membership, b: &Membership) -> bool {
     match (a, b) {
-        (Shape::Gaussian { center: c1, width: w1 }, Shape::Gaussian { center: c2, width: w2 }) => {
+        (Membership::Gaussian { center: c1, width: w1 }, Membership::Gaussian { center: c2, width: w2 }) => {
             c1 == c2 && ulps(*w1, *w2) <= 1
         }
         _ => a == b,

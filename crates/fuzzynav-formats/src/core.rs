@@ -2,9 +2,9 @@
 //! from `fuzzynav::FuzzyController`, and the import/export entry points the
 //! CLI and the page share.
 
-use crate::model::{Constant, Model, Rule, Set, Shape, Variable};
+use crate::model::{Constant, Model, Rule, Set, Variable};
 use crate::{text, Error, Format, Warning};
-use fuzzynav::{FuzzyController, FuzzySet, Membership, Scenario};
+use fuzzynav::{FuzzyController, FuzzySet, Scenario};
 use std::f64::consts::FRAC_PI_2;
 
 /// A scenario with an imported controller, and what the user should know.
@@ -123,20 +123,7 @@ pub fn model_of(scenario: &Scenario) -> Model {
             .iter()
             .map(|s| Set {
                 label: s.label.clone(),
-                shape: match s.membership {
-                    Membership::Gaussian { center, width } => Shape::Gaussian { center, width },
-                    Membership::Triangle { a, b, c } => Shape::Triangle { a, b, c },
-                    Membership::Trapezoid { a, b, c, d } => Shape::Trapezoid { a, b, c, d },
-                    Membership::Bell {
-                        center,
-                        width,
-                        slope,
-                    } => Shape::Bell {
-                        center,
-                        width,
-                        slope,
-                    },
-                },
+                shape: s.membership,
             })
             .collect(),
         // Consequents have no labels in the document. With implicit rules
@@ -184,20 +171,7 @@ fn to_core(m: &Model) -> FuzzyController {
         .iter()
         .map(|s| FuzzySet {
             label: s.label.clone(),
-            membership: match s.shape {
-                Shape::Gaussian { center, width } => Membership::Gaussian { center, width },
-                Shape::Triangle { a, b, c } => Membership::Triangle { a, b, c },
-                Shape::Trapezoid { a, b, c, d } => Membership::Trapezoid { a, b, c, d },
-                Shape::Bell {
-                    center,
-                    width,
-                    slope,
-                } => Membership::Bell {
-                    center,
-                    width,
-                    slope,
-                },
-            },
+            membership: s.shape,
         })
         .collect();
     let rules = if m.rules_are_identity() {

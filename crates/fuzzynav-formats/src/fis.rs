@@ -12,7 +12,7 @@
 //! forms `If (e is NL) then (omega is NB) (1)`, `(e==NL) => (omega=NB) (1)`.
 //! Everything else is refused with the line and the reason.
 
-use crate::model::{Constant, Model, Rule, Set, Shape, Variable};
+use crate::model::{Constant, Membership, Model, Rule, Set, Variable};
 use crate::text::{self, clip, count, number, MAX_RULES, MAX_TERMS};
 use crate::{Error, Warning};
 use std::f64::consts::SQRT_2;
@@ -769,23 +769,23 @@ fn arity(t: &str, p: &[f64], n: usize, ln: usize) -> Result<(), Error> {
 }
 
 /// An input MF in the core's parameterisation.
-fn input_shape(t: &str, p: &[f64], ln: usize) -> Result<Shape, Error> {
+fn input_shape(t: &str, p: &[f64], ln: usize) -> Result<Membership, Error> {
     let shape = match t {
         "gaussmf" => {
             arity(t, p, 2, ln)?;
-            Shape::Gaussian { center: p[1], width: p[0] * SQRT_2 }
+            Membership::Gaussian { center: p[1], width: p[0] * SQRT_2 }
         }
         "trimf" => {
             arity(t, p, 3, ln)?;
-            Shape::Triangle { a: p[0], b: p[1], c: p[2] }
+            Membership::Triangle { a: p[0], b: p[1], c: p[2] }
         }
         "trapmf" => {
             arity(t, p, 4, ln)?;
-            Shape::Trapezoid { a: p[0], b: p[1], c: p[2], d: p[3] }
+            Membership::Trapezoid { a: p[0], b: p[1], c: p[2], d: p[3] }
         }
         "gbellmf" => {
             arity(t, p, 3, ln)?;
-            Shape::Bell { center: p[2], width: p[0], slope: p[1] }
+            Membership::Bell { center: p[2], width: p[0], slope: p[1] }
         }
         "constant" | "linear" => {
             return Err(Error::new(ln, format!("'{t}' is an output function, not an input membership function")))
@@ -797,7 +797,7 @@ fn input_shape(t: &str, p: &[f64], ln: usize) -> Result<Shape, Error> {
             ))
         }
     };
-    if let Some(p) = shape.problem() {
+    if let Some(p) = crate::model::problem(&shape) {
         return Err(Error::new(ln, format!("'{t}': {p}")));
     }
     Ok(shape)
@@ -853,10 +853,10 @@ pub fn write(m: &Model) -> String {
     let _ = writeln!(s, "NumMFs={}", m.sets.len());
     for (i, (set, name)) in m.sets.iter().zip(&set_names).enumerate() {
         let (t, p) = match set.shape {
-            Shape::Gaussian { center, width } => ("gaussmf", vec![sigma_of(width), center]),
-            Shape::Triangle { a, b, c } => ("trimf", vec![a, b, c]),
-            Shape::Trapezoid { a, b, c, d } => ("trapmf", vec![a, b, c, d]),
-            Shape::Bell {
+            Membership::Gaussian { center, width } => ("gaussmf", vec![sigma_of(width), center]),
+            Membership::Triangle { a, b, c } => ("trimf", vec![a, b, c]),
+            Membership::Trapezoid { a, b, c, d } => ("trapmf", vec![a, b, c, d]),
+            Membership::Bell {
                 center,
                 width,
                 slope,

@@ -17,7 +17,7 @@
 //! rules share a consequent (recent fuzzylite and pyfuzzylite 8 group those with the aggregation
 //! operator, fuzzylite 6 does not: the file means different things to them).
 
-use crate::model::{Constant, Model, Rule, Set, Shape, Variable};
+use crate::model::{Constant, Membership, Model, Rule, Set, Variable};
 use crate::text::{self, clip, number, MAX_RULES, MAX_TERMS};
 use crate::{Error, Warning};
 use std::f64::consts::SQRT_2;
@@ -175,18 +175,18 @@ fn params(class: &str, p: &[f64], n: usize, ln: usize) -> Result<(), Error> {
     Ok(())
 }
 
-fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Shape, Error> {
+fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Membership, Error> {
     let s = match class {
         "Gaussian" => {
             params(class, p, 2, ln)?;
-            Shape::Gaussian {
+            Membership::Gaussian {
                 center: p[0],
                 width: p[1] * SQRT_2,
             }
         }
         "Triangle" => {
             params(class, p, 3, ln)?;
-            Shape::Triangle {
+            Membership::Triangle {
                 a: p[0],
                 b: p[1],
                 c: p[2],
@@ -194,7 +194,7 @@ fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Shape, Error> {
         }
         "Trapezoid" => {
             params(class, p, 4, ln)?;
-            Shape::Trapezoid {
+            Membership::Trapezoid {
                 a: p[0],
                 b: p[1],
                 c: p[2],
@@ -203,7 +203,7 @@ fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Shape, Error> {
         }
         "Bell" => {
             params(class, p, 3, ln)?;
-            Shape::Bell {
+            Membership::Bell {
                 center: p[0],
                 width: p[1],
                 slope: p[2],
@@ -219,7 +219,7 @@ fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Shape, Error> {
             ))
         }
     };
-    if let Some(p) = s.problem() {
+    if let Some(p) = crate::model::problem(&s) {
         return Err(Error::new(ln, format!("{class}: {p}")));
     }
     Ok(s)
@@ -559,12 +559,12 @@ pub fn write(m: &Model) -> String {
     let _ = writeln!(s, "  lock-range: true");
     for (set, name) in m.sets.iter().zip(&set_names) {
         let (class, p) = match set.shape {
-            Shape::Gaussian { center, width } => {
+            Membership::Gaussian { center, width } => {
                 ("Gaussian", vec![center, crate::fis::sigma_of(width)])
             }
-            Shape::Triangle { a, b, c } => ("Triangle", vec![a, b, c]),
-            Shape::Trapezoid { a, b, c, d } => ("Trapezoid", vec![a, b, c, d]),
-            Shape::Bell {
+            Membership::Triangle { a, b, c } => ("Triangle", vec![a, b, c]),
+            Membership::Trapezoid { a, b, c, d } => ("Trapezoid", vec![a, b, c, d]),
+            Membership::Bell {
                 center,
                 width,
                 slope,

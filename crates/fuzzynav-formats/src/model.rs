@@ -44,50 +44,12 @@ pub struct Set {
     /// The term's name.
     pub label: String,
     /// Its membership function.
-    pub shape: Shape,
+    pub shape: Membership,
 }
 
-/// A membership function, in the core's parameterisation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Shape {
-    /// `exp(−((e − center)/width)²)`: MATLAB's and fuzzylite's σ is `width/√2`.
-    Gaussian {
-        /// Centre, radians.
-        center: f64,
-        /// Width (= σ·√2), radians.
-        width: f64,
-    },
-    /// MATLAB `trimf [a b c]`, fuzzylite `Triangle a b c`.
-    Triangle {
-        /// Left foot.
-        a: f64,
-        /// Peak.
-        b: f64,
-        /// Right foot.
-        c: f64,
-    },
-    /// MATLAB `trapmf [a b c d]`, fuzzylite `Trapezoid a b c d`.
-    Trapezoid {
-        /// Left foot.
-        a: f64,
-        /// Left shoulder.
-        b: f64,
-        /// Right shoulder.
-        c: f64,
-        /// Right foot.
-        d: f64,
-    },
-    /// `1/(1 + |(e − center)/width|^(2·slope))`: MATLAB `gbellmf [width
-    /// slope center]`, fuzzylite `Bell center width slope`.
-    Bell {
-        /// Centre.
-        center: f64,
-        /// Half width at μ = 1/2.
-        width: f64,
-        /// Slope exponent.
-        slope: f64,
-    },
-}
+/// A membership function: the core's own [`Membership`], so the readers
+/// produce and the writers print exactly what a scenario holds.
+pub use fuzzynav::Membership;
 
 /// One constant output term.
 #[derive(Clone, Debug, PartialEq)]
@@ -109,69 +71,57 @@ pub struct Rule {
     pub weight: f64,
 }
 
-impl Shape {
-    /// The shape's name in the scenario document.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Shape::Gaussian { .. } => "gaussian",
-            Shape::Triangle { .. } => "triangle",
-            Shape::Trapezoid { .. } => "trapezoid",
-            Shape::Bell { .. } => "bell",
+/// Why these parameters are not a valid set, if they are not. Every
+/// parameter must be finite; the orderings are those of spec §8 (equal
+/// vertices allowed: degenerate edges follow fuzzylite, μ = 1 there).
+pub fn problem(shape: &Membership) -> Option<String> {
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    match *shape {
+        Membership::Gaussian { center, width } => {
+            if !finite(&[center, width]) {
+                Some("parameters must be finite".into())
+            } else if width <= 0.0 {
+                Some(format!(
+                    "the Gaussian's σ must be > 0, got {}",
+                    width / std::f64::consts::SQRT_2
+                ))
+            } else {
+                None
+            }
         }
-    }
-
-    /// Why these parameters are not a valid set, if they are not. Every
-    /// parameter must be finite; the orderings are those of spec §8 (equal
-    /// vertices allowed: degenerate edges follow fuzzylite, μ = 1 there).
-    pub fn problem(&self) -> Option<String> {
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        match *self {
-            Shape::Gaussian { center, width } => {
-                if !finite(&[center, width]) {
-                    Some("parameters must be finite".into())
-                } else if width <= 0.0 {
-                    Some(format!(
-                        "the Gaussian's σ must be > 0, got {}",
-                        width / std::f64::consts::SQRT_2
-                    ))
-                } else {
-                    None
-                }
+        Membership::Triangle { a, b, c } => {
+            if !finite(&[a, b, c]) {
+                Some("parameters must be finite".into())
+            } else if !(a <= b && b <= c) {
+                Some(format!("the triangle needs a ≤ b ≤ c, got {a} {b} {c}"))
+            } else {
+                None
             }
-            Shape::Triangle { a, b, c } => {
-                if !finite(&[a, b, c]) {
-                    Some("parameters must be finite".into())
-                } else if !(a <= b && b <= c) {
-                    Some(format!("the triangle needs a ≤ b ≤ c, got {a} {b} {c}"))
-                } else {
-                    None
-                }
+        }
+        Membership::Trapezoid { a, b, c, d } => {
+            if !finite(&[a, b, c, d]) {
+                Some("parameters must be finite".into())
+            } else if !(a <= b && b <= c && c <= d) {
+                Some(format!(
+                    "the trapezoid needs a ≤ b ≤ c ≤ d, got {a} {b} {c} {d}"
+                ))
+            } else {
+                None
             }
-            Shape::Trapezoid { a, b, c, d } => {
-                if !finite(&[a, b, c, d]) {
-                    Some("parameters must be finite".into())
-                } else if !(a <= b && b <= c && c <= d) {
-                    Some(format!(
-                        "the trapezoid needs a ≤ b ≤ c ≤ d, got {a} {b} {c} {d}"
-                    ))
-                } else {
-                    None
-                }
-            }
-            Shape::Bell {
-                center,
-                width,
-                slope,
-            } => {
-                if !finite(&[center, width, slope]) {
-                    Some("parameters must be finite".into())
-                } else if width <= 0.0 || slope <= 0.0 {
-                    Some(format!(
-                        "the bell needs width > 0 and slope > 0, got width {width}, slope {slope}"
-                    ))
-                } else {
-                    None
-                }
+        }
+        Membership::Bell {
+            center,
+            width,
+            slope,
+        } => {
+            if !finite(&[center, width, slope]) {
+                Some("parameters must be finite".into())
+            } else if width <= 0.0 || slope <= 0.0 {
+                Some(format!(
+                    "the bell needs width > 0 and slope > 0, got width {width}, slope {slope}"
+                ))
+            } else {
+                None
             }
         }
     }

@@ -5,7 +5,7 @@
 
 use fuzzynav::scenario::preset;
 use fuzzynav::{FuzzySet, Membership, Scenario};
-use fuzzynav_formats::model::{Constant, Model, Rule, Set, Shape, Variable};
+use fuzzynav_formats::model::{Constant, Model, Rule, Set, Variable};
 use fuzzynav_formats::{export, import_into, Format};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI, SQRT_2};
 use std::path::PathBuf;
@@ -28,7 +28,7 @@ fn import(bytes: &[u8], name: &str) -> Result<fuzzynav_formats::Imported, String
     import_into(bytes, name, &base()).map_err(|e| e.to_string())
 }
 
-fn set(label: &str, shape: Shape) -> Set {
+fn set(label: &str, shape: Membership) -> Set {
     Set {
         label: label.into(),
         shape,
@@ -84,21 +84,21 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                 vec![
                     set(
                         "N",
-                        Shape::Gaussian {
+                        Membership::Gaussian {
                             center: -FRAC_PI_3,
                             width: PI / 12.0,
                         },
                     ),
                     set(
                         "Z",
-                        Shape::Gaussian {
+                        Membership::Gaussian {
                             center: 0.0,
                             width: 0.3,
                         },
                     ),
                     set(
                         "P",
-                        Shape::Gaussian {
+                        Membership::Gaussian {
                             center: FRAC_PI_3,
                             width: PI / 12.0,
                         },
@@ -116,7 +116,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                     // a = b: a left shoulder, μ(a) = 1.
                     set(
                         "N",
-                        Shape::Triangle {
+                        Membership::Triangle {
                             a: -FRAC_PI_2,
                             b: -FRAC_PI_2,
                             c: 0.0,
@@ -124,7 +124,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                     ),
                     set(
                         "Z",
-                        Shape::Triangle {
+                        Membership::Triangle {
                             a: -0.5,
                             b: 0.0,
                             c: 0.5,
@@ -132,7 +132,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                     ),
                     set(
                         "P",
-                        Shape::Triangle {
+                        Membership::Triangle {
                             a: 0.0,
                             b: FRAC_PI_2,
                             c: FRAC_PI_2,
@@ -170,7 +170,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                 vec![
                     set(
                         "N",
-                        Shape::Trapezoid {
+                        Membership::Trapezoid {
                             a: -2.0,
                             b: -FRAC_PI_2,
                             c: -0.7,
@@ -179,7 +179,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                     ),
                     set(
                         "Z",
-                        Shape::Trapezoid {
+                        Membership::Trapezoid {
                             a: -0.4,
                             b: -0.1,
                             c: 0.1,
@@ -188,7 +188,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                     ),
                     set(
                         "P",
-                        Shape::Trapezoid {
+                        Membership::Trapezoid {
                             a: 0.1,
                             b: 0.7,
                             c: FRAC_PI_2,
@@ -207,7 +207,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                 vec![
                     set(
                         "N",
-                        Shape::Bell {
+                        Membership::Bell {
                             center: -1.0,
                             width: 0.4,
                             slope: 2.5,
@@ -215,7 +215,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                     ),
                     set(
                         "Z",
-                        Shape::Bell {
+                        Membership::Bell {
                             center: 0.0,
                             width: 0.25,
                             slope: 1.0,
@@ -223,7 +223,7 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                     ),
                     set(
                         "P",
-                        Shape::Bell {
+                        Membership::Bell {
                             center: 1.0,
                             width: 0.4,
                             slope: 2.5,
