@@ -249,10 +249,11 @@ impl PlannerConfig {
                 take(n1, PointKind::Intersection, out);
                 take(n2, PointKind::Intersection, out);
             }
-            if self.mode == PlannerMode::Extent
-                && c.distance(omega) < r_disc + r
-                && c.distance(p) > r
-            {
+            // |c − Ω|, and whether the inflated obstacle overlaps C at all:
+            // the extent test and the unseen list below both need it.
+            let d = c.distance(omega);
+            let overlaps_c = d < r_disc + r;
+            if self.mode == PlannerMode::Extent && overlaps_c && c.distance(p) > r {
                 let (t1, t2) = tangent_points(p, c, r);
                 for t in [t1, t2] {
                     if t.distance(omega) <= r_disc {
@@ -266,20 +267,17 @@ impl PlannerConfig {
                     lo,
                     hi,
                 });
-            } else {
-                let d = c.distance(omega);
-                if d < r_disc + r {
-                    let why = if d + r <= r_disc {
-                        Overlap::InsideC
-                    } else if d + r_disc <= r {
-                        Overlap::ContainsC
-                    } else if c.distance(p) < r {
-                        Overlap::ContainsRobot
-                    } else {
-                        Overlap::Overlaps
-                    };
-                    out.unseen.push(Unseen { obstacle: i, why });
-                }
+            } else if overlaps_c {
+                let why = if d + r <= r_disc {
+                    Overlap::InsideC
+                } else if d + r_disc <= r {
+                    Overlap::ContainsC
+                } else if c.distance(p) < r {
+                    Overlap::ContainsRobot
+                } else {
+                    Overlap::Overlaps
+                };
+                out.unseen.push(Unseen { obstacle: i, why });
             }
         }
 
