@@ -51,12 +51,23 @@ export class CancelledError extends Error {
   }
 }
 
-/** Cuts episodes 0..total into contiguous [start, count] ranges. */
-export function chunks(total, workers) {
-  const size = chunkSize(total, workers);
+/**
+ * Cuts episodes 0..total into contiguous [start, count] ranges of `size`
+ * (the last one shorter).
+ * @param {number} total
+ * @param {number} size
+ * @returns {[number, number][]}
+ */
+export function ranges(total, size) {
+  /** @type {[number, number][]} */
   const out = [];
   for (let s = 0; s < total; s += size) out.push([s, Math.min(size, total - s)]);
   return out;
+}
+
+/** Cuts episodes 0..total into the batch's chunks (`chunkSize`). */
+export function chunks(total, workers) {
+  return ranges(total, chunkSize(total, workers));
 }
 
 /**

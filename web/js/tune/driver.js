@@ -11,23 +11,10 @@
 // Everything about the report's shape that the panel needs is read here, in
 // one place: rows, references, validation seed, best controller.
 
+import { ranges } from '../batch/pool.js';
+
 /** Tasks per worker and job: enough to even out episodes of unequal length. */
 const TASKS_PER_WORKER = 2;
-
-/**
- * Episodes 0..total cut into at most `k` contiguous [start, count] ranges of
- * nearly equal size.
- * @param {number} total
- * @param {number} k
- * @returns {[number, number][]}
- */
-function ranges(total, k) {
-  const size = Math.max(1, Math.ceil(total / Math.max(1, k)));
-  /** @type {[number, number][]} */
-  const out = [];
-  for (let s = 0; s < total; s += size) out.push([s, Math.min(size, total - s)]);
-  return out;
-}
 
 /** The façade's limits (the CLI's): `{max_episodes, max_budget, max_seed,
  *  params}`. The seed's limit is the largest a JS number holds exactly (the
@@ -103,7 +90,7 @@ export async function run(w, pool, scenario, options, hooks, control = {}) {
         // A few parts per worker, not the batch's dozen: every task carries
         // and parses the whole job (scenario and controller), which cost
         // the page's tuner twice the CLI's time with 23 tasks per job.
-        for (const [start, count] of ranges(job.config.episodes, TASKS_PER_WORKER * n)) tasks.push({ job: j, fn: 'evaluateJob', args: [job, start, start + count] });
+        for (const [start, count] of ranges(job.config.episodes, Math.ceil(job.config.episodes / (TASKS_PER_WORKER * n)))) tasks.push({ job: j, fn: 'evaluateJob', args: [job, start, start + count] });
       }
       let parts;
       try {
