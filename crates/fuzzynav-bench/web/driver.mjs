@@ -687,7 +687,7 @@ async function tuneFigures(browser, base) {
       const r = await page.evaluate(async () => {
         const report = await window.playground.tune({ seed: 11, episodes: 200, workers: 2 });
         const st = window.playground.tuneState();
-        return { ms: st.ms, evaluations: st.done, budget: st.budget, best: report?.train?.objective ?? null };
+        return { ms: st.ms, evaluations: st.done, budget: st.budget, best_objective: report?.training?.best?.objective ?? null };
       });
       runs.push({ run, ...r });
       figure(`page_tune_s_${run}`, r.ms / 1000, 's');
