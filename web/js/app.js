@@ -292,7 +292,9 @@ export class App {
    */
   presetOf(doc) {
     if (!this.presetJson) {
-      this.presetJson = new Map(this.presetList.map((p) => [p.name, JSON.stringify(this.wasm.validate(this.wasm.preset(p.name)))]));
+      // A preset is already in its normalised form (the core's
+      // presets_validate_and_round_trip test), so it is not validated again.
+      this.presetJson = new Map(this.presetList.map((p) => [p.name, JSON.stringify(this.wasm.preset(p.name))]));
     }
     const json = JSON.stringify(doc);
     return this.presetList.find((p) => this.presetJson.get(p.name) === json)?.name ?? null;
