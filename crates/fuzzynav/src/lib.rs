@@ -24,6 +24,7 @@ pub mod metrics;
 pub mod planner;
 pub mod recording;
 pub mod scenario;
+pub mod stats;
 pub mod world;
 
 pub use controller::{Controller, ControllerKind};
