@@ -101,7 +101,7 @@ fn bad_files_give_one_error_line_and_status_1() {
         ),
         (
             tmp("big.fis", &vec![b'%'; 3 << 20]),
-            "error: 1: the file is longer than 1048576 bytes",
+            "error: the file is larger than 1 MiB (1048576 bytes): not a controller file\n",
         ),
         (
             "/nonexistent/x.fis".into(),

@@ -25,17 +25,7 @@ const RANGE_TOLERANCE: f64 = 5e-4;
 /// from its first line) and puts its controller into a copy of `into`.
 pub fn import_into(bytes: &[u8], file_name: &str, into: &Scenario) -> Result<Imported, Error> {
     if bytes.len() > text::MAX_FILE_BYTES {
-        let line = 1 + bytes[..text::MAX_FILE_BYTES]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count();
-        return Err(Error::new(
-            line,
-            format!(
-                "the file is longer than {} bytes: not a controller file",
-                text::MAX_FILE_BYTES
-            ),
-        ));
+        return Err(text::too_large());
     }
     let src = text::decode(bytes)?;
     let format = Format::detect(file_name, src)?;

@@ -31,7 +31,8 @@ pub use model::Model;
 /// A refusal: the 1-based line it concerns and what is wrong there.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Error {
-    /// 1-based line number.
+    /// 1-based line number, or 0 for the file as a whole (too large, say),
+    /// which has no line to blame.
     pub line: usize,
     /// What is unsupported or wrong, in one line.
     pub message: String,
@@ -45,14 +46,15 @@ impl Error {
 }
 
 impl std::fmt::Display for Error {
-    /// `LINE: message`, always one line.
+    /// `LINE: message`, or just the message for the whole file; always one
+    /// line.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{}: {}",
-            self.line,
-            self.message.replace(['\r', '\n'], " ")
-        )
+        let message = self.message.replace(['\r', '\n'], " ");
+        if self.line == 0 {
+            f.write_str(&message)
+        } else {
+            write!(f, "{}: {message}", self.line)
+        }
     }
 }
 

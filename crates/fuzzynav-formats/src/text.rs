@@ -13,6 +13,16 @@ pub const MAX_TERMS: usize = fuzzynav::fuzzy::limits::MAX_SETS;
 /// Most rules: every set to every consequent.
 pub const MAX_RULES: usize = MAX_TERMS * MAX_TERMS;
 
+/// The refusal of a file over [`MAX_FILE_BYTES`]. It names no line (the
+/// line where the limit happens to fall means nothing) and no size (a reader
+/// that stops one byte past the limit does not know it).
+pub fn too_large() -> Error {
+    Error::new(
+        0,
+        format!("the file is larger than 1 MiB ({MAX_FILE_BYTES} bytes): not a controller file"),
+    )
+}
+
 /// Bytes to text: UTF-8 (a leading byte-order mark is dropped), or an error
 /// naming the line of the first byte that is not.
 pub fn decode(bytes: &[u8]) -> Result<&str, Error> {
@@ -44,13 +54,7 @@ pub fn lines(text: &str) -> Result<Vec<(usize, &str)>, Error> {
     while i < bytes.len() {
         let b = bytes[i];
         if i >= MAX_FILE_BYTES {
-            return Err(Error::new(
-                line,
-                format!(
-                    "the file is longer than {MAX_FILE_BYTES} bytes ({} bytes): not a controller file",
-                    bytes.len()
-                ),
-            ));
+            return Err(too_large());
         }
         if b == b'\n' || b == b'\r' {
             out.push((line, &text[start..i]));

@@ -703,7 +703,11 @@ fn hostile_files_are_refused_with_their_line() {
     refused(b"Engine: x\n\xff\xfe\x00\x01", "x.fll", 2, "not UTF-8");
     let mut long = b"[System]\nName='".to_vec();
     long.extend(std::iter::repeat(b'a').take(2 << 20));
-    refused(&long, "x.fis", 2, "the file is longer than");
+    // The whole file is too large: no line is to blame, so none is named.
+    assert_eq!(
+        import(&long, "x.fis").unwrap_err(),
+        "the file is larger than 1 MiB (1048576 bytes): not a controller file"
+    );
     let mut long_line = b"[System]\nName='".to_vec();
     long_line.extend(std::iter::repeat(b'a').take(100_000));
     refused(&long_line, "x.fis", 2, "line of 100006 characters");
