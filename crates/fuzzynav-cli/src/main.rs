@@ -11,7 +11,7 @@ use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, HistogramSpec, Su
 use fuzzynav::controller::ControllerKind;
 use fuzzynav::scenario::{self, limits, preset, PRESETS};
 use fuzzynav::world::{World, TRACE_CSV_HEADER};
-use fuzzynav::{DVec2, Metrics, Scenario, ScenarioError};
+use fuzzynav::{format_number, DVec2, Metrics, Scenario, ScenarioError};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::fs::File;
@@ -361,7 +361,8 @@ fn finite(flag: &str, v: f64) -> Result<f64> {
         Ok(v)
     } else {
         Err(Fail::Input(format!(
-            "{flag} must be a finite number, got {v}"
+            "{flag} must be a finite number, got {}",
+            format_number(v)
         )))
     }
 }
@@ -371,7 +372,9 @@ fn bounded(flag: &str, v: f64, bound: f64) -> Result<f64> {
     let v = finite(flag, v)?;
     if v.abs() > bound {
         return Err(Fail::Input(format!(
-            "{flag} must be within ±{bound}, got {v}"
+            "{flag} must be within ±{}, got {}",
+            format_number(bound),
+            format_number(v)
         )));
     }
     Ok(v)
@@ -426,8 +429,9 @@ fn plan(out: &mut impl Write, scenario: &str, x: f64, y: f64, heading: f64, t: f
     let t = finite("--t", t)?;
     if !(0.0..=limits::MAX_T_MAX).contains(&t) {
         return Err(Fail::Input(format!(
-            "--t must be between 0 and {}, got {t}",
-            limits::MAX_T_MAX
+            "--t must be between 0 and {}, got {}",
+            format_number(limits::MAX_T_MAX),
+            format_number(t)
         )));
     }
     let s = load(scenario)?;

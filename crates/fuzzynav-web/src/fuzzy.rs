@@ -69,7 +69,10 @@ pub fn shift_set(set: JsValue, delta: f64) -> Result<JsValue, JsError> {
 pub fn scale_set(set: JsValue, factor: f64) -> Result<JsValue, JsError> {
     let mut s = set_from_js(set)?;
     if !(factor.is_finite() && factor > 0.0) {
-        return Err(js_error(format!("factor must be > 0, got {factor}")));
+        return Err(js_error(format!(
+            "factor must be > 0, got {}",
+            fuzzynav::format_number(factor)
+        )));
     }
     s.membership = s.membership.scaled(factor);
     to_js(&s)

@@ -68,7 +68,8 @@ impl Sim {
     pub fn seek(&mut self, t: f64) -> Result<f64, JsError> {
         if !t.is_finite() || t < 0.0 {
             return Err(js_error(format!(
-                "seek: t must be a finite number of seconds ≥ 0, got {t}"
+                "seek: t must be a finite number of seconds ≥ 0, got {}",
+                fuzzynav::format_number(t)
             )));
         }
         let dt = self.world.scenario().dt;

@@ -124,7 +124,8 @@ fn whole(name: &str, v: f64) -> Result<u64, JsError> {
         Ok(v as u64)
     } else {
         Err(js_error(format!(
-            "{name} must be a whole number >= 0, got {v}"
+            "{name} must be a whole number >= 0, got {}",
+            fuzzynav::format_number(v)
         )))
     }
 }

@@ -35,10 +35,28 @@ impl ScenarioError {
     }
 }
 
-/// Formats a number the way JSON (and JavaScript) would print it.
-pub(crate) fn num(v: f64) -> String {
+/// Formats a number for a message: the shortest digits that read back as
+/// the same `f64`, in plain decimals from 1e-6 up to 1e15 (`36000`,
+/// `1000000`, `0.000001`) and outside that in the exponent notation of the
+/// page's clamp notes and of JavaScript (`1e+308`, `-2.5e-7`). A width of
+/// 1e308 is so written in 6 characters, not 309; the value is never
+/// rounded, since a refusal must show what was given. Non-finite values
+/// read as JavaScript spells them.
+pub fn num(v: f64) -> String {
     if v.is_finite() {
-        format!("{v}")
+        let a = v.abs();
+        if a == 0.0 || (1e-6..1e15).contains(&a) {
+            format!("{v}")
+        } else {
+            // `{:e}` is shortest round-trip too ("1e308", "-2.5e-7"); the
+            // explicit `+` is JavaScript's and the clamp notes' spelling.
+            let s = format!("{v:e}");
+            if s.contains("e-") {
+                s
+            } else {
+                s.replacen('e', "e+", 1)
+            }
+        }
     } else if v.is_nan() {
         "NaN".into()
     } else if v > 0.0 {

@@ -26,6 +26,7 @@ pub mod recording;
 pub mod scenario;
 pub mod world;
 
+pub use check::num as format_number;
 pub use controller::{Controller, ControllerKind};
 pub use fuzzy::{FuzzyController, FuzzyEngine, FuzzySet, Membership, Rule, Shape};
 pub use kinematics::Pose;

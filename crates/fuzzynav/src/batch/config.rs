@@ -1,6 +1,7 @@
 //! What a batch runs: [`BatchConfig`], its ranges and its validator.
 
 use super::{route_length, FIELD_END_MARGIN, MAX_BATCH_OBSTACLES, MAX_EPISODES};
+use crate::check::num;
 use crate::controller::ControllerKind;
 use crate::scenario::{limits, Checker, Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
@@ -96,7 +97,7 @@ fn check_range(c: &mut Checker, path: &str, r: Range, lo: f64, lo_incl: bool, hi
     if !c.failed() && r.max < r.min {
         c.fail(
             &format!("{path}.max"),
-            format!("must be >= min ({}), got {}", r.min, r.max),
+            format!("must be >= min ({}), got {}", num(r.min), num(r.max)),
         );
     }
 }
@@ -214,8 +215,8 @@ impl BatchConfig {
                 "clearance",
                 format!(
                     "must be between 0 and {}, got {}",
-                    limits::MAX_BATCH_CLEARANCE,
-                    self.clearance
+                    num(limits::MAX_BATCH_CLEARANCE),
+                    num(self.clearance)
                 ),
             );
         }
