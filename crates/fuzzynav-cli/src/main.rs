@@ -10,7 +10,7 @@ use clap::{Parser, Subcommand};
 use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, HistogramSpec, Summary};
 use fuzzynav::controller::ControllerKind;
 use fuzzynav::scenario::{self, limits, preset, PRESETS};
-use fuzzynav::world::{World, TRACE_CSV_HEADER};
+use fuzzynav::world::{csv_number, World, TRACE_CSV_HEADER};
 use fuzzynav::{format_number, DVec2, Metrics, Scenario, ScenarioError};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -404,8 +404,15 @@ fn surface(
     writeln!(out, "e,fuzzy,sign").map_err(stdout_error)?;
     for i in 0..samples {
         let e = scenario::grid_point(from, to, i, samples);
-        // `{}` prints the shortest text that parses back to the same f64.
-        writeln!(out, "{},{},{}", e, fuzzy.omega(e, w), sign.omega(e, w)).map_err(stdout_error)?;
+        // The trace's spelling: shortest round-trip, exponent when shorter.
+        writeln!(
+            out,
+            "{},{},{}",
+            csv_number(e),
+            csv_number(fuzzy.omega(e, w)),
+            csv_number(sign.omega(e, w))
+        )
+        .map_err(stdout_error)?;
     }
     Ok(())
 }

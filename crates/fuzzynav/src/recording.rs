@@ -145,9 +145,15 @@ pub struct TraceRow {
 impl TraceRow {
     /// The CSV row, formatted exactly as [`StepRecord::csv_row`].
     pub fn csv_row(&self) -> String {
-        format!(
-            "{},{},{},{},{},{},{},{}",
-            self.t, self.controller, self.x, self.y, self.heading, self.omega, self.e, self.case
+        crate::world::csv_row(
+            self.t,
+            self.controller,
+            self.x,
+            self.y,
+            self.heading,
+            self.omega,
+            self.e,
+            self.case,
         )
     }
 }

@@ -297,16 +297,60 @@ impl World {
 /// Header of the trace CSV (spec §7's `--trace`).
 pub const TRACE_CSV_HEADER: &str = "t,controller,x,y,heading,omega,e,case";
 
+/// A number as the CSV outputs spell it (the trace, `fuzzynav surface`):
+/// ryu's shortest round-trip digits, so two traces are equal as text exactly
+/// when they are equal bit for bit (this is how the tests compare native and
+/// wasm runs), with an exponent when that is shorter: `-5.75871610161316e-20`,
+/// not thirty-five digits of zeros. Whole numbers keep a `.0` (`0.0`,
+/// `12.0`), as ryu writes them; CSV readers and spreadsheets read every form.
+///
+/// ryu rather than `{}`: Rust's `Display` never uses an exponent, and `{:e}`
+/// always does (`1e-1`); ryu picks the shorter, in a small dependency-free
+/// crate that builds for wasm32 like the rest of the core.
+pub fn csv_number(v: f64) -> String {
+    ryu::Buffer::new().format(v).to_string()
+}
+
+/// One trace CSV row, without the line break: the one place that spells the
+/// trace's rows ([`csv_number`]), for [`StepRecord::csv_row`] and
+/// [`crate::recording::TraceRow::csv_row`] alike.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn csv_row(
+    t: f64,
+    controller: ControllerKind,
+    x: f64,
+    y: f64,
+    heading: f64,
+    omega: f64,
+    e: f64,
+    case: u8,
+) -> String {
+    let mut buf = ryu::Buffer::new();
+    let mut out = String::with_capacity(128);
+    out.push_str(buf.format(t));
+    out.push(',');
+    out.push_str(controller.name());
+    for v in [x, y, heading, omega, e] {
+        out.push(',');
+        out.push_str(buf.format(v));
+    }
+    out.push(',');
+    out.push_str(&case.to_string());
+    out
+}
+
 impl StepRecord {
-    /// One trace CSV row, without the line break.
-    ///
-    /// Numbers use Rust's shortest round-trip formatting, so two traces are
-    /// equal as text exactly when they are equal bit for bit: this is how the
-    /// tests compare native and wasm runs.
+    /// One trace CSV row, without the line break ([`csv_row`]).
     pub fn csv_row(&self) -> String {
-        format!(
-            "{},{},{},{},{},{},{},{}",
-            self.t, self.controller, self.x, self.y, self.heading, self.omega, self.e, self.case
+        csv_row(
+            self.t,
+            self.controller,
+            self.x,
+            self.y,
+            self.heading,
+            self.omega,
+            self.e,
+            self.case,
         )
     }
 }

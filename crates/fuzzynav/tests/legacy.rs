@@ -4,9 +4,25 @@
 //! existed (commit "Record pre-shapes trace digests"), so any change to the
 //! Gaussian path, the fallback or the clamp shows up here as a digest change.
 //!
-//! Each line is `name digest`, the digest an FNV-1a 64 hash of the trace CSV
-//! (shortest round-trip floats, so equal text means equal bits) or of the
-//! bits of ω over a dense sweep of e.
+//! Each line is `name digest`, the digest an FNV-1a 64 hash of the trace
+//! (spelled as the trace CSV was when the fixture was recorded, `{}` of
+//! every float, shortest round-trip, so equal text means equal bits) or of
+//! the bits of ω over a dense sweep of e. The test spells the rows itself,
+//! so the digests pin the arithmetic, not the CSV's notation (which now
+//! writes exponents, `1.2e-18`).
+//!
+//! Changed on purpose since, and why: a mirror-symmetric controller is now
+//! evaluated as sign(e)·f(|e|), so that ω(0) is exactly 0 and ω(−e) exactly
+//! −ω(e) instead of carrying the weighted average's rounding residue
+//! (ω(0) was −5.8e-20 for the default controller, and that residue counted
+//! as a sign flip of ω at step 1 on `paper-static`). Re-recorded for that:
+//! every preset's `trace:` and `sweep:` (their default controller is
+//! mirror-symmetric), `sweep:narrow-fallback` and both `subnormal` digests.
+//! `overshoot` and `trace:narrow-fallback` are symmetric too but were odd
+//! bit for bit already, so they kept theirs; the non-symmetric `uneven`,
+//! `one-set` and `thirty-two` documents keep their pre-shapes digests, which
+//! shows that the arithmetic of controllers that are not mirror-symmetric is
+//! unchanged bit for bit.
 
 use fuzzynav::scenario::{preset, PRESETS};
 use fuzzynav::{Controller, ControllerKind, Scenario};
@@ -111,6 +127,21 @@ fn sweep(s: &Scenario) -> u64 {
     h
 }
 
+/// The trace as the CSV spelled it when the fixture was recorded: `{}` of
+/// every number, header first.
+fn legacy_trace(s: &Scenario) -> String {
+    let mut world = fuzzynav::World::new(s.clone()).unwrap();
+    let mut out = String::from(fuzzynav::world::TRACE_CSV_HEADER);
+    out.push('\n');
+    while world.step_with(|r| {
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{}\n",
+            r.t, r.controller, r.x, r.y, r.heading, r.omega, r.e, r.case
+        ));
+    }) {}
+    out
+}
+
 fn digests() -> Vec<(String, u64)> {
     let mut out = Vec::new();
     for name in PRESETS.iter().map(|p| p.0) {
@@ -120,7 +151,7 @@ fn digests() -> Vec<(String, u64)> {
             ControllerKind::Sign,
             ControllerKind::Saturation,
         ];
-        let csv = fuzzynav::world::trace_csv(&s).unwrap();
+        let csv = legacy_trace(&s);
         out.push((format!("trace:{name}"), fnv1a(csv.as_bytes(), FNV_OFFSET)));
         out.push((format!("sweep:{name}"), sweep(&s)));
     }
@@ -129,7 +160,7 @@ fn digests() -> Vec<(String, u64)> {
     all.push(("thirty-two", &big));
     for (name, fuzzy) in all {
         let s = with_fuzzy(fuzzy);
-        let csv = fuzzynav::world::trace_csv(&s).unwrap();
+        let csv = legacy_trace(&s);
         out.push((format!("trace:{name}"), fnv1a(csv.as_bytes(), FNV_OFFSET)));
         out.push((format!("sweep:{name}"), sweep(&s)));
     }

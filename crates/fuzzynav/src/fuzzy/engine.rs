@@ -9,6 +9,11 @@
 //! - **rules**: any shapes, explicit weighted rules, spec §8's weighted
 //!   average. When every set is Gaussian it too weighs relative to the
 //!   strongest set, so it stays exact where every μ is subnormal.
+//!
+//! Either path may also be **mirrored**: a controller that is its own mirror
+//! image about e = 0 (the default one is) is evaluated as `sign(e)·f(|e|)`,
+//! so that ω is exactly odd and ω(0) exactly 0; the check is made once, when
+//! the engine is built.
 
 use super::limits::MAX_SETS;
 use super::{FuzzyController, Membership, Rule};
@@ -56,6 +61,93 @@ pub struct Explanation {
 #[derive(Clone, Debug, PartialEq)]
 pub struct FuzzyEngine {
     imp: Imp,
+    /// For a mirror-symmetric controller ([`mirror_of`]), the set that
+    /// mirrors each set; such an engine evaluates `sign(e)·f(|e|)`.
+    mirror: Option<Vec<usize>>,
+}
+
+/// Bits of `v` with −0 read as +0, so that the mirror of 0 is 0.
+fn key_bits(v: f64) -> u64 {
+    (v + 0.0).to_bits()
+}
+
+/// A set's parameters and its rules' `(weight, consequent)` pairs, as bits,
+/// or those of its mirror image about e = 0 (`mirrored`): a Gaussian or bell
+/// centre negated, a triangle's or trapezoid's vertices negated and
+/// reversed, every consequent negated.
+fn set_key(m: &Membership, rules: &[(f64, f64)], mirrored: bool) -> Vec<u64> {
+    let sg = if mirrored { -1.0 } else { 1.0 };
+    let (tag, params): (u64, Vec<f64>) = match *m {
+        Membership::Gaussian { center, width } => (0, vec![sg * center, width]),
+        Membership::Triangle { a, b, c } => {
+            if mirrored {
+                (1, vec![-c, -b, -a])
+            } else {
+                (1, vec![a, b, c])
+            }
+        }
+        Membership::Trapezoid { a, b, c, d } => {
+            if mirrored {
+                (2, vec![-d, -c, -b, -a])
+            } else {
+                (2, vec![a, b, c, d])
+            }
+        }
+        Membership::Bell {
+            center,
+            width,
+            slope,
+        } => (3, vec![sg * center, width, slope]),
+    };
+    let mut pairs: Vec<(u64, u64)> = rules
+        .iter()
+        .map(|&(w, y)| (key_bits(w), key_bits(sg * y)))
+        .collect();
+    pairs.sort_unstable();
+    let mut key = vec![tag];
+    key.extend(params.into_iter().map(key_bits));
+    key.extend(pairs.into_iter().flat_map(|(w, y)| [w, y]));
+    key
+}
+
+/// Whether the controller is its own mirror image: its sets, each with the
+/// rules that read it, are the same collection as their reflections about
+/// e = 0 with every consequent negated (exactly, bit for bit). Then
+/// ω(−e) = −ω(e) holds in exact arithmetic, and the result maps each set to
+/// the set that mirrors it (a set centred on 0 may mirror itself).
+///
+/// The check runs once per compile, that is once per edit.
+fn mirror_of(f: &FuzzyController) -> Option<Vec<usize>> {
+    let n = f.sets.len();
+    if n == 0 {
+        return None;
+    }
+    let mut rules: Vec<Vec<(f64, f64)>> = vec![Vec::new(); n];
+    for r in f.effective_rules() {
+        if r.set < n {
+            let y = f.consequents.get(r.consequent).copied().unwrap_or(0.0);
+            rules[r.set].push((r.weight, y));
+        }
+    }
+    let keys: Vec<Vec<u64>> = (0..n)
+        .map(|i| set_key(&f.sets[i].membership, &rules[i], false))
+        .collect();
+    let mirrored: Vec<Vec<u64>> = (0..n)
+        .map(|i| set_key(&f.sets[i].membership, &rules[i], true))
+        .collect();
+    let mut by_key: Vec<usize> = (0..n).collect();
+    by_key.sort_by(|&i, &j| keys[i].cmp(&keys[j]));
+    let mut by_mirror: Vec<usize> = (0..n).collect();
+    by_mirror.sort_by(|&i, &j| mirrored[i].cmp(&mirrored[j]));
+    let mut mirror = vec![0; n];
+    for (&a, &b) in by_key.iter().zip(&by_mirror) {
+        if keys[a] != mirrored[b] {
+            return None;
+        }
+        // Set b reflected is set a.
+        mirror[b] = a;
+    }
+    Some(mirror)
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -298,10 +390,49 @@ impl FuzzyEngine {
             }
             return FuzzyEngine {
                 imp: Imp::Paper(Box::new(p)),
+                mirror: mirror_of(f),
             };
         }
         FuzzyEngine {
             imp: Imp::Rules(Rules::new(f, &f.effective_rules())),
+            mirror: mirror_of(f),
+        }
+    }
+
+    /// Whether the controller is mirror-symmetric, so that the engine
+    /// evaluates `sign(e)·f(|e|)` and ω is exactly odd (spec §3).
+    pub fn is_mirrored(&self) -> bool {
+        self.mirror.is_some()
+    }
+
+    /// The output and the fallback's nearest set, as the chosen path computes
+    /// them at `e`, before any mirroring.
+    #[inline]
+    fn raw(&self, e: f64) -> (f64, Option<usize>) {
+        match &self.imp {
+            Imp::Paper(p) => p.output(e),
+            Imp::Rules(r) => {
+                let (v, _, _, k) = r.eval(e);
+                (v, k)
+            }
+        }
+    }
+
+    /// A mirrored engine's output where it differs from [`Self::raw`]: for
+    /// e < 0 the negated output at −e (with the nearest set mirrored), at
+    /// e = 0 exactly 0. `None` where the raw output stands (e > 0, NaN, or
+    /// a controller that is not mirror-symmetric).
+    #[inline]
+    fn mirrored(&self, e: f64) -> Option<(f64, Option<usize>)> {
+        let mirror = self.mirror.as_ref()?;
+        if e < 0.0 {
+            let (v, k) = self.raw(-e);
+            // 0 − v, not −v: an output of 0 stays +0, so ω never reads −0.
+            Some((0.0 - v, k.map(|k| mirror[k])))
+        } else if e == 0.0 {
+            Some((0.0, self.raw(e).1))
+        } else {
+            None
         }
     }
 
@@ -316,11 +447,18 @@ impl FuzzyEngine {
     /// whose centre is nearest `e` (ties → lowest index): its rules' weighted
     /// mean consequent, 0 if no rule reads it (spec §3, §8). So ω is always
     /// defined and never NaN.
+    ///
+    /// A mirror-symmetric controller ([`Self::is_mirrored`]) is evaluated as
+    /// `sign(e)·f(|e|)`: ω(0) is exactly 0 and ω(−e) exactly −ω(e), where the
+    /// weighted average's rounding would otherwise leave a residue such as
+    /// ω(0) = −5.8e-20 that reads as a turn and as a sign flip. For e > 0,
+    /// and for every controller that is not mirror-symmetric, the
+    /// arithmetic is the chosen path's, bit for bit.
     #[inline]
     pub fn output(&self, e: f64) -> f64 {
-        match &self.imp {
-            Imp::Paper(p) => p.output(e).0,
-            Imp::Rules(r) => r.eval(e).0,
+        match self.mirrored(e) {
+            Some((v, _)) => v,
+            None => self.raw(e).0,
         }
     }
 
@@ -330,7 +468,7 @@ impl FuzzyEngine {
         let e = crate::controller::clamp_error(e);
         match &self.imp {
             Imp::Paper(p) => {
-                let (v, nearest) = p.output(e);
+                let (v, nearest) = self.mirrored(e).unwrap_or_else(|| p.output(e));
                 let (mu, sum_mu, sum_mu_y) = p.explain(e);
                 Explanation {
                     e,
@@ -345,6 +483,7 @@ impl FuzzyEngine {
             }
             Imp::Rules(r) => {
                 let (v, sum_mu, sum_mu_y, nearest) = r.eval(e);
+                let (v, nearest) = self.mirrored(e).unwrap_or((v, nearest));
                 let mu: Vec<f64> = r.sets.iter().map(|m| m.eval(e)).collect();
                 let strength = r.rules.iter().map(|&(s, w, _)| w * mu[s]).collect();
                 Explanation {
