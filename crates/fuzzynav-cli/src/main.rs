@@ -272,24 +272,62 @@ fn read_document(path: &Path) -> Result<String> {
     String::from_utf8(bytes).map_err(|e| Fail::Input(format!("{shown} is not UTF-8 text: {e}")))
 }
 
-/// A scenario error from a file. A field error reads as the core writes it
-/// (`obstacles[2].radius must be > 0, got -1`); an error about the document as
-/// a whole (malformed JSON) has no field path, so the file path stands in.
-/// serde_path_to_error reports `?` when a syntax error left it no path at all.
+/// An error about a file's content, naming the file: `FILE: PATH MESSAGE`
+/// for a field (`partial.json: t_max is missing`, `scene.json:
+/// obstacles[2].radius must be > 0, got -1`, the core's wording after the
+/// file), `FILE MESSAGE` for the document as a whole (`lab.json is not
+/// valid JSON (expected value at line 1 column 2)`).
 fn document_error(path: &Path, e: ScenarioError) -> Fail {
-    if e.path.is_empty() || e.path == "?" {
-        Fail::Input(format!("{}: {}", path.display(), e.message))
+    let shown = path.display();
+    if e.path.is_empty() {
+        // The core's whole-document messages start with their verb ("is not
+        // valid JSON …"); the file is their subject.
+        if e.message.starts_with("is ") {
+            Fail::Input(format!("{shown} {}", e.message))
+        } else {
+            Fail::Input(format!("{shown}: {}", e.message))
+        }
     } else {
-        Fail::Input(e.to_string())
+        Fail::Input(format!("{shown}: {e}"))
     }
 }
 
-/// SCENARIO is a file if one exists by that name, else a preset name.
+/// Whether a file that is not a scenario looks like a controller file: a
+/// `.fis`/`.fll` name, or a first line that is MATLAB's `[System]` or
+/// fuzzylite's `Engine:` (a JSON array also starts with `[`, so `[` alone
+/// does not count).
+fn controller_file(path: &Path, text: &str) -> Option<&'static str> {
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    let first = text
+        .trim_start_matches('\u{FEFF}')
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with(['%', '#']))
+        .unwrap_or("");
+    if ext.as_deref() == Some("fis") || first == "[System]" {
+        Some("a MATLAB .fis controller file")
+    } else if ext.as_deref() == Some("fll") || first.starts_with("Engine:") {
+        Some("a fuzzylite .fll controller file")
+    } else {
+        None
+    }
+}
+
+/// SCENARIO is a file if one exists by that name, else a preset name. A
+/// controller file given where a scenario belongs is told where it goes
+/// (`fuzzynav import`), instead of being parsed as broken JSON.
 pub(crate) fn load(arg: &str) -> Result<Scenario> {
     let path = Path::new(arg);
     if path.exists() {
         let text = read_document(path)?;
-        Scenario::from_json(&text).map_err(|e| document_error(path, e))
+        Scenario::from_json(&text).map_err(|e| match controller_file(path, &text) {
+            Some(what) => Fail::Input(format!(
+                "{arg} is {what}, not a scenario: `fuzzynav import {arg}` turns it into one (add `--into SCENARIO` to choose the scenario it goes into)"
+            )),
+            None => document_error(path, e),
+        })
     } else if let Some(s) = preset(arg) {
         Ok(s)
     } else {

@@ -414,11 +414,17 @@ fn bad_input_is_one_error_line_and_status_1() {
         assert!(e.contains(missing) && e.contains("no such file"), "{e}");
         let e = with(&malformed);
         assert!(e.contains("malformed.json") && e.contains("EOF"), "{e}");
+        // A field error names the file, then the field as the core does.
         let e = with(&negative);
-        assert_eq!(e, "error: obstacles[0].radius must be > 0, got -1");
+        assert_eq!(
+            e,
+            format!("error: {negative}: obstacles[0].radius must be > 0, got -1")
+        );
         let e = with(&unknown);
         assert!(
-            e.starts_with("error: robot.colour is invalid: unknown field `colour`"),
+            e.starts_with(&format!(
+                "error: {unknown}: robot.colour is invalid: unknown field `colour`"
+            )),
             "{e}"
         );
         let e = with(&nan_like);
@@ -561,7 +567,7 @@ fn bad_input_is_one_error_line_and_status_1() {
     let cfg = write(&dir, "cfg.json", r#"{"radius": {"min": 0.5, "max": 0.1}}"#);
     assert_eq!(
         input_error(&["batch", "--config", &cfg]),
-        "error: radius.max must be >= min (0.5), got 0.1"
+        format!("error: {cfg}: radius.max must be >= min (0.5), got 0.1")
     );
     let cfg = write(
         &dir,
@@ -570,7 +576,9 @@ fn bad_input_is_one_error_line_and_status_1() {
     );
     let e = input_error(&["batch", "--config", &cfg]);
     assert!(
-        e.starts_with("error: speed.mux is invalid: unknown field `mux`"),
+        e.starts_with(&format!(
+            "error: {cfg}: speed.mux is invalid: unknown field `mux`"
+        )),
         "{e}"
     );
     let cfg = write(&dir, "cfg3.json", "{\"seed\": 1");

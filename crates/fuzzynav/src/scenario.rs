@@ -164,16 +164,49 @@ where
     D: serde::Deserializer<'de>,
 {
     serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        // serde_path_to_error says "." for the document itself and "?" when a
-        // syntax error leaves the position unknown: both mean "the whole document".
-        let path = if path == "." || path == "?" {
-            String::new()
-        } else {
-            path
-        };
-        ScenarioError::new(path, format!("is invalid: {}", e.into_inner()))
+        let path = field_path(e.path());
+        data_error(path, &e.into_inner().to_string())
     })
+}
+
+/// The field path serde_path_to_error found, empty for the whole document:
+/// it says "." for the document itself and "?" when a syntax error leaves
+/// the position unknown.
+fn field_path(path: &serde_path_to_error::Path) -> String {
+    let path = path.to_string();
+    if path == "." || path == "?" {
+        String::new()
+    } else {
+        path
+    }
+}
+
+/// A deserializer's complaint about a well-formed document, worded as the
+/// validator words its own: a missing field is named by its own path
+/// (`t_max is missing`, `obstacles[1].radius is missing`) rather than
+/// reported at its parent as "is invalid: missing field `t_max` at line 12
+/// column 1"; anything else is `PATH is invalid: …`.
+fn data_error(path: String, inner: &str) -> ScenarioError {
+    // serde words it "missing field `NAME`" for every format (serde_json adds
+    // the position, which here only points at the end of the parent).
+    if let Some(field) = inner
+        .strip_prefix("missing field `")
+        .and_then(|rest| rest.split('`').next())
+    {
+        let path = if path.is_empty() {
+            field.to_string()
+        } else {
+            format!("{path}.{field}")
+        };
+        return ScenarioError::new(path, "is missing".to_string());
+    }
+    ScenarioError::new(path, format!("is invalid: {inner}"))
+}
+
+/// The text is not JSON at all (or is cut short): the fault is the text's,
+/// whatever field the parser was reading, so the error has no field path.
+fn syntax_error(e: &serde_json::Error) -> ScenarioError {
+    ScenarioError::new("", format!("is not valid JSON ({e})"))
 }
 
 /// Parses a JSON document of at most [`limits::MAX_DOCUMENT_BYTES`] into `T`,
@@ -190,9 +223,17 @@ pub(crate) fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T
         ));
     }
     let mut de = serde_json::Deserializer::from_str(text);
-    let v = deserialize_with_path(&mut de)?;
-    de.end()
-        .map_err(|e| ScenarioError::new("", format!("invalid JSON: {e}")))?;
+    let v = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        // A number too big for an f64 is well-formed JSON that serde_json
+        // counts as a syntax error: it belongs to its field.
+        let out_of_range = e.inner().to_string().starts_with("number out of range");
+        if (e.inner().is_syntax() || e.inner().is_eof()) && !out_of_range {
+            return syntax_error(e.inner());
+        }
+        let path = field_path(e.path());
+        data_error(path, &e.into_inner().to_string())
+    })?;
+    de.end().map_err(|e| syntax_error(&e))?;
     Ok(v)
 }
 
