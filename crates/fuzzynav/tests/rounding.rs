@@ -58,14 +58,20 @@ fn the_default_controller_is_exactly_odd() {
     // misses −ω(−1) by an ulp at e = 1 when summed left to right.
     assert_eq!(c.omega(1.0, 0.3), -c.omega(-1.0, 0.3));
     assert_odd(&c, 0.3, "default");
-    // The rule viewer's ω is the robot's.
+    // The rule viewer's ω is the robot's, and its Eq. 9 readout shows the
+    // same symmetry: Σμy is exactly 0 at e = 0 and negated at −e.
     for e in [-1.0, -0.3, 0.0, 0.3, 1.0] {
+        let x = f.explain(e, 0.3);
+        assert_eq!(x.omega.to_bits(), c.omega(e, 0.3).to_bits(), "explain({e})");
+        let m = f.explain(-e, 0.3);
+        assert_eq!(m.sum_mu.to_bits(), x.sum_mu.to_bits(), "Σμ at ±{e}");
         assert_eq!(
-            f.explain(e, 0.3).omega.to_bits(),
-            c.omega(e, 0.3).to_bits(),
-            "explain({e})"
+            m.sum_mu_y.to_bits(),
+            (0.0 - x.sum_mu_y).to_bits(),
+            "Σμy at ±{e}"
         );
     }
+    assert_eq!(f.explain(0.0, 0.3).sum_mu_y.to_bits(), 0.0f64.to_bits());
 }
 
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]

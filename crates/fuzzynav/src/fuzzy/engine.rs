@@ -418,6 +418,21 @@ impl FuzzyEngine {
         }
     }
 
+    /// A mirrored engine's Eq. 9 sums (Σμ, Σμy) where they differ from the
+    /// plain ones, so that the readout's Σμy / Σμ is the ω it shows: for
+    /// e < 0 those at −e (`at_minus_e`) with Σμy negated, at e = 0 Σμy = 0.
+    fn mirrored_sums(&self, e: f64, at_minus_e: impl FnOnce() -> (f64, f64)) -> Option<(f64, f64)> {
+        self.mirror.as_ref()?;
+        if e < 0.0 {
+            let (sum_mu, sum_mu_y) = at_minus_e();
+            Some((sum_mu, 0.0 - sum_mu_y))
+        } else if e == 0.0 {
+            Some((at_minus_e().0, 0.0))
+        } else {
+            None
+        }
+    }
+
     /// A mirrored engine's output where it differs from [`Self::raw`]: for
     /// e < 0 the negated output at −e (with the nearest set mirrored), at
     /// e = 0 exactly 0. `None` where the raw output stands (e > 0, NaN, or
@@ -470,6 +485,13 @@ impl FuzzyEngine {
             Imp::Paper(p) => {
                 let (v, nearest) = self.mirrored(e).unwrap_or_else(|| p.output(e));
                 let (mu, sum_mu, sum_mu_y) = p.explain(e);
+                let (sum_mu, sum_mu_y) = match self.mirrored_sums(e, || {
+                    let (_, a, b) = p.explain(-e);
+                    (a, b)
+                }) {
+                    Some(sums) => sums,
+                    None => (sum_mu, sum_mu_y),
+                };
                 Explanation {
                     e,
                     strength: mu.clone(),
@@ -484,6 +506,13 @@ impl FuzzyEngine {
             Imp::Rules(r) => {
                 let (v, sum_mu, sum_mu_y, nearest) = r.eval(e);
                 let (v, nearest) = self.mirrored(e).unwrap_or((v, nearest));
+                let (sum_mu, sum_mu_y) = match self.mirrored_sums(e, || {
+                    let (_, a, b, _) = r.eval(-e);
+                    (a, b)
+                }) {
+                    Some(sums) => sums,
+                    None => (sum_mu, sum_mu_y),
+                };
                 let mu: Vec<f64> = r.sets.iter().map(|m| m.eval(e)).collect();
                 let strength = r.rules.iter().map(|&(s, w, _)| w * mu[s]).collect();
                 Explanation {
