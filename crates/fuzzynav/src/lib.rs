@@ -27,6 +27,7 @@ pub mod scenario;
 pub mod stats;
 pub mod world;
 
+pub use check::num as format_number;
 pub use controller::{Controller, ControllerKind};
 pub use fuzzy::{FuzzyController, FuzzyEngine, FuzzySet, Membership, Rule, Shape};
 pub use kinematics::Pose;
