@@ -33,6 +33,8 @@ import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
 import { drawHistogram } from './histogram.js';
 import { CONTROLLERS } from '../theme.js';
 import { loadFullWasm, playgroundReady } from '../wasm-full.js';
+import { fieldNote } from '../field-note.js';
+import { clampNote, fieldName } from '../numbers.js';
 
 const MAX_WORKERS = 64;
 const $ = (id) => document.getElementById(id);
@@ -104,7 +106,17 @@ class BatchPanel {
       [episodes, 1, this.limits.max_episodes, this.defaults.episodes],
       [workers, 1, MAX_WORKERS, defaultWorkers()],
     ]) {
-      input.addEventListener('change', () => { input.value = String(clampInt(input.value, lo, hi, def)); });
+      // A value changed on the way (500 workers → 64) is said next to the field.
+      input.addEventListener('change', () => {
+        const raw = input.value.trim();
+        const typed = Number(raw);
+        const used = clampInt(raw, lo, hi, def);
+        input.value = String(used);
+        if (raw !== '' && typed !== used) {
+          const why = Number.isFinite(typed) ? clampNote(typed, used, lo, hi) : `${used} is used.`;
+          fieldNote(input, `${fieldName(input)}: ${input === workers && typed > hi ? `at most ${hi} workers run at once; ` : ''}${why}`);
+        }
+      });
     }
     run.addEventListener('click', () => {
       this.run({ workers: this.el.workers.value }).catch(() => { /* shown in the status line */ });
@@ -190,10 +202,12 @@ class BatchPanel {
     this.render();
     const t0 = performance.now();
     try {
-      const results = await this.pool.runAll(config, k, (done) => {
+      const running = this.pool.runAll(config, k, (done) => {
         this.status.done = done;
         this.renderProgress();
       }, base);
+      this.renderProgress(); // "Starting k workers…" while they load
+      const results = await running;
       const summary = this.wasm.summarize(results, base);
       this.last = { summary, config, name: base.name, key: batchKey(base) };
       this.status = { ...this.status, state: 'done', done: n, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
@@ -226,7 +240,8 @@ class BatchPanel {
     this.el.progress.max = Math.max(1, total);
     this.el.progress.value = done;
     if (this.status.state === 'running') {
-      this.el.state.textContent = `Running: ${done} / ${total} episodes on ${this.status.workers} worker${this.status.workers === 1 ? '' : 's'}…`;
+      const on = `${this.status.workers} worker${this.status.workers === 1 ? '' : 's'}`;
+      this.el.state.textContent = this.pool.starting ? `Starting ${on}… (Cancel stops them)` : `Running: ${done} / ${total} episodes on ${on}…`;
     }
   }
 

@@ -83,15 +83,21 @@ export class WorkerPool {
     this.name = name;
     this.workers = [];
     this.run = null;
+    /** The workers' start-up in progress, if any: `abort` rejects it. */
+    this.starting = null;
   }
 
   get size() { return this.workers.length; }
 
   get busy() { return this.run !== null; }
 
-  /** Starts `n` workers (reusing the pool if it already has that size). */
+  /** Starts `n` workers (reusing the pool if it already has that size).
+   *  Rejects with CancelledError if the pool is terminated before they are
+   *  all ready (Cancel during start-up): a terminated worker never answers,
+   *  so without this the start would wait forever. */
   async ensure(n) {
-    if (this.workers.length === n) return;
+    if (this.workers.length === n && !this.starting) return;
+    if (this.workers.length === n && this.starting) return this.starting.promise;
     this.terminate();
     const urls = wasmUrls();
     // Against the document, not this module: the batch and tune panels both
@@ -111,12 +117,25 @@ export class WorkerPool {
       }));
       w.postMessage({ type: 'init', ...urls });
     }
-    await Promise.all(starting);
+    /** @type {(err: Error) => void} */
+    let abort = () => {};
+    const aborted = new Promise((_, reject) => { abort = reject; });
+    const start = { abort, promise: null };
+    start.promise = Promise.race([Promise.all(starting), aborted]).then(() => undefined);
+    this.starting = start;
+    try {
+      await start.promise;
+    } finally {
+      if (this.starting === start) this.starting = null;
+    }
   }
 
   terminate() {
     for (const w of this.workers) w.terminate();
     this.workers = [];
+    const start = this.starting;
+    this.starting = null;
+    start?.abort(new CancelledError('start-up'));
   }
 
   /** Cancels the map in progress, if any: its promise rejects with
@@ -141,51 +160,60 @@ export class WorkerPool {
    * @param {{what?: string}} [options]
    * @returns {Promise<any[]>}
    */
-  async map(jobs, n, onProgress = () => {}, { what = 'batch' } = {}) {
-    if (this.run) throw new Error(`a ${this.run.what} is already running`);
+  map(jobs, n, onProgress = () => {}, { what = 'batch' } = {}) {
+    if (this.run) return Promise.reject(new Error(`a ${this.run.what} is already running`));
     const results = new Array(jobs.length);
     let resolve, reject;
+    // The promise handed back at once, so that a cancel during the workers'
+    // start-up rejects a promise the caller already awaits (a rejection
+    // nobody listens to would show the failure banner).
     const promise = new Promise((res, rej) => { resolve = res; reject = rej; });
     const run = { reject, what };
     this.run = run;
-    try {
-      await this.ensure(n);
-    } catch (err) {
-      if (this.run === run) { this.run = null; this.terminate(); reject(err); }
-      return promise;
-    }
-    if (this.run !== run) return promise; // cancelled while starting
-    if (jobs.length === 0) { this.run = null; resolve(results); return promise; }
-    let next = 0, finished = 0;
     const fail = (err) => {
       if (this.run !== run) return;
       this.run = null;
       this.terminate();
       reject(err);
     };
-    const feed = (w) => {
-      if (next >= jobs.length) return;
-      const job = next++;
-      w.postMessage({ type: 'call', job, fn: jobs[job].fn, args: jobs[job].args });
-    };
-    for (const w of this.workers) {
-      w.onerror = (ev) => fail(new Error(ev.message || 'a worker failed'));
-      w.onmessage = (ev) => {
-        if (this.run !== run) return;
-        const m = ev.data;
-        if (m.type === 'error') return fail(new Error(m.message));
-        results[m.job] = m.result;
-        finished++;
-        onProgress(finished, jobs.length, m.result, m.job);
-        if (finished === jobs.length) {
-          this.run = null;
-          resolve(results);
-        } else {
-          feed(w);
-        }
+    const dispatch = () => {
+      if (this.run !== run) return; // cancelled while starting: already rejected
+      if (jobs.length === 0) { this.run = null; resolve(results); return; }
+      let next = 0, finished = 0;
+      const feed = (w) => {
+        if (next >= jobs.length) return;
+        const job = next++;
+        w.postMessage({ type: 'call', job, fn: jobs[job].fn, args: jobs[job].args });
       };
-      feed(w);
+      for (const w of this.workers) {
+        w.onerror = (ev) => fail(new Error(ev.message || 'a worker failed'));
+        w.onmessage = (ev) => {
+          if (this.run !== run) return;
+          const m = ev.data;
+          if (m.type === 'error') return fail(new Error(m.message));
+          results[m.job] = m.result;
+          finished++;
+          onProgress(finished, jobs.length, m.result, m.job);
+          if (finished === jobs.length) {
+            this.run = null;
+            resolve(results);
+          } else {
+            feed(w);
+          }
+        };
+        feed(w);
+      }
+    };
+    let starting;
+    try {
+      starting = this.ensure(n);
+    } catch (err) {
+      fail(err);
+      return promise;
     }
+    // A start-up aborted by cancel() has already rejected `promise` with the
+    // run's own CancelledError; any other start-up failure fails the run.
+    starting.then(dispatch, (err) => fail(err));
     return promise;
   }
 
