@@ -21,6 +21,7 @@ import { withSubject } from './messages.js';
 import { describeSelection } from './scene-keys.js';
 import { freeSpot } from './placement.js';
 import { DocStore } from './store.js';
+import { fieldNote } from './field-note.js';
 
 const DEFAULT_PRESET = 'paper-static';
 /** The preset menu's entry for a scenario that is not (or no longer) a preset. */
@@ -87,6 +88,8 @@ export class App {
     this.ownHash = '';
     /** Set while a lesson shows its own scenes (lesson/stage.js): nothing is saved. */
     this.persistSuspended = false;
+    /** Set by lesson mode: what Copy link copies instead of the page's URL. @type {(() => {url: string, message: string} | null) | null} */
+    this.linkOverride = null;
     onFailure(() => {
       this.failed = true;
       this.pause();
@@ -195,17 +198,20 @@ export class App {
   /** Applies an edit: `mutate` changes a copy of the document; it then goes
    *  through Sim.update. An edit the validator refuses changes nothing and
    *  says why. `transient` edits (mid-drag) are persisted when the drag ends.
+   *  `field`: the control the edit came from; a refusal is said next to it.
    * @param {(doc: Scenario) => void} mutate changes the copy it is given
-   * @param {{transient?: boolean}} [options]
+   * @param {{transient?: boolean, field?: HTMLElement | null}} [options]
    * @returns {boolean} whether the edit was taken
    */
-  edit(mutate, { transient = false } = {}) {
+  edit(mutate, { transient = false, field = null } = {}) {
     const next = structuredClone(this.doc);
     mutate(next);
     try {
       this.commit(next, { transient });
     } catch (err) {
-      this.notice('error', 'That edit was refused', err.message || String(err));
+      const why = err.message || String(err);
+      if (field?.isConnected) fieldNote(field, `Refused: ${why}`, { invalid: true });
+      else this.notice('error', 'That edit was refused', why);
       return false;
     }
     if (!transient) this.persistSoon();
@@ -377,7 +383,7 @@ export class App {
     this.ownHash = hash;
     if (location.hash !== hash) {
       if (push) history.pushState(null, '', hash);
-      else history.replaceState(null, '', hash);
+      else history.replaceState(history.state, '', hash); // an entry keeps its state (lesson mode marks its own)
     }
   }
 
@@ -385,6 +391,9 @@ export class App {
     if (location.hash === this.ownHash) return;
     const param = hashScenarioParam();
     if (param === null) return;
+    // The scenario the page itself last wrote (only another parameter, such
+    // as lesson=N, differs): nothing to load, and the run keeps its time.
+    if (param === hashScenarioParam(this.ownHash)) return;
     let text = null;
     try {
       text = base64urlDecode(decodeURIComponent(param));
@@ -401,10 +410,13 @@ export class App {
 
   async copyLink() {
     this.persistNow();
-    const url = location.href;
+    // A lesson names what its link is (lesson/index.js): the step, not the
+    // user's own scenario that it keeps aside.
+    const custom = this.linkOverride?.() ?? null;
+    const url = custom?.url ?? location.href;
     try {
       await navigator.clipboard.writeText(url);
-      this.notice('info', 'Link copied', 'The link reproduces this scenario, fuzzy parameters included.', { timeout: 3000 });
+      this.notice('info', 'Link copied', custom?.message ?? 'The link reproduces this scenario, fuzzy parameters included.', { timeout: 3000 });
     } catch {
       this.notice('info', 'Copy this link', url, { raw: url, rawName: 'link.txt' });
     }

@@ -11,6 +11,7 @@
 
 import { download, safeFileName } from './dom.js';
 import { loadFullWasm } from './wasm-full.js';
+import { fieldNote, clearFieldNote } from './field-note.js';
 
 const EXTENSIONS = /\.(fis|fll)$/i;
 
@@ -25,7 +26,8 @@ export class ControllerFiles {
     input?.addEventListener('change', async () => {
       const f = input.files?.[0];
       input.value = '';
-      if (f) this.importFile(f);
+      // A refusal is said next to the Import button, where the user is.
+      if (f) this.importFile(f, input.closest('.controller-files'));
     });
     // Dropping a .fis/.fll anywhere on the page imports it; other files are
     // left to the browser's default only if they are not files at all.
@@ -54,7 +56,8 @@ export class ControllerFiles {
 
   /** A file from the button or a drop: its bytes go to wasm as they are, so
    *  a file that is not UTF-8 is refused with the CLI's message. */
-  async importFile(file) {
+  /** @param {File} file @param {HTMLElement | null} [anchor] the control it came from: a refusal is said next to it */
+  async importFile(file, anchor = null) {
     let bytes;
     try {
       bytes = new Uint8Array(await file.arrayBuffer());
@@ -67,8 +70,12 @@ export class ControllerFiles {
       const extra = warnings.length ? ` Warnings: ${warnings.join(' · ')}` : '';
       this.app.notice(warnings.length ? 'warn' : 'info', 'Imported', `Fuzzy controller from ${file.name}.${extra}`, { timeout: warnings.length ? 0 : 4000 });
     } catch (err) {
-      this.app.notice('error', `Could not import ${file.name}`, err.message || String(err));
+      const why = err.message || String(err);
+      if (anchor?.isConnected) fieldNote(anchor, `Could not import ${file.name}: ${why}`, { kind: 'error' });
+      else this.app.notice('error', `Could not import ${file.name}`, why);
+      return;
     }
+    if (anchor) clearFieldNote(anchor);
   }
 
   /** Imports into the current scenario as one edit; throws the CLI's message

@@ -13,6 +13,8 @@ import { clamp } from './numbers.js';
 import { beginPlot, drawAxes, ticksAt } from './plot.js';
 
 const HALF_PI = Math.PI / 2;
+/** How far inside the MF plot's edge a handle off the plot is drawn, px. */
+const PIN_INSET = 7;
 const M = { l: 44, r: 12, t: 12, b: 24 };
 
 class PlotFrame {
@@ -236,12 +238,23 @@ export class FuzzyEditor {
     for (const i of order) {
       this.geo[i].handles.forEach((hd, k) => {
         if (i !== this.selected && hd.mu < 1) return;
-        if (hd.e < f.x0 - 0.05 || hd.e > f.x1 + 0.05) return;
-        const dd = Math.hypot(f.px(hd.e) - sx, f.py(hd.mu) - sy) - (i === this.selected ? 2 : 0);
-        if (dd < bestD) { bestD = dd; best = { index: i, handle: k, kind: hd.kind, param: hd.param, e: hd.e }; }
+        // A handle outside the plot (a triangle's foot beyond ±π/2) is
+        // drawn, and grabbed, pinned to the plot's edge.
+        const at = this.handleAt(hd);
+        const dd = Math.hypot(at.x - sx, f.py(hd.mu) - sy) - (i === this.selected ? 2 : 0);
+        if (dd < bestD) { bestD = dd; best = { index: i, handle: k, kind: hd.kind, param: hd.param, e: hd.e, pinned: at.out !== 0 }; }
       });
     }
     return best;
+  }
+
+  /** Where handle `hd` is drawn on the MF plot: at its e, or pinned just
+   *  inside the plot's edge (`out` −1 or 1) when e is off the plot. */
+  handleAt(hd) {
+    const f = this.mf;
+    const out = hd.e < f.x0 - 1e-9 ? -1 : hd.e > f.x1 + 1e-9 ? 1 : 0;
+    const x = out < 0 ? f.px(f.x0) + PIN_INSET : out > 0 ? f.px(f.x1) - PIN_INSET : f.px(hd.e);
+    return { x, out };
   }
 
   mfDown(e) {
@@ -249,7 +262,9 @@ export class FuzzyEditor {
     const hit = this.mfHit(sx, sy);
     if (hit) {
       this.select(hit.index);
-      this.drag = { frame: 'mf', ...hit };
+      // A pinned handle moves only once the pointer has moved a few pixels,
+      // so grabbing it does not bring it in from off the plot by itself.
+      this.drag = { frame: 'mf', ...hit, sx0: sx, armed: !hit.pinned };
       return;
     }
     // Otherwise select the set whose curve passes closest under the pointer.
@@ -270,6 +285,10 @@ export class FuzzyEditor {
     const dr = this.drag;
     if (!dr || dr.frame !== 'mf') return;
     const [sx] = this.mf.pos(e);
+    if (!dr.armed) {
+      if (Math.abs(sx - dr.sx0) < 3) return;
+      dr.armed = true;
+    }
     const x = clamp(this.mf.ix(sx), -HALF_PI, HALF_PI);
     const i = dr.index;
     // The core moves the handle and keeps the set valid (vertex order,
@@ -337,9 +356,15 @@ export class FuzzyEditor {
       const sel = i === this.selected;
       g.handles.forEach((hd) => {
         if (!sel && hd.mu < 1) return;
-        const hx = f.px(hd.e), hy = f.py(hd.mu);
+        const at = this.handleAt(hd);
+        const hx = at.x, hy = f.py(hd.mu);
         ctx.beginPath();
-        if (hd.kind === 'width' || hd.kind === 'slope') {
+        if (at.out !== 0) {
+          // Off the plot: an arrowhead at the edge, pointing to where it is.
+          const r = sel ? 7 : 5;
+          ctx.moveTo(hx + at.out * r, hy); ctx.lineTo(hx - at.out * r, hy - r); ctx.lineTo(hx - at.out * r, hy + r); ctx.closePath();
+          ctx.fillStyle = sel ? color : '#fff';
+        } else if (hd.kind === 'width' || hd.kind === 'slope') {
           const r = hd.kind === 'slope' ? 5 : 6;
           ctx.moveTo(hx, hy - r); ctx.lineTo(hx + r, hy); ctx.lineTo(hx, hy + r); ctx.lineTo(hx - r, hy); ctx.closePath();
           ctx.fillStyle = hd.kind === 'slope' ? color : '#fff';
@@ -681,7 +706,7 @@ export class FuzzyEditor {
     this.app.edit((d) => {
       if (input.dataset.param) d.fuzzy.sets[i][field] = v;
       else d.fuzzy.consequents[i] = clamp(v, -L.max_omega, L.max_omega);
-    });
+    }, { field: input });
     if (final) this.syncRows(true);
   }
 
@@ -1002,7 +1027,12 @@ export class FuzzyEditor {
     return {
       mfLabels: this.mfLabels ?? [], consLabels: this.consLabels ?? [],
       mfSize: { w: this.mf.w, h: this.mf.h }, consSize: { w: this.cons.w, h: this.cons.h },
-      handleClients: (i) => (this.geo[i]?.handles ?? []).map((hd) => ({ ...hd, ...this.mf.toClient(hd.e, hd.mu) })),
+      handleClients: (i) => (this.geo[i]?.handles ?? []).map((hd) => {
+        // `drawn`: where it is drawn and grabbed (pinned to the edge when off the plot).
+        const c = this.mf.toClient(hd.e, hd.mu);
+        const at = this.handleAt(hd);
+        return { ...hd, ...c, drawn: { x: c.x - this.mf.px(hd.e) + at.x, y: c.y }, pinned: at.out !== 0 };
+      }),
     };
   }
 

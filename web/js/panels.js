@@ -9,6 +9,7 @@ import { h } from './dom.js';
 import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
 import { COLORS, CONTROLLERS } from './theme.js';
 import { clamp, fieldName, clampNote, installDecimalComma } from './numbers.js';
+import { fieldNote } from './field-note.js';
 
 /** Binds a number input to a document field. `get(doc)` → display value;
  *  `set(doc, v)` writes the clamped value. `commit`: apply on Enter/blur
@@ -27,15 +28,16 @@ function bindNumber(app, id, { get, set, min, max, resets = false, commit = rese
     if (!Number.isFinite(v)) { if (final) sync(true); return; }
     const c = clamp(v, lo(), hi());
     const refused = final && check ? check(c) : null;
+    // Said next to the field, where the user is looking (field-note.js).
     if (refused) {
-      app.notice('warn', `${fieldName(input)} not changed`, refused, { id: `field-${id}`, timeout: 10000 });
       sync(true);
+      fieldNote(input, `${fieldName(input)} not changed: ${refused}`, { invalid: true });
       return;
     }
-    app.edit((d) => set(d, c));
+    const ok = app.edit((d) => set(d, c), { field: input });
     if (final) {
-      if (c !== v) app.notice('info', `${fieldName(input)} clamped`, clampNote(v, c, lo(), hi()), { id: `field-${id}`, timeout: 8000 });
       sync(true);
+      if (ok && c !== v) fieldNote(input, `${fieldName(input)} clamped: ${clampNote(v, c, lo(), hi())}`);
     }
   };
   // Fields that reset the run, or end it (t_max), apply on commit
@@ -200,12 +202,10 @@ export class Panels {
         const input = h('input', { type: 'number', step, min: String(min), max: String(max) });
         const apply = (final) => {
           const v = input.valueAsNumber;
-          if (Number.isFinite(v)) app.edit((doc) => set(doc, clamp(v, min, max)));
+          const ok = Number.isFinite(v) && app.edit((doc) => set(doc, clamp(v, min, max)), { field: input });
           if (final) {
-            if (Number.isFinite(v) && clamp(v, min, max) !== v) {
-              app.notice('info', `${label} clamped`, clampNote(v, clamp(v, min, max), min, max), { id: 'field-inspector', timeout: 8000 });
-            }
             input.value = fmt(get(app.doc), 5);
+            if (ok && clamp(v, min, max) !== v) fieldNote(input, `${label} clamped: ${clampNote(v, clamp(v, min, max), min, max)}`);
           }
         };
         input.addEventListener('input', () => apply(false));

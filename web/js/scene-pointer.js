@@ -21,6 +21,10 @@ export class ScenePointer {
     this.drag = null;
     this.pinch = null;
     this.hoverCursor = '';
+    /** The canvas's client rectangle when the gesture began, or null: a
+     *  drag follows the pointer from where it started, even if something
+     *  moves the layout meanwhile. @type {{left: number, top: number} | null} */
+    this.origin = null;
     canvas.addEventListener('pointerdown', (e) => this.onDown(e));
     canvas.addEventListener('pointermove', (e) => this.onMove(e));
     canvas.addEventListener('pointerup', (e) => this.onUp(e));
@@ -76,10 +80,26 @@ export class ScenePointer {
     return null;
   }
 
+  /** Canvas pixels of a pointer event: against the canvas as it was when
+   *  the gesture began (`origin`), so that a layout shift under the pointer
+   *  (a notice, a panel growing above) does not make the dragged item jump.
+   * @param {PointerEvent} e
+   * @returns {[number, number]}
+   */
+  pos(e) {
+    const o = this.origin;
+    return o ? [e.clientX - o.left, e.clientY - o.top] : this.scene.eventPos(e);
+  }
+
   onDown(e) {
     if (this.app.failed) return;
     this.canvas.focus({ preventScroll: true });
-    const [sx, sy] = this.scene.eventPos(e);
+    if (this.pointers.size === 0) {
+      const c = this.canvas;
+      const r = c.getBoundingClientRect();
+      this.origin = { left: r.left + c.clientLeft, top: r.top + c.clientTop };
+    }
+    const [sx, sy] = this.pos(e);
     this.pointers.set(e.pointerId, { sx, sy });
     try { this.canvas.setPointerCapture(e.pointerId); } catch { /* synthetic events */ }
     if (this.pointers.size === 2) {
@@ -137,7 +157,7 @@ export class ScenePointer {
   }
 
   onMove(e) {
-    const [sx, sy] = this.scene.eventPos(e);
+    const [sx, sy] = this.pos(e);
     const p = this.pointers.get(e.pointerId);
     if (p) { p.sx = sx; p.sy = sy; }
     if (this.pinch && this.pointers.size >= 2) {
@@ -211,7 +231,7 @@ export class ScenePointer {
   onUp(e) {
     this.pointers.delete(e.pointerId);
     if (this.pointers.size < 2) this.pinch = null;
-    if (this.pointers.size === 0) this.endDrag();
+    if (this.pointers.size === 0) { this.endDrag(); this.origin = null; }
   }
 
   endDrag() {
