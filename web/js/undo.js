@@ -73,6 +73,36 @@ export class UndoStack {
     this.onChange();
   }
 
+  /** Starts a scope of its own (a lesson): hands back the stacks as they
+   *  are and leaves both empty, so undo cannot reach what came before.
+   *  `restoreScope` puts them back.
+   * @returns {{done: any[], undone: any[]}}
+   */
+  openScope() {
+    this.seal();
+    const saved = { done: this.done, undone: this.undone };
+    this.done = [];
+    this.undone = [];
+    this.onChange();
+    return saved;
+  }
+
+  /** Empties the current scope (a lesson step set up afresh). */
+  clearScope() {
+    this.done = [];
+    this.undone = [];
+    this.onChange();
+  }
+
+  /** Ends a scope: the stacks `openScope` handed back replace this scope's.
+   * @param {{done: any[], undone: any[]}} saved
+   */
+  restoreScope(saved) {
+    this.done = saved.done;
+    this.undone = saved.undone;
+    this.onChange();
+  }
+
   /** Ends the open gesture, if any: the next edit starts a new entry. */
   seal() {
     const top = this.done[this.done.length - 1];

@@ -20,8 +20,12 @@ import { resolve, isRunSource } from './figures.js';
 import { taskDone, neutral } from './tasks.js';
 import { LessonPanel } from './panel.js';
 import { stash, restore, stage, atRunStart } from './stage.js';
+import { hashFor } from '../persist.js';
+import { taskActions } from './actions.js';
 
 export const DEFAULT_LESSON_URL = 'lessons/paper.json';
+/** Marks the browser-history entry the open lesson pushed. */
+const HISTORY_KEY = 'fuzzynavLesson';
 
 /** Tasks whose doing changes the scene (so the step's text then describes the scene before). */
 const CHANGES_SCENE = ['move-obstacle', 'edit-set', 'edit-consequent', 'set-field'];
@@ -53,6 +57,12 @@ class LessonController {
     this.saved = null;
     this.doneSet = new Set();
     this.step = null; // per-step live state
+    /** The card's buttons for the step's task (actions.js). @type {{nodes: HTMLElement[], sync: () => void} | null} */
+    this.actions = null;
+    /** While leaving steps back over the lesson's history entry (stepBackOverEntry). @type {Promise<void> | null} */
+    this.backPending = null;
+    /** @type {(() => void) | null} */
+    this.backFinish = null;
     this.panel = new LessonPanel({
       back: () => this.back(),
       next: () => this.next(),
@@ -84,11 +94,19 @@ class LessonController {
 
   /** Opens `lesson` (default: the paper's) at step index `i`. */
   async open(i = 0, lesson = null) {
+    if (this.backPending) await this.backPending;
     const data = lesson ?? this.lesson ?? await this.defaultLessonData();
     if (data !== this.lesson) this.doneSet = new Set();
     this.lesson = data;
     if (!this.opened) {
       this.saved = stash(this.app);
+      // The lesson gets a browser-history entry of its own, so that the
+      // browser's Back leaves the lesson (back to the user's run), not the
+      // page. Coming Forward onto that entry reopens it in place.
+      const entry = withLessonParam(location.hash, i + 1);
+      if (history.state?.[HISTORY_KEY]) history.replaceState(history.state, '', entry);
+      else history.pushState({ [HISTORY_KEY]: true }, '', entry);
+      this.app.ownHash = location.hash;
       this.opened = true;
       this.panel.show(true);
       this.panel.toggleMin(false);
@@ -119,6 +137,8 @@ class LessonController {
       key: '',
     };
     this.panel.showStep(this.lesson, this.index, this.doneSet);
+    this.actions = taskActions(this.app, step.task);
+    this.panel.setActions(this.actions.nodes);
     this.panel.highlight(step.setup.highlight);
     this.setHash(this.index + 1);
     this.refresh(true);
@@ -136,8 +156,12 @@ class LessonController {
     return this.go(this.index - 1);
   }
 
-  leave() {
+  /** Leaves the lesson. `fromHistory`: the browser's Back did (its entry is
+   *  already gone); otherwise the lesson's own history entry is stepped
+   *  back over, so that Back afterwards goes where it went before the lesson. */
+  leave({ fromHistory = false } = {}) {
     if (!this.opened) return;
+    const ownEntry = !fromHistory && history.state?.[HISTORY_KEY] === true;
     this.opened = false;
     this.panel.show(false);
     // restore() saves the user's document again, which also puts its own
@@ -148,6 +172,44 @@ class LessonController {
     const btn = document.getElementById('btn-lesson');
     btn?.setAttribute('aria-pressed', 'false');
     btn?.focus({ preventScroll: true });
+    if (ownEntry) this.stepBackOverEntry();
+  }
+
+  /** Steps the browser history back over the lesson's own entry. That is
+   *  asynchronous: until the browser has done it, nothing is saved (a save
+   *  would land on the entry being left) and a new lesson waits to open. */
+  stepBackOverEntry() {
+    const app = this.app;
+    app.persistSuspended = true;
+    let done = () => {};
+    this.backPending = new Promise((resolve) => { done = resolve; });
+    const finish = () => {
+      if (this.backFinish !== finish) return;
+      this.backFinish = null;
+      this.backPending = null;
+      app.persistSuspended = false;
+      app.persistNow();
+      done();
+    };
+    this.backFinish = finish;
+    setTimeout(finish, 1000); // should the browser never report it
+    history.back();
+  }
+
+  /** What Copy link copies during a lesson: this step of the paper's lesson
+   *  (`#lesson=N`), never the user's own scenario kept aside. A lesson from a
+   *  file cannot be put in a link, so its link opens the step's scene. */
+  link() {
+    if (!this.opened) return null;
+    const base = location.href.split('#')[0];
+    const n = this.index + 1;
+    if (this.lesson === this.defaultLesson) {
+      return { url: `${base}#lesson=${n}`, message: `The link opens step ${n} of the lesson “${this.lesson.title}” (not your own scenario).` };
+    }
+    return {
+      url: base + hashFor(JSON.stringify(this.app.doc)),
+      message: `A lesson opened from a file cannot be put in a link: this one opens the scene of step ${n} as shown.`,
+    };
   }
 
   /** Puts `lesson=N` into the URL hash, next to whatever else it holds. */
@@ -156,7 +218,7 @@ class LessonController {
     // stays in the URL; the lesson only adds or drops `lesson=N`.
     const next = withLessonParam(location.hash, n);
     this.app.ownHash = next;
-    if (location.hash !== next) history.replaceState(null, '', next);
+    if (location.hash !== next) history.replaceState(history.state, '', next);
   }
 
   async loadFile(file) {
@@ -219,6 +281,7 @@ class LessonController {
   tick() {
     if (!this.opened) return;
     try {
+      this.actions?.sync();
       this.refresh(false);
     } catch (err) {
       console.error('lesson refresh failed:', err);
@@ -359,6 +422,12 @@ export function installLesson(app, pg) {
       return go(n - 1);
     }).catch((err) => app.notice('error', 'Could not open the lesson', err.message || String(err)));
   };
+  // The browser's Back from the lesson's own entry leaves the lesson.
+  window.addEventListener('popstate', (e) => {
+    if (ctl.backFinish) { ctl.backFinish(); return; }
+    if (ctl.opened && !e.state?.[HISTORY_KEY]) ctl.leave({ fromHistory: true });
+  });
+  app.linkOverride = () => ctl.link();
   window.addEventListener('hashchange', () => {
     if (ctl.opened && location.hash === app.ownHash) return;
     fromHash();

@@ -58,8 +58,13 @@ export class LessonPanel {
     this.prompt = h('p', { class: 'lesson-prompt' });
     this.doneText = h('p', { class: 'lesson-done-text' });
     this.doneBox = h('div', { class: 'lesson-done', role: 'status', 'aria-live': 'polite' });
+    // The step's own action on the card (index.js fills it): Play for a play
+    // task, so the student need not scroll away from what to watch.
+    this.actions = h('div', { class: 'lesson-actions', role: 'group', 'aria-label': 'Do it from here', hidden: true });
     this.taskBox = h('div', { class: 'lesson-task' },
-      h('p', { class: 'lesson-task-label', text: 'Your turn' }), this.prompt, this.doneBox);
+      h('p', { class: 'lesson-task-label', text: 'Your turn' }), this.prompt, this.actions, this.doneBox);
+    // Always in sight (outside the scrolling body), on a phone too.
+    this.badge = h('span', { class: 'lesson-badge', text: '✓ Done', hidden: true, 'aria-hidden': 'true' });
     this.changedNote = h('p', { class: 'lesson-note', hidden: true },
       h('span', { text: 'You have changed this step\u2019s scene, so the figures above are those of your version. ' }),
       btn('Set this step up again', 'link', () => this.on.restage()));
@@ -86,7 +91,7 @@ export class LessonPanel {
     h('div', { class: 'lesson-head' },
       h('div', { class: 'lesson-head-text' }, h('span', { class: 'lesson-kicker' }, 'Lesson · ', this.lessonName), this.titleEl),
       this.minBtn),
-    h('div', { class: 'lesson-progress' }, this.counter, this.dots),
+    h('div', { class: 'lesson-progress' }, this.counter, this.dots, this.badge),
     this.body,
     h('div', { class: 'lesson-nav' }, this.backBtn, this.nextBtn, h('span', { class: 'lesson-spacer' }), this.leaveBtn),
     h('div', { class: 'lesson-foot' },
@@ -188,19 +193,28 @@ export class LessonPanel {
     this.beforeLabel.hidden = false;
   }
 
+  /** The step's own action buttons on the card (none: hidden). @param {HTMLElement[]} nodes */
+  setActions(nodes) {
+    this.actions.replaceChildren(...nodes);
+    this.actions.hidden = nodes.length === 0;
+  }
+
   setDone(done) {
     if (done === this.doneShown) return;
     this.doneShown = done;
     this.taskBox.classList.toggle('is-done', done);
+    this.badge.hidden = !done;
     if (done && this.doneParts) {
       this.doneText.replaceChildren(...this.build(this.doneParts, 'done'));
       this.doneBox.replaceChildren(h('strong', { class: 'lesson-check', text: '✓ Done. ' }), this.doneText);
-      // The payoff of the step: keep it in sight inside the card.
+      // The payoff of the step: its ✓ at the top of the card's text, in
+      // sight without scrolling inside the card (the text above it has
+      // been read).
       requestAnimationFrame(() => {
         const body = this.body;
         const box = this.doneBox.getBoundingClientRect();
         const view = body.getBoundingClientRect();
-        if (box.bottom > view.bottom) body.scrollTop += Math.min(box.bottom - view.bottom + 8, box.top - view.top);
+        if (box.bottom > view.bottom || box.top < view.top) body.scrollTop += box.top - view.top - 4;
       });
     } else {
       // Drop the done text's figures, which are no longer shown.
@@ -239,8 +253,9 @@ export class LessonPanel {
     this.staleNote.hidden = !stale;
   }
 
-  /** Outlines the step's panels, scrolls the first into view and docks the
-   *  card on the side away from it. */
+  /** Outlines the step's panels, brings the first (what the step is about)
+   *  into view with as many of the others as fit, and docks the card where
+   *  it hides least of them, the first above all. */
   highlight(names) {
     this.clearHighlights();
     const els = names.map(highlightElement).filter(Boolean);
@@ -248,35 +263,60 @@ export class LessonPanel {
     this.highlighted = els;
     const first = els[0];
     if (first) {
-      // All of them in view if they fit, else the first at the top.
-      const rects = els.map((el) => el.getBoundingClientRect());
-      const top = Math.min(...rects.map((r) => r.top));
-      const bottom = Math.max(...rects.map((r) => r.bottom));
+      const H = window.innerHeight;
       // Below 640 px the card is a bottom sheet: only the space above it counts.
-      const sheet = window.matchMedia('(max-width: 640px)').matches ? this.root.getBoundingClientRect().height : 0;
-      if (bottom - top <= window.innerHeight - sheet - 24) window.scrollBy({ top: top - 12, behavior: 'instant' });
-      else first.scrollIntoView({ block: 'start', inline: 'nearest', behavior: 'instant' });
+      const sheet = this.sheet() ? this.root.getBoundingClientRect().height : 0;
+      const room = H - sheet - 24;
+      const rects = els.map((el) => el.getBoundingClientRect());
+      let top = rects[0].top, bottom = rects[0].bottom;
+      for (const r of rects.slice(1)) {
+        const t = Math.min(top, r.top), b = Math.max(bottom, r.bottom);
+        if (b - t <= room) { top = t; bottom = b; }
+      }
+      if (bottom - top > room) window.scrollBy({ top: rects[0].top - 12, behavior: 'instant' });
+      else if (top < 12 || bottom > H - sheet - 12) {
+        // The group in the middle of the room left by the card.
+        window.scrollBy({ top: top - 12 - Math.max(0, (room - (bottom - top)) / 2), behavior: 'instant' });
+      }
     }
     this.dock(els);
   }
 
-  /** Docks the card in the bottom corner where it hides least of `els`. */
+  /** Whether the card is a bottom sheet (a phone). */
+  sheet() {
+    return window.matchMedia('(max-width: 640px)').matches;
+  }
+
+  /** Docks the card in the corner where it hides least of `els`, counting
+   *  the first (what the step is about) four times. */
   dock(els) {
+    if (this.sheet()) { this.root.dataset.dock = 'right'; this.root.dataset.dockV = 'bottom'; return; }
     const card = this.root.getBoundingClientRect();
-    const W = window.innerWidth, H = window.innerHeight;
-    const area = (x0) => {
-      const x1 = x0 + card.width, y0 = H - 14 - card.height, y1 = H - 14;
+    const W = document.documentElement.clientWidth, H = window.innerHeight;
+    const rects = els.map((el) => el.getBoundingClientRect());
+    const cover = (x0, y0) => {
+      const x1 = x0 + card.width, y1 = y0 + card.height;
       let sum = 0;
-      for (const el of els) {
-        const r = el.getBoundingClientRect();
+      rects.forEach((r, k) => {
         const w = Math.min(x1, r.right) - Math.max(x0, r.left);
-        const h = Math.min(y1, r.bottom) - Math.max(y0, r.top);
-        if (w > 0 && h > 0) sum += w * h;
-      }
+        const hh = Math.min(y1, r.bottom) - Math.max(y0, r.top);
+        if (w > 0 && hh > 0) sum += w * hh * (k === 0 ? 4 : 1);
+      });
       return sum;
     };
-    const right = area(W - 14 - card.width), left = area(14);
-    this.root.dataset.dock = left < right ? 'left' : 'right';
+    const corners = [
+      ['right', 'bottom', W - 14 - card.width, H - 14 - card.height],
+      ['left', 'bottom', 14, H - 14 - card.height],
+      ['right', 'top', W - 14 - card.width, 14],
+      ['left', 'top', 14, 14],
+    ];
+    let best = corners[0], least = Infinity;
+    for (const c of corners) {
+      const a = cover(c[2], c[3]);
+      if (a < least - 1) { least = a; best = c; }
+    }
+    this.root.dataset.dock = best[0];
+    this.root.dataset.dockV = best[1];
   }
 
   clearHighlights() {

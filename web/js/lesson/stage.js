@@ -37,6 +37,9 @@ export function stash(app) {
     speedValue: /** @type {HTMLSelectElement} */ ($('speed-select'))?.value,
     overlay: app.showOverlay,
     json: JSON.stringify(app.doc),
+    // The lesson has an undo scope of its own: undo inside it never reaches
+    // the user's edits, and leaving gives the user's stack back as it was.
+    undo: app.undoStack.openScope(),
   };
   app.persistSuspended = true;
   // App.replaceDoc frees the Sim it replaces: hand it a throwaway one, so the
@@ -70,6 +73,7 @@ export function restore(app, saved) {
   setSpeed(app, saved.speed, saved.speedValue);
   setOverlay(app, saved.overlay);
   app.panels.syncInspector(true);
+  app.undoStack.restoreScope(saved.undo);
   app.invalidate('scene', 'plots', 'fuzzy', 'metrics');
   app.persistSuspended = false;
   app.persistNow();
@@ -141,6 +145,9 @@ export function stage(app, pg, setup) {
     app.invalidate('scene');
   }
   const shown = seekTo(app, pg, setup.seek);
+  // Setting a step up is not an edit of the student's: each step starts
+  // with nothing to undo (undo cannot bring another step's scene back).
+  app.undoStack.clearScope();
   app.render();
   return shown;
 }

@@ -1,0 +1,139 @@
+// @ts-check
+// The step's own action on the lesson card. A step asks for one thing; the
+// card offers a button that does it, through the same paths the page's own
+// controls use (App.play, App.edit, the batch panel's Run), so the student
+// can act while looking at what the step is about instead of scrolling to a
+// control far from it: a Play button for a play task, Run batch for a batch,
+// "Set planner.mode to extent", nudges for an obstacle, a set or a
+// consequent. The page's own controls keep working as well; the task is
+// noticed the same way whichever was used.
+
+import { h } from '../dom.js';
+import { fmt } from '../format.js';
+import { getPath } from './figures.js';
+
+/** The page's field for a scenario path, for "Show the field". */
+const FIELDS = {
+  'planner.mode': 'in-mode',
+  'planner.disc_radius': 'in-disc',
+  'planner.safety_margin': 'in-margin',
+  'robot.speed': 'in-speed',
+  'robot.omega_max': 'in-omega',
+  'robot.radius': 'in-robot-radius',
+  dt: 'in-dt',
+  t_max: 'in-tmax',
+  'saturation.boundary': 'in-boundary',
+};
+
+/** Writes `v` at `path` in `doc`. */
+function putPath(doc, path, v) {
+  let o = doc;
+  for (const k of path.slice(0, -1)) o = o[k];
+  o[path[path.length - 1]] = v;
+}
+
+/**
+ * The buttons for `task` (a validated lesson task), and `sync()`, which
+ * keeps their state (Play/Pause, Run batch while one runs) up to date.
+ * @param {App} app
+ * @param {any} task
+ * @returns {{nodes: HTMLElement[], sync: () => void}}
+ */
+export function taskActions(app, task) {
+  const btn = (text, onclick, extra = {}) => h('button', { type: 'button', class: 'lesson-action', text, onclick, ...extra });
+  const L = app.limits;
+  let sync = () => {};
+  /** @type {HTMLElement[]} */
+  let nodes = [];
+  switch (task.kind) {
+    case 'play': {
+      const play = btn('▶ Play', () => { if (app.playing) app.pause(); else app.play(); }, { 'aria-pressed': 'false', class: 'lesson-action primary' });
+      sync = () => {
+        const on = app.playing;
+        const text = on ? '❚❚ Pause' : '▶ Play';
+        if (play.textContent !== text) play.textContent = text;
+        play.setAttribute('aria-pressed', String(on));
+      };
+      nodes = [play];
+      break;
+    }
+    case 'run-batch': {
+      const run = btn('Run batch', () => /** @type {HTMLButtonElement} */ (document.getElementById('batch-run'))?.click(), { class: 'lesson-action primary' });
+      sync = () => {
+        const real = /** @type {HTMLButtonElement} */ (document.getElementById('batch-run'));
+        run.disabled = !real || real.disabled;
+      };
+      nodes = [run];
+      break;
+    }
+    case 'explain':
+      nodes = [btn(`Explain the ${task.controller} robot`, () => app.setExplain(Math.max(0, app.doc.controllers.indexOf(task.controller))))];
+      break;
+    case 'set-field': {
+      const name = task.path.join('.');
+      if (task.value !== undefined) {
+        nodes.push(btn(`Set ${name} to ${task.value}`, () => app.edit((d) => putPath(d, task.path, task.value))));
+      } else {
+        const by = (sign) => app.edit((d) => {
+          const v = getPath(d, task.path);
+          if (typeof v === 'number') putPath(d, task.path, v + sign * task.change);
+        });
+        nodes.push(btn(`− ${fmt(task.change, 3)}`, () => by(-1), { title: `Lower ${name} by ${fmt(task.change, 3)}` }),
+          btn(`+ ${fmt(task.change, 3)}`, () => by(1), { title: `Raise ${name} by ${fmt(task.change, 3)}` }));
+      }
+      const id = FIELDS[name];
+      if (id) {
+        nodes.push(btn('Show the field', () => {
+          const el = document.getElementById(id);
+          el?.scrollIntoView({ block: 'center', behavior: 'instant' });
+          el?.focus({ preventScroll: true });
+        }, { class: 'lesson-action link' }));
+      }
+      break;
+    }
+    case 'edit-set': {
+      const f = task.field;
+      const by = (sign) => app.edit((d) => { d.fuzzy.sets[task.set][f] += sign * task.change; });
+      const label = app.doc.fuzzy.sets[task.set]?.label ?? `set ${task.set}`;
+      const [less, more] = f === 'width' ? ['Narrower', 'Wider'] : f === 'center' ? ['← Left', 'Right →'] : [`− ${f}`, `+ ${f}`];
+      nodes = [
+        btn(less, () => by(-1), { title: `${label}: ${f} − ${fmt(task.change, 3)} rad` }),
+        btn(more, () => by(1), { title: `${label}: ${f} + ${fmt(task.change, 3)} rad` }),
+      ];
+      break;
+    }
+    case 'edit-consequent': {
+      const move = (away) => app.edit((d) => {
+        for (const i of task.consequents) {
+          const y = d.fuzzy.consequents[i];
+          const s = y === 0 ? 1 : Math.sign(y);
+          d.fuzzy.consequents[i] = Math.max(-L.max_omega, Math.min(L.max_omega, y + (away ? s : -s) * task.change));
+        }
+      });
+      const which = task.consequents.map((i) => app.doc.fuzzy.sets[i]?.label ?? `y${i}`).join(', ');
+      nodes = task.direction === 'in' ? [btn('Inwards (towards 0)', () => move(false), { title: `${which} ${fmt(task.change, 3)} rad/s towards 0` })]
+        : task.direction === 'out' ? [btn('Outwards (away from 0)', () => move(true), { title: `${which} ${fmt(task.change, 3)} rad/s away from 0` })]
+          : [btn('Towards 0', () => move(false)), btn('Away from 0', () => move(true))];
+      break;
+    }
+    case 'move-obstacle': {
+      const i = task.obstacle;
+      // A little past the task's distance (a metre is not always exactly
+      // reached in floating point), and at least half a metre, to be seen.
+      const step = Math.max(0.5, task.distance * 1.5);
+      const nudge = (dx) => {
+        const fd = app.frame;
+        app.moveObstacleTo(i, fd.obs[2 * i] + dx, fd.obs[2 * i + 1]);
+      };
+      nodes = [
+        btn(`← ${fmt(step, 2)} m`, () => nudge(-step), { title: `Move obstacle ${i} ${fmt(step, 2)} m to the left` }),
+        btn(`${fmt(step, 2)} m →`, () => nudge(step), { title: `Move obstacle ${i} ${fmt(step, 2)} m to the right` }),
+      ];
+      break;
+    }
+    default:
+      break;
+  }
+  sync();
+  return { nodes, sync };
+}
