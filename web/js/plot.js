@@ -183,3 +183,54 @@ export function drawLegend(ctx, entries, x1, y0) {
     ctx.fillText(text, x0 + 40, y);
   });
 }
+
+/**
+ * Ticks of a log axis whose values are log10 of the data, over [lo, hi]
+ * (log10 units), at most about `max` of them: whole decades when the range
+ * spans enough of them, else 1-2-5 (or every digit 1…9) within each decade,
+ * so that an axis spanning less than two decades still gets several ticks
+ * instead of one.
+ * @param {number} lo
+ * @param {number} hi
+ * @param {number} max
+ * @returns {number[]} tick positions, log10 units
+ */
+export function logTicks(lo, hi, max) {
+  if (!Number.isFinite(lo) || !Number.isFinite(hi) || !(hi > lo)) return [];
+  const cap = Math.max(2, Math.floor(max));
+  const decades = (step) => {
+    const out = [];
+    for (let k = Math.ceil(lo / step - 1e-9); k * step <= hi + 1e-9; k += 1) out.push(k * step);
+    return out;
+  };
+  const whole = decades(1);
+  if (whole.length >= 3 && whole.length <= cap) return whole;
+  if (whole.length > cap) {
+    for (const step of [2, 5, 10, 20, 50]) {
+      const d = decades(step);
+      if (d.length <= cap) return d;
+    }
+    return decades(100);
+  }
+  // Less than about two decades: 1-2-5 (or more digits) within each decade.
+  // The densest that fits.
+  let best = null;
+  for (const mantissas of [[1, 3], [1, 2, 5], [1, 2, 3, 5], [1, 2, 3, 4, 5, 6, 7, 8, 9]]) {
+    const out = [];
+    for (let k = Math.floor(lo) - 1; k <= Math.ceil(hi); k += 1) {
+      for (const m of mantissas) {
+        const v = k + Math.log10(m);
+        if (v >= lo - 1e-9 && v <= hi + 1e-9) out.push(v);
+      }
+    }
+    if (out.length > cap) break;
+    best = out;
+  }
+  if (best && best.length >= 3) return best;
+  // Well inside one decade: plain nice steps of the data, placed on the log axis.
+  const a = 10 ** lo, b = 10 ** hi;
+  const step = niceStepUp((b - a) / cap);
+  const out = [];
+  for (let k = Math.ceil(a / step - 1e-9); k * step <= b * (1 + 1e-12); k += 1) if (k > 0) out.push(Math.log10(k * step));
+  return out.length < 3 && best && best.length >= out.length ? best : out;
+}

@@ -8,7 +8,7 @@
 import { COLORS, PALETTE } from '../theme.js';
 import { ticks as tickValues } from '../format.js';
 import { LabelPlacer } from '../labels.js';
-import { beginPlot, drawAxes, niceStepUp, placeholder, tickLabel, ticksAt } from '../plot.js';
+import { beginPlot, drawAxes, logTicks, niceStepUp, placeholder, tickLabel, ticksAt } from '../plot.js';
 
 const PAD = { l: 52, r: 12, t: 12, b: 34 };
 
@@ -21,22 +21,34 @@ function begin(canvas) {
 /** A label on a log axis whose values are log10 of the data. */
 const logLabel = (v) => {
   const x = 10 ** v;
-  return x >= 10000 || x < 0.01 ? `1e${Math.round(v)}` : String(Number(x.toPrecision(2)));
+  if (x >= 10000 || x < 0.01) {
+    const k = Math.floor(v + 1e-9);
+    const m = Math.round(10 ** (v - k));
+    return `${m === 10 ? 1 : m}e${m === 10 ? k + 1 : k}`;
+  }
+  return String(Number(x.toPrecision(2)));
 };
 
 /** Axes with nice ticks over [x0, x1] × [y0, y1]; returns the mapping. */
 function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle, log = false, logX = false) {
   const X = (v) => PAD.l + ((v - x0) / (x1 - x0)) * pw;
   const Y = (v) => PAD.t + ph - ((v - y0) / (y1 - y0)) * ph;
-  const xsRaw = niceStepUp((x1 - x0) / Math.max(2, Math.floor(pw / 70)));
-  const xs = logX ? Math.max(1, Math.round(xsRaw)) : xsRaw;
-  const ysRaw = niceStepUp((y1 - y0) / Math.max(2, Math.floor(ph / 40)));
-  const ys = log ? Math.max(1, Math.round(ysRaw)) : ysRaw;
-  drawAxes(ctx, w, h, PAD, {
-    xTicks: ticksAt(tickValues(x0, x1, xs), (v) => (logX ? logLabel(v) : tickLabel(v, xs))),
-    yTicks: ticksAt(tickValues(y0, y1, ys), (v) => (log ? logLabel(v) : tickLabel(v, ys))),
-    X, Y, xTitle, yTitle,
-  });
+  const xn = Math.max(2, Math.floor(pw / 70)), yn = Math.max(2, Math.floor(ph / 40));
+  const xs = niceStepUp((x1 - x0) / xn);
+  const ys = niceStepUp((y1 - y0) / yn);
+  // A log axis ticks at 1-2-5 within a decade when it spans too few decades
+  // for whole ones (a single "10" tick said nothing of the scale).
+  const xTicks = logX ? ticksAt(logTicks(x0, x1, xn), logLabel) : ticksAt(tickValues(x0, x1, xs), (v) => tickLabel(v, xs));
+  const yTicks = log ? ticksAt(logTicks(y0, y1, yn), logLabel) : ticksAt(tickValues(y0, y1, ys), (v) => tickLabel(v, ys));
+  drawAxes(ctx, w, h, PAD, { xTicks, yTicks, X, Y, xTitle, yTitle });
+  // Test hook: the tick labels drawn on each axis.
+  const canvas = ctx.canvas;
+  if (canvas?.dataset) {
+    canvas.dataset.xTicks = JSON.stringify(xTicks.map(([, t]) => t));
+    canvas.dataset.yTicks = JSON.stringify(yTicks.map(([, t]) => t));
+    canvas.dataset.logX = String(logX);
+    canvas.dataset.logY = String(log);
+  }
   return { X, Y };
 }
 
