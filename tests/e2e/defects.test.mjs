@@ -73,7 +73,8 @@ describe('issue 14 defects', () => {
     assert.equal(await page.evaluate(() => window.playground.scenario().t_max), 120);
     assert.equal(await playing(page), true);
     assert.equal(await field.inputValue(), '120');
-    const note = page.locator('#notices .banner', { hasText: 'below the current time' });
+    // Said next to the field (issue 17: not in the notices at the top of the page).
+    const note = page.locator('.field-note', { hasText: 'below the current time' });
     assert.equal(await note.count(), 1);
     assert.match(await note.textContent(), /t\s*max/);
     assert.deepEqual(log.errors, []);
@@ -404,7 +405,7 @@ describe('issue 14 friction', () => {
     await page.keyboard.press('Enter');
     const max = await page.evaluate(() => window.playground.wasm.limits().max_speed);
     assert.equal(await page.evaluate(() => window.playground.scenario().robot.speed), max);
-    assert.match(await page.locator('#notices').textContent(), new RegExp(`Speed V.*clamped: 99 is above the maximum ${max}`));
+    assert.match(await page.locator('.field-note').textContent(), new RegExp(`Speed V.*clamped: 99 is above the maximum ${max}`));
     // Eight failed imports of one file: one notice, counted; never more than three notices.
     for (let i = 0; i < 8; i += 1) {
       await page.setInputFiles('#file-import', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('nope') });

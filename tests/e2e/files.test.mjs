@@ -122,7 +122,8 @@ test('the Import button and a dropped file import; the Export buttons download t
   const badMsg = cli('import', bad).stderr.replace(/^error: /, '').trim();
   const keep = await page.evaluate(() => playground.scenario());
   await page.setInputFiles('#file-import-controller', bad);
-  await page.waitForFunction((m) => [...document.querySelectorAll('#notices .notice-message')].some((n) => n.textContent === m), badMsg);
+  // Said under the panel's file buttons, where the user is (issue 17).
+  await page.waitForFunction((m) => [...document.querySelectorAll('.field-note')].some((n) => n.textContent.endsWith(`: ${m}`)), badMsg);
   assert.deepEqual(await page.evaluate(() => playground.scenario()), keep);
 
   await setPreset('paper-static');
