@@ -27,7 +27,7 @@ export class ControllerFiles {
       const f = input.files?.[0];
       input.value = '';
       // A refusal is said next to the Import button, where the user is.
-      if (f) this.importFile(f, input.closest('.controller-files'));
+      if (f) this.importFile(f, /** @type {HTMLElement | null} */ (input.closest('.controller-files')));
     });
     // Dropping a .fis/.fll anywhere on the page imports it; other files are
     // left to the browser's default only if they are not files at all.

@@ -588,16 +588,26 @@ async function pageFigures(browser, base, scenarioJson) {
 const SEEKS = 200;
 /** Length of the run seeked in, simulated seconds. */
 const SEEK_RUN_S = 300;
+/** Steps of the long run of seek_ms_p95_30k (scrubbing a long recording). */
+const LONG_SEEK_STEPS = 30000;
 
 // seek_ms_p95: the page's playground.seek(t) from a click to everything
 // drawn for that step (wasm rebuilds the world from the recording's nearest
 // checkpoint; the scene, plots, rule viewer and tables redraw synchronously),
 // at SEEKS times drawn from a fixed seed over a 300 s run of the page scene.
+// seek_ms_p95_30k: the same over a run of 30,000 steps, where the trails and
+// the plots' data are a hundred times longer (issue 17: scrubbing such a run
+// took 83–173 ms a frame).
 async function seekFigures(browser, base, scenarioJson) {
   const doc = JSON.parse(scenarioJson);
+  const long = LONG_SEEK_STEPS * doc.dt;
+  await seekRun(browser, base, doc, SEEK_RUN_S, 'seek_ms_p95', 'seek');
+  await seekRun(browser, base, doc, long, 'seek_ms_p95_30k', 'seek_30k');
+}
+
+async function seekRun(browser, base, baseDoc, runS, name, key) {
   // Its goal out of reach, so that the run lasts the whole t_max.
-  doc.t_max = SEEK_RUN_S;
-  doc.goal = { x: doc.goal.x, y: doc.goal.y + 1000 };
+  const doc = { ...baseDoc, t_max: runS, goal: { x: baseDoc.goal.x, y: baseDoc.goal.y + 1000 } };
   const url = `${base}/page/index.html#s=${base64url(JSON.stringify(doc))}`;
   const { ctx, page, errors } = await openPage(browser, url);
   try {
@@ -617,11 +627,11 @@ async function seekFigures(browser, base, scenarioJson) {
         await new Promise((ok) => requestAnimationFrame(() => ok()));
       }
       return { end, times };
-    }, { runS: SEEK_RUN_S, seeks: SEEKS });
-    if (Math.abs(r.end - SEEK_RUN_S) > 1e-6) throw new Error(`the run ended at ${r.end} s, not ${SEEK_RUN_S} s`);
-    figure('seek_ms_p95', quantile(r.times, 0.95), 'ms');
-    context.seek = {
-      method: `playground.seek(t) timed with performance.now() in the page (wasm rebuild from the nearest checkpoint + synchronous redraw of scene, plots, rule viewer, tables) at ${SEEKS} times drawn uniformly (fixed seed) over a ${SEEK_RUN_S} s run of the page scene (${doc.obstacles.length} obstacles, controllers ${doc.controllers.join('/')}, goal moved out of reach), 1280x800`,
+    }, { runS, seeks: SEEKS });
+    if (Math.abs(r.end - runS) > 1e-6) throw new Error(`the run ended at ${r.end} s, not ${runS} s`);
+    figure(name, quantile(r.times, 0.95), 'ms');
+    context[key] = {
+      method: `playground.seek(t) timed with performance.now() in the page (wasm rebuild from the nearest checkpoint + synchronous redraw of scene, plots, rule viewer, tables) at ${SEEKS} times drawn uniformly (fixed seed) over a ${runS} s run (${Math.round(runS / doc.dt)} steps) of the page scene (${doc.obstacles.length} obstacles, controllers ${doc.controllers.join('/')}, goal moved out of reach), 1280x800`,
       seek_ms_median: round(median(r.times)),
       seek_ms_max: round(Math.max(...r.times)),
       page_errors: errors,
@@ -710,7 +720,7 @@ async function tuneFigures(browser, base) {
 // Figures of the paired rounds, missing together if the rounds cannot run
 // (ratio_batch_episodes_per_s is derived afterwards, by ratios()).
 const WASM_NAMES = [...WASM, ...RATIO_NAMES.filter(([n]) => n !== 'ratio_batch_episodes_per_s')];
-const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms'], ['seek_ms_p95', 'ms']];
+const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms'], ['seek_ms_p95', 'ms'], ['seek_ms_p95_30k', 'ms']];
 // `--only seek` measures seek_ms_p95 alone (needs --pkg and --dist); `--only ratios` the paired rounds;
 // `--only tune` the page's tuner against the CLI's.
 const ONLY = args.only ?? null;
@@ -755,12 +765,12 @@ async function browserFigures(haveDist) {
       try {
         if (ONLY !== 'seek') await pageFigures(browser, base, scenarioJson);
       } catch (e) {
-        for (const [n, u] of PAGE_NAMES) if (!figures.has(n) && n !== 'seek_ms_p95') figure(n, null, u, `page measurement failed: ${errorText(e)}`);
+        for (const [n, u] of PAGE_NAMES) if (!figures.has(n) && !n.startsWith('seek_ms_p95')) figure(n, null, u, `page measurement failed: ${errorText(e)}`);
       }
       try {
         await seekFigures(browser, base, scenarioJson);
       } catch (e) {
-        figure('seek_ms_p95', null, 'ms', `seek measurement failed: ${errorText(e)}`);
+        for (const n of ['seek_ms_p95', 'seek_ms_p95_30k']) if (!figures.has(n)) figure(n, null, 'ms', `seek measurement failed: ${errorText(e)}`);
       }
     }
     if (ONLY_RATIOS) {

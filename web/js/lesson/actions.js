@@ -93,7 +93,10 @@ export function taskActions(app, task) {
     }
     case 'edit-set': {
       const f = task.field;
-      const by = (sign) => app.edit((d) => { d.fuzzy.sets[task.set][f] += sign * task.change; });
+      const by = (sign) => app.edit((d) => {
+        const set = /** @type {Record<string, any>} */ (d.fuzzy.sets[task.set]);
+        set[f] = Number(set[f]) + sign * task.change;
+      });
       const label = app.doc.fuzzy.sets[task.set]?.label ?? `set ${task.set}`;
       const [less, more] = f === 'width' ? ['Narrower', 'Wider'] : f === 'center' ? ['← Left', 'Right →'] : [`− ${f}`, `+ ${f}`];
       nodes = [
