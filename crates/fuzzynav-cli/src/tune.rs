@@ -9,8 +9,8 @@
 
 use crate::{load, stdout_error, Fail, Result, MAX_THREADS};
 use fuzzynav_tune::{
-    evaluate, validation_seed, Job, Outcome, ParamKind, Phase, TuneOptions, Tuner, MAX_BUDGET,
-    MAX_EPISODES,
+    evaluate, validation_seed, Fields, Job, Outcome, ParamKind, Phase, Start, TuneOptions, Tuner,
+    MAX_BUDGET, MAX_EPISODES, MAX_FINALISTS,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -28,26 +28,46 @@ pub struct TuneArgs {
     /// Training seed (a whole number); validation uses seed + 1000000.
     #[arg(long, allow_hyphen_values = true)]
     pub seed: String,
-    /// Training episodes per candidate (and validation episodes), 1 to 10000.
+    /// Training episodes per candidate, split across the training
+    /// generators (and validation episodes), 1 to 10000 (default 600).
     #[arg(long, allow_hyphen_values = true)]
-    pub episodes: String,
-    /// Candidate evaluations, 1 to 10000 (default 300).
+    pub episodes: Option<String>,
+    /// Candidate evaluations of the search, 1 to 10000 (default 150).
     #[arg(long, allow_hyphen_values = true)]
     pub budget: Option<String>,
     /// Worker threads (default: one per CPU).
     #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<String>,
-    /// consequents (default), centers, widths or all.
+    /// all (default), consequents, centers or widths.
     #[arg(long, allow_hyphen_values = true)]
     pub params: Option<String>,
-    /// Keep ω odd in e (the left half of the sets mirrors the right).
-    #[arg(long)]
+    /// Keep ω odd in e (the left half of the sets mirrors the right); the
+    /// default whenever the search's start is mirrored.
+    #[arg(long, conflicts_with = "asymmetric")]
     pub symmetric: bool,
-    /// Safety margin, a share of the episodes (0 to 0.5, default 0.01): a
+    /// Let the two halves of the controller differ.
+    #[arg(long)]
+    pub asymmetric: bool,
+    /// Safety margin, a share of the episodes (0 to 0.5, default 0): a
     /// candidate must collide in that many fewer training episodes than
     /// sign to count as safe.
     #[arg(long, allow_hyphen_values = true)]
     pub margin: Option<String>,
+    /// Quantile of the upper confidence bound on the collision excess over
+    /// sign, 0 to 5 (default 1; 0: the point estimate).
+    #[arg(long, allow_hyphen_values = true)]
+    pub z: Option<String>,
+    /// Training fields: mixed (default: the batch's and wider ranges) or batch.
+    #[arg(long, allow_hyphen_values = true)]
+    pub fields: Option<String>,
+    /// Where the search starts: saturation (default: fitted to the
+    /// saturation law) or current (the scenario's controller).
+    #[arg(long, allow_hyphen_values = true)]
+    pub start: Option<String>,
+    /// Candidates re-run on fresh episodes before the best is chosen, 0 to
+    /// 50 (default 6).
+    #[arg(long, allow_hyphen_values = true)]
+    pub finalists: Option<String>,
     /// Write the scenario with only `fuzzy` replaced by the best found.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
@@ -66,9 +86,8 @@ fn whole(flag: &str, v: &str, lo: u64, hi: u64) -> Result<u64> {
 /// Maps a tuner option error to the flag it came from.
 fn option_error(e: fuzzynav::ScenarioError) -> Fail {
     match e.path.as_str() {
-        "episodes" | "budget" | "params" | "symmetric" | "seed" | "margin" => {
-            Fail::Input(format!("--{} {}", e.path, e.message))
-        }
+        "episodes" | "budget" | "params" | "symmetric" | "seed" | "margin" | "z" | "fields"
+        | "start" | "finalists" => Fail::Input(format!("--{} {}", e.path, e.message)),
         _ => Fail::Input(e.to_string()),
     }
 }
@@ -164,7 +183,10 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         0,
         u64::MAX - fuzzynav_tune::VALIDATION_OFFSET,
     )?;
-    let episodes = whole("--episodes", &a.episodes, 1, MAX_EPISODES)?;
+    let episodes = match &a.episodes {
+        Some(e) => whole("--episodes", e, 1, MAX_EPISODES)?,
+        None => fuzzynav_tune::DEFAULT_EPISODES,
+    };
     let budget = match &a.budget {
         Some(b) => whole("--budget", b, 1, MAX_BUDGET)?,
         None => fuzzynav_tune::DEFAULT_BUDGET,
@@ -179,7 +201,7 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
                 "--params must be one of consequents, centers, widths, all, got {p}"
             ))
         })?,
-        None => ParamKind::Consequents,
+        None => TuneOptions::default().params,
     };
     let margin = match &a.margin {
         Some(m) => match m.trim().parse::<f64>() {
@@ -192,6 +214,34 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         },
         None => fuzzynav_tune::DEFAULT_MARGIN,
     };
+    let z = match &a.z {
+        Some(m) => match m.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() && (0.0..=5.0).contains(&v) => v,
+            _ => {
+                return Err(Fail::Input(format!(
+                    "--z must be a number between 0 and 5, got {m}"
+                )))
+            }
+        },
+        None => fuzzynav_tune::DEFAULT_Z,
+    };
+    let fields = match &a.fields {
+        Some(f) => Fields::parse(f.trim())
+            .ok_or_else(|| Fail::Input(format!("--fields must be one of batch, mixed, got {f}")))?,
+        None => TuneOptions::default().fields,
+    };
+    let start = match &a.start {
+        Some(f) => Start::parse(f.trim()).ok_or_else(|| {
+            Fail::Input(format!(
+                "--start must be one of saturation, current, got {f}"
+            ))
+        })?,
+        None => TuneOptions::default().start,
+    };
+    let finalists = match &a.finalists {
+        Some(f) => whole("--finalists", f, 0, MAX_FINALISTS)?,
+        None => fuzzynav_tune::DEFAULT_FINALISTS,
+    };
     if let Some(path) = &a.out {
         check_out(path)?;
     }
@@ -201,8 +251,16 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         episodes,
         budget,
         params,
-        symmetric: a.symmetric,
+        symmetric: match (a.symmetric, a.asymmetric) {
+            (true, _) => Some(true),
+            (_, true) => Some(false),
+            _ => None,
+        },
         margin,
+        z,
+        fields,
+        start,
+        finalists,
     };
     let mut tuner = Tuner::new(base, options).map_err(option_error)?;
 

@@ -51,6 +51,21 @@ fn same_bytes_for_any_thread_count_and_only_fuzzy_changes() {
         }
     }
     assert_eq!(report["validation"]["seed"], 1_000_005);
+    // The defaults filled in, and how sure the validation is.
+    assert_eq!(report["options"]["params"], "all");
+    assert_eq!(report["options"]["symmetric"], true);
+    assert_eq!(report["options"]["fields"], "mixed");
+    assert_eq!(report["options"]["start"], "saturation");
+    let c = &report["confidence"];
+    for who in ["start", "best", "sign", "saturation"] {
+        let iv = c["collision_rate"][who].as_array().unwrap();
+        let rate = report["validation"][who]["collision_rate"]
+            .as_f64()
+            .unwrap();
+        assert!(iv[0].as_f64().unwrap() <= rate && rate <= iv[1].as_f64().unwrap());
+    }
+    assert!(c["best_vs_sign"]["p_value"].is_number());
+    assert!(c["summary"].as_str().unwrap().contains("sign"));
     assert!(report["front"].as_array().is_some_and(|f| !f.is_empty()));
     // The tuned file runs like any scenario.
     ok(&["run", dir.join("t1.json").to_str().unwrap()]);
@@ -61,7 +76,7 @@ fn nothing_better_keeps_the_start_controller_unchanged() {
     let dir = temp_dir("nothing");
     let out = dir.join("same.json");
     let mut args = SMALL.to_vec();
-    args.extend(["1", "--out", out.to_str().unwrap()]);
+    args.extend(["1", "--start", "current", "--out", out.to_str().unwrap()]);
     let report: Value = serde_json::from_str(&ok(&args)).unwrap();
     assert_eq!(report["improved"], false);
     assert!(report["message"]
@@ -103,6 +118,12 @@ fn every_bad_flag_is_one_line_naming_it() {
         (vec!["--params", "slopes"], "--params"),
         (vec!["--margin", "0.6"], "--margin"),
         (vec!["--margin", "NaN"], "--margin"),
+        (vec!["--z", "-1"], "--z"),
+        (vec!["--z", "6"], "--z"),
+        (vec!["--fields", "wide"], "--fields"),
+        (vec!["--start", "sign"], "--start"),
+        (vec!["--finalists", "51"], "--finalists"),
+        (vec!["--episodes", "1"], "--episodes"),
         (vec!["--out", missing_dir.to_str().unwrap()], "--out"),
         (vec!["--out", dir.to_str().unwrap()], "--out"),
     ];
@@ -117,7 +138,17 @@ fn every_bad_flag_is_one_line_naming_it() {
         let e = input_error(&args);
         assert!(e.starts_with(&format!("error: {flag} ")), "{args:?}: {e}");
     }
-    let e = input_error(&["tune", lop, "--seed", "1", "--episodes", "5", "--symmetric"]);
+    let e = input_error(&[
+        "tune",
+        lop,
+        "--seed",
+        "1",
+        "--episodes",
+        "5",
+        "--symmetric",
+        "--start",
+        "current",
+    ]);
     assert!(e.starts_with("error: --symmetric "), "{e}");
     let e = input_error(&[
         "tune",

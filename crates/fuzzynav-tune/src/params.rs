@@ -163,6 +163,48 @@ const MIN_WIDTH_SHARE: f64 = 0.05;
 /// Widest width allowed, radians: wider than the whole input universe.
 const MAX_WIDTH: f64 = PI;
 
+/// Why `f` is not mirrored about e = 0 (set i the mirror image of set
+/// m − 1 − i, consequents opposite, a middle set centred on 0 with
+/// consequent 0), or `None` if it is.
+fn mirror_fault(f: &FuzzyController) -> Option<String> {
+    let m = f.sets.len();
+    for i in 0..m / 2 {
+        let j = m - 1 - i;
+        let (a, b) = (&f.sets[i], &f.sets[j]);
+        let mirrored = close(center_of(a), -center_of(b))
+            && match (width_of(a), width_of(b)) {
+                (Some(x), Some(y)) => close(x, y),
+                (None, None) => true,
+                _ => false,
+            }
+            && match (f.consequents.get(i), f.consequents.get(j)) {
+                (Some(&x), Some(&y)) => close(x, -y),
+                _ => false,
+            };
+        if !mirrored {
+            return Some(format!(
+                "needs a controller mirrored about e = 0, but fuzzy.sets[{i}] and fuzzy.sets[{j}] (or their consequents) are not mirror images"
+            ));
+        }
+    }
+    if m % 2 == 1 {
+        let mid = m / 2;
+        let y = f.consequents.get(mid).copied().unwrap_or(0.0);
+        if center_of(&f.sets[mid]).abs() > SYMMETRY_TOLERANCE || y.abs() > SYMMETRY_TOLERANCE {
+            return Some(format!(
+                "needs the middle set fuzzy.sets[{mid}] centred on 0 with consequent 0"
+            ));
+        }
+    }
+    None
+}
+
+/// Whether `f` is mirrored about e = 0, as `symmetric` requires: ω is then
+/// odd in e.
+pub fn is_mirrored(f: &FuzzyController) -> bool {
+    mirror_fault(f).is_none()
+}
+
 /// The space searched: the start controller and the coordinates that move.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Space {
@@ -229,41 +271,8 @@ impl Space {
             ));
         }
         if symmetric {
-            for i in 0..m / 2 {
-                let j = m - 1 - i;
-                let (a, b) = (&start.sets[i], &start.sets[j]);
-                let mirrored = close(center_of(a), -center_of(b))
-                    && match (width_of(a), width_of(b)) {
-                        (Some(x), Some(y)) => close(x, y),
-                        (None, None) => true,
-                        _ => false,
-                    }
-                    && match (start.consequents.get(i), start.consequents.get(j)) {
-                        (Some(&x), Some(&y)) => close(x, -y),
-                        _ => false,
-                    };
-                if !mirrored {
-                    return Err(fail(
-                        "symmetric",
-                        format!(
-                            "needs a controller mirrored about e = 0, but fuzzy.sets[{i}] and fuzzy.sets[{j}] (or their consequents) are not mirror images"
-                        ),
-                    ));
-                }
-            }
-            if m % 2 == 1 {
-                let mid = m / 2;
-                let y = start.consequents.get(mid).copied().unwrap_or(0.0);
-                if center_of(&start.sets[mid]).abs() > SYMMETRY_TOLERANCE
-                    || y.abs() > SYMMETRY_TOLERANCE
-                {
-                    return Err(fail(
-                        "symmetric",
-                        format!(
-                            "needs the middle set fuzzy.sets[{mid}] centred on 0 with consequent 0"
-                        ),
-                    ));
-                }
+            if let Some(message) = mirror_fault(start) {
+                return Err(fail("symmetric", message));
             }
         }
         let mut coords = Vec::new();

@@ -15,8 +15,9 @@ use super::{js_error, to_js};
 use fuzzynav_tune::{self as tune, Job, Outcome, TuneOptions};
 use wasm_bindgen::prelude::*;
 
-/// Tune options from JS: `{seed, episodes, budget, params, symmetric}`, every
-/// field optional; unknown fields are errors; errors name the field.
+/// Tune options from JS: `{seed, episodes, budget, params, symmetric, margin,
+/// z, fields, start, finalists}`, every field optional; unknown fields are
+/// errors; errors name the field.
 fn options_from_js(options: JsValue) -> Result<TuneOptions, JsError> {
     if options.is_undefined() || options.is_null() {
         return Ok(TuneOptions::default());
@@ -66,6 +67,12 @@ impl Tuner {
     /// best so far, then the report is ready.
     pub fn stop(&mut self) {
         self.inner.stop();
+    }
+
+    /// The options with every default filled in, as the report will give
+    /// them (`symmetric` resolved for this scenario's controller).
+    pub fn options(&self) -> Result<JsValue, JsError> {
+        to_js(self.inner.options())
     }
 
     /// `{phase, evaluations, budget, best_objective}`.
@@ -130,24 +137,33 @@ fn whole(name: &str, v: f64) -> Result<u64, JsError> {
 }
 
 /// The tuner's limits and defaults, for the page's inputs: `{max_episodes,
-/// max_budget, default_episodes, default_budget, validation_offset, params}`.
+/// max_budget, max_finalists, default_episodes, default_budget,
+/// default_params, validation_offset, params, fields, starts}`.
 #[wasm_bindgen(js_name = tuneLimits)]
 pub fn tune_limits() -> Result<JsValue, JsError> {
     #[derive(serde::Serialize)]
     struct Limits {
         max_episodes: u64,
         max_budget: u64,
+        max_finalists: u64,
         default_episodes: u64,
         default_budget: u64,
+        default_params: &'static str,
         validation_offset: u64,
         params: Vec<&'static str>,
+        fields: Vec<&'static str>,
+        starts: Vec<&'static str>,
     }
     to_js(&Limits {
         max_episodes: tune::MAX_EPISODES,
         max_budget: tune::MAX_BUDGET,
+        max_finalists: tune::MAX_FINALISTS,
         default_episodes: tune::DEFAULT_EPISODES,
         default_budget: tune::DEFAULT_BUDGET,
+        default_params: TuneOptions::default().params.name(),
         validation_offset: tune::VALIDATION_OFFSET,
         params: tune::ParamKind::ALL.iter().map(|k| k.name()).collect(),
+        fields: tune::Fields::ALL.iter().map(|k| k.name()).collect(),
+        starts: tune::Start::ALL.iter().map(|k| k.name()).collect(),
     })
 }

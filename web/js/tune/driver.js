@@ -29,10 +29,29 @@ export function limits(w) {
   };
 }
 
-/** The CLI's defaults: `{seed, episodes, budget, params, symmetric}`. */
+/** The CLI's defaults: `{seed, episodes, budget, params, symmetric}`;
+ *  `symmetric` is undefined: the tuner decides from the scenario's controller
+ *  (see `resolvedSymmetric`). */
 export function defaults(w) {
   const l = w.tuneLimits();
-  return { seed: 1, episodes: l.default_episodes, budget: l.default_budget, params: l.params[0], symmetric: false };
+  return { seed: 1, episodes: l.default_episodes, budget: l.default_budget, params: l.default_params, symmetric: undefined };
+}
+
+/** Whether the tuner keeps ω odd in e for this scenario when `symmetric` is
+ *  not given (it does whenever the search's start is mirrored); null if the
+ *  options are not valid for it. */
+export function resolvedSymmetric(w, scenario, options) {
+  if (typeof w.Tuner !== 'function') return null;
+  try {
+    const t = new w.Tuner(scenario, tunerOptions({ ...options, symmetric: undefined }));
+    try {
+      return Boolean(t.options().symmetric);
+    } finally {
+      t.free();
+    }
+  } catch {
+    return null;
+  }
 }
 
 /** The core's own check of the options on this scenario (params it lacks, …): one line, or null. */
@@ -46,9 +65,11 @@ export function validate(w, scenario, options) {
   }
 }
 
+/** The options the wasm tuner takes: the page-only `workers` left out, and
+ *  every option not given left out, so the tuner's own default applies. */
 function tunerOptions(o) {
-  const t = { seed: o.seed, episodes: o.episodes, budget: o.budget, params: o.params, symmetric: o.symmetric };
-  if (o.margin !== undefined) t.margin = o.margin;
+  const t = { seed: o.seed, episodes: o.episodes, budget: o.budget, params: o.params };
+  for (const k of ['symmetric', 'margin', 'z', 'fields', 'start', 'finalists']) if (o[k] !== undefined) t[k] = o[k];
   return t;
 }
 
@@ -135,14 +156,24 @@ function terms(t) {
   return { collision_rate: t.collision_rate, timeout_rate: t.timeouts / Math.max(1, t.episodes), omega_tv: t.mean_omega_total_variation, objective: t.objective };
 }
 
-/** The report's four rows: start, best, sign, saturation, training and validation. */
+/** The report's four rows: start, best, sign, saturation, training and
+ *  validation, with the validation collision rate's Wilson 95 % interval. */
 export function rows(report) {
   return [['start', 'fuzzy (start)'], ['best', 'fuzzy (tuned)'], ['sign', 'sign'], ['saturation', 'saturation']].map(([key, label]) => ({
     key, label,
     objective: report.training[key]?.objective,
     training: terms(report.training[key]),
     validation: terms(report.validation[key]),
+    interval: report.confidence?.collision_rate?.[key] ?? null,
   }));
+}
+
+/** How sure the validation is: the tuned controller against sign and
+ *  saturation, episode by episode (`{worse, better, p_value, verdict}` each),
+ *  and the report's sentence about them. */
+export function confidence(report) {
+  const c = report.confidence;
+  return { vsSign: c.best_vs_sign, vsSaturation: c.best_vs_saturation, summary: c.summary };
 }
 
 /** The scatter's labelled reference points (training episodes). */

@@ -4,7 +4,8 @@
 // pool, with the same tuner (crates/fuzzynav-tune through the wasm façade)
 // and the same report as `fuzzynav tune`.
 //
-// Inputs: params, episodes, budget, seed, workers, symmetric. Each is checked
+// Inputs: params, episodes, budget, seed, workers, symmetric (the tuner's
+// default for the scenario until the user sets it), margin. Each is checked
 // before anything runs, and bad input is answered with one line naming the
 // field. Progress: evaluations done of budget and the best objective so far;
 // Cancel stops at once (the report so far is not kept: a cancelled tune has
@@ -17,7 +18,8 @@
 // controller before and after Apply and shows both rows.
 //
 // Console / test API, on window.playground once the panel is loaded:
-//   playground.tune({seed, episodes, budget, workers, params, symmetric, margin})
+//   playground.tune({seed, episodes, budget, workers, params, symmetric, margin,
+//                    z, fields, start, finalists})
 //       → Promise of the CLI's report (with `scenario`); rejects with an
 //       Error naming the field on bad input, a CancelledError on cancel.
 //   playground.tuneCancel()  → whether a tune was cancelled.
@@ -106,6 +108,7 @@ class TunePanel {
       apply: h('button', { id: 'tune-apply', type: 'button', class: 'primary', text: 'Apply best', disabled: true, title: 'Put the tuned controller into the scenario (one edit; Undo takes it back)' }),
       compareBtn: h('button', { id: 'tune-compare', type: 'button', text: 'Compare on validation seed', disabled: true, title: 'Run the batch on the validation seed with the controller before and after' }),
       note: h('p', { id: 'tune-note', class: 'tune-note', 'data-stale': 'false' }),
+      verdict: h('p', { id: 'tune-verdict', class: 'tune-note', 'data-verdict': 'none', 'aria-live': 'polite' }),
       report: h('tbody'),
       compareBody: h('tbody'),
     };
@@ -131,11 +134,12 @@ class TunePanel {
       e.previewLine,
       h('div', { class: 'tune-actions' }, e.apply, e.compareBtn),
       e.note,
+      e.verdict,
       h('div', { class: 'tune-tables' },
         h('div', { class: 'table-wrap', tabindex: '0', role: 'region', 'aria-label': 'Tune report table' },
           h('h3', { text: 'Report (training and validation episodes)' }),
           h('table', { id: 'tune-report', class: 'tune-table' },
-            head('controller', 'objective', 'collisions (train)', 'timeouts (train)', 'ω TV (train)', 'collisions (valid.)', 'timeouts (valid.)', 'ω TV (valid.)'),
+            head('controller', 'objective', 'collisions (train)', 'timeouts (train)', 'ω TV (train)', 'collisions (valid., 95 % interval)', 'timeouts (valid.)', 'ω TV (valid.)'),
             e.report)),
         h('div', { class: 'table-wrap', tabindex: '0', role: 'region', 'aria-label': 'Compare table' },
           h('h3', { text: 'Compare: batch on the validation seed' }),
@@ -158,7 +162,11 @@ class TunePanel {
     e.seed.max = String(this.limits.max_seed);
     e.workers.value = String(defaultWorkers());
     e.workers.max = String(MAX_WORKERS);
-    e.symmetric.checked = Boolean(d.symmetric);
+    // Symmetry follows the tuner's default for the scenario on screen until
+    // the user ticks or unticks it.
+    this.symmetricTouched = false;
+    e.symmetric.addEventListener('change', () => { this.symmetricTouched = true; });
+    this.syncSymmetric();
     // Say what is wrong as soon as a value is committed, but never change it.
     for (const el of [e.episodes, e.budget, e.seed, e.workers, e.margin]) el.addEventListener('change', () => this.showError(this.readForm().error));
     e.run.addEventListener('click', () => this.run().catch(() => { /* shown in the panel */ }));
@@ -183,12 +191,21 @@ class TunePanel {
         this.setPreview(null);
       }
     });
-    this.app.store.subscribe(() => this.checkStale());
+    this.app.store.subscribe(() => { this.checkStale(); this.syncSymmetric(); });
     new ResizeObserver(() => this.draw()).observe(e.scatter);
     this.render();
   }
 
   // ---- inputs --------------------------------------------------------------------
+
+  /** Shows the tuner's default symmetry for the scenario on screen, unless
+   *  the user has set the box. */
+  syncSymmetric() {
+    if (this.symmetricTouched || !this.el) return;
+    const d = this.defaults;
+    const auto = driver.resolvedSymmetric(this.wasm, this.pg.scenario(), { seed: d.seed, episodes: d.episodes, budget: d.budget, params: this.el.params.value || d.params });
+    if (auto !== null) this.el.symmetric.checked = auto;
+  }
 
   /** The form's values, or the first bad one's message. */
   readForm() {
@@ -199,7 +216,7 @@ class TunePanel {
       budget: e.budget.value,
       seed: e.seed.value,
       workers: e.workers.value,
-      symmetric: e.symmetric.checked,
+      symmetric: this.symmetricTouched ? e.symmetric.checked : undefined,
       margin: e.margin.value.trim() === '' ? undefined : e.margin.value,
     });
   }
@@ -212,14 +229,15 @@ class TunePanel {
     const params = pick('params', d.params);
     if (!L.params.includes(params)) return { error: `params must be one of ${L.params.join(', ')}, got ${JSON.stringify(params)}` };
     const symmetric = pick('symmetric', d.symmetric);
-    if (typeof symmetric !== 'boolean') return { error: `symmetric must be true or false, got ${JSON.stringify(symmetric)}` };
+    if (symmetric !== undefined && typeof symmetric !== 'boolean') return { error: `symmetric must be true or false, got ${JSON.stringify(symmetric)}` };
     const ints = [
       ['episodes', pick('episodes', d.episodes), 1, L.max_episodes],
       ['budget', pick('budget', d.budget), 1, L.max_budget],
       ['seed', pick('seed', d.seed), 0, L.max_seed],
       ['workers', pick('workers', defaultWorkers()), 1, MAX_WORKERS],
     ];
-    const out = { params, symmetric };
+    const out = { params };
+    if (symmetric !== undefined) out.symmetric = symmetric;
     const margin = o.margin;
     if (margin !== undefined && margin !== null) {
       const t = String(margin).trim();
@@ -227,12 +245,26 @@ class TunePanel {
       if (t === '' || !Number.isFinite(m) || m < 0 || m > 0.5) return { error: `margin must be a number between 0 and 0.5, got ${JSON.stringify(String(margin))}` };
       out.margin = m;
     }
+    const z = o.z;
+    if (z !== undefined && z !== null) {
+      const t = String(z).trim();
+      const m = Number(t);
+      if (t === '' || !Number.isFinite(m) || m < 0 || m > 5) return { error: `z must be a number between 0 and 5, got ${JSON.stringify(String(z))}` };
+      out.z = m;
+    }
+    for (const [name, list] of [['fields', L.fields], ['start', L.starts]]) {
+      const v = o[name];
+      if (v === undefined || v === null) continue;
+      if (!list.includes(v)) return { error: `${name} must be one of ${list.join(', ')}, got ${JSON.stringify(v)}` };
+      out[name] = v;
+    }
+    if (o.finalists !== undefined && o.finalists !== null) ints.push(['finalists', o.finalists, 0, L.max_finalists]);
     for (const [name, v, lo, hi] of ints) {
       const err = checkInt(name, v, lo, hi);
       if (err) return { error: err };
       out[name] = Number(v);
     }
-    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric', 'margin'].includes(k));
+    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric', 'margin', 'z', 'fields', 'start', 'finalists'].includes(k));
     if (unknown.length) return { error: `unknown tune option ${JSON.stringify(unknown[0])}` };
     return { options: out };
   }
@@ -265,7 +297,7 @@ class TunePanel {
     e.budget.value = String(options.budget);
     e.seed.value = String(options.seed);
     e.workers.value = String(options.workers);
-    e.symmetric.checked = options.symmetric;
+    if (options.symmetric !== undefined) e.symmetric.checked = options.symmetric;
     e.margin.value = options.margin === undefined ? '' : String(options.margin);
     this.preview.clear();
     this.selected = null;
@@ -296,6 +328,7 @@ class TunePanel {
         },
       }, this.control);
       this.status = { ...this.status, state: 'done', done: this.evaluations.length, ms: performance.now() - t0, report };
+      e.symmetric.checked = Boolean(report.options.symmetric);
       this.checkStale();
       this.render();
       return report;
@@ -421,7 +454,9 @@ class TunePanel {
     const e = this.el;
     e.progress.max = Math.max(1, st.budget);
     e.progress.value = st.state === 'done' ? st.budget : st.done;
-    if (st.state === 'running' && st.phase === 'validation') {
+    if (st.state === 'running' && st.phase === 'selection') {
+      e.state.textContent = `Selecting: re-running the best candidates, the scenario's controller and sign on fresh episodes… (${st.done} evaluations done)`;
+    } else if (st.state === 'running' && st.phase === 'validation') {
       e.state.textContent = `Validating the start, the best, sign and saturation on the validation seed… (${st.done} evaluations done; best objective ${num(st.best, 4)})`;
     } else if (st.state === 'running') {
       e.state.textContent = `Running: ${st.done} / ${st.budget} evaluations · best objective so far ${st.best === null ? '—' : num(st.best, 4)} · ${st.workers} worker${st.workers === 1 ? '' : 's'}`;
@@ -450,6 +485,7 @@ class TunePanel {
     e.compareBtn.disabled = running || !st.report || this.compare?.state === 'running';
     this.renderPreview();
     this.renderNote();
+    this.renderVerdict();
     this.renderReport();
     this.renderCompare();
     this.draw();
@@ -484,6 +520,30 @@ class TunePanel {
     }
   }
 
+  /** In words: is the tuned controller distinguishable from sign and from
+   *  saturation on the validation episodes, and is it worse? */
+  renderVerdict() {
+    const v = this.el.verdict;
+    const report = this.status.report;
+    if (!report || !report.confidence) {
+      v.dataset.verdict = 'none';
+      v.textContent = '';
+      return;
+    }
+    const c = driver.confidence(report);
+    const say = (p, other) => {
+      const counts = `it collided alone in ${p.worse} validation episodes, ${other} alone in ${p.better}; exact McNemar p = ${num(p.p_value, 3)}`;
+      if (p.verdict === 'less safe') return `Worse than ${other}: the tuned controller collides more often (${counts}).`;
+      if (p.verdict === 'safer') return `Safer than ${other} (${counts}).`;
+      return `Not distinguishable from ${other} in safety on these episodes (${counts}).`;
+    };
+    // The panel's one word for tests and styling: worse than either, else
+    // indistinguishable from both, else safer than at least one.
+    const both = [c.vsSign, c.vsSaturation];
+    v.dataset.verdict = both.some((p) => p.verdict === 'less safe') ? 'worse' : both.every((p) => p.verdict === 'not distinguishable') ? 'indistinguishable' : 'safer';
+    v.textContent = `${say(c.vsSign, 'sign')} ${say(c.vsSaturation, 'saturation')}`;
+  }
+
   renderReport() {
     const body = this.el.report;
     body.replaceChildren();
@@ -498,7 +558,8 @@ class TunePanel {
         h('th', { scope: 'row', text: r.label }),
         h('td', { text: num(r.objective, 4) }),
         h('td', { text: pct(t?.collision_rate) }), h('td', { text: pct(t?.timeout_rate) }), h('td', { text: num(t?.omega_tv, 3) }),
-        h('td', { text: pct(v?.collision_rate) }), h('td', { text: pct(v?.timeout_rate) }), h('td', { text: num(v?.omega_tv, 3) })));
+        h('td', { text: r.interval ? `${pct(v?.collision_rate)} (${(100 * r.interval[0]).toFixed(1)}–${(100 * r.interval[1]).toFixed(1)})` : pct(v?.collision_rate) }),
+        h('td', { text: pct(v?.timeout_rate) }), h('td', { text: num(v?.omega_tv, 3) })));
     }
   }
 

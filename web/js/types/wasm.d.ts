@@ -58,6 +58,7 @@ export class Tuner {
   ask(): any;
   tell(id: number, outcomes: any): void;
   stop(): void;
+  options(): any;
   progress(): any;
   candidates(from: number): any[];
   report(): any;
