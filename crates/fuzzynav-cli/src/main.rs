@@ -19,6 +19,7 @@ use std::io::{self, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod eval;
 mod files;
 mod tune;
 
@@ -132,6 +133,15 @@ enum Command {
         #[arg(long, value_name = "SCENARIO")]
         into: Option<String>,
     },
+    /// Evaluate a controller at the points of a CSV on stdin (a header
+    /// naming the inputs, then one row per point) and print one CSV row of
+    /// outputs per point (`nan` spelled so). FILE is a .fll or .fis file
+    /// (any fuzzylite engine but Function terms, computed as pyfuzzylite
+    /// computes it) or a scenario file or preset name (input e, output omega).
+    Eval {
+        /// The .fll or .fis file, or a scenario.
+        file: PathBuf,
+    },
     /// Print the scenario's fuzzy controller as a .fis or .fll file (input
     /// range [-π/2, π/2], output range ±omega_max, full precision; Gaussian
     /// σ = width/√2).
@@ -221,6 +231,7 @@ fn dispatch(command: Command) -> Result<()> {
         Command::Tune(args) => tune::tune(&mut out, args)?,
         Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
         Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
+        Command::Eval { file } => eval::eval(&mut out, &file, io::stdin().lock())?,
     }
     out.flush().map_err(stdout_error)
 }

@@ -1,0 +1,682 @@
+//! The engine: variables, rule blocks, activation, aggregation and
+//! defuzzification, in pyfuzzylite 8.0.6's order of evaluation.
+
+use crate::ops::{Hedge, SNorm, TNorm};
+use crate::term::{nmax, Kind, Term};
+
+/// A fuzzy inference system: Mamdani, Takagi–Sugeno, Tsukamoto or a mix
+/// (fuzzylite's hybrid), with any number of inputs and outputs.
+#[derive(Clone, Debug)]
+pub struct Engine {
+    /// The engine's name (informative only).
+    pub name: String,
+    /// Inputs, in file order.
+    pub inputs: Vec<InputVariable>,
+    /// Outputs, in file order.
+    pub outputs: Vec<OutputVariable>,
+    /// Rule blocks, processed in file order.
+    pub blocks: Vec<RuleBlock>,
+}
+
+/// What input and output variables share.
+#[derive(Clone, Debug)]
+pub struct Variable {
+    /// Its name.
+    pub name: String,
+    /// A disabled input's propositions give 0; a disabled output is neither
+    /// modified nor defuzzified.
+    pub enabled: bool,
+    /// Range minimum.
+    pub minimum: f64,
+    /// Range maximum.
+    pub maximum: f64,
+    /// Whether values are clipped to the range.
+    pub lock_range: bool,
+    /// Its terms, in file order.
+    pub terms: Vec<Term>,
+}
+
+impl Variable {
+    /// The index of the term of that name as a rule finds it: the last of
+    /// that name (pyfuzzylite looks names up in a dictionary built in order).
+    pub fn term_index(&self, name: &str) -> Option<usize> {
+        self.terms.iter().rposition(|t| t.name == name)
+    }
+
+    fn lock(&self, v: f64) -> f64 {
+        if self.lock_range {
+            clip(v, self.minimum, self.maximum)
+        } else {
+            v
+        }
+    }
+}
+
+/// numpy's `clip`: NaN stays NaN.
+fn clip(v: f64, lo: f64, hi: f64) -> f64 {
+    if v.is_nan() {
+        v
+    } else {
+        let v = if v < lo { lo } else { v };
+        if v > hi {
+            hi
+        } else {
+            v
+        }
+    }
+}
+
+/// pyfuzzylite's activated degree: NaN and −∞ become 0, +∞ becomes 1.
+fn nan_to_num(x: f64) -> f64 {
+    if x.is_nan() || x == f64::NEG_INFINITY {
+        0.0
+    } else if x == f64::INFINITY {
+        1.0
+    } else {
+        x
+    }
+}
+
+/// An input variable and its current value.
+#[derive(Clone, Debug)]
+pub struct InputVariable {
+    /// Name, range, terms.
+    pub var: Variable,
+    /// The value set last (clipped if the range is locked); NaN at first.
+    pub value: f64,
+}
+
+/// An output variable, its defuzzifier and its state.
+#[derive(Clone, Debug)]
+pub struct OutputVariable {
+    /// Name, range, terms.
+    pub var: Variable,
+    /// The value given when the defuzzifier gives NaN (NaN: none).
+    pub default: f64,
+    /// Whether a NaN keeps the previous value instead.
+    pub lock_previous: bool,
+    /// How activated terms combine (also how a term activated twice adds up).
+    pub aggregation: Option<SNorm>,
+    /// How the fuzzy output becomes a number.
+    pub defuzzifier: Defuzzifier,
+    /// The value after the last `process`; NaN at first.
+    pub value: f64,
+    /// The activated terms of the current evaluation.
+    fuzzy: Vec<Activated>,
+}
+
+/// One term activated by one rule.
+#[derive(Clone, Copy, Debug)]
+struct Activated {
+    term: usize,
+    degree: f64,
+    implication: Option<TNorm>,
+}
+
+/// The integral defuzzifiers (over `resolution` midpoints of the range).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Integral {
+    /// Centre of gravity.
+    Centroid,
+    /// Where the area is halved.
+    Bisector,
+    /// Mean of the abscissae of the maximum.
+    MeanOfMaximum,
+    /// Smallest abscissa of the maximum.
+    SmallestOfMaximum,
+    /// Largest abscissa of the maximum.
+    LargestOfMaximum,
+}
+
+/// A weighted defuzzifier's treatment of the terms (fuzzylite's `Type`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WeightedType {
+    /// Inferred from the activated terms.
+    Automatic,
+    /// Terms evaluated (Constant, Linear).
+    TakagiSugeno,
+    /// Monotonic terms inverted at the degree.
+    Tsukamoto,
+}
+
+/// A defuzzifier.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Defuzzifier {
+    /// Over the range's midpoints.
+    Integral(Integral, usize),
+    /// Σwz / Σw.
+    WeightedAverage(WeightedType),
+    /// Σwz.
+    WeightedSum(WeightedType),
+}
+
+impl Defuzzifier {
+    /// Whether it integrates the aggregated output (a Mamdani output).
+    pub fn is_integral(&self) -> bool {
+        matches!(self, Defuzzifier::Integral(..))
+    }
+}
+
+/// How the rules of a block are chosen and weighted.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Activation {
+    /// Every rule.
+    General,
+    /// The first `rules` rules (in order) whose degree is > 0 and ≥ `threshold`.
+    First(usize, f64),
+    /// The same from the last rule backwards.
+    Last(usize, f64),
+    /// The `rules` rules of highest degree > 0.
+    Highest(usize),
+    /// The `rules` rules of lowest degree > 0.
+    Lowest(usize),
+    /// The rules of degree > 0, each divided by their sum.
+    Proportional,
+    /// The rules whose degree compares so with the threshold.
+    Threshold(Comparator, f64),
+}
+
+/// A comparison of `Threshold`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Comparator {
+    /// `<`
+    Lt,
+    /// `<=`
+    Le,
+    /// `==`
+    Eq,
+    /// `!=`
+    Ne,
+    /// `>=`
+    Ge,
+    /// `>`
+    Gt,
+}
+
+impl Comparator {
+    /// The comparator written so (`<`, `<=`, `==`, `!=`, `>=`, `>`).
+    pub fn from_symbol(s: &str) -> Option<Comparator> {
+        Some(match s {
+            "<" => Comparator::Lt,
+            "<=" => Comparator::Le,
+            "==" => Comparator::Eq,
+            "!=" => Comparator::Ne,
+            ">=" => Comparator::Ge,
+            ">" => Comparator::Gt,
+            _ => return None,
+        })
+    }
+
+    fn test(self, a: f64, b: f64) -> bool {
+        match self {
+            Comparator::Lt => a < b,
+            Comparator::Le => a <= b,
+            Comparator::Eq => a == b,
+            Comparator::Ne => a != b,
+            Comparator::Ge => a >= b,
+            Comparator::Gt => a > b,
+        }
+    }
+}
+
+/// A rule block.
+#[derive(Clone, Debug)]
+pub struct RuleBlock {
+    /// Its name (may be empty).
+    pub name: String,
+    /// A disabled block is skipped.
+    pub enabled: bool,
+    /// `and`.
+    pub conjunction: Option<TNorm>,
+    /// `or`.
+    pub disjunction: Option<SNorm>,
+    /// How a degree shapes a Mamdani output term.
+    pub implication: Option<TNorm>,
+    /// Which rules fire.
+    pub activation: Activation,
+    /// The rules, in file order.
+    pub rules: Vec<Rule>,
+}
+
+/// Which variable a proposition reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarRef {
+    /// An input, by index.
+    Input(usize),
+    /// An output (its activation so far), by index.
+    Output(usize),
+}
+
+/// An antecedent.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    /// `variable is hedges… term` (no term after `any`).
+    Prop {
+        /// The variable.
+        var: VarRef,
+        /// Hedges as written, outermost first.
+        hedges: Vec<Hedge>,
+        /// The term's index in the variable (`None` after `any`).
+        term: Option<usize>,
+    },
+    /// `left and right`.
+    And(Box<Expr>, Box<Expr>),
+    /// `left or right`.
+    Or(Box<Expr>, Box<Expr>),
+}
+
+/// `output is hedges… term`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Conclusion {
+    /// The output's index.
+    pub output: usize,
+    /// Hedges as written, outermost first.
+    pub hedges: Vec<Hedge>,
+    /// The term's index in the output.
+    pub term: usize,
+}
+
+/// A rule.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rule {
+    /// The condition.
+    pub antecedent: Expr,
+    /// What it concludes.
+    pub consequent: Vec<Conclusion>,
+    /// The weight its degree is multiplied by.
+    pub weight: f64,
+    /// Its text as written (for messages).
+    pub text: String,
+}
+
+impl Engine {
+    /// The input's index by name.
+    pub fn input_index(&self, name: &str) -> Option<usize> {
+        self.inputs.iter().position(|v| v.var.name == name)
+    }
+
+    /// Sets input `i` (clipped to its range if it is locked).
+    pub fn set_input(&mut self, i: usize, value: f64) {
+        let v = &mut self.inputs[i];
+        v.value = v.var.lock(value);
+    }
+
+    /// Output `i`'s value after the last [`Engine::process`].
+    pub fn output(&self, i: usize) -> f64 {
+        self.outputs[i].value
+    }
+
+    /// Runs the rule blocks and defuzzifies every output.
+    pub fn process(&mut self) {
+        for o in &mut self.outputs {
+            o.fuzzy.clear();
+        }
+        let inputs: Vec<f64> = self.inputs.iter().map(|v| v.value).collect();
+        for b in 0..self.blocks.len() {
+            if self.blocks[b].enabled {
+                self.activate(b, &inputs);
+            }
+        }
+        for o in &mut self.outputs {
+            o.defuzzify(&inputs);
+        }
+    }
+
+    /// The degree of the rule's antecedent times its weight.
+    fn degree(&self, b: usize, r: usize, inputs: &[f64]) -> f64 {
+        let block = &self.blocks[b];
+        let rule = &block.rules[r];
+        rule.weight * self.eval(&rule.antecedent, block, inputs)
+    }
+
+    fn eval(&self, e: &Expr, block: &RuleBlock, inputs: &[f64]) -> f64 {
+        match e {
+            Expr::Prop { var, hedges, term } => {
+                let v = match *var {
+                    VarRef::Input(i) => &self.inputs[i].var,
+                    VarRef::Output(o) => &self.outputs[o].var,
+                };
+                if !v.enabled {
+                    return 0.0;
+                }
+                if hedges.last() == Some(&Hedge::Any) {
+                    return hedges.iter().rev().fold(f64::NAN, |x, h| h.apply(x));
+                }
+                let Some(t) = *term else {
+                    return f64::NAN;
+                };
+                let mu = match *var {
+                    VarRef::Input(i) => self.inputs[i].var.terms[t].membership(inputs[i], inputs),
+                    VarRef::Output(o) => self.outputs[o].activation_degree(t),
+                };
+                hedges.iter().rev().fold(mu, |x, h| h.apply(x))
+            }
+            Expr::And(l, r) => {
+                let (a, b) = (self.eval(l, block, inputs), self.eval(r, block, inputs));
+                // The reader refuses `and` without a conjunction.
+                block.conjunction.map_or(f64::NAN, |t| t.compute(a, b))
+            }
+            Expr::Or(l, r) => {
+                let (a, b) = (self.eval(l, block, inputs), self.eval(r, block, inputs));
+                block.disjunction.map_or(f64::NAN, |s| s.compute(a, b))
+            }
+        }
+    }
+
+    /// Adds the rule's conclusions at `degree` to the outputs' fuzzy values.
+    fn trigger(&mut self, b: usize, r: usize, degree: f64) {
+        let implication = self.blocks[b].implication;
+        let mut degree = degree;
+        for k in 0..self.blocks[b].rules[r].consequent.len() {
+            let c = &self.blocks[b].rules[r].consequent[k];
+            let out = &mut self.outputs[c.output];
+            if out.var.enabled {
+                // pyfuzzylite hedges the degree in place, so a second
+                // conclusion sees the first one's hedges too.
+                for h in c.hedges.iter().rev() {
+                    degree = h.apply(degree);
+                }
+                out.fuzzy.push(Activated {
+                    term: c.term,
+                    degree: nan_to_num(degree),
+                    implication,
+                });
+            }
+        }
+    }
+
+    fn activate(&mut self, b: usize, inputs: &[f64]) {
+        let n = self.blocks[b].rules.len();
+        match self.blocks[b].activation {
+            Activation::General => {
+                for r in 0..n {
+                    let d = self.degree(b, r, inputs);
+                    self.trigger(b, r, d);
+                }
+            }
+            Activation::First(k, thr) | Activation::Last(k, thr) => {
+                let first = matches!(self.blocks[b].activation, Activation::First(..));
+                let mut activated = 0;
+                for i in 0..n {
+                    let r = if first { i } else { n - 1 - i };
+                    let d = self.degree(b, r, inputs);
+                    if activated < k && d > 0.0 && d >= thr {
+                        self.trigger(b, r, d);
+                        activated += 1;
+                    }
+                }
+            }
+            Activation::Highest(k) | Activation::Lowest(k) => {
+                let highest = matches!(self.blocks[b].activation, Activation::Highest(_));
+                let mut chosen: Vec<(f64, usize)> = Vec::new();
+                for r in 0..n {
+                    let d = self.degree(b, r, inputs);
+                    if d > 0.0 {
+                        chosen.push((if highest { -d } else { d }, r));
+                    }
+                }
+                // A heap of (key, index) pops the smallest key, then index.
+                chosen.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                for &(key, r) in chosen.iter().take(k) {
+                    let d = if highest { -key } else { key };
+                    self.trigger(b, r, d);
+                }
+            }
+            Activation::Proportional => {
+                let mut chosen: Vec<(usize, f64)> = Vec::new();
+                let mut sum = 0.0;
+                for r in 0..n {
+                    let d = self.degree(b, r, inputs);
+                    if d > 0.0 {
+                        chosen.push((r, d));
+                        sum += d;
+                    }
+                }
+                for (r, d) in chosen {
+                    self.trigger(b, r, d / sum);
+                }
+            }
+            Activation::Threshold(cmp, thr) => {
+                for r in 0..n {
+                    let d = self.degree(b, r, inputs);
+                    if cmp.test(d, thr) {
+                        self.trigger(b, r, d);
+                    }
+                }
+            }
+        }
+    }
+}
+
+impl OutputVariable {
+    /// A new output with no activation yet.
+    pub fn new(
+        var: Variable,
+        defuzzifier: Defuzzifier,
+        aggregation: Option<SNorm>,
+        default: f64,
+        lock_previous: bool,
+    ) -> OutputVariable {
+        OutputVariable {
+            var,
+            default,
+            lock_previous,
+            aggregation,
+            defuzzifier,
+            value: f64::NAN,
+            fuzzy: Vec::new(),
+        }
+    }
+
+    /// The activated terms grouped by term, in order of first activation,
+    /// their degrees combined by the aggregation (a sum without one).
+    /// pyfuzzylite groups by name; rules of an FLL file find a name's last
+    /// term, so grouping by index is the same there, and keeps a FIS's
+    /// terms of one name apart, as MATLAB does.
+    fn grouped(&self) -> Vec<(usize, f64)> {
+        let agg = self.aggregation.unwrap_or(SNorm::UnboundedSum);
+        let mut out: Vec<(usize, f64)> = Vec::new();
+        for a in &self.fuzzy {
+            if let Some(g) = out.iter_mut().find(|g| g.0 == a.term) {
+                g.1 = nan_to_num(agg.compute(g.1, a.degree));
+            } else {
+                out.push((a.term, a.degree));
+            }
+        }
+        out
+    }
+
+    /// How strongly term `t` is activated so far (for rules that read an output).
+    fn activation_degree(&self, t: usize) -> f64 {
+        self.grouped()
+            .into_iter()
+            .find(|g| g.0 == t)
+            .map_or(0.0, |g| g.1)
+    }
+
+    /// The aggregated fuzzy output at `x`.
+    fn aggregated(&self, x: f64, inputs: &[f64]) -> f64 {
+        let Some(agg) = self.aggregation else {
+            return if self.fuzzy.is_empty() { 0.0 } else { f64::NAN };
+        };
+        let mut y = 0.0;
+        for a in &self.fuzzy {
+            let mu = self.var.terms[a.term].membership(x, inputs);
+            let v = a.implication.map_or(f64::NAN, |t| t.compute(a.degree, mu));
+            y = agg.compute(y, v);
+        }
+        y
+    }
+
+    fn defuzzify(&mut self, inputs: &[f64]) {
+        if !self.var.enabled {
+            return;
+        }
+        let mut value = self.crisp(inputs);
+        let previous = self.value;
+        if self.lock_previous && value.is_nan() {
+            value = previous;
+        }
+        if !self.default.is_nan() && value.is_nan() {
+            value = self.default;
+        }
+        self.value = self.var.lock(value);
+    }
+
+    /// The weighted defuzzifiers' treatment, inferred as pyfuzzylite does
+    /// from the terms activated now.
+    fn weighted_kind(&self, ty: WeightedType) -> Kind {
+        match ty {
+            WeightedType::TakagiSugeno => Kind::TakagiSugeno,
+            WeightedType::Tsukamoto => Kind::Tsukamoto,
+            WeightedType::Automatic => {
+                // The reader refuses outputs whose rules conclude terms of
+                // different kinds, so the first activated term decides.
+                self.fuzzy
+                    .first()
+                    .map_or(Kind::Automatic, |a| self.var.terms[a.term].kind())
+            }
+        }
+    }
+
+    fn weighted(&self, ty: WeightedType, inputs: &[f64]) -> (f64, f64) {
+        let kind = self.weighted_kind(ty);
+        let mut sum = if self.fuzzy.is_empty() { f64::NAN } else { 0.0 };
+        let mut weights = 0.0;
+        for (t, w) in self.grouped() {
+            let term = &self.var.terms[t];
+            let z = if kind == Kind::Tsukamoto {
+                term.tsukamoto(w).unwrap_or(f64::NAN)
+            } else {
+                term.membership(w, inputs)
+            };
+            sum += w * z;
+            weights += w;
+        }
+        (sum, weights)
+    }
+
+    fn crisp(&self, inputs: &[f64]) -> f64 {
+        match self.defuzzifier {
+            Defuzzifier::WeightedAverage(ty) => {
+                let (s, w) = self.weighted(ty, inputs);
+                s / w
+            }
+            Defuzzifier::WeightedSum(ty) => {
+                let (s, w) = self.weighted(ty, inputs);
+                (s / w) * w
+            }
+            Defuzzifier::Integral(kind, resolution) => {
+                let (lo, hi) = (self.var.minimum, self.var.maximum);
+                let dx = (hi - lo) / resolution as f64;
+                let xs = (0..resolution).map(|i| lo + (i as f64 + 0.5) * dx);
+                let pts: Vec<(f64, f64)> = xs.map(|x| (x, self.aggregated(x, inputs))).collect();
+                integral(kind, &pts)
+            }
+        }
+    }
+}
+
+/// numpy's pairwise summation (as `ndarray.sum` adds a contiguous row), so
+/// the centroid's sums round as pyfuzzylite's do.
+fn pairwise_sum(a: &[f64]) -> f64 {
+    let n = a.len();
+    if n < 8 {
+        let mut res = 0.0;
+        for &v in a {
+            res += v;
+        }
+        res
+    } else if n <= 128 {
+        let mut r = [a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]];
+        let mut i = 8;
+        while i < n - n % 8 {
+            for k in 0..8 {
+                r[k] += a[i + k];
+            }
+            i += 8;
+        }
+        let mut res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+        while i < n {
+            res += a[i];
+            i += 1;
+        }
+        res
+    } else {
+        let mut n2 = n / 2;
+        n2 -= n2 % 8;
+        pairwise_sum(&a[..n2]) + pairwise_sum(&a[n2..])
+    }
+}
+
+/// The integral defuzzifiers on the sampled aggregate, as pyfuzzylite
+/// computes them (NaN when nothing is activated).
+fn integral(kind: Integral, pts: &[(f64, f64)]) -> f64 {
+    match kind {
+        Integral::Centroid => {
+            let xy: Vec<f64> = pts.iter().map(|&(x, y)| x * y).collect();
+            let y: Vec<f64> = pts.iter().map(|&(_, y)| y).collect();
+            pairwise_sum(&xy) / pairwise_sum(&y)
+        }
+        Integral::Bisector => {
+            // nancumsum: NaN counts as 0.
+            let mut acc = 0.0;
+            let cum: Vec<f64> = pts
+                .iter()
+                .map(|&(_, y)| {
+                    if !y.is_nan() {
+                        acc += y;
+                    }
+                    acc
+                })
+                .collect();
+            let total = *cum.last().unwrap_or(&f64::NAN);
+            let d: Vec<f64> = cum.iter().map(|c| (c / total - 0.5).abs()).collect();
+            // numpy's min propagates NaN, and nothing equals NaN.
+            let mut m = f64::INFINITY;
+            for &v in &d {
+                if v.is_nan() {
+                    return f64::NAN;
+                }
+                if v < m {
+                    m = v;
+                }
+            }
+            let sel: Vec<f64> = pts
+                .iter()
+                .zip(&d)
+                .filter(|(_, &v)| v == m)
+                .map(|(p, _)| p.0)
+                .collect();
+            mean(&sel)
+        }
+        Integral::MeanOfMaximum | Integral::SmallestOfMaximum | Integral::LargestOfMaximum => {
+            let mut m = f64::NEG_INFINITY;
+            for &(_, y) in pts {
+                m = nmax(m, y);
+            }
+            let sel: Vec<f64> = pts
+                .iter()
+                .filter(|&&(_, y)| y > 0.0 && y == m)
+                .map(|p| p.0)
+                .collect();
+            if sel.is_empty() {
+                return f64::NAN;
+            }
+            match kind {
+                Integral::MeanOfMaximum => mean(&sel),
+                Integral::SmallestOfMaximum => sel.iter().copied().fold(f64::INFINITY, f64::min),
+                _ => sel.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            }
+        }
+    }
+}
+
+/// numpy's `nanmean` of finite selections: the pairwise sum over the count.
+fn mean(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        f64::NAN
+    } else {
+        pairwise_sum(v) / v.len() as f64
+    }
+}
