@@ -102,6 +102,7 @@ def compare(fl, exe: str, path: Path, twin: Path, rng: random.Random):
     if len(got) != len(ref):
         return None, f"fuzzynav printed {len(got)} rows for {len(ref)} points", None
     worst = 0.0
+    finite = 0
     for p, a_row, b_row in zip(pts, got, ref):
         for o, a, b in zip(engine.output_variables, a_row, b_row):
             span = float(o.maximum) - float(o.minimum)
@@ -110,13 +111,21 @@ def compare(fl, exe: str, path: Path, twin: Path, rng: random.Random):
                 continue
             if math.isnan(a) != math.isnan(b):
                 return worst, f"{o.name} at {p}: fuzzynav {a!r}, pyfuzzylite {b!r}", None
+            finite += 1
             if a == b:
                 continue
             d = abs(a - b) / span if math.isfinite(a - b) else math.inf
             worst = max(worst, d)
             if d > TOLERANCE:
                 return worst, f"{o.name} at {p}: fuzzynav {a!r}, pyfuzzylite {b!r} ({d:.3g} of the range)", None
+    cells = len(pts) * len(engine.output_variables)
+    if finite < cells // 2 and not report_mode:
+        # A fixture that is NaN almost everywhere would test nothing.
+        return worst, f"only {finite} of {cells} values are numbers", None
     return worst, None, None
+
+
+report_mode = False
 
 
 def files(args: list[str]) -> list[Path]:
@@ -136,6 +145,8 @@ def main() -> int:
     ap.add_argument("--report", action="store_true", help="tally fuzzylite's examples; never fails")
     ap.add_argument("paths", nargs="*")
     a = ap.parse_args()
+    global report_mode
+    report_mode = a.report
     try:
         import fuzzylite as fl  # noqa: PLC0415
     except ImportError:
