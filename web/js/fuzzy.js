@@ -218,10 +218,12 @@ export class FuzzyEditor {
     if (this.selected >= d.fuzzy.sets.length) this.selected = d.fuzzy.sets.length - 1;
   }
 
-  /** Whether set i's centre lies outside the input universe [−π/2, π/2]. */
+  /** Whether set i's centre lies outside the input universe [−π/2, π/2],
+   *  beyond the tolerance within which the import reads ±1.571 or ±1.5708
+   *  as ±π/2 (the core's `universe_tolerance`). */
   outside(i) {
     const g = this.geo[i];
-    return !!g && Math.abs(g.center) > HALF_PI + 1e-12;
+    return !!g && Math.abs(g.center) > HALF_PI + this.app.limits.universe_tolerance;
   }
 
   // ---- membership editor ----------------------------------------------------
@@ -376,7 +378,8 @@ export class FuzzyEditor {
     const rowsY = [f.py(1) - 8, f.py(1) - 8 - (LABEL_FONT + 3)];
     const items = d.fuzzy.sets.map((s, i) => {
       const c = this.geo[i]?.center ?? 0;
-      const out = c < -HALF_PI - 1e-12 ? -1 : c > HALF_PI + 1e-12 ? 1 : 0;
+      const tol = this.app.limits.universe_tolerance;
+      const out = c < -HALF_PI - tol ? -1 : c > HALF_PI + tol ? 1 : 0;
       let text = s.label || String(i + 1);
       if (out < 0) text = `◂ ${text}`;
       if (out > 0) text = `${text} ▸`;

@@ -17,9 +17,8 @@ pub struct Imported {
 }
 
 /// How far a file's input range may be from ±π/2 and still count as the
-/// playground's universe: fuzzylite prints 3 decimals (±1.571) and MATLAB
-/// users type 4 (±1.5708); both are within half a unit of the third decimal.
-const RANGE_TOLERANCE: f64 = 5e-4;
+/// playground's universe (the core's, which the editor's flag uses too).
+const RANGE_TOLERANCE: f64 = fuzzynav::fuzzy::limits::UNIVERSE_TOLERANCE;
 
 /// Reads a `.fis` or `.fll` file (format from `file_name`'s extension, else
 /// from its first line) and puts its controller into a copy of `into`.

@@ -90,7 +90,9 @@ fn unquote(v: &str) -> &str {
     v
 }
 
-/// Numbers separated by spaces and/or commas inside `[…]`.
+/// Numbers separated by spaces and/or commas inside `[…]`; a number may be
+/// a simple multiple of π (`pi`, `-pi/2`, `3*pi/4`), as MATLAB users type
+/// ranges, read by the general engine's FIS reader so both agree.
 fn vector(v: &str, line: usize, what: &str) -> Result<Vec<f64>, Error> {
     let v = v.trim();
     let inner = v
@@ -105,7 +107,10 @@ fn vector(v: &str, line: usize, what: &str) -> Result<Vec<f64>, Error> {
     inner
         .split(|c: char| c.is_whitespace() || c == ',')
         .filter(|t| !t.is_empty())
-        .map(|t| number(t, line, what))
+        .map(|t| match fuzzynav_engine::fis::pi_expression(t) {
+            Some(v) => Ok(v),
+            None => number(t, line, what),
+        })
         .collect()
 }
 

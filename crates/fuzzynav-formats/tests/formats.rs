@@ -1239,3 +1239,37 @@ fn fuzz_regression_unsafe_label_exports_stably() {
         assert!(t1.contains("mf1"), "{t1}");
     }
 }
+
+/// MATLAB users write ranges and parameters as multiples of π; the file
+/// means the same numbers written out (the import refused `pi` before).
+#[test]
+fn fis_numbers_may_be_simple_multiples_of_pi() {
+    let text = String::from_utf8(read("matlab-style.fis")).unwrap();
+    let with_pi = text
+        .replace("Range=[-1.5708 1.5708]", "Range=[-pi/2 pi/2]")
+        .replace("[0.4 -1.0472]", "[0.4 -pi/3]")
+        .replace("[0.4 1.0472]", "[0.4 1*pi/3]");
+    let written = text
+        .replace(
+            "Range=[-1.5708 1.5708]",
+            &format!("Range=[{} {}]", -FRAC_PI_2, FRAC_PI_2),
+        )
+        .replace("[0.4 -1.0472]", &format!("[0.4 {}]", -PI / 3.0))
+        .replace("[0.4 1.0472]", &format!("[0.4 {}]", PI / 3.0));
+    let a = import(with_pi.as_bytes(), "pi.fis").unwrap();
+    let b = import(written.as_bytes(), "pi.fis").unwrap();
+    assert_eq!(a.scenario.fuzzy, b.scenario.fuzzy);
+    // A range of exactly ±π/2 is the universe: no range warning.
+    assert!(
+        a.warnings
+            .iter()
+            .all(|w| !w.message.contains("input range")),
+        "{:?}",
+        a.warnings
+    );
+    // Anything else than k*pi/n is still refused, naming the line.
+    let bad = text.replace("Range=[-1.5708 1.5708]", "Range=[-pi/2 sqrt(2)]");
+    let line = bad.lines().position(|l| l.contains("sqrt")).unwrap() + 1;
+    let e = import(bad.as_bytes(), "bad.fis").unwrap_err();
+    assert!(e.starts_with(&format!("{line}: ")), "{e}");
+}

@@ -213,7 +213,7 @@ fn memberships_of(s: &Scenario, from: f64, to: f64, samples: u32) -> Result<JsVa
 /// clamp its inputs to them instead of copying the numbers:
 /// `{max_document_bytes, max_dt, max_t_max, max_steps, max_speed, max_omega,
 /// max_disc_radius, max_obstacles, max_obstacle_speed, max_sets,
-/// max_name_chars, max_coord, max_boundary}`.
+/// max_name_chars, max_coord, max_boundary, universe_tolerance}`.
 #[wasm_bindgen]
 pub fn limits() -> Result<JsValue, JsError> {
     use scenario::limits as l;
@@ -232,6 +232,7 @@ pub fn limits() -> Result<JsValue, JsError> {
         max_name_chars: usize,
         max_coord: f64,
         max_boundary: f64,
+        universe_tolerance: f64,
     }
     to_js(&Limits {
         max_document_bytes: l::MAX_DOCUMENT_BYTES,
@@ -247,6 +248,7 @@ pub fn limits() -> Result<JsValue, JsError> {
         max_name_chars: l::MAX_NAME_CHARS,
         max_coord: l::MAX_COORD,
         max_boundary: l::MAX_BOUNDARY,
+        universe_tolerance: fuzzynav::fuzzy::limits::UNIVERSE_TOLERANCE,
     })
 }
 

@@ -37,6 +37,12 @@ pub mod limits {
     pub const MAX_SLOPE: f64 = 1000.0;
     /// Longest label, in characters.
     pub const MAX_LABEL_CHARS: usize = 200;
+    /// How far beyond ±π/2 an abscissa may lie and still count as on the
+    /// input universe's edge: fuzzylite prints 3 decimals (±1.571) and
+    /// MATLAB users type 4 (±1.5708); both are within half a unit of the
+    /// third decimal. The import reads such a range as the universe, and the
+    /// editor does not flag such a centre as outside it.
+    pub const UNIVERSE_TOLERANCE: f64 = 5e-4;
 }
 
 /// One input set A_i: a label and its membership function.

@@ -71,6 +71,8 @@ export interface Limits {
   max_name_chars: number;
   max_coord: number;
   max_boundary: number;
+  /** How far beyond ±π/2 a centre still counts as on the universe's edge (±1.571, ±1.5708). */
+  universe_tolerance: number;
 }
 
 /** The planner's explanation of one step (spec §2; crates/fuzzynav/src/planner.rs `Plan`, plus `planNow`'s blind-spot fields). */
