@@ -73,6 +73,26 @@ fn refusals_write_huge_and_tiny_numbers_short() {
 }
 
 #[test]
+fn controller_file_messages_write_huge_numbers_short() {
+    let dir = temp_dir("short_numbers_files");
+    let fis = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../fuzzynav-formats/tests/data/fuzzylite-export.fis"
+    ))
+    .unwrap()
+    .replace("Range=[-1.571 1.571]", "Range=[-1e308 1e308]");
+    let wide = write(&dir, "wide.fis", &fis);
+    let out = common::fuzzynav(&["import", &wide]);
+    assert!(out.status.success());
+    let warnings = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(
+        warnings.lines().next(),
+        Some("warning: the input range [-1e+308, 1e+308] is not [−π/2, π/2]: the parameters are imported unscaled, as radians of heading error"),
+        "{warnings}"
+    );
+}
+
+#[test]
 fn a_controller_file_given_as_a_scenario_points_to_import() {
     let dir = temp_dir("controller_as_scenario");
     let fis = std::fs::read_to_string(concat!(

@@ -4,7 +4,7 @@
 
 use crate::model::{Constant, Model, Rule, Set, Variable};
 use crate::{text, Error, Format, Warning};
-use fuzzynav::{FuzzyController, FuzzySet, Scenario};
+use fuzzynav::{format_number as num, FuzzyController, FuzzySet, Scenario};
 use std::f64::consts::FRAC_PI_2;
 
 /// A scenario with an imported controller, and what the user should know.
@@ -46,7 +46,9 @@ pub fn import_into(bytes: &[u8], file_name: &str, into: &Scenario) -> Result<Imp
         warnings.push(Warning::new(
             0,
             format!(
-                "the input range [{lo}, {hi}] is not [−π/2, π/2]: the parameters are imported unscaled, as radians of heading error"
+                "the input range [{}, {}] is not [−π/2, π/2]: the parameters are imported unscaled, as radians of heading error",
+                num(lo),
+                num(hi)
             ),
         ));
     }
@@ -54,7 +56,11 @@ pub fn import_into(bytes: &[u8], file_name: &str, into: &Scenario) -> Result<Imp
         if lo > -FRAC_PI_2 + RANGE_TOLERANCE || hi < FRAC_PI_2 - RANGE_TOLERANCE {
             warnings.push(Warning::new(
                 ln,
-                format!("the file clamps e to its range [{lo}, {hi}]; the playground clamps e to [−π/2, π/2] instead"),
+                format!(
+                    "the file clamps e to its range [{}, {}]; the playground clamps e to [−π/2, π/2] instead",
+                    num(lo),
+                    num(hi)
+                ),
             ));
         }
     }
@@ -68,7 +74,9 @@ pub fn import_into(bytes: &[u8], file_name: &str, into: &Scenario) -> Result<Imp
             warnings.push(Warning::new(
                 ln,
                 format!(
-                    "the file clamps ω to its range [{olo}, {ohi}], which some consequents exceed; the playground clamps ω to ±omega_max instead"
+                    "the file clamps ω to its range [{}, {}], which some consequents exceed; the playground clamps ω to ±omega_max instead",
+                    num(olo),
+                    num(ohi)
                 ),
             ));
         }

@@ -6,6 +6,8 @@
 //! simulation core's controller. Abscissae are in the file's units (radians
 //! for e) and Gaussians carry *our* width, `σ·√2`, already.
 
+use fuzzynav::format_number as num;
+
 /// A controller as the files describe it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Model {
@@ -83,7 +85,7 @@ pub fn problem(shape: &Membership) -> Option<String> {
             } else if width <= 0.0 {
                 Some(format!(
                     "the Gaussian's σ must be > 0, got {}",
-                    width / std::f64::consts::SQRT_2
+                    num(width / std::f64::consts::SQRT_2)
                 ))
             } else {
                 None
@@ -93,7 +95,12 @@ pub fn problem(shape: &Membership) -> Option<String> {
             if !finite(&[a, b, c]) {
                 Some("parameters must be finite".into())
             } else if !(a <= b && b <= c) {
-                Some(format!("the triangle needs a ≤ b ≤ c, got {a} {b} {c}"))
+                Some(format!(
+                    "the triangle needs a ≤ b ≤ c, got {} {} {}",
+                    num(a),
+                    num(b),
+                    num(c)
+                ))
             } else {
                 None
             }
@@ -103,7 +110,11 @@ pub fn problem(shape: &Membership) -> Option<String> {
                 Some("parameters must be finite".into())
             } else if !(a <= b && b <= c && c <= d) {
                 Some(format!(
-                    "the trapezoid needs a ≤ b ≤ c ≤ d, got {a} {b} {c} {d}"
+                    "the trapezoid needs a ≤ b ≤ c ≤ d, got {} {} {} {}",
+                    num(a),
+                    num(b),
+                    num(c),
+                    num(d)
                 ))
             } else {
                 None
