@@ -101,7 +101,10 @@ function readFigures() {
 /** The number a figure's text shows, back in the source's unit, and the
  *  rounding its format allows. */
 function shown(f) {
-  const t = f.text.replace(/−/g, '-').replace(/[°%]/g, '');
+  const words = { once: '1', twice: '2' };
+  const t = f.format === 'times'
+    ? (words[f.text] ?? f.text.replace(/ times$/, '')).replace(/−/g, '-')
+    : f.text.replace(/−/g, '-').replace(/[°%]/g, '');
   const n = Number(t);
   const decimals = (t.split('.')[1] ?? '').length;
   const scale = f.format === 'deg' || f.format === 'deg0' ? 180 / Math.PI : f.format === 'pct' ? 100 : 1;
@@ -386,7 +389,7 @@ describe('lesson mode', () => {
       [(l) => { l.steps[2].setup.preset = 'x'; }, 'steps[2].setup.preset: unknown preset "x" (one of paper-static, paper-dynamic, blind-spot, gap, crossing)'],
       [(l) => { l.steps[1].text += ' {sgn.omega_sign_flips}'; }, 'steps[1].text: {sgn.omega_sign_flips}: unknown source "sgn" (t, fuzzy, sign, saturation, run, setup, plan, rules, scenario, batch)'],
       [(l) => { l.steps[1].text += ' {fuzzy.path_length}'; }, 'steps[1].text: {fuzzy.path_length}: the fuzzy robot does not run in this step (controllers: sign)'],
-      [(l) => { l.steps[3].task.done += ' {plan.e:rad}'; }, 'steps[3].task.done: "{plan.e:rad}": unknown format "rad" (one of 0, 1, 2, 3, 4, 5, 6, deg, deg0, pct, yesno)'],
+      [(l) => { l.steps[3].task.done += ' {plan.e:rad}'; }, 'steps[3].task.done: "{plan.e:rad}": unknown format "rad" (one of 0, 1, 2, 3, 4, 5, 6, deg, deg0, pct, yesno, times)'],
       [(l) => { l.steps[0].task.obstacle = 7; }, 'steps[0].task.obstacle: no obstacle 7 in this step\'s scene (it has 2)'],
       [(l) => { l.steps[4].setup.patch = { planner: { disc_radius: -1 } }; }, /^steps\[4\]\.setup\.patch: planner\.disc_radius must be/],
       [(l) => { l.steps[0].setup.highlight.push('nope'); }, /^steps\[0\]\.setup\.highlight\[2\]: unknown panel "nope"/],

@@ -18,6 +18,8 @@
 //           batch.CTL.FIELD, batch.FIELD   the batch panel's last summary
 //   format  0 … 6   fixed decimals          deg, deg0   radians shown in degrees (1 or 0 decimals)
 //           pct     a rate as a percentage  yesno       a boolean as yes/no
+//           times   a count of events: "once", "twice", "3 times" (so a text
+//                   never says "switched sign 1 times")
 //   (none)  integers as they are, other numbers to 3 decimals, null as "—".
 
 import { CONTROLLERS } from '../theme.js';
@@ -28,7 +30,7 @@ export const PLAN_FIELDS = ['case', 'e', 'phi', 'gamma', 'index', 'edges', 'bloc
 export const RULE_FIELDS = ['e', 'omega', 'sum_mu', 'top', 'top_mu', 'firing'];
 export const BATCH_CTL_FIELDS = ['episodes', 'reached', 'success_rate', 'collisions', 'timeouts', 'mean_path_length', 'mean_time_to_goal', 'mean_omega_total_variation', 'mean_omega_sign_flips'];
 export const BATCH_FIELDS = ['episodes', 'mean_obstacles', 'seed'];
-export const FORMATS = ['0', '1', '2', '3', '4', '5', '6', 'deg', 'deg0', 'pct', 'yesno'];
+export const FORMATS = ['0', '1', '2', '3', '4', '5', '6', 'deg', 'deg0', 'pct', 'yesno', 'times'];
 
 /** A rule's μ at or above this counts as firing (the rule table's highlight). */
 export const FIRING_MU = 0.05;
@@ -204,6 +206,7 @@ export function formatValue(v, format) {
     case 'deg0': return minus(((v * 180) / Math.PI).toFixed(0)) + '°';
     case 'pct': return minus((v * 100).toFixed(1)) + '%';
     case 'yesno': return v ? 'yes' : 'no';
+    case 'times': return v === 1 ? 'once' : v === 2 ? 'twice' : `${minus(String(v))} times`;
     case '': return minus(Number.isInteger(v) ? String(v) : String(Number(v.toFixed(3))));
     default: return minus(v.toFixed(Number(format)));
   }

@@ -29,6 +29,8 @@ export const HIGHLIGHTS = [
 export const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16];
 
 const TOP = ['format', 'version', 'title', 'description', 'steps'];
+/** Fields only a scenario document has (spec §6): a scenario given as a lesson is recognised by them. */
+const SCENARIO_FIELDS = ['start', 'goal', 'obstacles', 'robot', 'planner', 'dt', 't_max', 'controllers', 'fuzzy'];
 const STEP = ['id', 'title', 'text', 'setup', 'task'];
 const SETUP = ['preset', 'scenario', 'patch', 'controllers', 'explain', 'seek', 'highlight', 'view', 'speed', 'overlay'];
 
@@ -171,8 +173,13 @@ export function parseLesson(input, env) {
     }
   }
   if (!isObj(obj)) fail('lesson', 'must be a JSON object with "format", "version", "title" and "steps"');
-  only(obj, TOP, '');
+  // The format comes first: a scenario file opened as a lesson is told so,
+  // not that its first field ("name") is unknown.
+  if (obj.format === undefined && SCENARIO_FIELDS.some((k) => k in obj)) {
+    fail('lesson', 'this is a scenario file, not a lesson (it has no "format": "fuzzynav-lesson"); load it with Import JSON, or drop it on the page');
+  }
   if (obj.format !== LESSON_FORMAT) fail('format', `must be "${LESSON_FORMAT}", got ${JSON.stringify(obj.format)} (is this a scenario file? Import it with Import JSON instead)`);
+  only(obj, TOP, '');
   if (obj.version !== LESSON_VERSION) fail('version', `must be ${LESSON_VERSION}, got ${JSON.stringify(obj.version)}`);
   const title = str(obj.title, 'title', { max: 200 });
   const description = str(obj.description, 'description', { max: 2000, required: false });
