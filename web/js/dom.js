@@ -95,8 +95,61 @@ export function download(filename, text, type = 'application/json') {
   else setTimeout(() => startDownload(filename, blob), at - now);
 }
 
-/** A file name made of safe characters only. */
+/** A file name made of safe characters only: letters and digits of any
+ *  script ("Übung 1" → "Übung-1"), '.', '_' and '-'. Leading and trailing
+ *  dots and dashes go, so a name such as ".." cannot make a hidden file or a
+ *  path step (the browser would replace it with a name of its own); what
+ *  is left empty becomes "scenario". At most 60 characters, never cut inside
+ *  one. */
 export function safeFileName(name, ext) {
-  const base = String(name || 'scenario').replace(/[^A-Za-z0-9._-]+/g, '-').replace(/^-+|-+$/g, '').slice(0, 60);
+  const cleaned = String(name || 'scenario').normalize('NFC')
+    .replace(/[^\p{L}\p{M}\p{N}._-]+/gu, '-')
+    .replace(/^[-.]+|[-.]+$/g, '');
+  const base = Array.from(cleaned).slice(0, 60).join('').replace(/[-.]+$/, '');
   return (base || 'scenario') + ext;
+}
+
+// Tables in a `.table-wrap` scroll sideways when they are wider than their
+// panel (a phone, a long number). A wrap that does gets data-overflow="true",
+// and the CSS then shows a caption that says so (it stays in view as the
+// table scrolls) and a shadow at the edge that hides columns.
+let hinting = false;
+
+/** Marks every `.table-wrap`, now and later (the Tune panel builds its
+ *  tables after the first frame), with whether its table overflows it. */
+export function installScrollHints() {
+  if (hinting) return;
+  hinting = true;
+  const check = (wrap) => {
+    const over = wrap.scrollWidth > wrap.clientWidth + 1;
+    const value = over ? 'true' : 'false';
+    if (wrap.dataset.overflow !== value) wrap.dataset.overflow = value;
+  };
+  // A wrap is resized by the layout; its table by what is put in it.
+  const resize = new ResizeObserver((entries) => {
+    for (const e of entries) {
+      const wrap = e.target.classList.contains('table-wrap') ? e.target : e.target.closest('.table-wrap');
+      if (wrap) check(/** @type {HTMLElement} */ (wrap));
+    }
+  });
+  const watched = new WeakSet();
+  const watch = (root) => {
+    const wraps = root.classList?.contains('table-wrap') ? [root] : [...(root.querySelectorAll?.('.table-wrap') ?? [])];
+    for (const wrap of wraps) {
+      if (watched.has(wrap)) continue;
+      watched.add(wrap);
+      resize.observe(wrap);
+      for (const child of wrap.children) resize.observe(child);
+      check(wrap);
+    }
+  };
+  watch(document.body);
+  new MutationObserver((records) => {
+    for (const r of records) {
+      for (const node of r.addedNodes) {
+        // Rows and cells come and go every frame; only panels can bring a wrap.
+        if (node instanceof HTMLElement && node.tagName !== 'TR' && node.tagName !== 'TD' && node.tagName !== 'TH') watch(node);
+      }
+    }
+  }).observe(document.body, { childList: true, subtree: true });
 }
