@@ -140,7 +140,7 @@ class TunePanel {
         h('div', { class: 'table-wrap', tabindex: '0', role: 'region', 'aria-label': 'Compare table' },
           h('h3', { text: 'Compare: batch on the validation seed' }),
           h('table', { id: 'tune-compare-table', class: 'tune-table' },
-            head('fuzzy', 'success', 'collisions', 'timeouts', 'mean path [m]', 'mean ω TV [rad/s]'),
+            head('fuzzy', 'reached [%]', 'collisions', 'timeouts', 'mean path [m]', 'mean ω TV [rad/s]'),
             e.compareBody))),
     );
   }
@@ -270,6 +270,7 @@ class TunePanel {
     this.preview.clear();
     this.selected = null;
     this.compare = null;
+    this.applied = null;
     this.evaluations = [];
     this.history = [];
     this.scenario = scenario;
@@ -374,7 +375,8 @@ class TunePanel {
     this.before = this.pg.scenario().fuzzy;
     const ok = this.app.edit((d) => { d.fuzzy = structuredClone(fuzzy); });
     if (ok) {
-      this.applied = structuredClone(fuzzy);
+      // Compare then runs what was applied, named as it was on the button.
+      this.applied = { fuzzy: structuredClone(fuzzy), label: which === 'best' ? 'best' : `candidate ${which + 1}` };
       this.preview.clear();
       this.selected = null;
       this.app.render();
@@ -394,8 +396,11 @@ class TunePanel {
     const v = driver.validation(report);
     const now = this.pg.scenario();
     const before = { ...now, fuzzy: this.scenario.fuzzy, controllers: ['fuzzy'] };
-    const after = { ...now, fuzzy: driver.bestFuzzy(report), controllers: ['fuzzy'] };
-    this.compare = { state: 'running', seed: v.seed, episodes: v.episodes };
+    // "After" is the controller Apply put in from this tune (a candidate
+    // picked on the scatter, say); before any Apply, the best.
+    const applied = this.applied ?? { fuzzy: driver.bestFuzzy(report), label: 'best' };
+    const after = { ...now, fuzzy: applied.fuzzy, controllers: ['fuzzy'] };
+    this.compare = { state: 'running', seed: v.seed, episodes: v.episodes, afterLabel: applied.label };
     this.render();
     try {
       const rows = {};
@@ -404,7 +409,7 @@ class TunePanel {
         const results = await this.pool.runAll(config, Number(k), () => {}, base);
         rows[key] = this.wasm.summarize(results, base).controllers[0];
       }
-      this.compare = { state: 'done', seed: v.seed, episodes: v.episodes, ...rows };
+      this.compare = { state: 'done', seed: v.seed, episodes: v.episodes, afterLabel: applied.label, ...rows };
       this.render();
       return structuredClone(rows);
     } catch (e) {
@@ -511,7 +516,7 @@ class TunePanel {
       body.append(h('tr', {}, h('td', { colspan: '6', class: 'tune-empty', text })));
       return;
     }
-    for (const [key, label] of [['before', `before (seed ${c.seed})`], ['after', `after (seed ${c.seed})`]]) {
+    for (const [key, label] of [['before', `before (seed ${c.seed})`], ['after', `after: ${c.afterLabel} (seed ${c.seed})`]]) {
       const s = c[key];
       body.append(h('tr', { 'data-row': key },
         h('th', { scope: 'row', text: label }),
