@@ -1,6 +1,7 @@
 // @ts-check
-// Controller files (issue 9, spec §10): import a MATLAB .fis or fuzzylite .fll
-// file by button or by dropping it on the page, export the fuzzy controller as
+// Controller files (spec §10): import a MATLAB .fis or fuzzylite .fll file by
+// button or by dropping it on the page (a dropped scenario or lesson .json
+// opens too), export the fuzzy controller as
 // FIS or FLL, and the console API playground.importController /
 // playground.exportController. Parsing and printing happen in wasm, in the
 // code `fuzzynav import` / `fuzzynav export` run, so the page's bytes are the
@@ -13,6 +14,17 @@ import { download, safeFileName } from './dom.js';
 import { loadFullWasm } from './wasm-full.js';
 
 const EXTENSIONS = /\.(fis|fll)$/i;
+const JSON_FILE = /\.json$/i;
+
+/** Whether a JSON text is a lesson file (docs/lesson.md) rather than a scenario. */
+function isLessonText(text) {
+  try {
+    const obj = JSON.parse(text);
+    return obj !== null && typeof obj === 'object' && obj.format === 'fuzzynav-lesson';
+  } catch {
+    return false;
+  }
+}
 
 export class ControllerFiles {
   /** @param {App} app */
@@ -22,6 +34,9 @@ export class ControllerFiles {
     $('btn-export-fis')?.addEventListener('click', () => this.download('fis'));
     $('btn-export-fll')?.addEventListener('click', () => this.download('fll'));
     const input = /** @type {HTMLInputElement} */ ($('file-import-controller'));
+    // A real button opens the picker (as Import JSON does), so Tab lands on
+    // something visible with a focus ring, not on the hidden file input.
+    $('btn-import-controller')?.addEventListener('click', () => input?.click());
     input?.addEventListener('change', async () => {
       const f = input.files?.[0];
       input.value = '';
@@ -40,16 +55,46 @@ export class ControllerFiles {
       if (e.target === document.documentElement || e.relatedTarget === null) document.body.classList.remove('dropping');
     });
     document.addEventListener('drop', (e) => {
-      if (!e.dataTransfer?.files?.length) return;
+      const files = [...(e.dataTransfer?.files ?? [])];
+      if (!files.length) return;
       e.preventDefault();
       document.body.classList.remove('dropping');
-      const f = e.dataTransfer.files[0];
-      if (EXTENSIONS.test(f.name)) {
-        this.importFile(f);
-      } else {
-        app.notice('error', `Could not import ${f.name}`, 'Drop a MATLAB .fis or fuzzylite .fll controller file here (a scenario .json loads with Import JSON).');
-      }
+      this.dropped(files);
     });
+  }
+
+  /** Files dropped on the page: a controller file is imported, a JSON file
+   *  opens as Import JSON would (or as a lesson, if it is one). One file is
+   *  opened per drop; the others are named, not silently ignored. */
+  async dropped(files) {
+    const app = this.app;
+    const [f, ...rest] = files;
+    if (rest.length) {
+      const names = rest.map((r) => r.name).join(', ');
+      app.notice('warn', `${files.length} files dropped`, `Only the first, ${f.name}, was opened; drop one file at a time (not opened: ${names}).`, { id: 'drop-several', timeout: 12000 });
+    }
+    if (EXTENSIONS.test(f.name)) {
+      await this.importFile(f);
+    } else if (JSON_FILE.test(f.name) || f.type === 'application/json') {
+      let text;
+      try {
+        text = await f.text();
+      } catch (err) {
+        app.notice('error', `Could not read ${f.name}`, err.message || String(err));
+        return;
+      }
+      if (isLessonText(text) && window.playground?.lessonLoad) {
+        try {
+          await window.playground.lessonLoad(text);
+        } catch (err) {
+          app.notice('error', `Could not open the lesson ${f.name}`, err.message || String(err));
+        }
+        return;
+      }
+      app.importText(text, f.name);
+    } else {
+      app.notice('error', `Could not open ${f.name}`, 'Drop a scenario .json, or a MATLAB .fis or fuzzylite .fll controller file.');
+    }
   }
 
   /** A file from the button or a drop: its bytes go to wasm as they are, so
