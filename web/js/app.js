@@ -478,8 +478,14 @@ export class App {
     this.selection = sel;
     this.panels.syncInspector();
     this.invalidate('scene');
+    this.sayStatus(describeSelection(this, sel));
+    this.timeline?.announceSoon(true);
+  }
+
+  /** The scene's short status line for screen readers (#scene-status). */
+  sayStatus(text) {
     const status = document.getElementById('scene-status');
-    if (status) status.textContent = describeSelection(this, sel);
+    if (status) status.textContent = text;
   }
 
   /** Time stepping from the scene's keyboard when nothing is selected
@@ -578,9 +584,10 @@ export class App {
   deleteSelected() {
     const sel = this.selection;
     if (!sel || sel.kind !== 'obstacle') return;
-    this.selection = null;
-    this.edit((d) => { d.obstacles.splice(sel.index, 1); });
-    this.panels.syncInspector();
+    if (!this.edit((d) => { d.obstacles.splice(sel.index, 1); })) return;
+    this.select(null);
+    const n = this.doc.obstacles.length;
+    this.sayStatus(`Obstacle ${sel.index} deleted; ${n} ${n === 1 ? 'obstacle' : 'obstacles'} left, nothing selected.`);
   }
 
   /**
@@ -598,6 +605,8 @@ export class App {
     } else {
       this.edit((d) => { d.goal.x += dx; d.goal.y += dy; });
     }
+    // Say where it is now (the edit recomputed the frame), not where it was selected.
+    this.sayStatus(describeSelection(this, sel).replace(' selected,', ' moved, now'));
   }
 
   // ---- running -----------------------------------------------------------------------

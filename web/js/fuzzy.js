@@ -627,15 +627,19 @@ export class FuzzyEditor {
       select.value = shape;
       const fields = h('span', { class: 'params' }, ...params.map((p) => h('label', { class: 'param' },
         h('span', { class: 'param-name', text: p === 'center' ? 'c' : p === 'width' ? (shape === 'gaussian' ? 'σ' : 'w') : p }),
-        h('input', { type: 'number', step: p === 'slope' ? '0.1' : '0.01', 'aria-label': `${p} of set ${i + 1}`, 'data-field': p, 'data-param': 'true', 'data-index': String(i) }))));
+        // step "any": the paper's centres and widths (π/6, π/12) lie on no
+        // round grid, and a field must not fail the browser's validity check
+        // on them; ↑/↓ go to round values all the same (numbers.js, data-step).
+        h('input', { type: 'number', step: 'any', 'data-step': p === 'slope' ? '0.1' : '0.01', 'aria-label': `${p} of set ${i + 1}`, 'data-field': p, 'data-param': 'true', 'data-index': String(i) }))));
       const y = i < d.fuzzy.consequents.length
         ? h('input', { type: 'number', step: '0.01', min: -L.max_omega, max: L.max_omega, 'aria-label': `consequent y${i + 1} in rad/s`, 'data-field': 'y', 'data-index': String(i) })
         : h('span', { class: 'muted', text: '—' });
       const tr = h('tr', { 'data-index': String(i) },
         h('td', {}, h('span', { class: 'swatch', 'data-set': String(i) }), String(i + 1),
           h('span', { class: 'outside-flag', text: ' ⚠', title: 'centre outside the input universe [−π/2, π/2]' })),
-        h('td', {}, h('input', { type: 'text', maxlength: String(L.max_name_chars), 'aria-label': `label of set ${i + 1}`, 'data-field': 'label', 'data-index': String(i), spellcheck: 'false' })),
-        h('td', {}, select),
+        // Label and shape share a column, one above the other, so that the
+        // parameters and "μ now" fit the side column at 1280 px.
+        h('td', {}, h('div', { class: 'label-shape' }, h('input', { type: 'text', maxlength: String(L.max_name_chars), 'aria-label': `label of set ${i + 1}`, 'data-field': 'label', 'data-index': String(i), spellcheck: 'false' }), select)),
         h('td', {}, fields),
         h('td', {}, y),
         h('td', { class: 'mu-cell' }, h('span', { class: 'mu-bar' }, h('span', { class: 'mu-fill' })), h('span', { class: 'mu-num', text: '0' })),
@@ -783,8 +787,8 @@ export class FuzzyEditor {
       const remove = h('button', { type: 'button', class: 'icon-btn', 'data-action': 'remove-rule', 'data-rule': String(k), 'aria-label': `remove rule ${k + 1}`, text: '×' });
       const tr = h('tr', { 'data-rule': String(k) },
         h('td', { text: String(k + 1) }),
-        h('td', {}, 'if e is ', ifSel),
-        h('td', {}, 'then ω = ', thenSel),
+        h('td', {}, ifSel),
+        h('td', {}, thenSel),
         h('td', {}, weight),
         h('td', { class: 'mu-cell' }, h('span', { class: 'mu-bar' }, h('span', { class: 'mu-fill' })), h('span', { class: 'mu-num', text: '0' })),
         h('td', {}, remove),

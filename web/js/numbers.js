@@ -1,6 +1,6 @@
 // @ts-check
-// Number fields: a decimal comma, and saying so when a value is clamped
-// (issue 14: "typing 1,5 becomes 15 and is then clamped to 10 without a word").
+// Number fields: a decimal comma, saying so when a value is clamped, and
+// spinners and ↑/↓ that step to round values.
 //
 // Chromium's <input type="number"> reads "1,5" as 15 in an English locale
 // (the comma is taken for a thousands separator). The page's numbers are
@@ -54,5 +54,72 @@ export function installDecimalComma(app) {
       app.notice('info', 'Decimal point', ok ? 'A comma in a number field is read as a decimal point: 1,5 is 1.5.'
         : 'Type a decimal point, not a comma: 1.5, not 1,5.', { id: 'decimal-comma', timeout: 6000 });
     }
+  }, true);
+}
+
+/** Decimals of a step such as 0.05 (2) or 10 (0). */
+function stepDecimals(step) {
+  const text = String(step);
+  const e = text.match(/e-(\d+)$/);
+  if (e) return Number(e[1]);
+  return (text.split('.')[1] ?? '').length;
+}
+
+/** The smallest multiple of `step` that is ≥ v, without float noise
+ *  (gridCeil(0.001, 0.05) = 0.05, gridCeil(0.1, 10) = 10).
+ * @param {number} v
+ * @param {number} step
+ * @returns {number}
+ */
+export function gridCeil(v, step) {
+  if (!(step > 0) || !Number.isFinite(v)) return v;
+  const k = Math.ceil(v / step - 1e-9);
+  return Number((k * step).toFixed(stepDecimals(step)));
+}
+
+/** The next multiple of `step` above (dir 1) or below (dir −1) v, kept in
+ *  [lo, hi]: from −1.5708 with step 0.01, ↑ gives −1.57 and ↓ −1.58.
+ * @param {number} v
+ * @param {number} step
+ * @param {1 | -1} dir
+ * @param {number} lo
+ * @param {number} hi
+ * @returns {number}
+ */
+export function gridStep(v, step, dir, lo = -Infinity, hi = Infinity) {
+  const base = Number.isFinite(v) ? v : 0;
+  const q = base / step;
+  const k = dir > 0 ? Math.floor(q + 1e-9) + 1 : Math.ceil(q - 1e-9) - 1;
+  return clamp(Number((k * step).toFixed(stepDecimals(step))), lo, hi);
+}
+
+let stepping = false;
+
+/**
+ * ↑/↓ on number fields whose values are real numbers off any round grid
+ * (the fuzzy sets' centres and widths, which are π/6 and π/12 in the paper):
+ * such a field has `step="any"`, so the browser's own validity check never
+ * fails on its value, and `data-step` says what ↑/↓ step by. The browser
+ * would step "any" by 1; this goes to the next multiple of `data-step`
+ * instead, within the field's min/max, and fires `input` and `change` as the
+ * browser's own stepping does.
+ */
+export function installGridStepping() {
+  if (stepping) return;
+  stepping = true;
+  document.addEventListener('keydown', (e) => {
+    const t = e.target;
+    if (!(t instanceof HTMLInputElement) || t.type !== 'number' || !t.dataset.step) return;
+    if ((e.key !== 'ArrowUp' && e.key !== 'ArrowDown') || e.ctrlKey || e.metaKey || e.altKey) return;
+    e.preventDefault();
+    const step = Number(t.dataset.step);
+    if (!(step > 0)) return;
+    const lo = t.min === '' ? -Infinity : Number(t.min);
+    const hi = t.max === '' ? Infinity : Number(t.max);
+    const next = gridStep(t.valueAsNumber, step, e.key === 'ArrowUp' ? 1 : -1, lo, hi);
+    if (next === t.valueAsNumber) return;
+    t.value = String(next);
+    t.dispatchEvent(new Event('input', { bubbles: true }));
+    t.dispatchEvent(new Event('change', { bubbles: true }));
   }, true);
 }

@@ -5,10 +5,10 @@
 // limits (wasm `limits()`) before it reaches the document, so the UI's own
 // controls cannot produce an invalid scenario.
 
-import { h } from './dom.js';
+import { h, installScrollHints } from './dom.js';
 import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
 import { COLORS, CONTROLLERS } from './theme.js';
-import { clamp, fieldName, clampNote, installDecimalComma } from './numbers.js';
+import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, gridCeil } from './numbers.js';
 
 /** Binds a number input to a document field. `get(doc)` → display value;
  *  `set(doc, v)` writes the clamped value. `commit`: apply on Enter/blur
@@ -20,7 +20,14 @@ function bindNumber(app, id, { get, set, min, max, resets = false, commit = rese
   const input = /** @type {HTMLInputElement} */ (document.getElementById(id));
   const lo = typeof min === 'function' ? min : () => min;
   const hi = typeof max === 'function' ? max : () => max;
-  input.min = String(lo());
+  // The `min` attribute is also the origin of the browser's step grid, so it
+  // is the validator's minimum rounded up to a multiple of the step: then a
+  // round value is valid and the spinners and ↑/↓ go 300 → 310 and
+  // 0.3 → 0.35, not 300.1 and 0.301. A smaller value that the validator
+  // allows can still be typed; the page clamps to the validator's limits.
+  const step = Number(input.step) || 1;
+  const minAttr = () => String(gridCeil(lo(), step));
+  input.min = minAttr();
   input.max = String(hi());
   const apply = (final) => {
     const v = input.valueAsNumber;
@@ -44,7 +51,7 @@ function bindNumber(app, id, { get, set, min, max, resets = false, commit = rese
   input.addEventListener('change', () => apply(true));
   const sync = (force = false) => {
     if (document.activeElement === input && !force) return;
-    input.min = String(lo());
+    input.min = minAttr();
     input.max = String(hi());
     const value = fmt(get(app.doc), 6);
     if (input.value !== value) input.value = value;
@@ -57,6 +64,8 @@ export class Panels {
   constructor(app) {
     this.app = app;
     installDecimalComma(app);
+    installGridStepping();
+    installScrollHints();
     const L = app.limits;
     const syncs = [];
     this.syncs = syncs;
@@ -197,7 +206,8 @@ export class Panels {
       this.inspectorKey = key;
       this.fields = [];
       const field = (label, get, set, { min = -L.max_coord, max = L.max_coord, step = '0.05' } = {}) => {
-        const input = h('input', { type: 'number', step, min: String(min), max: String(max) });
+        // The min attribute on the step grid, as in bindNumber (the browser's step base).
+        const input = h('input', { type: 'number', step, min: String(gridCeil(min, Number(step))), max: String(max) });
         const apply = (final) => {
           const v = input.valueAsNumber;
           if (Number.isFinite(v)) app.edit((doc) => set(doc, clamp(v, min, max)));

@@ -13,9 +13,14 @@
 
 import { fmtFixed } from './format.js';
 import { hashFor } from './persist.js';
+import { describeSelection } from './scene-keys.js';
 
 /** Least time between two announcements of the live region, ms. */
 const ANNOUNCE_MS = 4000;
+/** How soon the live region follows an edit or a new selection, ms: soon
+ *  enough to answer the key that made it, late enough that a drag or a held
+ *  arrow key is announced once it rests, not at every step. */
+const EDIT_ANNOUNCE_MS = 400;
 
 /** The `t` parameter of a hash, or null. */
 export function hashTimeParam(hash = location.hash) {
@@ -187,6 +192,10 @@ export class Timeline {
     const key = `${head}|${k}|${this.app.docVersion}`;
     if (key === this.shownKey) return;
     this.shownKey = key;
+    // An edit (a nudge, a deletion) is announced soon, not up to 4 s later
+    // with the scene as it was before it.
+    const edited = this.app.docVersion !== this.shownVersion;
+    this.shownVersion = this.app.docVersion;
     const r = this.range;
     if (Number(r.max) !== head) r.max = String(head);
     if (Number(r.value) !== k) r.value = String(k);
@@ -200,13 +209,22 @@ export class Timeline {
     this.readout.textContent = text;
     r.setAttribute('aria-valuetext', `t = ${fmtFixed(t, 2)} seconds, step ${k} of ${head}`);
     this.readout.dataset.past = past ? 'true' : 'false';
-    this.announceSoon();
+    this.announceSoon(edited);
   }
 
-  /** The live region, at most every ANNOUNCE_MS, with the latest summary. */
-  announceSoon() {
-    if (this.announceTimer) return;
-    const wait = Math.max(250, ANNOUNCE_MS - (performance.now() - this.lastAnnounce));
+  /** The live region, at most every ANNOUNCE_MS, with the latest summary;
+   *  after an edit or a new selection (`edited`), EDIT_ANNOUNCE_MS after the
+   *  last of them.
+   * @param {boolean} [edited]
+   */
+  announceSoon(edited = false) {
+    if (edited) {
+      clearTimeout(this.announceTimer);
+      this.announceTimer = 0;
+    } else if (this.announceTimer) {
+      return;
+    }
+    const wait = edited ? EDIT_ANNOUNCE_MS : Math.max(250, ANNOUNCE_MS - (performance.now() - this.lastAnnounce));
     this.announceTimer = setTimeout(() => {
       this.announceTimer = 0;
       this.lastAnnounce = performance.now();
@@ -218,10 +236,15 @@ export class Timeline {
     }, wait);
   }
 
-  /** One sentence per robot: case, e and ω at the step shown. */
+  /** The time shown, the selection (where it is now), how many obstacles
+   *  there are, and one sentence per robot: case, e and ω at the step shown. */
   summary() {
-    const st = this.app.sim.state();
+    const app = this.app;
+    const st = app.sim.state();
     const parts = [`t = ${fmtFixed(st.t, 1)} s.`];
+    if (app.selection) parts.push(describeSelection(app, app.selection));
+    const n = app.doc.obstacles.length;
+    parts.push(`${n} ${n === 1 ? 'obstacle' : 'obstacles'}.`);
     for (const r of st.robots) {
       if (r.omega === null) {
         parts.push(`${r.controller}: ${r.status === 'arrived' ? 'arrived' : r.status === 'timedout' ? 'timed out' : 'stopped'}.`);
