@@ -43,6 +43,11 @@ if [ -f tests/package.json ]; then
   trunk build --release
   step "exported controllers in a third-party engine (pyfuzzylite)"
   python3 scripts/third-party-surface.py target/release/fuzzynav
+  # The default tune must hold on fields it never saw: the validation seed
+  # and two field distributions drawn by other code (docs/tuner.md). About
+  # a minute and a half on 2 cores.
+  step "the default tune holds on unseen fields"
+  python3 scripts/check-default-tune.py
   step "end-to-end tests in headless Chromium"
   # A test that hangs fails after 5 minutes instead of holding CI to its limit.
   node --test --test-timeout=300000 tests/e2e/

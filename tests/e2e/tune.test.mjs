@@ -57,6 +57,17 @@ test('playground.tune equals `fuzzynav tune` for 1 and 3 workers', async (t) => 
   const rows = await page.$$eval('#tune-report tbody tr', (trs) => trs.map((tr) => tr.dataset.row));
   assert.deepEqual(rows, ['start', 'best', 'sign', 'saturation']);
   assert.match(await page.textContent('#tune-status'), /^Done: /);
+  // How sure it is: the validation collision rate with its Wilson interval,
+  // and the paired comparison with sign and saturation in words.
+  const cells = await page.$$eval('#tune-report tbody tr[data-row="best"] td', (tds) => tds.map((td) => td.textContent));
+  const [lo, hi] = want.confidence.collision_rate.best;
+  assert.equal(cells[4], `${(100 * want.validation.best.collision_rate).toFixed(1)} % (${(100 * lo).toFixed(1)}–${(100 * hi).toFixed(1)})`);
+  const verdict = await page.textContent('#tune-verdict');
+  for (const [p, other] of [[want.confidence.best_vs_sign, 'sign'], [want.confidence.best_vs_saturation, 'saturation']]) {
+    const words = { 'not distinguishable': `Not distinguishable from ${other}`, 'less safe': `Worse than ${other}`, safer: `Safer than ${other}` }[p.verdict];
+    assert.ok(verdict.includes(words), `${verdict} says ${words}`);
+    assert.ok(verdict.includes(`it collided alone in ${p.worse} validation episodes, ${other} alone in ${p.better}`), verdict);
+  }
   assert.deepEqual(log.errors, []);
   assert.deepEqual(log.consoleErrors, []);
 });
@@ -86,6 +97,10 @@ test('bad input: one line naming the field, nothing runs', async () => {
     [{ params: 'rules' }, /^params must be one of consequents, centers, widths, all, got "rules"$/],
     [{ symmetric: 'yes' }, /^symmetric must be true or false/],
     [{ margin: 0.9 }, /^margin must be a number between 0 and 0.5, got "0.9"$/],
+    [{ z: -1 }, /^z must be a number between 0 and 5, got "-1"$/],
+    [{ fields: 'wide' }, /^fields must be one of batch, mixed, got "wide"$/],
+    [{ start: 'sign' }, /^start must be one of saturation, current, got "sign"$/],
+    [{ finalists: 51 }, /^finalists must be between 0 and 50, got 51$/],
     [{ budgett: 3 }, /^unknown tune option "budgett"$/],
   ]) {
     const msg = await reject(opts);
@@ -111,7 +126,9 @@ test('a click on the scatter previews a candidate without editing; Apply is one 
   await page.fill('#tune-episodes', String(ARGS.episodes));
   await page.fill('#tune-budget', String(ARGS.budget));
   await page.fill('#tune-workers', '2');
-  await page.setChecked('#tune-symmetric', false);
+  // Symmetry shows the tuner's default for this scenario (mirrored: on),
+  // and the form sends nothing the user did not set, as the CLI without flags.
+  assert.equal(await page.isChecked('#tune-symmetric'), true);
   await page.fill('#tune-margin', '');
   await page.click('#tune-run');
   await page.waitForFunction(() => playground.tuneState().state === 'done', null, { timeout: 60000 });

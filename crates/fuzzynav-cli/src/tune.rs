@@ -57,6 +57,10 @@ pub struct TuneArgs {
     /// sign, 0 to 5 (default 1; 0: the point estimate).
     #[arg(long, allow_hyphen_values = true)]
     pub z: Option<String>,
+    /// Share of sign's training collisions a candidate may exceed them by
+    /// and still count as safe, 0 to 0.5 (default 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub tolerance: Option<String>,
     /// Training fields: mixed (default: the batch's and wider ranges) or batch.
     #[arg(long, allow_hyphen_values = true)]
     pub fields: Option<String>,
@@ -86,8 +90,8 @@ fn whole(flag: &str, v: &str, lo: u64, hi: u64) -> Result<u64> {
 /// Maps a tuner option error to the flag it came from.
 fn option_error(e: fuzzynav::ScenarioError) -> Fail {
     match e.path.as_str() {
-        "episodes" | "budget" | "params" | "symmetric" | "seed" | "margin" | "z" | "fields"
-        | "start" | "finalists" => Fail::Input(format!("--{} {}", e.path, e.message)),
+        "episodes" | "budget" | "params" | "symmetric" | "seed" | "margin" | "z" | "tolerance"
+        | "fields" | "start" | "finalists" => Fail::Input(format!("--{} {}", e.path, e.message)),
         _ => Fail::Input(e.to_string()),
     }
 }
@@ -225,6 +229,17 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         },
         None => fuzzynav_tune::DEFAULT_Z,
     };
+    let tolerance = match &a.tolerance {
+        Some(m) => match m.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() && (0.0..=0.5).contains(&v) => v,
+            _ => {
+                return Err(Fail::Input(format!(
+                    "--tolerance must be a number between 0 and 0.5, got {m}"
+                )))
+            }
+        },
+        None => fuzzynav_tune::DEFAULT_TOLERANCE,
+    };
     let fields = match &a.fields {
         Some(f) => Fields::parse(f.trim())
             .ok_or_else(|| Fail::Input(format!("--fields must be one of batch, mixed, got {f}")))?,
@@ -258,6 +273,7 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         },
         margin,
         z,
+        tolerance,
         fields,
         start,
         finalists,

@@ -67,6 +67,8 @@ pub const DEFAULT_EPISODES: u64 = 600;
 pub const DEFAULT_MARGIN: f64 = 0.0;
 /// The default quantile of the collision excess's upper confidence bound.
 pub const DEFAULT_Z: f64 = 1.0;
+/// The default allowance: none (see [`TuneOptions::tolerance`]).
+pub const DEFAULT_TOLERANCE: f64 = 0.0;
 /// The default number of finalists re-run on fresh episodes.
 pub const DEFAULT_FINALISTS: u64 = 6;
 /// The validation seed is the training seed plus this (wrapping).
@@ -199,6 +201,10 @@ pub struct TuneOptions {
     /// The quantile z of the upper confidence bound on the collision excess,
     /// 0 to 5 (default [`DEFAULT_Z`]; 0 = the point estimate).
     pub z: f64,
+    /// The share of `sign`'s training collisions a candidate may exceed them
+    /// by and still count as safe, 0 to 0.5 (default [`DEFAULT_TOLERANCE`]):
+    /// above 0, smoothness buys some safety.
+    pub tolerance: f64,
     /// Which field generators train (default mixed).
     pub fields: Fields,
     /// Where the search starts (default saturation).
@@ -219,6 +225,7 @@ impl Default for TuneOptions {
             symmetric: None,
             margin: DEFAULT_MARGIN,
             z: DEFAULT_Z,
+            tolerance: DEFAULT_TOLERANCE,
             fields: Fields::Mixed,
             start: Start::Saturation,
             finalists: DEFAULT_FINALISTS,
@@ -288,6 +295,12 @@ impl TuneOptions {
         }
         if !(self.z.is_finite() && (0.0..=5.0).contains(&self.z)) {
             return fail("z", format!("must be between 0 and 5, got {}", self.z));
+        }
+        if !(self.tolerance.is_finite() && (0.0..=0.5).contains(&self.tolerance)) {
+            return fail(
+                "tolerance",
+                format!("must be between 0 and 0.5, got {}", self.tolerance),
+            );
         }
         if self.finalists > MAX_FINALISTS {
             return fail(
@@ -1035,6 +1048,7 @@ impl Tuner {
                         self.base.steps(),
                         margin as u64,
                         self.options.z,
+                        self.options.tolerance,
                     ));
                     self.phase = if self.stopped {
                         Phase::Validation
@@ -1104,6 +1118,7 @@ impl Tuner {
             self.base.steps(),
             (self.options.margin * 2.0 * self.options.episodes as f64).ceil() as u64,
             self.options.z,
+            self.options.tolerance,
         );
         let reference = sign.collided();
         let current = self.current_training().expect("references are in");
@@ -1171,6 +1186,7 @@ impl Tuner {
             self.base.steps(),
             objective.margin,
             objective.z,
+            self.options.tolerance,
         );
         let vpairs = |w: &str| Pairs::of(&self.validation[w].collided(), &vsign.collided());
         let v = |w: &str| vobjective.terms(&self.validation[w].score, vpairs(w));

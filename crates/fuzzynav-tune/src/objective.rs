@@ -7,10 +7,11 @@
 //! excess over `sign` is `worse − better` (= its collisions − `sign`'s); the
 //! objective uses an upper confidence bound on it,
 //!
-//! `u = worse − better + m + z·√(worse + better)`
+//! `u = worse − better + m + z·√(worse + better) − a`
 //!
-//! where m is a fixed safety margin in episodes and z the bound's normal
-//! quantile. A candidate that behaves like `sign` on most fields has few
+//! where m is a fixed safety margin in episodes, z the bound's normal
+//! quantile and a the allowance: a share of `sign`'s collisions by which
+//! the candidate may exceed them (the tuner's bar on unseen fields is 5 %). A candidate that behaves like `sign` on most fields has few
 //! discordant pairs and a tight bound; one that collides in different fields
 //! than `sign` (even as often) has a wide one, and must be clearly safer
 //! before it counts as safe. With z = 0 this is the point estimate plus the
@@ -44,6 +45,9 @@ pub struct Objective {
     /// The normal quantile z of the upper confidence bound (0: the point
     /// estimate).
     pub z: f64,
+    /// The allowance a, episodes: collisions beyond `sign`'s that still count
+    /// as safe.
+    pub allowance: f64,
     /// The weight P of one episode of excess.
     pub penalty: f64,
 }
@@ -90,13 +94,22 @@ pub struct Terms {
 impl Objective {
     /// The objective for a scenario with `steps` steps and `omega_max`, with
     /// `sign`'s score on the same episodes as the safety reference. The
-    /// safety margin `margin` is in episodes; `z` is the bound's quantile.
-    pub fn new(sign: &Score, omega_max: f64, steps: usize, margin: u64, z: f64) -> Objective {
+    /// safety margin `margin` is in episodes; `z` is the bound's quantile;
+    /// `tolerance` the share of `sign`'s collisions allowed beyond them.
+    pub fn new(
+        sign: &Score,
+        omega_max: f64,
+        steps: usize,
+        margin: u64,
+        z: f64,
+        tolerance: f64,
+    ) -> Objective {
         Objective {
             sign_collisions: sign.collisions,
             sign_timeouts: sign.timeouts,
             margin,
             z,
+            allowance: tolerance * sign.collisions as f64,
             penalty: 2.0 * omega_max * steps as f64 + 1.0,
         }
     }
@@ -105,7 +118,8 @@ impl Objective {
     /// timeouts beyond `sign`'s.
     pub fn excess(&self, s: &Score, p: Pairs) -> f64 {
         let spread = ((p.worse + p.better) as f64).sqrt();
-        let bound = p.worse as f64 - p.better as f64 + self.margin as f64 + self.z * spread;
+        let bound = p.worse as f64 - p.better as f64 + self.margin as f64 + self.z * spread
+            - self.allowance;
         bound.max(0.0) + s.timeouts.saturating_sub(self.sign_timeouts) as f64
     }
 

@@ -24,7 +24,7 @@ fn terms(o: &Objective, collisions: u64, timeouts: u64, tv: f64, worse: u64, bet
 fn safety_first_whatever_the_smoothness() {
     let sign = score(10, 1, 250.0);
     // z = 0: the point estimate, exactly the old count-based objective.
-    let o = Objective::new(&sign, 0.3, 3000, 0, 0.0);
+    let o = Objective::new(&sign, 0.3, 3000, 0, 0.0, 0.0);
     use std::cmp::Ordering::*;
     // One more collision than sign loses to any smoothness at sign's safety.
     assert_eq!(
@@ -70,7 +70,7 @@ fn safety_first_whatever_the_smoothness() {
     assert_eq!(o.terms(&sign, Pairs::default()).objective, 250.0);
     // With a margin, as safe as sign is not yet safe enough, and more
     // collisions still mean more excess.
-    let m = Objective::new(&sign, 0.3, 3000, 2, 0.0);
+    let m = Objective::new(&sign, 0.3, 3000, 2, 0.0, 0.0);
     assert_eq!(m.excess(&score(10, 1, 1.0), Pairs::default()), 2.0);
     assert_eq!(
         m.excess(
@@ -91,7 +91,7 @@ fn safety_first_whatever_the_smoothness() {
 #[test]
 fn the_bound_charges_for_discordant_episodes() {
     let sign = score(20, 0, 250.0);
-    let o = Objective::new(&sign, 0.3, 3000, 0, 1.0);
+    let o = Objective::new(&sign, 0.3, 3000, 0, 1.0, 0.0);
     // As often as sign, in the very same fields: no doubt, no excess.
     assert_eq!(
         o.excess(
@@ -523,6 +523,45 @@ fn a_candidate_worse_than_sign_on_paired_episodes_never_wins() {
             "z {z}: the test offered no worse candidate"
         );
     }
+}
+
+/// The tolerance: a share of sign's collisions a candidate may exceed them
+/// by (on the upper bound) and still be safe, so smoothness can buy a
+/// little safety; beyond it, the excess counts as before.
+#[test]
+fn the_tolerance_allows_a_share_of_signs_collisions() {
+    let sign = score(40, 0, 250.0);
+    let strict = Objective::new(&sign, 0.3, 3000, 0, 1.0, 0.0);
+    let tolerant = Objective::new(&sign, 0.3, 3000, 0, 1.0, 0.05);
+    assert_eq!(tolerant.allowance, 2.0);
+    // 1 more than sign, 1 + 0 discordant: bound 1 + 1 = 2.
+    let p = Pairs {
+        worse: 1,
+        better: 0,
+    };
+    assert_eq!(strict.excess(&score(41, 0, 9.0), p), 2.0);
+    assert_eq!(tolerant.excess(&score(41, 0, 9.0), p), 0.0);
+    // So the smoother of two candidates within the allowance wins…
+    let rough = tolerant.terms(&score(40, 0, 60.0), Pairs::default());
+    let smooth = tolerant.terms(&score(41, 0, 50.0), p);
+    assert_eq!(tolerant.compare(&smooth, &rough), std::cmp::Ordering::Less);
+    assert_eq!(
+        strict.compare(
+            &strict.terms(&score(41, 0, 50.0), p),
+            &strict.terms(&score(40, 0, 60.0), Pairs::default())
+        ),
+        std::cmp::Ordering::Greater
+    );
+    // …and beyond it, more collisions are more excess, whatever the smoothness.
+    let q = Pairs {
+        worse: 6,
+        better: 0,
+    };
+    assert!(tolerant.excess(&score(46, 0, 1.0), q) > 0.0);
+    assert_eq!(
+        tolerant.compare(&tolerant.terms(&score(46, 0, 1.0), q), &rough),
+        std::cmp::Ordering::Greater
+    );
 }
 
 /// The selection round: a candidate that is lucky on the training episodes

@@ -69,7 +69,7 @@ export function validate(w, scenario, options) {
  *  every option not given left out, so the tuner's own default applies. */
 function tunerOptions(o) {
   const t = { seed: o.seed, episodes: o.episodes, budget: o.budget, params: o.params };
-  for (const k of ['symmetric', 'margin', 'z', 'fields', 'start', 'finalists']) if (o[k] !== undefined) t[k] = o[k];
+  for (const k of ['symmetric', 'margin', 'z', 'tolerance', 'fields', 'start', 'finalists']) if (o[k] !== undefined) t[k] = o[k];
   return t;
 }
 

@@ -19,7 +19,7 @@
 //
 // Console / test API, on window.playground once the panel is loaded:
 //   playground.tune({seed, episodes, budget, workers, params, symmetric, margin,
-//                    z, fields, start, finalists})
+//                    z, tolerance, fields, start, finalists})
 //       → Promise of the CLI's report (with `scenario`); rejects with an
 //       Error naming the field on bad input, a CancelledError on cancel.
 //   playground.tuneCancel()  → whether a tune was cancelled.
@@ -245,12 +245,13 @@ class TunePanel {
       if (t === '' || !Number.isFinite(m) || m < 0 || m > 0.5) return { error: `margin must be a number between 0 and 0.5, got ${JSON.stringify(String(margin))}` };
       out.margin = m;
     }
-    const z = o.z;
-    if (z !== undefined && z !== null) {
-      const t = String(z).trim();
+    for (const [name, hi] of [['z', 5], ['tolerance', 0.5]]) {
+      const v = o[name];
+      if (v === undefined || v === null) continue;
+      const t = String(v).trim();
       const m = Number(t);
-      if (t === '' || !Number.isFinite(m) || m < 0 || m > 5) return { error: `z must be a number between 0 and 5, got ${JSON.stringify(String(z))}` };
-      out.z = m;
+      if (t === '' || !Number.isFinite(m) || m < 0 || m > hi) return { error: `${name} must be a number between 0 and ${hi}, got ${JSON.stringify(String(v))}` };
+      out[name] = m;
     }
     for (const [name, list] of [['fields', L.fields], ['start', L.starts]]) {
       const v = o[name];
@@ -264,7 +265,7 @@ class TunePanel {
       if (err) return { error: err };
       out[name] = Number(v);
     }
-    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric', 'margin', 'z', 'fields', 'start', 'finalists'].includes(k));
+    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric', 'margin', 'z', 'tolerance', 'fields', 'start', 'finalists'].includes(k));
     if (unknown.length) return { error: `unknown tune option ${JSON.stringify(unknown[0])}` };
     return { options: out };
   }
