@@ -8,8 +8,8 @@
 #    paper-static run;
 # 2. native, hand-timed (benches/batch.rs): 1,000 batch episodes on every core
 #    with rayon, and the speed-up over one thread; and `tune_default_s`, the
-#    wall time of the release binary's `fuzzynav tune paper-static --seed 11
-#    --episodes 200` with the default budget on every core (issue 8);
+#    wall time of the release binary's `fuzzynav tune paper-static --seed 11`
+#    with every default (episodes, budget, fields, selection) on every core;
 # 3. the same workloads compiled to wasm32 and timed inside wasm in headless
 #    Chromium (crates/fuzzynav-bench/src/wasm.rs), and their wasm/native ratios;
 # 4. the page's size: `trunk build --release` into target/bench/dist, every
@@ -119,15 +119,15 @@ say "native: batch throughput, all cores and one thread"
 FUZZYNAV_BENCH_OUT="$PWD/$OUT/native_batch.json" \
   logged "$OUT/batch.log" measure cargo bench -p fuzzynav-bench --bench batch
 
-say "native: tune_default_s (fuzzynav tune paper-static --seed 11 --episodes 200)"
+say "native: tune_default_s (fuzzynav tune paper-static --seed 11)"
 if logged "$OUT/tune-build.log" cargo build --release -p fuzzynav-cli; then
   t0=$(date +%s.%N)
   if logged "$OUT/tune.log" measure target/release/fuzzynav tune paper-static \
-    --seed 11 --episodes 200 --out "$OUT/tune_out.json"; then
+    --seed 11 --out "$OUT/tune_out.json"; then
     t1=$(date +%s.%N)
     awk -v a="$t0" -v b="$t1" -v l="$(cut -d' ' -f1-3 /proc/loadavg)" -v n="$(nproc)" 'BEGIN {
       printf "{\"figures\": {\"tune_default_s\": {\"value\": %.3f, \"unit\": \"s\"}}, ", b - a
-      printf "\"context\": {\"command\": \"fuzzynav tune paper-static --seed 11 --episodes 200\", \"threads\": %d, \"loadavg_after\": \"%s\"}}\n", n, l
+      printf "\"context\": {\"command\": \"fuzzynav tune paper-static --seed 11\", \"threads\": %d, \"loadavg_after\": \"%s\"}}\n", n, l
     }' >"$OUT/native_tune.json"
   fi
 fi

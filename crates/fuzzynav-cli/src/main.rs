@@ -117,7 +117,7 @@ enum Command {
     },
     /// Search the fuzzy controller's parameters on seeded random fields
     /// (spec §9) and print the JSON report (identical for any --threads).
-    Tune(tune::TuneArgs),
+    Tune(Box<tune::TuneArgs>),
     /// Read a MATLAB .fis or fuzzylite .fll controller and print the scenario
     /// with its fuzzy controller replaced (warnings on stderr). Accepted:
     /// zero-order Sugeno, one input, one output, constant consequents,
@@ -218,7 +218,7 @@ fn dispatch(command: Command) -> Result<()> {
             config.as_deref(),
             scenario.as_deref(),
         )?,
-        Command::Tune(args) => tune::tune(&mut out, args)?,
+        Command::Tune(args) => tune::tune(&mut out, *args)?,
         Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
         Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
     }
