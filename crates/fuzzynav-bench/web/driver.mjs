@@ -671,8 +671,8 @@ async function poolFigures(browser, base) {
 }
 
 // The page's tuner against the CLI's (issue 11): playground.tune with the
-// arguments of tune_default_s (seed 11, 200 episodes, the default budget and
-// parameters) on 2 workers, timed by the panel (tuneState().ms: from the call
+// arguments of tune_default_s (seed 11 and every default: episodes, budget,
+// fields, selection) on 2 workers, timed by the panel (tuneState().ms: from the call
 // to the validated report). The first run starts the panel's workers (cold),
 // the second reuses them (warm). ratio_tune_page_native = cold ÷
 // tune_default_s, the run a user's first click makes.
@@ -685,7 +685,7 @@ async function tuneFigures(browser, base) {
     const runs = [];
     for (const run of ['cold', 'warm']) {
       const r = await page.evaluate(async () => {
-        const report = await window.playground.tune({ seed: 11, episodes: 200, workers: 2 });
+        const report = await window.playground.tune({ seed: 11, workers: 2 });
         const st = window.playground.tuneState();
         return { ms: st.ms, evaluations: st.done, budget: st.budget, best_objective: report?.training?.best?.objective ?? null };
       });
