@@ -121,7 +121,7 @@ test('bad input: one line naming the field, nothing runs', async () => {
 
 test('a click on the scatter previews a candidate without editing; Apply is one edit, undone by Ctrl+Z', async () => {
   // Run from the form, as a user would.
-  await page.selectOption('#tune-params', 'consequents');
+  await page.selectOption('#tune-params', 'all'); // the default, as the CLI's
   await page.fill('#tune-seed', String(ARGS.seed));
   await page.fill('#tune-episodes', String(ARGS.episodes));
   await page.fill('#tune-budget', String(ARGS.budget));

@@ -191,7 +191,14 @@ class TunePanel {
         this.setPreview(null);
       }
     });
-    this.app.store.subscribe(() => { this.checkStale(); this.syncSymmetric(); });
+    // The default symmetry needs the tuner's fit of the start (a few ms of
+    // wasm): asked for once edits pause, and only when the controller (or
+    // what the fit reads) changed.
+    this.app.store.subscribe(() => {
+      this.checkStale();
+      clearTimeout(this.symmetricTimer);
+      this.symmetricTimer = setTimeout(() => this.syncSymmetric(), 250);
+    });
     new ResizeObserver(() => this.draw()).observe(e.scatter);
     this.render();
   }
@@ -202,6 +209,10 @@ class TunePanel {
    *  the user has set the box. */
   syncSymmetric() {
     if (this.symmetricTouched || !this.el) return;
+    const sc = this.pg.scenario();
+    const key = JSON.stringify([sc.fuzzy, sc.saturation, sc.robot?.omega_max, this.el.params.value]);
+    if (key === this.symmetricKey) return;
+    this.symmetricKey = key;
     const d = this.defaults;
     const auto = driver.resolvedSymmetric(this.wasm, this.pg.scenario(), { seed: d.seed, episodes: d.episodes, budget: d.budget, params: this.el.params.value || d.params });
     if (auto !== null) this.el.symmetric.checked = auto;
