@@ -276,9 +276,9 @@ struct Var {
 }
 
 fn switch(v: &str, line: usize, key: &str) -> Result<bool, Error> {
-    match v.parse::<f64>() {
-        Ok(x) if x == 0.0 => Ok(false),
-        Ok(x) if x == 1.0 => Ok(true),
+    match v.parse::<f64>().ok() {
+        Some(x) if is_eq(x, 0.0) => Ok(false),
+        Some(x) if is_eq(x, 1.0) => Ok(true),
         _ => Err(Error::new(
             line,
             format!("{key}: expected 0 or 1, got \"{}\"", clip(v)),

@@ -204,7 +204,10 @@ impl Term {
                 }
                 let xs: Vec<f64> = v.iter().step_by(2).copied().collect();
                 let ys: Vec<f64> = v.iter().skip(1).step_by(2).copied().collect();
-                if xs.windows(2).any(|w| !(w[0] <= w[1])) {
+                if xs
+                    .windows(2)
+                    .any(|w| w[0].partial_cmp(&w[1]).map_or(true, |o| o.is_gt()))
+                {
                     return Err(
                         "Discrete needs its x values in non-decreasing order (interpolation is undefined otherwise)"
                             .into(),

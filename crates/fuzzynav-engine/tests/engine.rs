@@ -184,8 +184,8 @@ RuleBlock:
     let mut e = fll::parse(src).unwrap();
     let x = 0.25;
     let (w1, w2) = (0.75, 0.5 * 0.25);
-    let want_avg = (w1 * -1.0 + w2 * 2.0 * x) / (w1 + w2);
-    let want_sum = w1 * -1.0 + w2 * 2.0 * x;
+    let want_avg = (-w1 + w2 * 2.0 * x) / (w1 + w2);
+    let want_sum = -w1 + w2 * 2.0 * x;
     let y = eval(&mut e, &[x]);
     assert!(close(y[0], want_avg), "{y:?}");
     assert!(close(y[1], want_sum), "{y:?}");
