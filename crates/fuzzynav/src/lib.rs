@@ -24,6 +24,7 @@ pub mod metrics;
 pub mod planner;
 pub mod recording;
 pub mod scenario;
+pub mod signals;
 pub mod world;
 
 pub use controller::{Controller, ControllerKind};
@@ -33,6 +34,7 @@ pub use metrics::Metrics;
 pub use planner::{Overlap, Plan, PlannerConfig, PlannerMode, Unseen};
 pub use recording::{Recording, TraceRow};
 pub use scenario::{Obstacle, Scenario, ScenarioError};
+pub use signals::Signals;
 pub use world::{StepRecord, World};
 
 /// Re-export of the 2-D vector type used across the API, so callers need not

@@ -61,6 +61,8 @@ pub struct Robot {
     pub plan: Plan,
     /// Its latest step record, if it has taken one.
     pub last: Option<StepRecord>,
+    /// The signals of its latest step (spec §16; all 0 before the first).
+    pub signals: crate::signals::Signals,
 }
 
 /// A running simulation.
@@ -116,6 +118,7 @@ impl World {
                 metrics: Metrics::new(kind),
                 plan: Plan::default(),
                 last: None,
+                signals: crate::signals::Signals::default(),
             })
             .collect()
     }
@@ -259,6 +262,21 @@ impl World {
                     .zip(&s.obstacles)
                     .map(|(c, o)| (*c, o.radius)),
                 &mut r.plan,
+            );
+            // The signals a controller may read (spec §16), beside e.
+            r.signals = crate::signals::Signals::compute(
+                p,
+                s.robot.radius,
+                r.plan.e,
+                r.last.map(|l| l.e),
+                s.dt,
+                r.plan.disc_center,
+                r.plan.disc_radius,
+                goal,
+                self.centers
+                    .iter()
+                    .zip(&s.obstacles)
+                    .map(|(c, o)| (*c, o.radius)),
             );
             // 5. Control.
             let omega = r.controller.omega(r.plan.e, s.robot.omega_max);
