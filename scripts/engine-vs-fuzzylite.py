@@ -10,8 +10,12 @@ pyfuzzylite on its `.fll` twin (same stem), since pyfuzzylite reads FLL only.
 A difference larger than 1e-9 of the output's range fails, and so does NaN
 on one side only. The largest difference is printed.
 
-    python3 scripts/engine-vs-fuzzylite.py [--fuzzynav BIN] [FILE.fll|FILE.fis|DIR ...]
+    python3 scripts/engine-vs-fuzzylite.py [--fuzzynav BIN] [--random N] [FILE.fll|FILE.fis|DIR ...]
     python3 scripts/engine-vs-fuzzylite.py --report DIR   # tally, never fails
+
+`--random N` adds N seeded random engines (1-3 inputs, Mamdani, Takagi-
+Sugeno and Tsukamoto outputs, random terms, norms, activations, hedges,
+parentheses and weights), written to a temporary directory.
 
 `--report` counts, for fuzzylite's own examples, how many files fuzzynav
 imports, how many pyfuzzylite runs, and how many agree; it prints each
@@ -107,6 +111,11 @@ def compare(fl, exe: str, path: Path, twin: Path, rng: random.Random):
         for o, a, b in zip(engine.output_variables, a_row, b_row):
             span = float(o.maximum) - float(o.minimum)
             span = span if math.isfinite(span) and span > 0 else 1.0
+            # A value far beyond its range (a Tsukamoto inverse or a Linear
+            # term can give 1e9 on a range of 1) carries rounding of its own
+            # size: the tolerance is then relative to the value.
+            if math.isfinite(b):
+                span = max(span, abs(b))
             if math.isnan(a) and math.isnan(b):
                 continue
             if math.isnan(a) != math.isnan(b):
@@ -119,13 +128,121 @@ def compare(fl, exe: str, path: Path, twin: Path, rng: random.Random):
             if d > TOLERANCE:
                 return worst, f"{o.name} at {p}: fuzzynav {a!r}, pyfuzzylite {b!r} ({d:.3g} of the range)", None
     cells = len(pts) * len(engine.output_variables)
-    if finite < cells // 2 and not report_mode:
+    if finite < cells // 2 and not report_mode and path.parent.resolve() == FIXTURES.resolve():
         # A fixture that is NaN almost everywhere would test nothing.
         return worst, f"only {finite} of {cells} values are numbers", None
     return worst, None, None
 
 
 report_mode = False
+
+
+# The random engines leave out the discontinuous norms (Drastic*, Nilpotent*):
+# their thresholds (a + b > 1, max(a, b) = 1) flip on one ulp of exp, which
+# the two engines' libms may round differently, and a flipped midpoint moves
+# an integral defuzzifier by a whole step. The fixtures cover them (norms.fll).
+TNORMS = ["AlgebraicProduct", "BoundedDifference", "EinsteinProduct", "HamacherProduct", "Minimum"]
+SNORMS = ["AlgebraicSum", "BoundedSum", "EinsteinSum", "HamacherSum", "Maximum",
+          "NormalizedSum", "UnboundedSum"]
+HEDGES = ["extremely", "not", "seldom", "somewhat", "very"]
+# Piecewise-linear terms: where a maximum is a plateau, its points are the
+# same in both engines (a smooth peak's two nearest midpoints can tie in one
+# engine and not in the other by one ulp of exp, moving MeanOfMaximum by a step).
+LINEAR_TERMS = ["Triangle", "Trapezoid", "Rectangle", "Discrete", "Binary"]
+SMOOTH_TERMS = ["Gaussian", "GaussianProduct", "Bell", "PiShape", "SShape", "ZShape", "Sigmoid",
+                "SigmoidDifference", "SigmoidProduct", "Ramp", "Cosine", "Concave", "Spike",
+                "Arc", "SemiEllipse"]
+MONOTONIC = ["Ramp", "Sigmoid", "SShape", "ZShape", "Concave", "Arc"]
+
+
+def random_term(rng: random.Random, cls: str, lo: float, hi: float) -> str:
+    """A term of class `cls` with parameters spread over [lo, hi]."""
+    w = hi - lo
+    u = sorted(rng.uniform(lo, hi) for _ in range(4))
+    c, s = rng.uniform(lo, hi), rng.uniform(0.05, 0.4) * w
+    sl = rng.choice([-1, 1]) * rng.uniform(2, 20) / w
+    p = {
+        "Triangle": u[:3], "Trapezoid": u, "Rectangle": u[1:3], "Gaussian": [c, s],
+        "GaussianProduct": [u[0], s, u[2], s * 0.7], "Bell": [c, s, rng.uniform(0.5, 4)],
+        "PiShape": u, "SShape": u[:2], "ZShape": u[1:3], "Sigmoid": [c, sl],
+        "SigmoidDifference": [u[0], abs(sl), abs(sl), u[3]], "SigmoidProduct": [u[0], abs(sl), -abs(sl), u[3]],
+        "Ramp": rng.choice([u[:2], u[2::-2]]), "Cosine": [c, 2 * s], "Concave": rng.choice([u[:2], u[2::-2]]),
+        "Spike": [c, s], "Binary": [c, rng.choice([hi + 1, lo - 1])], "Arc": rng.choice([u[:2], u[2::-2]]),
+        "SemiEllipse": u[1:3], "Discrete": [v for x in u for v in (x, rng.uniform(0, 1))],
+    }[cls]
+    h = [] if rng.random() < 0.7 else [round(rng.uniform(0.3, 1), 3)]
+    return f"{cls} " + " ".join(repr(float(v)) for v in p + h)
+
+
+def random_engine(rng: random.Random, k: int) -> str:
+    """A random engine of every kind, written in FLL."""
+    n_in = rng.randint(1, 3)
+    ins = []
+    out = [f"Engine: random{k}"]
+    for i in range(n_in):
+        lo = rng.uniform(-5, 0)
+        hi = lo + rng.uniform(0.5, 6)
+        terms = [f"t{j}" for j in range(rng.randint(2, 4))]
+        ins.append((f"x{i}", terms))
+        out += [f"InputVariable: x{i}", f"  range: {lo!r} {hi!r}", f"  lock-range: {rng.choice(['true', 'false'])}"]
+        out += [f"  term: {t} {random_term(rng, rng.choice(LINEAR_TERMS + SMOOTH_TERMS), lo, hi)}" for t in terms]
+    outs = []
+    for o in range(rng.randint(1, 2)):
+        kind = rng.choice(["mamdani", "ts", "tsukamoto"])
+        terms = [f"o{j}" for j in range(rng.randint(2, 4))]
+        outs.append((f"y{o}", terms, kind))
+        lo = rng.uniform(-3, 0)
+        hi = lo + rng.uniform(0.5, 4)
+        out += [f"OutputVariable: y{o}", f"  range: {lo!r} {hi!r}",
+                f"  lock-range: {rng.choice(['true', 'false'])}",
+                f"  lock-previous: {rng.choice(['true', 'false'])}",
+                f"  default: {rng.choice(['nan', repr(rng.uniform(lo, hi))])}"]
+        if kind == "mamdani":
+            d = rng.choice(["Centroid", "Bisector", "MeanOfMaximum", "SmallestOfMaximum", "LargestOfMaximum"])
+            pool = LINEAR_TERMS if d != "Centroid" and d != "Bisector" else LINEAR_TERMS + SMOOTH_TERMS
+            out += [f"  aggregation: {rng.choice(SNORMS)}", f"  defuzzifier: {d} {rng.randint(50, 300)}"]
+            out += [f"  term: {t} {random_term(rng, rng.choice(pool), lo, hi)}" for t in terms]
+        elif kind == "ts":
+            out += [f"  aggregation: {rng.choice(['none'] + SNORMS)}",
+                    f"  defuzzifier: {rng.choice(['WeightedAverage', 'WeightedSum'])} {rng.choice(['', 'TakagiSugeno'])}"]
+            for t in terms:
+                if rng.random() < 0.5:
+                    out.append(f"  term: {t} Constant {rng.uniform(lo, hi)!r}")
+                else:
+                    cs = [rng.uniform(-1, 1) for _ in range(n_in + rng.randint(0, 1))]
+                    out.append(f"  term: {t} Linear " + " ".join(repr(c) for c in cs))
+        else:
+            out += [f"  aggregation: {rng.choice(['none'] + SNORMS)}",
+                    f"  defuzzifier: {rng.choice(['WeightedAverage', 'WeightedSum'])} {rng.choice(['', 'Tsukamoto'])}"]
+            out += [f"  term: {t} {random_term(rng, rng.choice(MONOTONIC), lo, hi)}" for t in terms]
+    for b in range(rng.randint(1, 2)):
+        act = rng.choice(["General", "General", "First 2 0.1", "Last 1 0.0", "Highest 2", "Lowest 1",
+                          "Proportional", "Threshold > 0.2", "Threshold != 0.5"])
+        out += [f"RuleBlock: b{b}", f"  conjunction: {rng.choice(TNORMS)}", f"  disjunction: {rng.choice(SNORMS)}",
+                f"  implication: {rng.choice(TNORMS)}", f"  activation: {act}"]
+
+        def prop() -> str:
+            v, terms = rng.choice(ins)
+            hs = " ".join(rng.sample(HEDGES, rng.choice([0, 0, 1, 2])))
+            if rng.random() < 0.05:
+                return f"{v} is any"
+            return f"{v} is {hs + ' ' if hs else ''}{rng.choice(terms)}"
+
+        def expr(depth: int) -> str:
+            if depth == 0 or rng.random() < 0.4:
+                return prop()
+            a, b_ = expr(depth - 1), expr(depth - 1)
+            e = f"{a} {rng.choice(['and', 'or'])} {b_}"
+            return f"({e})" if rng.random() < 0.5 else e
+
+        for _ in range(rng.randint(2, 8)):
+            cons = []
+            for name, terms, _kind in rng.sample(outs, rng.randint(1, len(outs))):
+                h = rng.choice(["", "", "very ", "somewhat "])
+                cons.append(f"{name} is {h}{rng.choice(terms)}")
+            w = "" if rng.random() < 0.6 else f" with {rng.uniform(0, 1):.3f}"
+            out.append(f"  rule: if {expr(2)} then {' and '.join(cons)}{w}")
+    return "\n".join(out) + "\n"
 
 
 def files(args: list[str]) -> list[Path]:
@@ -143,6 +260,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--fuzzynav", default=str(ROOT / "target/release/fuzzynav"))
     ap.add_argument("--report", action="store_true", help="tally fuzzylite's examples; never fails")
+    ap.add_argument("--random", type=int, default=0, metavar="N",
+                    help="also compare N seeded random engines of every kind")
     ap.add_argument("paths", nargs="*")
     a = ap.parse_args()
     global report_mode
@@ -158,7 +277,17 @@ def main() -> int:
     counts = {"files": 0, "fuzzynav imports": 0, "pyfuzzylite runs": 0, "both run": 0, "agree": 0}
     refusals: list[str] = []
     fl_fails: list[str] = []
-    for path in files(a.paths):
+    paths = files(a.paths)
+    if a.random:
+        import tempfile  # noqa: PLC0415
+
+        tmp = Path(tempfile.mkdtemp(prefix="fuzzynav-engine-"))
+        gen = random.Random(20261217)
+        for k in range(a.random):
+            p = tmp / f"random{k}.fll"
+            p.write_text(random_engine(gen, k))
+            paths.append(p)
+    for path in paths:
         twin = path.with_suffix(".fll")
         if not twin.exists():
             failures.append(f"{path}: no .fll twin for pyfuzzylite")

@@ -44,7 +44,7 @@ if [ -f tests/package.json ]; then
   step "exported controllers in a third-party engine (pyfuzzylite)"
   python3 scripts/third-party-surface.py target/release/fuzzynav
   step "the general fuzzy engine against pyfuzzylite (fuzzynav eval)"
-  python3 scripts/engine-vs-fuzzylite.py --fuzzynav target/release/fuzzynav
+  python3 scripts/engine-vs-fuzzylite.py --fuzzynav target/release/fuzzynav --random 40
   step "end-to-end tests in headless Chromium"
   # A test that hangs fails after 5 minutes instead of holding CI to its limit.
   node --test --test-timeout=300000 tests/e2e/

@@ -122,6 +122,41 @@ describe('issue 14 regressions', () => {
     await ctx.close();
   });
 
+  it('a hand-written MATLAB file: centres at ±1.571 and −1.5708 are not flagged, a pi range imports', async () => {
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
+    const fs = await import('node:fs');
+    const os = await import('node:os');
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-edge-'));
+    const file = path.join(dir, 'edges.fis');
+    fs.writeFileSync(file, [
+      '[System]', "Name='edges'", "Type='sugeno'", 'NumInputs=1', 'NumOutputs=1', 'NumRules=3',
+      "AndMethod='prod'", "OrMethod='probor'", "ImpMethod='prod'", "AggMethod='sum'", "DefuzzMethod='wtaver'", '',
+      '[Input1]', "Name='e'", 'Range=[-pi/2 pi/2]', 'NumMFs=3',
+      "MF1='NL':'gaussmf',[0.3 -1.5708]", "MF2='Z':'gaussmf',[0.3 0]", "MF3='PL':'gaussmf',[0.3 1.571]", '',
+      '[Output1]', "Name='omega'", 'Range=[-0.3 0.3]', 'NumMFs=3',
+      "MF1='l':'constant',[-0.3]", "MF2='z':'constant',[0]", "MF3='r':'constant',[0.3]", '',
+      '[Rules]', '1, 1 (1) : 1', '2, 2 (1) : 1', '3, 3 (1) : 1', '',
+    ].join('\n'));
+    await page.setInputFiles('#file-import-controller', file);
+    await page.waitForFunction(() => window.playground.scenario().fuzzy.sets.length === 3);
+    const doc = await page.evaluate(() => window.playground.scenario());
+    assert.deepEqual(doc.fuzzy.sets.map((s) => s.center), [-1.5708, 0, 1.571]);
+    await page.waitForTimeout(150);
+    for (const i of [0, 1, 2]) {
+      assert.equal(await page.locator(`#rules tbody tr[data-index="${i}"]`).getAttribute('data-outside'), null, `set ${i + 1} flagged`);
+    }
+    let h = await hooks(page);
+    assert.ok(h.mfLabels.every((b) => !b.outside), 'no label is pinned as off the plot');
+    // Beyond the tolerance a centre is still flagged: typed with the keyboard.
+    await typeInto(page, '#rules tbody tr[data-index="2"] input[data-field="center"]', '1.6');
+    assert.equal(await page.locator('#rules tbody tr[data-index="2"]').getAttribute('data-outside'), 'true');
+    h = await hooks(page);
+    assert.ok(h.mfLabels.some((b) => b.text.includes('PL') && b.outside), 'PL at 1.6 is marked as off the plot');
+    assert.deepEqual(log.errors, []);
+    fs.rmSync(dir, { recursive: true, force: true });
+    await ctx.close();
+  });
+
   it('defect 12: long set labels do not overrun their neighbours on the membership plot', async () => {
     for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
       const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport });
