@@ -152,7 +152,12 @@ LINEAR_TERMS = ["Triangle", "Trapezoid", "Rectangle", "Discrete", "Binary"]
 SMOOTH_TERMS = ["Gaussian", "GaussianProduct", "Bell", "PiShape", "SShape", "ZShape", "Sigmoid",
                 "SigmoidDifference", "SigmoidProduct", "Ramp", "Cosine", "Concave", "Spike",
                 "Arc", "SemiEllipse"]
-MONOTONIC = ["Ramp", "Sigmoid", "SShape", "ZShape", "Concave", "Arc"]
+# Tsukamoto outputs of the random engines use the inverses that are well
+# conditioned: Sigmoid's log(h/y - 1) is infinite at y = h, and the square
+# roots of SShape, ZShape and Arc turn one ulp of a degree near 0 or h into
+# 1e-8 (or into NaN past h), so there the libms' last bits show. The
+# fixtures cover those terms (tsukamoto.fll).
+MONOTONIC = ["Ramp", "Concave"]
 
 
 def random_term(rng: random.Random, cls: str, lo: float, hi: float) -> str:
