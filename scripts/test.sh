@@ -44,7 +44,7 @@ if [ -f tests/package.json ]; then
   step "exported controllers in a third-party engine (pyfuzzylite)"
   python3 scripts/third-party-surface.py target/release/fuzzynav
   step "the general fuzzy engine against pyfuzzylite (fuzzynav eval)"
-  python3 scripts/engine-vs-fuzzylite.py --fuzzynav target/release/fuzzynav
+  python3 scripts/engine-vs-fuzzylite.py --fuzzynav target/release/fuzzynav --random 40
   # The default tune must hold on fields it never saw: the validation seed
   # and two field distributions drawn by other code (docs/tuner.md). About
   # a minute and a half on 2 cores.
