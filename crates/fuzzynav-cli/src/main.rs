@@ -465,13 +465,19 @@ fn batch(
     scenario: Option<&str>,
 ) -> Result<()> {
     let base = load(scenario.unwrap_or(DEFAULT_SCENARIO))?;
-    let mut cfg = match config {
+    let (mut cfg, lists_controllers) = match config {
         Some(path) => {
             let text = read_document(path)?;
-            BatchConfig::from_json(&text).map_err(|e| document_error(path, e))?
+            let cfg = BatchConfig::from_json(&text).map_err(|e| document_error(path, e))?;
+            (cfg, config_lists_controllers(&text))
         }
-        None => BatchConfig::default(),
+        None => (BatchConfig::default(), false),
     };
+    // The scenario says which controllers run, as it does for `run`; a
+    // configuration file that lists its own overrides it.
+    if !lists_controllers {
+        cfg.controllers = base.controllers.clone();
+    }
     if let Some(s) = seed {
         cfg.seed = s;
     }
@@ -518,4 +524,12 @@ fn batch(
     let json = serde_json::to_string_pretty(&output)
         .map_err(|e| format!("cannot serialize the summary: {e}"))?;
     writeln!(out, "{json}").map_err(stdout_error)
+}
+
+/// Whether a (valid) batch configuration document names its `controllers`:
+/// the configuration's default list must not override the scenario's.
+fn config_lists_controllers(text: &str) -> bool {
+    serde_json::from_str::<serde_json::Value>(text)
+        .map(|v| v.get("controllers").is_some())
+        .unwrap_or(false)
 }

@@ -85,3 +85,63 @@ fn a_bad_scenario_is_one_line_naming_it() {
         "{e}"
     );
 }
+
+fn kinds(v: &Value) -> Vec<String> {
+    v["summary"]["controllers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["controller"].as_str().unwrap().to_string())
+        .collect()
+}
+
+#[test]
+fn the_scenarios_controllers_run_in_the_batch_as_in_run() {
+    let mut s = fuzzynav::scenario::preset("paper-static").unwrap();
+    s.controllers = vec![
+        fuzzynav::controller::ControllerKind::Saturation,
+        fuzzynav::controller::ControllerKind::Sign,
+    ];
+    let dir = temp_dir("controllers");
+    let path = dir.join("two.json");
+    std::fs::write(&path, s.to_json_pretty()).unwrap();
+    let file = path.to_str().unwrap();
+    let run: Value = serde_json::from_str(&ok(&["run", file])).unwrap();
+    let ran: Vec<&str> = run["robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["controller"].as_str().unwrap())
+        .collect();
+    assert_eq!(ran, ["saturation", "sign"]);
+    let args = [
+        "batch",
+        "--seed",
+        "3",
+        "--episodes",
+        "6",
+        "--scenario",
+        file,
+    ];
+    let v: Value = serde_json::from_str(&ok(&args)).unwrap();
+    assert_eq!(kinds(&v), ["saturation", "sign"], "document order");
+    assert_eq!(
+        v["config"]["controllers"],
+        serde_json::json!(["saturation", "sign"])
+    );
+    // The same robots on the same fields as in the three-controller batch.
+    let all: Value =
+        serde_json::from_str(&ok(&["batch", "--seed", "3", "--episodes", "6"])).unwrap();
+    assert_eq!(controller(&v, "sign"), controller(&all, "sign"));
+    // A configuration file that lists controllers still chooses them.
+    let cfg = dir.join("cfg.json");
+    std::fs::write(&cfg, r#"{"controllers": ["fuzzy"]}"#).unwrap();
+    let mut with_cfg = args.to_vec();
+    with_cfg.extend(["--config", cfg.to_str().unwrap()]);
+    let v: Value = serde_json::from_str(&ok(&with_cfg)).unwrap();
+    assert_eq!(kinds(&v), ["fuzzy"]);
+    // One that does not list them leaves the scenario's.
+    std::fs::write(&cfg, r#"{"clearance": 0.5}"#).unwrap();
+    let v: Value = serde_json::from_str(&ok(&with_cfg)).unwrap();
+    assert_eq!(kinds(&v), ["saturation", "sign"]);
+}
