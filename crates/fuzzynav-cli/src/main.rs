@@ -7,19 +7,25 @@
 //! instead of panicking on the broken pipe the way `println!` would.
 
 use clap::{Parser, Subcommand};
-use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, HistogramSpec, Summary};
 use fuzzynav::controller::ControllerKind;
 use fuzzynav::scenario::{self, limits, preset, PRESETS};
 use fuzzynav::world::{World, TRACE_CSV_HEADER};
 use fuzzynav::{DVec2, Metrics, Scenario, ScenarioError};
-use rayon::prelude::*;
 use serde::Serialize;
 use std::fs::File;
 use std::io::{self, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod batch;
+mod fields;
 mod files;
+mod merge;
+mod progress;
+mod provenance;
+mod signals;
+mod sweep;
+mod sweep_svg;
 mod tune;
 
 /// Most samples `surface` accepts: enough for any plot, small enough that a
@@ -31,7 +37,7 @@ const MAX_SAMPLES: usize = limits::MAX_SAMPLES;
 pub(crate) const DEFAULT_SCENARIO: &str = "paper-static";
 
 /// Most worker threads `batch` accepts.
-const MAX_THREADS: usize = 1024;
+pub(crate) const MAX_THREADS: usize = 1024;
 
 #[derive(Parser, Debug)]
 #[command(
@@ -95,26 +101,13 @@ enum Command {
     },
     /// Run a seeded Monte Carlo over random obstacle fields and print the
     /// summary JSON (identical for any --threads).
-    Batch {
-        /// Master seed (default: the configuration's, 1).
-        #[arg(long)]
-        seed: Option<u64>,
-        /// Number of episodes (default: the configuration's, 100).
-        #[arg(long)]
-        episodes: Option<u64>,
-        /// Worker threads (default: one per CPU).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// A batch configuration JSON file (fuzzynav::batch::BatchConfig);
-        /// --seed and --episodes override its values.
-        #[arg(long, value_name = "FILE.json")]
-        config: Option<PathBuf>,
-        /// The base scenario (file or preset name, default paper-static):
-        /// its robot, planner, timing, fuzzy controller and saturation
-        /// boundary run on random fields along its start → goal route.
-        #[arg(long)]
-        scenario: Option<String>,
-    },
+    Batch(batch::BatchArgs),
+    /// Put the shards of `batch --shard K/N` back together: prints exactly
+    /// what the unsharded batch prints.
+    Merge(merge::MergeArgs),
+    /// Run the batch at every combination of document values and print one
+    /// summary per point (JSON; --csv, --svg).
+    Sweep(sweep::SweepArgs),
     /// Search the fuzzy controller's parameters on seeded random fields
     /// (spec §9) and print the JSON report (identical for any --threads).
     Tune(tune::TuneArgs),
@@ -172,9 +165,10 @@ pub(crate) fn stdout_error(e: io::Error) -> Fail {
 
 fn main() -> ExitCode {
     // Bad arguments: clap prints the usage and exits with status 2.
-    let cli = Cli::parse();
+    let cli = parse_args();
     match dispatch(cli.command) {
-        Ok(()) | Err(Fail::BrokenPipe) => ExitCode::SUCCESS,
+        // 130 or 143 when a signal stopped a long command early.
+        Ok(()) | Err(Fail::BrokenPipe) => ExitCode::from(signals::status_after_success()),
         Err(Fail::Input(msg)) => {
             // Exactly one line, whatever the underlying error text holds.
             let line = msg.replace(['\r', '\n'], " ");
@@ -182,6 +176,14 @@ fn main() -> ExitCode {
             ExitCode::from(1)
         }
     }
+}
+
+/// Parses the arguments, with `--version` naming the commit too.
+fn parse_args() -> Cli {
+    use clap::{CommandFactory, FromArgMatches};
+    let version: &'static str = Box::leak(provenance::version_line().into_boxed_str());
+    let matches = Cli::command().version(version).get_matches();
+    Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit())
 }
 
 fn dispatch(command: Command) -> Result<()> {
@@ -204,20 +206,9 @@ fn dispatch(command: Command) -> Result<()> {
             heading,
             t,
         } => plan(&mut out, &scenario, x, y, heading, t)?,
-        Command::Batch {
-            seed,
-            episodes,
-            threads,
-            config,
-            scenario,
-        } => batch(
-            &mut out,
-            seed,
-            episodes,
-            threads,
-            config.as_deref(),
-            scenario.as_deref(),
-        )?,
+        Command::Batch(args) => batch::batch(&mut out, args)?,
+        Command::Merge(args) => merge::merge(&mut out, args)?,
+        Command::Sweep(args) => sweep::sweep(&mut out, args)?,
         Command::Tune(args) => tune::tune(&mut out, args)?,
         Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
         Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
@@ -256,7 +247,7 @@ fn show(out: &mut impl Write, name: &str) -> Result<()> {
 
 /// Reads a scenario file, bounded so that `/dev/zero` or a huge file cannot
 /// exhaust memory: one byte past the limit is enough to reject it.
-fn read_document(path: &Path) -> Result<String> {
+pub(crate) fn read_document(path: &Path) -> Result<String> {
     let shown = path.display();
     let file = File::open(path).map_err(|e| format!("cannot read {shown}: {e}"))?;
     let mut bytes = Vec::new();
@@ -276,7 +267,7 @@ fn read_document(path: &Path) -> Result<String> {
 /// (`obstacles[2].radius must be > 0, got -1`); an error about the document as
 /// a whole (malformed JSON) has no field path, so the file path stands in.
 /// serde_path_to_error reports `?` when a syntax error left it no path at all.
-fn document_error(path: &Path, e: ScenarioError) -> Fail {
+pub(crate) fn document_error(path: &Path, e: ScenarioError) -> Fail {
     if e.path.is_empty() || e.path == "?" {
         Fail::Input(format!("{}: {}", path.display(), e.message))
     } else {
@@ -443,93 +434,4 @@ fn plan(out: &mut impl Write, scenario: &str, x: f64, y: f64, heading: f64, t: f
     let json = serde_json::to_string_pretty(&output)
         .map_err(|e| format!("cannot serialize the plan: {e}"))?;
     writeln!(out, "{json}").map_err(stdout_error)
-}
-
-/// What `batch` prints: the base scenario's name, the configuration that was
-/// run with its route-dependent defaults filled in (so the output and the
-/// scenario reproduce it) and its summary. The thread count is deliberately
-/// absent: it cannot change the result.
-#[derive(Serialize)]
-struct BatchOutput<'a> {
-    scenario: &'a str,
-    config: &'a BatchConfig,
-    summary: Summary,
-}
-
-fn batch(
-    out: &mut impl Write,
-    seed: Option<u64>,
-    episodes: Option<u64>,
-    threads: Option<usize>,
-    config: Option<&Path>,
-    scenario: Option<&str>,
-) -> Result<()> {
-    let base = load(scenario.unwrap_or(DEFAULT_SCENARIO))?;
-    let (mut cfg, lists_controllers) = match config {
-        Some(path) => {
-            let text = read_document(path)?;
-            let cfg = BatchConfig::from_json(&text).map_err(|e| document_error(path, e))?;
-            (cfg, config_lists_controllers(&text))
-        }
-        None => (BatchConfig::default(), false),
-    };
-    // The scenario says which controllers run, as it does for `run`; a
-    // configuration file that lists its own overrides it.
-    if !lists_controllers {
-        cfg.controllers = base.controllers.clone();
-    }
-    if let Some(s) = seed {
-        cfg.seed = s;
-    }
-    if let Some(n) = episodes {
-        cfg.episodes = n;
-    }
-    cfg.validate().map_err(|e| {
-        // Name the flag when the bad value came from one.
-        match e.path.as_str() {
-            "episodes" if episodes.is_some() => Fail::Input(format!("--episodes {}", e.message)),
-            _ => Fail::Input(e.to_string()),
-        }
-    })?;
-    let work = || -> std::result::Result<Vec<EpisodeResult>, ScenarioError> {
-        // An indexed parallel iterator collects in index order, and the
-        // reduction below is sequential, so the summary does not depend on
-        // how the episodes were scheduled.
-        (0..cfg.episodes)
-            .into_par_iter()
-            .map(|i| run_episode(&base, &cfg, i))
-            .collect()
-    };
-    let results = match threads {
-        None => work(),
-        Some(t) => {
-            if !(1..=MAX_THREADS).contains(&t) {
-                return Err(Fail::Input(format!(
-                    "--threads must be between 1 and {MAX_THREADS}, got {t}"
-                )));
-            }
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(t)
-                .build()
-                .map_err(|e| format!("cannot start {t} worker threads: {e}"))?;
-            pool.install(work)
-        }
-    }
-    .map_err(|e| Fail::Input(e.to_string()))?;
-    let output = BatchOutput {
-        scenario: &base.name,
-        config: &cfg.resolved(&base),
-        summary: Summary::from_results(&results, HistogramSpec::for_route(&base)),
-    };
-    let json = serde_json::to_string_pretty(&output)
-        .map_err(|e| format!("cannot serialize the summary: {e}"))?;
-    writeln!(out, "{json}").map_err(stdout_error)
-}
-
-/// Whether a (valid) batch configuration document names its `controllers`:
-/// the configuration's default list must not override the scenario's.
-fn config_lists_controllers(text: &str) -> bool {
-    serde_json::from_str::<serde_json::Value>(text)
-        .map(|v| v.get("controllers").is_some())
-        .unwrap_or(false)
 }

@@ -16,8 +16,6 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU32, Ordering};
-use std::sync::Arc;
 
 /// The raw flags of `tune`, validated by [`tune`] so that every bad value
 /// is one line naming its flag.
@@ -206,23 +204,9 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
     };
     let mut tuner = Tuner::new(base, options).map_err(option_error)?;
 
-    // Ctrl-C once: stop searching, validate and write the best so far.
-    // Twice: leave at once.
-    let interrupts = Arc::new(AtomicU32::new(0));
-    {
-        let n = Arc::clone(&interrupts);
-        // A second handler cannot be set (only in tests running the function
-        // twice in one process); tuning then simply cannot be interrupted.
-        let _ = ctrlc::set_handler(move || {
-            if n.fetch_add(1, Ordering::SeqCst) >= 1 {
-                let _ = writeln!(
-                    std::io::stderr(),
-                    "error: interrupted twice, nothing written"
-                );
-                std::process::exit(130);
-            }
-        });
-    }
+    // A signal (SIGINT, SIGTERM) stops the search; the best so far is still
+    // validated and written, and the exit status says which signal it was.
+    crate::signals::listen();
 
     let pool = match threads {
         Some(t) => Some(
@@ -237,7 +221,7 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
     let mut announced_stop = false;
     let mut announced_validation = false;
     loop {
-        if interrupts.load(Ordering::SeqCst) > 0 && !announced_stop {
+        if crate::signals::stopping() && !announced_stop {
             announced_stop = true;
             tuner.stop();
             progress.say("tune: interrupted, validating the best controller so far");
