@@ -33,6 +33,16 @@
 # ~40 s once built) into target/bench/ratios.json, e.g. to check that two
 # back-to-back runs agree.
 #
+#   bash scripts/bench.sh per-episode
+#
+# runs only ratio_batch_per_episode (below) into target/bench/native_per_episode.json.
+#
+# ratio_batch_per_episode: the wall time of the release binary's `fuzzynav
+# batch --seed 1 --episodes 2000 --per-episode FILE.csv` divided by the same
+# batch without --per-episode (spec §13's cost; target <= 1.15). The two are
+# run alternately, PER_EPISODE_ROUNDS times each, and the medians divided, so
+# a change in the machine's load hits both alike.
+#
 # On a shared machine the figures move with the load (context.json records
 # the load average). BENCH_NICE=-10 runs the measuring steps at that priority
 # (negative values need root), which steadies them somewhat.
@@ -43,8 +53,8 @@ export PATH="$HOME/.cargo/bin:$PATH"
 OUT=target/bench
 MODE=${1:-all}
 case "$MODE" in
-  all | ratios) ;;
-  *) echo "usage: bash scripts/bench.sh [ratios]" >&2; exit 2 ;;
+  all | ratios | per-episode) ;;
+  *) echo "usage: bash scripts/bench.sh [ratios | per-episode]" >&2; exit 2 ;;
 esac
 BENCH_CRATE=crates/fuzzynav-bench
 started=$(date +%s)
@@ -94,6 +104,51 @@ ensure_driver() {
   fi
 }
 
+# Times the release binary's batch with and without --per-episode, in
+# alternation, and writes $OUT/native_per_episode.json.
+PER_EPISODE_ROUNDS=5
+PER_EPISODE_ARGS=(batch --seed 1 --episodes 2000)
+per_episode_ratio() {
+  local exe=target/release/fuzzynav csv="$OUT/per_episode.csv" times="$OUT/per_episode_times.txt"
+  : >"$times"
+  for round in $(seq 1 "$PER_EPISODE_ROUNDS"); do
+    for mode in without with; do
+      local extra=()
+      [ "$mode" = with ] && extra=(--per-episode "$csv")
+      local t0 t1
+      t0=$(date +%s.%N)
+      measure "$exe" "${PER_EPISODE_ARGS[@]}" "${extra[@]}" >"$OUT/per_episode_$mode.json" || return 1
+      t1=$(date +%s.%N)
+      echo "$mode $t0 $t1" >>"$times"
+    done
+  done
+  cmp -s "$OUT/per_episode_without.json" "$OUT/per_episode_with.json" ||
+    { say "the summary differs with --per-episode"; return 1; }
+  awk -v l="$(cut -d' ' -f1-3 /proc/loadavg)" -v n="$(nproc)" -v cmd="fuzzynav ${PER_EPISODE_ARGS[*]}" \
+    -v rows="$(($(wc -l <"$csv") - 1))" -v bytes="$(wc -c <"$csv")" '
+    function median(a, k,   i, j, t) {
+      for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
+      return k % 2 ? a[(k + 1) / 2] : (a[k / 2] + a[k / 2 + 1]) / 2
+    }
+    { d = $3 - $2; if ($1 == "with") w[++nw] = d; else o[++no] = d }
+    END {
+      mw = median(w, nw); mo = median(o, no)
+      printf "{\"figures\": {\"ratio_batch_per_episode\": {\"value\": %.4f, \"unit\": \"x\"}}, ", mw / mo
+      printf "\"context\": {\"command\": \"%s [--per-episode FILE.csv]\", \"rounds\": %d, ", cmd, nw
+      printf "\"median_s_with\": %.3f, \"median_s_without\": %.3f, \"csv_rows\": %d, \"csv_bytes\": %d, ", mw, mo, rows, bytes
+      printf "\"threads\": %d, \"loadavg_after\": \"%s\"}}\n", n, l
+    }' "$times" >"$OUT/native_per_episode.json"
+}
+
+if [ "$MODE" = per-episode ]; then
+  rm -f "$OUT/native_per_episode.json"
+  say "native: ratio_batch_per_episode (fuzzynav ${PER_EPISODE_ARGS[*]} with and without --per-episode)"
+  logged "$OUT/tune-build.log" cargo build --release -p fuzzynav-cli || exit 1
+  per_episode_ratio || exit 1
+  cat "$OUT/native_per_episode.json"
+  exit 0
+fi
+
 if [ "$MODE" = ratios ]; then
   rm -f "$OUT/ratios.json" "$OUT/ratios-context.json"
   build_wasm_bench
@@ -106,7 +161,7 @@ if [ "$MODE" = ratios ]; then
 fi
 
 # Stale results must not pass for this run's.
-rm -rf "$OUT/report.json" "$OUT/context.json" "$OUT/native_batch.json" "$OUT/native_tune.json" "$OUT/pkg" "$OUT/dist"
+rm -rf "$OUT/report.json" "$OUT/context.json" "$OUT/native_batch.json" "$OUT/native_tune.json" "$OUT/native_per_episode.json" "$OUT/pkg" "$OUT/dist"
 for id in fuzzy_eval plan_5 plan_50 plan_500 world_step paper_static_run; do
   rm -rf "target/criterion/$id/new"
 done
@@ -130,6 +185,8 @@ if logged "$OUT/tune-build.log" cargo build --release -p fuzzynav-cli; then
       printf "\"context\": {\"command\": \"fuzzynav tune paper-static --seed 11 --episodes 200\", \"threads\": %d, \"loadavg_after\": \"%s\"}}\n", n, l
     }' >"$OUT/native_tune.json"
   fi
+  say "native: ratio_batch_per_episode (fuzzynav ${PER_EPISODE_ARGS[*]} with and without --per-episode)"
+  per_episode_ratio || say "ratio_batch_per_episode failed: it will be missing"
 fi
 
 build_wasm_bench

@@ -118,6 +118,15 @@ async function native() {
   } catch (e) {
     figure('tune_default_s', null, 's', `no tune figure at ${relative(ROOT, tuneFile)}: ${errorText(e)}`);
   }
+  // ratio_batch_per_episode: timed by scripts/bench.sh around the release binary.
+  const perEpisodeFile = join(ROOT, 'target', 'bench', 'native_per_episode.json');
+  try {
+    const doc = JSON.parse(await readFile(perEpisodeFile, 'utf8'));
+    for (const [name, f] of Object.entries(doc.figures)) figure(name, f.value, f.unit);
+    context.native_per_episode = doc.context;
+  } catch (e) {
+    figure('ratio_batch_per_episode', null, 'x', `no per-episode figure at ${relative(ROOT, perEpisodeFile)}: ${errorText(e)}`);
+  }
 }
 
 // ---- sizes -----------------------------------------------------------------
@@ -823,7 +832,7 @@ if (!SEEK_ONLY) growth();
 
 const ORDER = [
   'fuzzy_eval_ns', 'plan_ns_5', 'plan_ns_50', 'plan_ns_500', 'world_step_ns', 'paper_static_run_ms',
-  'plan_growth_exponent', 'batch_episodes_per_s', 'batch_episodes_per_s_1thread', 'batch_speedup',
+  'plan_growth_exponent', 'batch_episodes_per_s', 'batch_episodes_per_s_1thread', 'batch_speedup', 'ratio_batch_per_episode',
   ...WASM.map(([n]) => n), 'wasm_plan_growth_exponent',
   ...RATIO_NAMES.map(([n]) => n),
   'dist_gzip_bytes', 'wasm_gzip_bytes', 'lazy_gzip_bytes', 'total_gzip_bytes',
