@@ -60,9 +60,17 @@ fn the_direct_sum_and_the_core_agree_with_the_table() {
 
 /// Per episode: collided and ω TV of each controller, from the CSV.
 fn per_episode(text: &str, controllers: usize) -> Vec<Vec<(bool, f64)>> {
-    let rows: Vec<Vec<&str>> = text.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
     rows.chunks(controllers)
-        .map(|ep| ep.iter().map(|r| (r[5] == "1", r[10].parse().unwrap())).collect())
+        .map(|ep| {
+            ep.iter()
+                .map(|r| (r[5] == "1", r[10].parse().unwrap()))
+                .collect()
+        })
         .collect()
 }
 
@@ -104,12 +112,18 @@ fn pairs_match_the_per_episode_rows_and_the_direct_mcnemar_p() {
         let mean = d.iter().sum::<f64>() / n;
         let s = (d.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
         let half = 1.96 * s / n.sqrt();
-        assert!(close(p["tv_diff_mean"].as_f64().unwrap(), mean, 1e-12), "{p}");
+        assert!(
+            close(p["tv_diff_mean"].as_f64().unwrap(), mean, 1e-12),
+            "{p}"
+        );
         let ci = p["tv_diff_ci95"].as_array().unwrap();
         assert!(close(ci[0].as_f64().unwrap(), mean - half, 1e-9), "{p}");
         assert!(close(ci[1].as_f64().unwrap(), mean + half, 1e-9), "{p}");
     }
-    assert!(discordant > 0, "the seed gives some discordant episodes to test");
+    assert!(
+        discordant > 0,
+        "the seed gives some discordant episodes to test"
+    );
 }
 
 #[test]
