@@ -157,10 +157,15 @@ fn read_shard(path: &Path) -> Result<ShardFile> {
         .map_err(|e| format!("cannot read {shown}: {e}"))?;
     let mut de = serde_json::Deserializer::from_str(&text);
     let file: ShardFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let at = if path == "." || path == "?" {
+            String::new()
+        } else {
+            format!(", in {path}")
+        };
         Fail::Input(format!(
-            "{shown}: is not a shard file of `fuzzynav batch --shard` ({} at {})",
-            e.inner(),
-            e.path()
+            "{shown}: is not a shard file of `fuzzynav batch --shard` ({}{at})",
+            e.inner()
         ))
     })?;
     if file.fuzzynav_shard != FORMAT {
