@@ -49,6 +49,10 @@ pub struct TuneArgs {
     /// Write the scenario with only `fuzzy` replaced by the best found.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    /// The name of the scenario written to --out (default: the scenario's
+    /// name followed by -tuned).
+    #[arg(long, allow_hyphen_values = true)]
+    pub name: Option<String>,
 }
 
 /// A whole number flag within `lo..=hi`.
@@ -194,6 +198,8 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         check_out(path)?;
     }
     let base = load(&a.scenario)?;
+    let tuned_name = tuned_name(&base, a.name.as_deref())?;
+    let scenario_sha256 = crate::provenance::scenario_sha256(&base);
     let options = TuneOptions {
         seed,
         episodes,
@@ -250,21 +256,48 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         progress.update(&tuner);
     }
     progress.finish();
+    crate::signals::writing();
     let report = tuner
         .report()
         .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?;
     eprintln!("tune: {}", report.message);
     if let Some(path) = &a.out {
-        let s = tuner
+        let mut s = tuner
             .tuned_scenario()
             .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?;
+        s.name = tuned_name;
         let shown = path.display();
         std::fs::write(path, format!("{}\n", s.to_json_pretty()))
             .map_err(|e| format!("cannot write {shown}: {e}"))?;
     }
-    let json = serde_json::to_string_pretty(&report)
+    let stamped = crate::provenance::Stamped {
+        fuzzynav: crate::provenance::this_build(),
+        scenario_sha256,
+        body: &report,
+    };
+    let json = serde_json::to_string_pretty(&stamped)
         .map_err(|e| format!("cannot serialize the report: {e}"))?;
     writeln!(out, "{json}").map_err(stdout_error)
+}
+
+/// The name of the scenario `--out` writes: `--name`, checked as the
+/// scenario validator checks a name, or `<name>-tuned`, shortened to the
+/// longest name a document may have.
+fn tuned_name(base: &fuzzynav::Scenario, name: Option<&str>) -> Result<String> {
+    let name = match name {
+        Some(n) => n.to_string(),
+        None => {
+            let keep = fuzzynav::scenario::limits::MAX_NAME_CHARS - "-tuned".len();
+            let stem: String = base.name.chars().take(keep).collect();
+            format!("{stem}-tuned")
+        }
+    };
+    let mut s = base.clone();
+    s.name.clone_from(&name);
+    match s.validate() {
+        Err(e) if e.path == "name" => Err(Fail::Input(format!("--name {}", e.message))),
+        _ => Ok(name),
+    }
 }
 
 /// `--out` must name a file in an existing directory, checked before the

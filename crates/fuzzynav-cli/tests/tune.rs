@@ -36,9 +36,12 @@ fn same_bytes_for_any_thread_count_and_only_fuzzy_changes() {
     let tuned: Value = serde_json::from_slice(&outs[0]).unwrap();
     let base: Value = serde_json::from_str(&ok(&["show", "paper-static"])).unwrap();
     let (mut t, mut b) = (tuned.clone(), base.clone());
-    t.as_object_mut().unwrap().remove("fuzzy");
-    b.as_object_mut().unwrap().remove("fuzzy");
-    assert_eq!(t, b, "only fuzzy differs");
+    for key in ["fuzzy", "name"] {
+        t.as_object_mut().unwrap().remove(key);
+        b.as_object_mut().unwrap().remove(key);
+    }
+    assert_eq!(t, b, "only fuzzy and the name differ");
+    assert_eq!(tuned["name"], "paper-static-tuned");
     let report: Value = serde_json::from_str(&reports[0]).unwrap();
     assert_eq!(tuned["fuzzy"], report["best"]);
     assert_eq!(report["scenario"], "paper-static");
@@ -61,7 +64,14 @@ fn nothing_better_keeps_the_start_controller_unchanged() {
     let dir = temp_dir("nothing");
     let out = dir.join("same.json");
     let mut args = SMALL.to_vec();
-    args.extend(["1", "--out", out.to_str().unwrap()]);
+    // --name keeps the start's name, so the file is the start's bytes.
+    args.extend([
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+        "--name",
+        "paper-static",
+    ]);
     let report: Value = serde_json::from_str(&ok(&args)).unwrap();
     assert_eq!(report["improved"], false);
     assert!(report["message"]
@@ -134,5 +144,23 @@ fn every_bad_flag_is_one_line_naming_it() {
     assert!(
         e.starts_with("error: nowhere: no such file, nor a preset name"),
         "{e}"
+    );
+}
+
+#[test]
+fn name_names_the_tuned_scenario_and_is_checked_like_a_name() {
+    let dir = temp_dir("name");
+    let out = dir.join("named.json");
+    let mut args = SMALL.to_vec();
+    args.extend(["3", "--out", out.to_str().unwrap(), "--name", "my variant"]);
+    ok(&args);
+    let tuned: Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!(tuned["name"], "my variant");
+    let long = "x".repeat(201);
+    let mut args = SMALL.to_vec();
+    args.extend(["3", "--name", &long]);
+    assert_eq!(
+        input_error(&args),
+        "error: --name must be at most 200 characters, got 201"
     );
 }
