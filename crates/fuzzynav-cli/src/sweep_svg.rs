@@ -151,29 +151,63 @@ pub(crate) fn draw(axes: &[Axis], rows: &[Row]) -> String {
         TOP + ph / 2.0,
         TOP + ph / 2.0
     );
-    // Markers, each labelled with its point's values.
-    for r in rows {
-        let (x, y) = (px(r.mean_tv), py(r.collision_rate));
-        let values: Vec<String> = r
-            .values
+    // Markers, one per point and controller, each with a tooltip. Markers
+    // that fall on the same spot (a controller the swept value does not
+    // touch) share one label listing their values; labels are then moved
+    // down until they overlap no label placed before them.
+    let value_text = |r: &Row| -> String {
+        r.values
             .iter()
             .map(|v| match v {
                 serde_json::Value::String(t) => t.clone(),
                 other => other.to_string(),
             })
-            .collect();
-        let text = values.join(", ");
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut labels: Vec<(f64, f64, String)> = Vec::new();
+    for r in rows {
+        let (x, y) = (px(r.mean_tv), py(r.collision_rate));
+        let text = value_text(r);
         let _ = writeln!(
             s,
-            r#"<g><title>{}: {} — collision rate {}, mean ω TV {}</title><circle cx="{x:.1}" cy="{y:.1}" r="4.5" fill="{}" stroke="black" stroke-width="0.6"/><text x="{:.1}" y="{:.1}" font-size="10">{}</text></g>"#,
+            r#"<g><title>{}: {} — collision rate {}, mean ω TV {}</title><circle cx="{x:.1}" cy="{y:.1}" r="4.5" fill="{}" stroke="black" stroke-width="0.6"/></g>"#,
             escape(&r.controller),
             escape(&text),
             label(r.collision_rate),
             label(r.mean_tv),
             colour(&r.controller),
-            x + 6.0,
-            y - 5.0,
-            escape(&text)
+        );
+        match labels
+            .iter_mut()
+            .find(|(lx, ly, _)| (lx - x).abs() < 1.0 && (ly - y).abs() < 1.0)
+        {
+            Some(l) => {
+                l.2.push_str(" | ");
+                l.2.push_str(&text);
+            }
+            None => labels.push((x, y, text)),
+        }
+    }
+    let mut placed: Vec<(f64, f64, f64)> = Vec::new(); // x, baseline y, width
+    for (x, y, text) in &labels {
+        let width = 5.6 * text.chars().count() as f64;
+        let tx = x + 6.0;
+        let mut ty = y - 5.0;
+        for _ in 0..40 {
+            let clash = placed
+                .iter()
+                .any(|(px, py, pw)| tx < px + pw && *px < tx + width && (ty - py).abs() < 11.0);
+            if !clash {
+                break;
+            }
+            ty += 11.0;
+        }
+        placed.push((tx, ty, width));
+        let _ = writeln!(
+            s,
+            r#"<text x="{tx:.1}" y="{ty:.1}" font-size="10">{}</text>"#,
+            escape(text)
         );
     }
     // Legend: one entry per controller.
