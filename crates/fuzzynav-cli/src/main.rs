@@ -301,6 +301,7 @@ struct RunOutput<'a> {
 fn run(out: &mut impl Write, scenario: &str, trace: Option<&Path>) -> Result<()> {
     let s = load(scenario)?;
     let name = s.name.clone();
+    let scenario_sha256 = provenance::scenario_sha256(&s);
     let mut world = World::new(s).map_err(|e| Fail::Input(e.to_string()))?;
     match trace {
         None => while world.step() {},
@@ -310,7 +311,12 @@ fn run(out: &mut impl Write, scenario: &str, trace: Option<&Path>) -> Result<()>
         scenario: &name,
         robots: world.metrics(),
     };
-    let json = serde_json::to_string_pretty(&output)
+    let stamped = provenance::Stamped {
+        fuzzynav: provenance::this_build(),
+        scenario_sha256,
+        body: &output,
+    };
+    let json = serde_json::to_string_pretty(&stamped)
         .map_err(|e| format!("cannot serialize the metrics: {e}"))?;
     writeln!(out, "{json}").map_err(stdout_error)
 }

@@ -59,17 +59,6 @@ pub(crate) struct Stamped<'a, T: Serialize> {
     pub body: &'a T,
 }
 
-impl<'a, T: Serialize> Stamped<'a, T> {
-    /// `body` stamped with this build and `scenario`'s hash.
-    pub fn new(scenario: &Scenario, body: &'a T) -> Self {
-        Stamped {
-            fuzzynav: this_build(),
-            scenario_sha256: scenario_sha256(scenario),
-            body,
-        }
-    }
-}
-
 /// A SHA-256 fed piece by piece (a fields file, line by line).
 #[derive(Default)]
 pub(crate) struct Hasher(Sha256);

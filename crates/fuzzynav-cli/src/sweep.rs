@@ -363,7 +363,12 @@ pub fn sweep(out: &mut impl Write, a: SweepArgs) -> Result<()> {
         stopped,
         points: done,
     };
-    let json = serde_json::to_string_pretty(&Stamped::new(&base, &body))
+    let stamped = Stamped {
+        fuzzynav: crate::provenance::this_build(),
+        scenario_sha256: scenario_sha256(&base),
+        body: &body,
+    };
+    let json = serde_json::to_string_pretty(&stamped)
         .map_err(|e| format!("cannot serialize the sweep: {e}"))?;
     writeln!(out, "{json}").map_err(stdout_error)
 }
