@@ -1,9 +1,10 @@
 //! Records the git commit the binary is built from (spec §14), for
 //! `fuzzynav --version` and the `fuzzynav.commit` of every JSON output.
 //!
-//! Outside a git checkout (a source tarball, a crate download) or without
-//! git, nothing is recorded and the commit reads as null: the build must not
-//! fail for want of a repository.
+//! Outside a git checkout of this workspace (a source tarball, a crate
+//! download, sources copied into another repository) or without git,
+//! nothing is recorded and the commit reads as null: the build must not fail
+//! for want of a repository.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -25,8 +26,14 @@ fn git(dir: &Path, args: &[&str]) -> Option<String> {
 fn main() {
     let dir = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets it"));
     println!("cargo:rerun-if-changed=build.rs");
+    // The checkout must be this workspace's own: sources copied into some
+    // other repository would otherwise report that repository's commit.
+    let workspace = dir.join("../..").canonicalize().ok();
+    let toplevel = git(&dir, &["rev-parse", "--show-toplevel"])
+        .and_then(|t| PathBuf::from(t).canonicalize().ok());
+    let own = workspace.is_some() && workspace == toplevel;
     let commit = git(&dir, &["rev-parse", "--verify", "HEAD"])
-        .filter(|c| c.len() == 40 && c.bytes().all(|b| b.is_ascii_hexdigit()));
+        .filter(|c| own && c.len() == 40 && c.bytes().all(|b| b.is_ascii_hexdigit()));
     if let Some(c) = &commit {
         println!("cargo:rustc-env=FUZZYNAV_COMMIT={c}");
         // Build again when HEAD moves: HEAD itself (a checkout), the branch
