@@ -37,7 +37,7 @@
 #
 # runs only ratio_batch_per_episode (below) into target/bench/native_per_episode.json.
 #
-# ratio_batch_per_episode: the wall time of the release binary's `fuzzynav
+# ratio_batch_per_episode: the CPU time of the release binary's `fuzzynav
 # batch --seed 1 --episodes 2000 --per-episode FILE.csv` divided by the same
 # batch without --per-episode (spec §13's cost; target <= 1.15). The two are
 # run alternately, PER_EPISODE_ROUNDS times each, and the medians divided, so
@@ -105,21 +105,24 @@ ensure_driver() {
 }
 
 # Times the release binary's batch with and without --per-episode, in
-# alternation, and writes $OUT/native_per_episode.json.
-PER_EPISODE_ROUNDS=5
+# alternation, and writes $OUT/native_per_episode.json. The figure divides
+# CPU times (user + system, from bash's `time`): on a shared machine the wall
+# time of a 5 s batch moves by ±30 % with the others' load, its CPU time
+# much less, and the cost asked about is the work --per-episode adds. The
+# wall-time ratio is kept in the context.
+PER_EPISODE_ROUNDS=7
 PER_EPISODE_ARGS=(batch --seed 1 --episodes 2000)
 per_episode_ratio() {
   local exe=target/release/fuzzynav csv="$OUT/per_episode.csv" times="$OUT/per_episode_times.txt"
   : >"$times"
+  local TIMEFORMAT='%R %U %S'
   for round in $(seq 1 "$PER_EPISODE_ROUNDS"); do
     for mode in without with; do
       local extra=()
       [ "$mode" = with ] && extra=(--per-episode "$csv")
-      local t0 t1
-      t0=$(date +%s.%N)
-      measure "$exe" "${PER_EPISODE_ARGS[@]}" "${extra[@]}" >"$OUT/per_episode_$mode.json" || return 1
-      t1=$(date +%s.%N)
-      echo "$mode $t0 $t1" >>"$times"
+      printf '%s ' "$mode" >>"$times"
+      { time measure "$exe" "${PER_EPISODE_ARGS[@]}" "${extra[@]}" >"$OUT/per_episode_$mode.json" 2>/dev/null; } 2>>"$times" ||
+        return 1
     done
   done
   cmp -s "$OUT/per_episode_without.json" "$OUT/per_episode_with.json" ||
@@ -130,13 +133,14 @@ per_episode_ratio() {
       for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
       return k % 2 ? a[(k + 1) / 2] : (a[k / 2] + a[k / 2 + 1]) / 2
     }
-    { d = $3 - $2; if ($1 == "with") w[++nw] = d; else o[++no] = d }
+    { if ($1 == "with") { ww[++nw] = $2; cw[nw] = $3 + $4 } else { wo[++no] = $2; co[no] = $3 + $4 } }
     END {
-      mw = median(w, nw); mo = median(o, no)
-      printf "{\"figures\": {\"ratio_batch_per_episode\": {\"value\": %.4f, \"unit\": \"x\"}}, ", mw / mo
+      mcw = median(cw, nw); mco = median(co, no); mww = median(ww, nw); mwo = median(wo, no)
+      printf "{\"figures\": {\"ratio_batch_per_episode\": {\"value\": %.4f, \"unit\": \"x\"}}, ", mcw / mco
       printf "\"context\": {\"command\": \"%s [--per-episode FILE.csv]\", \"rounds\": %d, ", cmd, nw
-      printf "\"median_s_with\": %.3f, \"median_s_without\": %.3f, \"csv_rows\": %d, \"csv_bytes\": %d, ", mw, mo, rows, bytes
-      printf "\"threads\": %d, \"loadavg_after\": \"%s\"}}\n", n, l
+      printf "\"median_cpu_s_with\": %.3f, \"median_cpu_s_without\": %.3f, ", mcw, mco
+      printf "\"median_wall_s_with\": %.3f, \"median_wall_s_without\": %.3f, \"wall_ratio\": %.4f, ", mww, mwo, mww / mwo
+      printf "\"csv_rows\": %d, \"csv_bytes\": %d, \"threads\": %d, \"loadavg_after\": \"%s\"}}\n", rows, bytes, n, l
     }' "$times" >"$OUT/native_per_episode.json"
 }
 
