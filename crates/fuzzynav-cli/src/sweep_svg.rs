@@ -57,6 +57,27 @@ fn label(v: f64) -> String {
     }
 }
 
+/// A swept number as a marker's label: four significant digits are enough
+/// to tell points apart (the tooltip and the CSV have every digit).
+fn brief(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e6).contains(&v.abs()) {
+        let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
+        let t = format!("{v:.digits$}");
+        let t = if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        };
+        if t == "-0" {
+            "0".into()
+        } else {
+            t
+        }
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
 /// A range with some room around the data (and a width when all are equal).
 fn padded(values: impl Iterator<Item = f64>, floor_zero: bool) -> (f64, f64) {
     let (mut lo, mut hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
@@ -155,44 +176,63 @@ pub(crate) fn draw(axes: &[Axis], rows: &[Row]) -> String {
     // that fall on the same spot (a controller the swept value does not
     // touch) share one label listing their values; labels are then moved
     // down until they overlap no label placed before them.
-    let value_text = |r: &Row| -> String {
+    let value_text = |r: &Row, short: bool| -> String {
         r.values
             .iter()
             .map(|v| match v {
                 serde_json::Value::String(t) => t.clone(),
+                serde_json::Value::Number(n) if short => {
+                    n.as_f64().map_or_else(|| n.to_string(), brief)
+                }
                 other => other.to_string(),
             })
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let mut labels: Vec<(f64, f64, String)> = Vec::new();
+    // (x, y, the values of every marker at that spot)
+    let mut labels: Vec<(f64, f64, Vec<String>)> = Vec::new();
     for r in rows {
         let (x, y) = (px(r.mean_tv), py(r.collision_rate));
-        let text = value_text(r);
         let _ = writeln!(
             s,
             r#"<g><title>{}: {} — collision rate {}, mean ω TV {}</title><circle cx="{x:.1}" cy="{y:.1}" r="4.5" fill="{}" stroke="black" stroke-width="0.6"/></g>"#,
             escape(&r.controller),
-            escape(&text),
+            escape(&value_text(r, false)),
             label(r.collision_rate),
             label(r.mean_tv),
             colour(&r.controller),
         );
+        let text = value_text(r, true);
         match labels
             .iter_mut()
             .find(|(lx, ly, _)| (lx - x).abs() < 1.0 && (ly - y).abs() < 1.0)
         {
-            Some(l) => {
-                l.2.push_str(" | ");
-                l.2.push_str(&text);
-            }
-            None => labels.push((x, y, text)),
+            Some(l) => l.2.push(text),
+            None => labels.push((x, y, vec![text])),
         }
     }
-    let mut placed: Vec<(f64, f64, f64)> = Vec::new(); // x, baseline y, width
-    for (x, y, text) in &labels {
+    let points = rows
+        .iter()
+        .map(|r| value_text(r, true))
+        .collect::<std::collections::BTreeSet<_>>()
+        .len();
+    let right_edge = LEFT + pw;
+    let mut placed: Vec<(f64, f64, f64)> = Vec::new(); // left x, baseline y, width
+    for (x, y, texts) in &labels {
+        // A marker every point shares (a controller the swept values do not
+        // touch) says so instead of listing them all.
+        let text = if texts.len() > 1 && texts.len() == points {
+            format!("every point ({})", texts.len())
+        } else {
+            texts.join(" | ")
+        };
         let width = 5.6 * text.chars().count() as f64;
-        let tx = x + 6.0;
+        // Right of the marker, or left of it where the plot ends.
+        let tx = if x + 6.0 + width > right_edge {
+            (x - 6.0 - width).max(LEFT + 2.0)
+        } else {
+            x + 6.0
+        };
         let mut ty = y - 5.0;
         for _ in 0..40 {
             let clash = placed
@@ -204,10 +244,19 @@ pub(crate) fn draw(axes: &[Axis], rows: &[Row]) -> String {
             ty += 11.0;
         }
         placed.push((tx, ty, width));
+        if (ty - (y - 5.0)).abs() > 1.0 {
+            // Moved away from its marker: a leader line says whose it is.
+            let lx = if tx > *x { tx - 1.0 } else { tx + width + 1.0 };
+            let _ = writeln!(
+                s,
+                r##"<line x1="{x:.1}" y1="{y:.1}" x2="{lx:.1}" y2="{:.1}" stroke="#999" stroke-width="0.6"/>"##,
+                ty - 3.0
+            );
+        }
         let _ = writeln!(
             s,
             r#"<text x="{tx:.1}" y="{ty:.1}" font-size="10">{}</text>"#,
-            escape(text)
+            escape(&text)
         );
     }
     // Legend: one entry per controller.
