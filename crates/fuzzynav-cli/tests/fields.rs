@@ -19,7 +19,7 @@ fn lines() -> Vec<Value> {
         ]}),
         json!({
             "obstacles": [{"x": 1.0, "y": 5.0, "radius": 0.5, "heading": 0.0, "speed": 0.0}],
-            "start": {"x": 1.0, "y": 0.0, "heading": 1.5707963267948966},
+            "start": {"x": 1.0, "y": 0.0, "heading": std::f64::consts::FRAC_PI_2},
             "goal": {"x": 1.0, "y": 11.0}
         }),
     ]
