@@ -7,20 +7,26 @@
 //! instead of panicking on the broken pipe the way `println!` would.
 
 use clap::{Parser, Subcommand};
-use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, HistogramSpec, Summary};
 use fuzzynav::controller::ControllerKind;
 use fuzzynav::scenario::{self, limits, preset, PRESETS};
 use fuzzynav::world::{csv_number, World, TRACE_CSV_HEADER};
 use fuzzynav::{format_number, DVec2, Metrics, Scenario, ScenarioError};
-use rayon::prelude::*;
 use serde::Serialize;
 use std::fs::File;
 use std::io::{self, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod batch;
 mod eval;
+mod fields;
 mod files;
+mod merge;
+mod progress;
+mod provenance;
+mod signals;
+mod sweep;
+mod sweep_svg;
 mod tune;
 
 /// Most samples `surface` accepts: enough for any plot, small enough that a
@@ -32,7 +38,7 @@ const MAX_SAMPLES: usize = limits::MAX_SAMPLES;
 pub(crate) const DEFAULT_SCENARIO: &str = "paper-static";
 
 /// Most worker threads `batch` accepts.
-const MAX_THREADS: usize = 1024;
+pub(crate) const MAX_THREADS: usize = 1024;
 
 #[derive(Parser, Debug)]
 #[command(
@@ -96,26 +102,13 @@ enum Command {
     },
     /// Run a seeded Monte Carlo over random obstacle fields and print the
     /// summary JSON (identical for any --threads).
-    Batch {
-        /// Master seed (default: the configuration's, 1).
-        #[arg(long)]
-        seed: Option<u64>,
-        /// Number of episodes (default: the configuration's, 100).
-        #[arg(long)]
-        episodes: Option<u64>,
-        /// Worker threads (default: one per CPU).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// A batch configuration JSON file (fuzzynav::batch::BatchConfig);
-        /// --seed and --episodes override its values.
-        #[arg(long, value_name = "FILE.json")]
-        config: Option<PathBuf>,
-        /// The base scenario (file or preset name, default paper-static):
-        /// its robot, planner, timing, fuzzy controller and saturation
-        /// boundary run on random fields along its start → goal route.
-        #[arg(long)]
-        scenario: Option<String>,
-    },
+    Batch(batch::BatchArgs),
+    /// Put the shards of `batch --shard K/N` back together: prints exactly
+    /// what the unsharded batch prints.
+    Merge(merge::MergeArgs),
+    /// Run the batch at every combination of document values and print one
+    /// summary per point (JSON; --csv, --svg).
+    Sweep(sweep::SweepArgs),
     /// Search the fuzzy controller's parameters on seeded random fields
     /// (spec §9) and print the JSON report (identical for any --threads).
     Tune(Box<tune::TuneArgs>),
@@ -182,9 +175,10 @@ pub(crate) fn stdout_error(e: io::Error) -> Fail {
 
 fn main() -> ExitCode {
     // Bad arguments: clap prints the usage and exits with status 2.
-    let cli = Cli::parse();
+    let cli = parse_args();
     match dispatch(cli.command) {
-        Ok(()) | Err(Fail::BrokenPipe) => ExitCode::SUCCESS,
+        // 130 or 143 when a signal stopped a long command early.
+        Ok(()) | Err(Fail::BrokenPipe) => ExitCode::from(signals::status_after_success()),
         Err(Fail::Input(msg)) => {
             // Exactly one line, whatever the underlying error text holds.
             let line = msg.replace(['\r', '\n'], " ");
@@ -192,6 +186,14 @@ fn main() -> ExitCode {
             ExitCode::from(1)
         }
     }
+}
+
+/// Parses the arguments, with `--version` naming the commit too.
+fn parse_args() -> Cli {
+    use clap::{CommandFactory, FromArgMatches};
+    let version: &'static str = Box::leak(provenance::version_line().into_boxed_str());
+    let matches = Cli::command().version(version).get_matches();
+    Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit())
 }
 
 fn dispatch(command: Command) -> Result<()> {
@@ -214,20 +216,9 @@ fn dispatch(command: Command) -> Result<()> {
             heading,
             t,
         } => plan(&mut out, &scenario, x, y, heading, t)?,
-        Command::Batch {
-            seed,
-            episodes,
-            threads,
-            config,
-            scenario,
-        } => batch(
-            &mut out,
-            seed,
-            episodes,
-            threads,
-            config.as_deref(),
-            scenario.as_deref(),
-        )?,
+        Command::Batch(args) => batch::batch(&mut out, args)?,
+        Command::Merge(args) => merge::merge(&mut out, args)?,
+        Command::Sweep(args) => sweep::sweep(&mut out, args)?,
         Command::Tune(args) => tune::tune(&mut out, *args)?,
         Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
         Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
@@ -267,7 +258,7 @@ fn show(out: &mut impl Write, name: &str) -> Result<()> {
 
 /// Reads a scenario file, bounded so that `/dev/zero` or a huge file cannot
 /// exhaust memory: one byte past the limit is enough to reject it.
-fn read_document(path: &Path) -> Result<String> {
+pub(crate) fn read_document(path: &Path) -> Result<String> {
     let shown = path.display();
     let file = File::open(path).map_err(|e| format!("cannot read {shown}: {e}"))?;
     let mut bytes = Vec::new();
@@ -288,9 +279,9 @@ fn read_document(path: &Path) -> Result<String> {
 /// obstacles[2].radius must be > 0, got -1`, the core's wording after the
 /// file), `FILE MESSAGE` for the document as a whole (`lab.json is not
 /// valid JSON (expected value at line 1 column 2)`).
-fn document_error(path: &Path, e: ScenarioError) -> Fail {
+pub(crate) fn document_error(path: &Path, e: ScenarioError) -> Fail {
     let shown = path.display();
-    if e.path.is_empty() {
+    if e.path.is_empty() || e.path == "?" {
         // The core's whole-document messages start with their verb ("is not
         // valid JSON …"); the file is their subject.
         if e.message.starts_with("is ") {
@@ -359,6 +350,7 @@ struct RunOutput<'a> {
 fn run(out: &mut impl Write, scenario: &str, trace: Option<&Path>) -> Result<()> {
     let s = load(scenario)?;
     let name = s.name.clone();
+    let scenario_sha256 = provenance::scenario_sha256(&s);
     let mut world = World::new(s).map_err(|e| Fail::Input(e.to_string()))?;
     match trace {
         None => while world.step() {},
@@ -368,7 +360,12 @@ fn run(out: &mut impl Write, scenario: &str, trace: Option<&Path>) -> Result<()>
         scenario: &name,
         robots: world.metrics(),
     };
-    let json = serde_json::to_string_pretty(&output)
+    let stamped = provenance::Stamped {
+        fuzzynav: provenance::this_build(),
+        scenario_sha256,
+        body: &output,
+    };
+    let json = serde_json::to_string_pretty(&stamped)
         .map_err(|e| format!("cannot serialize the metrics: {e}"))?;
     writeln!(out, "{json}").map_err(stdout_error)
 }
@@ -502,80 +499,5 @@ fn plan(out: &mut impl Write, scenario: &str, x: f64, y: f64, heading: f64, t: f
     };
     let json = serde_json::to_string_pretty(&output)
         .map_err(|e| format!("cannot serialize the plan: {e}"))?;
-    writeln!(out, "{json}").map_err(stdout_error)
-}
-
-/// What `batch` prints: the base scenario's name, the configuration that was
-/// run with its route-dependent defaults filled in (so the output and the
-/// scenario reproduce it) and its summary. The thread count is deliberately
-/// absent: it cannot change the result.
-#[derive(Serialize)]
-struct BatchOutput<'a> {
-    scenario: &'a str,
-    config: &'a BatchConfig,
-    summary: Summary,
-}
-
-fn batch(
-    out: &mut impl Write,
-    seed: Option<u64>,
-    episodes: Option<u64>,
-    threads: Option<usize>,
-    config: Option<&Path>,
-    scenario: Option<&str>,
-) -> Result<()> {
-    let base = load(scenario.unwrap_or(DEFAULT_SCENARIO))?;
-    let mut cfg = match config {
-        Some(path) => {
-            let text = read_document(path)?;
-            BatchConfig::from_json(&text).map_err(|e| document_error(path, e))?
-        }
-        None => BatchConfig::default(),
-    };
-    if let Some(s) = seed {
-        cfg.seed = s;
-    }
-    if let Some(n) = episodes {
-        cfg.episodes = n;
-    }
-    cfg.validate().map_err(|e| {
-        // Name the flag when the bad value came from one.
-        match e.path.as_str() {
-            "episodes" if episodes.is_some() => Fail::Input(format!("--episodes {}", e.message)),
-            _ => Fail::Input(e.to_string()),
-        }
-    })?;
-    let work = || -> std::result::Result<Vec<EpisodeResult>, ScenarioError> {
-        // An indexed parallel iterator collects in index order, and the
-        // reduction below is sequential, so the summary does not depend on
-        // how the episodes were scheduled.
-        (0..cfg.episodes)
-            .into_par_iter()
-            .map(|i| run_episode(&base, &cfg, i))
-            .collect()
-    };
-    let results = match threads {
-        None => work(),
-        Some(t) => {
-            if !(1..=MAX_THREADS).contains(&t) {
-                return Err(Fail::Input(format!(
-                    "--threads must be between 1 and {MAX_THREADS}, got {t}"
-                )));
-            }
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(t)
-                .build()
-                .map_err(|e| format!("cannot start {t} worker threads: {e}"))?;
-            pool.install(work)
-        }
-    }
-    .map_err(|e| Fail::Input(e.to_string()))?;
-    let output = BatchOutput {
-        scenario: &base.name,
-        config: &cfg.resolved(&base),
-        summary: Summary::from_results(&results, HistogramSpec::for_route(&base)),
-    };
-    let json = serde_json::to_string_pretty(&output)
-        .map_err(|e| format!("cannot serialize the summary: {e}"))?;
     writeln!(out, "{json}").map_err(stdout_error)
 }
