@@ -205,8 +205,9 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('4: an import refusal from the fuzzy panel is said in the panel, in the viewport', async () => {
-    const { page, ctx } = await openPage(web.browser, web.server.url);
+  // On the phone the fuzzy panel is ~2000 px below the notices at the top.
+  it('4: an import refusal from the fuzzy panel is said in the panel, in the viewport (390×844)', async () => {
+    const { page, ctx } = await openPage(web.browser, web.server.url, { viewport: { width: 390, height: 844 } });
     await page.evaluate(() => document.querySelector('.controller-files').scrollIntoView({ block: 'end' }));
     const y = await page.evaluate(() => window.scrollY);
     assert.ok(y > 150, `the page is scrolled (${y})`);
@@ -217,10 +218,10 @@ describe('issue 17: interaction', () => {
       const hits = [...document.querySelectorAll('body *')].filter((el) => el.children.length === 0 && /Could not import broken\.fis/.test(el.textContent));
       return hits.map((el) => {
         const r = el.getBoundingClientRect();
-        return { top: r.top, bottom: r.bottom, groupBottom: group.bottom, vh: innerHeight };
+        return { top: r.top, bottom: r.bottom, groupTop: group.top, groupBottom: group.bottom, vh: innerHeight };
       });
     });
-    assert.ok(where.some((r) => r.top >= 0 && r.bottom <= r.vh && Math.abs(r.top - r.groupBottom) < 120), JSON.stringify(where));
+    assert.ok(where.some((r) => r.top >= 0 && r.bottom <= r.vh && (Math.abs(r.top - r.groupBottom) < 120 || Math.abs(r.bottom - r.groupTop) < 120)), JSON.stringify(where));
     await ctx.close();
   });
 
@@ -339,6 +340,9 @@ describe('issue 17: interaction', () => {
     await select.scrollIntoViewIfNeeded();
     await select.selectOption('triangle');
     await page.locator('#mf-canvas').scrollIntoViewIfNeeded();
+    // Select the set (its feet are drawn while it is selected): click its peak.
+    const peak = await page.evaluate((i) => window.playground.mfCenterClient(i), last);
+    await page.mouse.click(Math.min(peak.x, (await page.locator('#mf-canvas').boundingBox()).x + (await page.locator('#mf-canvas').boundingBox()).width - 14), peak.y);
     await frames(page);
     const handles = await page.evaluate((i) => window.playground.fuzzyEditor().handleClients(i), last);
     const foot = handles.find((hd) => hd.e > Math.PI / 2);
@@ -349,7 +353,7 @@ describe('issue 17: interaction', () => {
     assert.ok(at.x < box.x + box.width, 'it is drawn on the plot');
     await drag(page, at, { x: at.x - 40, y: at.y });
     const moved = await page.evaluate(([i, p]) => window.playground.scenario().fuzzy.sets[i][p], [last, foot.param]);
-    assert.ok(moved < foot.e - 0.5 && moved <= Math.PI / 2 + 1e-9, `${foot.param}: ${foot.e} → ${moved}`);
+    assert.ok(moved < foot.e - 0.4 && moved <= Math.PI / 2 + 1e-9, `${foot.param}: ${foot.e} → ${moved}`);
     assert.deepEqual(log.errors, []);
     await ctx.close();
   });

@@ -202,6 +202,8 @@ async function doTask(page, s) {
       await page.click('#btn-play');
       break;
     case 'edit-set': {
+      // The step brings the control curve into view; the student scrolls to the sets.
+      await page.locator('#mf-canvas').scrollIntoViewIfNeeded();
       const c = await page.evaluate((i) => window.playground.mfCenterClient(i), task.set);
       await page.mouse.click(c.x, c.y);
       for (let k = 0; k < 3; k += 1) await page.keyboard.press('Shift+ArrowUp');

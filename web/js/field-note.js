@@ -38,7 +38,10 @@ function place(el, note) {
   const width = note.offsetWidth;
   const left = Math.max(4, Math.min(r.left, document.documentElement.clientWidth - width - 4));
   note.style.left = `${left + window.scrollX}px`;
-  note.style.top = `${r.bottom + 4 + window.scrollY}px`;
+  // Under the field, or above it when there is no room left below.
+  const h = note.offsetHeight;
+  const below = r.bottom + 4 + h <= window.innerHeight || r.top - 4 - h < 0;
+  note.style.top = `${(below ? r.bottom + 4 : r.top - 4 - h) + window.scrollY}px`;
 }
 
 function follow() {
