@@ -161,8 +161,24 @@ describe('issue 17: the page, polished', () => {
     assert.equal(focus.text, 'Import FIS/FLL', JSON.stringify(focus));
     assert.ok(focus.w > 20 && focus.h > 10, `the focused element is visible (${focus.w}×${focus.h})`);
     assert.ok(focus.visible && focus.outline !== 'none' && focus.outlineWidth >= 2, JSON.stringify(focus));
-    const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.keyboard.press('Enter')]);
+    // A controller of another scenario, to tell the import apart.
+    const fis = await page.evaluate(() => {
+      const pg = window.playground;
+      const keep = pg.scenario();
+      const d = pg.wasm.preset('paper-static');
+      d.fuzzy.consequents[6] = 0.25;
+      pg.setScenario(d);
+      return pg.exportController('fis').then((text) => { pg.setScenario(keep); return text; });
+    });
+    // Listen first, and let the listener's set-up reach the browser (one
+    // round trip) before the key: else the picker can open unintercepted.
+    const chooserP = page.waitForEvent('filechooser');
+    await page.evaluate(() => 0);
+    await page.keyboard.press('Enter');
+    const chooser = await chooserP;
     assert.equal(chooser.isMultiple(), false);
+    await chooser.setFiles({ name: 'k.fis', mimeType: 'text/plain', buffer: Buffer.from(fis) });
+    await page.waitForFunction(() => window.playground.scenario().fuzzy.consequents[6] === 0.25);
     await ctx.close();
   });
 
