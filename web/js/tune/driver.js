@@ -17,7 +17,7 @@ import { ranges } from '../batch/pool.js';
 const TASKS_PER_WORKER = 2;
 
 /** The façade's limits (the CLI's): `{max_episodes, max_budget, max_seed,
- *  params}`. The seed's limit is the largest a JS number holds exactly (the
+ *  max_finalists, params, fields, starts}`. The seed's limit is the largest a JS number holds exactly (the
  *  validation seed, seed + validation_offset, must be exact too). */
 export function limits(w) {
   const l = w.tuneLimits();
@@ -25,7 +25,10 @@ export function limits(w) {
     max_episodes: l.max_episodes,
     max_budget: l.max_budget,
     max_seed: Number.MAX_SAFE_INTEGER - l.validation_offset,
+    max_finalists: l.max_finalists,
     params: l.params,
+    fields: l.fields,
+    starts: l.starts,
   };
 }
 

@@ -256,7 +256,7 @@ class TunePanel {
       if (t === '' || !Number.isFinite(m) || m < 0 || m > 0.5) return { error: `margin must be a number between 0 and 0.5, got ${JSON.stringify(String(margin))}` };
       out.margin = m;
     }
-    for (const [name, hi] of [['z', 5], ['tolerance', 0.5]]) {
+    for (const [name, hi] of /** @type {[string, number][]} */ ([['z', 5], ['tolerance', 0.5]])) {
       const v = o[name];
       if (v === undefined || v === null) continue;
       const t = String(v).trim();
