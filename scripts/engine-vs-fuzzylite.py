@@ -141,9 +141,10 @@ report_mode = False
 # their thresholds (a + b > 1, max(a, b) = 1) flip on one ulp of exp, which
 # the two engines' libms may round differently, and a flipped midpoint moves
 # an integral defuzzifier by a whole step. The fixtures cover them (norms.fll).
+# HamacherSum is left out too: (a + b - 2ab)/(1 - ab) is 0/0 as ab -> 1, and
+# pyfuzzylite's value there is 1 or 2 depending on the last bit of a.
 TNORMS = ["AlgebraicProduct", "BoundedDifference", "EinsteinProduct", "HamacherProduct", "Minimum"]
-SNORMS = ["AlgebraicSum", "BoundedSum", "EinsteinSum", "HamacherSum", "Maximum",
-          "NormalizedSum", "UnboundedSum"]
+SNORMS = ["AlgebraicSum", "BoundedSum", "EinsteinSum", "Maximum", "NormalizedSum", "UnboundedSum"]
 HEDGES = ["extremely", "not", "seldom", "somewhat", "very"]
 # Piecewise-linear terms: where a maximum is a plateau, its points are the
 # same in both engines (a smooth peak's two nearest midpoints can tie in one
