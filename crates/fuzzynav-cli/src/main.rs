@@ -19,6 +19,7 @@ use std::io::{self, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod figure;
 mod files;
 mod tune;
 
@@ -118,6 +119,8 @@ enum Command {
     /// Search the fuzzy controller's parameters on seeded random fields
     /// (spec §9) and print the JSON report (identical for any --threads).
     Tune(tune::TuneArgs),
+    /// Draw the scene or a time plot as SVG, or PNG at 2× (spec §15).
+    Figure(figure::FigureArgs),
     /// Read a MATLAB .fis or fuzzylite .fll controller and print the scenario
     /// with its fuzzy controller replaced (warnings on stderr). Accepted:
     /// zero-order Sugeno, one input, one output, constant consequents,
@@ -219,6 +222,7 @@ fn dispatch(command: Command) -> Result<()> {
             scenario.as_deref(),
         )?,
         Command::Tune(args) => tune::tune(&mut out, args)?,
+        Command::Figure(args) => figure::figure(&mut out, args)?,
         Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
         Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
     }

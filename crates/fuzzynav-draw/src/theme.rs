@@ -1,0 +1,100 @@
+//! The palette (the same as the page's web/js/theme.js) and each
+//! controller's colour and dash pattern.
+
+use crate::surface::Color;
+use fuzzynav::ControllerKind;
+
+/// Text.
+pub const INK: Color = Color::hex(0x1b2330);
+/// Tick labels and secondary text.
+pub const INK_MUTED: Color = Color::hex(0x566173);
+/// The scene's background.
+pub const SCENE_BG: Color = Color::hex(0xfbfcfd);
+/// A plot's background.
+pub const PLOT_BG: Color = Color::hex(0xffffff);
+/// Minor grid lines.
+pub const GRID_MINOR: Color = Color::hex(0xeef1f5);
+/// Major grid lines.
+pub const GRID_MAJOR: Color = Color::hex(0xdce2ea);
+/// Axes and frames.
+pub const GRID_AXIS: Color = Color::hex(0xaeb8c6);
+/// The goal.
+pub const GOAL: Color = Color::hex(0x138a4a);
+/// The goal's disc.
+pub const GOAL_FILL: Color = Color::hex(0x138a4a).alpha(0.12);
+/// The start.
+pub const START: Color = Color::hex(0x3d4a5c);
+/// A static obstacle.
+pub const OBSTACLE_FILL: Color = Color::hex(0xb7c0cc);
+/// A moving obstacle.
+pub const OBSTACLE_MOVING_FILL: Color = Color::hex(0xc9bfdc);
+/// Obstacle outlines, and their lines on the x(t), y(t) plots.
+pub const OBSTACLE_STROKE: Color = Color::hex(0x4d5869);
+/// Obstacle numbers.
+pub const OBSTACLE_LABEL: Color = Color::hex(0x2d3644);
+/// The band of many obstacles on the x(t), y(t) plots.
+pub const OBSTACLE_BAND: Color = Color::hex(0x4d5869).alpha(0.14);
+/// Inflated radii.
+pub const INFLATED: Color = Color::hex(0x8793a3);
+/// Velocity arrows.
+pub const VELOCITY: Color = Color::hex(0xa0520a);
+/// Obstacles the planner does not see.
+pub const UNSEEN: Color = Color::hex(0xc2185b);
+/// The sensing disc.
+pub const DISC: Color = Color::hex(0xc98a00);
+/// The sensing disc's label.
+pub const DISC_INK: Color = Color::hex(0x8a5f00);
+/// The sensing disc's fill.
+pub const DISC_FILL: Color = Color::rgb_alpha(230, 159, 0, 0.08);
+/// The heading ray.
+pub const HEADING: Color = Color::hex(0x5b6677);
+/// The edges θ_T.
+pub const EDGE: Color = Color::hex(0xc62828);
+/// The edges' labels.
+pub const EDGE_INK: Color = Color::hex(0xa31f1f);
+/// Blocked intervals.
+pub const BLOCKED_FILL: Color = Color::hex(0xc62828).alpha(0.16);
+/// The chosen gap's ray.
+pub const GAP: Color = Color::hex(0x2e8b3a);
+/// The chosen gap's label.
+pub const GAP_INK: Color = Color::hex(0x1f6b2a);
+/// The chosen gap.
+pub const GAP_FILL: Color = Color::hex(0x2e8b3a).alpha(0.20);
+/// The new direction γ.
+pub const GAMMA: Color = Color::hex(0x111827);
+/// Tangent points.
+pub const TANGENT: Color = Color::hex(0x8e24aa);
+/// The selection.
+pub const SELECT: Color = Color::hex(0x2456d6);
+/// White.
+pub const WHITE: Color = Color::hex(0xffffff);
+/// The time cursor on the plots.
+pub const CURSOR: Color = Color::hex(0x1b2330).alpha(0.35);
+
+impl Color {
+    /// A colour from its channels and opacity.
+    pub const fn rgb_alpha(r: u8, g: u8, b: u8, a: f64) -> Color {
+        Color { r, g, b, a }
+    }
+}
+
+/// A controller's colour (Okabe–Ito, distinguishable with the common
+/// colour-vision deficiencies).
+pub fn controller_color(kind: ControllerKind) -> Color {
+    match kind {
+        ControllerKind::Fuzzy => Color::hex(0x0072b2),
+        ControllerKind::Sign => Color::hex(0xd55e00),
+        ControllerKind::Saturation => Color::hex(0x7b4fa6),
+    }
+}
+
+/// A controller's dash pattern (CSS pixels, on/off), the same in the scene,
+/// the plots and the legends, so the lines stay apart in greyscale print
+/// and where two controllers' lines coincide.
+pub fn controller_dash(kind: ControllerKind) -> &'static [f64] {
+    match kind {
+        ControllerKind::Fuzzy => &[],
+        ControllerKind::Sign => &[7.0, 3.0],
+        ControllerKind::Saturation => &[2.0, 2.0, 7.0, 2.0],
+    }
+}
