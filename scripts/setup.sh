@@ -3,7 +3,8 @@
 # already present, so a rerun on a prepared machine costs a few seconds.
 #
 #   - the wasm32-unknown-unknown target
-#   - Debian's chromium, chromium-driver (headless tests) and binaryen (wasm-opt)
+#   - Debian's chromium, chromium-driver (headless tests), binaryen (wasm-opt)
+#     and fonts-dejavu-core (the text of `fuzzynav figure`'s PNGs)
 #   - wasm-bindgen-cli at exactly the wasm-bindgen version in Cargo.lock
 #   - wasm-pack (runs the wasm tests in headless Chromium)
 #   - trunk 0.21.14 (builds and serves the page; 0.22 needs a newer rustc)
@@ -25,6 +26,9 @@ need_apt=()
 command -v chromium >/dev/null || need_apt+=(chromium)
 command -v chromedriver >/dev/null || need_apt+=(chromium-driver)
 command -v wasm-opt >/dev/null || need_apt+=(binaryen)
+# `fuzzynav figure --out F.png` rasterises text with DejaVu Sans, the font
+# the renderer measures its labels with (crates/fuzzynav-cli/src/figure.rs).
+[ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need_apt+=(fonts-dejavu-core)
 if [ ${#need_apt[@]} -gt 0 ]; then
   say "installing Debian packages: ${need_apt[*]}"
   SUDO=""

@@ -10,7 +10,7 @@ use crate::svg::SvgSurface;
 use fuzzynav::{Recording, Scenario};
 
 /// Smallest figure side, CSS pixels: room for the axes and a legend.
-pub const MIN_SIZE: u32 = 160;
+pub const MIN_SIZE: u32 = 100;
 /// Largest figure side, CSS pixels (a PNG is twice that).
 pub const MAX_SIZE: u32 = 4096;
 

@@ -40,6 +40,11 @@ pub mod tune;
 #[cfg(feature = "lazy")]
 pub mod files;
 
+/// Figures (spec §15): `figureSvg`, the renderer's SVG. Only in the whole
+/// module (feature `lazy`).
+#[cfg(feature = "lazy")]
+pub mod figures;
+
 #[wasm_bindgen]
 extern "C" {
     #[wasm_bindgen(js_namespace = console, js_name = error)]

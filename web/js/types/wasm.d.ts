@@ -94,6 +94,10 @@ export function fuzzyLimits(): any;
 export function importController(doc: Scenario, bytes: Uint8Array, fileName: string): any;
 export function exportController(doc: Scenario, format: string): string;
 
+// Figures (figures.rs, spec §15), behind `lazy`: web/js/figures.js loads the
+// whole module for them.
+export function figureSvg(doc: Scenario, kind: string, width: number, height: number, t?: number): string;
+
 // Behind the `lazy` feature: only in the whole module (web/js/wasm-full.js).
 export function defaultBatchConfig(): any;
 export function batchLimits(): any;
