@@ -17,7 +17,10 @@
 # 5. the page in headless Chromium at 1280x800 with 100 obstacles and all
 #    controllers: first frame, and script time per animation frame; and
 #    seek_ms_p95, playground.seek(t) anywhere in a 300 s run of that scene
-#    (driver.mjs --only seek measures that figure alone).
+#    (driver.mjs --only seek measures that figure alone); and the same page
+#    playing 1,000 moving obstacles: fps_1000 (median animation frames per
+#    second) and frame_ms_median_1000 / frame_ms_p95_1000 (script time per
+#    frame); driver.mjs --only frames measures the frame figures alone.
 #
 # Prints one `name: value unit` line per figure on stdout (progress goes to
 # stderr) and writes them to target/bench/report.json as

@@ -4,7 +4,8 @@
 // handles, pan and pinch-zoom the view; the wheel zooms, a double click adds
 // an obstacle. Edits go through the app (App.edit and friends), the view
 // through the Scene; what is hit is found from the Scene's glyph geometry
-// (Scene.headingHandle, arrowTip, obstacleHandles). Keys: scene-keys.js.
+// (Scene.hit, Scene.headingHandle, arrowTip, obstacleHandles: the renderer's
+// geometry). Keys: scene-keys.js.
 
 import { ARROW_SECONDS } from './scene-draw.js';
 import { clamp } from './numbers.js';
@@ -41,39 +42,7 @@ export class ScenePointer {
 
   /** What is under canvas point (sx, sy): a handle, the start, the goal, an obstacle, or null. */
   hit(sx, sy, touch) {
-    const app = this.app;
-    const d = app.doc;
-    const fd = app.frame;
-    const tol = touch ? 16 : 9;
-    const near = (x, y, r) => {
-      const [px, py] = this.scene.toCanvas(x, y);
-      return Math.hypot(px - sx, py - sy) <= r;
-    };
-    const sel = app.selection;
-    if (sel && sel.kind === 'obstacle' && sel.index < d.obstacles.length) {
-      const i = sel.index;
-      const h = this.scene.obstacleHandles(i);
-      if (near(h.radius[0], h.radius[1], tol + 2)) return { kind: 'radius', index: i };
-      if (near(h.velocity[0], h.velocity[1], tol + 2)) return { kind: 'velocity', index: i };
-    }
-    const hh = this.scene.headingHandle();
-    if (Math.hypot(hh[0] - sx, hh[1] - sy) <= tol + 2) return { kind: 'heading' };
-    for (let i = d.obstacles.length - 1; i >= 0; i -= 1) {
-      const o = d.obstacles[i];
-      if (o.speed > 0) {
-        const tip = this.scene.arrowTip(i);
-        if (near(tip[0], tip[1], tol)) return { kind: 'velocity', index: i };
-      }
-    }
-    if (near(d.goal.x, d.goal.y, Math.max(tol, d.goal_tolerance * this.scene.view.scale))) return { kind: 'goal' };
-    if (near(d.start.x, d.start.y, Math.max(tol, d.robot.radius * this.scene.view.scale))) return { kind: 'start' };
-    for (let i = d.obstacles.length - 1; i >= 0; i -= 1) {
-      const x = fd.obs[2 * i], y = fd.obs[2 * i + 1];
-      if (near(x, y, Math.max(d.obstacles[i].radius * this.scene.view.scale, 6) + (touch ? 6 : 2))) {
-        return { kind: 'obstacle', index: i };
-      }
-    }
-    return null;
+    return this.scene.hit(sx, sy, touch);
   }
 
   onDown(e) {

@@ -1,13 +1,13 @@
 // @ts-check
 // The scene canvas: its view (centre and scale), the world ↔ pixel
-// transform, fitting the view to the scenario and following the robots, and
-// the geometry of the glyphs that can be dragged. Drawing is scene-draw.js,
+// transform, fitting the view to the scenario and following the robots; the
+// geometry of the glyphs that can be dragged and the hit test come from the
+// renderer (through Sim). Drawing is scene-draw.js,
 // pointer input (drag, pan, pinch, wheel) scene-pointer.js, keys
 // scene-keys.js.
 
 import { clamp } from './numbers.js';
 import { handleSceneKey } from './scene-keys.js';
-import { LabelPlacer } from './labels.js';
 import { ScenePointer } from './scene-pointer.js';
 import { ARROW_SECONDS, drawScene, fitCanvasSize } from './scene-draw.js';
 
@@ -31,7 +31,6 @@ export class Scene {
     // the canvas is resized or rotated, and follows the robots (issue 14).
     this.userView = false;
     this.refit = false;
-    this.labels = new LabelPlacer();
     /** The background layer (grid) and the view it was drawn for (scene-draw.js). @type {HTMLCanvasElement | null} */
     this.bg = null;
     this.bgKey = '';
@@ -148,12 +147,11 @@ export class Scene {
 
   // ---- glyph geometry (drawn by scene-draw.js, hit by scene-pointer.js) ----
 
-  /** Pixel position of the start's heading handle. */
+  /** Pixel position of the start's heading handle (the renderer's geometry). */
   headingHandle() {
-    const s = this.app.doc.start;
-    const [x, y] = this.toCanvas(s.x, s.y);
-    const len = Math.max(34, this.app.doc.robot.radius * this.view.scale + 24);
-    return [x + Math.cos(s.heading) * len, y - Math.sin(s.heading) * len];
+    const v = this.view;
+    const [x, y] = this.app.sim.headingHandle(this.cssWidth, this.cssHeight, v.cx, v.cy, v.scale);
+    return [x, y];
   }
 
   /** World position of obstacle i's velocity-arrow tip (where it will be ARROW_SECONDS ahead). */
@@ -162,19 +160,23 @@ export class Scene {
     return [a[2 * i], a[2 * i + 1]];
   }
 
+  /** World positions of obstacle i's radius and velocity handles (the renderer's geometry). */
   obstacleHandles(i) {
-    const fd = this.app.frame;
-    const o = this.app.doc.obstacles[i];
-    const x = fd.obs[2 * i], y = fd.obs[2 * i + 1];
-    const k = Math.SQRT1_2;
-    const radius = [x + o.radius * k, y + o.radius * k];
-    let velocity;
-    if (o.speed > 0) velocity = this.arrowTip(i);
-    else {
-      const off = o.radius + 22 / this.view.scale;
-      velocity = [x + off * k, y - off * k];
-    }
-    return { radius, velocity };
+    const h = this.app.sim.obstacleHandles(i, this.view.scale);
+    return { radius: [h[0], h[1]], velocity: [h[2], h[3]] };
+  }
+
+  /** What is under canvas point (sx, sy): the renderer's hit test, as
+   *  {kind, index?} (heading, radius, velocity, goal, start, obstacle) or null.
+   * @param {number} sx
+   * @param {number} sy
+   * @param {boolean} touch a finger (wider tolerance)
+   */
+  hit(sx, sy, touch) {
+    const v = this.view;
+    const sel = this.app.selection;
+    return this.app.sim.sceneHit(this.cssWidth, this.cssHeight, v.cx, v.cy, v.scale,
+      sel?.kind ?? '', sel?.index ?? 0, sx, sy, !!touch);
   }
 
   onKey(e) {

@@ -291,21 +291,35 @@ pub const PAGE_OBSTACLES: usize = 100;
 /// along the route — about batch mode's default density. An obstacle that
 /// would come within 0.5 m of the start or the goal is redrawn.
 pub fn page_scenario() -> Scenario {
+    page_scene(PAGE_OBSTACLES, 6.0, false)
+}
+
+/// Obstacles in the page's large frame-time scene (the validator's limit).
+pub const PAGE_OBSTACLES_LARGE: usize = 1000;
+
+/// The page's large frame-time scene (`fps_1000`): as [`page_scenario`], but
+/// [`PAGE_OBSTACLES_LARGE`] obstacles, all moving, in a 40 m × 37 m field
+/// (about three times the density of the 100-obstacle scene).
+pub fn page_scenario_large() -> Scenario {
+    page_scene(PAGE_OBSTACLES_LARGE, 20.0, true)
+}
+
+fn page_scene(n: usize, half_width: f64, all_moving: bool) -> Scenario {
     let mut s = paper_static();
-    s.name = format!("bench: {PAGE_OBSTACLES} obstacles, all controllers");
+    s.name = format!("bench: {n} obstacles, all controllers");
     s.goal.y = 40.0;
     s.t_max = 300.0;
     s.controllers = ControllerKind::ALL.to_vec();
     let start = s.start.position();
     let goal: DVec2 = s.goal.into();
     let keep = s.robot.radius + 0.5;
-    let mut rng = SplitMix64::new(batch::episode_seed(SEED, PAGE_OBSTACLES as u64));
-    s.obstacles = Vec::with_capacity(PAGE_OBSTACLES);
-    while s.obstacles.len() < PAGE_OBSTACLES {
-        let x = rng.uniform(-6.0, 6.0);
+    let mut rng = SplitMix64::new(batch::episode_seed(SEED, n as u64));
+    s.obstacles = Vec::with_capacity(n);
+    while s.obstacles.len() < n {
+        let x = rng.uniform(-half_width, half_width);
         let y = rng.uniform(1.5, 38.5);
         let radius = rng.uniform(0.2, 0.8);
-        let moving = s.obstacles.len() % 2 == 1;
+        let moving = all_moving || s.obstacles.len() % 2 == 1;
         let speed = if moving { rng.uniform(0.02, 0.15) } else { 0.0 };
         let heading = if moving { rng.uniform(-PI, PI) } else { 0.0 };
         let c = DVec2::new(x, y);

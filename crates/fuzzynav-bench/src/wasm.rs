@@ -69,3 +69,10 @@ pub fn plan_sensed_share(n: usize) -> f64 {
 pub fn page_scenario_json() -> String {
     crate::page_scenario().to_json_pretty()
 }
+
+/// The page's large frame-time scene ([`crate::page_scenario_large`], 1,000
+/// moving obstacles) as scenario JSON.
+#[wasm_bindgen]
+pub fn page_scenario_large_json() -> String {
+    crate::page_scenario_large().to_json_pretty()
+}

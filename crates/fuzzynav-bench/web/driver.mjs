@@ -283,6 +283,20 @@ function roundServer(exe) {
 /** Range of `v` in % of `mid`. */
 const spread = (v, mid) => (v.length > 1 && mid ? ((Math.max(...v) - Math.min(...v)) / mid) * 100 : null);
 
+/** A function of the bench module that takes no argument, called in a page of its own. */
+async function benchModuleCall(browser, base, name) {
+  const ctx = await browser.newContext();
+  const page = await ctx.newPage();
+  await page.goto(`${base}/bench/`);
+  const out = await page.evaluate(async (n) => {
+    const m = await import('/bench/pkg/fuzzynav_bench.js');
+    await m.default();
+    return m[n]();
+  }, name);
+  await ctx.close();
+  return out;
+}
+
 /** The page scene from the bench module, without timing anything. */
 async function pageScenarioOnly(browser, base) {
   const ctx = await browser.newContext();
@@ -430,7 +444,7 @@ async function wasmFigures(browser, base) {
 // end, on the navigation's clock, is first_frame_ms.
 function rafProbe() {
   const orig = window.requestAnimationFrame.bind(window);
-  const probe = { frames: [], first: null, recording: false, wasm: null, ready: null };
+  const probe = { frames: [], stamps: [], first: null, recording: false, wasm: null, ready: null };
   window.__fbProbe = probe;
   // Milestones on the way to the first frame, for the breakdown in context.json.
   for (const name of ['instantiate', 'instantiateStreaming']) {
@@ -455,6 +469,7 @@ function rafProbe() {
         if (ts !== currentTs) {
           if (currentTs !== null) probe.frames.push(current);
           currentTs = ts;
+          probe.stamps.push(ts);
           current = 0;
         }
         current += t1 - t0;
@@ -547,6 +562,19 @@ async function pageFigures(browser, base, scenarioJson) {
   );
 
   // frame_ms_*: 120 s of history, then play.
+  const result = await playFrames(browser, url);
+  figure('frame_ms_median', median(result.frames), 'ms');
+  figure('frame_ms_p95', quantile(result.frames, 0.95), 'ms');
+  Object.assign(context.page, result.context);
+  await largeFigures(browser, base);
+}
+
+/**
+ * Plays a scene given in the URL for PLAY_MS of wall time after
+ * HISTORY_S s of history, recording each animation frame's script time and
+ * timestamp.
+ */
+async function playFrames(browser, url) {
   const { ctx, page, errors } = await openPage(browser, url);
   const setup = await page.evaluate(async (historyS) => {
     const pg = window.playground;
@@ -564,22 +592,42 @@ async function pageFigures(browser, base, scenarioJson) {
   const result = await page.evaluate(() => {
     window.playground.pause();
     window.__fbProbe.stop();
-    return { frames: window.__fbProbe.frames, t: window.playground.time() };
+    return { frames: window.__fbProbe.frames, stamps: window.__fbProbe.stamps, t: window.playground.time() };
   });
   await ctx.close();
   if (result.frames.length < 10) throw new Error(`only ${result.frames.length} frames recorded; ${errors.join('; ')}`);
-  figure('frame_ms_median', median(result.frames), 'ms');
-  figure('frame_ms_p95', quantile(result.frames, 0.95), 'ms');
-  Object.assign(context.page, {
-    history_t_s: setup.t,
-    robots_running_at_history_end: setup.running,
-    speed: setup.speed,
-    frames_recorded: result.frames.length,
-    frames_per_s: round(result.frames.length / (PLAY_MS / 1000)),
-    frame_ms_max: round(Math.max(...result.frames)),
-    sim_t_after_play_s: result.t,
-    page_errors: errors,
-  });
+  const gaps = result.stamps.slice(1).map((v, i) => v - result.stamps[i]);
+  return {
+    frames: result.frames,
+    fps: gaps.length ? 1000 / median(gaps) : null,
+    context: {
+      history_t_s: setup.t,
+      robots_running_at_history_end: setup.running,
+      speed: setup.speed,
+      frames_recorded: result.frames.length,
+      frames_per_s: round(result.frames.length / (PLAY_MS / 1000)),
+      frame_ms_max: round(Math.max(...result.frames)),
+      sim_t_after_play_s: result.t,
+      page_errors: errors,
+    },
+  };
+}
+
+// fps_1000 and frame_ms_p95_1000: the page playing the bench's large scene
+// (1,000 moving obstacles, all controllers, the default speed ×4) at
+// 1280x800: the median animation frame rate (1000 / the median interval
+// between frames) and the 95th percentile of the script time per frame.
+async function largeFigures(browser, base) {
+  const json = await benchModuleCall(browser, base, 'page_scenario_large_json');
+  const url = `${base}/page/index.html#s=${base64url(json)}`;
+  const r = await playFrames(browser, url);
+  figure('fps_1000', r.fps, 'fps');
+  figure('frame_ms_median_1000', median(r.frames), 'ms');
+  figure('frame_ms_p95_1000', quantile(r.frames, 0.95), 'ms');
+  context.page_1000 = {
+    scene: `${JSON.parse(json).obstacles.length} moving obstacles, all controllers, given in the URL hash`,
+    ...r.context,
+  };
 }
 
 // ---- seek (issue 10) ----------------------------------------------------------
@@ -710,9 +758,10 @@ async function tuneFigures(browser, base) {
 // Figures of the paired rounds, missing together if the rounds cannot run
 // (ratio_batch_episodes_per_s is derived afterwards, by ratios()).
 const WASM_NAMES = [...WASM, ...RATIO_NAMES.filter(([n]) => n !== 'ratio_batch_episodes_per_s')];
-const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms'], ['seek_ms_p95', 'ms']];
+const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms'], ['fps_1000', 'fps'], ['frame_ms_median_1000', 'ms'], ['frame_ms_p95_1000', 'ms'], ['seek_ms_p95', 'ms']];
 // `--only seek` measures seek_ms_p95 alone (needs --pkg and --dist); `--only ratios` the paired rounds;
-// `--only tune` the page's tuner against the CLI's.
+// `--only tune` the page's tuner against the CLI's; `--only frames` the frame
+// figures of both page scenes (needs --pkg and --dist).
 const ONLY = args.only ?? null;
 
 async function browserFigures(haveDist) {
@@ -733,6 +782,17 @@ async function browserFigures(haveDist) {
     browser = await launch();
     if (ONLY === 'tune') {
       await tuneFigures(browser, base);
+      return;
+    }
+    if (ONLY === 'frames') {
+      // frame_ms_median/p95 (100 obstacles), fps_1000, frame_ms_*_1000 alone.
+      context.page = {};
+      const json = await pageScenarioOnly(browser, base);
+      const r = await playFrames(browser, `${base}/page/index.html#s=${base64url(json)}`);
+      figure('frame_ms_median', median(r.frames), 'ms');
+      figure('frame_ms_p95', quantile(r.frames, 0.95), 'ms');
+      Object.assign(context.page, r.context);
+      await largeFigures(browser, base);
       return;
     }
     let scenarioJson = null;
@@ -810,7 +870,7 @@ function growth() {
 
 // `--only tune`: ratio_tune_page_native alone (the CLI's time from
 // target/bench/native_tune.json, the page's from --dist).
-const SEEK_ONLY = ONLY === 'seek' || ONLY === 'tune';
+const SEEK_ONLY = ONLY === 'seek' || ONLY === 'tune' || ONLY === 'frames';
 if (!ONLY_RATIOS && !SEEK_ONLY) await native();
 if (ONLY === 'tune') await native();
 const haveDist = SEEK_ONLY ? existsSync(join(DIST, 'index.html')) : ONLY_RATIOS ? false : await sizes();

@@ -6,11 +6,11 @@
 //! is already set (a style string crosses into JavaScript on every set, and
 //! a frame with many obstacles makes a few hundred calls).
 
-use crate::surface::{Align, Color, Path, Seg, Stroke, Surface, TextStyle};
-use crate::svg::FONT_FAMILY;
-use std::f64::consts::{FRAC_PI_2, TAU};
+use crate::surface::{Align, Color, Path, Stroke, Surface, TextStyle};
+use crate::svg::{path_data, FONT_FAMILY};
+use std::f64::consts::FRAC_PI_2;
 use wasm_bindgen::JsValue;
-use web_sys::CanvasRenderingContext2d;
+use web_sys::{CanvasRenderingContext2d, Path2d};
 
 /// Draws on a canvas 2D context.
 pub struct CanvasSurface {
@@ -60,31 +60,11 @@ impl CanvasSurface {
         self.dash.clear();
     }
 
-    fn trace(&self, path: &Path) {
-        let c = &self.ctx;
-        c.begin_path();
-        for seg in &path.segs {
-            match *seg {
-                Seg::Move(x, y) => c.move_to(x, y),
-                Seg::Line(x, y) => c.line_to(x, y),
-                Seg::Close => c.close_path(),
-                Seg::Circle(cx, cy, r) => {
-                    c.move_to(cx + r, cy);
-                    let _ = c.arc(cx, cy, r, 0.0, TAU);
-                    c.close_path();
-                }
-                Seg::Arc {
-                    cx,
-                    cy,
-                    r,
-                    a0,
-                    a1,
-                    ccw,
-                } => {
-                    let _ = c.arc_with_anticlockwise(cx, cy, r, a0, a1, ccw);
-                }
-            }
-        }
+    /// The path as a `Path2D` built from its SVG path text: one call into
+    /// the browser per path, however many pieces it has (tracing piece by
+    /// piece cost one call per line, thousands a frame), parsed natively.
+    fn trace(&self, path: &Path) -> Option<Path2d> {
+        Path2d::new_with_path_string(&path_data(path)).ok()
     }
 
     fn set_fill(&mut self, color: Color) {
@@ -127,8 +107,9 @@ impl Surface for CanvasSurface {
             return;
         }
         self.set_fill(color);
-        self.trace(path);
-        self.ctx.fill();
+        if let Some(p) = self.trace(path) {
+            self.ctx.fill_with_path_2d(&p);
+        }
     }
 
     fn stroke(&mut self, path: &Path, st: &Stroke<'_>) {
@@ -136,8 +117,9 @@ impl Surface for CanvasSurface {
             return;
         }
         self.set_stroke(st);
-        self.trace(path);
-        self.ctx.stroke();
+        if let Some(p) = self.trace(path) {
+            self.ctx.stroke_with_path(&p);
+        }
     }
 
     fn text(&mut self, text: &str, x: f64, y: f64, st: &TextStyle) {

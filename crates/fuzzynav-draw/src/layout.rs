@@ -6,7 +6,7 @@ use crate::theme;
 
 /// A "nice" step (1, 2, 5 × 10^k) close to `raw`.
 pub fn nice_step(raw: f64) -> f64 {
-    if !(raw > 0.0) || !raw.is_finite() {
+    if raw.is_nan() || raw <= 0.0 || !raw.is_finite() {
         return 1.0;
     }
     let p = libm::pow(10.0, libm::floor(libm::log10(raw)));
@@ -26,7 +26,7 @@ pub fn nice_step(raw: f64) -> f64 {
 /// Multiples of `step` within [lo, hi], each computed as k·step (no
 /// accumulated error), at most 200.
 pub fn ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
-    if !(step > 0.0) || !lo.is_finite() || !hi.is_finite() {
+    if step.is_nan() || step <= 0.0 || !lo.is_finite() || !hi.is_finite() {
         return Vec::new();
     }
     let k0 = libm::ceil(lo / step - 1e-9) as i64;

@@ -376,7 +376,7 @@ pub fn dash_in_time(pts: &[(f64, f64)], dash: &[f64], x0: f64) -> Path {
         return p;
     }
     let period: f64 = dash.iter().sum();
-    if dash.is_empty() || !(period > 0.0) {
+    if dash.is_empty() || period.is_nan() || period <= 0.0 {
         p.move_to(pts[0].0, pts[0].1);
         for &(x, y) in &pts[1..] {
             p.line_to(x, y);
@@ -461,7 +461,11 @@ pub fn legend_entries(input: &PlotInput<'_>) -> Vec<LegendEntry> {
 /// Draws the obstacles' lines (or their band) for rows up to `t_end`.
 pub fn draw_obstacles(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
     let s = input.scenario;
-    if !input.kind.of_obstacles() || s.obstacles.is_empty() || !(input.t_end > 0.0) {
+    if !input.kind.of_obstacles()
+        || s.obstacles.is_empty()
+        || input.t_end.is_nan()
+        || input.t_end <= 0.0
+    {
         return;
     }
     let pick = |o: &fuzzynav::Obstacle, t: f64| {

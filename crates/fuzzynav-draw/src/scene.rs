@@ -331,6 +331,7 @@ fn draw_axes_titles(out: &mut dyn Surface, v: &View) {
 }
 
 /// A label with a white halo, moved by the placer off what is already there.
+#[allow(clippy::too_many_arguments)]
 fn label(
     out: &mut dyn Surface,
     placer: &mut Placer,

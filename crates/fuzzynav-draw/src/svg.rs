@@ -247,9 +247,9 @@ impl Surface for SvgSurface {
         let b = &mut self.body;
         let text = esc(text);
         if st.halo > 0.0 {
-            let _ = write!(
+            let _ = writeln!(
                 b,
-                "<text {attrs} fill=\"none\" stroke=\"#ffffff\" stroke-opacity=\"0.9\" stroke-width=\"{}\" stroke-linejoin=\"round\">{text}</text>\n",
+                "<text {attrs} fill=\"none\" stroke=\"#ffffff\" stroke-opacity=\"0.9\" stroke-width=\"{}\" stroke-linejoin=\"round\">{text}</text>",
                 num(st.halo)
             );
         }
@@ -291,7 +291,7 @@ mod tests {
         assert_eq!(num(-0.001), "0");
         assert_eq!(num(1.5), "1.5");
         assert_eq!(num(2.0), "2");
-        assert_eq!(num(-3.14159), "-3.14");
+        assert_eq!(num(-1.23456), "-1.23");
         assert_eq!(num(10.0), "10");
         assert_eq!(num(100.006), "100.01");
         assert_eq!(num(f64::NAN), "0");

@@ -29,6 +29,10 @@ pub mod timeline;
 /// The fuzzy editor's set geometry (issue 9): handles, drags, shape changes.
 pub mod fuzzy;
 
+/// The scene canvas and the time plots through the renderer (spec §15),
+/// and the scene's handles and hit test.
+pub mod draw;
+
 /// The tuner (issue 8): `Tuner` (ask/tell) and `evaluateJob` for the pool.
 /// Behind the default feature `tune` (see Cargo.toml for its size).
 #[cfg(feature = "tune")]

@@ -30,6 +30,15 @@ export class Sim {
   poses(): Float64Array;
   /** Per obstacle x, y at time t (flat). */
   obstaclesAt(t: number): Float64Array;
+  // The renderer (draw.rs): the scene and the time plots on a canvas, the
+  // scene's handles and hit test. A view is (width, height, cx, cy, scale).
+  drawSceneBackground(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number): void;
+  drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number, inflated: boolean, overlay: boolean, explain: number, selectionKind: string, selectionIndex: number): void;
+  sceneHit(width: number, height: number, cx: number, cy: number, scale: number, selectionKind: string, selectionIndex: number, sx: number, sy: number, touch: boolean): { kind: string, index?: number } | null;
+  headingHandle(width: number, height: number, cx: number, cy: number, scale: number): Float64Array;
+  obstacleHandles(i: number, scale: number): Float64Array;
+  plotRange(kind: string, tEnd: number): Float64Array;
+  drawPlot(ctx: CanvasRenderingContext2D, kind: string, width: number, height: number, tAxis: number, y0: number, y1: number, tEnd: number, cursor: number): void;
   planNow(i: number): Plan;
   omegas(e: number): number[];
   activations(e: number): Activations;

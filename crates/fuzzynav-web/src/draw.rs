@@ -1,0 +1,242 @@
+//! The page's scene canvas and time plots, drawn by the renderer
+//! (crates/fuzzynav-draw) through web-sys's `CanvasRenderingContext2d`, and
+//! the scene's glyph geometry (handles, hit test), so the page keeps no
+//! drawing code and no copy of the geometry: JavaScript keeps the view, the
+//! layers and the events.
+//!
+//! A view crosses as five numbers (canvas width and height in CSS pixels,
+//! the world point at its middle, pixels per metre); the caller has set the
+//! context's device-pixel transform.
+
+use crate::{js_error, to_js, Sim};
+use fuzzynav_draw::canvas::CanvasSurface;
+use fuzzynav_draw::plot::{self, PlotInput, PlotKind};
+use fuzzynav_draw::scene::{self, Hit, SceneInput, Selection, View};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+use web_sys::CanvasRenderingContext2d;
+
+fn view(width: f64, height: f64, cx: f64, cy: f64, scale: f64) -> View {
+    View {
+        cx,
+        cy,
+        scale,
+        width,
+        height,
+    }
+}
+
+/// The selection as the page spells it: `start`, `goal`, `obstacle` (with
+/// its index) or anything else for none.
+fn selection(kind: &str, index: usize) -> Option<Selection> {
+    match kind {
+        "start" => Some(Selection::Start),
+        "goal" => Some(Selection::Goal),
+        "obstacle" => Some(Selection::Obstacle(index)),
+        _ => None,
+    }
+}
+
+fn plot_kind(kind: &str) -> Result<PlotKind, JsError> {
+    PlotKind::from_name(kind).ok_or_else(|| {
+        js_error(format!(
+            "plot kind must be omega, x, y or e, got \"{kind}\""
+        ))
+    })
+}
+
+#[derive(Serialize)]
+struct HitOut {
+    kind: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    index: Option<usize>,
+}
+
+#[wasm_bindgen]
+impl Sim {
+    /// Draws the scene's background and grid (what changes only with the
+    /// view; the page caches it in a layer).
+    #[wasm_bindgen(js_name = drawSceneBackground)]
+    pub fn draw_scene_background(
+        &self,
+        ctx: CanvasRenderingContext2d,
+        width: f64,
+        height: f64,
+        cx: f64,
+        cy: f64,
+        scale: f64,
+    ) {
+        let mut out = CanvasSurface::new(ctx);
+        scene::draw_background(&mut out, &view(width, height, cx, cy, scale));
+    }
+
+    /// Draws the step shown over the background: goal, obstacles, start,
+    /// trails, the planner's explanation for robot `explain` (when
+    /// `overlay`), robots, the selection and its handles, the axis titles
+    /// and the scale bar.
+    #[wasm_bindgen(js_name = drawScene)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_scene(
+        &self,
+        ctx: CanvasRenderingContext2d,
+        width: f64,
+        height: f64,
+        cx: f64,
+        cy: f64,
+        scale: f64,
+        inflated: bool,
+        overlay: bool,
+        explain: usize,
+        selection_kind: &str,
+        selection_index: usize,
+    ) {
+        let mut out = CanvasSurface::new(ctx);
+        scene::draw_foreground(
+            &mut out,
+            &SceneInput {
+                world: &self.world,
+                tracks: self.rec.tracks(),
+                view: view(width, height, cx, cy, scale),
+                show_inflated: inflated,
+                show_overlay: overlay,
+                explain,
+                selection: selection(selection_kind, selection_index),
+                title: None,
+            },
+        );
+    }
+
+    /// What is under canvas point (sx, sy) of the step shown: `{kind}` with
+    /// kind `heading`, `goal` or `start`, or `{kind, index}` with kind
+    /// `radius`, `velocity` or `obstacle`; `null` for nothing.
+    #[wasm_bindgen(js_name = sceneHit)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn scene_hit(
+        &self,
+        width: f64,
+        height: f64,
+        cx: f64,
+        cy: f64,
+        scale: f64,
+        selection_kind: &str,
+        selection_index: usize,
+        sx: f64,
+        sy: f64,
+        touch: bool,
+    ) -> Result<JsValue, JsError> {
+        let v = view(width, height, cx, cy, scale);
+        let sel = selection(selection_kind, selection_index);
+        let h = scene::hit(
+            self.world.scenario(),
+            &v,
+            self.world.time(),
+            sel,
+            sx,
+            sy,
+            touch,
+        );
+        let out = match h {
+            None => return Ok(JsValue::NULL),
+            Some(Hit::Heading) => HitOut {
+                kind: "heading",
+                index: None,
+            },
+            Some(Hit::Goal) => HitOut {
+                kind: "goal",
+                index: None,
+            },
+            Some(Hit::Start) => HitOut {
+                kind: "start",
+                index: None,
+            },
+            Some(Hit::Radius(i)) => HitOut {
+                kind: "radius",
+                index: Some(i),
+            },
+            Some(Hit::Velocity(i)) => HitOut {
+                kind: "velocity",
+                index: Some(i),
+            },
+            Some(Hit::Obstacle(i)) => HitOut {
+                kind: "obstacle",
+                index: Some(i),
+            },
+        };
+        to_js(&out)
+    }
+
+    /// The start's heading handle, canvas pixels `[x, y]`.
+    #[wasm_bindgen(js_name = headingHandle)]
+    pub fn heading_handle(
+        &self,
+        width: f64,
+        height: f64,
+        cx: f64,
+        cy: f64,
+        scale: f64,
+    ) -> Vec<f64> {
+        let (x, y) =
+            scene::heading_handle(self.world.scenario(), &view(width, height, cx, cy, scale));
+        vec![x, y]
+    }
+
+    /// Obstacle i's handles at the step shown, world coordinates
+    /// `[radius x, radius y, velocity x, velocity y]` (empty for no such
+    /// obstacle); `scale` places a static obstacle's velocity handle a fixed
+    /// number of pixels off its rim.
+    #[wasm_bindgen(js_name = obstacleHandles)]
+    pub fn obstacle_handles(&self, i: usize, scale: f64) -> Vec<f64> {
+        scene::obstacle_handles(self.world.scenario(), i, self.world.time(), scale)
+            .map(|[r, v]| vec![r.0, r.1, v.0, v.1])
+            .unwrap_or_default()
+    }
+
+    /// The y range `[lo, hi]` plot `kind` needs for the recorded run up to
+    /// `t_end`.
+    #[wasm_bindgen(js_name = plotRange)]
+    pub fn plot_range(&self, kind: &str, t_end: f64) -> Result<Vec<f64>, JsError> {
+        let (lo, hi) = plot::y_range(
+            plot_kind(kind)?,
+            self.rec.head().scenario(),
+            self.rec.tracks(),
+            t_end,
+        );
+        Ok(vec![lo, hi])
+    }
+
+    /// Draws time plot `kind` (`omega`, `x`, `y`, `e`) of the recorded run
+    /// up to `t_end`, on a time axis from 0 to `t_axis`, y from `y0` to `y1`,
+    /// with the cursor at `cursor` (NaN: none).
+    #[wasm_bindgen(js_name = drawPlot)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_plot(
+        &self,
+        ctx: CanvasRenderingContext2d,
+        kind: &str,
+        width: f64,
+        height: f64,
+        t_axis: f64,
+        y0: f64,
+        y1: f64,
+        t_end: f64,
+        cursor: f64,
+    ) -> Result<(), JsError> {
+        let mut out = CanvasSurface::new(ctx);
+        plot::draw_plot(
+            &mut out,
+            &PlotInput {
+                scenario: self.rec.head().scenario(),
+                tracks: self.rec.tracks(),
+                kind: plot_kind(kind)?,
+                width,
+                height,
+                t_axis,
+                t_end,
+                cursor: cursor.is_finite().then_some(cursor),
+                range: Some((y0, y1)),
+                title: None,
+            },
+        );
+        Ok(())
+    }
+}
