@@ -784,6 +784,11 @@ async function browserFigures(haveDist) {
       await tuneFigures(browser, base);
       return;
     }
+    if (ONLY === 'page') {
+      // The page's figures alone: first frame, its size, frames of both scenes.
+      await pageFigures(browser, base, await pageScenarioOnly(browser, base));
+      return;
+    }
     if (ONLY === 'frames') {
       // frame_ms_median/p95 (100 obstacles), fps_1000, frame_ms_*_1000 alone.
       context.page = {};
@@ -871,15 +876,17 @@ function growth() {
 // `--only tune`: ratio_tune_page_native alone (the CLI's time from
 // target/bench/native_tune.json, the page's from --dist).
 const SEEK_ONLY = ONLY === 'seek' || ONLY === 'tune' || ONLY === 'frames';
-if (!ONLY_RATIOS && !SEEK_ONLY) await native();
+const PAGE_ONLY = ONLY === 'page';
+if (!ONLY_RATIOS && !SEEK_ONLY && !PAGE_ONLY) await native();
 if (ONLY === 'tune') await native();
 const haveDist = SEEK_ONLY ? existsSync(join(DIST, 'index.html')) : ONLY_RATIOS ? false : await sizes();
 await browserFigures(haveDist);
-if (!ONLY_RATIOS && !SEEK_ONLY) {
+if (PAGE_ONLY) splitSizes(firstFrameFiles);
+if (!ONLY_RATIOS && !SEEK_ONLY && !PAGE_ONLY) {
   splitSizes(firstFrameFiles);
   ratios();
 }
-if (!SEEK_ONLY) growth();
+if (!SEEK_ONLY && !PAGE_ONLY) growth();
 
 const ORDER = [
   'fuzzy_eval_ns', 'plan_ns_5', 'plan_ns_50', 'plan_ns_500', 'world_step_ns', 'paper_static_run_ms',

@@ -143,8 +143,11 @@ pub fn draw_figure(
                 pts.extend(tr.x.iter().zip(&tr.y).map(|(&x, &y)| (x, y)));
             }
             pts.extend(world.robots().iter().map(|r| (r.pose.x, r.pose.y)));
-            let (_, lh) = layout::legend_size(&scene::legend_entries(s, true));
-            let view = View::fit(s, &pts, w, h, lh + 14.0);
+            let (lw, lh) = layout::legend_size(&scene::legend_entries(s, true));
+            let tw = crate::TextStyle::new(13.0, crate::theme::INK)
+                .bold()
+                .width(&title);
+            let view = View::fit(s, &pts, w, h, scene::legend_top(w, lw, tw) + lh + 6.0);
             scene::draw_scene(
                 out,
                 &SceneInput {

@@ -447,6 +447,16 @@ pub fn legend_entries(s: &Scenario, show_inflated: bool) -> Vec<LegendEntry> {
     e
 }
 
+/// Where a figure's legend box starts: beside the title, top right, when
+/// both fit on the width; under the title otherwise (a narrow figure).
+pub fn legend_top(width: f64, legend_width: f64, title_width: f64) -> f64 {
+    if 42.0 + title_width + 12.0 <= width - 8.0 - legend_width {
+        8.0
+    } else {
+        30.0
+    }
+}
+
 /// Draws the whole scene (background included).
 pub fn draw_scene(out: &mut dyn Surface, input: &SceneInput<'_>) {
     draw_background(out, &input.view);
@@ -473,14 +483,11 @@ pub fn draw_foreground(out: &mut dyn Surface, input: &SceneInput<'_>) {
     if let Some(title) = &input.title {
         let entries = legend_entries(s, input.show_inflated);
         let (lw, lh) = layout::legend_size(&entries);
-        placer.reserve(v.width - 8.0 - lw, 8.0, v.width - 8.0, 8.0 + lh);
-        placer.reserve(
-            40.0,
-            6.0,
-            44.0 + TextStyle::new(13.0, theme::INK).bold().width(title),
-            24.0,
-        );
-        legend_box = Some(entries);
+        let tw = TextStyle::new(13.0, theme::INK).bold().width(title);
+        let top = legend_top(v.width, lw, tw);
+        placer.reserve(v.width - 8.0 - lw, top, v.width - 8.0, top + lh);
+        placer.reserve(40.0, 6.0, 44.0 + tw, 24.0);
+        legend_box = Some((entries, top));
     }
     let plan = if input.show_overlay {
         w.robots()
@@ -501,8 +508,8 @@ pub fn draw_foreground(out: &mut dyn Surface, input: &SceneInput<'_>) {
         draw_selection(out, &mut placer, input, sel);
     }
     draw_axes_titles(out, v);
-    if let (Some(title), Some(entries)) = (&input.title, legend_box) {
-        layout::legend(out, &entries, v.width - 8.0, 8.0);
+    if let (Some(title), Some((entries, top))) = (&input.title, legend_box) {
+        layout::legend(out, &entries, v.width - 8.0, top);
         layout::title(out, title, 42.0, 8.0);
     }
 }
@@ -630,18 +637,16 @@ fn draw_obstacles(
         named.push(i);
     }
     for &(i, x, y, r) in &vis {
-        if r >= SMALL_PX || !(i < 10 || named.contains(&i)) {
+        // The digit keys select obstacles 0–9, so those are always numbered;
+        // others when the explanation names them or they are selected.
+        let keyed = i < 10;
+        if r >= SMALL_PX || !(keyed || named.contains(&i)) {
             continue;
         }
         let text = format!("#{i}");
         let st = TextStyle::new(10.0, theme::OBSTACLE_LABEL).bold().halo(3.0);
         let (ax, ay) = (x + r * FRAC_1_SQRT_2 + 3.0, y - r * FRAC_1_SQRT_2 - 6.0);
         let wd = st.width(&text);
-        // An unnamed one is numbered only where its label fits as asked, so
-        // a crowd of small obstacles does not fill the scene with labels.
-        if !named.contains(&i) && !placer.free([ax - 1.0, ay - 8.0, ax + wd + 1.0, ay + 8.0]) {
-            continue;
-        }
         let (lx, ly) = placer.place(ax, ay, wd, 14.0, Align::Left);
         out.text(&text, lx, ly, &st);
     }
