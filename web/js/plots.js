@@ -4,7 +4,9 @@
 // them (Sim.drawPlot, on the canvas through web-sys) from the run's
 // recording; what stays here is each plot's canvas size, its y range (which
 // only grows while the run plays, so lines do not jump), the shared time
-// axis, and redrawing only when something shown changed.
+// axis, and redrawing only when something shown changed: the plot without
+// its cursor is kept in a layer, and a seek only copies it and draws the
+// cursor.
 
 import { fitCanvas } from './dom.js';
 import { niceCeil } from './format.js';
@@ -17,6 +19,11 @@ class TimePlot {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
     this.kind = kind;
+    // The plot without its cursor, redrawn only when its data or axes
+    // change; the cursor is drawn over a copy of it, so seeking redraws no
+    // data.
+    this.layer = document.createElement('canvas');
+    this.lctx = this.layer.getContext('2d');
     this.key = '';
     this.y0 = Infinity;
     this.y1 = -Infinity;
@@ -33,11 +40,22 @@ class TimePlot {
     } else if (lo < this.y0 || hi > this.y1) {
       this.y0 = Math.min(lo, this.y0); this.y1 = Math.max(hi, this.y1);
     }
-    const key = [w, h, dpr, tAxis, this.y0, this.y1, tHead, fd.t, app.docVersion].join('|');
-    if (!force && key === this.key) return;
-    this.key = key;
-    this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    app.sim.drawPlot(this.ctx, this.kind, w, h, tAxis, this.y0, this.y1, tHead, fd.t);
+    const key = [w, h, dpr, tAxis, this.y0, this.y1, tHead, app.docVersion].join('|');
+    if (force || key !== this.key) {
+      this.key = key;
+      this.layer.width = this.canvas.width;
+      this.layer.height = this.canvas.height;
+      this.lctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      app.sim.drawPlot(this.lctx, this.kind, w, h, tAxis, this.y0, this.y1, tHead, NaN);
+    } else if (fd.t === this.cursorT) {
+      return;
+    }
+    this.cursorT = fd.t;
+    const ctx = this.ctx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(this.layer, 0, 0);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    app.sim.drawPlotCursor(ctx, w, h, tAxis, fd.t);
   }
 }
 

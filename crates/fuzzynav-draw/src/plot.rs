@@ -545,6 +545,20 @@ pub fn draw_robots(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
     }
 }
 
+/// Draws the time cursor, a vertical line at t inside the plot area (the
+/// page draws it over a cached layer of the rest, so seeking redraws no
+/// data).
+pub fn draw_cursor(out: &mut dyn Surface, f: &Frame, t: f64) {
+    let m = f.m;
+    let x = f.px(t);
+    if !(x >= m.l && x <= f.w - m.r) {
+        return;
+    }
+    let mut p = Path::new();
+    p.move_to(x, m.t).line_to(x, f.h - m.b);
+    out.stroke(&p, &Stroke::solid(theme::CURSOR, 1.0));
+}
+
 /// Draws a whole time plot.
 pub fn draw_plot(out: &mut dyn Surface, input: &PlotInput<'_>) {
     let f = frame(input);
@@ -565,13 +579,10 @@ pub fn draw_plot(out: &mut dyn Surface, input: &PlotInput<'_>) {
     out.push_clip(m.l, m.t, f.w - m.l - m.r, f.h - m.t - m.b);
     draw_obstacles(out, &f, input);
     draw_robots(out, &f, input);
-    if let Some(t) = input.cursor {
-        let x = f.px(t);
-        let mut p = Path::new();
-        p.move_to(x, m.t).line_to(x, f.h - m.b);
-        out.stroke(&p, &Stroke::solid(theme::CURSOR, 1.0));
-    }
     out.pop_clip();
+    if let Some(t) = input.cursor {
+        draw_cursor(out, &f, t);
+    }
     if let Some(title) = &input.title {
         let entries = legend_entries(input);
         layout::legend(out, &entries, f.w - m.r - 6.0, m.t + 6.0);

@@ -20,6 +20,10 @@ pub const ARROW_SECONDS: f64 = 10.0;
 /// Radius of a drawn handle, CSS pixels.
 pub const HANDLE_PX: f64 = 7.0;
 
+/// Above this many obstacles in view, the inflated radii are drawn as faint
+/// solid rings instead of dashed ones.
+pub const MAX_DASHED_RINGS: usize = 200;
+
 /// Below this on-screen radius an obstacle's number goes beside it.
 const SMALL_PX: f64 = 13.0;
 
@@ -570,7 +574,14 @@ fn draw_obstacles(
         for &(i, x, y, _) in &vis {
             p.circle(x, y, (s.obstacles[i].radius + inflate) * sc);
         }
-        out.stroke(&p, &Stroke::solid(theme::INFLATED, 1.0).dashed(&[4.0, 4.0]));
+        // Dashing hundreds of circles costs most of a frame; past
+        // MAX_DASHED_RINGS a faint solid ring says the same.
+        let st = if vis.len() > MAX_DASHED_RINGS {
+            Stroke::solid(theme::INFLATED.alpha(0.5), 1.0)
+        } else {
+            Stroke::solid(theme::INFLATED, 1.0).dashed(&[4.0, 4.0])
+        };
+        out.stroke(&p, &st);
     }
     let mut bodies = Path::new();
     for moving in [false, true] {

@@ -204,6 +204,28 @@ impl Sim {
         Ok(vec![lo, hi])
     }
 
+    /// Draws a time plot's cursor at `t` (its axes as [`Sim::draw_plot`]'s),
+    /// over a copy of the plot drawn without one.
+    #[wasm_bindgen(js_name = drawPlotCursor)]
+    pub fn draw_plot_cursor(
+        &self,
+        ctx: CanvasRenderingContext2d,
+        width: f64,
+        height: f64,
+        t_axis: f64,
+        t: f64,
+    ) {
+        let f = plot::Frame {
+            m: plot::MARGINS,
+            w: width,
+            h: height,
+            t_axis: if t_axis > 0.0 { t_axis } else { 1.0 },
+            y0: 0.0,
+            y1: 1.0,
+        };
+        plot::draw_cursor(&mut CanvasSurface::new(ctx), &f, t);
+    }
+
     /// Draws time plot `kind` (`omega`, `x`, `y`, `e`) of the recorded run
     /// up to `t_end`, on a time axis from 0 to `t_axis`, y from `y0` to `y1`,
     /// with the cursor at `cursor` (NaN: none).

@@ -38,6 +38,7 @@ export class Sim {
   headingHandle(width: number, height: number, cx: number, cy: number, scale: number): Float64Array;
   obstacleHandles(i: number, scale: number): Float64Array;
   plotRange(kind: string, tEnd: number): Float64Array;
+  drawPlotCursor(ctx: CanvasRenderingContext2D, width: number, height: number, tAxis: number, t: number): void;
   drawPlot(ctx: CanvasRenderingContext2D, kind: string, width: number, height: number, tAxis: number, y0: number, y1: number, tEnd: number, cursor: number): void;
   planNow(i: number): Plan;
   omegas(e: number): number[];
