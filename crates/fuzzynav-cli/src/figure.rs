@@ -33,7 +33,8 @@ pub struct FigureArgs {
     /// Height in CSS pixels (default 540 for the scene, 260 for a plot).
     #[arg(long, allow_hyphen_values = true)]
     pub height: Option<String>,
-    /// Where to write: FILE.svg or FILE.png, or - for stdout.
+    /// Where to write: FILE.svg or FILE.png, or - for stdout (SVG unless
+    /// --format png).
     #[arg(long, allow_hyphen_values = true)]
     pub out: String,
     /// svg or png (default: from the --out file's extension).
@@ -69,6 +70,8 @@ fn format_of(out: &str, flag: Option<&str>) -> Result<Format> {
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
     let from_ext = match ext.as_deref() {
+        // stdout: SVG unless --format says png.
+        _ if out == "-" => None,
         Some("svg") => Some(Format::Svg),
         Some("png") => Some(Format::Png),
         _ => None,
@@ -91,6 +94,7 @@ fn format_of(out: &str, flag: Option<&str>) -> Result<Format> {
         Some(other) => Err(Fail::Input(format!(
             "--format must be svg or png, got \"{other}\""
         ))),
+        None if out == "-" => Ok(Format::Svg),
         None => from_ext.ok_or_else(|| {
             Fail::Input(format!(
                 "--out must end in .svg or .png (or give --format svg|png), got \"{out}\""

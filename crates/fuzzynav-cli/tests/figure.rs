@@ -39,6 +39,23 @@ fn the_svg_is_the_renderers_figure() {
     .unwrap();
     assert_eq!(got, want);
     assert!(got.contains("paper-dynamic · ω(t)"));
+    // `--out -` writes the same SVG to stdout.
+    let o = fuzzynav(&[
+        "figure",
+        "paper-dynamic",
+        "--kind",
+        "omega",
+        "--width",
+        "640",
+        "--height",
+        "240",
+        "--t",
+        "30",
+        "--out",
+        "-",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(String::from_utf8(o.stdout).unwrap(), want);
 }
 
 #[test]
