@@ -20,6 +20,7 @@ use std::process::ExitCode;
 mod batch;
 mod eval;
 mod fields;
+mod figure;
 mod files;
 mod merge;
 mod progress;
@@ -112,6 +113,8 @@ enum Command {
     /// Search the fuzzy controller's parameters on seeded random fields
     /// (spec §9) and print the JSON report (identical for any --threads).
     Tune(Box<tune::TuneArgs>),
+    /// Draw the scene or a time plot as SVG, or PNG at 2× (spec §15).
+    Figure(figure::FigureArgs),
     /// Read a MATLAB .fis or fuzzylite .fll controller and print the scenario
     /// with its fuzzy controller replaced (warnings on stderr). Accepted:
     /// zero-order Sugeno, one input, one output, constant consequents,
@@ -220,6 +223,7 @@ fn dispatch(command: Command) -> Result<()> {
         Command::Merge(args) => merge::merge(&mut out, args)?,
         Command::Sweep(args) => sweep::sweep(&mut out, args)?,
         Command::Tune(args) => tune::tune(&mut out, *args)?,
+        Command::Figure(args) => figure::figure(&mut out, args)?,
         Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
         Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
         Command::Eval { file } => eval::eval(&mut out, &file, io::stdin().lock())?,

@@ -29,6 +29,10 @@ pub mod timeline;
 /// The fuzzy editor's set geometry (issue 9): handles, drags, shape changes.
 pub mod fuzzy;
 
+/// The scene canvas and the time plots through the renderer (spec §15),
+/// and the scene's handles and hit test.
+pub mod draw;
+
 /// The tuner (issue 8): `Tuner` (ask/tell) and `evaluateJob` for the pool.
 /// Behind the default feature `tune` (see Cargo.toml for its size).
 #[cfg(feature = "tune")]
@@ -39,6 +43,11 @@ pub mod tune;
 /// first import or export (web/js/files.js).
 #[cfg(feature = "lazy")]
 pub mod files;
+
+/// Figures (spec §15): `figureSvg`, the renderer's SVG. Only in the whole
+/// module (feature `lazy`).
+#[cfg(feature = "lazy")]
+pub mod figures;
 
 #[wasm_bindgen]
 extern "C" {

@@ -30,6 +30,16 @@ export class Sim {
   poses(): Float64Array;
   /** Per obstacle x, y at time t (flat). */
   obstaclesAt(t: number): Float64Array;
+  // The renderer (draw.rs): the scene and the time plots on a canvas, the
+  // scene's handles and hit test. A view is (width, height, cx, cy, scale).
+  drawSceneBackground(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number): void;
+  drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number, inflated: boolean, overlay: boolean, explain: number, selectionKind: string, selectionIndex: number): void;
+  sceneHit(width: number, height: number, cx: number, cy: number, scale: number, selectionKind: string, selectionIndex: number, sx: number, sy: number, touch: boolean): { kind: string, index?: number } | null;
+  headingHandle(width: number, height: number, cx: number, cy: number, scale: number): Float64Array;
+  obstacleHandles(i: number, scale: number): Float64Array;
+  plotRange(kind: string, tEnd: number): Float64Array;
+  drawPlotCursor(ctx: CanvasRenderingContext2D, width: number, height: number, tAxis: number, t: number): void;
+  drawPlot(ctx: CanvasRenderingContext2D, kind: string, width: number, height: number, tAxis: number, y0: number, y1: number, tEnd: number, cursor: number): void;
   planNow(i: number): Plan;
   omegas(e: number): number[];
   activations(e: number): Activations;
@@ -94,6 +104,10 @@ export function fuzzyLimits(): any;
 // whole module for them.
 export function importController(doc: Scenario, bytes: Uint8Array, fileName: string): any;
 export function exportController(doc: Scenario, format: string): string;
+
+// Figures (figures.rs, spec §15), behind `lazy`: web/js/figures.js loads the
+// whole module for them.
+export function figureSvg(doc: Scenario, kind: string, width: number, height: number, t?: number): string;
 
 // Behind the `lazy` feature: only in the whole module (web/js/wasm-full.js).
 export function defaultBatchConfig(): any;
