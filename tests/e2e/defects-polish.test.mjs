@@ -110,6 +110,69 @@ describe('issue 17: the page, polished', () => {
     await ctx.close();
   });
 
+  it('7: at 1280 px the sets and rules tables show every parameter and "μ now", and the batch table its digits and that it scrolls', async () => {
+    const { page, ctx, log } = await openPage(web.browser, web.server.url);
+    // A width typed as 1e-300 (valid: widths need only be > 0) is shown as
+    // the number it is, not as "1.00".
+    const width = page.locator('#rules tbody tr[data-index="0"] input[data-field="width"]');
+    await width.scrollIntoViewIfNeeded();
+    await width.click();
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('1e-300');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => window.playground.scenario().fuzzy.sets[0].width === 1e-300);
+    await nextFrames(page);
+    assert.ok(Number(await width.inputValue()) === 1e-300, `the field shows ${await width.inputValue()}`);
+    // Every parameter and consequent field shows its whole text ("-1.5708",
+    // "1e-300"), and the last columns sit inside the panel, not past its edge.
+    const cut = await page.$$eval('#rules input[type="number"], #rule-table input[type="number"]', (els) => els
+      .filter((el) => el.getClientRects().length > 0)
+      .map((el) => {
+        const c = document.createElement('canvas').getContext('2d');
+        const cs = getComputedStyle(el);
+        c.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+        const room = el.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight);
+        return { label: el.getAttribute('aria-label'), value: el.value, need: c.measureText(el.value).width, room };
+      })
+      .filter((f) => f.need > f.room + 0.5));
+    assert.deepEqual(cut, [], 'fields whose value is cut off');
+    const heads = await page.evaluate(() => ['#rules', '#rule-table'].map((sel) => {
+      const table = document.querySelector(sel);
+      const wrap = table.closest('.table-wrap').getBoundingClientRect();
+      const last = [...table.querySelectorAll('thead th')].find((th) => /now$/.test(th.textContent)).getBoundingClientRect();
+      return { sel, right: last.right, wrapRight: wrap.right, scrolls: table.scrollWidth > table.closest('.table-wrap').clientWidth };
+    }));
+    for (const h of heads) {
+      assert.ok(h.right <= h.wrapRight + 0.5 && !h.scrolls, `${h.sel}'s "now" column ends at ${h.right.toFixed(0)} px, its panel at ${h.wrapRight.toFixed(0)}`);
+    }
+
+    // The batch table writes the mean path to the millimetre (19.026, not
+    // 19.0), and a table wider than its panel says so (data-overflow, shown
+    // by the CSS as a caption); at 1280 px it fits and says nothing.
+    await page.fill('#batch-seed', '7');
+    await page.fill('#batch-episodes', '20');
+    await page.click('#batch-run');
+    await page.waitForFunction(() => window.playground.batchState().state === 'done', null, { timeout: 60000 });
+    await nextFrames(page);
+    const batch = await page.evaluate(() => {
+      const wrap = document.querySelector('#batch-table').closest('.table-wrap');
+      const cells = [...document.querySelectorAll('#batch-table tbody tr')].map((tr) => [...tr.children].map((c) => c.textContent));
+      return { cells, overflow: wrap.dataset.overflow, scrolls: wrap.scrollWidth > wrap.clientWidth };
+    });
+    const summary = await page.evaluate(() => window.playground.batchState().summary);
+    for (const [k, c] of summary.controllers.entries()) {
+      if (c.mean_path_length !== null) assert.equal(batch.cells[k][5], c.mean_path_length.toFixed(3), JSON.stringify(batch.cells[k]));
+    }
+    assert.equal(batch.overflow, String(batch.scrolls), JSON.stringify(batch));
+    // On a 390 px phone the same table scrolls and says so.
+    await page.setViewportSize({ width: 390, height: 844 });
+    await page.waitForFunction(() => document.querySelector('#batch-table').closest('.table-wrap').dataset.overflow === 'true', null, { timeout: 5000 });
+    const caption = await page.$eval('#batch-table', (t) => getComputedStyle(t.closest('.table-wrap'), '::before').content);
+    assert.match(caption, /scrolls sideways/);
+    assert.deepEqual(log.errors, []);
+    await ctx.close();
+  });
+
   it('10: disabled buttons look disabled (Undo/Redo, Run batch while it runs, Apply best before a tune)', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 30000 });

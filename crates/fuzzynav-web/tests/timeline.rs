@@ -46,7 +46,12 @@ fn seek_shows_the_trace_row_and_play_on_is_the_same_run() {
         let parsed: Vec<f64> = row.split(',').skip(2).map(|v| v.parse().unwrap()).collect();
         let line = csv
             .lines()
-            .find(|l| l.starts_with(&format!("{t},fuzzy,")))
+            // The trace spells t in its shortest round-trip form ("0.0"),
+            // so match the time by value.
+            .find(|l| {
+                let mut f = l.split(',');
+                f.next().and_then(|v| v.parse::<f64>().ok()) == Some(t) && f.next() == Some("fuzzy")
+            })
             .unwrap_or_else(|| panic!("CLI row at {t}"));
         let want: Vec<f64> = line
             .split(',')
