@@ -63,7 +63,9 @@ pub fn pi_expression(tok: &str) -> Option<f64> {
 }
 
 /// Cuts a trailing comment (`%`, `#` or `//` outside quotes) and trims.
-fn strip_comment(s: &str) -> &str {
+/// Public because the paper controller's reader (`fuzzynav-formats`) reads
+/// the same lines.
+pub fn strip_comment(s: &str) -> &str {
     let mut quote: Option<char> = None;
     let mut prev = '\0';
     for (i, c) in s.char_indices() {

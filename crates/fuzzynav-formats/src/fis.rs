@@ -56,28 +56,7 @@ enum RawRule {
     },
 }
 
-/// Cuts a trailing comment (`%`, `#` or `//` outside quotes) and trims.
-fn strip_comment(s: &str) -> &str {
-    let mut quote: Option<char> = None;
-    let mut prev = '\0';
-    for (i, c) in s.char_indices() {
-        match quote {
-            Some(q) if c == q => quote = None,
-            Some(_) => {}
-            None => {
-                if c == '\'' || c == '"' {
-                    quote = Some(c);
-                } else if c == '%' || c == '#' {
-                    return s[..i].trim();
-                } else if c == '/' && prev == '/' {
-                    return s[..i - 1].trim();
-                }
-            }
-        }
-        prev = c;
-    }
-    s.trim()
-}
+use fuzzynav_engine::fis::strip_comment;
 
 /// `'x'`, `"x"` or `x` → `x`.
 fn unquote(v: &str) -> &str {
