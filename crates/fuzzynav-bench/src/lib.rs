@@ -198,7 +198,7 @@ pub fn step_scenario() -> Scenario {
     let config = BatchConfig {
         seed: SEED,
         episodes: 1,
-        controllers: ControllerKind::ALL.to_vec(),
+        controllers: ControllerKind::ALL.map(Into::into).to_vec(),
         obstacle_count: CountRange {
             min: STEP_OBSTACLES,
             max: STEP_OBSTACLES,
@@ -309,7 +309,7 @@ fn page_scene(n: usize, half_width: f64, all_moving: bool) -> Scenario {
     s.name = format!("bench: {n} obstacles, all controllers");
     s.goal.y = 40.0;
     s.t_max = 300.0;
-    s.controllers = ControllerKind::ALL.to_vec();
+    s.controllers = ControllerKind::ALL.map(Into::into).to_vec();
     let start = s.start.position();
     let goal: DVec2 = s.goal.into();
     let keep = s.robot.radius + 0.5;

@@ -15,7 +15,7 @@ use crate::{
     load, read_document, signals, stdout_error, Fail, Result, DEFAULT_SCENARIO, MAX_THREADS,
 };
 use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, HistogramSpec, Summary};
-use fuzzynav::controller::ControllerKind;
+use fuzzynav::controller::ControllerEntry;
 use fuzzynav::stats::{mcnemar_exact_p, MeanAcc};
 use fuzzynav::{Scenario, ScenarioError, World};
 use rayon::prelude::*;
@@ -67,11 +67,10 @@ pub struct BatchArgs {
     pub shard: Option<String>,
 }
 
-/// The name a controller has in every output: today its kind's, the only
-/// name a document can give it; a document that names its controllers
-/// supplies the names here.
-pub(crate) fn controller_names(controllers: &[ControllerKind]) -> Vec<String> {
-    controllers.iter().map(|k| k.name().to_string()).collect()
+/// The name each controller has in every output (spec §12): a string
+/// entry's kind, an object's own name.
+pub(crate) fn controller_names(controllers: &[ControllerEntry]) -> Vec<String> {
+    controllers.iter().map(|e| e.name().to_string()).collect()
 }
 
 /// Where the episodes come from.
@@ -90,7 +89,7 @@ pub(crate) struct Batch {
     /// Where the episodes come from.
     pub source: Source,
     /// The controllers, in document order.
-    pub controllers: Vec<ControllerKind>,
+    pub controllers: Vec<ControllerEntry>,
     /// What the outputs say about this batch.
     pub header: Header,
 }
@@ -126,7 +125,7 @@ pub(crate) struct FieldsInfo {
     /// Its fields, one episode each.
     pub episodes: u64,
     /// The controllers run (the scenario's).
-    pub controllers: Vec<ControllerKind>,
+    pub controllers: Vec<ControllerEntry>,
 }
 
 impl Batch {
@@ -287,7 +286,7 @@ pub(crate) struct SummaryOutput {
 impl SummaryOutput {
     /// The summary and pairs of `results` (in index order).
     pub fn new(
-        controllers: &[ControllerKind],
+        controllers: &[ControllerEntry],
         histogram: HistogramSpec,
         results: &[EpisodeResult],
     ) -> SummaryOutput {
@@ -317,7 +316,7 @@ struct Pair {
 
 /// Every pair a before b in document order, over `results` in index order
 /// (so the sums, and the bits, are the unsharded batch's).
-fn pairs(controllers: &[ControllerKind], results: &[EpisodeResult]) -> Vec<Pair> {
+fn pairs(controllers: &[ControllerEntry], results: &[EpisodeResult]) -> Vec<Pair> {
     if results.is_empty() {
         return Vec::new();
     }
@@ -351,7 +350,7 @@ fn pairs(controllers: &[ControllerKind], results: &[EpisodeResult]) -> Vec<Pair>
 pub(crate) fn print_output(
     out: &mut impl Write,
     header: &Header,
-    controllers: &[ControllerKind],
+    controllers: &[ControllerEntry],
     histogram: HistogramSpec,
     results: &[EpisodeResult],
     stopped: bool,
@@ -495,7 +494,7 @@ fn flag(b: bool) -> &'static str {
 /// summary's count; a null (no time to goal, no obstacle) is an empty cell.
 pub(crate) fn write_per_episode(
     path: &Path,
-    controllers: &[ControllerKind],
+    controllers: &[ControllerEntry],
     results: &[EpisodeResult],
 ) -> Result<()> {
     let shown = path.display();
@@ -511,7 +510,7 @@ pub(crate) fn write_per_episode(
                 "{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.index,
                 name,
-                m.controller.name(),
+                m.kind().name(),
                 r.obstacles,
                 flag(m.reached),
                 flag(m.collided),

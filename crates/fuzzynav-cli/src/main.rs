@@ -382,13 +382,19 @@ fn write_trace(world: &mut World, path: &Path) -> Result<()> {
     let file = File::create(path).map_err(|e| format!("cannot write {shown}: {e}"))?;
     let mut w = BufWriter::new(file);
     let mut failed: Option<io::Error> = None;
+    let names: Vec<String> = world
+        .scenario()
+        .controllers
+        .iter()
+        .map(|e| e.name().to_string())
+        .collect();
     if let Err(e) = writeln!(w, "{TRACE_CSV_HEADER}") {
         failed = Some(e);
     }
     while failed.is_none()
         && world.step_with(|r| {
             if failed.is_none() {
-                if let Err(e) = writeln!(w, "{}", r.csv_row()) {
+                if let Err(e) = writeln!(w, "{}", r.csv_row(&names[r.robot])) {
                     failed = Some(e);
                 }
             }

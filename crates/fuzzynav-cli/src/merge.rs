@@ -12,7 +12,7 @@
 use crate::batch::{print_output, write_per_episode, Batch, Header};
 use crate::{stdout_error, Fail, Result};
 use fuzzynav::batch::{EpisodeResult, HistogramSpec, MAX_EPISODES};
-use fuzzynav::controller::ControllerKind;
+use fuzzynav::controller::ControllerEntry;
 use fuzzynav::Metrics;
 use serde::{Deserialize, Serialize};
 use std::io::{BufWriter, Read, Write};
@@ -78,7 +78,7 @@ struct ShardFile {
     batch: Header,
     /// The unsharded batch's episode count.
     episodes: u64,
-    controllers: Vec<ControllerKind>,
+    controllers: Vec<ControllerEntry>,
     histogram: HistogramSpec,
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     stopped: bool,
@@ -301,6 +301,7 @@ pub fn merge(out: &mut impl Write, a: MergeArgs) -> Result<()> {
     let histogram = first.histogram;
     let controllers = first.controllers.clone();
     let episodes = first.episodes;
+    let shows_kinds = fuzzynav::controller::shows_kinds(&controllers);
     // Shard k holds episodes k − 1, k − 1 + n, …: dealing them back in turn
     // restores the index order.
     shards.sort_by_key(|(_, f)| f.shard.k);
@@ -320,8 +321,7 @@ pub fn merge(out: &mut impl Write, a: MergeArgs) -> Result<()> {
                 .2
                 .into_iter()
                 .zip(&controllers)
-                .map(|(o, &controller)| Metrics {
-                    controller,
+                .map(|(o, c)| Metrics {
                     reached: o.0,
                     collided: o.1,
                     time_to_goal: o.2,
@@ -330,6 +330,7 @@ pub fn merge(out: &mut impl Write, a: MergeArgs) -> Result<()> {
                     omega_total_variation: o.5,
                     omega_sign_flips: o.6,
                     steps: o.7,
+                    ..Metrics::new(c.name(), c.kind(), shows_kinds)
                 })
                 .collect(),
         });

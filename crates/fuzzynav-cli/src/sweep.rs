@@ -10,9 +10,7 @@
 //! controllers), so each CSV row equals that batch's summary. Every point is
 //! built and checked before the first episode runs.
 
-use crate::batch::{
-    check_output_file, controller_names, run_indices, with_threads, Batch, SummaryOutput,
-};
+use crate::batch::{check_output_file, run_indices, with_threads, Batch, SummaryOutput};
 use crate::progress::Progress;
 use crate::provenance::{scenario_sha256, Stamped};
 use crate::{load, signals, stdout_error, Fail, Result, MAX_THREADS};
@@ -404,7 +402,7 @@ fn done_rows(done: &[PointOutput]) -> Vec<Row> {
         for c in &p.summary.summary.controllers {
             rows.push(Row {
                 values: p.values.clone(),
-                controller: controller_names(&[c.controller]).remove(0),
+                controller: c.controller.clone(),
                 collision_rate: c.collisions as f64 / c.episodes as f64,
                 mean_tv: c.mean_omega_total_variation,
             });
@@ -431,8 +429,8 @@ fn write_csv(path: &std::path::Path, axes: &[Axis], done: &[PointOutput]) -> Res
             }
             text.push_str(&format!(
                 "{},{},{},{},{},{},{},{},{},{},{}\n",
-                controller_names(&[c.controller]).remove(0),
-                c.controller.name(),
+                c.controller,
+                c.law.name(),
                 c.episodes,
                 c.reached,
                 real(c.success_rate),

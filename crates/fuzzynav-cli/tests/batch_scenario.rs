@@ -99,8 +99,8 @@ fn kinds(v: &Value) -> Vec<String> {
 fn the_scenarios_controllers_run_in_the_batch_as_in_run() {
     let mut s = fuzzynav::scenario::preset("paper-static").unwrap();
     s.controllers = vec![
-        fuzzynav::controller::ControllerKind::Saturation,
-        fuzzynav::controller::ControllerKind::Sign,
+        fuzzynav::controller::ControllerKind::Saturation.into(),
+        fuzzynav::controller::ControllerKind::Sign.into(),
     ];
     let dir = temp_dir("controllers");
     let path = dir.join("two.json");

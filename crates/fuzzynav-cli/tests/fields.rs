@@ -174,7 +174,7 @@ fn trailing_blank_lines_are_ignored_and_flags_that_choose_episodes_are_refused()
     }
     // The scenario's controllers run on the fields.
     let mut s = fuzzynav::scenario::preset("paper-static").unwrap();
-    s.controllers = vec![fuzzynav::ControllerKind::Sign];
+    s.controllers = vec![fuzzynav::ControllerKind::Sign.into()];
     let scenario = dir.join("sign.json");
     std::fs::write(&scenario, s.to_json_pretty()).unwrap();
     let out = fuzzynav(&[

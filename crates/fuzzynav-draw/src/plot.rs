@@ -3,7 +3,7 @@
 
 use crate::layout::{self, nice_step, LegendEntry};
 use crate::surface::{Align, Baseline, Path, Stroke, Surface, TextStyle};
-use crate::theme::{self, controller_color, controller_dash};
+use crate::theme::{self, controller_styles};
 use fuzzynav::recording::Track;
 use fuzzynav::Scenario;
 use std::f64::consts::PI;
@@ -429,11 +429,13 @@ pub fn dash_in_time(pts: &[(f64, f64)], dash: &[f64], x0: f64) -> Path {
 
 /// The legend entries of a plot figure.
 pub fn legend_entries(input: &PlotInput<'_>) -> Vec<LegendEntry> {
+    let styles = controller_styles(&input.scenario.controllers);
     let mut e: Vec<LegendEntry> = input
         .scenario
         .controllers
         .iter()
-        .map(|&c| LegendEntry::line(controller_color(c), controller_dash(c), 1.6, c.name()))
+        .zip(&styles)
+        .map(|(c, st)| LegendEntry::line(st.color, st.dash, 1.6, c.name()))
         .collect();
     let n = input.scenario.obstacles.len();
     if input.kind.of_obstacles() && n > 0 {
@@ -530,18 +532,15 @@ pub fn draw_obstacles(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
 /// chattering.
 pub fn draw_robots(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
     let dt = input.scenario.dt;
-    for tr in input.tracks.iter().rev() {
+    let styles = controller_styles(&input.scenario.controllers);
+    for (tr, st) in input.tracks.iter().zip(&styles).rev() {
         let n = rows_upto(tr, input.t_end, dt);
         if n == 0 {
             continue;
         }
         let pts = thinned(f, &tr.t[..n], &input.kind.column(tr)[..n]);
-        let dash = controller_dash(tr.controller);
-        let p = dash_in_time(&pts, dash, f.px(0.0));
-        out.stroke(
-            &p,
-            &Stroke::solid(controller_color(tr.controller), 1.4).rounded(),
-        );
+        let p = dash_in_time(&pts, st.dash, f.px(0.0));
+        out.stroke(&p, &Stroke::solid(st.color, 1.4).rounded());
     }
 }
 

@@ -6,7 +6,7 @@
 
 use crate::layout::{self, nice_step, LegendEntry, Placer};
 use crate::surface::{Align, Baseline, Path, Stroke, Surface, TextStyle};
-use crate::theme::{self, controller_color, controller_dash};
+use crate::theme::{self, controller_styles};
 use fuzzynav::planner::PointKind;
 use fuzzynav::recording::Track;
 use fuzzynav::world::Status;
@@ -420,13 +420,15 @@ fn arrow(
 
 /// The legend entries of a scene figure.
 pub fn legend_entries(s: &Scenario, show_inflated: bool) -> Vec<LegendEntry> {
+    let styles = controller_styles(&s.controllers);
     let mut e: Vec<LegendEntry> = s
         .controllers
         .iter()
-        .map(|&c| {
+        .zip(&styles)
+        .map(|(c, st)| {
             LegendEntry::line(
-                controller_color(c),
-                controller_dash(c),
+                st.color,
+                st.dash,
                 2.0,
                 format!("{} robot and trail", c.name()),
             )
@@ -716,6 +718,7 @@ fn draw_trails(out: &mut dyn Surface, input: &SceneInput<'_>) {
     let w = input.world;
     let t = w.time();
     let n = w.robots().len().min(input.tracks.len());
+    let styles = controller_styles(&w.scenario().controllers);
     for i in (0..n).rev() {
         let tr = &input.tracks[i];
         let len = tr.rows_before(t + 1e-9 * w.scenario().dt).min(tr.len());
@@ -738,12 +741,12 @@ fn draw_trails(out: &mut dyn Surface, input: &SceneInput<'_>) {
         let pose = w.robots()[i].pose;
         let (ex, ey) = v.to_px(pose.x, pose.y);
         p.line_to(ex, ey);
-        let kind = tr.controller;
+        let st = styles[i];
         let width = 2.0 + 1.5 * i as f64;
         out.stroke(
             &p,
-            &Stroke::solid(controller_color(kind).alpha(0.85), width)
-                .dashed(controller_dash(kind))
+            &Stroke::solid(st.color.alpha(0.85), width)
+                .dashed(st.dash)
                 .rounded(),
         );
     }
@@ -754,6 +757,7 @@ fn draw_robots(out: &mut dyn Surface, input: &SceneInput<'_>) {
     let w = input.world;
     let s = w.scenario();
     let n = w.robots().len();
+    let styles = controller_styles(&s.controllers);
     // The explained robot last, so it is on top where robots overlap.
     let order = (0..n)
         .filter(|&i| i != input.explain)
@@ -762,7 +766,7 @@ fn draw_robots(out: &mut dyn Surface, input: &SceneInput<'_>) {
         let r = &w.robots()[i];
         let (sx, sy) = v.to_px(r.pose.x, r.pose.y);
         let rad = (s.robot.radius * v.scale).max(5.0);
-        let color = controller_color(r.metrics.controller);
+        let color = styles[i].color;
         let mut p = Path::new();
         p.circle(sx, sy, rad);
         out.fill(&p, color);
@@ -804,6 +808,7 @@ fn draw_plan(
     let Some(robot) = w.robots().get(input.explain) else {
         return;
     };
+    let style = controller_styles(&s.controllers)[input.explain];
     let alpha = robot.pose.heading;
     let sc = v.scale;
     let (sx, sy) = v.to_px(robot.pose.x, robot.pose.y);
@@ -930,10 +935,7 @@ fn draw_plan(
     let mut p = Path::new();
     p.round_rect(bx, by - 9.0, bw, 18.0, 4.0);
     out.fill(&p, theme::WHITE);
-    out.stroke(
-        &p,
-        &Stroke::solid(controller_color(robot.metrics.controller), 1.5),
-    );
+    out.stroke(&p, &Stroke::solid(style.color, 1.5));
     out.text(&text, bx + 5.0, by, &st);
 }
 

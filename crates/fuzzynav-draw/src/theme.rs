@@ -2,7 +2,7 @@
 //! controller's colour and dash pattern.
 
 use crate::surface::Color;
-use fuzzynav::ControllerKind;
+use fuzzynav::{ControllerEntry, ControllerKind};
 
 /// Text.
 pub const INK: Color = Color::hex(0x1b2330);
@@ -97,4 +97,70 @@ pub fn controller_dash(kind: ControllerKind) -> &'static [f64] {
         ControllerKind::Sign => &[7.0, 3.0],
         ControllerKind::Saturation => &[2.0, 2.0, 7.0, 2.0],
     }
+}
+
+/// The colours and dashes a document's controllers are drawn with, one pair
+/// per entry (spec §12, §15): the first three slots are today's `fuzzy`,
+/// `sign` and `saturation`, the rest Okabe–Ito's other hues, each with its
+/// own dash, so that eight robots stay apart in colour and in greyscale.
+const SLOTS: [(Color, &[f64]); 8] = [
+    (Color::hex(0x0072b2), &[]),
+    (Color::hex(0xd55e00), &[7.0, 3.0]),
+    (Color::hex(0x7b4fa6), &[2.0, 2.0, 7.0, 2.0]),
+    (Color::hex(0x009e73), &[1.5, 2.5]),
+    (Color::hex(0xcc79a7), &[10.0, 3.0, 2.0, 3.0]),
+    (Color::hex(0x56b4e9), &[4.0, 4.0]),
+    (Color::hex(0xe69f00), &[12.0, 4.0]),
+    (Color::hex(0x4d4d4d), &[2.0, 4.0, 2.0, 8.0]),
+];
+
+/// One robot's colour and dash pattern.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotStyle {
+    /// Its colour.
+    pub color: Color,
+    /// Its dash pattern (CSS pixels, on/off; empty: solid).
+    pub dash: &'static [f64],
+}
+
+/// The style of every entry of `controllers`, in order, each its own: an
+/// entry named after a kind (`"fuzzy"`, `"sign"`, `"saturation"` — every
+/// entry of a version-1 or -2 document) keeps that kind's colour and dash,
+/// so existing figures keep their bytes; the others take the free slots in
+/// list order. Up to eight entries (the document limit) never share one;
+/// beyond that the slots repeat.
+pub fn controller_styles(controllers: &[ControllerEntry]) -> Vec<RobotStyle> {
+    let kind_slot = |e: &ControllerEntry| {
+        ControllerKind::ALL
+            .iter()
+            .position(|k| k.name() == e.name())
+    };
+    let mut used = [false; SLOTS.len()];
+    for e in controllers {
+        if let Some(j) = kind_slot(e) {
+            used[j] = true;
+        }
+    }
+    let mut next = 0;
+    controllers
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let j = kind_slot(e).unwrap_or_else(|| {
+                while next < SLOTS.len() && used[next] {
+                    next += 1;
+                }
+                if next < SLOTS.len() {
+                    used[next] = true;
+                    next
+                } else {
+                    i % SLOTS.len()
+                }
+            });
+            RobotStyle {
+                color: SLOTS[j].0,
+                dash: SLOTS[j].1,
+            }
+        })
+        .collect()
 }

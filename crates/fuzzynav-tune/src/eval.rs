@@ -32,7 +32,7 @@ pub struct Job {
 impl Job {
     /// The controller this job runs.
     pub fn controller(&self) -> ControllerKind {
-        self.config.controllers[0]
+        self.config.controllers[0].kind()
     }
 }
 

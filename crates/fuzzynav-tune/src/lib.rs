@@ -719,13 +719,13 @@ impl Tuner {
             self.next_id += 1;
             let mut scenario = self.base.clone();
             scenario.fuzzy = fuzzy.clone();
-            scenario.controllers = vec![kind];
+            scenario.controllers = vec![kind.into()];
             let job = Job {
                 id,
                 role: label.clone(),
                 scenario,
                 config: BatchConfig {
-                    controllers: vec![kind],
+                    controllers: vec![kind.into()],
                     ..c
                 },
             };

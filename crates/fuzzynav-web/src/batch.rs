@@ -116,7 +116,12 @@ fn index_arg(name: &str, v: f64) -> Result<u64, JsError> {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MetricsIn {
-    controller: ControllerKind,
+    /// The controller's name (spec §12).
+    controller: String,
+    /// Its kind: present in a version-3 document's results, else the name
+    /// is the kind.
+    #[serde(default)]
+    kind: Option<ControllerKind>,
     reached: bool,
     time_to_goal: Option<f64>,
     path_length: f64,
@@ -136,27 +141,41 @@ struct EpisodeIn {
     robots: Vec<MetricsIn>,
 }
 
-impl From<EpisodeIn> for EpisodeResult {
-    fn from(e: EpisodeIn) -> Self {
-        EpisodeResult {
+impl TryFrom<EpisodeIn> for EpisodeResult {
+    type Error = JsError;
+    fn try_from(e: EpisodeIn) -> Result<Self, JsError> {
+        Ok(EpisodeResult {
             index: e.index,
             obstacles: e.obstacles,
             robots: e
                 .robots
                 .into_iter()
-                .map(|m| Metrics {
-                    controller: m.controller,
-                    reached: m.reached,
-                    time_to_goal: m.time_to_goal,
-                    path_length: m.path_length,
-                    min_clearance: m.min_clearance,
-                    collided: m.collided,
-                    omega_total_variation: m.omega_total_variation,
-                    omega_sign_flips: m.omega_sign_flips,
-                    steps: m.steps,
+                .map(|m| {
+                    let law = m
+                        .kind
+                        .or_else(|| ControllerKind::from_name(&m.controller))
+                        .ok_or_else(|| {
+                            js_error(format!(
+                                "results: controller {:?} has no kind",
+                                m.controller
+                            ))
+                        })?;
+                    Ok(Metrics {
+                        controller: m.controller,
+                        kind: m.kind,
+                        law,
+                        reached: m.reached,
+                        time_to_goal: m.time_to_goal,
+                        path_length: m.path_length,
+                        min_clearance: m.min_clearance,
+                        collided: m.collided,
+                        omega_total_variation: m.omega_total_variation,
+                        omega_sign_flips: m.omega_sign_flips,
+                        steps: m.steps,
+                    })
                 })
-                .collect(),
-        }
+                .collect::<Result<_, JsError>>()?,
+        })
     }
 }
 
@@ -170,7 +189,10 @@ pub fn summarize(results: JsValue, scenario: JsValue) -> Result<JsValue, JsError
     let base = base_from_js(scenario)?;
     let results: Vec<EpisodeIn> =
         serde_wasm_bindgen::from_value(results).map_err(|e| js_error(format!("results: {e}")))?;
-    let results: Vec<EpisodeResult> = results.into_iter().map(Into::into).collect();
+    let results: Vec<EpisodeResult> = results
+        .into_iter()
+        .map(TryInto::try_into)
+        .collect::<Result<_, _>>()?;
     to_js(&Summary::from_results(
         &results,
         HistogramSpec::for_route(&base),

@@ -312,7 +312,13 @@ pub struct Sim {
 
 #[derive(Serialize)]
 struct RobotState<'a> {
-    controller: ControllerKind,
+    /// The controller's name (spec §12; a version-1 or -2 document's names
+    /// are its kinds, so pages that read this as the kind still work).
+    controller: &'a str,
+    /// The same name, under the name the spec gives it.
+    name: &'a str,
+    /// The controller's kind.
+    kind: ControllerKind,
     x: f64,
     y: f64,
     heading: f64,
@@ -451,7 +457,9 @@ impl Sim {
                 .iter()
                 .enumerate()
                 .map(|(i, r)| RobotState {
-                    controller: r.metrics.controller,
+                    controller: &r.metrics.controller,
+                    name: &r.metrics.controller,
+                    kind: r.metrics.kind(),
                     x: r.pose.x,
                     y: r.pose.y,
                     heading: r.pose.heading,

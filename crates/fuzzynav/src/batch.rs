@@ -376,7 +376,7 @@ mod tests {
             (
                 "sign twice",
                 BatchConfig {
-                    controllers: vec![ControllerKind::Sign, ControllerKind::Sign],
+                    controllers: vec![ControllerKind::Sign.into(), ControllerKind::Sign.into()],
                     ..d()
                 },
                 "controllers[1] names \"sign\" twice",

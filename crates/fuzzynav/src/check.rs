@@ -126,15 +126,4 @@ impl Checker {
             self.fail(path, format!("must be at most {max} characters, got {n}"));
         }
     }
-    /// A non-empty list of controllers, none named twice.
-    pub(crate) fn controllers(&mut self, path: &str, list: &[crate::ControllerKind]) {
-        if list.is_empty() {
-            self.fail(path, "must name at least one controller".into());
-        }
-        for (i, k) in list.iter().enumerate() {
-            if list[..i].contains(k) {
-                self.fail(&format!("{path}[{i}]"), format!("names \"{k}\" twice"));
-            }
-        }
-    }
 }

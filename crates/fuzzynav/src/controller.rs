@@ -2,6 +2,7 @@
 //!
 //! Every controller sees the same planner output; they differ only here.
 
+use crate::check::Checker;
 use crate::fuzzy::{FuzzyController, FuzzyEngine};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_2;
@@ -92,5 +93,229 @@ impl Controller {
             Controller::Saturation { boundary } => omega_max * (e / boundary).clamp(-1.0, 1.0),
         };
         w.clamp(-omega_max, omega_max)
+    }
+}
+
+impl ControllerKind {
+    /// The kind named `name` in documents (`"fuzzy"`, `"sign"`,
+    /// `"saturation"`), if any.
+    pub fn from_name(name: &str) -> Option<ControllerKind> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+}
+
+/// Limits of a document's `controllers` list (spec §12).
+pub mod limits {
+    /// Most controllers (robots) in one document.
+    pub const MAX_CONTROLLERS: usize = 8;
+    /// Longest controller name, in characters.
+    pub const MAX_CONTROLLER_NAME: usize = 40;
+}
+
+/// Whether `name` is a valid controller name: 1 to
+/// [`limits::MAX_CONTROLLER_NAME`] characters of `a–z 0–9 - _ .`.
+pub fn valid_name(name: &str) -> bool {
+    (1..=limits::MAX_CONTROLLER_NAME).contains(&name.len())
+        && name
+            .bytes()
+            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b"-_.".contains(&b))
+}
+
+/// A controller written as an object in a version-3 document (spec §12):
+/// its own name, its kind, and optionally its own parameters, which
+/// override the document's top-level `fuzzy` / `saturation` for it alone.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NamedController {
+    /// The robot's name in every output (1–40 characters of `a–z 0–9 - _ .`,
+    /// unique in the list).
+    pub name: String,
+    /// Which law it runs.
+    pub kind: ControllerKind,
+    /// Its own fuzzy controller (kind `fuzzy` only); absent: the document's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fuzzy: Option<FuzzyController>,
+    /// Its own boundary layer b, radians (kind `saturation` only); absent:
+    /// the document's `saturation.boundary`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub boundary: Option<f64>,
+}
+
+/// One entry of a document's `controllers`: a kind's name (`"fuzzy"`, what
+/// every version-1 and -2 document says: named after its kind, with the
+/// document's parameters) or an object (version 3).
+///
+/// It serializes as it was written, so a document keeps its bytes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum ControllerEntry {
+    /// A string: `{ "name": K, "kind": K }` with the top-level parameters.
+    Kind(ControllerKind),
+    /// An object with its own name and, optionally, parameters.
+    Named(NamedController),
+}
+
+impl From<ControllerKind> for ControllerEntry {
+    fn from(k: ControllerKind) -> Self {
+        ControllerEntry::Kind(k)
+    }
+}
+
+impl ControllerEntry {
+    /// The robot's name in every output.
+    pub fn name(&self) -> &str {
+        match self {
+            ControllerEntry::Kind(k) => k.name(),
+            ControllerEntry::Named(n) => &n.name,
+        }
+    }
+
+    /// The law it runs.
+    pub fn kind(&self) -> ControllerKind {
+        match self {
+            ControllerEntry::Kind(k) => *k,
+            ControllerEntry::Named(n) => n.kind,
+        }
+    }
+
+    /// Its own fuzzy controller, if it has one.
+    pub fn own_fuzzy(&self) -> Option<&FuzzyController> {
+        match self {
+            ControllerEntry::Named(n) => n.fuzzy.as_ref(),
+            ControllerEntry::Kind(_) => None,
+        }
+    }
+
+    /// Its own saturation boundary, if it has one.
+    pub fn own_boundary(&self) -> Option<f64> {
+        match self {
+            ControllerEntry::Named(n) => n.boundary,
+            ControllerEntry::Kind(_) => None,
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for ControllerEntry {
+    /// A string reads as a kind (with serde's "unknown variant" error, as
+    /// before objects existed), a map as a [`NamedController`], so errors
+    /// keep naming the field inside the object.
+    fn deserialize<D: serde::Deserializer<'de>>(de: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = ControllerEntry;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a controller kind (\"fuzzy\", \"sign\", \"saturation\") or an object {name, kind, …}")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<ControllerEntry, E> {
+                use serde::de::IntoDeserializer;
+                ControllerKind::deserialize(v.into_deserializer()).map(ControllerEntry::Kind)
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> Result<ControllerEntry, A::Error> {
+                NamedController::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+                    .map(ControllerEntry::Named)
+            }
+        }
+        de.deserialize_any(V)
+    }
+}
+
+/// Whether outputs give each robot's `kind` beside its name: when some
+/// controller is written as an object, so names may differ from kinds.
+/// When every entry is a string its name is its kind, and leaving `kind` out
+/// keeps version-1 and -2 documents' outputs byte for byte. It depends on
+/// the list alone, so `merge` of a batch's shards decides as the batch did.
+pub fn shows_kinds(controllers: &[ControllerEntry]) -> bool {
+    controllers
+        .iter()
+        .any(|e| matches!(e, ControllerEntry::Named(_)))
+}
+
+/// Checks a `controllers` list (spec §12): 1 to
+/// [`limits::MAX_CONTROLLERS`] entries, every name valid and used once, an
+/// object's own parameters only for its kind and within their bounds. The
+/// document's version is the scenario validator's to check.
+pub(crate) fn check_controllers(c: &mut Checker, path: &str, list: &[ControllerEntry]) {
+    if list.is_empty() {
+        c.fail(path, "must name at least one controller".into());
+    }
+    if list.len() > limits::MAX_CONTROLLERS {
+        c.fail(
+            path,
+            format!(
+                "must have at most {} entries, got {}",
+                limits::MAX_CONTROLLERS,
+                list.len()
+            ),
+        );
+    }
+    for (i, e) in list.iter().enumerate() {
+        let first = list[..i].iter().position(|p| p.name() == e.name());
+        let n = match e {
+            ControllerEntry::Kind(k) => {
+                if first.is_some() {
+                    c.fail(&format!("{path}[{i}]"), format!("names \"{k}\" twice"));
+                }
+                continue;
+            }
+            ControllerEntry::Named(n) => n,
+        };
+        if !valid_name(&n.name) {
+            c.fail(
+                &format!("{path}[{i}].name"),
+                format!(
+                    "must be 1 to {} characters of a-z 0-9 - _ ., got {:?}",
+                    limits::MAX_CONTROLLER_NAME,
+                    n.name
+                ),
+            );
+        } else if let Some(j) = first {
+            c.fail(
+                &format!("{path}[{i}].name"),
+                format!("must be unique, got {:?}, the name of {path}[{j}]", n.name),
+            );
+        }
+        if let Some(f) = &n.fuzzy {
+            if n.kind == ControllerKind::Fuzzy {
+                f.check(c, &format!("{path}[{i}].fuzzy"));
+            } else {
+                c.fail(
+                    &format!("{path}[{i}].fuzzy"),
+                    format!(
+                        "is only for kind \"fuzzy\", this controller's kind is \"{}\"",
+                        n.kind
+                    ),
+                );
+            }
+        }
+        if let Some(b) = n.boundary {
+            if n.kind == ControllerKind::Saturation {
+                c.range(
+                    &format!("{path}[{i}].boundary"),
+                    b,
+                    0.0,
+                    false,
+                    crate::scenario::limits::MAX_BOUNDARY,
+                );
+            } else {
+                c.fail(
+                    &format!("{path}[{i}].boundary"),
+                    format!(
+                        "is only for kind \"saturation\", this controller's kind is \"{}\"",
+                        n.kind
+                    ),
+                );
+            }
+        }
+    }
+}
+
+impl PartialEq<ControllerKind> for ControllerEntry {
+    /// Whether this entry is the string `kind` (what every entry of a
+    /// version-1 or -2 document is).
+    fn eq(&self, kind: &ControllerKind) -> bool {
+        matches!(self, ControllerEntry::Kind(k) if k == kind)
     }
 }

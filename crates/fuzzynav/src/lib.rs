@@ -29,7 +29,7 @@ pub mod stats;
 pub mod world;
 
 pub use check::num as format_number;
-pub use controller::{Controller, ControllerKind};
+pub use controller::{Controller, ControllerEntry, ControllerKind, NamedController};
 pub use fuzzy::{FuzzyController, FuzzyEngine, FuzzySet, Membership, Rule, Shape};
 pub use kinematics::Pose;
 pub use metrics::Metrics;

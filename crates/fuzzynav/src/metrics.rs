@@ -6,8 +6,17 @@ use serde::Serialize;
 /// The metrics of one robot, as the CLI prints them in `robots`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Metrics {
-    /// Which controller drove this robot.
-    pub controller: ControllerKind,
+    /// The name of the controller that drove this robot (spec §12; in a
+    /// version-1 or -2 document, its kind's name).
+    pub controller: String,
+    /// Its kind, given only where a controller is written as an object
+    /// ([`crate::controller::shows_kinds`]), so that version-1 and -2
+    /// documents' outputs keep their bytes. [`Metrics::kind`] always knows it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kind: Option<ControllerKind>,
+    /// The kind, whether or not it is shown.
+    #[serde(skip)]
+    pub law: ControllerKind,
     /// Whether the robot came within `goal_tolerance` of the goal.
     pub reached: bool,
     /// t at arrival, if it arrived.
@@ -28,9 +37,11 @@ pub struct Metrics {
 
 impl Metrics {
     /// Fresh metrics for a robot that has not moved yet.
-    pub fn new(controller: ControllerKind) -> Self {
+    pub fn new(name: impl Into<String>, kind: ControllerKind, show_kind: bool) -> Self {
         Metrics {
-            controller,
+            controller: name.into(),
+            kind: show_kind.then_some(kind),
+            law: kind,
             reached: false,
             time_to_goal: None,
             path_length: 0.0,
@@ -40,6 +51,11 @@ impl Metrics {
             omega_sign_flips: 0,
             steps: 0,
         }
+    }
+
+    /// The kind of controller that drove this robot.
+    pub fn kind(&self) -> ControllerKind {
+        self.law
     }
 
     /// Records one clearance sample.

@@ -38,8 +38,10 @@ pub struct Edit {
 /// The trace rows of one robot, as columns (the page views them in place).
 #[derive(Clone, Debug)]
 pub struct Track {
-    /// Which robot.
-    pub controller: ControllerKind,
+    /// Which robot: its controller's name (spec §12).
+    pub name: String,
+    /// Its controller's kind.
+    pub kind: ControllerKind,
     /// Time of each row, t = k·τ.
     pub t: Vec<f64>,
     /// Position at t.
@@ -57,9 +59,10 @@ pub struct Track {
 }
 
 impl Track {
-    fn new(controller: ControllerKind) -> Track {
+    fn new(name: String, kind: ControllerKind) -> Track {
         Track {
-            controller,
+            name,
+            kind,
             t: Vec::new(),
             x: Vec::new(),
             y: Vec::new(),
@@ -106,11 +109,13 @@ impl Track {
         self.t.partition_point(|&x| x < t)
     }
 
-    /// Row `i` as a trace row (wheel speeds are not kept: they are 0 here).
-    pub fn row(&self, i: usize) -> Option<TraceRow> {
+    /// Row `i` as a trace row of robot `robot` (this track's index in the
+    /// recording; wheel speeds are not kept: they are 0 here).
+    pub fn row(&self, robot: usize, i: usize) -> Option<TraceRow> {
         Some(TraceRow {
             t: *self.t.get(i)?,
-            controller: self.controller,
+            robot,
+            kind: self.kind,
             x: self.x[i],
             y: self.y[i],
             heading: self.heading[i],
@@ -126,8 +131,10 @@ impl Track {
 pub struct TraceRow {
     /// Time t = k·τ.
     pub t: f64,
-    /// Which robot.
-    pub controller: ControllerKind,
+    /// Which robot: its index in the scenario's `controllers`.
+    pub robot: usize,
+    /// The kind of controller that drove it.
+    pub kind: ControllerKind,
     /// Position at t.
     pub x: f64,
     /// Position at t.
@@ -143,11 +150,12 @@ pub struct TraceRow {
 }
 
 impl TraceRow {
-    /// The CSV row, formatted exactly as [`StepRecord::csv_row`].
-    pub fn csv_row(&self) -> String {
+    /// The CSV row, formatted exactly as [`StepRecord::csv_row`]; `name`
+    /// is the robot's controller's name.
+    pub fn csv_row(&self, name: &str) -> String {
         crate::world::csv_row(
             self.t,
-            self.controller,
+            name,
             self.x,
             self.y,
             self.heading,
@@ -198,7 +206,7 @@ impl Recording {
             .head
             .robots()
             .iter()
-            .map(|r| Track::new(r.metrics.controller))
+            .map(|r| Track::new(r.metrics.controller.clone(), r.metrics.kind()))
             .collect();
     }
 
@@ -231,14 +239,7 @@ impl Recording {
     /// once every robot is done (as [`World::step`]).
     pub fn step(&mut self) -> bool {
         let tracks = &mut self.tracks;
-        let mut robot = 0;
-        let running = self.head.step_with(|rec| {
-            // Rows come in controller order; a robot that stopped is skipped.
-            while tracks[robot].controller != rec.controller {
-                robot += 1;
-            }
-            tracks[robot].push(rec);
-        });
+        let running = self.head.step_with(|rec| tracks[rec.robot].push(rec));
         let k = self.head.k();
         if k % CHECKPOINT_EVERY == 0 && k / CHECKPOINT_EVERY == self.checkpoints.len() {
             self.checkpoints.push(self.head.clone());
@@ -346,7 +347,7 @@ impl Recording {
         let tr = self.tracks.get(robot)?;
         let t = k as f64 * self.head.scenario().dt;
         let i = tr.rows_before(t);
-        tr.row(i).filter(|r| r.t == t)
+        tr.row(robot, i).filter(|r| r.t == t)
     }
 
     /// The recorded trace as CSV, header first, rows in step order and, within
@@ -370,7 +371,11 @@ impl Recording {
             let t = self.tracks[i].t[next[i]];
             for (j, tr) in self.tracks.iter().enumerate() {
                 if next[j] < tr.len() && tr.t[next[j]] == t {
-                    out.push_str(&tr.row(next[j]).map(|r| r.csv_row()).unwrap_or_default());
+                    out.push_str(
+                        &tr.row(j, next[j])
+                            .map(|r| r.csv_row(&tr.name))
+                            .unwrap_or_default(),
+                    );
                     out.push('\n');
                     next[j] += 1;
                 }
@@ -385,8 +390,9 @@ impl Recording {
     pub fn full_trace_csv(&self) -> String {
         let mut out = self.trace_csv();
         let mut w = self.head.clone();
+        let tracks = &self.tracks;
         while w.step_with(|r| {
-            out.push_str(&r.csv_row());
+            out.push_str(&r.csv_row(&tracks[r.robot].name));
             out.push('\n');
         }) {}
         out
@@ -411,7 +417,8 @@ pub fn next_row(world: &World, i: usize) -> Option<TraceRow> {
     let plan = s.plan_at(p, r.pose.heading, t);
     Some(TraceRow {
         t,
-        controller: r.metrics.controller,
+        robot: i,
+        kind: r.metrics.kind(),
         x: r.pose.x,
         y: r.pose.y,
         heading: r.pose.heading,

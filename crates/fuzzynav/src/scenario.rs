@@ -7,7 +7,7 @@
 //! [`Scenario::validate`], so an error reads the same everywhere: it names the
 //! field path and the bad value, e.g. `obstacles[2].radius must be > 0, got -1`.
 
-use crate::controller::{Controller, ControllerKind};
+use crate::controller::{Controller, ControllerEntry, ControllerKind};
 use crate::fuzzy::FuzzyController;
 use crate::kinematics::Pose;
 use crate::planner::{Plan, PlannerConfig};
@@ -101,7 +101,7 @@ impl Default for SaturationParams {
 }
 
 /// The schema version this build writes and the newest it reads.
-pub const SCHEMA_VERSION: u32 = 2;
+pub const SCHEMA_VERSION: u32 = 3;
 
 fn version_1() -> u32 {
     1
@@ -111,16 +111,17 @@ fn is_version_1(v: &u32) -> bool {
     *v == 1
 }
 
-fn default_controllers() -> Vec<ControllerKind> {
-    vec![ControllerKind::Fuzzy, ControllerKind::Sign]
+fn default_controllers() -> Vec<ControllerEntry> {
+    vec![ControllerKind::Fuzzy.into(), ControllerKind::Sign.into()]
 }
 
 /// A whole scenario document (spec §6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
-    /// Schema version: absent means 1 (before set shapes and rules), the
-    /// current one is [`SCHEMA_VERSION`]; newer documents are refused. A
+    /// Schema version: absent means 1 (before set shapes and rules), 2 adds
+    /// set shapes and rules, 3 controllers written as objects (spec §12);
+    /// the current one is [`SCHEMA_VERSION`]; newer documents are refused. A
     /// document read with set shapes or rules is raised to 2, so what it is
     /// written back as says what a reader needs; version 1 is not written, so
     /// documents without those features keep their bytes.
@@ -150,9 +151,11 @@ pub struct Scenario {
     /// The `saturation` baseline's boundary layer (an extension of spec §6).
     #[serde(default)]
     pub saturation: SaturationParams,
-    /// Which controllers run, one robot each, in this order.
+    /// Which controllers run, one robot each, in this order: kinds' names
+    /// (`"fuzzy"`, with the top-level parameters) or, in a version-3
+    /// document, objects with their own name and parameters (spec §12).
     #[serde(default = "default_controllers")]
-    pub controllers: Vec<ControllerKind>,
+    pub controllers: Vec<ControllerEntry>,
 }
 
 pub use crate::check::ScenarioError;
@@ -479,7 +482,22 @@ impl Scenario {
             false,
             limits::MAX_BOUNDARY,
         );
-        c.controllers("controllers", &self.controllers);
+        if let Some(i) = self
+            .controllers
+            .iter()
+            .position(|e| matches!(e, ControllerEntry::Named(_)))
+        {
+            if self.version < 3 {
+                c.fail(
+                    &format!("controllers[{i}]"),
+                    format!(
+                        "is an object: objects need \"version\": 3, got version {}",
+                        self.version
+                    ),
+                );
+            }
+        }
+        crate::controller::check_controllers(&mut c, "controllers", &self.controllers);
         c.finish()
     }
 
@@ -508,7 +526,42 @@ impl Scenario {
         w
     }
 
-    /// The controller of one kind, with this scenario's parameters.
+    /// The controller of entry `i` of `controllers`, with its own
+    /// parameters where it has them and the document's otherwise.
+    ///
+    /// Panics if `i` is out of range.
+    pub fn controller_at(&self, i: usize) -> Controller {
+        self.entry_controller(&self.controllers[i])
+    }
+
+    /// The controller an entry (of this document's list or another's, such
+    /// as a batch configuration's) runs on this document's parameters.
+    pub fn entry_controller(&self, e: &ControllerEntry) -> Controller {
+        match (e.kind(), e.own_fuzzy(), e.own_boundary()) {
+            (ControllerKind::Fuzzy, Some(f), _) => Controller::fuzzy(f),
+            (ControllerKind::Saturation, _, Some(boundary)) => Controller::Saturation { boundary },
+            (kind, _, _) => self.controller(kind),
+        }
+    }
+
+    /// The fuzzy controller entry `i` runs: its own, or the document's.
+    /// Panics if `i` is out of range.
+    pub fn fuzzy_at(&self, i: usize) -> &FuzzyController {
+        self.controllers[i].own_fuzzy().unwrap_or(&self.fuzzy)
+    }
+
+    /// The index of the controller named `name`, if any.
+    pub fn controller_index(&self, name: &str) -> Option<usize> {
+        self.controllers.iter().position(|e| e.name() == name)
+    }
+
+    /// Whether outputs give each robot's `kind` beside its name
+    /// ([`crate::controller::shows_kinds`]).
+    pub fn shows_kinds(&self) -> bool {
+        crate::controller::shows_kinds(&self.controllers)
+    }
+
+    /// The controller of one kind, with this scenario's top-level parameters.
     pub fn controller(&self, kind: ControllerKind) -> Controller {
         match kind {
             ControllerKind::Fuzzy => Controller::fuzzy(&self.fuzzy),

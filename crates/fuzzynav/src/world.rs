@@ -26,8 +26,11 @@ pub enum Status {
 pub struct StepRecord {
     /// Time t = k·τ.
     pub t: f64,
-    /// Which robot.
-    pub controller: ControllerKind,
+    /// Which robot: its index in the scenario's `controllers` (its name is
+    /// that entry's, [`crate::ControllerEntry::name`]).
+    pub robot: usize,
+    /// The kind of controller that drove it.
+    pub kind: ControllerKind,
     /// Position at t.
     pub x: f64,
     /// Position at t.
@@ -107,15 +110,15 @@ impl World {
     fn fresh_robots(s: &Scenario) -> Vec<Robot> {
         s.controllers
             .iter()
-            .map(|&kind| Robot {
-                controller: s.controller(kind),
+            .map(|entry| Robot {
+                controller: s.entry_controller(entry),
                 // Headings live in (−π, π] everywhere else; the document may say −3.8.
                 pose: Pose {
                     heading: crate::angle::wrap(s.start.heading),
                     ..s.start
                 },
                 status: Status::Running,
-                metrics: Metrics::new(kind),
+                metrics: Metrics::new(entry.name(), entry.kind(), s.shows_kinds()),
                 plan: Plan::default(),
                 last: None,
                 signals: crate::signals::Signals::default(),
@@ -138,17 +141,26 @@ impl World {
     /// controllers — resets the world to t = 0 instead. Returns whether it reset.
     pub fn update(&mut self, scenario: Scenario) -> Result<bool, ScenarioError> {
         scenario.validate()?;
+        // A controller's own parameters change mid-run like the top-level
+        // ones; its name or kind (or the list) does not.
+        let same_robots = scenario.controllers.len() == self.scenario.controllers.len()
+            && scenario
+                .controllers
+                .iter()
+                .zip(&self.scenario.controllers)
+                .all(|(a, b)| a.name() == b.name() && a.kind() == b.kind());
         let must_reset = scenario.dt != self.scenario.dt
             || scenario.start != self.scenario.start
-            || scenario.controllers != self.scenario.controllers;
+            || scenario.shows_kinds() != self.scenario.shows_kinds()
+            || !same_robots;
         self.n = scenario.steps();
         self.directions = Self::directions(&scenario);
         self.scenario = scenario;
         if must_reset {
             self.reset();
         } else {
-            for r in &mut self.robots {
-                r.controller = self.scenario.controller(r.metrics.controller);
+            for (i, r) in self.robots.iter_mut().enumerate() {
+                r.controller = self.scenario.controller_at(i);
                 // A longer t_max lets a timed-out robot go on.
                 if r.status == Status::TimedOut && self.k < self.n {
                     r.status = Status::Running;
@@ -225,7 +237,7 @@ impl World {
                 .map(|(o, u)| DVec2::new(o.x, o.y) + *u * (o.speed * t)),
         );
         let goal: DVec2 = s.goal.into();
-        for r in &mut self.robots {
+        for (robot, r) in self.robots.iter_mut().enumerate() {
             if r.status != Status::Running {
                 continue;
             }
@@ -285,7 +297,8 @@ impl World {
             let (v_left, v_right) = wheel_speeds(s.robot.speed, omega, s.robot.wheel_base);
             let rec = StepRecord {
                 t,
-                controller: r.metrics.controller,
+                robot,
+                kind: r.metrics.kind(),
                 x: r.pose.x,
                 y: r.pose.y,
                 heading: r.pose.heading,
@@ -335,7 +348,7 @@ pub fn csv_number(v: f64) -> String {
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn csv_row(
     t: f64,
-    controller: ControllerKind,
+    controller: &str,
     x: f64,
     y: f64,
     heading: f64,
@@ -347,7 +360,7 @@ pub(crate) fn csv_row(
     let mut out = String::with_capacity(128);
     out.push_str(buf.format(t));
     out.push(',');
-    out.push_str(controller.name());
+    out.push_str(controller);
     for v in [x, y, heading, omega, e] {
         out.push(',');
         out.push_str(buf.format(v));
@@ -358,11 +371,12 @@ pub(crate) fn csv_row(
 }
 
 impl StepRecord {
-    /// One trace CSV row, without the line break ([`csv_row`]).
-    pub fn csv_row(&self) -> String {
+    /// One trace CSV row, without the line break ([`csv_row`]); `name` is
+    /// the robot's controller's name (the `controller` column).
+    pub fn csv_row(&self, name: &str) -> String {
         csv_row(
             self.t,
-            self.controller,
+            name,
             self.x,
             self.y,
             self.heading,
@@ -378,8 +392,13 @@ pub fn trace_csv(scenario: &Scenario) -> Result<String, ScenarioError> {
     let mut world = World::new(scenario.clone())?;
     let mut out = String::from(TRACE_CSV_HEADER);
     out.push('\n');
+    let names: Vec<String> = scenario
+        .controllers
+        .iter()
+        .map(|e| e.name().to_string())
+        .collect();
     while world.step_with(|r| {
-        out.push_str(&r.csv_row());
+        out.push_str(&r.csv_row(&names[r.robot]));
         out.push('\n');
     }) {}
     Ok(out)

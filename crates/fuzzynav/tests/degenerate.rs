@@ -134,7 +134,7 @@ fn e_far_from_every_set_uses_the_fallback_in_a_run() {
         width: 1e-3,
     };
     s.fuzzy.consequents = vec![0.25];
-    s.controllers = vec![fuzzynav::ControllerKind::Fuzzy];
+    s.controllers = vec![fuzzynav::ControllerKind::Fuzzy.into()];
     let c = s.controller(fuzzynav::ControllerKind::Fuzzy);
     assert_eq!(c.omega(1.0, s.robot.omega_max), 0.25);
     run_checked(s);

@@ -136,7 +136,7 @@ fn legacy_trace(s: &Scenario) -> String {
     while world.step_with(|r| {
         out.push_str(&format!(
             "{},{},{},{},{},{},{},{}\n",
-            r.t, r.controller, r.x, r.y, r.heading, r.omega, r.e, r.case
+            r.t, r.kind, r.x, r.y, r.heading, r.omega, r.e, r.case
         ));
     }) {}
     out
@@ -147,9 +147,9 @@ fn digests() -> Vec<(String, u64)> {
     for name in PRESETS.iter().map(|p| p.0) {
         let mut s = preset(name).unwrap();
         s.controllers = vec![
-            ControllerKind::Fuzzy,
-            ControllerKind::Sign,
-            ControllerKind::Saturation,
+            ControllerKind::Fuzzy.into(),
+            ControllerKind::Sign.into(),
+            ControllerKind::Saturation.into(),
         ];
         let csv = legacy_trace(&s);
         out.push((format!("trace:{name}"), fnv1a(csv.as_bytes(), FNV_OFFSET)));

@@ -97,7 +97,7 @@ prop_compose! {
             obstacles,
             fuzzy,
             saturation: SaturationParams { boundary },
-            controllers,
+            controllers: controllers.into_iter().map(Into::into).collect(),
         }
     }
 }
@@ -111,9 +111,9 @@ fn run(s: &Scenario) -> (Vec<StepRecord>, Vec<Vec<f64>>, World) {
     loop {
         let before = trace.len();
         let more = w.step_with(|r| trace.push(*r));
-        let planned: Vec<ControllerKind> = trace[before..].iter().map(|r| r.controller).collect();
-        for r in w.robots() {
-            if planned.contains(&r.metrics.controller) {
+        let planned: Vec<usize> = trace[before..].iter().map(|r| r.robot).collect();
+        for (i, r) in w.robots().iter().enumerate() {
+            if planned.contains(&i) {
                 thetas.push(r.plan.theta.clone());
             }
         }
@@ -174,7 +174,7 @@ proptest! {
         let (trace, _, w) = run(&s);
         let mut rows = format!("{TRACE_CSV_HEADER}\n");
         for r in &trace {
-            rows.push_str(&r.csv_row());
+            rows.push_str(&r.csv_row(r.kind.name()));
             rows.push('\n');
         }
         let back = Scenario::from_json(&s.to_json_pretty()).expect("export imports");
@@ -192,7 +192,7 @@ proptest! {
     /// ±omega_max (Eq. 9 is a convex combination).
     #[test]
     fn fuzzy_commands_within_consequents(mut s in scenario()) {
-        s.controllers = vec![ControllerKind::Fuzzy];
+        s.controllers = vec![ControllerKind::Fuzzy.into()];
         let (trace, _, _) = run(&s);
         let om = s.robot.omega_max;
         let lo = s.fuzzy.consequents.iter().copied().fold(f64::INFINITY, f64::min);
@@ -383,7 +383,7 @@ prop_compose! {
             s.fuzzy.consequents.push(nums[15]);
         }
         if dup {
-            let k = s.controllers[0];
+            let k = s.controllers[0].clone();
             s.controllers.push(k);
         }
         s

@@ -184,7 +184,10 @@ fn recorded_trace_is_the_cli_trace_and_seeking_changes_nothing() {
         // Each recorded row is the CLI's row at its step.
         let lines: Vec<&str> = cli.lines().collect();
         let w = rec.world_at(100);
-        let row = rec.row_at(&w, 0).unwrap().csv_row();
+        let row = rec
+            .row_at(&w, 0)
+            .unwrap()
+            .csv_row(w.scenario().controllers[0].name());
         assert!(lines.contains(&row.as_str()), "{row}");
     }
 }

@@ -154,7 +154,7 @@ fn controllers_that_are_not_mirror_symmetric_keep_their_arithmetic() {
 /// The fuzzy robot's commands on `paper-static`.
 fn fuzzy_commands(name: &str) -> Vec<f64> {
     let mut s = preset(name).unwrap();
-    s.controllers = vec![ControllerKind::Fuzzy];
+    s.controllers = vec![ControllerKind::Fuzzy.into()];
     let mut w = World::new(s).unwrap();
     let mut omega = Vec::new();
     while w.step_with(|r| omega.push(r.omega)) {}
@@ -195,7 +195,7 @@ fn fields(row: &str) -> Vec<&str> {
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn the_trace_csv_writes_shortest_round_trip_numbers_with_exponents() {
     let mut s = preset("paper-static").unwrap();
-    s.controllers = vec![ControllerKind::Fuzzy];
+    s.controllers = vec![ControllerKind::Fuzzy.into()];
     let csv = fuzzynav::world::trace_csv(&s).unwrap();
     let mut lines = csv.lines();
     assert_eq!(lines.next(), Some(fuzzynav::world::TRACE_CSV_HEADER));
@@ -232,7 +232,7 @@ fn the_trace_csv_writes_shortest_round_trip_numbers_with_exponents() {
             assert!(!digits.starts_with("0.00000"), "{text} in {row}");
             exponents += usize::from(text.contains('e'));
         }
-        assert_eq!(row, &r.csv_row());
+        assert_eq!(row, &r.csv_row(r.kind.name()));
     }
     assert!(exponents > 0);
 }

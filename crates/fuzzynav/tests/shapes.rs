@@ -423,7 +423,7 @@ fn fallback_with_rules() {
 }
 
 /// Schema version: absent = 1 and not written; shapes or rules raise it to 2;
-/// a newer one is refused.
+/// a newer one than 3 (spec §12) is refused.
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn schema_version() {
     let plain = preset("paper-static").unwrap();
@@ -438,16 +438,16 @@ fn schema_version() {
     assert!(text.contains("\"shape\": \"triangle\""));
     assert_eq!(Scenario::from_json(&text).unwrap(), s);
     let mut v: serde_json::Value = serde_json::from_str(&plain.to_json_pretty()).unwrap();
-    v["version"] = 3.into();
+    v["version"] = 4.into();
     assert_eq!(
         Scenario::from_json(&v.to_string()).unwrap_err().to_string(),
-        "version must be 1 to 2 (this fuzzynav reads schema versions up to 2), got 3"
+        "version must be 1 to 3 (this fuzzynav reads schema versions up to 3), got 4"
     );
     v["version"] = 0.into();
     assert!(Scenario::from_json(&v.to_string())
         .unwrap_err()
         .to_string()
-        .starts_with("version must be 1 to 2"));
+        .starts_with("version must be 1 to 3"));
     v["version"] = 2.into();
     assert_eq!(Scenario::from_json(&v.to_string()).unwrap().version, 2);
     v["version"] = 1.5.into();

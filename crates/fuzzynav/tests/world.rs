@@ -50,7 +50,7 @@ fn tiny() -> Scenario {
         obstacles: Vec::new(),
         fuzzy: FuzzyController::default(),
         saturation: SaturationParams::default(),
-        controllers: ALL.to_vec(),
+        controllers: ALL.map(Into::into).to_vec(),
     }
 }
 
@@ -72,7 +72,7 @@ fn straight_run_to_goal_ahead() {
     assert!(w.finished());
     for r in w.robots() {
         let m = &r.metrics;
-        let who = m.controller;
+        let who = &m.controller;
         assert_eq!(r.status, Status::Arrived, "{who}");
         assert!(m.reached, "{who}");
         // t = k as f64 * dt, never accumulated.
@@ -82,7 +82,7 @@ fn straight_run_to_goal_ahead() {
         assert_eq!(m.min_clearance, None, "{who}");
         assert!(!m.collided, "{who}");
         assert_eq!(m.omega_sign_flips, 0, "{who}");
-        if who == ControllerKind::Fuzzy {
+        if *who == "fuzzy" {
             assert!(m.omega_total_variation <= 1e-15, "{who}");
         } else {
             assert_eq!(m.omega_total_variation, 0.0, "{who}");
@@ -95,7 +95,7 @@ fn straight_run_to_goal_ahead() {
     assert_eq!(trace.len(), 3 * 48);
     for (i, rec) in trace.iter().enumerate() {
         let k = i / 3;
-        assert_eq!(rec.controller, ALL[i % 3]);
+        assert_eq!(rec.kind, ALL[i % 3]);
         assert_eq!(rec.t, k as f64 * 0.1);
         close(rec.x, 0.02 * k as f64, "trace x");
         assert_eq!(rec.case, 0);
@@ -276,7 +276,7 @@ fn fuzzy_at_half_pi() -> f64 {
 fn update_applies_params_mid_run_and_resets_on_dt() {
     let mut s = tiny();
     s.goal = Point { x: 0.0, y: 5.0 };
-    s.controllers = vec![ControllerKind::Fuzzy];
+    s.controllers = vec![ControllerKind::Fuzzy.into()];
     let mut w = World::new(s.clone()).expect("valid");
     let mut trace = Vec::new();
     for _ in 0..10 {
@@ -348,7 +348,7 @@ fn paper_presets_reach_without_collision_and_fuzzy_is_smooth() {
         let tv = |k: ControllerKind| {
             metrics
                 .iter()
-                .find(|m| m.controller == k)
+                .find(|m| m.kind() == k)
                 .expect("controller present")
                 .omega_total_variation
         };

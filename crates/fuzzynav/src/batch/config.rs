@@ -2,7 +2,7 @@
 
 use super::{route_length, FIELD_END_MARGIN, MAX_BATCH_OBSTACLES, MAX_EPISODES};
 use crate::check::num;
-use crate::controller::ControllerKind;
+use crate::controller::{ControllerEntry, ControllerKind};
 use crate::scenario::{limits, Checker, Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
 
@@ -41,8 +41,10 @@ pub struct BatchConfig {
     pub seed: u64,
     /// Number of episodes, 1 to [`MAX_EPISODES`] (default 100).
     pub episodes: u64,
-    /// Controllers compared, one robot each (default: fuzzy, sign, saturation).
-    pub controllers: Vec<ControllerKind>,
+    /// Controllers compared, one robot each (default: fuzzy, sign,
+    /// saturation), written as in a scenario's `controllers` (objects need a
+    /// version-3 base scenario).
+    pub controllers: Vec<ControllerEntry>,
     /// Obstacles per episode (default 3..=12, at most [`MAX_BATCH_OBSTACLES`]).
     pub obstacle_count: CountRange,
     /// Obstacle radius, metres (default 0.2..0.8; min > 0, max ≤ 10).
@@ -72,7 +74,7 @@ impl Default for BatchConfig {
         BatchConfig {
             seed: 1,
             episodes: 100,
-            controllers: ControllerKind::ALL.to_vec(),
+            controllers: ControllerKind::ALL.map(ControllerEntry::Kind).to_vec(),
             obstacle_count: CountRange { min: 3, max: 12 },
             radius: Range { min: 0.2, max: 0.8 },
             speed: Range {
@@ -160,7 +162,7 @@ impl BatchConfig {
                 ),
             );
         }
-        c.controllers("controllers", &self.controllers);
+        crate::controller::check_controllers(&mut c, "controllers", &self.controllers);
         let count = self.obstacle_count;
         if count.max > MAX_BATCH_OBSTACLES {
             c.fail(

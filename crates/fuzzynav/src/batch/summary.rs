@@ -94,8 +94,15 @@ impl Histogram {
 /// One controller's results over a batch.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ControllerSummary {
-    /// Which controller.
-    pub controller: ControllerKind,
+    /// Which controller: its name (spec §12).
+    pub controller: String,
+    /// Its kind, given only where a controller is written as an object
+    /// (as [`crate::Metrics`]'s `kind`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kind: Option<ControllerKind>,
+    /// The kind, whether or not it is shown.
+    #[serde(skip)]
+    pub law: ControllerKind,
     /// Episodes it ran.
     pub episodes: u64,
     /// Episodes in which it reached the goal.
@@ -132,7 +139,9 @@ pub struct Summary {
 
 /// Running sums for one controller, turned into means at the end.
 struct Acc {
-    kind: ControllerKind,
+    name: String,
+    kind: Option<ControllerKind>,
+    law: ControllerKind,
     episodes: u64,
     reached: u64,
     collisions: u64,
@@ -157,11 +166,13 @@ impl Summary {
         for r in &ordered {
             obstacles_sum += r.obstacles as u64;
             for m in &r.robots {
-                let pos = match accs.iter().position(|a| a.kind == m.controller) {
+                let pos = match accs.iter().position(|a| a.name == m.controller) {
                     Some(p) => p,
                     None => {
                         accs.push(Acc {
-                            kind: m.controller,
+                            name: m.controller.clone(),
+                            kind: m.kind,
+                            law: m.kind(),
                             episodes: 0,
                             reached: 0,
                             collisions: 0,
@@ -197,7 +208,9 @@ impl Summary {
             controllers: accs
                 .into_iter()
                 .map(|a| ControllerSummary {
-                    controller: a.kind,
+                    controller: a.name,
+                    kind: a.kind,
+                    law: a.law,
                     episodes: a.episodes,
                     reached: a.reached,
                     success_rate: a.reached as f64 / a.episodes as f64,

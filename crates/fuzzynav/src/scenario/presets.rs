@@ -65,9 +65,9 @@ fn base(name: &str) -> Scenario {
         fuzzy: FuzzyController::default(),
         saturation: SaturationParams::default(),
         controllers: vec![
-            ControllerKind::Fuzzy,
-            ControllerKind::Sign,
-            ControllerKind::Saturation,
+            ControllerKind::Fuzzy.into(),
+            ControllerKind::Sign.into(),
+            ControllerKind::Saturation.into(),
         ],
     }
 }
