@@ -8,6 +8,7 @@
 //! are reduced in index order by the tuner.
 
 use crate::{load, stdout_error, Fail, Result, MAX_THREADS};
+use fuzzynav::{ControllerEntry, ControllerKind};
 use fuzzynav_tune::{
     evaluate, validation_seed, Fields, Job, Outcome, ParamKind, Phase, Start, TuneOptions, Tuner,
     MAX_BUDGET, MAX_EPISODES, MAX_FINALISTS,
@@ -70,7 +71,13 @@ pub struct TuneArgs {
     /// 50 (default 6).
     #[arg(long, allow_hyphen_values = true)]
     pub finalists: Option<String>,
-    /// Write the scenario with only `fuzzy` replaced by the best found.
+    /// The fuzzy controller to tune, by name (default: the first fuzzy
+    /// one; with none in the list, the document's top-level `fuzzy`).
+    #[arg(long, value_name = "NAME", allow_hyphen_values = true)]
+    pub controller: Option<String>,
+    /// Write the scenario with only the tuned controller's `fuzzy` replaced
+    /// by the best found (the top-level `fuzzy` for a string entry, the
+    /// object's own for an object).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// The name of the scenario written to --out (default: the scenario's
@@ -262,9 +269,17 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
     if let Some(path) = &a.out {
         check_out(path)?;
     }
-    let base = load(&a.scenario)?;
-    let tuned_name = tuned_name(&base, a.name.as_deref())?;
-    let scenario_sha256 = crate::provenance::scenario_sha256(&base);
+    let doc = load(&a.scenario)?;
+    let tuned_name = tuned_name(&doc, a.name.as_deref())?;
+    let scenario_sha256 = crate::provenance::scenario_sha256(&doc);
+    let target = tuned_controller(&doc, a.controller.as_deref())?;
+    // The tuner works on a document's top-level `fuzzy`: it gets the
+    // document with that replaced by the chosen controller's (the same
+    // document, byte for byte, when the controller is a string entry).
+    let mut base = doc.clone();
+    if let Some(i) = target {
+        base.fuzzy = doc.fuzzy_at(i).clone();
+    }
     let options = TuneOptions {
         seed,
         episodes,
@@ -336,22 +351,71 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?;
     eprintln!("tune: {}", report.message);
     if let Some(path) = &a.out {
-        let mut s = tuner
+        let best = tuner
             .tuned_scenario()
-            .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?;
+            .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?
+            .fuzzy;
+        let mut s = doc.clone();
+        match target.map(|i| &mut s.controllers[i]) {
+            Some(ControllerEntry::Named(n)) => n.fuzzy = Some(best),
+            _ => s.fuzzy = best,
+        }
         s.name = tuned_name;
         let shown = path.display();
         std::fs::write(path, format!("{}\n", s.to_json_pretty()))
             .map_err(|e| format!("cannot write {shown}: {e}"))?;
     }
+    // Where names are chosen (spec §12), the report says which controller
+    // it tuned; otherwise it keeps its bytes.
+    let body = TuneOutput {
+        controller: target
+            .filter(|_| doc.shows_kinds())
+            .map(|i| doc.controllers[i].name()),
+        report: &report,
+    };
     let stamped = crate::provenance::Stamped {
         fuzzynav: crate::provenance::this_build(),
         scenario_sha256,
-        body: &report,
+        body: &body,
     };
     let json = serde_json::to_string_pretty(&stamped)
         .map_err(|e| format!("cannot serialize the report: {e}"))?;
     writeln!(out, "{json}").map_err(stdout_error)
+}
+
+/// The report, with the name of the controller tuned where the document
+/// names its controllers.
+#[derive(serde::Serialize)]
+struct TuneOutput<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    controller: Option<&'a str>,
+    #[serde(flatten)]
+    report: &'a fuzzynav_tune::Report,
+}
+
+/// The index of the controller `--controller` names (it must be a fuzzy
+/// one), or of the first fuzzy controller; `None` when the flag is absent
+/// and no controller is fuzzy (the top-level `fuzzy` is tuned, as before
+/// controllers had names).
+fn tuned_controller(doc: &fuzzynav::Scenario, name: Option<&str>) -> Result<Option<usize>> {
+    let Some(name) = name else {
+        return Ok(doc
+            .controllers
+            .iter()
+            .position(|e| e.kind() == ControllerKind::Fuzzy));
+    };
+    let names: Vec<&str> = doc.controllers.iter().map(|e| e.name()).collect();
+    match doc.controller_index(name) {
+        None => Err(Fail::Input(format!(
+            "--controller must name one of the scenario's controllers ({}), got {name:?}",
+            names.join(", ")
+        ))),
+        Some(i) if doc.controllers[i].kind() != ControllerKind::Fuzzy => Err(Fail::Input(format!(
+            "--controller must name a fuzzy controller, got {name:?}, of kind {}",
+            doc.controllers[i].kind()
+        ))),
+        Some(i) => Ok(Some(i)),
+    }
 }
 
 /// The name of the scenario `--out` writes: `--name`, checked as the
