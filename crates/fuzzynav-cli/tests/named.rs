@@ -263,3 +263,30 @@ fn objects_in_an_old_document_are_refused_naming_the_field() {
         )
     );
 }
+
+#[test]
+fn figures_draw_each_named_controller_in_its_own_style() {
+    let dir = temp_dir("figure");
+    let (doc, _) = four(&dir);
+    let out = dir.join("omega.svg");
+    ok(&[
+        "figure",
+        &doc,
+        "--kind",
+        "omega",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let svg = std::fs::read_to_string(&out).unwrap();
+    for name in NAMES {
+        assert!(svg.contains(&format!(">{name}<")), "legend names {name}");
+    }
+    // Four robots, four colours: today's three and the fourth slot's green.
+    for colour in ["#0072b2", "#d55e00", "#7b4fa6", "#009e73"] {
+        assert_eq!(
+            svg.matches(&format!("stroke=\"{colour}\"")).count(),
+            2,
+            "{colour}"
+        );
+    }
+}

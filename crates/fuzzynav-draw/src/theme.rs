@@ -164,3 +164,70 @@ pub fn controller_styles(controllers: &[ControllerEntry]) -> Vec<RobotStyle> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fuzzynav::NamedController;
+
+    fn named(name: &str, kind: ControllerKind) -> ControllerEntry {
+        ControllerEntry::Named(NamedController {
+            name: name.into(),
+            kind,
+            fuzzy: None,
+            boundary: None,
+        })
+    }
+
+    #[test]
+    fn todays_names_keep_todays_styles_in_any_order() {
+        use ControllerKind::*;
+        let today = |k: ControllerKind| match k {
+            Fuzzy => (Color::hex(0x0072b2), &[][..]),
+            Sign => (Color::hex(0xd55e00), &[7.0, 3.0][..]),
+            Saturation => (Color::hex(0x7b4fa6), &[2.0, 2.0, 7.0, 2.0][..]),
+        };
+        for list in [
+            vec![Fuzzy, Sign, Saturation],
+            vec![Sign],
+            vec![Saturation, Fuzzy],
+        ] {
+            let entries: Vec<ControllerEntry> = list.iter().map(|&k| k.into()).collect();
+            for (k, st) in list.iter().zip(controller_styles(&entries)) {
+                assert_eq!((st.color, st.dash), today(*k), "{k} in {list:?}");
+                assert_eq!((controller_color(*k), controller_dash(*k)), today(*k));
+            }
+        }
+    }
+
+    #[test]
+    fn eight_entries_get_eight_styles() {
+        let mut entries: Vec<ControllerEntry> = vec![ControllerKind::Sign.into()];
+        for i in 0..7 {
+            entries.push(named(&format!("f{i}"), ControllerKind::Fuzzy));
+        }
+        let styles = controller_styles(&entries);
+        // sign keeps its own; the others fill the remaining slots in order,
+        // fuzzy's first.
+        assert_eq!(styles[0].color, controller_color(ControllerKind::Sign));
+        assert_eq!(styles[1].color, controller_color(ControllerKind::Fuzzy));
+        assert_eq!(
+            styles[2].color,
+            controller_color(ControllerKind::Saturation)
+        );
+        for i in 0..8 {
+            for j in 0..i {
+                assert_ne!(styles[i].color, styles[j].color, "{i} vs {j}");
+                assert_ne!(styles[i].dash, styles[j].dash, "{i} vs {j}");
+            }
+        }
+        // A named entry called after a kind takes that kind's style.
+        let renamed = [
+            named("wide", ControllerKind::Fuzzy),
+            named("fuzzy", ControllerKind::Fuzzy),
+        ];
+        let s = controller_styles(&renamed);
+        assert_eq!(s[1].color, controller_color(ControllerKind::Fuzzy));
+        assert_eq!(s[0].color, controller_color(ControllerKind::Sign));
+    }
+}

@@ -126,6 +126,38 @@ fn live_fuzzy_edit_applies_without_reset() {
     assert_eq!(num(&robot0, "omega"), 0.0);
 }
 
+/// Spec §12: every robot of the state has its name and its kind; a
+/// version-2 document's names are its kinds, so `controller` reads as
+/// before.
+#[wasm_bindgen_test]
+fn state_names_every_robot_and_gives_its_kind() {
+    let doc = paper_static();
+    set(&doc, "version", JsValue::from_f64(3.0));
+    let list = JSON::parse(
+        r#"["fuzzy", {"name": "sat-45", "kind": "saturation", "boundary": 0.7853981633974483}]"#,
+    )
+    .unwrap();
+    set(&doc, "controllers", list);
+    let mut sim = Sim::new(doc).unwrap();
+    sim.step(3);
+    let state = sim.state().unwrap();
+    let robots = get(&state, "robots");
+    let r1 = Reflect::get_u32(&robots, 1).unwrap();
+    assert_eq!(get(&r1, "name").as_string().unwrap(), "sat-45");
+    assert_eq!(get(&r1, "controller").as_string().unwrap(), "sat-45");
+    assert_eq!(get(&r1, "kind").as_string().unwrap(), "saturation");
+    let r0 = Reflect::get_u32(&robots, 0).unwrap();
+    assert_eq!(get(&r0, "name").as_string().unwrap(), "fuzzy");
+    assert_eq!(get(&r0, "kind").as_string().unwrap(), "fuzzy");
+
+    let mut old = Sim::new(paper_static()).unwrap();
+    old.step(1);
+    let r = Reflect::get_u32(&get(&old.state().unwrap(), "robots"), 1).unwrap();
+    assert_eq!(get(&r, "controller").as_string().unwrap(), "sign");
+    assert_eq!(get(&r, "name").as_string().unwrap(), "sign");
+    assert_eq!(get(&r, "kind").as_string().unwrap(), "sign");
+}
+
 #[wasm_bindgen_test]
 fn changing_dt_resets() {
     let mut sim = Sim::new(paper_static()).unwrap();
