@@ -123,9 +123,9 @@ fn batch_summarises_four_named_controllers_and_six_pairs() {
         .map(|p| (p["a"].as_str().unwrap(), p["b"].as_str().unwrap()))
         .collect();
     let mut want = Vec::new();
-    for a in 0..4 {
-        for b in a + 1..4 {
-            want.push((NAMES[a], NAMES[b]));
+    for (i, a) in NAMES.iter().enumerate() {
+        for b in &NAMES[i + 1..] {
+            want.push((*a, *b));
         }
     }
     assert_eq!(pairs, want);
