@@ -290,3 +290,41 @@ fn figures_draw_each_named_controller_in_its_own_style() {
         );
     }
 }
+
+/// spec §13's `controllers[2].boundary` path: a sweep varies one object's
+/// own parameter, and only its robot's rows change.
+#[test]
+fn sweep_varies_one_objects_own_boundary() {
+    let dir = temp_dir("sweep");
+    let (doc, _) = four(&dir);
+    let csv = dir.join("sweep.csv");
+    ok(&[
+        "sweep",
+        &doc,
+        "--set",
+        "controllers[3].boundary=0.3,0.6",
+        "--seed",
+        "1",
+        "--episodes",
+        "2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 8);
+    for (i, name) in NAMES.iter().enumerate() {
+        let (a, b) = (&rows[i], &rows[i + 4]);
+        assert_eq!((a[1], b[1]), (*name, *name));
+        assert_eq!((a[2], b[2]), (KINDS[i], KINDS[i]));
+        if *name == "sat-45" {
+            assert_ne!(a[3..], b[3..], "{name} changes with its boundary");
+        } else {
+            assert_eq!(a[3..], b[3..], "{name} does not");
+        }
+    }
+}
