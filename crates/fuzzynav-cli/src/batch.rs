@@ -389,7 +389,17 @@ fn batch_from_args(a: &BatchArgs) -> Result<Batch> {
         Some(path) => {
             let text = read_document(path)?;
             let cfg = BatchConfig::from_json(&text).map_err(|e| crate::document_error(path, e))?;
-            (cfg, config_lists_controllers(&text))
+            let lists = config_lists_controllers(&text);
+            if lists {
+                // Its controllers run on the scenario: objects need a
+                // version-3 one (spec §12), and the file is to blame.
+                let mut probe = base.clone();
+                probe.controllers.clone_from(&cfg.controllers);
+                probe
+                    .validate()
+                    .map_err(|e| crate::document_error(path, e))?;
+            }
+            (cfg, lists)
         }
         None => (BatchConfig::default(), false),
     };

@@ -262,6 +262,37 @@ fn objects_in_an_old_document_are_refused_naming_the_field() {
             "error: {p}: controllers[1] is an object: objects need \"version\": 3, got version 1"
         )
     );
+    // A batch configuration's objects run on the scenario: the file is named.
+    let cfg = dir.join("cfg.json");
+    std::fs::write(
+        &cfg,
+        r#"{"controllers": ["sign", {"name": "s2", "kind": "saturation", "boundary": 0.3}]}"#,
+    )
+    .unwrap();
+    let c = cfg.to_str().unwrap();
+    assert_eq!(
+        input_error(&["batch", "--config", c, "--episodes", "1"]),
+        format!(
+            "error: {c}: controllers[1] is an object: objects need \"version\": 3, got version 1"
+        )
+    );
+    let (doc, _) = four(&dir);
+    let out = json(&ok(&[
+        "batch",
+        "--config",
+        c,
+        "--episodes",
+        "1",
+        "--scenario",
+        &doc,
+    ]));
+    let names: Vec<&str> = out["summary"]["controllers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["controller"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["sign", "s2"]);
 }
 
 #[test]
