@@ -136,9 +136,11 @@ impl World {
     /// they are.
     ///
     /// Fuzzy sets, consequents, obstacles, goal, planner and robot parameters
-    /// take effect on the next step, as when tuning a real controller. A change
-    /// that cannot apply mid-run — `dt`, the start pose, or the list of
-    /// controllers — resets the world to t = 0 instead. Returns whether it reset.
+    /// (a controller object's own `fuzzy` or `boundary` too) take effect on
+    /// the next step, as when tuning a real controller. A change that cannot
+    /// apply mid-run — `dt`, the start pose, or the robots themselves (the
+    /// controllers' names, kinds and order, or whether outputs show kinds,
+    /// spec §12) — resets the world to t = 0 instead. Returns whether it reset.
     pub fn update(&mut self, scenario: Scenario) -> Result<bool, ScenarioError> {
         scenario.validate()?;
         // A controller's own parameters change mid-run like the top-level
