@@ -16,7 +16,6 @@ use crate::{
 };
 use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, HistogramSpec, Summary};
 use fuzzynav::controller::ControllerEntry;
-use fuzzynav::stats::{mcnemar_exact_p, MeanAcc};
 use fuzzynav::{Scenario, ScenarioError, World};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -272,85 +271,13 @@ struct BatchOutput<'a> {
     /// Present, and true, only when a signal stopped the batch early.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     stopped: bool,
-    summary: SummaryOutput,
-}
-
-/// The core's summary and the paired statistics over its controllers.
-#[derive(Serialize)]
-pub(crate) struct SummaryOutput {
-    #[serde(flatten)]
-    pub summary: Summary,
-    pairs: Vec<Pair>,
-}
-
-impl SummaryOutput {
-    /// The summary and pairs of `results` (in index order).
-    pub fn new(
-        controllers: &[ControllerEntry],
-        histogram: HistogramSpec,
-        results: &[EpisodeResult],
-    ) -> SummaryOutput {
-        SummaryOutput {
-            summary: Summary::from_results(results, histogram),
-            pairs: pairs(controllers, results),
-        }
-    }
-}
-
-/// Two controllers compared on the same episodes (spec §13).
-#[derive(Serialize)]
-struct Pair {
-    a: String,
-    b: String,
-    /// Episodes in which a collided and b did not.
-    collided_only_a: u64,
-    /// Episodes in which b collided and a did not.
-    collided_only_b: u64,
-    /// The exact two-sided McNemar p of those two counts.
-    mcnemar_p: f64,
-    /// Mean over the episodes of a's ω total variation minus b's, rad/s.
-    tv_diff_mean: f64,
-    /// Its normal 95 % interval; null below two episodes.
-    tv_diff_ci95: Option<[f64; 2]>,
-}
-
-/// Every pair a before b in document order, over `results` in index order
-/// (so the sums, and the bits, are the unsharded batch's).
-fn pairs(controllers: &[ControllerEntry], results: &[EpisodeResult]) -> Vec<Pair> {
-    if results.is_empty() {
-        return Vec::new();
-    }
-    let names = controller_names(controllers);
-    let mut out = Vec::new();
-    for a in 0..controllers.len() {
-        for b in a + 1..controllers.len() {
-            let (mut only_a, mut only_b) = (0u64, 0u64);
-            let mut diff = MeanAcc::new();
-            for r in results {
-                let (x, y) = (&r.robots[a], &r.robots[b]);
-                only_a += u64::from(x.collided && !y.collided);
-                only_b += u64::from(y.collided && !x.collided);
-                diff.push(x.omega_total_variation - y.omega_total_variation);
-            }
-            out.push(Pair {
-                a: names[a].clone(),
-                b: names[b].clone(),
-                collided_only_a: only_a,
-                collided_only_b: only_b,
-                mcnemar_p: mcnemar_exact_p(only_a, only_b),
-                tv_diff_mean: diff.mean(),
-                tv_diff_ci95: diff.ci95(),
-            });
-        }
-    }
-    out
+    summary: Summary,
 }
 
 /// Prints the output of a batch whose results (in index order) are `results`.
 pub(crate) fn print_output(
     out: &mut impl Write,
     header: &Header,
-    controllers: &[ControllerEntry],
     histogram: HistogramSpec,
     results: &[EpisodeResult],
     stopped: bool,
@@ -358,7 +285,7 @@ pub(crate) fn print_output(
     let output = BatchOutput {
         header,
         stopped,
-        summary: SummaryOutput::new(controllers, histogram, results),
+        summary: Summary::from_results(results, histogram),
     };
     let json = serde_json::to_string_pretty(&output)
         .map_err(|e| format!("cannot serialize the summary: {e}"))?;
@@ -458,14 +385,7 @@ pub fn batch(out: &mut impl Write, a: BatchArgs) -> Result<()> {
     }
     match shard {
         Some(id) => crate::merge::print_shard(out, &batch, id, &results, !complete),
-        None => print_output(
-            out,
-            &batch.header,
-            &batch.controllers,
-            batch.histogram(),
-            &results,
-            !complete,
-        ),
+        None => print_output(out, &batch.header, batch.histogram(), &results, !complete),
     }
 }
 

@@ -338,5 +338,5 @@ pub fn merge(out: &mut impl Write, a: MergeArgs) -> Result<()> {
     if let Some(path) = &a.per_episode {
         write_per_episode(path, &controllers, &results)?;
     }
-    print_output(out, &header, &controllers, histogram, &results, false)
+    print_output(out, &header, histogram, &results, false)
 }

@@ -10,11 +10,11 @@
 //! controllers), so each CSV row equals that batch's summary. Every point is
 //! built and checked before the first episode runs.
 
-use crate::batch::{check_output_file, run_indices, with_threads, Batch, SummaryOutput};
+use crate::batch::{check_output_file, run_indices, with_threads, Batch};
 use crate::progress::Progress;
 use crate::provenance::{scenario_sha256, Stamped};
 use crate::{load, signals, stdout_error, Fail, Result, MAX_THREADS};
-use fuzzynav::batch::{BatchConfig, MAX_EPISODES};
+use fuzzynav::batch::{BatchConfig, Summary, MAX_EPISODES};
 use fuzzynav::Scenario;
 use serde::Serialize;
 use serde_json::Value;
@@ -278,7 +278,7 @@ fn grid(base: &Scenario, axes: &[Axis]) -> Result<Vec<Point>> {
 struct PointOutput {
     values: Vec<Value>,
     scenario_sha256: String,
-    summary: SummaryOutput,
+    summary: Summary,
 }
 
 /// What `sweep` prints (after the provenance keys).
@@ -333,7 +333,7 @@ pub fn sweep(out: &mut impl Write, a: SweepArgs) -> Result<()> {
         done.push(PointOutput {
             values: p.values.clone(),
             scenario_sha256: scenario_sha256(&p.scenario),
-            summary: SummaryOutput::new(&batch.controllers, batch.histogram(), &results),
+            summary: Summary::from_results(&results, batch.histogram()),
         });
     }
     progress.finish();
@@ -399,7 +399,7 @@ pub(crate) struct Row {
 fn done_rows(done: &[PointOutput]) -> Vec<Row> {
     let mut rows = Vec::new();
     for p in done {
-        for c in &p.summary.summary.controllers {
+        for c in &p.summary.controllers {
             rows.push(Row {
                 values: p.values.clone(),
                 controller: c.controller.clone(),
@@ -422,7 +422,7 @@ fn write_csv(path: &std::path::Path, axes: &[Axis], done: &[PointOutput]) -> Res
     text.push('\n');
     let opt = |v: Option<f64>| v.map(real).unwrap_or_default();
     for p in done {
-        for c in &p.summary.summary.controllers {
+        for c in &p.summary.controllers {
             for v in &p.values {
                 text.push_str(&cell(v));
                 text.push(',');

@@ -638,10 +638,9 @@ fn batch_is_reproducible_for_any_thread_count() {
         ..Default::default()
     };
     let serial = fuzzynav::batch::run_batch(&fuzzynav::batch::default_base(), &cfg).unwrap();
-    // The CLI adds the paired statistics (tests/pairs.rs) to the core's summary.
-    let mut core_part = summary.clone();
-    core_part.as_object_mut().unwrap().remove("pairs");
-    assert_eq!(core_part, serde_json::to_value(&serial).unwrap());
+    // Pairs included (the core computes them, so the page's batch has them too).
+    assert_eq!(summary, &serde_json::to_value(&serial).unwrap());
+    assert_eq!(summary["pairs"].as_array().unwrap().len(), 3);
     for c in summary["controllers"].as_array().unwrap() {
         let reached = c["reached"].as_u64().unwrap();
         assert_eq!(reached + c["timeouts"].as_u64().unwrap(), 40);

@@ -4,6 +4,7 @@
 use super::{route_length, EpisodeResult};
 use crate::controller::ControllerKind;
 use crate::scenario::Scenario;
+use crate::stats::{mcnemar_exact_p, MeanAcc};
 use serde::{Deserialize, Serialize};
 
 /// Lower edge of the path-length histogram on a 12 m route (`paper-static`'s),
@@ -135,6 +136,61 @@ pub struct Summary {
     pub mean_obstacles: f64,
     /// One entry per controller, in order of first appearance.
     pub controllers: Vec<ControllerSummary>,
+    /// Every two controllers a before b compared on the same episodes
+    /// (spec §13); empty with one controller or no episode.
+    pub pairs: Vec<Pair>,
+}
+
+/// Two controllers compared on the same episodes (spec §13).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Pair {
+    /// The first controller's name.
+    pub a: String,
+    /// The second controller's name.
+    pub b: String,
+    /// Episodes in which a collided and b did not.
+    pub collided_only_a: u64,
+    /// Episodes in which b collided and a did not.
+    pub collided_only_b: u64,
+    /// The exact two-sided McNemar p of those two counts.
+    pub mcnemar_p: f64,
+    /// Mean over the episodes of a's ω total variation minus b's, rad/s.
+    pub tv_diff_mean: f64,
+    /// Its normal 95 % interval; `None` below two episodes.
+    pub tv_diff_ci95: Option<[f64; 2]>,
+}
+
+/// Every pair a before b in the episodes' robot order, over `ordered` (in
+/// index order, so the sums, and the bits, are the same for any worker or
+/// shard count).
+fn pairs(ordered: &[&EpisodeResult]) -> Vec<Pair> {
+    let Some(first) = ordered.first() else {
+        return Vec::new();
+    };
+    let n = first.robots.len();
+    let mut out = Vec::new();
+    for a in 0..n {
+        for b in a + 1..n {
+            let (mut only_a, mut only_b) = (0u64, 0u64);
+            let mut diff = MeanAcc::new();
+            for r in ordered {
+                let (x, y) = (&r.robots[a], &r.robots[b]);
+                only_a += u64::from(x.collided && !y.collided);
+                only_b += u64::from(y.collided && !x.collided);
+                diff.push(x.omega_total_variation - y.omega_total_variation);
+            }
+            out.push(Pair {
+                a: first.robots[a].controller.clone(),
+                b: first.robots[b].controller.clone(),
+                collided_only_a: only_a,
+                collided_only_b: only_b,
+                mcnemar_p: mcnemar_exact_p(only_a, only_b),
+                tv_diff_mean: diff.mean(),
+                tv_diff_ci95: diff.ci95(),
+            });
+        }
+    }
+    out
 }
 
 /// Running sums for one controller, turned into means at the end.
@@ -223,6 +279,7 @@ impl Summary {
                     path_length_histogram: a.histogram,
                 })
                 .collect(),
+            pairs: pairs(&ordered),
         }
     }
 }
