@@ -34,6 +34,8 @@ export class Scene {
     /** The background layer (grid) and the view it was drawn for (scene-draw.js). @type {HTMLCanvasElement | null} */
     this.bg = null;
     this.bgKey = '';
+    /** The label boxes of the last frame, from the renderer (scene-draw.js). @type {{ boxes: { text: string, x0: number, y0: number, x1: number, y1: number }[] }} */
+    this.labels = { boxes: [] };
     this.pointer = new ScenePointer(this);
     canvas.addEventListener('keydown', (e) => this.onKey(e));
     new ResizeObserver(() => {

@@ -181,6 +181,8 @@ pub fn title(s: &mut dyn Surface, text: &str, x: f64, y: f64) {
 #[derive(Debug, Default)]
 pub struct Placer {
     boxes: Vec<[f64; 4]>,
+    /// What each box holds: a label's text, or empty for a reserved box.
+    texts: Vec<String>,
     w: f64,
     h: f64,
     /// Room kept free at the bottom (the scale bar, the axis labels).
@@ -195,6 +197,7 @@ impl Placer {
     pub fn new(w: f64, h: f64, bottom: f64) -> Placer {
         Placer {
             boxes: Vec::new(),
+            texts: Vec::new(),
             w,
             h,
             bottom,
@@ -204,6 +207,32 @@ impl Placer {
     /// Reserves a box that labels must avoid.
     pub fn reserve(&mut self, x0: f64, y0: f64, x1: f64, y1: f64) {
         self.boxes.push([x0, y0, x1, y1]);
+        self.texts.push(String::new());
+    }
+
+    /// [`Placer::place`] for the label `text`, which the box then carries
+    /// (see [`Placer::into_boxes`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn place_text(
+        &mut self,
+        text: &str,
+        x: f64,
+        y: f64,
+        width: f64,
+        height: f64,
+        align: Align,
+    ) -> (f64, f64) {
+        let at = self.place(x, y, width, height, align);
+        if let Some(last) = self.texts.last_mut() {
+            *last = text.to_string();
+        }
+        at
+    }
+
+    /// Every box, reserved (empty text) or placed, in the order they came:
+    /// the page's tests check from them that no two labels overlap.
+    pub fn into_boxes(self) -> Vec<(String, [f64; 4])> {
+        self.texts.into_iter().zip(self.boxes).collect()
     }
 
     /// Whether a box is free of every reserved or placed one.
@@ -247,6 +276,7 @@ impl Placer {
                 if self.free(b) {
                     self.boxes
                         .push([bx0, yy - height / 2.0, bx0 + width, yy + height / 2.0]);
+                    self.texts.push(String::new());
                     return (ax, yy);
                 }
             }
@@ -254,6 +284,7 @@ impl Placer {
         let (ax, bx0) = first.unwrap_or((x, x0));
         self.boxes
             .push([bx0, y - height / 2.0, bx0 + width, y + height / 2.0]);
+        self.texts.push(String::new());
         (ax, y)
     }
 }

@@ -350,7 +350,7 @@ fn label(
         .bold()
         .align(align)
         .halo(3.0);
-    let (x, y) = placer.place(x, y, st.width(text), 14.0, align);
+    let (x, y) = placer.place_text(text, x, y, st.width(text), 14.0, align);
     out.text(text, x, y, &st);
 }
 
@@ -470,8 +470,9 @@ pub fn draw_scene(out: &mut dyn Surface, input: &SceneInput<'_>) {
 }
 
 /// Draws everything over the background: the page draws this every frame
-/// over its cached background.
-pub fn draw_foreground(out: &mut dyn Surface, input: &SceneInput<'_>) {
+/// over its cached background. Returns the boxes its labels were placed in
+/// and those they kept off (empty text), in surface pixels.
+pub fn draw_foreground(out: &mut dyn Surface, input: &SceneInput<'_>) -> Vec<(String, [f64; 4])> {
     let v = &input.view;
     let w = input.world;
     let s = w.scenario();
@@ -518,6 +519,7 @@ pub fn draw_foreground(out: &mut dyn Surface, input: &SceneInput<'_>) {
         layout::legend(out, &entries, v.width - 8.0, top);
         layout::title(out, title, 42.0, 8.0);
     }
+    placer.into_boxes()
 }
 
 fn draw_goal(out: &mut dyn Surface, placer: &mut Placer, s: &Scenario, v: &View) {
@@ -660,7 +662,7 @@ fn draw_obstacles(
         let st = TextStyle::new(10.0, theme::OBSTACLE_LABEL).bold().halo(3.0);
         let (ax, ay) = (x + r * FRAC_1_SQRT_2 + 3.0, y - r * FRAC_1_SQRT_2 - 6.0);
         let wd = st.width(&text);
-        let (lx, ly) = placer.place(ax, ay, wd, 14.0, Align::Left);
+        let (lx, ly) = placer.place_text(&text, ax, ay, wd, 14.0, Align::Left);
         out.text(&text, lx, ly, &st);
     }
     if let Some(plan) = plan {
@@ -925,7 +927,8 @@ fn draw_plan(
     };
     let st = TextStyle::new(11.0, theme::INK).bold();
     let bw = st.width(&text) + 10.0;
-    let (bx, by) = placer.place(
+    let (bx, by) = placer.place_text(
+        &text,
         sx - 14.0,
         sy + (s.robot.radius * sc).max(5.0) + 16.0,
         bw,

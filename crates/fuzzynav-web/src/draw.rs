@@ -37,6 +37,17 @@ fn selection(kind: &str, index: usize) -> Option<Selection> {
     }
 }
 
+/// A box the scene's labels were placed in, or kept off (empty `text`: a
+/// robot, the scale bar), in CSS pixels of the canvas.
+#[derive(Serialize)]
+struct LabelBox {
+    text: String,
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+}
+
 fn plot_kind(kind: &str) -> Result<PlotKind, JsError> {
     PlotKind::from_name(kind).ok_or_else(|| {
         js_error(format!(
@@ -73,7 +84,8 @@ impl Sim {
     /// Draws the step shown over the background: goal, obstacles, start,
     /// trails, the planner's explanation for robot `explain` (when
     /// `overlay`), robots, the selection and its handles, the axis titles
-    /// and the scale bar.
+    /// and the scale bar. Answers `[{text, x0, y0, x1, y1}]`, the boxes its
+    /// labels were placed in and those they kept off (empty text).
     #[wasm_bindgen(js_name = drawScene)]
     #[allow(clippy::too_many_arguments)]
     pub fn draw_scene(
@@ -89,9 +101,9 @@ impl Sim {
         explain: usize,
         selection_kind: &str,
         selection_index: usize,
-    ) {
+    ) -> Result<JsValue, JsError> {
         let mut out = CanvasSurface::new(ctx);
-        scene::draw_foreground(
+        let boxes = scene::draw_foreground(
             &mut out,
             &SceneInput {
                 world: &self.world,
@@ -104,6 +116,17 @@ impl Sim {
                 title: None,
             },
         );
+        let boxes: Vec<LabelBox> = boxes
+            .into_iter()
+            .map(|(text, [x0, y0, x1, y1])| LabelBox {
+                text,
+                x0,
+                y0,
+                x1,
+                y1,
+            })
+            .collect();
+        to_js(&boxes)
     }
 
     /// What is under canvas point (sx, sy) of the step shown: `{kind}` with

@@ -33,7 +33,7 @@ export class Sim {
   // The renderer (draw.rs): the scene and the time plots on a canvas, the
   // scene's handles and hit test. A view is (width, height, cx, cy, scale).
   drawSceneBackground(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number): void;
-  drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number, inflated: boolean, overlay: boolean, explain: number, selectionKind: string, selectionIndex: number): void;
+  drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number, inflated: boolean, overlay: boolean, explain: number, selectionKind: string, selectionIndex: number): { text: string, x0: number, y0: number, x1: number, y1: number }[];
   sceneHit(width: number, height: number, cx: number, cy: number, scale: number, selectionKind: string, selectionIndex: number, sx: number, sy: number, touch: boolean): { kind: string, index?: number } | null;
   headingHandle(width: number, height: number, cx: number, cy: number, scale: number): Float64Array;
   obstacleHandles(i: number, scale: number): Float64Array;
