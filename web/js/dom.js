@@ -125,12 +125,16 @@ export function installScrollHints() {
     const value = over ? 'true' : 'false';
     if (wrap.dataset.overflow !== value) wrap.dataset.overflow = value;
   };
-  // A wrap is resized by the layout; its table by what is put in it.
+  // A wrap is resized by the layout; its table by what is put in it. The
+  // mark is set on the next frame: set inside the callback, its caption
+  // would resize the wrap again within the same frame (a ResizeObserver loop).
   const resize = new ResizeObserver((entries) => {
+    const wraps = new Set();
     for (const e of entries) {
       const wrap = e.target.classList.contains('table-wrap') ? e.target : e.target.closest('.table-wrap');
-      if (wrap) check(/** @type {HTMLElement} */ (wrap));
+      if (wrap) wraps.add(/** @type {HTMLElement} */ (wrap));
     }
+    requestAnimationFrame(() => wraps.forEach(check));
   });
   const watched = new WeakSet();
   const watch = (root) => {

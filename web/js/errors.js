@@ -49,6 +49,10 @@ export function showFailure(err, context = 'Something went wrong') {
 /** Wires window errors, unhandled rejections and panic messages to the banner. */
 export function installFailureHandlers() {
   window.addEventListener('error', (e) => {
+    // The browser reports a ResizeObserver whose callback changed the layout
+    // again as an error event, but nothing failed: the notifications come on
+    // the next frame (the HTML spec's "loop limit"). Not a failure.
+    if (!e.error && /^ResizeObserver loop/.test(String(e.message))) return;
     // Resource load errors do not bubble to window; this is a script error.
     showFailure(e.error || e.message || 'unknown error', 'Unexpected error');
   });
