@@ -85,6 +85,16 @@ test('the Run button uses the panel inputs, clamped to the core limits', async (
   assert.equal(st.config.episodes, 40);
   const api = await page.evaluate((c) => playground.batch({ seed: 7, episodes: 40, workers: 1, controllers: c }), st.config.controllers);
   assert.deepEqual(st.summary, api, 'the button and the API agree');
+  // The pairs table under the results: one row per two controllers, the
+  // summary's own counts and p (spec §13's pairs, computed by the core).
+  const n = st.summary.controllers.length;
+  const pairRows = await page.$$eval('#batch-pairs tbody tr', (trs) => trs.map((tr) => [...tr.children].map((c) => c.textContent)));
+  assert.equal(pairRows.length, (n * (n - 1)) / 2);
+  for (const [k, p] of st.summary.pairs.entries()) {
+    assert.equal(pairRows[k][0], `${p.a} vs ${p.b}`);
+    assert.equal(pairRows[k][1], `${p.collided_only_a} / ${p.collided_only_b}`);
+    assert.ok(Math.abs(Number(pairRows[k][2]) - p.mcnemar_p) <= 0.0005 + 0.05 * p.mcnemar_p, `${pairRows[k].join(' | ')} vs p = ${p.mcnemar_p}`);
+  }
 });
 
 test('Cancel stops a long batch, shows "cancelled", and the page stays responsive meanwhile', async () => {

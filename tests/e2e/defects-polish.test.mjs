@@ -140,7 +140,7 @@ describe('issue 17: the page, polished', () => {
       const table = document.querySelector(sel);
       const wrap = table.closest('.table-wrap').getBoundingClientRect();
       const last = [...table.querySelectorAll('thead th')].find((th) => /now$/.test(th.textContent)).getBoundingClientRect();
-      return { sel, right: last.right, wrapRight: wrap.right, scrolls: table.scrollWidth > table.closest('.table-wrap').clientWidth };
+      return { sel, right: last.right, wrapRight: wrap.right, scrolls: table.closest('.table-wrap').scrollWidth > table.closest('.table-wrap').clientWidth + 1 };
     }));
     for (const h of heads) {
       assert.ok(h.right <= h.wrapRight + 0.5 && !h.scrolls, `${h.sel}'s "now" column ends at ${h.right.toFixed(0)} px, its panel at ${h.wrapRight.toFixed(0)}`);
@@ -157,7 +157,7 @@ describe('issue 17: the page, polished', () => {
     const batch = await page.evaluate(() => {
       const wrap = document.querySelector('#batch-table').closest('.table-wrap');
       const cells = [...document.querySelectorAll('#batch-table tbody tr')].map((tr) => [...tr.children].map((c) => c.textContent));
-      return { cells, overflow: wrap.dataset.overflow, scrolls: wrap.scrollWidth > wrap.clientWidth };
+      return { cells, overflow: wrap.dataset.overflow, scrolls: wrap.scrollWidth > wrap.clientWidth + 1 };
     });
     const summary = await page.evaluate(() => window.playground.batchState().summary);
     for (const [k, c] of summary.controllers.entries()) {

@@ -29,18 +29,22 @@ describe('numbers on the page', () => {
     await ctx.close();
   });
 
-  it('aimed at the goal, the default controller commands exactly 0: in the readout and in the trace CSV', async () => {
+  it('aimed at the goal, the default controller turns by no more than rounding, and the page says 0: in the readout and in the trace CSV', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => window.playground.step(0));
     const act = await page.evaluate(() => window.playground._app.frame.act);
     assert.ok(act, 'the Eq. 9 readout explains a robot');
-    // paper-static starts with e = 0; the weighted average's residue was
-    // ω = −5.8e-20 (and Σμ·y the same order).
-    assert.equal(act.e, 0);
-    assert.ok(Object.is(act.omega, 0), `ω = ${act.omega}`);
-    assert.ok(Object.is(act.sum_mu_y, 0), `Σμy = ${act.sum_mu_y}`);
-    const titles = await page.$$eval('#eq9 [title]', (els) => els.map((e) => e.title).join(' | '));
-    assert.doesNotMatch(titles, /e-\d/, titles);
+    // paper-static starts aimed at the goal: the planner's e is one ulp of
+    // π/2 (2.2e-16, from atan2), not 0. The controller is exactly odd, so ω
+    // has e's sign and its size (before the fix, ω(0) = −5.8e-20 turned the
+    // other way); the page writes both as 0 and keeps the exact value in the
+    // title only.
+    assert.ok(Math.abs(act.e) <= 4.5e-16, `e = ${act.e}`);
+    assert.ok(Math.abs(act.omega) <= Math.abs(act.e), `ω = ${act.omega}`);
+    assert.ok(act.omega === 0 || Math.sign(act.omega) === Math.sign(act.e), `ω = ${act.omega} turns against e = ${act.e}`);
+    const shown = await page.$eval('#eq9', (el) => el.innerText);
+    assert.doesNotMatch(shown, /e-\d/, shown);
+    assert.match(shown, /ω = 0 rad\/s/, shown);
 
     // The trace download (the button, as a user gets it) spells numbers with
     // exponents and starts from a command of exactly 0.

@@ -23,6 +23,15 @@ function cli(args) {
   return execFileSync(CLI, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 }
 
+/** The CLI's tune report without its provenance (spec §14: which build and
+ *  which document made it), which only the command line writes; the rest is
+ *  the page's report byte for byte. */
+function cliReport(args) {
+  const { fuzzynav: _build, scenario_sha256: _sha, ...rest } = JSON.parse(cli(args));
+  assert.ok(_build && typeof _sha === 'string', 'the CLI report carries its provenance');
+  return rest;
+}
+
 let page, log, tmp;
 
 useBrowser(async ({ browser, server }) => {
@@ -41,7 +50,7 @@ after(() => {
 let report;
 
 test('playground.tune equals `fuzzynav tune` for 1 and 3 workers', async (t) => {
-  const want = JSON.parse(cli(['tune', 'paper-static', '--seed', String(ARGS.seed), '--episodes', String(ARGS.episodes), '--budget', String(ARGS.budget), '--threads', '2']));
+  const want = cliReport(['tune', 'paper-static', '--seed', String(ARGS.seed), '--episodes', String(ARGS.episodes), '--budget', String(ARGS.budget), '--threads', '2']);
   assert.equal(want.scenario, 'paper-static');
   for (const workers of [1, 3]) {
     const got = await page.evaluate((o) => playground.tune(o), { ...ARGS, workers });
@@ -78,7 +87,7 @@ test('params, symmetric and a scenario of its own: still the CLI\'s report', asy
   await page.evaluate((d) => playground.setScenario(d), doc);
   const file = path.join(tmp, 'mine.json');
   fs.writeFileSync(file, await page.evaluate(() => playground.wasm.scenarioToJson(playground.scenario())));
-  const want = JSON.parse(cli(['tune', file, '--seed', '2', '--episodes', '8', '--budget', '6', '--params', 'all', '--symmetric', '--margin', '0.2']));
+  const want = cliReport(['tune', file, '--seed', '2', '--episodes', '8', '--budget', '6', '--params', 'all', '--symmetric', '--margin', '0.2']);
   const got = await page.evaluate(() => playground.tune({ seed: 2, episodes: 8, budget: 6, params: 'all', symmetric: true, margin: 0.2, workers: 2 }));
   assert.equal(got.scenario, 'dynamic, mine');
   assert.deepEqual(got, want);

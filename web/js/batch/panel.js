@@ -85,6 +85,7 @@ class BatchPanel {
       body: $('batch-table') && $('batch-table').querySelector('tbody'),
       hist: $('batch-hist'),
       histNote: $('batch-hist-note'),
+      pairs: /** @type {HTMLTableElement} */ ($('batch-pairs')),
       legend: $('batch-legend'),
       ran: $('batch-scenario'),
     };
@@ -277,12 +278,37 @@ class BatchPanel {
     return this.previous && (st.state === 'cancelled' || st.state === 'error') ? this.previous.summary : null;
   }
 
+  /** The summary's pairs, one row each: the page's view of `fuzzynav batch`'s
+   *  `pairs` (spec §13), computed by the core from the same episodes. */
+  renderPairs(summary) {
+    const table = this.el.pairs;
+    if (!table) return;
+    const body = table.tBodies[0];
+    body.replaceChildren();
+    const pairs = summary?.pairs ?? [];
+    table.closest('.table-wrap')?.toggleAttribute('hidden', pairs.length === 0);
+    for (const p of pairs) {
+      const tr = document.createElement('tr');
+      tr.dataset.pair = `${p.a}|${p.b}`;
+      const ci = p.tv_diff_ci95 ? ` [${num(p.tv_diff_ci95[0], 1)}, ${num(p.tv_diff_ci95[1], 1)}]` : '';
+      const cells = [`${p.a} vs ${p.b}`, `${p.collided_only_a} / ${p.collided_only_b}`, pValue(p.mcnemar_p), `${num(p.tv_diff_mean, 1)}${ci}`];
+      cells.forEach((text, i) => {
+        const td = document.createElement(i === 0 ? 'th' : 'td');
+        if (i === 0) td.scope = 'row';
+        td.textContent = text;
+        tr.append(td);
+      });
+      body.append(tr);
+    }
+  }
+
   renderTable(summary) {
     const kept = !summary && this.previous && (this.status.state === 'cancelled' || this.status.state === 'error');
     if (kept) summary = this.previous.summary;
     const body = this.el.body;
     body.replaceChildren();
     this.el.legend.replaceChildren();
+    this.renderPairs(summary);
     if (!summary) {
       const tr = document.createElement('tr');
       const td = document.createElement('td');
@@ -329,6 +355,11 @@ class BatchPanel {
     const prev = kept ? `Shown: the previous run (seed ${this.previous.config.seed}, ${this.previous.config.episodes} episodes). ` : '';
     this.el.histNote.textContent = `${prev}Reached = the robot got to the goal by t_max, whether or not it touched an obstacle on the way; collisions count the episodes with any contact, reached or not. Mean obstacles per episode: ${num(summary.mean_obstacles, 2)}. Mean path and the histogram count reached episodes only; ω TV is over all episodes.${off}`;
   }
+}
+
+/** The p of an exact test, to three significant digits (small ones in e-notation). */
+function pValue(p) {
+  return p >= 0.001 ? p.toFixed(3) : p.toExponential(1);
 }
 
 async function install() {
