@@ -718,6 +718,10 @@ export class FuzzyEditor {
   }
 
   syncRows(force = false) {
+    // An edit committed from a field syncs the rows at once, before the next
+    // frame's refresh: the set geometry (the outside-the-universe flag's
+    // centres) must be the edited document's already.
+    this.refreshData();
     const d = this.store.doc;
     if (this.setsShape(d) !== this.rowsShape) this.buildRows();
     if (this.rulesShape(d) !== this.ruleShape) this.buildRuleRows();
