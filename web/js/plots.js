@@ -43,8 +43,15 @@ class TimePlot {
     const key = [w, h, dpr, tAxis, this.y0, this.y1, tHead, app.docVersion].join('|');
     if (force || key !== this.key) {
       this.key = key;
-      this.layer.width = this.canvas.width;
-      this.layer.height = this.canvas.height;
+      // Reallocating the layer's bitmap every frame of a run cost more than
+      // drawing the plot: resize it only when the canvas did, else clear it.
+      if (this.layer.width !== this.canvas.width || this.layer.height !== this.canvas.height) {
+        this.layer.width = this.canvas.width;
+        this.layer.height = this.canvas.height;
+      } else {
+        this.lctx.setTransform(1, 0, 0, 1, 0, 0);
+        this.lctx.clearRect(0, 0, this.layer.width, this.layer.height);
+      }
       this.lctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       app.sim.drawPlot(this.lctx, this.kind, w, h, tAxis, this.y0, this.y1, tHead, NaN);
     } else if (fd.t === this.cursorT) {
