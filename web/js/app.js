@@ -232,7 +232,7 @@ export class App {
     const before = this.doc;
     this.doc = this.sim.scenario();
     this.undoStack.record(before, this.doc, { transient });
-    if (reset || this.doc.controllers.join() !== before.controllers.join()) {
+    if (reset || JSON.stringify(this.doc.controllers) !== JSON.stringify(before.controllers)) {
       this.histories = this.doc.controllers.map(() => new History());
       this.acc = 0;
       this.plots.resetAxis();

@@ -6,6 +6,7 @@
 // table, and the control curve e → ω of every controller. The curves come
 // from wasm (memberships, curves, Sim.activations, Sim.omegas).
 
+import { ctlKind, ctlName } from './controllers.js';
 import { fitCanvas, h } from './dom.js';
 import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
@@ -570,7 +571,7 @@ export class FuzzyEditor {
     const d = this.store.doc;
     const W = d.robot.omega_max * 1.15;
     f.x0 = -HALF_PI; f.x1 = HALF_PI; f.y0 = -W; f.y1 = W;
-    const ctx = f.cached(`${this.curveKey}|${d.controllers.join(',')}`, (c) => this.drawCurveStatic(c));
+    const ctx = f.cached(`${this.curveKey}|${JSON.stringify(d.controllers)}`, (c) => this.drawCurveStatic(c));
     const act = this.app.frame.act;
     const om = this.app.frame.omegas;
     if (act && om) {
@@ -619,7 +620,7 @@ export class FuzzyEditor {
     ctx.beginPath(); ctx.rect(M.l, M.t, f.w - M.l - M.r, f.h - M.t - M.b); ctx.clip();
     for (const kind of CONTROLLERS) {
       const ys = data[kind];
-      const on = d.controllers.includes(kind);
+      const on = d.controllers.some((c) => ctlKind(c) === kind);
       ctx.beginPath();
       for (let k = 0; k < ys.length; k += 1) {
         const x = f.px(data.e[k]), y = f.py(ys[k]);
@@ -893,7 +894,7 @@ export class FuzzyEditor {
     const act = this.app.frame.act;
     const d = this.store.doc;
     if (!act) { this.eq.replaceChildren(); this.eqShape = null; return; }
-    const robot = d.controllers[this.app.explain] ?? d.controllers[0];
+    const robot = ctlName(d.controllers[this.app.explain] ?? d.controllers[0]);
     const rules = effectiveRules(d.fuzzy);
     const explicit = !!d.fuzzy.rules;
     const terms = [];

@@ -5,6 +5,7 @@
 // limits (wasm `limits()`) before it reaches the document, so the UI's own
 // controls cannot produce an invalid scenario.
 
+import { ctlKind, ctlName, hasNamed } from './controllers.js';
 import { h, installScrollHints } from './dom.js';
 import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
 import { COLORS, CONTROLLERS } from './theme.js';
@@ -112,6 +113,9 @@ export class Panels {
     for (const kind of CONTROLLERS) {
       const box = /** @type {HTMLInputElement} */ (document.getElementById(`chk-${kind}`));
       box.addEventListener('change', () => {
+        // A list of named controllers (spec §12) is not the boxes' to edit:
+        // they would replace its entries with kind names.
+        if (hasNamed(app.doc.controllers)) { box.checked = app.doc.controllers.some((c) => ctlKind(c) === kind); return; }
         app.edit((d) => {
           const on = new Set(d.controllers);
           if (box.checked) on.add(kind); else on.delete(kind);
@@ -121,10 +125,14 @@ export class Panels {
         });
       });
       syncs.push(() => {
-        const on = app.doc.controllers.includes(kind);
+        const list = app.doc.controllers;
+        const named = hasNamed(list);
+        const on = list.some((c) => ctlKind(c) === kind);
         box.checked = on;
-        // The last controller cannot be switched off.
-        box.disabled = on && app.doc.controllers.length === 1;
+        // The last controller cannot be switched off; named controllers are
+        // the document's own (the boxes show which kinds run).
+        box.disabled = named || (on && list.length === 1);
+        box.title = named ? 'This document names its controllers (schema version 3): edit its controllers list in the JSON' : '';
       });
     }
 
@@ -156,21 +164,33 @@ export class Panels {
 
   buildLegend() {
     const app = this.app;
-    const key = app.doc.controllers.join(',') + '|' + app.explain;
+    const key = JSON.stringify(app.doc.controllers) + '|' + app.explain;
     if (key === this.legendKey) return;
     this.legendKey = key;
-    const chips = app.doc.controllers.map((kind, i) => {
-      const input = h('input', { type: 'radio', name: 'explain-robot', value: String(i), 'aria-label': `explain the ${kind} robot` });
+    const chips = app.doc.controllers.map((c, i) => {
+      const kind = ctlKind(c);
+      const name = ctlName(c);
+      const input = h('input', { type: 'radio', name: 'explain-robot', value: String(i), 'aria-label': `explain the ${name} robot` });
       input.checked = i === app.explain;
       input.addEventListener('change', () => { if (input.checked) app.setExplain(i); });
       return h('label', { class: `chip chip-${kind}` },
-        input, h('span', { class: 'dot' }), h('span', { class: 'chip-name', text: kind }), h('span', { class: 'chip-status', 'data-robot': String(i) }));
+        input, h('span', { class: 'dot' }), h('span', { class: 'chip-name', text: name }), h('span', { class: 'chip-status', 'data-robot': String(i) }));
     });
     this.legend.replaceChildren(h('span', { class: 'legend-title', text: 'Explain:' }), ...chips);
-    this.plotLegend.replaceChildren(
-      ...app.doc.controllers.map((kind) => h('span', { class: `key key-${kind}` }, h('span', { class: 'key-line' }), kind)),
-      h('span', { class: 'key key-obstacle' }, h('span', { class: 'key-line' }), 'obstacles'),
-    );
+    const keys = app.doc.controllers.map((c) => h('span', { class: `key key-${ctlKind(c)}` }, h('span', { class: 'key-line' }), ctlName(c)));
+    this.plotLegend.replaceChildren(...keys, h('span', { class: 'key key-obstacle' }, h('span', { class: 'key-line' }), 'obstacles'));
+    // The renderer's own colour per robot (a second fuzzy controller is not
+    // drawn in the first one's colour): set through the CSSOM, which the
+    // page's content security policy allows.
+    const styles = app.sim ? app.sim.robotStyles() : [];
+    chips.forEach((chip, i) => {
+      const dot = /** @type {HTMLElement | null} */ (chip.querySelector('.dot'));
+      if (dot && styles[i]) dot.style.background = styles[i].color;
+    });
+    keys.forEach((key, i) => {
+      const line = /** @type {HTMLElement | null} */ (key.querySelector('.key-line'));
+      if (line && styles[i]) line.style.borderTopColor = styles[i].color;
+    });
   }
 
   /** Live text of the legend chips (status per robot). */
@@ -275,11 +295,12 @@ export class Panels {
     const app = this.app;
     const plan = fd.plan;
     const d = app.doc;
-    const kind = d.controllers[app.explain];
+    const entry = d.controllers[app.explain];
+    const kind = entry === undefined ? undefined : ctlKind(entry);
     if (!plan) { this.explain.replaceChildren(); return; }
     const deg = (v) => fmtDeg(v);
     const th = plan.theta.map((v, k) => `θ${k + 1} = ${deg(v)}`).join(', ');
-    const lines = [h('h3', {}, h('span', { class: `dot dot-${kind}` }), `Why the ${kind} robot turns`)];
+    const lines = [h('h3', {}, h('span', { class: `dot dot-${kind}` }), `Why the ${entry === undefined ? kind : ctlName(entry)} robot turns`)];
     const I = plan.index;
     const n2 = plan.theta.length;
     let why;
@@ -320,7 +341,7 @@ export class Panels {
     const rows = metrics.map((m, i) => {
       const status = statusText[fd.poses[4 * i + 3]] ?? '';
       return h('tr', { class: m.collided ? 'collided' : '' },
-        h('th', { scope: 'row' }, h('span', { class: `dot dot-${m.controller}` }), m.controller),
+        h('th', { scope: 'row' }, h('span', { class: `dot dot-${m.kind ?? m.controller}` }), m.controller),
         h('td', { text: status }),
         h('td', { text: fmtFixed(m.path_length, 2) }),
         h('td', { text: m.time_to_goal === null ? '—' : fmtFixed(m.time_to_goal, 1) }),

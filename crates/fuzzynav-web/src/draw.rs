@@ -63,8 +63,31 @@ struct HitOut {
     index: Option<usize>,
 }
 
+/// A robot's colour and dash as the renderer draws it.
+#[derive(Serialize)]
+struct StyleOut {
+    color: String,
+    dash: &'static [f64],
+}
+
 #[wasm_bindgen]
 impl Sim {
+    /// The renderer's colour (CSS) and dash pattern of every robot, in the
+    /// document's `controllers` order, so the page's legends match the
+    /// canvas for named controllers too (spec §12): `[{color, dash}]`.
+    #[wasm_bindgen(js_name = robotStyles)]
+    pub fn robot_styles(&self) -> Result<JsValue, JsError> {
+        let styles: Vec<StyleOut> =
+            fuzzynav_draw::theme::controller_styles(&self.world.scenario().controllers)
+                .into_iter()
+                .map(|st| StyleOut {
+                    color: st.color.css(),
+                    dash: st.dash,
+                })
+                .collect();
+        to_js(&styles)
+    }
+
     /// Draws the scene's background and grid (what changes only with the
     /// view; the page caches it in a layer).
     #[wasm_bindgen(js_name = drawSceneBackground)]

@@ -37,7 +37,7 @@ export function drawHistogram(canvas, summary) {
   const gap = Math.min(2, bw * 0.15);
   const each = Math.max(1, (bw - gap) / ctls.length);
   ctls.forEach((c, j) => {
-    ctx.fillStyle = COLORS[c.controller] || PALETTE.ink;
+    ctx.fillStyle = COLORS[c.kind ?? c.controller] || PALETTE.ink;
     c.path_length_histogram.counts.forEach((n, k) => {
       if (!n) return;
       const x = X(x0 + k * h0.bin_width) + gap / 2 + j * each;

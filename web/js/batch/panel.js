@@ -29,6 +29,7 @@
 //                                scenario (the base's name), stale}.
 //       After a cancel or an error, `summary` is the previous run's (null if none).
 
+import { ctlName } from '../controllers.js';
 import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
 import { drawHistogram } from './histogram.js';
 import { CONTROLLERS } from '../theme.js';
@@ -140,12 +141,13 @@ class BatchPanel {
   controllers() {
     let on = [];
     try { on = this.pg.scenario().controllers || []; } catch { /* no scenario yet */ }
-    const list = CONTROLLERS.filter((k) => on.includes(k));
-    return list.length ? list : CONTROLLERS.slice();
+    // The scenario's own entries, in its order, named ones included: what
+    // `fuzzynav batch --scenario FILE` runs.
+    return on.length ? on : CONTROLLERS.slice();
   }
 
   showControllers() {
-    if (this.el.ctls) this.el.ctls.textContent = this.controllers().join(', ');
+    if (this.el.ctls) this.el.ctls.textContent = this.controllers().map(ctlName).join(', ');
   }
 
   /** Marks the shown results stale once the scenario they ran on has changed. */
@@ -336,14 +338,14 @@ class BatchPanel {
         const td = document.createElement(i === 0 ? 'th' : 'td');
         if (i === 0) {
           td.scope = 'row';
-          td.className = `batch-ctl batch-ctl-${c.controller}`;
+          td.className = `batch-ctl batch-ctl-${c.kind ?? c.controller}`;
         }
         td.textContent = text;
         tr.append(td);
       });
       body.append(tr);
       const item = document.createElement('span');
-      item.className = `batch-key batch-ctl-${c.controller}`;
+      item.className = `batch-key batch-ctl-${c.kind ?? c.controller}`;
       item.textContent = c.controller;
       this.el.legend.append(item);
       const hg = c.path_length_histogram;

@@ -4,6 +4,18 @@
 
 export type ControllerKind = 'fuzzy' | 'sign' | 'saturation';
 
+/** A `controllers` entry (spec §12): a kind's name, meaning that kind with
+ *  the document's top-level `fuzzy` / `saturation`, or (schema version 3) a
+ *  named controller with its own parameters. */
+export type ControllerEntry = ControllerKind | NamedController;
+
+export interface NamedController {
+  name: string;
+  kind: ControllerKind;
+  fuzzy?: FuzzyController;
+  boundary?: number;
+}
+
 export interface Point { x: number; y: number }
 export interface Pose extends Point { heading: number }
 
@@ -53,7 +65,7 @@ export interface Scenario {
   obstacles: Obstacle[];
   fuzzy: FuzzyController;
   saturation: { boundary: number };
-  controllers: ControllerKind[];
+  controllers: ControllerEntry[];
 }
 
 /** The validator's bounds (wasm `limits()`, crates/fuzzynav/src/scenario.rs). */
