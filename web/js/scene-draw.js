@@ -33,9 +33,7 @@ export function drawScene(scene) {
   drawBackground(scene);
   const { cx, cy, scale } = scene.view;
   const sel = app.selection;
-  // The renderer answers with the boxes it placed the labels in (and those
-  // they kept off), kept for the e2e tests that check no two overlap.
-  scene.labels.boxes = app.sim.drawScene(ctx, scene.cssWidth, scene.cssHeight, cx, cy, scale,
+  app.sim.drawScene(ctx, scene.cssWidth, scene.cssHeight, cx, cy, scale,
     app.showInflated, app.showOverlay, app.explain, sel?.kind ?? '', sel?.index ?? 0);
 }
 

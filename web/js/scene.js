@@ -34,8 +34,6 @@ export class Scene {
     /** The background layer (grid) and the view it was drawn for (scene-draw.js). @type {HTMLCanvasElement | null} */
     this.bg = null;
     this.bgKey = '';
-    /** The label boxes of the last frame, from the renderer (scene-draw.js). @type {{ boxes: { text: string, x0: number, y0: number, x1: number, y1: number }[] }} */
-    this.labels = { boxes: [] };
     this.pointer = new ScenePointer(this);
     canvas.addEventListener('keydown', (e) => this.onKey(e));
     new ResizeObserver(() => {
@@ -91,6 +89,12 @@ export class Scene {
 
   /** Fits start, goal, the obstacles at t = 0 and the robots now into the
    *  canvas, below the legend; the view then follows the robots again. */
+  /** The label boxes of the last frame, asked of the renderer only when
+   *  read (the e2e tests check that no two overlap); nothing per frame. */
+  get labels() {
+    return { boxes: this.app.sim.sceneLabels() };
+  }
+
   fit() {
     fitCanvasSize(this);
     this.userView = false;

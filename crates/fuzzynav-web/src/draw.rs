@@ -40,8 +40,8 @@ fn selection(kind: &str, index: usize) -> Option<Selection> {
 /// A box the scene's labels were placed in, or kept off (empty `text`: a
 /// robot, the scale bar), in CSS pixels of the canvas.
 #[derive(Serialize)]
-struct LabelBox {
-    text: String,
+struct LabelBox<'a> {
+    text: &'a str,
     x0: f64,
     y0: f64,
     x1: f64,
@@ -107,12 +107,12 @@ impl Sim {
     /// Draws the step shown over the background: goal, obstacles, start,
     /// trails, the planner's explanation for robot `explain` (when
     /// `overlay`), robots, the selection and its handles, the axis titles
-    /// and the scale bar. Answers `[{text, x0, y0, x1, y1}]`, the boxes its
-    /// labels were placed in and those they kept off (empty text).
+    /// and the scale bar. Keeps the boxes its labels were placed in for
+    /// [`Sim::scene_labels`].
     #[wasm_bindgen(js_name = drawScene)]
     #[allow(clippy::too_many_arguments)]
     pub fn draw_scene(
-        &self,
+        &mut self,
         ctx: CanvasRenderingContext2d,
         width: f64,
         height: f64,
@@ -124,9 +124,9 @@ impl Sim {
         explain: usize,
         selection_kind: &str,
         selection_index: usize,
-    ) -> Result<JsValue, JsError> {
+    ) {
         let mut out = CanvasSurface::new(ctx);
-        let boxes = scene::draw_foreground(
+        self.labels = scene::draw_foreground(
             &mut out,
             &SceneInput {
                 world: &self.world,
@@ -139,14 +139,22 @@ impl Sim {
                 title: None,
             },
         );
-        let boxes: Vec<LabelBox> = boxes
-            .into_iter()
+    }
+
+    /// The boxes the last `drawScene` placed its labels in, and those they
+    /// kept off (empty text), in CSS pixels: `[{text, x0, y0, x1, y1}]`. For
+    /// the page's tests, which check that no two labels overlap.
+    #[wasm_bindgen(js_name = sceneLabels)]
+    pub fn scene_labels(&self) -> Result<JsValue, JsError> {
+        let boxes: Vec<LabelBox> = self
+            .labels
+            .iter()
             .map(|(text, [x0, y0, x1, y1])| LabelBox {
                 text,
-                x0,
-                y0,
-                x1,
-                y1,
+                x0: *x0,
+                y0: *y0,
+                x1: *x1,
+                y1: *y1,
             })
             .collect();
         to_js(&boxes)

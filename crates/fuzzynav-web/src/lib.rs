@@ -308,6 +308,9 @@ pub const HISTORY_COLUMNS: usize = 7;
 pub struct Sim {
     world: World,
     rec: fuzzynav::Recording,
+    /// The boxes the last `drawScene` placed its labels in (and kept them
+    /// off), read only by `sceneLabels`, so a frame serialises nothing.
+    labels: Vec<(String, [f64; 4])>,
 }
 
 #[derive(Serialize)]
@@ -360,6 +363,7 @@ impl Sim {
         Ok(Sim {
             world: rec.head().clone(),
             rec,
+            labels: Vec::new(),
         })
     }
 

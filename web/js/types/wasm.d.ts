@@ -34,7 +34,8 @@ export class Sim {
   // scene's handles and hit test. A view is (width, height, cx, cy, scale).
   robotStyles(): { color: string, dash: number[] }[];
   drawSceneBackground(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number): void;
-  drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number, inflated: boolean, overlay: boolean, explain: number, selectionKind: string, selectionIndex: number): { text: string, x0: number, y0: number, x1: number, y1: number }[];
+  drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number, inflated: boolean, overlay: boolean, explain: number, selectionKind: string, selectionIndex: number): void;
+  sceneLabels(): { text: string, x0: number, y0: number, x1: number, y1: number }[];
   sceneHit(width: number, height: number, cx: number, cy: number, scale: number, selectionKind: string, selectionIndex: number, sx: number, sy: number, touch: boolean): { kind: string, index?: number } | null;
   headingHandle(width: number, height: number, cx: number, cy: number, scale: number): Float64Array;
   obstacleHandles(i: number, scale: number): Float64Array;
