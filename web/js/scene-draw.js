@@ -34,7 +34,7 @@ export function drawScene(scene) {
   const { cx, cy, scale } = scene.view;
   const sel = app.selection;
   app.sim.drawScene(ctx, scene.cssWidth, scene.cssHeight, cx, cy, scale,
-    app.showInflated, app.showOverlay, app.explain, sel?.kind ?? '', sel?.index ?? 0);
+    app.showInflated, app.showOverlay, app.explain, sel?.kind ?? '', sel?.index ?? 0, scene.dpr);
 }
 
 /** Background and grid: drawn into an offscreen layer only when the view

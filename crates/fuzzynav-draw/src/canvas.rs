@@ -6,15 +6,109 @@
 //! is already set (a style string crosses into JavaScript on every set, and
 //! a frame with many obstacles makes a few hundred calls).
 
-use crate::surface::{Align, Color, Path, Stroke, Surface, TextStyle};
-use crate::svg::{path_data, FONT_FAMILY};
-use std::f64::consts::FRAC_PI_2;
-use wasm_bindgen::JsValue;
-use web_sys::{CanvasRenderingContext2d, Path2d};
+use crate::surface::{
+    circles_as_paths, Align, CircleGroup, Color, Path, Seg, Stroke, Surface, TextStyle,
+};
+use crate::svg::FONT_FAMILY;
+use std::collections::HashMap;
+use std::f64::consts::{FRAC_PI_2, TAU};
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{CanvasRenderingContext2d, OffscreenCanvas, OffscreenCanvasRenderingContext2d};
+
+/// From this many circles in one [`Surface::circles`] call the canvas
+/// stamps cached images of them instead of filling and stroking paths:
+/// measured in headless Chromium's software canvas (docs/performance.md),
+/// 1,000 obstacle bodies cost about 23 ms filled and stroked as paths and
+/// about 4 ms stamped.
+pub const STAMP_MIN: usize = 150;
+
+/// The images of circles already drawn once, by look, size and sub-pixel
+/// offset, kept between frames by whoever owns the canvas (the page's
+/// `Sim`). A circle is stamped at a whole device pixel with one of four
+/// half-pixel offsets and its radius rounded to a quarter device pixel, so
+/// a stamp is within a quarter pixel of the path it stands for.
+#[derive(Default)]
+pub struct Stamps {
+    images: HashMap<StampKey, (OffscreenCanvas, f64)>,
+}
+
+/// fill rgba, outline rgba, outline width ×100, radius ×4, ring rgba,
+/// ring radius ×4, offsets ×2 (all in device pixels).
+type StampKey = (u32, u32, u32, u32, u32, u32, u8, u8);
+
+fn rgba(c: Option<Color>) -> u32 {
+    c.map_or(0, |c| {
+        (u32::from(c.r) << 24)
+            | (u32::from(c.g) << 16)
+            | (u32::from(c.b) << 8)
+            | (libm::round(c.a * 254.0) as u32 + 1)
+    })
+}
+
+/// More looks and sizes than a zoomed and re-zoomed scene needs: past
+/// this the cache starts again rather than grow without end.
+const MAX_STAMPS: usize = 4096;
+
+impl Stamps {
+    /// The image for `key`, drawn now if new, and where its centre is
+    /// (pixels from its top-left corner, the same both ways).
+    /// `dpr` scales the strokes' widths (the key is in device pixels
+    /// already).
+    fn get(
+        &mut self,
+        key: StampKey,
+        dpr: f64,
+        fill: Option<Color>,
+        outline: Option<&Stroke<'_>>,
+        ring: Option<&Stroke<'_>>,
+    ) -> Option<&(OffscreenCanvas, f64)> {
+        if !self.images.contains_key(&key) {
+            if self.images.len() >= MAX_STAMPS {
+                self.images.clear();
+            }
+            let r = f64::from(key.3) / 4.0;
+            let rr = f64::from(key.5) / 4.0;
+            let w = outline.map_or(0.0, |st| st.width * dpr);
+            let rw = ring.map_or(0.0, |st| st.width * dpr);
+            let c0 = libm::ceil((r + w / 2.0).max(rr + rw / 2.0) + 1.0);
+            let size = (2.0 * c0 + 1.0) as u32;
+            let canvas = OffscreenCanvas::new(size, size).ok()?;
+            let ctx: OffscreenCanvasRenderingContext2d =
+                canvas.get_context("2d").ok()??.dyn_into().ok()?;
+            let (cx, cy) = (c0 + f64::from(key.6) / 2.0, c0 + f64::from(key.7) / 2.0);
+            let circle = |r: f64| {
+                ctx.begin_path();
+                ctx.move_to(cx + r, cy);
+                let _ = ctx.arc(cx, cy, r, 0.0, TAU);
+            };
+            if let (Some(st), true) = (ring, rr > 0.0) {
+                circle(rr);
+                ctx.set_stroke_style_str(&st.color.css());
+                ctx.set_line_width(rw);
+                ctx.stroke();
+            }
+            circle(r);
+            if let Some(c) = fill {
+                ctx.set_fill_style_str(&c.css());
+                ctx.fill();
+            }
+            if let Some(st) = outline {
+                ctx.set_stroke_style_str(&st.color.css());
+                ctx.set_line_width(w);
+                ctx.stroke();
+            }
+            self.images.insert(key, (canvas, c0));
+        }
+        self.images.get(&key)
+    }
+}
 
 /// Draws on a canvas 2D context.
-pub struct CanvasSurface {
+pub struct CanvasSurface<'a> {
     ctx: CanvasRenderingContext2d,
+    /// Device pixels per CSS pixel, and the stamps, when the caller keeps
+    /// them (else circles are always paths).
+    stamps: Option<(f64, &'a mut Stamps)>,
     fill: Option<Color>,
     stroke: Option<Color>,
     width: f64,
@@ -24,14 +118,15 @@ pub struct CanvasSurface {
     align: Option<Align>,
 }
 
-impl CanvasSurface {
+impl<'a> CanvasSurface<'a> {
     /// A surface over `ctx`, whose state it then owns: the caller should set
     /// nothing but the transform while drawing through it.
-    pub fn new(ctx: CanvasRenderingContext2d) -> CanvasSurface {
+    pub fn new(ctx: CanvasRenderingContext2d) -> CanvasSurface<'a> {
         ctx.set_text_baseline("alphabetic");
         ctx.set_line_dash(&js_sys::Array::new()).ok();
         CanvasSurface {
             ctx,
+            stamps: None,
             fill: None,
             stroke: None,
             width: -1.0,
@@ -40,6 +135,16 @@ impl CanvasSurface {
             font: String::new(),
             align: None,
         }
+    }
+
+    /// The same surface stamping many circles from `stamps` (kept by the
+    /// caller between frames); the context's transform must be `dpr` times
+    /// the identity, as the page sets it.
+    pub fn with_stamps(mut self, dpr: f64, stamps: &'a mut Stamps) -> CanvasSurface<'a> {
+        if dpr.is_finite() && dpr > 0.0 {
+            self.stamps = Some((dpr, stamps));
+        }
+        self
     }
 
     /// The context.
@@ -60,11 +165,44 @@ impl CanvasSurface {
         self.dash.clear();
     }
 
-    /// The path as a `Path2D` built from its SVG path text: one call into
-    /// the browser per path, however many pieces it has (tracing piece by
-    /// piece cost one call per line, thousands a frame), parsed natively.
-    fn trace(&self, path: &Path) -> Option<Path2d> {
-        Path2d::new_with_path_string(&path_data(path)).ok()
+    /// Traces the path as the context's current path, piece by piece: a
+    /// web-sys call per piece is cheaper than writing the path as SVG text
+    /// for a `Path2D` to parse (measured with 1,000 obstacles: formatting
+    /// and parsing the text took about 15 ms a frame, docs/performance.md).
+    /// A piece means what [`crate::svg::path_data`] writes for it, with one
+    /// saving: Blink's `closePath` costs time in proportion to the path
+    /// already traced (with 1,000 obstacles it took a quarter of a frame),
+    /// so a whole circle is not closed (its arc ends where it began, and
+    /// its tangent is smooth there), and a fill closes its subpaths itself
+    /// (`closing` false).
+    fn trace(&self, path: &Path, closing: bool) {
+        let c = &self.ctx;
+        c.begin_path();
+        for seg in &path.segs {
+            match *seg {
+                Seg::Move(x, y) => c.move_to(x, y),
+                Seg::Line(x, y) => c.line_to(x, y),
+                Seg::Close => {
+                    if closing {
+                        c.close_path();
+                    }
+                }
+                Seg::Circle(x, y, r) => {
+                    c.move_to(x + r, y);
+                    let _ = c.arc(x, y, r, 0.0, TAU);
+                }
+                Seg::Arc {
+                    cx,
+                    cy,
+                    r,
+                    a0,
+                    a1,
+                    ccw,
+                } => {
+                    let _ = c.arc_with_anticlockwise(cx, cy, r, a0, a1, ccw);
+                }
+            }
+        }
     }
 
     fn set_fill(&mut self, color: Color) {
@@ -101,15 +239,71 @@ impl CanvasSurface {
     }
 }
 
-impl Surface for CanvasSurface {
+impl Surface for CanvasSurface<'_> {
+    fn circles(
+        &mut self,
+        groups: &[CircleGroup<'_>],
+        outline: Option<&Stroke<'_>>,
+        rings: Option<&Stroke<'_>>,
+    ) {
+        let n: usize = groups.iter().map(|g| g.0.len()).sum();
+        let solid = outline.is_none_or(|st| st.dash.is_empty())
+            && rings.is_none_or(|st| st.dash.is_empty());
+        let Some((dpr, stamps)) = self.stamps.as_mut().filter(|_| n >= STAMP_MIN && solid) else {
+            circles_as_paths(self, groups, outline, rings);
+            return;
+        };
+        let dpr = *dpr;
+        // Each circle is one image (ring, fill, outline), stamped in device
+        // pixels: a later circle covers an earlier one where they overlap,
+        // as separate discs would, where the paths draw every ring under
+        // every fill and every outline over them.
+        self.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0).ok();
+        let ow = outline.map_or(0, |st| libm::round(st.width * dpr * 100.0) as u32);
+        let quarter = |v: f64| libm::round(v * dpr * 4.0).clamp(0.0, 4e6) as u32;
+        for &(cs, fill) in groups {
+            for &(x, y, r, ring) in cs {
+                let (dx, dy) = (x * dpr, y * dpr);
+                if !(dx.is_finite() && dy.is_finite() && r.is_finite() && ring.is_finite()) {
+                    continue;
+                }
+                let (mut ix, mut iy) = (libm::floor(dx), libm::floor(dy));
+                let (mut qx, mut qy) = (libm::round((dx - ix) * 2.0), libm::round((dy - iy) * 2.0));
+                if qx >= 2.0 {
+                    ix += 1.0;
+                    qx = 0.0;
+                }
+                if qy >= 2.0 {
+                    iy += 1.0;
+                    qy = 0.0;
+                }
+                let key = (
+                    rgba(fill),
+                    rgba(outline.map(|st| st.color)),
+                    ow,
+                    quarter(r),
+                    rgba(rings.map(|st| st.color)),
+                    if rings.is_some() { quarter(ring) } else { 0 },
+                    qx as u8,
+                    qy as u8,
+                );
+                if let Some((img, c0)) = stamps.get(key, dpr, fill, outline, rings) {
+                    let _ = self
+                        .ctx
+                        .draw_image_with_offscreen_canvas(img, ix - c0, iy - c0);
+                }
+            }
+        }
+        self.ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0).ok();
+    }
+
     fn fill(&mut self, path: &Path, color: Color) {
         if path.is_empty() {
             return;
         }
         self.set_fill(color);
-        if let Some(p) = self.trace(path) {
-            self.ctx.fill_with_path_2d(&p);
-        }
+        self.trace(path, false);
+        self.ctx.fill();
     }
 
     fn stroke(&mut self, path: &Path, st: &Stroke<'_>) {
@@ -117,9 +311,8 @@ impl Surface for CanvasSurface {
             return;
         }
         self.set_stroke(st);
-        if let Some(p) = self.trace(path) {
-            self.ctx.stroke_with_path(&p);
-        }
+        self.trace(path, true);
+        self.ctx.stroke();
     }
 
     fn text(&mut self, text: &str, x: f64, y: f64, st: &TextStyle) {

@@ -573,39 +573,29 @@ fn draw_obstacles(
             inside.then_some((i, x, y, (o.radius * sc).max(2.0)))
         })
         .collect();
-    if input.show_inflated && !vis.is_empty() {
-        let mut p = Path::new();
-        for &(i, x, y, _) in &vis {
-            p.circle(x, y, (s.obstacles[i].radius + inflate) * sc);
-        }
-        // Dashing hundreds of circles costs most of a frame; past
-        // MAX_DASHED_RINGS a faint solid ring says the same.
-        let st = if vis.len() > MAX_DASHED_RINGS {
-            Stroke::solid(theme::INFLATED.alpha(0.5), 1.0)
-        } else {
-            Stroke::solid(theme::INFLATED, 1.0).dashed(&[4.0, 4.0])
-        };
-        out.stroke(&p, &st);
-    }
-    let mut bodies = Path::new();
-    for moving in [false, true] {
-        let mut p = Path::new();
-        for &(i, x, y, r) in &vis {
-            if (s.obstacles[i].speed > 0.0) == moving {
-                p.circle(x, y, r);
-            }
-        }
-        out.fill(
-            &p,
-            if moving {
-                theme::OBSTACLE_MOVING_FILL
-            } else {
-                theme::OBSTACLE_FILL
-            },
-        );
-        bodies.segs.extend(p.segs);
-    }
-    out.stroke(&bodies, &Stroke::solid(theme::OBSTACLE_STROKE, 1.5));
+    // Dashing hundreds of rings costs most of a frame; past
+    // MAX_DASHED_RINGS a faint solid ring says the same.
+    let ring_stroke = if vis.len() > MAX_DASHED_RINGS {
+        Stroke::solid(theme::INFLATED.alpha(0.5), 1.0)
+    } else {
+        Stroke::solid(theme::INFLATED, 1.0).dashed(&[4.0, 4.0])
+    };
+    let rings = input.show_inflated && !vis.is_empty();
+    let body = |moving: bool| -> Vec<(f64, f64, f64, f64)> {
+        vis.iter()
+            .filter(|&&(i, ..)| (s.obstacles[i].speed > 0.0) == moving)
+            .map(|&(i, x, y, r)| (x, y, r, (s.obstacles[i].radius + inflate) * sc))
+            .collect()
+    };
+    let (still, moving) = (body(false), body(true));
+    out.circles(
+        &[
+            (&still, Some(theme::OBSTACLE_FILL)),
+            (&moving, Some(theme::OBSTACLE_MOVING_FILL)),
+        ],
+        Some(&Stroke::solid(theme::OBSTACLE_STROKE, 1.5)),
+        rings.then_some(&ring_stroke),
+    );
     let (mut shafts, mut heads) = (Path::new(), Path::new());
     for &(i, x, y, _) in &vis {
         let o = &s.obstacles[i];

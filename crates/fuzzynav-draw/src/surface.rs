@@ -348,4 +348,63 @@ pub trait Surface {
     fn push_clip(&mut self, x: f64, y: f64, w: f64, h: f64);
     /// Ends the innermost clip.
     fn pop_clip(&mut self);
+
+    /// Many circles as one layer, the obstacles of a large scene:
+    /// first, when `rings` is given, a ring around each circle at its own
+    /// radius (the inflated radius; 0 = none) stroked with that stroke;
+    /// then each group's circles filled with its colour (`None`: not
+    /// filled); then every circle of every group outlined with `outline`.
+    /// The default, [`circles_as_paths`], is one path per layer; the
+    /// page's canvas stamps one cached image per circle instead when there
+    /// are many (crate::canvas), because its software rasteriser strokes a
+    /// path of a thousand circles slowly.
+    fn circles(
+        &mut self,
+        groups: &[CircleGroup<'_>],
+        outline: Option<&Stroke<'_>>,
+        rings: Option<&Stroke<'_>>,
+    ) {
+        circles_as_paths(self, groups, outline, rings);
+    }
+}
+
+/// Circles (x, y, radius, ring radius) filled with one colour, or not
+/// filled (`None`).
+pub type CircleGroup<'a> = (&'a [(f64, f64, f64, f64)], Option<Color>);
+
+/// [`Surface::circles`] as paths: one stroke of the rings (in group order),
+/// for each group with a colour one fill of a path of its circles, then one
+/// stroke of a path of all of them (empty paths included, as a surface
+/// skips them).
+pub fn circles_as_paths<S: Surface + ?Sized>(
+    out: &mut S,
+    groups: &[CircleGroup<'_>],
+    outline: Option<&Stroke<'_>>,
+    rings: Option<&Stroke<'_>>,
+) {
+    if let Some(st) = rings {
+        let mut p = Path::new();
+        for &(cs, _) in groups {
+            for &(x, y, _, ring) in cs {
+                if ring > 0.0 {
+                    p.circle(x, y, ring);
+                }
+            }
+        }
+        out.stroke(&p, st);
+    }
+    let mut all = Path::new();
+    for &(cs, fill) in groups {
+        let mut p = Path::new();
+        for &(x, y, r, _) in cs {
+            p.circle(x, y, r);
+        }
+        if let Some(c) = fill {
+            out.fill(&p, c);
+        }
+        all.segs.extend(p.segs);
+    }
+    if let Some(st) = outline {
+        out.stroke(&all, st);
+    }
 }

@@ -311,6 +311,9 @@ pub struct Sim {
     /// The boxes the last `drawScene` placed its labels in (and kept them
     /// off), read only by `sceneLabels`, so a frame serialises nothing.
     labels: Vec<(String, [f64; 4])>,
+    /// The scene's cached circle images, kept between frames (many
+    /// obstacles are stamped, not stroked: fuzzynav_draw::canvas).
+    stamps: fuzzynav_draw::canvas::Stamps,
 }
 
 #[derive(Serialize)]
@@ -364,6 +367,7 @@ impl Sim {
             world: rec.head().clone(),
             rec,
             labels: Vec::new(),
+            stamps: Default::default(),
         })
     }
 
