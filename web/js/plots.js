@@ -4,9 +4,10 @@
 // them (Sim.drawPlot, on the canvas through web-sys) from the run's
 // recording; what stays here is each plot's canvas size, its y range (which
 // only grows while the run plays, so lines do not jump), the shared time
-// axis, and redrawing only when something shown changed: the plot without
-// its cursor is kept in a layer, and a seek only copies it and draws the
-// cursor.
+// axis, and drawing only what changed: while a run plays, each frame redraws
+// only the strip of pixel columns its new rows reach (Sim.drawPlotStrip); the plot is
+// drawn whole only when its size, axes or document change; the cursor is on
+// a canvas of its own over the plot, so a seek redraws no data.
 
 import { fitCanvas } from './dom.js';
 import { niceCeil } from './format.js';
@@ -19,12 +20,18 @@ class TimePlot {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
     this.kind = kind;
-    // The plot without its cursor, redrawn only when its data or axes
-    // change; the cursor is drawn over a copy of it, so seeking redraws no
-    // data.
-    this.layer = document.createElement('canvas');
-    this.lctx = this.layer.getContext('2d');
+    // The cursor lives on a canvas of its own laid over the plot, so moving
+    // it (every frame of a run, every seek) touches no data pixels, and the
+    // plot canvas keeps what it drew: a playing run only adds its new rows.
+    this.over = document.createElement('canvas');
+    this.over.className = 'plot-cursor';
+    this.over.setAttribute('aria-hidden', 'true');
+    canvas.after(this.over);
+    this.octx = this.over.getContext('2d');
     this.key = '';
+    /** The head time the plot canvas has been drawn up to (NaN: nothing). */
+    this.drawnTo = NaN;
+    this.cursorKey = '';
     this.y0 = Infinity;
     this.y1 = -Infinity;
   }
@@ -40,29 +47,51 @@ class TimePlot {
     } else if (lo < this.y0 || hi > this.y1) {
       this.y0 = Math.min(lo, this.y0); this.y1 = Math.max(hi, this.y1);
     }
-    const key = [w, h, dpr, tAxis, this.y0, this.y1, tHead, app.docVersion].join('|');
-    if (force || key !== this.key) {
-      this.key = key;
-      // Reallocating the layer's bitmap every frame of a run cost more than
-      // drawing the plot: resize it only when the canvas did, else clear it.
-      if (this.layer.width !== this.canvas.width || this.layer.height !== this.canvas.height) {
-        this.layer.width = this.canvas.width;
-        this.layer.height = this.canvas.height;
-      } else {
-        this.lctx.setTransform(1, 0, 0, 1, 0, 0);
-        this.lctx.clearRect(0, 0, this.layer.width, this.layer.height);
-      }
-      this.lctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      app.sim.drawPlot(this.lctx, this.kind, w, h, tAxis, this.y0, this.y1, tHead, NaN);
-    } else if (fd.t === this.cursorT) {
-      return;
-    }
-    this.cursorT = fd.t;
+    // What the drawn pixels depend on besides the head's time: a change
+    // means drawing the plot whole; a later head only adds rows.
+    const key = [w, h, dpr, tAxis, this.y0, this.y1, app.docVersion].join('|');
     const ctx = this.ctx;
+    if (force || key !== this.key || !(tHead >= this.drawnTo)) {
+      this.key = key;
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      app.sim.drawPlot(ctx, this.kind, w, h, tAxis, this.y0, this.y1, tHead, NaN);
+      this.drawnTo = tHead;
+    } else if (tHead > this.drawnTo) {
+      // Redraw from the pixel column that held the last head (it was drawn
+      // part way) to just past the new head: whole columns, each as a whole
+      // drawing gives it, so the layering of the robots' lines holds.
+      const px = (t) => M.l + (t / tAxis) * (w - M.l - M.r);
+      const x0 = Math.floor(px(this.drawnTo));
+      const x1 = Math.floor(px(tHead)) + 2;
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      app.sim.drawPlotStrip(ctx, this.kind, w, h, tAxis, this.y0, this.y1, tHead, x0, x1);
+      this.drawnTo = tHead;
+    }
+    this.drawCursor(app, w, h, dpr, tAxis, fd.t);
+  }
+
+  /** The cursor at t on the overlay, placed over the plot canvas's drawing area. */
+  drawCursor(app, w, h, dpr, tAxis, t) {
+    const c = this.canvas, o = this.over;
+    const ckey = [w, h, dpr, tAxis, t, c.offsetLeft, c.offsetTop].join('|');
+    if (ckey === this.cursorKey) return;
+    this.cursorKey = ckey;
+    if (o.width !== c.width || o.height !== c.height) {
+      o.width = c.width;
+      o.height = c.height;
+    }
+    const st = o.style;
+    st.left = `${c.offsetLeft + c.clientLeft}px`;
+    st.top = `${c.offsetTop + c.clientTop}px`;
+    st.width = `${w}px`;
+    st.height = `${h}px`;
+    const ctx = this.octx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(this.layer, 0, 0);
+    ctx.clearRect(0, 0, o.width, o.height);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    app.sim.drawPlotCursor(ctx, w, h, tAxis, fd.t);
+    app.sim.drawPlotCursor(ctx, w, h, tAxis, t);
   }
 }
 
@@ -81,7 +110,7 @@ export class TimePlots {
   resetAxis() {
     const d = this.app.doc;
     this.tAxis = d ? Math.min(d.t_max, 20) : 20;
-    for (const p of this.plots) { p.y0 = Infinity; p.y1 = -Infinity; p.key = ''; }
+    for (const p of this.plots) { p.y0 = Infinity; p.y1 = -Infinity; p.key = ''; p.cursorKey = ''; }
   }
 
   update(force = false) {
@@ -94,7 +123,7 @@ export class TimePlots {
       grown = true;
     }
     for (const p of this.plots) {
-      if (p.kind === 'e' && !this.showE) { p.key = ''; continue; }
+      if (p.kind === 'e' && !this.showE) { p.key = ''; p.cursorKey = ''; continue; }
       p.update(app, this.tAxis, force || grown);
     }
   }

@@ -79,6 +79,9 @@ impl PlotKind {
 /// smear that costs most of a frame, and say no more than the band.
 pub const MAX_OBSTACLE_LINES: usize = 40;
 
+/// The obstacles' dash on the x(t) and y(t) plots (on, off, CSS pixels).
+const OBSTACLE_DASH: [f64; 2] = [2.0, 3.0];
+
 /// Plot margins (left, right, top, bottom), CSS pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Margins {
@@ -427,6 +430,38 @@ pub fn dash_in_time(pts: &[(f64, f64)], dash: &[f64], x0: f64) -> Path {
     p
 }
 
+/// Appends to `p` the "on" pieces of the straight line from `a` to `b`
+/// dashed with `dash` (on, off, …), whose pattern has already run `skip`
+/// pixels before `a`: what a canvas or SVG dash of the whole line draws
+/// between those two points.
+pub fn dash_along(p: &mut Path, a: (f64, f64), b: (f64, f64), dash: &[f64], skip: f64) {
+    let len = libm::hypot(b.0 - a.0, b.1 - a.1);
+    let period: f64 = dash.iter().sum();
+    if !(len > 0.0) || !(period > 0.0) || !skip.is_finite() {
+        return;
+    }
+    let at = |l: f64| (a.0 + (b.0 - a.0) * l / len, a.1 + (b.1 - a.1) * l / len);
+    // Where the pattern is at `a`, then walk its pieces to the end of the line.
+    let mut phase = skip - libm::floor(skip / period) * period;
+    let mut j = 0;
+    while phase >= dash[j] {
+        phase -= dash[j];
+        j = (j + 1) % dash.len();
+    }
+    let mut l = 0.0;
+    while l < len {
+        let end = (l + dash[j] - phase).min(len);
+        if j % 2 == 0 && end > l {
+            let (x0, y0) = at(l);
+            let (x1, y1) = at(end);
+            p.move_to(x0, y0).line_to(x1, y1);
+        }
+        l = end;
+        phase = 0.0;
+        j = (j + 1) % dash.len();
+    }
+}
+
 /// The legend entries of a plot figure.
 pub fn legend_entries(input: &PlotInput<'_>) -> Vec<LegendEntry> {
     let styles = controller_styles(&input.scenario.controllers);
@@ -451,7 +486,7 @@ pub fn legend_entries(input: &PlotInput<'_>) -> Vec<LegendEntry> {
         } else {
             e.push(LegendEntry::line(
                 theme::OBSTACLE_STROKE,
-                &[2.0, 3.0],
+                &OBSTACLE_DASH,
                 1.2,
                 "obstacles",
             ));
@@ -460,16 +495,19 @@ pub fn legend_entries(input: &PlotInput<'_>) -> Vec<LegendEntry> {
     e
 }
 
-/// Draws the obstacles' lines (or their band) for rows up to `t_end`.
-pub fn draw_obstacles(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
+/// Draws the obstacles' lines (or their band) from `t_from` to `t_end`
+/// (`t_from` = 0: the whole run, as a figure draws it).
+pub fn draw_obstacles(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>, t_from: f64) {
     let s = input.scenario;
     if !input.kind.of_obstacles()
         || s.obstacles.is_empty()
         || input.t_end.is_nan()
         || input.t_end <= 0.0
+        || t_from >= input.t_end
     {
         return;
     }
+    let t_from = t_from.max(0.0);
     let pick = |o: &fuzzynav::Obstacle, t: f64| {
         let c = o.center_at(t);
         if input.kind == PlotKind::X {
@@ -478,18 +516,32 @@ pub fn draw_obstacles(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
             c.y
         }
     };
-    let (xa, xc) = (f.px(0.0), f.px(input.t_end));
+    let (xa, xc) = (f.px(t_from), f.px(input.t_end));
     if s.obstacles.len() <= MAX_OBSTACLE_LINES {
         // Obstacles move in straight lines: one dashed subpath each.
         let mut p = Path::new();
-        for o in &s.obstacles {
-            p.move_to(xa, f.py(pick(o, 0.0)))
-                .line_to(xc, f.py(pick(o, input.t_end)));
+        if t_from == 0.0 {
+            for o in &s.obstacles {
+                p.move_to(xa, f.py(pick(o, 0.0)))
+                    .line_to(xc, f.py(pick(o, input.t_end)));
+            }
+            out.stroke(
+                &p,
+                &Stroke::solid(theme::OBSTACLE_STROKE, 1.2).dashed(&OBSTACLE_DASH),
+            );
+        } else {
+            // A piece added to a plot drawn before: its dashes go on where
+            // the line's pattern (from t = 0) has got to, as solid pieces,
+            // so the joined line looks as if drawn whole.
+            let x0 = f.px(0.0);
+            for o in &s.obstacles {
+                let y0 = f.py(pick(o, 0.0));
+                let (ya, yc) = (f.py(pick(o, t_from)), f.py(pick(o, input.t_end)));
+                let skip = libm::hypot(xa - x0, ya - y0);
+                dash_along(&mut p, (xa, ya), (xc, yc), &OBSTACLE_DASH, skip);
+            }
+            out.stroke(&p, &Stroke::solid(theme::OBSTACLE_STROKE, 1.2));
         }
-        out.stroke(
-            &p,
-            &Stroke::solid(theme::OBSTACLE_STROKE, 1.2).dashed(&[2.0, 3.0]),
-        );
         return;
     }
     // The band between the lowest and the highest obstacle at each time:
@@ -498,13 +550,20 @@ pub fn draw_obstacles(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
     let ends: Vec<(f64, f64)> = s
         .obstacles
         .iter()
-        .map(|o| (pick(o, 0.0), pick(o, input.t_end)))
+        .map(|o| (pick(o, t_from), pick(o, input.t_end)))
         .collect();
-    const N: usize = 64;
-    let mut top = Vec::with_capacity(N + 1);
-    let mut bot = Vec::with_capacity(N + 1);
-    for j in 0..=N {
-        let u = j as f64 / N as f64;
+    // A piece added to a drawn plot gets samples in proportion to its share
+    // of the run, at least its two ends.
+    let n = if t_from == 0.0 {
+        64
+    } else {
+        let share = (input.t_end - t_from) / input.t_end;
+        (libm::ceil(64.0 * share) as usize).clamp(1, 64)
+    };
+    let mut top = Vec::with_capacity(n + 1);
+    let mut bot = Vec::with_capacity(n + 1);
+    for j in 0..=n {
+        let u = j as f64 / n as f64;
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for &(a, b) in &ends {
             let v = a + (b - a) * u;
@@ -527,18 +586,24 @@ pub fn draw_obstacles(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
     out.fill(&p, theme::OBSTACLE_BAND);
 }
 
-/// Draws the robots' lines for rows up to `t_end`, the last controller
-/// first so the first (fuzzy, by default) is on top of the others'
-/// chattering.
-pub fn draw_robots(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>) {
+/// Draws the robots' lines for rows from `t_from` up to `t_end` (joined to
+/// the last row before `t_from`, so a piece added to a drawn plot continues
+/// its line), the last controller first so the first (fuzzy, by default) is
+/// on top of the others' chattering.
+pub fn draw_robots(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>, t_from: f64) {
     let dt = input.scenario.dt;
     let styles = controller_styles(&input.scenario.controllers);
     for (tr, st) in input.tracks.iter().zip(&styles).rev() {
         let n = rows_upto(tr, input.t_end, dt);
-        if n == 0 {
+        let i0 = if t_from > 0.0 {
+            rows_upto(tr, t_from, dt).saturating_sub(1)
+        } else {
+            0
+        };
+        if n == 0 || (t_from > 0.0 && i0 + 1 >= n) {
             continue;
         }
-        let pts = thinned(f, &tr.t[..n], &input.kind.column(tr)[..n]);
+        let pts = thinned(f, &tr.t[i0..n], &input.kind.column(tr)[i0..n]);
         let p = dash_in_time(&pts, st.dash, f.px(0.0));
         out.stroke(&p, &Stroke::solid(st.color, 1.4).rounded());
     }
@@ -561,8 +626,42 @@ pub fn draw_cursor(out: &mut dyn Surface, f: &Frame, t: f64) {
 /// Draws a whole time plot.
 pub fn draw_plot(out: &mut dyn Surface, input: &PlotInput<'_>) {
     let f = frame(input);
+    draw_body(out, &f, input, 0.0);
     let m = f.m;
-    draw_axes(out, &f, input.kind);
+    if let Some(t) = input.cursor {
+        draw_cursor(out, &f, t);
+    }
+    if let Some(title) = &input.title {
+        let entries = legend_entries(input);
+        layout::legend(out, &entries, f.w - m.r - 6.0, m.t + 6.0);
+        layout::title(out, title, m.l, 8.0);
+    }
+}
+
+/// Draws the strip of a time plot between pixel columns `x0` and `x1`
+/// (clipped to the plot area) as [`draw_plot`] draws it there, over a plot
+/// drawn before in the same frame (size, axes, y range): a playing run
+/// redraws only the few columns its new rows reach, instead of the whole
+/// run (docs/performance.md). The strip's background is painted again and
+/// its data drawn from the row before the strip, so the columns are what a
+/// whole drawing gives them; the page starts each strip at a whole pixel.
+pub fn draw_plot_strip(out: &mut dyn Surface, input: &PlotInput<'_>, x0: f64, x1: f64) {
+    let f = frame(input);
+    let m = f.m;
+    let (a, b) = (x0.max(m.l), x1.min(f.w - m.r));
+    if x0.is_nan() || x1.is_nan() || !(b > a) {
+        return;
+    }
+    out.push_clip(a, m.t, b - a, f.h - m.t - m.b);
+    draw_body(out, &f, input, f.time_at(a).max(0.0));
+    out.pop_clip();
+}
+
+/// Background, axes, the ω plot's saturation levels and the data from
+/// `t_from` (0: the whole run).
+fn draw_body(out: &mut dyn Surface, f: &Frame, input: &PlotInput<'_>, t_from: f64) {
+    let m = f.m;
+    draw_axes(out, f, input.kind);
     if input.kind == PlotKind::Omega {
         // The ±ω_max saturation levels.
         let wm = input.scenario.robot.omega_max;
@@ -576,15 +675,7 @@ pub fn draw_plot(out: &mut dyn Surface, input: &PlotInput<'_>) {
         );
     }
     out.push_clip(m.l, m.t, f.w - m.l - m.r, f.h - m.t - m.b);
-    draw_obstacles(out, &f, input);
-    draw_robots(out, &f, input);
+    draw_obstacles(out, f, input, t_from);
+    draw_robots(out, f, input, t_from);
     out.pop_clip();
-    if let Some(t) = input.cursor {
-        draw_cursor(out, &f, t);
-    }
-    if let Some(title) = &input.title {
-        let entries = legend_entries(input);
-        layout::legend(out, &entries, f.w - m.r - 6.0, m.t + 6.0);
-        layout::title(out, title, m.l, 8.0);
-    }
 }

@@ -108,7 +108,9 @@ impl Sim {
     /// trails, the planner's explanation for robot `explain` (when
     /// `overlay`), robots, the selection and its handles, the axis titles
     /// and the scale bar. Keeps the boxes its labels were placed in for
-    /// [`Sim::scene_labels`].
+    /// [`Sim::scene_labels`]. `dpr` is the context's device-pixel scale
+    /// (its transform); with it, many obstacles are stamped from cached
+    /// images (0 or NaN: drawn as paths).
     #[wasm_bindgen(js_name = drawScene)]
     #[allow(clippy::too_many_arguments)]
     pub fn draw_scene(
@@ -124,8 +126,9 @@ impl Sim {
         explain: usize,
         selection_kind: &str,
         selection_index: usize,
+        dpr: f64,
     ) {
-        let mut out = CanvasSurface::new(ctx);
+        let mut out = CanvasSurface::new(ctx).with_stamps(dpr, &mut self.stamps);
         self.labels = scene::draw_foreground(
             &mut out,
             &SceneInput {
@@ -278,6 +281,46 @@ impl Sim {
             y1: 1.0,
         };
         plot::draw_cursor(&mut CanvasSurface::new(ctx), &f, t);
+    }
+
+    /// Draws again the strip of time plot `kind` between pixel columns
+    /// `x0` and `x1`, as [`Sim::draw_plot`] with the same size and axes
+    /// draws it there: a playing run redraws only the columns its new rows
+    /// reach, instead of the whole run.
+    #[wasm_bindgen(js_name = drawPlotStrip)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_plot_strip(
+        &self,
+        ctx: CanvasRenderingContext2d,
+        kind: &str,
+        width: f64,
+        height: f64,
+        t_axis: f64,
+        y0: f64,
+        y1: f64,
+        t_end: f64,
+        x0: f64,
+        x1: f64,
+    ) -> Result<(), JsError> {
+        let mut out = CanvasSurface::new(ctx);
+        plot::draw_plot_strip(
+            &mut out,
+            &PlotInput {
+                scenario: self.rec.head().scenario(),
+                tracks: self.rec.tracks(),
+                kind: plot_kind(kind)?,
+                width,
+                height,
+                t_axis,
+                t_end,
+                cursor: None,
+                range: Some((y0, y1)),
+                title: None,
+            },
+            x0,
+            x1,
+        );
+        Ok(())
     }
 
     /// Draws time plot `kind` (`omega`, `x`, `y`, `e`) of the recorded run

@@ -34,7 +34,7 @@ export class Sim {
   // scene's handles and hit test. A view is (width, height, cx, cy, scale).
   robotStyles(): { color: string, dash: number[] }[];
   drawSceneBackground(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number): void;
-  drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number, inflated: boolean, overlay: boolean, explain: number, selectionKind: string, selectionIndex: number): void;
+  drawScene(ctx: CanvasRenderingContext2D, width: number, height: number, cx: number, cy: number, scale: number, inflated: boolean, overlay: boolean, explain: number, selectionKind: string, selectionIndex: number, dpr: number): void;
   sceneLabels(): { text: string, x0: number, y0: number, x1: number, y1: number }[];
   sceneHit(width: number, height: number, cx: number, cy: number, scale: number, selectionKind: string, selectionIndex: number, sx: number, sy: number, touch: boolean): { kind: string, index?: number } | null;
   headingHandle(width: number, height: number, cx: number, cy: number, scale: number): Float64Array;
@@ -42,6 +42,7 @@ export class Sim {
   plotRange(kind: string, tEnd: number): Float64Array;
   drawPlotCursor(ctx: CanvasRenderingContext2D, width: number, height: number, tAxis: number, t: number): void;
   drawPlot(ctx: CanvasRenderingContext2D, kind: string, width: number, height: number, tAxis: number, y0: number, y1: number, tEnd: number, cursor: number): void;
+  drawPlotStrip(ctx: CanvasRenderingContext2D, kind: string, width: number, height: number, tAxis: number, y0: number, y1: number, tEnd: number, x0: number, x1: number): void;
   planNow(i: number): Plan;
   omegas(e: number): number[];
   activations(e: number): Activations;
