@@ -100,8 +100,28 @@ pub fn run_episodes(
     to_js(&results)
 }
 
+/// The scenario of episode `index` of `config` on the base `scenario`
+/// (`paper-static` when omitted): the core's `batch::episode`, the very
+/// document `runEpisodes` runs for that index (named `batch seed S episode
+/// I`, with the configuration's controllers), so the page can open it and
+/// show why a robot collided there. Throws an `Error` naming the field for a
+/// bad configuration or index.
+#[wasm_bindgen(js_name = batchEpisode)]
+pub fn batch_episode(scenario: JsValue, config: JsValue, index: f64) -> Result<JsValue, JsError> {
+    let config = config_from_js(config)?;
+    let base = base_from_js(scenario)?;
+    let index = index_arg("index", index)?;
+    if index >= config.episodes {
+        return Err(js_error(format!(
+            "index must be below the batch's {} episodes, got {index}",
+            config.episodes
+        )));
+    }
+    to_js(&batch::episode(&base, &config, index).map_err(js_error)?)
+}
+
 /// A non-negative whole number from JS, as an episode index or count.
-fn index_arg(name: &str, v: f64) -> Result<u64, JsError> {
+pub(crate) fn index_arg(name: &str, v: f64) -> Result<u64, JsError> {
     if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v <= limits::MAX_EXACT_INTEGER {
         Ok(v as u64)
     } else {

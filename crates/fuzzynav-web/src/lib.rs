@@ -44,6 +44,12 @@ pub mod tune;
 #[cfg(feature = "lazy")]
 pub mod files;
 
+/// The user's own obstacle fields (spec §13, `batch --fields FILE.jsonl`):
+/// `parseFields`, `runFieldEpisodes`, `fieldEpisode`. Only in the whole
+/// module (feature `lazy`), beside the batch it feeds.
+#[cfg(feature = "lazy")]
+pub mod fields;
+
 /// Figures (spec §15): `figureSvg`, the renderer's SVG. Only in the whole
 /// module (feature `lazy`).
 #[cfg(feature = "lazy")]
@@ -222,7 +228,9 @@ fn memberships_of(s: &Scenario, from: f64, to: f64, samples: u32) -> Result<JsVa
 /// clamp its inputs to them instead of copying the numbers:
 /// `{max_document_bytes, max_dt, max_t_max, max_steps, max_speed, max_omega,
 /// max_disc_radius, max_obstacles, max_obstacle_speed, max_sets,
-/// max_name_chars, max_coord, max_boundary, universe_tolerance}`.
+/// max_name_chars, max_coord, max_boundary, universe_tolerance,
+/// controller_kinds, max_controllers, max_controller_name}` (the last three
+/// are the core's controller kinds and `controller::limits`, spec §12).
 #[wasm_bindgen]
 pub fn limits() -> Result<JsValue, JsError> {
     use scenario::limits as l;
@@ -242,6 +250,12 @@ pub fn limits() -> Result<JsValue, JsError> {
         max_coord: f64,
         max_boundary: f64,
         universe_tolerance: f64,
+        /// The controller kinds a document's `controllers` may name, in the
+        /// core's order (`ControllerKind::ALL`): the page's Add menu lists
+        /// these, so a new kind in the core needs no page edit to be added.
+        controller_kinds: Vec<&'static str>,
+        max_controllers: usize,
+        max_controller_name: usize,
     }
     to_js(&Limits {
         max_document_bytes: l::MAX_DOCUMENT_BYTES,
@@ -258,6 +272,9 @@ pub fn limits() -> Result<JsValue, JsError> {
         max_coord: l::MAX_COORD,
         max_boundary: l::MAX_BOUNDARY,
         universe_tolerance: fuzzynav::fuzzy::limits::UNIVERSE_TOLERANCE,
+        controller_kinds: ControllerKind::ALL.iter().map(|k| k.name()).collect(),
+        max_controllers: fuzzynav::controller::limits::MAX_CONTROLLERS,
+        max_controller_name: fuzzynav::controller::limits::MAX_CONTROLLER_NAME,
     })
 }
 

@@ -238,6 +238,28 @@ export class WorkerPool {
     );
     return parts.flat();
   }
+
+  /**
+   * Runs the user's fields (wasm `parseFields`' answer; episode i is field
+   * i) on the base scenario `base` on `n` workers, each job one contiguous
+   * slice (`runFieldEpisodes`), cut as `runAll` cuts random episodes.
+   * Resolves to every episode's result in index order.
+   * @param {any[]} fields
+   * @param {number} n
+   * @param {(done: number, total: number) => void} onProgress
+   * @param {Scenario} base
+   * @returns {Promise<any[]>}
+   */
+  async runFields(fields, n, onProgress, base) {
+    const total = fields.length;
+    let done = 0;
+    const parts = await this.map(
+      chunks(total, n).map(([start, count]) => ({ fn: 'runFieldEpisodes', args: [fields.slice(start, start + count), start, base] })),
+      n,
+      (_f, _t, result) => { done += result.length; onProgress(done, total); },
+    );
+    return parts.flat();
+  }
 }
 
 /** The batch panel's name for the pool (kept for existing imports). */

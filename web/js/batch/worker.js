@@ -11,7 +11,7 @@
 let wasm = null;
 
 /** The exports a job may call: pure functions of their arguments. */
-const CALLABLE = new Set(['runEpisodes', 'evaluateJob']);
+const CALLABLE = new Set(['runEpisodes', 'runFieldEpisodes', 'evaluateJob']);
 
 self.onmessage = async (ev) => {
   const m = ev.data;

@@ -85,6 +85,12 @@ export interface Limits {
   max_boundary: number;
   /** How far beyond ±π/2 a centre still counts as on the universe's edge (±1.571, ±1.5708). */
   universe_tolerance: number;
+  /** The kinds a `controllers` entry may have, in the core's order (ControllerKind::ALL). */
+  controller_kinds: ControllerKind[];
+  /** At most this many controllers (robots) in one document. */
+  max_controllers: number;
+  /** A controller name's most characters. */
+  max_controller_name: number;
 }
 
 /** The planner's explanation of one step (spec §2; crates/fuzzynav/src/planner.rs `Plan`, plus `planNow`'s blind-spot fields). */

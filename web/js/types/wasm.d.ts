@@ -117,6 +117,13 @@ export function batchLimits(): any;
 export function validateBatchConfig(config: any, scenario: Scenario): any;
 export function runEpisodes(config: any, start: number, count: number, scenario: Scenario): any;
 export function summarize(results: any, scenario: Scenario): any;
+/** Episode `index` of a batch as a scenario (the core's batch::episode). */
+export function batchEpisode(scenario: Scenario, config: any, index: number): Scenario;
+// The user's fields (fields.rs, `batch --fields FILE.jsonl`).
+export interface Field { obstacles: Scenario['obstacles']; start?: Scenario['start']; goal?: Scenario['goal'] }
+export function parseFields(bytes: Uint8Array, file: string, scenario: Scenario): Field[];
+export function runFieldEpisodes(fields: Field[], start: number, scenario: Scenario): any;
+export function fieldEpisode(field: Field, scenario: Scenario): Scenario;
 export function evaluateJob(job: any, start: number, end: number): any;
 export function tuneLimits(): any;
 
