@@ -687,9 +687,16 @@ export class App {
       obs0: sim.obstaclesAt(0),
       obsAhead: sim.obstaclesAt(t + ARROW_SECONDS),
       plan,
-      act: plan ? sim.activations(plan.e) : null,
-      omegas: plan ? sim.omegas(plan.e) : null,
+      act: null,
+      omegas: null,
     };
+    // The rule viewer and the curve's markers show the controller the fuzzy
+    // editor edits (spec §12), at the explained robot's e.
+    if (plan) {
+      const act = this.fuzzy ? this.fuzzy.activationsAt(plan.e) : sim.activations(plan.e);
+      this.frame.act = act;
+      this.frame.omegas = this.fuzzy ? this.fuzzy.omegasAt(plan.e, act) : Array.from(sim.omegas(plan.e));
+    }
   }
 
   /** @param {...('scene' | 'plots' | 'fuzzy' | 'metrics')} parts */

@@ -13,6 +13,7 @@
 import { download, safeFileName } from './dom.js';
 import { loadFullWasm } from './wasm-full.js';
 import { fieldNote, clearFieldNote } from './field-note.js';
+import { withFuzzyOf, writableFuzzy } from './controllers.js';
 
 const EXTENSIONS = /\.(fis|fll)$/i;
 const JSON_FILE = /\.json$/i;
@@ -133,10 +134,16 @@ export class ControllerFiles {
     } catch (err) {
       throw new Error(err.message || String(err));
     }
-    const next = result.scenario;
+    // The imported controller goes where the fuzzy editor's edits go: the
+    // picked named controller's own `fuzzy`, or the top-level one (spec §12).
+    const fuzzy = result.scenario.fuzzy;
+    const target = this.app.fuzzy.target;
     const ok = this.app.edit((d) => {
-      for (const k of Object.keys(d)) delete d[k];
-      Object.assign(d, next);
+      const f = writableFuzzy(d, target);
+      for (const k of Object.keys(f)) delete f[k];
+      Object.assign(f, structuredClone(fuzzy));
+      // Set shapes may need version 2 (the import raised it if so).
+      d.version = Math.max(d.version ?? 1, result.scenario.version ?? 1);
     });
     if (!ok) throw new Error('the imported controller was refused by the scenario');
     this.app.persistNow();
@@ -148,7 +155,8 @@ export class ControllerFiles {
   async text(format) {
     const w = await loadFullWasm();
     try {
-      return w.exportController(this.app.doc, String(format));
+      // The controller the fuzzy editor shows (a named one's own sets, too).
+      return w.exportController(withFuzzyOf(this.app.doc, this.app.fuzzy.target), String(format));
     } catch (err) {
       throw new Error(err.message || String(err));
     }

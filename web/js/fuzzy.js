@@ -6,7 +6,7 @@
 // table, and the control curve e → ω of every controller. The curves come
 // from wasm (memberships, curves, Sim.activations, Sim.omegas).
 
-import { ctlKind, ctlName } from './controllers.js';
+import { ctlKind, ctlName, fuzzyEntries, resolveFuzzy, withFuzzyOf, writableFuzzy } from './controllers.js';
 import { fitCanvas, h } from './dom.js';
 import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
@@ -154,6 +154,17 @@ export class FuzzyEditor {
      *  @type {((ctx: CanvasRenderingContext2D, frame: PlotFrame, rect: {l: number, t: number, r: number, b: number}) => void) | null} */
     this.overlay = null;
     this.shapes = app.wasm.setShapes();
+    /** Which fuzzy controller the editor edits (spec §12): an index into the
+     *  document's `controllers` (a fuzzy entry), or null when none is fuzzy
+     *  (then the top-level `fuzzy`, as before controllers had names). The
+     *  name follows a rename; `resolveFuzzy` finds the entry again after any
+     *  change of the list. */
+    this.target = null;
+    this.targetName = null;
+    this.targetKey = '';
+    this.picker = /** @type {HTMLSelectElement} */ (document.getElementById('fuzzy-target'));
+    this.picker.addEventListener('change', () => this.pick(Number(this.picker.value)));
+    this.syncTarget();
     this.bindPointer(this.mf, (e) => this.mfDown(e), (e) => this.mfMove(e));
     this.bindPointer(this.cons, (e) => this.consDown(e), (e) => this.consMove(e));
     this.mf.canvas.addEventListener('keydown', (e) => this.key(e, 'mf'));
@@ -164,6 +175,91 @@ export class FuzzyEditor {
     document.getElementById('btn-implicit-rules').addEventListener('click', () => this.implicitRules());
     const ro = new ResizeObserver(() => app.invalidate('fuzzy'));
     for (const f of [this.mf, this.cons, this.curve]) ro.observe(f.canvas);
+  }
+
+  // ---- which controller is edited ---------------------------------------------
+
+  /** Finds the edited entry again in the store's document (after an edit, an
+   *  undo, a new scenario) and refreshes the picker. The picker is shown only
+   *  for a document that names its controllers (an object entry): a list of
+   *  kind names has at most one fuzzy entry, `"fuzzy"`, and the editor edits
+   *  the top-level `fuzzy` it runs, as it always has. */
+  syncTarget() {
+    const list = this.store.doc.controllers;
+    this.target = resolveFuzzy(list, this.targetName, this.target);
+    this.targetName = this.target === null ? null : ctlName(list[this.target]);
+    const key = JSON.stringify(list.map((c) => [ctlName(c), ctlKind(c), typeof c !== 'string' && !!c.fuzzy])) + '|' + this.target;
+    if (key === this.targetKey) return;
+    this.targetKey = key;
+    const fuzzy = fuzzyEntries(list);
+    const field = /** @type {HTMLElement} */ (this.picker.closest('.fuzzy-target'));
+    field.hidden = !(list.some((c) => typeof c !== 'string') && fuzzy.length > 0);
+    const note = document.getElementById('fuzzy-target-note');
+    if (note) note.hidden = field.hidden;
+    this.picker.replaceChildren(...fuzzy.map((i) => {
+      const c = list[i];
+      const own = typeof c !== 'string' && !!c.fuzzy;
+      const note = typeof c === 'string' ? 'the top-level sets' : own ? 'its own sets' : 'the top-level sets until edited';
+      return h('option', { value: String(i), text: `${ctlName(c)} (${note})` });
+    }));
+    if (this.target !== null) this.picker.value = String(this.target);
+  }
+
+  /** Edits fuzzy entry `i` from now on.
+   * @param {number} i */
+  pick(i) {
+    const list = this.store.doc.controllers;
+    if (!fuzzyEntries(list).includes(i)) return false;
+    this.target = i;
+    this.targetName = ctlName(list[i]);
+    this.syncTarget();
+    this.selected = 0;
+    this.dataVersion = -1;
+    this.app.computeFrame();
+    this.app.invalidate('fuzzy');
+    return true;
+  }
+
+  /** The document as the editor shows it: the edited controller's sets and
+   *  consequents in its `fuzzy` (the store's own document when that is the
+   *  top-level controller), so every drawing below reads `view().fuzzy`. */
+  view() {
+    const doc = this.store.doc;
+    const c = this.viewCache;
+    if (c && c.doc === doc && c.target === this.target) return c.view;
+    if (!c || c.doc !== doc) this.syncTarget();
+    const view = withFuzzyOf(doc, this.target);
+    this.viewCache = { doc, target: this.target, view };
+    return view;
+  }
+
+  /** Whether the edited controller has sets of its own (not the top-level
+   *  ones the Sim's queries read). */
+  own() {
+    return this.view() !== this.store.doc;
+  }
+
+  /** Applies an edit of the edited controller: `mutate` gets the copy of the
+   *  document App.edit makes, whose `fuzzy` is where the edit goes (the named
+   *  entry's own controller, made from the top-level one on its first edit,
+   *  or the top-level `fuzzy` for a string entry).
+   * @param {(doc: Scenario) => void} mutate
+   * @param {{transient?: boolean, field?: HTMLElement | null}} [options] */
+  editFuzzy(mutate, options) {
+    const target = this.target;
+    return this.app.edit((doc) => mutate({ ...doc, fuzzy: writableFuzzy(doc, target) }), options);
+  }
+
+  /** The rule viewer at e for the edited controller (App.computeFrame). */
+  activationsAt(e) {
+    return this.own() ? this.app.wasm.activations(this.view(), e) : this.app.sim.activations(e);
+  }
+
+  /** ω of every kind at e, the fuzzy one the edited controller's. */
+  omegasAt(e, act) {
+    const om = Array.from(this.app.sim.omegas(e));
+    if (this.own() && act) om[0] = act.omega;
+    return om;
   }
 
   bindPointer(frame, down, move) {
@@ -191,14 +287,14 @@ export class FuzzyEditor {
     const [sx, sy] = frame.pos(e);
     const hit = frame === this.mf ? this.mfHit(sx, sy) : this.consHit(sx, sy);
     frame.canvas.style.cursor = hit ? 'ew-resize' : 'default';
-    if (frame === this.mf) frame.canvas.title = hit ? `${this.store.doc.fuzzy.sets[hit.index].label}: ${hit.param} = ${shown(hit.e, 4)}` : '';
+    if (frame === this.mf) frame.canvas.title = hit ? `${this.view().fuzzy.sets[hit.index].label}: ${hit.param} = ${shown(hit.e, 4)}` : '';
   }
 
   // ---- data -------------------------------------------------------------
 
   refreshData() {
     const app = this.app;
-    const d = this.store.doc;
+    const d = this.view();
     // The document only changes through the store, whose version every change bumps.
     if (this.dataVersion === this.store.version && this.mfData) {
       if (this.selected >= d.fuzzy.sets.length) this.selected = d.fuzzy.sets.length - 1;
@@ -208,7 +304,7 @@ export class FuzzyEditor {
     const mfKey = JSON.stringify(d.fuzzy.sets);
     if (mfKey !== this.mfKey) {
       this.mfKey = mfKey;
-      this.mfData = app.sim.memberships(-HALF_PI, HALF_PI, 241);
+      this.mfData = this.own() ? app.wasm.memberships(d, -HALF_PI, HALF_PI, 241) : app.sim.memberships(-HALF_PI, HALF_PI, 241);
       // Handle positions and centres come from the core: the page knows no
       // shape formula.
       this.geo = d.fuzzy.sets.map((s) => app.wasm.setHandles(s));
@@ -216,7 +312,7 @@ export class FuzzyEditor {
     const curveKey = JSON.stringify(d.fuzzy) + '|' + d.robot.omega_max + '|' + d.saturation.boundary;
     if (curveKey !== this.curveKey) {
       this.curveKey = curveKey;
-      this.curveData = app.sim.curves(-HALF_PI, HALF_PI, 361);
+      this.curveData = this.own() ? app.wasm.curves(d, -HALF_PI, HALF_PI, 361) : app.sim.curves(-HALF_PI, HALF_PI, 361);
     }
     if (this.selected >= d.fuzzy.sets.length) this.selected = d.fuzzy.sets.length - 1;
   }
@@ -296,15 +392,15 @@ export class FuzzyEditor {
     const i = dr.index;
     // The core moves the handle and keeps the set valid (vertex order,
     // positive widths and slopes).
-    const moved = this.app.wasm.moveHandle(this.store.doc.fuzzy.sets[i], dr.handle, x);
-    this.app.edit((d) => { d.fuzzy.sets[i] = moved; }, { transient: true });
+    const moved = this.app.wasm.moveHandle(this.view().fuzzy.sets[i], dr.handle, x);
+    this.editFuzzy((d) => { d.fuzzy.sets[i] = moved; }, { transient: true });
   }
 
   drawMf() {
     const f = this.mf;
     f.x0 = -HALF_PI; f.x1 = HALF_PI; f.y0 = 0; f.y1 = MF_TOP;
     const ctx = f.cached(`${this.mfKey}|${this.selected}`, (c) => this.drawMfStatic(c));
-    const n = this.store.doc.fuzzy.sets.length;
+    const n = this.view().fuzzy.sets.length;
     const act = this.app.frame.act;
     // The live marker: e of the explained robot and each set's μ at it.
     if (act) {
@@ -327,7 +423,7 @@ export class FuzzyEditor {
   drawMfStatic(ctx) {
     const f = this.mf;
     f.axes(E_TICKS, [[0, '0'], [0.5, '0.5'], [1, '1']], 'e [rad]', 'μ');
-    const d = this.store.doc;
+    const d = this.view();
     const data = this.mfData;
     const n = d.fuzzy.sets.length;
     ctx.save();
@@ -398,7 +494,7 @@ export class FuzzyEditor {
    *  sets are left out (the table names every set). */
   drawMfLabels(ctx) {
     const f = this.mf;
-    const d = this.store.doc;
+    const d = this.view();
     const n = d.fuzzy.sets.length;
     const lo = M.l + 2, hi = f.w - M.r - 2;
     const rowsY = [f.py(1) - 8, f.py(1) - 8 - (LABEL_FONT + 3)];
@@ -441,7 +537,7 @@ export class FuzzyEditor {
   // ---- consequents -------------------------------------------------------------
 
   consHit(sx, sy) {
-    const d = this.store.doc;
+    const d = this.view();
     const f = this.cons;
     let best = null; let bestD = 10;
     d.fuzzy.consequents.forEach((y, i) => {
@@ -456,7 +552,7 @@ export class FuzzyEditor {
     const [sx, sy] = this.cons.pos(e);
     const hit = this.consHit(sx, sy);
     if (!hit) return;
-    if (hit.index < this.store.doc.fuzzy.sets.length) this.select(hit.index);
+    if (hit.index < this.view().fuzzy.sets.length) this.select(hit.index);
     this.drag = { frame: 'cons', index: hit.index, range: this.consRange };
   }
 
@@ -465,13 +561,13 @@ export class FuzzyEditor {
     if (!dr || dr.frame !== 'cons') return;
     const [sx] = this.cons.pos(e);
     const y = clamp(this.cons.ix(sx), -dr.range, dr.range);
-    this.app.edit((d) => { d.fuzzy.consequents[dr.index] = y; }, { transient: true });
+    this.editFuzzy((d) => { d.fuzzy.consequents[dr.index] = y; }, { transient: true });
   }
 
   /** Each consequent's stem height now: the strongest rule that concludes it
    *  (without explicit rules, μ of its set). */
   consLevels(act) {
-    const d = this.store.doc;
+    const d = this.view();
     const levels = d.fuzzy.consequents.map(() => 0);
     if (!act) return levels;
     effectiveRules(d.fuzzy).forEach((r, k) => {
@@ -483,7 +579,7 @@ export class FuzzyEditor {
 
   drawCons() {
     const f = this.cons;
-    const d = this.store.doc;
+    const d = this.view();
     const wmax = d.robot.omega_max;
     if (!this.drag) {
       const big = Math.max(wmax, ...d.fuzzy.consequents.map(Math.abs));
@@ -519,7 +615,7 @@ export class FuzzyEditor {
   /** Axes, ±ω_max and the faint full-height stems (cached until the consequents change). */
   drawConsStatic(ctx) {
     const f = this.cons;
-    const d = this.store.doc;
+    const d = this.view();
     const wmax = d.robot.omega_max;
     const W = this.consRange;
     const st = niceStep(W / 3);
@@ -568,7 +664,7 @@ export class FuzzyEditor {
 
   drawCurve() {
     const f = this.curve;
-    const d = this.store.doc;
+    const d = this.view();
     const W = d.robot.omega_max * 1.15;
     f.x0 = -HALF_PI; f.x1 = HALF_PI; f.y0 = -W; f.y1 = W;
     const ctx = f.cached(`${this.curveKey}|${JSON.stringify(d.controllers)}`, (c) => this.drawCurveStatic(c));
@@ -610,7 +706,7 @@ export class FuzzyEditor {
   /** Axes and the three control curves (cached until their parameters change). */
   drawCurveStatic(ctx) {
     const f = this.curve;
-    const d = this.store.doc;
+    const d = this.view();
     const W = d.robot.omega_max * 1.15;
     const st = niceStep(W / 2);
     const ticks = ticksAt(tickValues(-W, W, st), (v) => fmt(v, 3).replace('-', '−'));
@@ -644,7 +740,7 @@ export class FuzzyEditor {
   /** One row per set: label, shape selector, the shape's parameters (whose
    *  names come from the core), the consequent y_i and μ now. */
   buildRows() {
-    const d = this.store.doc;
+    const d = this.view();
     const L = this.app.limits;
     const n = d.fuzzy.sets.length;
     this.rowsShape = this.setsShape(d);
@@ -693,8 +789,8 @@ export class FuzzyEditor {
 
   shapeInput(sel) {
     const i = Number(sel.dataset.index);
-    const next = this.app.wasm.setWithShape(this.store.doc.fuzzy.sets[i], sel.value);
-    this.app.edit((d) => { d.fuzzy.sets[i] = next; });
+    const next = this.app.wasm.setWithShape(this.view().fuzzy.sets[i], sel.value);
+    this.editFuzzy((d) => { d.fuzzy.sets[i] = next; });
     this.syncRows(true);
   }
 
@@ -704,14 +800,14 @@ export class FuzzyEditor {
     const L = this.app.limits;
     if (field === 'label') {
       const text = input.value.slice(0, L.max_name_chars);
-      this.app.edit((d) => { d.fuzzy.sets[i].label = text; });
+      this.editFuzzy((d) => { d.fuzzy.sets[i].label = text; });
       return;
     }
     const v = input.valueAsNumber;
     if (!Number.isFinite(v)) { if (final) this.syncRows(true); return; }
     // Parameters go to the core as typed: a value it refuses (a vertex past
     // its neighbour, a width ≤ 0) is answered by its message naming the field.
-    this.app.edit((d) => {
+    this.editFuzzy((d) => {
       if (input.dataset.param) d.fuzzy.sets[i][field] = v;
       else d.fuzzy.consequents[i] = clamp(v, -L.max_omega, L.max_omega);
     }, { field: input });
@@ -723,7 +819,7 @@ export class FuzzyEditor {
     // frame's refresh: the set geometry (the outside-the-universe flag's
     // centres) must be the edited document's already.
     this.refreshData();
-    const d = this.store.doc;
+    const d = this.view();
     if (this.setsShape(d) !== this.rowsShape) this.buildRows();
     if (this.rulesShape(d) !== this.ruleShape) this.buildRuleRows();
     const act = this.app.frame.act;
@@ -808,7 +904,7 @@ export class FuzzyEditor {
    *  strength now, remove. Without explicit rules it shows set i → y_i; the
    *  first edit writes them out as explicit rules. */
   buildRuleRows() {
-    const d = this.store.doc;
+    const d = this.view();
     this.ruleShape = this.rulesShape(d);
     const rules = effectiveRules(d.fuzzy);
     const rows = rules.map((r, k) => {
@@ -841,7 +937,7 @@ export class FuzzyEditor {
   }
 
   syncRuleRows(force = false) {
-    const d = this.store.doc;
+    const d = this.view();
     const rules = effectiveRules(d.fuzzy);
     const active = document.activeElement;
     this.rbody.querySelectorAll('tr').forEach((tr, k) => {
@@ -861,7 +957,7 @@ export class FuzzyEditor {
 
   /** Applies `mutate` to the explicit rules (written out first if implicit). */
   editRules(mutate) {
-    this.app.edit((d) => {
+    this.editFuzzy((d) => {
       const rules = effectiveRules(d.fuzzy);
       mutate(rules, d);
       d.fuzzy.rules = rules;
@@ -884,7 +980,7 @@ export class FuzzyEditor {
 
   /** Back to the paper's one rule per set (only when sets and consequents pair up). */
   implicitRules() {
-    this.app.edit((d) => { delete d.fuzzy.rules; });
+    this.editFuzzy((d) => { delete d.fuzzy.rules; });
     this.syncRows(true);
   }
 
@@ -892,7 +988,7 @@ export class FuzzyEditor {
 
   drawEq() {
     const act = this.app.frame.act;
-    const d = this.store.doc;
+    const d = this.view();
     if (!act) { this.eq.replaceChildren(); this.eqShape = null; return; }
     const robot = ctlName(d.controllers[this.app.explain] ?? d.controllers[0]);
     const rules = effectiveRules(d.fuzzy);
@@ -952,7 +1048,7 @@ export class FuzzyEditor {
 
   key(e, which) {
     const i = this.selected;
-    const d = this.store.doc;
+    const d = this.view();
     if (i < 0 || i >= d.fuzzy.sets.length) return;
     const big = e.shiftKey ? 10 : 1;
     if (e.key === 'Tab') return;
@@ -968,13 +1064,13 @@ export class FuzzyEditor {
     const L = this.app.limits;
     if (which === 'cons') {
       if (i >= d.fuzzy.consequents.length) return;
-      this.app.edit((doc) => { doc.fuzzy.consequents[i] = clamp(doc.fuzzy.consequents[i] + dir * 0.005 * big, -L.max_omega, L.max_omega); });
+      this.editFuzzy((doc) => { doc.fuzzy.consequents[i] = clamp(doc.fuzzy.consequents[i] + dir * 0.005 * big, -L.max_omega, L.max_omega); });
       return;
     }
     // Left/right move the set, up/down widen or narrow it (about its centre).
     const s = d.fuzzy.sets[i];
     const next = horizontal ? this.app.wasm.shiftSet(s, dir * 0.01 * big) : this.app.wasm.scaleSet(s, 1 + dir * 0.02 * big);
-    this.app.edit((doc) => { doc.fuzzy.sets[i] = next; });
+    this.editFuzzy((doc) => { doc.fuzzy.sets[i] = next; });
   }
 
   /** A new set in the middle of the widest gap between the centres inside
@@ -982,7 +1078,7 @@ export class FuzzyEditor {
    *  where it can be seen and used (issue 14, defect 6); in the selected
    *  set's shape, with the spread of a Gaussian of width π/12. */
   addSet() {
-    const d = this.store.doc;
+    const d = this.view();
     if (d.fuzzy.sets.length >= this.app.limits.max_sets) return;
     const inside = this.geo.map((g) => clamp(g.center, -HALF_PI, HALF_PI));
     const cs = [-HALF_PI, ...inside, HALF_PI].sort((a, b) => a - b);
@@ -993,7 +1089,7 @@ export class FuzzyEditor {
     /** @type {FuzzySet} */
     let set = { label: `S${n + 1}`, center: at, width: Math.PI / 12 };
     if (shape !== 'gaussian') set = this.app.wasm.setWithShape(set, shape);
-    this.app.edit((doc) => {
+    this.editFuzzy((doc) => {
       const m = doc.fuzzy.consequents.length;
       doc.fuzzy.sets.push(set);
       doc.fuzzy.consequents.push(0);
@@ -1007,7 +1103,7 @@ export class FuzzyEditor {
   /** Add and Remove follow the set count at once, not at the next frame, so
    *  a click faster than the frame rate never meets a stale button. */
   syncSetButtons() {
-    const n = this.store.doc.fuzzy.sets.length;
+    const n = this.view().fuzzy.sets.length;
     /** @type {HTMLButtonElement} */ (document.getElementById('btn-remove-set')).disabled = n <= 1;
     /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-set')).disabled = n >= this.app.limits.max_sets;
   }
@@ -1015,10 +1111,10 @@ export class FuzzyEditor {
   /** Removes the selected set, its consequent (same index) and the rules
    *  that use either; the other rules are renumbered. */
   removeSet() {
-    const d = this.store.doc;
+    const d = this.view();
     if (d.fuzzy.sets.length <= 1) return;
     const i = this.selected;
-    this.app.edit((doc) => {
+    this.editFuzzy((doc) => {
       const dropY = i < doc.fuzzy.consequents.length;
       doc.fuzzy.sets.splice(i, 1);
       if (dropY) doc.fuzzy.consequents.splice(i, 1);

@@ -11,6 +11,7 @@ import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
 import { COLORS, CONTROLLERS } from './theme.js';
 import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, gridCeil } from './numbers.js';
 import { fieldNote } from './field-note.js';
+import { ControllerList } from './controller-list.js';
 
 /** Binds a number input to a document field. `get(doc)` → display value;
  *  `set(doc, v)` writes the clamped value. `commit`: apply on Enter/blur
@@ -132,9 +133,12 @@ export class Panels {
         // The last controller cannot be switched off; named controllers are
         // the document's own (the boxes show which kinds run).
         box.disabled = named || (on && list.length === 1);
-        box.title = named ? 'This document names its controllers (schema version 3): edit its controllers list in the JSON' : '';
+        box.title = named ? 'This document names its controllers (schema version 3): add, rename and remove them in the list below' : '';
       });
     }
+    // The list of robots (spec §12): add, duplicate, rename, remove.
+    this.controllerList = new ControllerList(app);
+    syncs.push(() => this.controllerList.sync());
 
     const name = /** @type {HTMLInputElement} */ (document.getElementById('scenario-name'));
     name.maxLength = L.max_name_chars;
@@ -352,7 +356,13 @@ export class Panels {
       );
     });
     this.metricsBody.replaceChildren(...rows);
-    void app;
+    // Each robot's dot in the renderer's colour, as in the legend (a second
+    // fuzzy controller is not drawn in the first one's colour).
+    const styles = app.sim ? app.sim.robotStyles() : [];
+    rows.forEach((row, i) => {
+      const dot = /** @type {HTMLElement | null} */ (row.querySelector('.dot'));
+      if (dot && styles[i]) dot.style.background = styles[i].color;
+    });
   }
 }
 
