@@ -19,7 +19,12 @@
 //
 // Console / test API, on window.playground once the panel is loaded:
 //   playground.tune({seed, episodes, budget, workers, params, symmetric, margin,
-//                    z, tolerance, fields, start, finalists})
+//                    z, tolerance, fields, start, finalists, controller})
+//       `controller`: the name of the fuzzy controller to tune (spec §12, as
+//       `fuzzynav tune --controller NAME`; default the first fuzzy one, or
+//       the top-level `fuzzy` when none runs). Apply writes the result back
+//       where it came from: the named object's own `fuzzy`, or the top-level
+//       one for the string entry "fuzzy".
 //       → Promise of the CLI's report (with `scenario`); rejects with an
 //       Error naming the field on bad input, a CancelledError on cancel.
 //   playground.tuneCancel()  → whether a tune was cancelled.
@@ -38,6 +43,7 @@ import { h } from '../dom.js';
 import { drawConvergence, drawScatter } from './plots.js';
 import { Preview } from './preview.js';
 import * as driver from './driver.js';
+import { ctlName, fuzzyEntries, setFuzzyOf, withFuzzyOf, withoutFuzzyOf } from '../controllers.js';
 
 const MAX_WORKERS = 64;
 
@@ -90,6 +96,7 @@ class TunePanel {
     const field = (label, control, cls = 'field') => h('label', { class: cls }, h('span', { text: label }), control);
     this.el = {
       params: h('select', { id: 'tune-params' }, ...this.limits.params.map((p) => h('option', { value: p, text: p }))),
+      controller: h('select', { id: 'tune-controller', title: 'Which fuzzy controller of the scenario to tune (fuzzynav tune --controller NAME)' }),
       episodes: input('tune-episodes', { min: '1' }),
       budget: input('tune-budget', { min: '1' }),
       seed: input('tune-seed', { min: '0' }),
@@ -118,6 +125,7 @@ class TunePanel {
       h('div', { class: 'panel-head' },
         h('h2', { id: 'tune-title' }, 'Tune ', h('span', { class: 'muted', text: '(search the fuzzy controller on random fields along this scenario\'s route, as fuzzynav tune)' }))),
       h('div', { class: 'batch-form tune-form', role: 'group', 'aria-label': 'Tuner' },
+        field('Controller', e.controller),
         field('Parameters', e.params),
         field('Episodes', e.episodes),
         field('Budget (evaluations)', e.budget),
@@ -195,12 +203,50 @@ class TunePanel {
     // wasm): asked for once edits pause, and only when the controller (or
     // what the fit reads) changed.
     this.app.store.subscribe(() => {
+      this.syncControllers();
       this.checkStale();
       clearTimeout(this.symmetricTimer);
       this.symmetricTimer = setTimeout(() => this.syncSymmetric(), 250);
     });
     new ResizeObserver(() => this.draw()).observe(e.scatter);
+    this.syncControllers();
+    e.controller.addEventListener('change', () => { this.symmetricKey = ''; this.syncSymmetric(); });
     this.render();
+  }
+
+  /** The Controller menu: the scenario's fuzzy entries by name (the choice
+   *  kept across edits while that name exists), or one disabled entry when
+   *  no fuzzy controller runs (the top-level `fuzzy` is tuned then, as the
+   *  CLI does). */
+  syncControllers() {
+    const sel = this.el.controller;
+    const list = this.pg.scenario().controllers;
+    const names = fuzzyEntries(list).map((i) => ctlName(list[i]));
+    const key = names.join('\u0001');
+    if (key === this.controllersKey) return;
+    this.controllersKey = key;
+    const was = sel.value;
+    sel.replaceChildren(...(names.length ? names.map((n) => h('option', { value: n, text: n })) : [h('option', { value: '', text: 'fuzzy (top-level, not running)' })]));
+    sel.disabled = names.length <= 1;
+    if (names.includes(was)) sel.value = was;
+  }
+
+  /** The entry a tune of `name` works on, or an error line naming the
+   *  field: `fuzzynav tune --controller`'s rule and words. With no name, the
+   *  first fuzzy entry (null: none runs, the top-level `fuzzy` is tuned).
+   * @param {Scenario} doc
+   * @param {string | undefined} name
+   * @returns {{index: number | null, error?: string}} */
+  target(doc, name) {
+    const list = doc.controllers;
+    if (name === undefined || name === null || name === '') {
+      const first = fuzzyEntries(list);
+      return { index: first.length ? first[0] : null };
+    }
+    const i = list.findIndex((c) => ctlName(c) === name);
+    if (i < 0) return { index: null, error: `controller must name one of the scenario's controllers (${list.map(ctlName).join(', ')}), got ${JSON.stringify(name)}` };
+    if (fuzzyEntries(list).indexOf(i) < 0) return { index: null, error: `controller must name a fuzzy controller, got ${JSON.stringify(name)}, of kind ${typeof list[i] === 'string' ? list[i] : list[i].kind}` };
+    return { index: i };
   }
 
   // ---- inputs --------------------------------------------------------------------
@@ -209,12 +255,13 @@ class TunePanel {
    *  the user has set the box. */
   syncSymmetric() {
     if (this.symmetricTouched || !this.el) return;
-    const sc = this.pg.scenario();
+    const doc = this.pg.scenario();
+    const sc = withFuzzyOf(doc, this.target(doc, this.el.controller.value).index);
     const key = JSON.stringify([sc.fuzzy, sc.saturation, sc.robot?.omega_max, this.el.params.value]);
     if (key === this.symmetricKey) return;
     this.symmetricKey = key;
     const d = this.defaults;
-    const auto = driver.resolvedSymmetric(this.wasm, this.pg.scenario(), { seed: d.seed, episodes: d.episodes, budget: d.budget, params: this.el.params.value || d.params });
+    const auto = driver.resolvedSymmetric(this.wasm, sc, { seed: d.seed, episodes: d.episodes, budget: d.budget, params: this.el.params.value || d.params });
     if (auto !== null) this.el.symmetric.checked = auto;
   }
 
@@ -229,6 +276,7 @@ class TunePanel {
       workers: e.workers.value,
       symmetric: this.symmetricTouched ? e.symmetric.checked : undefined,
       margin: e.margin.value.trim() === '' ? undefined : e.margin.value,
+      controller: e.controller.value || undefined,
     });
   }
 
@@ -248,6 +296,10 @@ class TunePanel {
       ['workers', pick('workers', defaultWorkers()), 1, MAX_WORKERS],
     ];
     const out = { params };
+    if (o.controller !== undefined && o.controller !== null) {
+      if (typeof o.controller !== 'string') return { error: `controller must be a controller's name, got ${JSON.stringify(o.controller)}` };
+      out.controller = o.controller;
+    }
     if (symmetric !== undefined) out.symmetric = symmetric;
     const margin = o.margin;
     if (margin !== undefined && margin !== null) {
@@ -276,7 +328,7 @@ class TunePanel {
       if (err) return { error: err };
       out[name] = Number(v);
     }
-    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric', 'margin', 'z', 'tolerance', 'fields', 'start', 'finalists'].includes(k));
+    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric', 'margin', 'z', 'tolerance', 'fields', 'start', 'finalists', 'controller'].includes(k));
     if (unknown.length) return { error: `unknown tune option ${JSON.stringify(unknown[0])}` };
     return { options: out };
   }
@@ -296,8 +348,18 @@ class TunePanel {
       this.showError(error);
       throw new Error(error);
     }
-    const scenario = this.pg.scenario();
-    const issue = driver.validate(this.wasm, scenario, options);
+    const doc = this.pg.scenario();
+    const { index: target, error: which } = this.target(doc, options.controller);
+    if (which) {
+      this.showError(which);
+      throw new Error(which);
+    }
+    // The tuner works on a document's top-level `fuzzy`: it gets the
+    // document with that replaced by the chosen controller's, as the CLI's
+    // `tune --controller` does (the same document for the string "fuzzy").
+    const scenario = withFuzzyOf(doc, target);
+    const { controller: _c, ...tuneOptions } = options;
+    const issue = driver.validate(this.wasm, scenario, tuneOptions);
     if (issue) {
       this.showError(issue);
       throw new Error(issue);
@@ -318,14 +380,17 @@ class TunePanel {
     this.evaluations = [];
     this.history = [];
     this.scenario = scenario;
-    this.key = JSON.stringify(scenario);
+    /** Where Apply writes: the tuned entry, by index and name (null: the top-level `fuzzy`). */
+    this.tuned = { index: target, name: target === null ? null : ctlName(doc.controllers[target]) };
+    if (target !== null) e.controller.value = this.tuned.name;
+    this.key = JSON.stringify(withoutFuzzyOf(doc, target));
     this.status = { state: 'running', done: 0, budget: options.budget, best: null, workers: options.workers, ms: null, options, report: null, error: null, stale: false };
     this.render();
     const t0 = performance.now();
     let lastDraw = 0;
     this.control = { stop: false };
     try {
-      const report = await driver.run(this.wasm, this.pool, scenario, options, {
+      const tuned = await driver.run(this.wasm, this.pool, scenario, tuneOptions, {
         onEvaluation: (ev) => {
           this.evaluations.push(ev);
           const prev = this.history.length ? this.history[this.history.length - 1] : Infinity;
@@ -340,6 +405,9 @@ class TunePanel {
           if (now - lastDraw > 120) { lastDraw = now; this.draw(); }
         },
       }, this.control);
+      // Where the document names its controllers, the report says which one
+      // it tuned, as the CLI's does (spec §12); otherwise it keeps its bytes.
+      const report = target !== null && doc.controllers.some((c) => typeof c !== 'string') ? { controller: this.tuned.name, ...tuned } : tuned;
       this.status = { ...this.status, state: 'done', done: this.evaluations.length, ms: performance.now() - t0, report };
       e.symmetric.checked = Boolean(report.options.symmetric);
       this.checkStale();
@@ -376,8 +444,10 @@ class TunePanel {
     let stale = true;
     try {
       const now = this.pg.scenario();
-      // Applying the result changes only `fuzzy`: that is not stale.
-      stale = JSON.stringify({ ...now, fuzzy: this.scenario.fuzzy }) !== this.key;
+      // Applying the result changes only the tuned controller's `fuzzy`:
+      // that is not stale.
+      const i = now.controllers.findIndex((c) => ctlName(c) === this.tuned.name);
+      stale = JSON.stringify(withoutFuzzyOf(now, this.tuned.index === null ? null : i)) !== this.key;
     } catch { /* no scenario */ }
     if (stale !== this.status.stale) {
       this.status.stale = stale;
@@ -417,8 +487,14 @@ class TunePanel {
   apply(which = 'best') {
     const fuzzy = which === 'best' ? this.status.report && driver.bestFuzzy(this.status.report) : this.evaluations[which]?.fuzzy;
     if (!fuzzy) throw new Error(which === 'best' ? 'no tune result to apply' : `no candidate ${which}`);
-    this.before = this.pg.scenario().fuzzy;
-    const ok = this.app.edit((d) => { d.fuzzy = structuredClone(fuzzy); });
+    // Back where it came from (spec §12): the tuned entry, found by name.
+    const doc = this.pg.scenario();
+    let at = null;
+    if (this.tuned.index !== null) {
+      at = doc.controllers.findIndex((c) => ctlName(c) === this.tuned.name);
+      if (at < 0) throw new Error(`the tuned controller ${JSON.stringify(this.tuned.name)} is no longer in the scenario`);
+    }
+    const ok = this.app.edit((d) => setFuzzyOf(d, at, fuzzy));
     if (ok) {
       // Compare then runs what was applied, named as it was on the button.
       this.applied = { fuzzy: structuredClone(fuzzy), label: which === 'best' ? 'best' : `candidate ${which + 1}` };
