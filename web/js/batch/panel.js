@@ -26,8 +26,19 @@
 //   playground.batchCancel()  → whether a run was cancelled.
 //   playground.batchState()   → {state: 'idle'|'running'|'done'|'cancelled'|'error',
 //                                done, total, workers, ms, config, summary, error,
-//                                scenario (the base's name), stale}.
+//                                scenario (the base's name), stale, fields}.
 //       After a cancel or an error, `summary` is the previous run's (null if none).
+//       `fields`: {file, episodes} while the user's fields are loaded, else null.
+//   playground.batchFields(text, fileName) → Promise: loads a fields file (as
+//       `fuzzynav batch --fields FILE.jsonl`: one {"obstacles": [ … ]} per line,
+//       optionally start and goal); later runs use its lines as the episodes
+//       (seed and episode count do not apply). Rejects with `FILE:LINE: …` and
+//       keeps what was loaded before. `batchFields(null)` goes back to random fields.
+//   playground.batchEpisode(k) → the scenario of episode k of the last
+//       finished run (wasm `batchEpisode`, the core's batch::episode, or the
+//       k-th field laid onto the base), without opening it.
+//   playground.batchOpenEpisode(k) → opens it as the scenario on screen, one
+//       undoable replacement (Undo or Back returns); whether it opened.
 
 import { ctlName } from '../controllers.js';
 import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
@@ -71,6 +82,8 @@ class BatchPanel {
     this.defaults = this.wasm.defaultBatchConfig();
     this.pool = new BatchPool();
     this.status = { state: 'idle', done: 0, total: 0, workers: 0, ms: null, config: null, summary: null, error: null, scenario: null, stale: false };
+    /** The user's fields file, while loaded: {file, bytes, fields}. */
+    this.fields = null;
     // The last completed run, kept on show through a cancel or an error.
     this.last = null;
     this.el = {
@@ -89,6 +102,13 @@ class BatchPanel {
       pairs: /** @type {HTMLTableElement} */ ($('batch-pairs')),
       legend: $('batch-legend'),
       ran: $('batch-scenario'),
+      fieldsOpen: /** @type {HTMLButtonElement} */ ($('batch-fields-open')),
+      fieldsFile: /** @type {HTMLInputElement} */ ($('batch-fields-file')),
+      fieldsClear: /** @type {HTMLButtonElement} */ ($('batch-fields-clear')),
+      fieldsStatus: $('batch-fields-status'),
+      episode: /** @type {HTMLInputElement} */ ($('batch-episode')),
+      open: /** @type {HTMLButtonElement} */ ($('batch-open')),
+      collided: $('batch-collided'),
     };
   }
 
@@ -125,7 +145,27 @@ class BatchPanel {
     });
     cancel.addEventListener('click', () => this.cancel());
     this.el.panel.addEventListener('keydown', (ev) => {
-      if (ev.key === 'Enter' && ev.target instanceof HTMLInputElement && !run.disabled) run.click();
+      if (ev.key !== 'Enter' || !(ev.target instanceof HTMLInputElement)) return;
+      if (ev.target === this.el.episode) { if (!this.el.open.disabled) this.el.open.click(); return; }
+      if (!run.disabled) run.click();
+    });
+    const { fieldsOpen, fieldsFile, fieldsClear, open, episode } = this.el;
+    fieldsOpen.addEventListener('click', () => fieldsFile.click());
+    fieldsFile.addEventListener('change', async () => {
+      const f = fieldsFile.files?.[0];
+      fieldsFile.value = '';
+      if (!f) return;
+      const bytes = new Uint8Array(await f.arrayBuffer());
+      try { this.loadFields(bytes, f.name); } catch { /* said in the status line */ }
+    });
+    fieldsClear.addEventListener('click', () => { this.loadFields(null); fieldsOpen.focus(); });
+    open.addEventListener('click', () => {
+      const k = episode.valueAsNumber;
+      try {
+        this.openEpisode(k);
+      } catch (err) {
+        fieldNote(episode, `Episode not opened: ${err.message || String(err)}`, { invalid: true });
+      }
     });
     // The scenario's controllers change through inputs, imports and presets:
     // refresh the note on any of those (cheap), and before every run.
@@ -170,10 +210,62 @@ class BatchPanel {
     if (!last) {
       el.textContent = 'Runs the scenario on screen: its robot, planner, τ, t_max, goal tolerance, fuzzy controller and saturation boundary, on random fields along its start → goal route.';
     } else if (this.status.stale) {
-      el.textContent = `These results are stale: they ran on “${last.name}” (seed ${last.config.seed}), and the scenario has changed since. Run again to update them.`;
+      el.textContent = `These results are stale: they ran on “${last.name}” (${last.file ? `fields ${last.file}` : `seed ${last.config.seed}`}), and the scenario has changed since. Run again to update them.`;
     } else {
-      el.textContent = `These results ran on the scenario on screen, “${last.name}” (seed ${last.config.seed}, ${last.config.episodes} episodes).`;
+      el.textContent = `These results ran on the scenario on screen, “${last.name}” (${last.file ? `fields ${last.file}` : `seed ${last.config.seed}`}, ${last.summary.episodes} episodes).`;
     }
+  }
+
+  /** Loads the user's fields file (its bytes, as the CLI reads them), each
+   *  line checked on the scenario on screen; null goes back to random fields.
+   *  Throws `FILE:LINE: …` and keeps what was loaded before.
+   * @param {Uint8Array | null} bytes
+   * @param {string} [file] */
+  loadFields(bytes, file = 'fields.jsonl') {
+    const el = this.el;
+    if (bytes === null) {
+      this.fields = null;
+    } else {
+      try {
+        this.fields = { file, bytes, fields: this.wasm.parseFields(bytes, file, this.pg.scenario()) };
+      } catch (err) {
+        const why = err.message || String(err);
+        el.fieldsStatus.parentElement.dataset.error = 'true';
+        el.fieldsStatus.textContent = `Refused: ${why}${this.fields ? ` (still using ${this.fields.file})` : ''}`;
+        throw new Error(why);
+      }
+    }
+    el.fieldsStatus.parentElement.dataset.error = 'false';
+    el.fieldsClear.hidden = !this.fields;
+    el.fieldsStatus.textContent = this.fields
+      ? `Fields: ${this.fields.file}, ${this.fields.fields.length} line${this.fields.fields.length === 1 ? '' : 's'}, one episode each (seed and episodes do not apply), as fuzzynav batch --fields.`
+      : 'Random fields (seed and episodes above).';
+    el.seed.disabled = el.episodes.disabled = Boolean(this.fields);
+    return this.fields ? this.fields.fields.length : 0;
+  }
+
+  /** The scenario of episode `k` of the last finished run: the core's
+   *  `batch::episode` for random fields, the k-th field laid onto the base
+   *  for the user's.
+   * @param {number} k */
+  episode(k) {
+    const last = this.last;
+    if (!last) throw new Error('run a batch first');
+    const n = last.summary.episodes;
+    if (!Number.isInteger(k) || k < 0 || k >= n) throw new Error(`episode must be a whole number from 0 to ${n - 1}, got ${Number.isFinite(k) ? k : JSON.stringify(String(this.el.episode.value))}`);
+    if (last.fields) return this.wasm.fieldEpisode(last.fields[k], last.base);
+    return this.wasm.batchEpisode(last.base, last.config, k);
+  }
+
+  /** Opens episode `k` as the scenario on screen: one replacement, which
+   *  Undo (and the browser's Back) takes back. Whether it changed anything.
+   * @param {number} k */
+  openEpisode(k) {
+    const doc = this.episode(k);
+    const app = this.pg._app;
+    const changed = app.replaceKeepingHistory(doc);
+    app.render();
+    return changed;
   }
 
   async run(opts = {}) {
@@ -187,6 +279,9 @@ class BatchPanel {
     workers.value = String(k);
     this.showControllers();
     const base = this.pg.scenario();
+    // The user's fields are read again against this base, so a line the
+    // scenario's edits made invalid is refused as FILE:LINE before anything runs.
+    const fields = this.fields ? this.wasm.parseFields(this.fields.bytes, this.fields.file, base) : null;
     const config = this.wasm.validateBatchConfig({
       ...this.defaults,
       ...(opts.config || {}),
@@ -202,18 +297,20 @@ class BatchPanel {
       state: 'running', done: 0, total: n, workers: k, ms: null, config,
       summary: prev?.summary ?? null, error: null, scenario: prev?.name ?? null, stale: this.status.stale,
     };
+    if (fields) Object.assign(this.status, { total: fields.length, fieldsFile: this.fields.file });
     this.render();
     const t0 = performance.now();
     try {
-      const running = this.pool.runAll(config, k, (done) => {
+      const progress = (done) => {
         this.status.done = done;
         this.renderProgress();
-      }, base);
+      };
+      const running = fields ? this.pool.runFields(fields, k, progress, base) : this.pool.runAll(config, k, progress, base);
       this.renderProgress(); // "Starting k workers…" while they load
       const results = await running;
       const summary = this.wasm.summarize(results, base);
-      this.last = { summary, config, name: base.name, key: batchKey(base) };
-      this.status = { ...this.status, state: 'done', done: n, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
+      this.last = { summary, config, name: base.name, key: batchKey(base), base, fields, file: this.fields?.file ?? null, results };
+      this.status = { ...this.status, state: 'done', done: this.status.total, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
       this.checkStale();
       this.render();
       return summary;
@@ -235,7 +332,38 @@ class BatchPanel {
   }
 
   state() {
-    return structuredClone(this.status);
+    return structuredClone({ ...this.status, fields: this.fields ? { file: this.fields.file, episodes: this.fields.fields.length } : null });
+  }
+
+  /** The episode picker and, per controller, the episodes it collided in
+   *  (the first few), each a button that opens it. */
+  renderEpisodes() {
+    const el = this.el;
+    const last = this.last;
+    el.episode.disabled = el.open.disabled = !last;
+    el.collided.replaceChildren();
+    if (!last) return;
+    el.episode.max = String(last.summary.episodes - 1);
+    if (el.episode.value === '') el.episode.value = '0';
+    const names = last.summary.controllers.map((c) => c.controller);
+    const SHOW = 12;
+    names.forEach((name, r) => {
+      const hits = last.results.filter((e) => e.robots[r]?.collided).map((e) => e.index);
+      const p = document.createElement('p');
+      p.dataset.controller = name;
+      p.append(hits.length ? `${name} collided in ${hits.length}: ` : `${name} collided in no episode.`);
+      for (const k of hits.slice(0, SHOW)) {
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.textContent = String(k);
+        b.dataset.episode = String(k);
+        b.setAttribute('aria-label', `Open episode ${k}, where ${name} collided`);
+        b.addEventListener('click', () => this.openEpisode(k));
+        p.append(b);
+      }
+      if (hits.length > SHOW) p.append(` … and ${hits.length - SHOW} more`);
+      el.collided.append(p);
+    });
   }
 
   renderProgress() {
@@ -263,12 +391,13 @@ class BatchPanel {
     this.el.state.textContent = {
       idle: 'Idle — set a seed and an episode count, then Run.',
       running: '',
-      done: st.config && `Done: ${st.total} episodes (seed ${st.config.seed}) in ${secs} on ${on}.`,
+      done: st.config && `Done: ${st.total} episodes (${st.fieldsFile ? `fields ${st.fieldsFile}` : `seed ${st.config.seed}`}) in ${secs} on ${on}.`,
       cancelled: `Cancelled after ${st.done} / ${st.total} episodes (${secs}).${kept}`,
       error: `Error: ${st.error}${kept}`,
     }[st.state];
     if (running) this.renderProgress();
     this.renderRan();
+    this.renderEpisodes();
     this.renderTable(st.summary);
     drawHistogram(this.el.hist, this.shownSummary());
   }
@@ -372,6 +501,9 @@ async function install() {
     batch: (opts) => panel.run(opts),
     batchCancel: () => panel.cancel(),
     batchState: () => panel.state(),
+    batchFields: async (text, fileName = 'fields.jsonl') => (text === null ? panel.loadFields(null) : panel.loadFields(new TextEncoder().encode(String(text)), String(fileName))),
+    batchEpisode: (k) => panel.episode(k),
+    batchOpenEpisode: (k) => panel.openEpisode(k),
   };
   Object.assign(pg, api);
   window.fuzzynavBatch = api;
