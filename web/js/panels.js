@@ -8,7 +8,7 @@
 import { ctlKind, ctlName, hasNamed } from './controllers.js';
 import { h, installScrollHints } from './dom.js';
 import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
-import { COLORS, CONTROLLERS } from './theme.js';
+import { COLORS } from './theme.js';
 import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, gridCeil } from './numbers.js';
 import { fieldNote } from './field-note.js';
 import { ControllerList } from './controller-list.js';
@@ -111,7 +111,12 @@ export class Panels {
     mode.addEventListener('change', () => app.edit((d) => { d.planner.mode = /** @type {'paper' | 'extent'} */ (mode.value); }));
     syncs.push(() => { mode.value = app.doc.planner.mode; });
 
-    for (const kind of CONTROLLERS) {
+    // The on/off boxes, one per kind the core knows (limits().controller_kinds),
+    // so a new kind gets its box without an edit here or in index.html.
+    const kinds = app.limits.controller_kinds;
+    document.getElementById('ctl-kind-boxes').replaceChildren(...kinds.map((kind) => h('label', { class: `check ctl-${kind}` },
+      h('input', { id: `chk-${kind}`, type: 'checkbox' }), ` ${kind}`)));
+    for (const kind of kinds) {
       const box = /** @type {HTMLInputElement} */ (document.getElementById(`chk-${kind}`));
       box.addEventListener('change', () => {
         // A list of named controllers (spec §12) is not the boxes' to edit:
@@ -121,7 +126,7 @@ export class Panels {
           const on = new Set(d.controllers);
           if (box.checked) on.add(kind); else on.delete(kind);
           // Keep the canonical order, and never an empty list (the validator refuses it).
-          const list = CONTROLLERS.filter((k) => on.has(k));
+          const list = kinds.filter((k) => on.has(k));
           if (list.length) d.controllers = list;
         });
       });
