@@ -2,8 +2,8 @@
 // page: the legend, the explanation and the batch name every robot by its
 // name; the batch runs the document's own entries, as `fuzzynav batch
 // --scenario FILE` does; the on/off boxes leave the named list as it is
-// (they edit lists of kind names only). The page's controls to add, rename
-// and remove controllers are not built yet (docs/spec.md §12).
+// (they edit lists of kind names only). The page's list of robots, which
+// adds, renames and removes controllers, is tested in controllers.test.mjs.
 // Needs release builds of the page and the CLI:
 //   cargo build --release -p fuzzynav-cli && trunk build --release
 //   node --test tests/e2e/named.test.mjs
