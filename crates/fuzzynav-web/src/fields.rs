@@ -179,3 +179,69 @@ pub fn field_episode(field: JsValue, scenario: JsValue) -> Result<JsValue, JsErr
     s.validate().map_err(js_error)?;
     to_js(&s)
 }
+
+#[cfg(test)]
+mod tests {
+    //! `read`'s rules, natively: the words are the CLI's
+    //! (crates/fuzzynav-cli/src/fields.rs); tests/e2e/controllers.test.mjs
+    //! compares a bad line's message with the CLI's own.
+    use super::*;
+
+    fn base() -> Scenario {
+        fuzzynav::scenario::preset("paper-static").unwrap()
+    }
+
+    const LINE: &str =
+        r#"{"obstacles": [{"x": 3, "y": 0.3, "radius": 0.6, "heading": 0, "speed": 0}]}"#;
+
+    #[test]
+    fn one_field_per_line_and_trailing_blank_lines_are_a_files_last_newlines() {
+        let text = format!("{LINE}\n{{\"obstacles\": [], \"goal\": {{\"x\": 8, \"y\": 1}}}}\n\n\n");
+        let fields = read(text.as_bytes(), "f.jsonl", &base()).unwrap();
+        assert_eq!(fields.len(), 2);
+        assert_eq!(fields[0].obstacles.len(), 1);
+        let s = fields[1].onto(&base());
+        assert_eq!((s.goal.x, s.goal.y), (8.0, 1.0));
+        assert!(s.obstacles.is_empty());
+        assert_eq!(s.controllers, base().controllers);
+    }
+
+    #[test]
+    fn refusals_name_the_file_and_the_line() {
+        let b = base();
+        let msg = |text: &[u8]| read(text, "f.jsonl", &b).unwrap_err();
+        assert_eq!(
+            msg(format!("{LINE}\n\n{LINE}\n").as_bytes()),
+            "f.jsonl:2: is empty (episode i is line i + 1, so every line up to the last must be a field)"
+        );
+        assert_eq!(
+            msg(b"\n\n"),
+            "f.jsonl: holds no fields (one JSON object {\"obstacles\": [ … ]} per line)"
+        );
+        assert_eq!(
+            msg(&[LINE.as_bytes(), b"\n\xff\n"].concat()),
+            "f.jsonl:2: is not UTF-8 text"
+        );
+        assert!(
+            msg(format!("{LINE}\n{}\n", LINE.replace("0.6", "-1")).as_bytes())
+                .starts_with("f.jsonl:2: obstacles[0].radius")
+        );
+        // The CLI's words for these two, as it printed them.
+        assert_eq!(
+            msg(b"{\"obstacle\": []}\n"),
+            "f.jsonl:1: obstacle is invalid: unknown field `obstacle`, expected one of `obstacles`, `start`, `goal` at line 1 column 11"
+        );
+        assert_eq!(
+            msg(b"{\"obstacles\": []} x\n"),
+            "f.jsonl:1: invalid JSON: trailing characters at line 1 column 19"
+        );
+        let long = " ".repeat(limits::MAX_DOCUMENT_BYTES + 1);
+        assert_eq!(
+            msg(long.as_bytes()),
+            format!(
+                "f.jsonl:1: a line must be at most {} bytes",
+                limits::MAX_DOCUMENT_BYTES
+            )
+        );
+    }
+}
