@@ -247,7 +247,14 @@ export class FuzzyEditor {
    * @param {{transient?: boolean, field?: HTMLElement | null}} [options] */
   editFuzzy(mutate, options) {
     const target = this.target;
-    return this.app.edit((doc) => mutate({ ...doc, fuzzy: writableFuzzy(doc, target) }), options);
+    return this.app.edit((doc) => {
+      const c = target === null ? undefined : doc.controllers[target];
+      const fresh = c !== undefined && typeof c !== 'string' && !c.fuzzy;
+      mutate({ ...doc, fuzzy: writableFuzzy(doc, target) });
+      // An edit that changed nothing (a value typed again) gives no entry
+      // a copy of the top-level sets it already runs.
+      if (fresh && typeof c !== 'string' && JSON.stringify(c.fuzzy) === JSON.stringify(doc.fuzzy)) delete c.fuzzy;
+    }, options);
   }
 
   /** The rule viewer at e for the edited controller (App.computeFrame). */

@@ -281,7 +281,18 @@ class BatchPanel {
     const base = this.pg.scenario();
     // The user's fields are read again against this base, so a line the
     // scenario's edits made invalid is refused as FILE:LINE before anything runs.
-    const fields = this.fields ? this.wasm.parseFields(this.fields.bytes, this.fields.file, base) : null;
+    let fields = null;
+    if (this.fields) {
+      try {
+        fields = this.wasm.parseFields(this.fields.bytes, this.fields.file, base);
+      } catch (err) {
+        // Said in the status line (the Run button's click has no one else to tell).
+        const why = err.message || String(err);
+        this.status = { ...this.status, state: 'error', error: why };
+        this.render();
+        throw new Error(why);
+      }
+    }
     const config = this.wasm.validateBatchConfig({
       ...this.defaults,
       ...(opts.config || {}),
