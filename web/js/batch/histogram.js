@@ -7,7 +7,13 @@ import { ticks as tickValues } from '../format.js';
 import { beginPlot, drawAxes, niceStepUp, placeholder, ticksAt } from '../plot.js';
 import { COLORS, PALETTE } from '../theme.js';
 
-export function drawHistogram(canvas, summary) {
+/**
+ * @param {HTMLCanvasElement} canvas
+ * @param {any} summary
+ * @param {string[] | null} [colors] each controller's colour (the renderer's,
+ *   so two fuzzy controllers are told apart); else its kind's
+ */
+export function drawHistogram(canvas, summary, colors = null) {
   const { ctx, w, h } = beginPlot(canvas);
   const pad = { l: 46, r: 10, t: 10, b: 36 };
   const pw = w - pad.l - pad.r, ph = h - pad.t - pad.b;
@@ -37,7 +43,7 @@ export function drawHistogram(canvas, summary) {
   const gap = Math.min(2, bw * 0.15);
   const each = Math.max(1, (bw - gap) / ctls.length);
   ctls.forEach((c, j) => {
-    ctx.fillStyle = COLORS[c.kind ?? c.controller] || PALETTE.ink;
+    ctx.fillStyle = colors?.[j] || COLORS[c.kind ?? c.controller] || PALETTE.ink;
     c.path_length_histogram.counts.forEach((n, k) => {
       if (!n) return;
       const x = X(x0 + k * h0.bin_width) + gap / 2 + j * each;

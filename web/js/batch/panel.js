@@ -97,7 +97,7 @@ class BatchPanel {
       state: $('batch-status'),
       ctls: $('batch-controllers'),
       body: $('batch-table') && $('batch-table').querySelector('tbody'),
-      hist: $('batch-hist'),
+      hist: /** @type {HTMLCanvasElement} */ ($('batch-hist')),
       histNote: $('batch-hist-note'),
       pairs: /** @type {HTMLTableElement} */ ($('batch-pairs')),
       legend: $('batch-legend'),
@@ -174,7 +174,7 @@ class BatchPanel {
     // Every scenario change (edits, undo, presets, imports) goes through the store.
     this.pg._app.store.subscribe(() => this.checkStale());
     this.showControllers();
-    new ResizeObserver(() => drawHistogram(this.el.hist, this.shownSummary())).observe(this.el.hist);
+    new ResizeObserver(() => drawHistogram(this.el.hist, this.shownSummary(), this.last?.colors)).observe(this.el.hist);
     this.render();
   }
 
@@ -320,7 +320,10 @@ class BatchPanel {
       this.renderProgress(); // "Starting k workers…" while they load
       const results = await running;
       const summary = this.wasm.summarize(results, base);
-      this.last = { summary, config, name: base.name, key: batchKey(base), base, fields, file: this.fields?.file ?? null, results };
+      // The renderer's colour of each robot, as the scene and the legend
+      // draw them, when the batch ran the scenario's own list.
+      const colors = opts.controllers ? null : this.pg._app.sim.robotStyles().map((st) => st.color);
+      this.last = { summary, config, name: base.name, key: batchKey(base), base, fields, file: this.fields?.file ?? null, results, colors };
       this.status = { ...this.status, state: 'done', done: this.status.total, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
       this.checkStale();
       this.render();
@@ -410,7 +413,7 @@ class BatchPanel {
     this.renderRan();
     this.renderEpisodes();
     this.renderTable(st.summary);
-    drawHistogram(this.el.hist, this.shownSummary());
+    drawHistogram(this.el.hist, this.shownSummary(), this.last?.colors);
   }
 
   /** The summary on screen: this run's, or after a cancel or an error the previous run's. */
@@ -463,7 +466,8 @@ class BatchPanel {
       return;
     }
     const notes = [];
-    for (const c of summary.controllers) {
+    summary.controllers.forEach((c, row) => {
+      const color = this.last?.colors?.[row];
       const tr = document.createElement('tr');
       const cells = [
         c.controller,
@@ -479,6 +483,7 @@ class BatchPanel {
         if (i === 0) {
           td.scope = 'row';
           td.className = `batch-ctl batch-ctl-${c.kind ?? c.controller}`;
+          if (color) td.style.setProperty('--robot', color);
         }
         td.textContent = text;
         tr.append(td);
@@ -487,12 +492,13 @@ class BatchPanel {
       const item = document.createElement('span');
       item.className = `batch-key batch-ctl-${c.kind ?? c.controller}`;
       item.textContent = c.controller;
+      if (color) item.style.setProperty('--robot', color);
       this.el.legend.append(item);
       const hg = c.path_length_histogram;
       const top = hg.min + hg.counts.length * hg.bin_width;
       if (hg.below) notes.push(`${c.controller} ${hg.below} below ${hg.min} m`);
       if (hg.above) notes.push(`${c.controller} ${hg.above} beyond ${top} m`);
-    }
+    });
     const off = notes.length ? ` Reached paths off the histogram's axis: ${notes.join(', ')}.` : '';
     const prev = kept ? `Shown: the previous run (seed ${this.previous.config.seed}, ${this.previous.config.episodes} episodes). ` : '';
     this.el.histNote.textContent = `${prev}Reached = the robot got to the goal by t_max, whether or not it touched an obstacle on the way; collisions count the episodes with any contact, reached or not. Mean obstacles per episode: ${num(summary.mean_obstacles, 2)}. Mean path and the histogram count reached episodes only; ω TV is over all episodes.${off}`;
