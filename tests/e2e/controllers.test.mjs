@@ -53,7 +53,11 @@ describe('the Controllers list', () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const start = await page.evaluate(() => window.playground.scenario());
     assert.deepEqual(start.controllers, ['fuzzy', 'sign', 'saturation']);
-    assert.deepEqual(await page.$$eval('#ctl-add-kind option', (os) => os.map((o) => o.value)), ['fuzzy', 'sign', 'saturation']);
+    // The kinds come from the core, through the façade: the Add menu and the on/off boxes.
+    const kinds = await page.evaluate(() => window.playground.wasm.limits().controller_kinds);
+    assert.deepEqual(kinds, ['fuzzy', 'sign', 'saturation']);
+    assert.deepEqual(await page.$$eval('#ctl-add-kind option', (os) => os.map((o) => o.value)), kinds);
+    assert.deepEqual(await page.$$eval('.controllers input[type="checkbox"]', (els) => els.map((e) => e.id)), kinds.map((k) => `chk-${k}`));
 
     // Add a second fuzzy controller with the keyboard.
     await page.focus('#ctl-add-kind');
@@ -80,6 +84,9 @@ describe('the Controllers list', () => {
     await page.locator('.field-note', { hasText: 'controllers[3].name must be unique, got "sign", the name of controllers[1]' }).waitFor();
     assert.deepEqual((await page.evaluate(() => window.playground.scenario())).controllers, doc.controllers);
 
+    // Escape puts the name back.
+    await page.press('#ctl-name-3', 'Escape');
+    assert.equal(await page.inputValue('#ctl-name-3'), 'fuzzy-2');
     // A good name.
     await page.fill('#ctl-name-3', 'wide');
     await page.press('#ctl-name-3', 'Enter');
@@ -173,8 +180,14 @@ describe('the fuzzy editor and the tuner on a named controller', () => {
     const after = await page.evaluate(() => window.playground.scenario());
     assert.equal(after.fuzzy.consequents[0], 1.25);
     assert.deepEqual(after.controllers[2].fuzzy, own);
-    // Undo takes the two edits back, one each.
-    await page.evaluate(() => { window.playground.undo(); window.playground.undo(); });
+    // The pick follows a rename of the picked controller.
+    await page.selectOption('#fuzzy-target', '2');
+    await page.fill('#ctl-name-2', 'fz-c');
+    await page.press('#ctl-name-2', 'Enter');
+    assert.equal(await page.textContent('#fuzzy-target option:checked'), 'fz-c (its own sets)');
+    assert.equal(await page.inputValue(y), '1.5');
+    // Undo takes the rename and the two edits back, one each.
+    await page.evaluate(() => { window.playground.undo(); window.playground.undo(); window.playground.undo(); });
     assert.deepEqual(await page.evaluate(() => window.playground.scenario().controllers), ['fuzzy', 'sign', { name: 'fz-b', kind: 'fuzzy' }]);
     assert.deepEqual(log.errors, []);
     await ctx.close();

@@ -103,6 +103,8 @@ export class Panels {
         return v < t ? `t_max = ${fmt(v, 4)} s is below the current time t = ${fmtFixed(t, 1)} s and would end the run at once. Choose at least ${fmtFixed(Math.ceil(t * 10) / 10, 1)} s, or Reset to t = 0 first.` : null;
       },
     }));
+    const boundary = document.getElementById('in-boundary');
+    boundary.title = 'The top-level boundary layer: what "saturation" runs, and every saturation controller without a boundary of its own (set in its row below)';
     syncs.push(bindNumber(app, 'in-boundary', {
       get: (d) => d.saturation.boundary * DEG, set: (d, v) => { d.saturation.boundary = v / DEG; },
       min: 0.5, max: L.max_boundary * DEG,
