@@ -213,7 +213,8 @@ describe('issue 17: the page, polished', () => {
 
   it('11: Tab reaches Import FIS/FLL with a visible focus ring; Enter opens the file picker', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
-    await page.focus('#in-boundary');
+    // The last control before the fuzzy panel: the list of robots' Add button.
+    await page.focus('#ctl-add');
     await page.keyboard.press('Tab');
     const focus = await page.evaluate(() => {
       const el = document.activeElement;
