@@ -173,6 +173,21 @@ describe('the fuzzy editor and the tuner on a named controller', () => {
     const got = await runToEnd(page);
     assert.deepEqual(got, cliJson(['run', file]).robots);
     assert.notEqual(got[2].omega_total_variation, got[0].omega_total_variation);
+    // Export FIS: the picked controller's file, as the CLI writes it for a
+    // document whose top-level controller is that one.
+    const alone = path.join(tmp, 'alone.json');
+    fs.writeFileSync(alone, JSON.stringify({ ...doc, fuzzy: own, controllers: ['fuzzy'] }));
+    const fisWant = execFileSync(CLI, ['export', alone, '--format', 'fis'], { encoding: 'utf8' });
+    assert.equal(await page.evaluate(() => window.playground.exportController('fis')), fisWant);
+    assert.notEqual(fisWant, execFileSync(CLI, ['export', file, '--format', 'fis'], { encoding: 'utf8' }), 'the top-level controller exports otherwise');
+    // Importing a file goes into the picked controller too.
+    const topFis = execFileSync(CLI, ['export', file, '--format', 'fis'], { encoding: 'utf8' });
+    await page.evaluate((t) => window.playground.importController(t, 'top.fis'), topFis);
+    const imported = await page.evaluate(() => window.playground.scenario());
+    assert.deepEqual(imported.fuzzy, start.fuzzy);
+    assert.deepEqual(imported.controllers[2].fuzzy, start.fuzzy);
+    await page.evaluate(() => window.playground.undo());
+    assert.deepEqual(await page.evaluate(() => window.playground.scenario().controllers[2].fuzzy), own);
     // Picking "fuzzy" edits the top-level controller again.
     await page.selectOption('#fuzzy-target', '0');
     await page.fill(y, '1.25');
