@@ -304,6 +304,9 @@ describe('batch episodes and fields', () => {
     await page.click('#batch-run');
     await page.waitForFunction(() => window.playground.batchState().state === 'done', null, { timeout: 60000 });
     assert.deepEqual(await page.evaluate(() => window.playground.batchState().summary), want);
+    // The file's lines are the episodes: a seed cannot be given too (the CLI refuses --seed with --fields).
+    assert.equal(await page.evaluate(() => window.playground.batch({ seed: 3 }).then(() => null, (e) => e.message)),
+      'a fields file cannot be combined with seed: the file\'s lines are the episodes (batchFields(null) goes back to random fields)');
     // Episode 2 opens as the third line laid onto the scenario.
     const ep = await page.evaluate(() => window.playground.batchEpisode(2));
     assert.deepEqual(ep.goal, { x: 8, y: 1 });

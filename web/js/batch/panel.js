@@ -283,6 +283,11 @@ class BatchPanel {
     // scenario's edits made invalid is refused as FILE:LINE before anything runs.
     let fields = null;
     if (this.fields) {
+      // As the CLI's --fields: the file's lines are the episodes, and the
+      // scenario's own controllers run them.
+      for (const k of ['seed', 'episodes', 'config', 'controllers']) {
+        if (opts[k] !== undefined) throw new Error(`a fields file cannot be combined with ${k}: the file's lines are the episodes (batchFields(null) goes back to random fields)`);
+      }
       try {
         fields = this.wasm.parseFields(this.fields.bytes, this.fields.file, base);
       } catch (err) {
