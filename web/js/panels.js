@@ -8,9 +8,10 @@
 import { ctlKind, ctlName, hasNamed } from './controllers.js';
 import { h, installScrollHints } from './dom.js';
 import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
-import { COLORS, CONTROLLERS } from './theme.js';
+import { COLORS } from './theme.js';
 import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, gridCeil } from './numbers.js';
 import { fieldNote } from './field-note.js';
+import { ControllerList } from './controller-list.js';
 
 /** Binds a number input to a document field. `get(doc)` → display value;
  *  `set(doc, v)` writes the clamped value. `commit`: apply on Enter/blur
@@ -102,6 +103,8 @@ export class Panels {
         return v < t ? `t_max = ${fmt(v, 4)} s is below the current time t = ${fmtFixed(t, 1)} s and would end the run at once. Choose at least ${fmtFixed(Math.ceil(t * 10) / 10, 1)} s, or Reset to t = 0 first.` : null;
       },
     }));
+    const boundary = document.getElementById('in-boundary');
+    boundary.title = 'The top-level boundary layer: what "saturation" runs, and every saturation controller without a boundary of its own (set in its row below)';
     syncs.push(bindNumber(app, 'in-boundary', {
       get: (d) => d.saturation.boundary * DEG, set: (d, v) => { d.saturation.boundary = v / DEG; },
       min: 0.5, max: L.max_boundary * DEG,
@@ -110,7 +113,12 @@ export class Panels {
     mode.addEventListener('change', () => app.edit((d) => { d.planner.mode = /** @type {'paper' | 'extent'} */ (mode.value); }));
     syncs.push(() => { mode.value = app.doc.planner.mode; });
 
-    for (const kind of CONTROLLERS) {
+    // The on/off boxes, one per kind the core knows (limits().controller_kinds),
+    // so a new kind gets its box without an edit here or in index.html.
+    const kinds = app.limits.controller_kinds;
+    document.getElementById('ctl-kind-boxes').replaceChildren(...kinds.map((kind) => h('label', { class: `check ctl-${kind}` },
+      h('input', { id: `chk-${kind}`, type: 'checkbox' }), ` ${kind}`)));
+    for (const kind of kinds) {
       const box = /** @type {HTMLInputElement} */ (document.getElementById(`chk-${kind}`));
       box.addEventListener('change', () => {
         // A list of named controllers (spec §12) is not the boxes' to edit:
@@ -120,7 +128,7 @@ export class Panels {
           const on = new Set(d.controllers);
           if (box.checked) on.add(kind); else on.delete(kind);
           // Keep the canonical order, and never an empty list (the validator refuses it).
-          const list = CONTROLLERS.filter((k) => on.has(k));
+          const list = kinds.filter((k) => on.has(k));
           if (list.length) d.controllers = list;
         });
       });
@@ -132,9 +140,12 @@ export class Panels {
         // The last controller cannot be switched off; named controllers are
         // the document's own (the boxes show which kinds run).
         box.disabled = named || (on && list.length === 1);
-        box.title = named ? 'This document names its controllers (schema version 3): edit its controllers list in the JSON' : '';
+        box.title = named ? 'This document names its controllers (schema version 3): add, rename and remove them in the list below' : '';
       });
     }
+    // The list of robots (spec §12): add, duplicate, rename, remove.
+    this.controllerList = new ControllerList(app);
+    syncs.push(() => this.controllerList.sync());
 
     const name = /** @type {HTMLInputElement} */ (document.getElementById('scenario-name'));
     name.maxLength = L.max_name_chars;
@@ -352,7 +363,13 @@ export class Panels {
       );
     });
     this.metricsBody.replaceChildren(...rows);
-    void app;
+    // Each robot's dot in the renderer's colour, as in the legend (a second
+    // fuzzy controller is not drawn in the first one's colour).
+    const styles = app.sim ? app.sim.robotStyles() : [];
+    rows.forEach((row, i) => {
+      const dot = /** @type {HTMLElement | null} */ (row.querySelector('.dot'));
+      if (dot && styles[i]) dot.style.background = styles[i].color;
+    });
   }
 }
 
