@@ -247,8 +247,8 @@ impl Surface for CanvasSurface<'_> {
         rings: Option<&Stroke<'_>>,
     ) {
         let n: usize = groups.iter().map(|g| g.0.len()).sum();
-        let solid = outline.is_none_or(|st| st.dash.is_empty())
-            && rings.is_none_or(|st| st.dash.is_empty());
+        let solid = outline.map_or(true, |st| st.dash.is_empty())
+            && rings.map_or(true, |st| st.dash.is_empty());
         let Some((dpr, stamps)) = self.stamps.as_mut().filter(|_| n >= STAMP_MIN && solid) else {
             circles_as_paths(self, groups, outline, rings);
             return;

@@ -437,7 +437,7 @@ pub fn dash_in_time(pts: &[(f64, f64)], dash: &[f64], x0: f64) -> Path {
 pub fn dash_along(p: &mut Path, a: (f64, f64), b: (f64, f64), dash: &[f64], skip: f64) {
     let len = libm::hypot(b.0 - a.0, b.1 - a.1);
     let period: f64 = dash.iter().sum();
-    if !(len > 0.0) || !(period > 0.0) || !skip.is_finite() {
+    if !(len > 0.0 && period > 0.0 && skip.is_finite()) {
         return;
     }
     let at = |l: f64| (a.0 + (b.0 - a.0) * l / len, a.1 + (b.1 - a.1) * l / len);
@@ -649,7 +649,7 @@ pub fn draw_plot_strip(out: &mut dyn Surface, input: &PlotInput<'_>, x0: f64, x1
     let f = frame(input);
     let m = f.m;
     let (a, b) = (x0.max(m.l), x1.min(f.w - m.r));
-    if x0.is_nan() || x1.is_nan() || !(b > a) {
+    if x0.is_nan() || x1.is_nan() || b <= a {
         return;
     }
     out.push_clip(a, m.t, b - a, f.h - m.t - m.b);

@@ -9,11 +9,14 @@ use fuzzynav::scenario::preset;
 use fuzzynav_draw::plot::{dash_along, draw_plot, draw_plot_strip, frame, PlotInput, PlotKind};
 use fuzzynav_draw::surface::{Color, Path, Seg, Stroke, Surface, TextStyle};
 
+/// A straight piece of a stroked path, end to end.
+type Piece = ((f64, f64), (f64, f64));
+
 /// Every stroke, as (colour, dash, pieces); fills and text are left out.
 #[derive(Default)]
-struct Strokes(Vec<(Color, Vec<f64>, Vec<((f64, f64), (f64, f64))>)>);
+struct Strokes(Vec<(Color, Vec<f64>, Vec<Piece>)>);
 
-fn pieces(p: &Path) -> Vec<((f64, f64), (f64, f64))> {
+fn pieces(p: &Path) -> Vec<Piece> {
     let mut out = Vec::new();
     let mut cur = None;
     for s in &p.segs {
@@ -69,7 +72,7 @@ fn on_length(len: f64) -> f64 {
     full * 2.0 + (len - full * 5.0).min(2.0)
 }
 
-fn total(p: &[((f64, f64), (f64, f64))]) -> f64 {
+fn total(p: &[Piece]) -> f64 {
     p.iter().map(|(a, b)| (b.0 - a.0).hypot(b.1 - a.1)).sum()
 }
 
@@ -154,7 +157,7 @@ fn a_plot_drawn_in_pieces_draws_the_whole_plots_robot_lines() {
 }
 
 /// Whether point q lies on the piece a–b (to 1e-6 px).
-fn on_piece(q: (f64, f64), (a, b): ((f64, f64), (f64, f64))) -> bool {
+fn on_piece(q: (f64, f64), (a, b): Piece) -> bool {
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let len2 = dx * dx + dy * dy;
     if len2 == 0.0 {
