@@ -70,6 +70,35 @@ struct StyleOut {
     dash: &'static [f64],
 }
 
+impl Sim {
+    /// A time plot's input over the recorded run up to `t_end`, y from `y0`
+    /// to `y1`, without a cursor or title (the page draws the cursor apart).
+    #[allow(clippy::too_many_arguments)]
+    fn plot_input(
+        &self,
+        kind: PlotKind,
+        width: f64,
+        height: f64,
+        t_axis: f64,
+        y0: f64,
+        y1: f64,
+        t_end: f64,
+    ) -> PlotInput<'_> {
+        PlotInput {
+            scenario: self.rec.head().scenario(),
+            tracks: self.rec.tracks(),
+            kind,
+            width,
+            height,
+            t_axis,
+            t_end,
+            cursor: None,
+            range: Some((y0, y1)),
+            title: None,
+        }
+    }
+}
+
 #[wasm_bindgen]
 impl Sim {
     /// The renderer's colour (CSS) and dash pattern of every robot, in the
@@ -302,24 +331,8 @@ impl Sim {
         x0: f64,
         x1: f64,
     ) -> Result<(), JsError> {
-        let mut out = CanvasSurface::new(ctx);
-        plot::draw_plot_strip(
-            &mut out,
-            &PlotInput {
-                scenario: self.rec.head().scenario(),
-                tracks: self.rec.tracks(),
-                kind: plot_kind(kind)?,
-                width,
-                height,
-                t_axis,
-                t_end,
-                cursor: None,
-                range: Some((y0, y1)),
-                title: None,
-            },
-            x0,
-            x1,
-        );
+        let input = self.plot_input(plot_kind(kind)?, width, height, t_axis, y0, y1, t_end);
+        plot::draw_plot_strip(&mut CanvasSurface::new(ctx), &input, x0, x1);
         Ok(())
     }
 
@@ -340,22 +353,9 @@ impl Sim {
         t_end: f64,
         cursor: f64,
     ) -> Result<(), JsError> {
-        let mut out = CanvasSurface::new(ctx);
-        plot::draw_plot(
-            &mut out,
-            &PlotInput {
-                scenario: self.rec.head().scenario(),
-                tracks: self.rec.tracks(),
-                kind: plot_kind(kind)?,
-                width,
-                height,
-                t_axis,
-                t_end,
-                cursor: cursor.is_finite().then_some(cursor),
-                range: Some((y0, y1)),
-                title: None,
-            },
-        );
+        let mut input = self.plot_input(plot_kind(kind)?, width, height, t_axis, y0, y1, t_end);
+        input.cursor = cursor.is_finite().then_some(cursor);
+        plot::draw_plot(&mut CanvasSurface::new(ctx), &input);
         Ok(())
     }
 }

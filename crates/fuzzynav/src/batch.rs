@@ -48,6 +48,7 @@ pub const BASE_PRESET: &str = "paper-static";
 pub use crate::scenario::limits::{MAX_BATCH_OBSTACLES, MAX_EPISODES};
 
 mod config;
+pub mod fields;
 mod rng;
 mod summary;
 
