@@ -32,6 +32,8 @@ class TimePlot {
     /** The head time the plot canvas has been drawn up to (NaN: nothing). */
     this.drawnTo = NaN;
     this.cursorKey = '';
+    /** Where the overlay was last put (left|top|width|height). */
+    this.placed = '';
     this.y0 = Infinity;
     this.y1 = -Infinity;
   }
@@ -75,18 +77,24 @@ class TimePlot {
   /** The cursor at t on the overlay, placed over the plot canvas's drawing area. */
   drawCursor(app, w, h, dpr, tAxis, t) {
     const c = this.canvas, o = this.over;
-    const ckey = [w, h, dpr, tAxis, t, c.offsetLeft, c.offsetTop].join('|');
-    if (ckey === this.cursorKey) return;
+    // Placed only when the plot's box moved or resized (writing the
+    // overlay's styles every frame cost more than drawing its line).
+    const place = [c.offsetLeft + c.clientLeft, c.offsetTop + c.clientTop, w, h].join('|');
+    const ckey = [dpr, tAxis, t].join('|');
+    if (ckey === this.cursorKey && place === this.placed) return;
     this.cursorKey = ckey;
     if (o.width !== c.width || o.height !== c.height) {
       o.width = c.width;
       o.height = c.height;
     }
-    const st = o.style;
-    st.left = `${c.offsetLeft + c.clientLeft}px`;
-    st.top = `${c.offsetTop + c.clientTop}px`;
-    st.width = `${w}px`;
-    st.height = `${h}px`;
+    if (place !== this.placed) {
+      this.placed = place;
+      const st = o.style;
+      st.left = `${c.offsetLeft + c.clientLeft}px`;
+      st.top = `${c.offsetTop + c.clientTop}px`;
+      st.width = `${w}px`;
+      st.height = `${h}px`;
+    }
     const ctx = this.octx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, o.width, o.height);
@@ -110,7 +118,7 @@ export class TimePlots {
   resetAxis() {
     const d = this.app.doc;
     this.tAxis = d ? Math.min(d.t_max, 20) : 20;
-    for (const p of this.plots) { p.y0 = Infinity; p.y1 = -Infinity; p.key = ''; p.cursorKey = ''; }
+    for (const p of this.plots) { p.y0 = Infinity; p.y1 = -Infinity; p.key = ''; p.cursorKey = ''; p.placed = ''; }
   }
 
   update(force = false) {
@@ -123,7 +131,7 @@ export class TimePlots {
       grown = true;
     }
     for (const p of this.plots) {
-      if (p.kind === 'e' && !this.showE) { p.key = ''; p.cursorKey = ''; continue; }
+      if (p.kind === 'e' && !this.showE) { p.key = ''; p.cursorKey = ''; p.placed = ''; continue; }
       p.update(app, this.tAxis, force || grown);
     }
   }
