@@ -61,11 +61,13 @@ class TimePlot {
       app.sim.drawPlot(ctx, this.kind, w, h, tAxis, this.y0, this.y1, tHead, NaN);
       this.drawnTo = tHead;
     } else if (tHead > this.drawnTo) {
-      // Redraw from the pixel column that held the last head (it was drawn
-      // part way) to just past the new head: whole columns, each as a whole
-      // drawing gives it, so the layering of the robots' lines holds.
+      // Redraw from the pixel column that held the last row drawn (it was
+      // drawn part way) to just past the new head: whole columns, each as a
+      // whole drawing gives it, so the layering of the robots' lines holds.
+      // The recording's last row lags the head by a step (a step records
+      // the state it started from), so the strip starts two steps back.
       const px = (t) => M.l + (t / tAxis) * (w - M.l - M.r);
-      const x0 = Math.floor(px(this.drawnTo));
+      const x0 = Math.floor(px(Math.max(0, this.drawnTo - 2 * app.doc.dt)));
       const x1 = Math.floor(px(tHead)) + 2;
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       app.sim.drawPlotStrip(ctx, this.kind, w, h, tAxis, this.y0, this.y1, tHead, x0, x1);

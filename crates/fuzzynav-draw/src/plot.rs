@@ -638,6 +638,10 @@ pub fn draw_plot(out: &mut dyn Surface, input: &PlotInput<'_>) {
     }
 }
 
+/// How far left of a strip its data is drawn from (pixels): more than half
+/// the widest line plus its anti-aliasing.
+const STRIP_REACH: f64 = 3.0;
+
 /// Draws the strip of a time plot between pixel columns `x0` and `x1`
 /// (clipped to the plot area) as [`draw_plot`] draws it there, over a plot
 /// drawn before in the same frame (size, axes, y range): a playing run
@@ -653,7 +657,9 @@ pub fn draw_plot_strip(out: &mut dyn Surface, input: &PlotInput<'_>, x0: f64, x1
         return;
     }
     out.push_clip(a, m.t, b - a, f.h - m.t - m.b);
-    draw_body(out, &f, input, f.time_at(a).max(0.0));
+    // The data from a few pixels left of the strip: a line drawn there
+    // reaches into the strip by half its width and its anti-aliasing.
+    draw_body(out, &f, input, f.time_at(a - STRIP_REACH).max(0.0));
     out.pop_clip();
 }
 

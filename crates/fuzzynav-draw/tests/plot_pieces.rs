@@ -246,3 +246,121 @@ fn a_strip_outside_the_plot_area_draws_nothing() {
         );
     }
 }
+
+/// Every stroke and the clip it was drawn in (x from, x to; the innermost
+/// clip's, intersected).
+#[derive(Default)]
+struct Clipped {
+    clips: Vec<(f64, f64)>,
+    strokes: Vec<(Color, (f64, f64), Vec<Piece>)>,
+}
+
+impl Surface for Clipped {
+    fn fill(&mut self, _: &Path, _: Color) {}
+    fn stroke(&mut self, path: &Path, st: &Stroke<'_>) {
+        let clip = self
+            .clips
+            .last()
+            .copied()
+            .unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+        self.strokes.push((st.color, clip, pieces(path)));
+    }
+    fn text(&mut self, _: &str, _: f64, _: f64, _: &TextStyle) {}
+    fn push_clip(&mut self, x: f64, _: f64, w: f64, _: f64) {
+        let (a, b) = self
+            .clips
+            .last()
+            .copied()
+            .unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+        self.clips.push((x.max(a), (x + w).min(b)));
+    }
+    fn pop_clip(&mut self) {
+        self.clips.pop();
+    }
+}
+
+#[test]
+fn strips_drawn_while_the_run_records_leave_the_whole_drawings_columns() {
+    // What the page does: the recording grows a few steps a frame (its
+    // last row lags the head by a step), each frame paints again the
+    // columns from two steps before the last head to just past the new one.
+    // Each pixel column then shows what the last strip that covered it drew
+    // there; that must be what one whole drawing of the run draws there.
+    let s = preset("paper-dynamic").unwrap();
+    let dt = s.dt;
+    let mut rec = Recording::new(s).unwrap();
+    let (kind, width) = (PlotKind::Omega, 776.0);
+    let mut frames: Vec<(Clipped, (f64, f64))> = Vec::new();
+    let mut drawn_to = 0.0;
+    {
+        let mut c = Clipped::default();
+        draw_plot(&mut c, &input(&rec, kind, width, 0.0));
+        frames.push((c, (f64::NEG_INFINITY, f64::INFINITY)));
+    }
+    for k in 0..150 {
+        for _ in 0..1 + k % 7 {
+            rec.step();
+        }
+        let head = rec.head().time();
+        let inp = input(&rec, kind, width, head);
+        let f = frame(&inp);
+        let (x0, x1) = (
+            f.px((drawn_to - 2.0 * dt).max(0.0)).floor(),
+            f.px(head).floor() + 2.0,
+        );
+        let mut c = Clipped::default();
+        draw_plot_strip(&mut c, &inp, x0, x1);
+        frames.push((c, (x0, x1)));
+        drawn_to = head;
+    }
+    let head = rec.head().time();
+    let mut whole = Clipped::default();
+    draw_plot(&mut whole, &input(&rec, kind, width, head));
+    let f = frame(&input(&rec, kind, width, head));
+    // The robots' ink touching column [x, x + 1), inside its clip, bit for bit.
+    let column = |c: &Clipped, x: f64| {
+        let mut v: Vec<_> = c
+            .strokes
+            .iter()
+            .filter(|(_, (a, b), _)| *a <= x && x + 1.0 <= *b)
+            .flat_map(|(col, _, p)| p.iter().map(move |pc| (col, pc)))
+            .filter(|(_, (a, b))| a.0.min(b.0) < x + 1.0 && a.0.max(b.0) >= x)
+            .filter(|(col, _)| {
+                fuzzynav_draw::theme::controller_styles(&rec.head().scenario().controllers)
+                    .iter()
+                    .any(|st| st.color == **col)
+            })
+            .map(|(col, (a, b))| {
+                (
+                    rgba(col),
+                    a.0.to_bits(),
+                    a.1.to_bits(),
+                    b.0.to_bits(),
+                    b.1.to_bits(),
+                )
+            })
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    let last = f.px(head).floor() - 1.0;
+    let mut x = f.m.l;
+    let mut checked = 0;
+    while x < last {
+        let painter = frames
+            .iter()
+            .rev()
+            .find(|(_, (a, b))| *a <= x && x + 1.0 <= *b)
+            .map(|(c, _)| c)
+            .unwrap();
+        assert_eq!(column(painter, x), column(&whole, x), "column {x}");
+        checked += 1;
+        x += 1.0;
+    }
+    assert!(checked > 300, "{checked} columns");
+}
+
+fn rgba(c: &Color) -> (u8, u8, u8) {
+    (c.r, c.g, c.b)
+}
