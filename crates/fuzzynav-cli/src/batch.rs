@@ -14,9 +14,9 @@ use crate::provenance::{scenario_sha256, this_build, Provenance};
 use crate::{
     load, read_document, signals, stdout_error, Fail, Result, DEFAULT_SCENARIO, MAX_THREADS,
 };
-use fuzzynav::batch::{run_episode, BatchConfig, EpisodeResult, HistogramSpec, Summary};
+use fuzzynav::batch::{run_episode, run_scene, BatchConfig, EpisodeResult, HistogramSpec, Summary};
 use fuzzynav::controller::ControllerEntry;
-use fuzzynav::{Scenario, ScenarioError, World};
+use fuzzynav::{Scenario, ScenarioError};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fs::File;
@@ -183,12 +183,7 @@ impl Batch {
             Source::Fields(f) => {
                 let mut s = f.fields[i as usize].onto(&self.base);
                 s.controllers.clone_from(&self.controllers);
-                let obstacles = s.obstacles.len();
-                Ok(EpisodeResult {
-                    index: i,
-                    obstacles,
-                    robots: World::new(s)?.run(),
-                })
+                run_scene(i, s)
             }
         }
     }

@@ -8,8 +8,7 @@
 
 use super::{js_error, to_js};
 use fuzzynav::batch::fields::{read_fields, Field};
-use fuzzynav::batch::EpisodeResult;
-use fuzzynav::world::World;
+use fuzzynav::batch::run_scene;
 use fuzzynav::Scenario;
 use wasm_bindgen::prelude::*;
 
@@ -29,8 +28,7 @@ fn fields_from_js(fields: JsValue, base: &Scenario) -> Result<Vec<Field>, JsErro
     let fields: Vec<Field> =
         serde_wasm_bindgen::from_value(fields).map_err(|e| js_error(format!("fields: {e}")))?;
     for (i, f) in fields.iter().enumerate() {
-        f.onto(base)
-            .validate()
+        f.scene(base)
             .map_err(|e| js_error(format!("fields[{i}]: {e}")))?;
     }
     Ok(fields)
@@ -53,15 +51,7 @@ pub fn run_field_episodes(
     let results = fields
         .iter()
         .enumerate()
-        .map(|(j, f)| {
-            let s = f.onto(&base);
-            let obstacles = s.obstacles.len();
-            Ok(EpisodeResult {
-                index: start + j as u64,
-                obstacles,
-                robots: World::new(s).map_err(js_error)?.run(),
-            })
-        })
+        .map(|(j, f)| run_scene(start + j as u64, f.onto(&base)).map_err(js_error))
         .collect::<Result<Vec<_>, JsError>>()?;
     to_js(&results)
 }
@@ -74,7 +64,5 @@ pub fn field_episode(field: JsValue, scenario: JsValue) -> Result<JsValue, JsErr
     let base = crate::scenario_from_js(scenario)?;
     let field: Field =
         serde_wasm_bindgen::from_value(field).map_err(|e| js_error(format!("field: {e}")))?;
-    let s = field.onto(&base);
-    s.validate().map_err(js_error)?;
-    to_js(&s)
+    to_js(&field.scene(&base).map_err(js_error)?)
 }

@@ -169,7 +169,12 @@ pub fn run_episode(
     config: &BatchConfig,
     index: u64,
 ) -> Result<EpisodeResult, ScenarioError> {
-    let s = episode(base, config, index)?;
+    run_scene(index, episode(base, config, index)?)
+}
+
+/// Runs the scene of episode `index` to the end: what every episode of a
+/// batch is, random ([`run_episode`]) or the user's own field ([`fields`]).
+pub fn run_scene(index: u64, s: Scenario) -> Result<EpisodeResult, ScenarioError> {
     let obstacles = s.obstacles.len();
     let mut world = World::new(s)?;
     Ok(EpisodeResult {

@@ -10,7 +10,7 @@
 //! the page hands it the bytes the user picked; neither does I/O here.
 
 use crate::kinematics::Pose;
-use crate::scenario::{limits, Obstacle, Point};
+use crate::scenario::{limits, Obstacle, Point, ScenarioError};
 use crate::Scenario;
 use serde::{Deserialize, Serialize};
 
@@ -43,6 +43,14 @@ impl Field {
         }
         s
     }
+
+    /// The base scenario with this field laid onto it, validated: the
+    /// episode a batch runs for this field.
+    pub fn scene(&self, base: &Scenario) -> Result<Scenario, ScenarioError> {
+        let s = self.onto(base);
+        s.validate()?;
+        Ok(s)
+    }
 }
 
 /// Parses one line's text and checks the scene it makes, with field paths as
@@ -59,7 +67,7 @@ pub fn parse_line(text: &str, base: &Scenario) -> Result<Field, String> {
         }
     })?;
     de.end().map_err(|e| format!("invalid JSON: {e}"))?;
-    field.onto(base).validate().map_err(|e| e.to_string())?;
+    field.scene(base).map_err(|e| e.to_string())?;
     Ok(field)
 }
 
