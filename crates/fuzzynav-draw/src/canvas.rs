@@ -45,6 +45,16 @@ fn rgba(c: Option<Color>) -> u32 {
     })
 }
 
+/// A device-pixel coordinate as a whole pixel and the half pixels (0 or 1)
+/// past it, to the nearest half.
+fn half_pixel(v: f64) -> (f64, u8) {
+    let whole = libm::floor(v);
+    match libm::round((v - whole) * 2.0) {
+        h if h >= 2.0 => (whole + 1.0, 0),
+        h => (whole, h as u8),
+    }
+}
+
 /// More looks and sizes than a zoomed and re-zoomed scene needs: past
 /// this the cache starts again rather than grow without end.
 const MAX_STAMPS: usize = 4096;
@@ -260,32 +270,28 @@ impl Surface for CanvasSurface<'_> {
         // every fill and every outline over them.
         self.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0).ok();
         let ow = outline.map_or(0, |st| libm::round(st.width * dpr * 100.0) as u32);
+        let (oc, rc) = (
+            rgba(outline.map(|st| st.color)),
+            rgba(rings.map(|st| st.color)),
+        );
         let quarter = |v: f64| libm::round(v * dpr * 4.0).clamp(0.0, 4e6) as u32;
         for &(cs, fill) in groups {
+            let fc = rgba(fill);
             for &(x, y, r, ring) in cs {
                 let (dx, dy) = (x * dpr, y * dpr);
                 if !(dx.is_finite() && dy.is_finite() && r.is_finite() && ring.is_finite()) {
                     continue;
                 }
-                let (mut ix, mut iy) = (libm::floor(dx), libm::floor(dy));
-                let (mut qx, mut qy) = (libm::round((dx - ix) * 2.0), libm::round((dy - iy) * 2.0));
-                if qx >= 2.0 {
-                    ix += 1.0;
-                    qx = 0.0;
-                }
-                if qy >= 2.0 {
-                    iy += 1.0;
-                    qy = 0.0;
-                }
+                let ((ix, qx), (iy, qy)) = (half_pixel(dx), half_pixel(dy));
                 let key = (
-                    rgba(fill),
-                    rgba(outline.map(|st| st.color)),
+                    fc,
+                    oc,
                     ow,
                     quarter(r),
-                    rgba(rings.map(|st| st.color)),
+                    rc,
                     if rings.is_some() { quarter(ring) } else { 0 },
-                    qx as u8,
-                    qy as u8,
+                    qx,
+                    qy,
                 );
                 if let Some((img, c0)) = stamps.get(key, dpr, fill, outline, rings) {
                     let _ = self

@@ -647,8 +647,9 @@ const STRIP_REACH: f64 = 3.0;
 /// drawn before in the same frame (size, axes, y range): a playing run
 /// redraws only the few columns its new rows reach, instead of the whole
 /// run (docs/performance.md). The strip's background is painted again and
-/// its data drawn from the row before the strip, so the columns are what a
-/// whole drawing gives them; the page starts each strip at a whole pixel.
+/// its data drawn from `STRIP_REACH` (3) pixels left of it, so the columns are
+/// what a whole drawing gives them; the page starts each strip at a whole
+/// pixel.
 pub fn draw_plot_strip(out: &mut dyn Surface, input: &PlotInput<'_>, x0: f64, x1: f64) {
     let f = frame(input);
     let m = f.m;
