@@ -670,6 +670,19 @@ export class App {
     this.invalidate('scene', 'plots', 'fuzzy', 'metrics');
   }
 
+  /** The renderer's colour and dash of each robot (Sim.robotStyles), asked
+   *  of wasm once per document: the legend, the metrics (refreshed while a
+   *  run plays), the controller list and the batch all read them.
+   *  @returns {{ color: string, dash: number[] }[]} */
+  robotStyles() {
+    if (!this.sim) return [];
+    if (this.stylesOf !== this.doc) {
+      this.stylesOf = this.doc;
+      this.styles = this.sim.robotStyles();
+    }
+    return this.styles;
+  }
+
   /** Everything the canvases need this frame, fetched from wasm once. */
   computeFrame() {
     const sim = this.sim;

@@ -100,7 +100,7 @@ export class ControllerList {
     const full = list.length >= app.limits.max_controllers;
     this.addButton.disabled = full;
     this.addButton.title = full ? `A document has at most ${app.limits.max_controllers} controllers` : 'Add a robot running a controller of the chosen kind (with the top-level parameters)';
-    const styles = app.sim ? app.sim.robotStyles() : [];
+    const styles = app.robotStyles();
     const rows = list.map((c, i) => {
       const name = ctlName(c);
       const kind = ctlKind(c);

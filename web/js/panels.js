@@ -13,6 +13,22 @@ import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, 
 import { fieldNote } from './field-note.js';
 import { ControllerList } from './controller-list.js';
 
+/** Gives the `selector` part of each robot's element (`els[i]` is robot i)
+ *  the renderer's colour of that robot as its `prop`, so a second fuzzy
+ *  controller is not shown in the first one's colour; set through the CSSOM,
+ *  which the page's content security policy allows.
+ * @param {App} app
+ * @param {Element[]} els
+ * @param {string} selector
+ * @param {'background' | 'borderTopColor'} prop */
+function paintRobots(app, els, selector, prop) {
+  const styles = app.robotStyles();
+  els.forEach((el, i) => {
+    const part = /** @type {HTMLElement | null} */ (el.querySelector(selector));
+    if (part && styles[i]) part.style[prop] = styles[i].color;
+  });
+}
+
 /** Binds a number input to a document field. `get(doc)` → display value;
  *  `set(doc, v)` writes the clamped value. `commit`: apply on Enter/blur
  *  only, not on each keystroke. `check(v)`: a reason to refuse v, or null.
@@ -190,18 +206,8 @@ export class Panels {
     this.legend.replaceChildren(h('span', { class: 'legend-title', text: 'Explain:' }), ...chips);
     const keys = app.doc.controllers.map((c) => h('span', { class: `key key-${ctlKind(c)}` }, h('span', { class: 'key-line' }), ctlName(c)));
     this.plotLegend.replaceChildren(...keys, h('span', { class: 'key key-obstacle' }, h('span', { class: 'key-line' }), 'obstacles'));
-    // The renderer's own colour per robot (a second fuzzy controller is not
-    // drawn in the first one's colour): set through the CSSOM, which the
-    // page's content security policy allows.
-    const styles = app.sim ? app.sim.robotStyles() : [];
-    chips.forEach((chip, i) => {
-      const dot = /** @type {HTMLElement | null} */ (chip.querySelector('.dot'));
-      if (dot && styles[i]) dot.style.background = styles[i].color;
-    });
-    keys.forEach((key, i) => {
-      const line = /** @type {HTMLElement | null} */ (key.querySelector('.key-line'));
-      if (line && styles[i]) line.style.borderTopColor = styles[i].color;
-    });
+    paintRobots(app, chips, '.dot', 'background');
+    paintRobots(app, keys, '.key-line', 'borderTopColor');
   }
 
   /** Live text of the legend chips (status per robot). */
@@ -363,13 +369,7 @@ export class Panels {
       );
     });
     this.metricsBody.replaceChildren(...rows);
-    // Each robot's dot in the renderer's colour, as in the legend (a second
-    // fuzzy controller is not drawn in the first one's colour).
-    const styles = app.sim ? app.sim.robotStyles() : [];
-    rows.forEach((row, i) => {
-      const dot = /** @type {HTMLElement | null} */ (row.querySelector('.dot'));
-      if (dot && styles[i]) dot.style.background = styles[i].color;
-    });
+    paintRobots(app, rows, '.dot', 'background');
   }
 }
 

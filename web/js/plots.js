@@ -81,7 +81,8 @@ class TimePlot {
     const c = this.canvas, o = this.over;
     // Placed only when the plot's box moved or resized (writing the
     // overlay's styles every frame cost more than drawing its line).
-    const place = [c.offsetLeft + c.clientLeft, c.offsetTop + c.clientTop, w, h].join('|');
+    const left = c.offsetLeft + c.clientLeft, top = c.offsetTop + c.clientTop;
+    const place = [left, top, w, h].join('|');
     const ckey = [dpr, tAxis, t].join('|');
     if (ckey === this.cursorKey && place === this.placed) return;
     this.cursorKey = ckey;
@@ -92,8 +93,8 @@ class TimePlot {
     if (place !== this.placed) {
       this.placed = place;
       const st = o.style;
-      st.left = `${c.offsetLeft + c.clientLeft}px`;
-      st.top = `${c.offsetTop + c.clientTop}px`;
+      st.left = `${left}px`;
+      st.top = `${top}px`;
       st.width = `${w}px`;
       st.height = `${h}px`;
     }

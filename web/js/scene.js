@@ -87,14 +87,14 @@ export class Scene {
     return [e.clientX - r.left - c.clientLeft, e.clientY - r.top - c.clientTop];
   }
 
-  /** Fits start, goal, the obstacles at t = 0 and the robots now into the
-   *  canvas, below the legend; the view then follows the robots again. */
   /** The label boxes of the last frame, asked of the renderer only when
    *  read (the e2e tests check that no two overlap); nothing per frame. */
   get labels() {
     return { boxes: this.app.sim.sceneLabels() };
   }
 
+  /** Fits start, goal, the obstacles at t = 0 and the robots now into the
+   *  canvas, below the legend; the view then follows the robots again. */
   fit() {
     fitCanvasSize(this);
     this.userView = false;

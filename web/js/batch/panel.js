@@ -327,7 +327,7 @@ class BatchPanel {
       const summary = this.wasm.summarize(results, base);
       // The renderer's colour of each robot, as the scene and the legend
       // draw them, when the batch ran the scenario's own list.
-      const colors = opts.controllers ? null : this.pg._app.sim.robotStyles().map((st) => st.color);
+      const colors = opts.controllers ? null : this.pg._app.robotStyles().map((st) => st.color);
       this.last = { summary, config, name: base.name, key: batchKey(base), base, fields, file: this.fields?.file ?? null, results, colors };
       this.status = { ...this.status, state: 'done', done: this.status.total, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
       this.checkStale();
