@@ -31,6 +31,7 @@ pub mod ops;
 mod rules;
 pub mod term;
 mod text;
+pub mod write;
 
 pub use engine::{
     Activation, Comparator, Conclusion, Defuzzifier, Engine, Expr, InputVariable, Integral,
