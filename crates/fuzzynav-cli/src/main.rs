@@ -8,7 +8,7 @@
 
 use clap::{Parser, Subcommand};
 use fuzzynav::controller::ControllerKind;
-use fuzzynav::scenario::{self, limits, preset, PRESETS};
+use fuzzynav::scenario::{self, all_presets, limits, preset};
 use fuzzynav::world::{csv_number, World, TRACE_CSV_HEADER};
 use fuzzynav::{format_number, DVec2, Metrics, Scenario, ScenarioError};
 use serde::Serialize;
@@ -232,15 +232,14 @@ fn dispatch(command: Command) -> Result<()> {
 }
 
 fn presets(out: &mut impl Write) -> Result<()> {
-    for (name, _) in PRESETS {
+    for (name, _) in all_presets() {
         writeln!(out, "{name}").map_err(stdout_error)?;
     }
     Ok(())
 }
 
 fn preset_names() -> String {
-    PRESETS
-        .iter()
+    all_presets()
         .map(|(n, _)| *n)
         .collect::<Vec<_>>()
         .join(", ")

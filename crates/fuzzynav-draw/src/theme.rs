@@ -176,6 +176,7 @@ mod tests {
             kind,
             fuzzy: None,
             boundary: None,
+            fll: None,
         })
     }
 

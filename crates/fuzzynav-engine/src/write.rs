@@ -203,11 +203,14 @@ pub fn rule_text(e: &Engine, r: &Rule) -> String {
     let mut out = String::from("if ");
     expr(e, &r.antecedent, &mut out);
     out.push_str(" then ");
-    for (i, Conclusion {
-        output,
-        hedges,
-        term,
-    }) in r.consequent.iter().enumerate()
+    for (
+        i,
+        Conclusion {
+            output,
+            hedges,
+            term,
+        },
+    ) in r.consequent.iter().enumerate()
     {
         if i > 0 {
             out.push_str(" and ");

@@ -48,8 +48,9 @@ fn every_fixture_round_trips_through_fll() {
     for (name, text) in all {
         let mut first = parse(&name, &text).unwrap();
         let written = write::fll(&first).unwrap_or_else(|m| panic!("{name}: {m}"));
-        let mut again = parse("again.fll", &written)
-            .unwrap_or_else(|e| panic!("{name}: the written FLL does not read back: {e}\n{written}"));
+        let mut again = parse("again.fll", &written).unwrap_or_else(|e| {
+            panic!("{name}: the written FLL does not read back: {e}\n{written}")
+        });
         assert_eq!(write::fll(&again).unwrap(), written, "{name}");
         assert_eq!(outputs(&mut first), outputs(&mut again), "{name}");
     }
@@ -57,7 +58,15 @@ fn every_fixture_round_trips_through_fll() {
 
 #[test]
 fn numbers_are_written_to_read_back_exactly() {
-    for x in [0.1, -0.3, 1.0, 1e-7, 1e300, f64::MIN_POSITIVE, std::f64::consts::PI] {
+    for x in [
+        0.1,
+        -0.3,
+        1.0,
+        1e-7,
+        1e300,
+        f64::MIN_POSITIVE,
+        std::f64::consts::PI,
+    ] {
         assert_eq!(write::number(x).parse::<f64>().unwrap(), x);
     }
     assert_eq!(write::number(2.0), "2");
@@ -87,6 +96,9 @@ fn parameters_are_read_and_replaced_in_fuzzylite_order() {
     let b = a.with_parameters(&[-0.5, 0.0, 0.5]).unwrap();
     assert_eq!((b.parameters(), b.height), (vec![-0.5, 0.0, 0.5], 0.5));
     assert!(a.with_parameters(&[1.0]).is_err());
-    assert_eq!(e.inputs[0].var.terms[1].parameters(), vec![0.0, 0.0, 1.0, 1.0]);
+    assert_eq!(
+        e.inputs[0].var.terms[1].parameters(),
+        vec![0.0, 0.0, 1.0, 1.0]
+    );
     assert_eq!(e.outputs[0].var.terms[0].parameters(), vec![0.25]);
 }

@@ -52,6 +52,10 @@ pub enum Controller {
         /// Boundary-layer half-width b, radians (> 0).
         boundary: f64,
     },
+    /// A fuzzy controller the general engine runs, reading any of the
+    /// signals (spec §16; only with the `engine` feature).
+    #[cfg(feature = "engine")]
+    General(Box<crate::general::GeneralLaw>),
 }
 
 /// Clamps a heading error to the fuzzy input universe [−π/2, π/2].
@@ -72,12 +76,26 @@ impl Controller {
             Controller::Fuzzy(_) => ControllerKind::Fuzzy,
             Controller::Sign => ControllerKind::Sign,
             Controller::Saturation { .. } => ControllerKind::Saturation,
+            #[cfg(feature = "engine")]
+            Controller::General(_) => ControllerKind::Fuzzy,
         }
     }
 
     /// ω for heading error `e`: e is clamped to [−π/2, π/2], ω to ±`omega_max`.
+    ///
+    /// A general controller (spec §16) reads `e` unclamped, its other
+    /// signals as 0, on a copy of its state: this is its curve over e, for
+    /// plots and `eval`; a robot steps it with [`Controller::command`].
     #[inline]
     pub fn omega(&self, e: f64, omega_max: f64) -> f64 {
+        #[cfg(feature = "engine")]
+        if let Controller::General(_) = self {
+            let s = crate::signals::Signals {
+                heading_error: e,
+                ..Default::default()
+            };
+            return self.peek(&s, omega_max);
+        }
         let e = clamp_error(e);
         let w = match self {
             Controller::Fuzzy(f) => f.output(e),
@@ -91,8 +109,43 @@ impl Controller {
                 }
             }
             Controller::Saturation { boundary } => omega_max * (e / boundary).clamp(-1.0, 1.0),
+            #[cfg(feature = "engine")]
+            Controller::General(_) => unreachable!("answered above"),
         };
         w.clamp(-omega_max, omega_max)
+    }
+
+    /// The robot's ω at one step, from the signals the world computed
+    /// (spec §16): the paper's laws read e alone ([`Controller::omega`],
+    /// the same arithmetic), a general controller every signal it binds.
+    /// A general controller's NaN (no rule fired, no default) steers
+    /// straight, ω = 0, as a robot cannot turn at an undefined rate; its ω
+    /// is clamped to ±`omega_max` like every law's.
+    #[inline]
+    pub fn command(&mut self, s: &crate::signals::Signals, omega_max: f64) -> f64 {
+        match self {
+            #[cfg(feature = "engine")]
+            Controller::General(g) => {
+                let w = g.command(s);
+                if w.is_nan() {
+                    0.0
+                } else {
+                    w.clamp(-omega_max, omega_max)
+                }
+            }
+            _ => self.omega(s.heading_error, omega_max),
+        }
+    }
+
+    /// What [`Controller::command`] would answer, leaving this controller's
+    /// state alone (a general controller answers on a copy, so the step it
+    /// really takes later starts from the same state).
+    pub fn peek(&self, s: &crate::signals::Signals, omega_max: f64) -> f64 {
+        match self {
+            #[cfg(feature = "engine")]
+            Controller::General(_) => self.clone().command(s, omega_max),
+            _ => self.omega(s.heading_error, omega_max),
+        }
     }
 }
 
@@ -110,6 +163,9 @@ pub mod limits {
     pub const MAX_CONTROLLERS: usize = 8;
     /// Longest controller name, in characters.
     pub const MAX_CONTROLLER_NAME: usize = 40;
+    /// Longest `fll` text of a controller, in bytes (the formats' 1 MiB
+    /// file limit would let one robot's controller dwarf the scenario).
+    pub const MAX_FLL_BYTES: usize = 256 * 1024;
 }
 
 /// Whether `name` is a valid controller name: 1 to
@@ -139,6 +195,11 @@ pub struct NamedController {
     /// the document's `saturation.boundary`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub boundary: Option<f64>,
+    /// A fuzzy controller of any shape, as fuzzylite's FLL text, run by the
+    /// general engine with its inputs bound by name to the world's signals
+    /// (kind `fuzzy` only, instead of `fuzzy`; spec §16).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fll: Option<String>,
 }
 
 /// One entry of a document's `controllers`: a kind's name (`"fuzzy"`, what
@@ -182,6 +243,14 @@ impl ControllerEntry {
     pub fn own_fuzzy(&self) -> Option<&FuzzyController> {
         match self {
             ControllerEntry::Named(n) => n.fuzzy.as_ref(),
+            ControllerEntry::Kind(_) => None,
+        }
+    }
+
+    /// Its FLL text, if the general engine runs it (spec §16).
+    pub fn own_fll(&self) -> Option<&str> {
+        match self {
+            ControllerEntry::Named(n) => n.fll.as_deref(),
             ControllerEntry::Kind(_) => None,
         }
     }
@@ -290,6 +359,9 @@ pub(crate) fn check_controllers(c: &mut Checker, path: &str, list: &[ControllerE
                 );
             }
         }
+        if let Some(text) = &n.fll {
+            check_fll(c, &format!("{path}[{i}]"), n, text);
+        }
         if let Some(b) = n.boundary {
             if n.kind == ControllerKind::Saturation {
                 c.range(
@@ -309,6 +381,47 @@ pub(crate) fn check_controllers(c: &mut Checker, path: &str, list: &[ControllerE
                 );
             }
         }
+    }
+}
+
+/// Checks a named controller's `fll` (spec §16): kind `fuzzy`, not beside
+/// its own `fuzzy`, at most [`limits::MAX_FLL_BYTES`], and, with the
+/// general engine built in, a file the engine runs with every input bound.
+fn check_fll(c: &mut Checker, at: &str, n: &NamedController, text: &str) {
+    let path = format!("{at}.fll");
+    if n.kind != ControllerKind::Fuzzy {
+        c.fail(
+            &path,
+            format!(
+                "is only for kind \"fuzzy\", this controller's kind is \"{}\"",
+                n.kind
+            ),
+        );
+    } else if n.fuzzy.is_some() {
+        c.fail(
+            &path,
+            format!("cannot stand beside {at}.fuzzy: a controller is one or the other"),
+        );
+    } else if text.len() > limits::MAX_FLL_BYTES {
+        c.fail(
+            &path,
+            format!(
+                "must be at most {} bytes, got {}",
+                limits::MAX_FLL_BYTES,
+                text.len()
+            ),
+        );
+    } else {
+        #[cfg(feature = "engine")]
+        if let Err(m) = crate::general::GeneralLaw::compile(text) {
+            c.fail(&path, m);
+        }
+        #[cfg(not(feature = "engine"))]
+        c.fail(
+            &path,
+            "needs the general fuzzy engine, which this build leaves out (the page loads it with its whole module)"
+                .into(),
+        );
     }
 }
 

@@ -18,6 +18,8 @@ pub mod batch;
 mod check;
 pub mod controller;
 pub mod fuzzy;
+#[cfg(feature = "engine")]
+pub mod general;
 pub mod kinematics;
 pub mod math;
 pub mod metrics;

@@ -422,7 +422,20 @@ pub fn next_row(world: &World, i: usize) -> Option<TraceRow> {
         x: r.pose.x,
         y: r.pose.y,
         heading: r.pose.heading,
-        omega: r.controller.omega(plan.e, s.robot.omega_max),
+        omega: {
+            let signals = crate::signals::Signals::compute(
+                p,
+                s.robot.radius,
+                plan.e,
+                r.last.map(|l| l.e),
+                s.dt,
+                plan.disc_center,
+                plan.disc_radius,
+                s.goal.into(),
+                s.obstacles.iter().map(|o| (o.center_at(t), o.radius)),
+            );
+            r.controller.peek(&signals, s.robot.omega_max)
+        },
         e: plan.e,
         case: plan.case,
     })

@@ -15,7 +15,9 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 mod presets;
-pub use presets::{preset, PRESETS};
+pub use presets::{all_presets, preset, PRESETS};
+#[cfg(feature = "engine")]
+pub use presets::{ENGINE_PRESETS, MAMDANI_PD_FLL};
 
 /// Robot parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -537,6 +539,15 @@ impl Scenario {
     /// The controller an entry (of this document's list or another's, such
     /// as a batch configuration's) runs on this document's parameters.
     pub fn entry_controller(&self, e: &ControllerEntry) -> Controller {
+        #[cfg(feature = "engine")]
+        if let Some(text) = e.own_fll() {
+            // The validator compiled this text already; a document that was
+            // not validated and does not compile runs the document's fuzzy
+            // controller rather than stopping the world.
+            if let Ok(g) = crate::general::GeneralLaw::compile(text) {
+                return Controller::General(Box::new(g));
+            }
+        }
         match (e.kind(), e.own_fuzzy(), e.own_boundary()) {
             (ControllerKind::Fuzzy, Some(f), _) => Controller::fuzzy(f),
             (ControllerKind::Saturation, _, Some(boundary)) => Controller::Saturation { boundary },

@@ -293,7 +293,7 @@ impl World {
                     .map(|(c, o)| (*c, o.radius)),
             );
             // 5. Control.
-            let omega = r.controller.omega(r.plan.e, s.robot.omega_max);
+            let omega = r.controller.command(&r.signals, s.robot.omega_max);
             // 6. Integrate with (V, ω) held over τ.
             let next = r.pose.integrate(s.robot.speed, omega, s.dt);
             let (v_left, v_right) = wheel_speeds(s.robot.speed, omega, s.robot.wheel_base);

@@ -240,7 +240,7 @@ fn bad_controllers_are_one_line_naming_the_field() {
     );
     bad(
         &|v| v["controllers"][1]["colour"] = json!("red"),
-        "controllers[1].colour is invalid: unknown field `colour`, expected one of `name`, `kind`, `fuzzy`, `boundary`",
+        "controllers[1].colour is invalid: unknown field `colour`, expected one of `name`, `kind`, `fuzzy`, `boundary`, `fll`",
     );
     bad(
         &|v| {

@@ -92,10 +92,49 @@ fn moving(x: f64, y: f64, radius: f64, heading: f64, speed: f64) -> Obstacle {
     }
 }
 
+/// The presets that need the general fuzzy engine (spec §16), listed after
+/// [`PRESETS`] where it is built in (the command line, the page's whole
+/// module); the page's lean first-frame module does not offer them.
+#[cfg(feature = "engine")]
+pub const ENGINE_PRESETS: &[(&str, &str)] = &[(
+    "mamdani",
+    "Paper §4.A's field with a fourth robot: a two-input Mamdani controller over e and its rate (spec §16).",
+)];
+
+/// Every preset this build can run: [`PRESETS`], then the general
+/// engine's when it is built in.
+pub fn all_presets() -> impl Iterator<Item = &'static (&'static str, &'static str)> {
+    #[cfg(feature = "engine")]
+    let more = ENGINE_PRESETS.iter();
+    #[cfg(not(feature = "engine"))]
+    let more = [].iter();
+    PRESETS.iter().chain(more)
+}
+
+/// The two-input Mamdani controller of the `mamdani` preset, as FLL.
+#[cfg(feature = "engine")]
+pub const MAMDANI_PD_FLL: &str = include_str!("mamdani-pd.fll");
+
 /// The preset called `name`, or `None`.
 pub fn preset(name: &str) -> Option<Scenario> {
     let mut s = base(name);
     match name {
+        #[cfg(feature = "engine")]
+        "mamdani" => {
+            s = preset("paper-static")?;
+            s.name = name.to_string();
+            s.version = 3;
+            s.controllers
+                .push(crate::controller::ControllerEntry::Named(
+                    crate::controller::NamedController {
+                        name: "mamdani".into(),
+                        kind: ControllerKind::Fuzzy,
+                        fuzzy: None,
+                        boundary: None,
+                        fll: Some(MAMDANI_PD_FLL.to_string()),
+                    },
+                ));
+        }
         "paper-static" => {
             s.obstacles = vec![
                 still(0.3, 2.5, 0.6),
