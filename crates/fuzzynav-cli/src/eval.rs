@@ -17,10 +17,13 @@ use std::path::Path;
 /// Largest controller file read (the scenario document's own limit).
 const MAX_FILE_BYTES: usize = 1 << 20;
 
-/// What is evaluated: the general engine or a scenario's controller.
+/// What is evaluated: the general engine, a scenario's controller of e,
+/// or a scenario's general controller (its inputs' names, the signal each
+/// reads, and ω_max).
 enum Evaluator {
     Engine(Box<Engine>),
     Scenario(fuzzynav::controller::Controller, f64),
+    General(fuzzynav::controller::Controller, Vec<(String, usize)>, f64),
 }
 
 impl Evaluator {
@@ -28,13 +31,14 @@ impl Evaluator {
         match self {
             Evaluator::Engine(e) => e.inputs.iter().map(|v| v.var.name.clone()).collect(),
             Evaluator::Scenario(..) => vec!["e".into()],
+            Evaluator::General(_, inputs, _) => inputs.iter().map(|(n, _)| n.clone()).collect(),
         }
     }
 
     fn outputs(&self) -> Vec<String> {
         match self {
             Evaluator::Engine(e) => e.outputs.iter().map(|v| v.var.name.clone()).collect(),
-            Evaluator::Scenario(..) => vec!["omega".into()],
+            Evaluator::Scenario(..) | Evaluator::General(..) => vec!["omega".into()],
         }
     }
 
@@ -49,6 +53,19 @@ impl Evaluator {
                 out.extend((0..e.outputs.len()).map(|o| e.output(o)));
             }
             Evaluator::Scenario(c, w) => out.push(c.omega(x[0], *w)),
+            Evaluator::General(c, inputs, w) => {
+                // The robot's signals, each input where its file reads it.
+                let mut s = fuzzynav::Signals::default();
+                for ((_, k), &v) in inputs.iter().zip(x) {
+                    match k {
+                        0 => s.heading_error = v,
+                        1 => s.heading_error_rate = v,
+                        2 => s.obstacle_distance = v,
+                        _ => s.goal_distance = v,
+                    }
+                }
+                out.push(c.command(&s, *w));
+            }
         }
     }
 }
@@ -65,7 +82,7 @@ fn num(v: f64) -> String {
     }
 }
 
-fn open(file: &Path) -> Result<Evaluator> {
+fn open(file: &Path, controller: Option<&str>) -> Result<Evaluator> {
     let shown = file.display();
     let name = file
         .file_name()
@@ -75,7 +92,27 @@ fn open(file: &Path) -> Result<Evaluator> {
         let arg = file.to_string_lossy();
         let s = load(&arg)?;
         let w = s.robot.omega_max;
-        return Ok(Evaluator::Scenario(s.controller(ControllerKind::Fuzzy), w));
+        let Some(name) = controller else {
+            return Ok(Evaluator::Scenario(s.controller(ControllerKind::Fuzzy), w));
+        };
+        let c = s.controller_at(crate::fuzzy_controller_named(&s, name)?);
+        if let fuzzynav::Controller::General(g) = &c {
+            let inputs = g
+                .engine()
+                .inputs
+                .iter()
+                .zip(g.signals_read())
+                .map(|(v, &k)| (v.var.name.clone(), k))
+                .collect();
+            return Ok(Evaluator::General(c, inputs, w));
+        }
+        return Ok(Evaluator::Scenario(c, w));
+    }
+    if controller.is_some() {
+        return Err(Fail::Input(format!(
+            "--controller is for a scenario, and {} is a controller file",
+            file.display()
+        )));
     }
     let f = File::open(file).map_err(|e| format!("cannot read {shown}: {e}"))?;
     let mut bytes = Vec::new();
@@ -99,8 +136,13 @@ fn open(file: &Path) -> Result<Evaluator> {
 }
 
 /// Reads the points from `input` and writes one row of outputs per point.
-pub fn eval(out: &mut impl Write, file: &Path, input: impl BufRead) -> Result<()> {
-    let mut ev = open(file)?;
+pub fn eval(
+    out: &mut impl Write,
+    file: &Path,
+    controller: Option<&str>,
+    input: impl BufRead,
+) -> Result<()> {
+    let mut ev = open(file, controller)?;
     let names = ev.inputs();
     let mut lines = input.lines().enumerate();
     // The header: every input once, in any order.

@@ -128,6 +128,13 @@ enum Command {
         /// (default: paper-static).
         #[arg(long, value_name = "SCENARIO")]
         into: Option<String>,
+        /// Import any fuzzylite engine (Mamdani, several inputs, …) as the
+        /// named fuzzy controller NAME, run by the general engine with its
+        /// inputs bound by name (e, de, d, g or the signal names; spec §16):
+        /// added to the scenario's controllers, or replacing the fuzzy
+        /// controller of that name.
+        #[arg(long = "as", value_name = "NAME")]
+        as_name: Option<String>,
     },
     /// Evaluate a controller at the points of a CSV on stdin (a header
     /// naming the inputs, then one row per point) and print one CSV row of
@@ -137,6 +144,12 @@ enum Command {
     Eval {
         /// The .fll or .fis file, or a scenario.
         file: PathBuf,
+        /// With a scenario: the fuzzy controller to evaluate, by name
+        /// (default: the document's top-level `fuzzy`). A general one reads
+        /// the inputs its file names (e, de, d, g) and keeps its state from
+        /// row to row, as on the robot.
+        #[arg(long, value_name = "NAME")]
+        controller: Option<String>,
     },
     /// Print the scenario's fuzzy controller as a .fis or .fll file (input
     /// range [-π/2, π/2], output range ±omega_max, full precision; Gaussian
@@ -147,6 +160,10 @@ enum Command {
         /// fis (MATLAB) or fll (fuzzylite).
         #[arg(long, value_enum)]
         format: files::FileFormat,
+        /// The fuzzy controller to export, by name (default: the document's
+        /// top-level `fuzzy`); a general one (`fll`) exports as the FLL it runs.
+        #[arg(long, value_name = "NAME")]
+        controller: Option<String>,
     },
 }
 
@@ -224,9 +241,19 @@ fn dispatch(command: Command) -> Result<()> {
         Command::Sweep(args) => sweep::sweep(&mut out, args)?,
         Command::Tune(args) => tune::tune(&mut out, *args)?,
         Command::Figure(args) => figure::figure(&mut out, args)?,
-        Command::Import { file, into } => files::import(&mut out, &file, into.as_deref())?,
-        Command::Export { scenario, format } => files::export(&mut out, &scenario, format)?,
-        Command::Eval { file } => eval::eval(&mut out, &file, io::stdin().lock())?,
+        Command::Import {
+            file,
+            into,
+            as_name,
+        } => files::import(&mut out, &file, into.as_deref(), as_name.as_deref())?,
+        Command::Export {
+            scenario,
+            format,
+            controller,
+        } => files::export(&mut out, &scenario, format, controller.as_deref())?,
+        Command::Eval { file, controller } => {
+            eval::eval(&mut out, &file, controller.as_deref(), io::stdin().lock())?
+        }
     }
     out.flush().map_err(stdout_error)
 }
@@ -323,6 +350,23 @@ fn controller_file(path: &Path, text: &str) -> Option<&'static str> {
 /// SCENARIO is a file if one exists by that name, else a preset name. A
 /// controller file given where a scenario belongs is told where it goes
 /// (`fuzzynav import`), instead of being parsed as broken JSON.
+/// The index of the fuzzy controller `--controller NAME` names, or the
+/// one line saying why none is (the same words for every command).
+pub(crate) fn fuzzy_controller_named(doc: &Scenario, name: &str) -> Result<usize> {
+    let names: Vec<&str> = doc.controllers.iter().map(|e| e.name()).collect();
+    match doc.controller_index(name) {
+        None => Err(Fail::Input(format!(
+            "--controller must name one of the scenario's controllers ({}), got {name:?}",
+            names.join(", ")
+        ))),
+        Some(i) if doc.controllers[i].kind() != ControllerKind::Fuzzy => Err(Fail::Input(format!(
+            "--controller must name a fuzzy controller, got {name:?}, of kind {}",
+            doc.controllers[i].kind()
+        ))),
+        Some(i) => Ok(i),
+    }
+}
+
 pub(crate) fn load(arg: &str) -> Result<Scenario> {
     let path = Path::new(arg);
     if path.exists() {

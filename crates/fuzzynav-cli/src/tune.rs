@@ -402,20 +402,15 @@ fn tuned_controller(doc: &fuzzynav::Scenario, name: Option<&str>) -> Result<Opti
         return Ok(doc
             .controllers
             .iter()
-            .position(|e| e.kind() == ControllerKind::Fuzzy));
+            .position(|e| e.kind() == ControllerKind::Fuzzy && e.own_fll().is_none()));
     };
-    let names: Vec<&str> = doc.controllers.iter().map(|e| e.name()).collect();
-    match doc.controller_index(name) {
-        None => Err(Fail::Input(format!(
-            "--controller must name one of the scenario's controllers ({}), got {name:?}",
-            names.join(", ")
-        ))),
-        Some(i) if doc.controllers[i].kind() != ControllerKind::Fuzzy => Err(Fail::Input(format!(
-            "--controller must name a fuzzy controller, got {name:?}, of kind {}",
-            doc.controllers[i].kind()
-        ))),
-        Some(i) => Ok(Some(i)),
+    let i = crate::fuzzy_controller_named(doc, name)?;
+    if doc.controllers[i].own_fll().is_some() {
+        return Err(Fail::Input(format!(
+            "--controller {name:?} is a general fuzzy controller (fll): the tuner searches the paper's controller's sets and consequents; tuning a general one is not built yet"
+        )));
     }
+    Ok(Some(i))
 }
 
 /// The name of the scenario `--out` writes: `--name`, checked as the

@@ -17,20 +17,7 @@ fn fixture(name: &str) -> String {
 }
 
 fn eval(file: &str, stdin: &str) -> Output {
-    let mut child = Command::new(BIN)
-        .args(["eval", file])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary starts");
-    // A refusal may come, and the child exit, before all of stdin is
-    // written: a broken pipe then is the child being done, not a failure
-    // (the status and stderr below are what the test checks).
-    if let Err(e) = child.stdin.take().unwrap().write_all(stdin.as_bytes()) {
-        assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe, "{e}");
-    }
-    child.wait_with_output().unwrap()
+    common::with_stdin(&["eval", file], stdin)
 }
 
 fn text(b: &[u8]) -> String {

@@ -258,7 +258,7 @@ fn check_names(e: &Engine) -> Result<(), String> {
 }
 
 fn block_lines(out: &mut String, e: &Engine, b: &RuleBlock) {
-    let _ = writeln!(out, "RuleBlock: {}", b.name);
+    let _ = writeln!(out, "{}", format!("RuleBlock: {}", b.name).trim_end());
     let _ = writeln!(out, "  enabled: {}", b.enabled);
     let _ = writeln!(out, "  conjunction: {}", tnorm(b.conjunction));
     let _ = writeln!(out, "  disjunction: {}", snorm(b.disjunction));
@@ -274,7 +274,7 @@ fn block_lines(out: &mut String, e: &Engine, b: &RuleBlock) {
 pub fn fll(e: &Engine) -> Result<String, String> {
     check_names(e)?;
     let mut out = String::new();
-    let _ = writeln!(out, "Engine: {}", e.name);
+    let _ = writeln!(out, "{}", format!("Engine: {}", e.name).trim_end());
     for v in &e.inputs {
         let _ = writeln!(out, "InputVariable: {}", v.var.name);
         variable_lines(&mut out, &v.var);

@@ -2,8 +2,9 @@
 
 #![allow(dead_code)] // each test file uses its own subset
 
+use std::io::Write;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
 
 /// The `fuzzynav` binary cargo built for these tests.
 pub const BIN: &str = env!("CARGO_BIN_EXE_fuzzynav");
@@ -62,4 +63,22 @@ pub fn temp_dir(test: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir
+}
+
+/// Runs `fuzzynav ARGS` with `stdin` written to its standard input.
+pub fn with_stdin(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(BIN)
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary starts");
+    // A refusal may come, and the child exit, before all of stdin is
+    // written: a broken pipe then is the child being done, not a failure
+    // (the status and stderr the caller checks say what happened).
+    if let Err(e) = child.stdin.take().unwrap().write_all(stdin.as_bytes()) {
+        assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe, "{e}");
+    }
+    child.wait_with_output().unwrap()
 }
