@@ -1,12 +1,11 @@
 //! `fuzzynav eval` (spec §16), through the real binary: CSV in on stdin,
 //! CSV out on stdout, one `error: …` line and exit status 1 on bad input.
 
-use std::io::Write;
 use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 
 mod common;
-use common::{ok, BIN};
+use common::ok;
 
 fn fixture(name: &str) -> String {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
