@@ -639,7 +639,7 @@ async function largeFigures(browser, base) {
   };
 }
 
-// ---- seek (issue 10) ----------------------------------------------------------
+// ---- seek ---------------------------------------------------------------------
 
 /** Seeks timed for seek_ms_p95, at times drawn uniformly over the run. */
 const SEEKS = 200;
@@ -653,8 +653,8 @@ const LONG_SEEK_STEPS = 30000;
 // checkpoint; the scene, plots, rule viewer and tables redraw synchronously),
 // at SEEKS times drawn from a fixed seed over a 300 s run of the page scene.
 // seek_ms_p95_30k: the same over a run of 30,000 steps, where the trails and
-// the plots' data are a hundred times longer (issue 17: scrubbing such a run
-// took 83–173 ms a frame).
+// the plots' data are a hundred times longer: scrubbing such a run once took
+// 83–173 ms a frame, which the short run alone does not show.
 async function seekFigures(browser, base, scenarioJson) {
   const doc = JSON.parse(scenarioJson);
   const long = LONG_SEEK_STEPS * doc.dt;
@@ -702,8 +702,8 @@ async function seekRun(browser, base, baseDoc, runS, name, key) {
 // controllers) through playground.batch, with the page's default pool
 // (navigator.hardwareConcurrency workers) and with one worker. The first run
 // of a pool size includes starting its workers (fetching and compiling the
-// wasm in each), the second reuses them. This was the e2e test "timing
-// (figures only)", which asserted nothing (issue 8 moved it here).
+// wasm in each), the second reuses them. These figures are measured here,
+// not in an e2e test, because a test that only prints timings asserts nothing.
 const POOL_EPISODES = 1000;
 const POOL_NAMES = [
   ['page_batch_ms_pool_cold', 'ms'], ['page_batch_ms_pool_warm', 'ms'],
@@ -737,7 +737,7 @@ async function poolFigures(browser, base) {
   }
 }
 
-// The page's tuner against the CLI's (issue 11): playground.tune with the
+// The page's tuner against the CLI's: playground.tune with the
 // arguments of tune_default_s (seed 11 and every default: episodes, budget,
 // fields, selection) on 2 workers, timed by the panel (tuneState().ms: from the call
 // to the validated report). The first run starts the panel's workers (cold),

@@ -1,4 +1,4 @@
-//! Batch mode for the page (issue 4): the core's seeded Monte Carlo, cut into
+//! Batch mode for the page: the core's seeded Monte Carlo, cut into
 //! index ranges so a pool of Web Workers can share it.
 //!
 //! Every worker instantiates this same module, calls [`run_episodes`] on a

@@ -19,26 +19,26 @@ use fuzzynav::{ControllerKind, DVec2};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// Batch mode (issue 4): `runEpisodes` / `summarize` for the page's worker pool.
+/// Batch mode: `runEpisodes` / `summarize` for the page's worker pool.
 /// Not needed by the first frame, so only in the whole module (feature `lazy`).
 #[cfg(feature = "lazy")]
 pub mod batch;
-/// The timeline (issue 10, spec §11): seek, the step shown, the one history.
+/// The timeline (spec §11): seek, the step shown, the one history.
 pub mod timeline;
 
-/// The fuzzy editor's set geometry (issue 9): handles, drags, shape changes.
+/// The fuzzy editor's set geometry: handles, drags, shape changes.
 pub mod fuzzy;
 
 /// The scene canvas and the time plots through the renderer (spec §15),
 /// and the scene's handles and hit test.
 pub mod draw;
 
-/// The tuner (issue 8): `Tuner` (ask/tell) and `evaluateJob` for the pool.
+/// The tuner: `Tuner` (ask/tell) and `evaluateJob` for the pool.
 /// Behind the default feature `tune` (see Cargo.toml for its size).
 #[cfg(feature = "tune")]
 pub mod tune;
 
-/// Controller files (issue 9): `importController` / `exportController`.
+/// Controller files: `importController` / `exportController`.
 /// Only in the whole module (feature `lazy`): the page loads it on the
 /// first import or export (web/js/files.js).
 #[cfg(feature = "lazy")]

@@ -1,4 +1,4 @@
-//! The timeline of a [`Sim`] (issue 10, spec §11): the step *shown* is kept
+//! The timeline of a [`Sim`] (spec §11): the step *shown* is kept
 //! apart from the step *simulated* (the recording's head). Seeking rebuilds
 //! the world at a past step from the core's recording; nothing the run made
 //! changes, and playing on from there replays the recorded steps (edits

@@ -1,4 +1,4 @@
-//! The tuner for the page (issue 8): the `fuzzynav-tune` ask/tell loop across
+//! The tuner for the page: the `fuzzynav-tune` ask/tell loop across
 //! the JS boundary, so the page's worker pool can evaluate its jobs.
 //!
 //! The main thread owns a [`Tuner`]: `ask()` returns jobs (plain objects

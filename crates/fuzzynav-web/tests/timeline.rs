@@ -1,4 +1,4 @@
-//! The step API's timeline (issue 10): seek, the step shown, state(), the
+//! The step API's timeline: seek, the step shown, state(), the
 //! history kept once. Run by `wasm-pack test --headless --chrome crates/fuzzynav-web`.
 #![cfg(target_family = "wasm")]
 

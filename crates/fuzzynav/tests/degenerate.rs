@@ -1,4 +1,4 @@
-//! Degenerate but valid scenarios (issue 5): each runs to a clean end with
+//! Degenerate but valid scenarios: each runs to a clean end with
 //! finite numbers, and behaves as the geometry says it must.
 
 use fuzzynav::scenario::preset;
