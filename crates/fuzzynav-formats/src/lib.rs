@@ -23,6 +23,7 @@ mod core;
 pub mod fis;
 pub mod fll;
 pub mod model;
+mod shape;
 pub mod text;
 
 pub use crate::core::{export, import_into, model_of, Imported};
