@@ -1,27 +1,13 @@
-//! fuzzylite's FLL format (`Engine:`, `InputVariable:`, `OutputVariable:`,
-//! `RuleBlock:`), both dialects: fuzzylite 5's `accumulation:` and
-//! `activation: <TNorm>` read exactly like fuzzylite 6's `aggregation:` and
-//! `implication:`; `WeightedAverage` reads alike with `TakagiSugeno`,
-//! `Automatic` or no type (all mean Takagi–Sugeno for constant terms).
-//!
-//! Accepted as written: `#` comments, CRLF, `description:`, `enabled: true`,
-//! `lock-range:` (either value: the playground clamps e to [−π/2, π/2] and ω
-//! to ±omega_max anyway), `lock-previous:`/`lock-valid:` and `default:`
-//! (with a warning, since the playground's no-set-fires fallback replaces
-//! them), any `conjunction:`/`disjunction:`/`implication:` (nothing to act
-//! on with one antecedent), `activation: General` or none, terms with an
-//! explicit height of 1, and parenthesised antecedents. Refused with the line
-//! and the reason: anything else, in particular hedges, `not`, `and`/`or`,
-//! several variables or rule blocks, `Linear`/`Function` outputs, other
-//! defuzzifiers and activations, and an aggregation other than a sum when two
-//! rules share a consequent (recent fuzzylite and pyfuzzylite 8 group those with the aggregation
-//! operator, fuzzylite 6 does not: the file means different things to them).
+//! Reading an FLL file: its blocks (`Engine:`, `InputVariable:`,
+//! `OutputVariable:`, `RuleBlock:`) line by line, then the rules resolved
+//! against the variables' terms.
 
 use crate::model::{Constant, Membership, Model, Rule, Set, Variable};
+use crate::shape;
 use crate::text::{self, clip, number, MAX_RULES, MAX_TERMS};
-use crate::{Error, Warning};
-use std::f64::consts::SQRT_2;
+use crate::{Error, Format, Warning};
 
+/// Which block a line belongs to.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 enum Block {
     Input,
@@ -32,6 +18,7 @@ enum Block {
 /// A rule before its names are resolved: (line, input, set, output, consequent, weight).
 type RawRule = (usize, String, String, String, String, f64);
 
+/// `true` or `false`, as fuzzylite writes them (no other spelling).
 fn boolean(v: &str, ln: usize, key: &str) -> Result<bool, Error> {
     match v {
         "true" => Ok(true),
@@ -43,6 +30,7 @@ fn boolean(v: &str, ln: usize, key: &str) -> Result<bool, Error> {
     }
 }
 
+/// `min max`, with min < max.
 fn range(v: &str, ln: usize) -> Result<(f64, f64), Error> {
     let t: Vec<&str> = v.split_whitespace().collect();
     if t.len() != 2 {
@@ -175,56 +163,28 @@ fn params(class: &str, p: &[f64], n: usize, ln: usize) -> Result<(), Error> {
     Ok(())
 }
 
+/// An input term in the core's parameterisation, its class looked up in the
+/// crate's shape table.
 fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Membership, Error> {
-    let s = match class {
-        "Gaussian" => {
-            params(class, p, 2, ln)?;
-            Membership::Gaussian {
-                center: p[0],
-                width: p[1] * SQRT_2,
-            }
-        }
-        "Triangle" => {
-            params(class, p, 3, ln)?;
-            Membership::Triangle {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-            }
-        }
-        "Trapezoid" => {
-            params(class, p, 4, ln)?;
-            Membership::Trapezoid {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-                d: p[3],
-            }
-        }
-        "Bell" => {
-            params(class, p, 3, ln)?;
-            Membership::Bell {
-                center: p[0],
-                width: p[1],
-                slope: p[2],
-            }
-        }
-        _ => {
-            return Err(Error::new(
-                ln,
-                format!(
-                    "term class {} is unsupported (supported: Gaussian, Triangle, Trapezoid, Bell)",
-                    clip(class)
-                ),
-            ))
-        }
+    let Some(row) = shape::named(Format::Fll, class) else {
+        return Err(Error::new(
+            ln,
+            format!(
+                "term class {} is unsupported (supported: {})",
+                clip(class),
+                shape::names(Format::Fll)
+            ),
+        ));
     };
+    params(class, p, row.arity, ln)?;
+    let s = row.read(Format::Fll, p);
     if let Some(p) = crate::model::problem(&s) {
         return Err(Error::new(ln, format!("{class}: {p}")));
     }
     Ok(s)
 }
 
+/// An output term: a constant only.
 fn output_constant(class: &str, p: &[f64], ln: usize) -> Result<f64, Error> {
     match class {
         "Constant" => {
@@ -535,72 +495,4 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
         },
         warnings,
     ))
-}
-
-/// Prints a model as an FLL file (fuzzylite 6 dialect, which fuzzylite 6, 7
-/// and pyfuzzylite 8 read). Both `lock-range`s are on, so fuzzylite clamps
-/// e to the input range and ω to the output range exactly as the playground
-/// does; `aggregation: none` makes its grouping of rules that share a
-/// consequent a plain sum, our Σ.
-pub fn write(m: &Model) -> String {
-    use std::fmt::Write as _;
-    let set_names = text::safe_names(m.sets.iter().map(|s| s.label.as_str()), text::SET_PREFIX);
-    let out_names = text::safe_names(m.consequents.iter().map(|c| c.label.as_str()), "y");
-    let in_name = text::safe_names([m.input.name.as_str()], "in").remove(0);
-    let mut out_name = text::safe_names([m.output.name.as_str()], "out").remove(0);
-    if out_name == in_name {
-        out_name.push_str("_out");
-    }
-    let mut s = String::new();
-    let _ = writeln!(s, "Engine: {}", text::safe_title(&m.name));
-    let _ = writeln!(s, "InputVariable: {in_name}");
-    let _ = writeln!(s, "  enabled: true");
-    let _ = writeln!(s, "  range: {} {}", m.input.range.0, m.input.range.1);
-    let _ = writeln!(s, "  lock-range: true");
-    for (set, name) in m.sets.iter().zip(&set_names) {
-        let (class, p) = match set.shape {
-            Membership::Gaussian { center, width } => {
-                ("Gaussian", vec![center, crate::fis::sigma_of(width)])
-            }
-            Membership::Triangle { a, b, c } => ("Triangle", vec![a, b, c]),
-            Membership::Trapezoid { a, b, c, d } => ("Trapezoid", vec![a, b, c, d]),
-            Membership::Bell {
-                center,
-                width,
-                slope,
-            } => ("Bell", vec![center, width, slope]),
-        };
-        let p: Vec<String> = p.iter().map(|v| format!("{v}")).collect();
-        let _ = writeln!(s, "  term: {name} {class} {}", p.join(" "));
-    }
-    let _ = writeln!(s, "OutputVariable: {out_name}");
-    let _ = writeln!(s, "  enabled: true");
-    let _ = writeln!(s, "  range: {} {}", m.output.range.0, m.output.range.1);
-    let _ = writeln!(s, "  lock-range: true");
-    let _ = writeln!(s, "  aggregation: none");
-    let _ = writeln!(s, "  defuzzifier: WeightedAverage TakagiSugeno");
-    let _ = writeln!(s, "  default: nan");
-    let _ = writeln!(s, "  lock-previous: false");
-    for (c, name) in m.consequents.iter().zip(&out_names) {
-        let _ = writeln!(s, "  term: {name} Constant {}", c.value);
-    }
-    let _ = writeln!(s, "RuleBlock: rules");
-    let _ = writeln!(s, "  enabled: true");
-    let _ = writeln!(s, "  conjunction: none");
-    let _ = writeln!(s, "  disjunction: none");
-    let _ = writeln!(s, "  implication: none");
-    let _ = writeln!(s, "  activation: General");
-    for r in &m.rules {
-        let w = if r.weight == 1.0 {
-            String::new()
-        } else {
-            format!(" with {}", r.weight)
-        };
-        let _ = writeln!(
-            s,
-            "  rule: if {in_name} is {} then {out_name} is {}{w}",
-            set_names[r.set], out_names[r.consequent]
-        );
-    }
-    s
 }
