@@ -161,8 +161,15 @@ fn degenerate_edges_follow_fuzzylite() {
         d: 0.2,
     };
     assert_eq!(rect.eval(0.2), 1.0);
-    for m in [left, right, point, q, rect] {
-        assert!(m.eval(f64::NAN).is_nan() || m.eval(f64::NAN) == 0.0);
+    // Every comparison with NaN is false, so NaN falls through each shape's
+    // tests to its last branch: a triangle's is the falling edge
+    // (c − e)/(c − b), which is NaN again, and a trapezoid's is the 0 beyond
+    // d. Pinned, so that a change to either branch is seen.
+    for m in [left, right, point] {
+        assert!(m.eval(f64::NAN).is_nan(), "{m:?}");
+    }
+    for m in [q, rect] {
+        assert_eq!(m.eval(f64::NAN), 0.0, "{m:?}");
     }
 }
 
