@@ -63,46 +63,57 @@ fn model(name: &str, sets: Vec<Set>, consequents: Vec<Constant>, rules: Vec<Rule
     }
 }
 
+/// "Set i → consequent i, weight 1" for every i.
 fn identity(n: usize) -> Vec<Rule> {
-    (0..n)
-        .map(|i| Rule {
-            set: i,
-            consequent: i,
-            weight: 1.0,
+    rules(&(0..n).map(|i| (i, i, 1.0)).collect::<Vec<_>>())
+}
+
+/// The core's shapes, one line each in the tables below.
+fn gaussian(center: f64, width: f64) -> Membership {
+    Membership::Gaussian { center, width }
+}
+
+fn triangle(a: f64, b: f64, c: f64) -> Membership {
+    Membership::Triangle { a, b, c }
+}
+
+fn trapezoid(a: f64, b: f64, c: f64, d: f64) -> Membership {
+    Membership::Trapezoid { a, b, c, d }
+}
+
+fn bell(center: f64, width: f64, slope: f64) -> Membership {
+    Membership::Bell {
+        center,
+        width,
+        slope,
+    }
+}
+
+/// Rules from rows `(set, consequent, weight)`.
+fn rules(rows: &[(usize, usize, f64)]) -> Vec<Rule> {
+    rows.iter()
+        .map(|&(set, consequent, weight)| Rule {
+            set,
+            consequent,
+            weight,
         })
         .collect()
 }
 
 /// One controller per shape (and the rules a rule table can express), the
-/// golden files' content.
+/// golden files' content: a row a shape, its sets, its constants and its
+/// rules.
 fn golden_models() -> Vec<(&'static str, Model)> {
+    let h = FRAC_PI_2;
     vec![
         (
             "gaussian",
             model(
                 "gaussian",
                 vec![
-                    set(
-                        "N",
-                        Membership::Gaussian {
-                            center: -FRAC_PI_3,
-                            width: PI / 12.0,
-                        },
-                    ),
-                    set(
-                        "Z",
-                        Membership::Gaussian {
-                            center: 0.0,
-                            width: 0.3,
-                        },
-                    ),
-                    set(
-                        "P",
-                        Membership::Gaussian {
-                            center: FRAC_PI_3,
-                            width: PI / 12.0,
-                        },
-                    ),
+                    set("N", gaussian(-FRAC_PI_3, PI / 12.0)),
+                    set("Z", gaussian(0.0, 0.3)),
+                    set("P", gaussian(FRAC_PI_3, PI / 12.0)),
                 ],
                 vec![constant("N", -0.3), constant("Z", 0.0), constant("P", 0.3)],
                 identity(3),
@@ -114,53 +125,16 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                 "triangle",
                 vec![
                     // a = b: a left shoulder, μ(a) = 1.
-                    set(
-                        "N",
-                        Membership::Triangle {
-                            a: -FRAC_PI_2,
-                            b: -FRAC_PI_2,
-                            c: 0.0,
-                        },
-                    ),
-                    set(
-                        "Z",
-                        Membership::Triangle {
-                            a: -0.5,
-                            b: 0.0,
-                            c: 0.5,
-                        },
-                    ),
-                    set(
-                        "P",
-                        Membership::Triangle {
-                            a: 0.0,
-                            b: FRAC_PI_2,
-                            c: FRAC_PI_2,
-                        },
-                    ),
+                    set("N", triangle(-h, -h, 0.0)),
+                    set("Z", triangle(-0.5, 0.0, 0.5)),
+                    set("P", triangle(0.0, h, h)),
                 ],
                 vec![
                     constant("y1", -0.25),
                     constant("y2", 0.25),
                     constant("y3", 0.0),
                 ],
-                vec![
-                    Rule {
-                        set: 0,
-                        consequent: 0,
-                        weight: 1.0,
-                    },
-                    Rule {
-                        set: 1,
-                        consequent: 2,
-                        weight: 0.5,
-                    },
-                    Rule {
-                        set: 2,
-                        consequent: 1,
-                        weight: 1.0,
-                    },
-                ],
+                rules(&[(0, 0, 1.0), (1, 2, 0.5), (2, 1, 1.0)]),
             ),
         ),
         (
@@ -168,33 +142,9 @@ fn golden_models() -> Vec<(&'static str, Model)> {
             model(
                 "trapezoid",
                 vec![
-                    set(
-                        "N",
-                        Membership::Trapezoid {
-                            a: -2.0,
-                            b: -FRAC_PI_2,
-                            c: -0.7,
-                            d: -0.1,
-                        },
-                    ),
-                    set(
-                        "Z",
-                        Membership::Trapezoid {
-                            a: -0.4,
-                            b: -0.1,
-                            c: 0.1,
-                            d: 0.4,
-                        },
-                    ),
-                    set(
-                        "P",
-                        Membership::Trapezoid {
-                            a: 0.1,
-                            b: 0.7,
-                            c: FRAC_PI_2,
-                            d: 2.0,
-                        },
-                    ),
+                    set("N", trapezoid(-2.0, -h, -0.7, -0.1)),
+                    set("Z", trapezoid(-0.4, -0.1, 0.1, 0.4)),
+                    set("P", trapezoid(0.1, 0.7, h, 2.0)),
                 ],
                 vec![constant("N", -0.2), constant("Z", 0.0), constant("P", 0.2)],
                 identity(3),
@@ -205,59 +155,22 @@ fn golden_models() -> Vec<(&'static str, Model)> {
             model(
                 "bell",
                 vec![
-                    set(
-                        "N",
-                        Membership::Bell {
-                            center: -1.0,
-                            width: 0.4,
-                            slope: 2.5,
-                        },
-                    ),
-                    set(
-                        "Z",
-                        Membership::Bell {
-                            center: 0.0,
-                            width: 0.25,
-                            slope: 1.0,
-                        },
-                    ),
-                    set(
-                        "P",
-                        Membership::Bell {
-                            center: 1.0,
-                            width: 0.4,
-                            slope: 2.5,
-                        },
-                    ),
+                    set("N", bell(-1.0, 0.4, 2.5)),
+                    set("Z", bell(0.0, 0.25, 1.0)),
+                    set("P", bell(1.0, 0.4, 2.5)),
                 ],
                 vec![
                     constant("y1", -0.3),
                     constant("y2", 0.0),
                     constant("y3", 0.3),
                 ],
-                vec![
-                    Rule {
-                        set: 0,
-                        consequent: 0,
-                        weight: 0.75,
-                    },
-                    Rule {
-                        set: 1,
-                        consequent: 1,
-                        weight: 1.0,
-                    },
-                    Rule {
-                        set: 2,
-                        consequent: 2,
-                        weight: 0.75,
-                    },
+                rules(&[
+                    (0, 0, 0.75),
+                    (1, 1, 1.0),
+                    (2, 2, 0.75),
                     // A second rule to the same consequent: Σ over rules.
-                    Rule {
-                        set: 1,
-                        consequent: 2,
-                        weight: 0.125,
-                    },
-                ],
+                    (1, 2, 0.125),
+                ]),
             ),
         ),
     ]
@@ -494,7 +407,8 @@ fn evaluations_of_every_shape_match_the_definitions() {
             (d - x) / (d - c)
         }
     }
-    fn bell(x: f64, a: f64, b: f64, c: f64) -> f64 {
+    // MATLAB's gbellmf(x, [a b c]): width a, slope b, centre c.
+    fn gbell(x: f64, a: f64, b: f64, c: f64) -> f64 {
         1.0 / (1.0 + ((x - c) / a).abs().powf(2.0 * b))
     }
     let avg = |terms: &[(f64, f64)]| {
@@ -524,10 +438,10 @@ fn evaluations_of_every_shape_match_the_definitions() {
             (
                 "bell",
                 avg(&[
-                    (0.75 * bell(e, 0.4, 2.5, -1.0), -0.3),
-                    (bell(e, 0.25, 1.0, 0.0), 0.0),
-                    (0.75 * bell(e, 0.4, 2.5, 1.0), 0.3),
-                    (0.125 * bell(e, 0.25, 1.0, 0.0), 0.3),
+                    (0.75 * gbell(e, 0.4, 2.5, -1.0), -0.3),
+                    (gbell(e, 0.25, 1.0, 0.0), 0.0),
+                    (0.75 * gbell(e, 0.4, 2.5, 1.0), 0.3),
+                    (0.125 * gbell(e, 0.25, 1.0, 0.0), 0.3),
                 ]),
             ),
         ];
@@ -667,18 +581,20 @@ fn lock_previous_and_default_warn() {
     );
 }
 
-/// Every refusal is one line `LINE: reason`.
-fn refused(src: &[u8], name: &str, line: usize, needle: &str) {
+/// Every refusal is one line `LINE: reason`: `src`, imported as `name`, is
+/// refused at `line` with `needle` in the reason. `case` names the case in
+/// a failure.
+fn refused(case: &str, src: &[u8], name: &str, line: usize, needle: &str) {
     let e = match import(src, name) {
-        Ok(_) => panic!("{name}: accepted, expected `{line}: …{needle}…`"),
+        Ok(_) => panic!("{case}: accepted, expected `{line}: …{needle}…`"),
         Err(e) => e,
     };
-    assert!(!e.contains('\n'), "{e}");
+    assert!(!e.contains('\n'), "{case}: {e}");
     assert!(
         e.starts_with(&format!("{line}: ")),
-        "{name}: `{e}` should start with line {line}"
+        "{case}: `{e}` should start with line {line}"
     );
-    assert!(e.contains(needle), "{name}: `{e}` should say `{needle}`");
+    assert!(e.contains(needle), "{case}: `{e}` should say `{needle}`");
 }
 
 fn fis_with(from: &str, to: &str) -> Vec<u8> {
@@ -693,14 +609,106 @@ fn fll_with(from: &str, to: &str) -> Vec<u8> {
     src.replacen(from, to, 1).into_bytes()
 }
 
+/// A hostile file made from a good one: the text replaced (its first
+/// occurrence), what replaces it, the line the refusal must name and words it
+/// must contain.
+type Edit = (&'static str, &'static str, usize, &'static str);
+
+/// FIS files made from `fuzzylite-export.fis`, and their refusals. Both
+/// tables keep one row a line (no rustfmt), so that they read as tables.
+#[rustfmt::skip]
+const HOSTILE_FIS: &[Edit] = &[
+    ("MF1='N':'gaussmf',[0.400 -1.047]", "MF1='N':'gaussmf',[NaN -1.047]", 23, "NaN"),
+    ("MF1='N':'gaussmf',[0.400 -1.047]", "MF1='N':'gaussmf',[Inf -1.047]", 23, "finite"),
+    ("MF1='N':'gaussmf',[0.400 -1.047]", "MF1='N':'gaussmf',[-0.4 -1.047]", 23, "σ must be > 0"),
+    ("NumMFs=3\nMF1='N'", "NumMFs=1000000000\nMF1='N'", 22, "NumMFs 1000000000 is out of range"),
+    ("NumRules=3", "NumRules=1e12", 11, "NumRules 1e12 is out of range"),
+    ("NumRules=3", "NumRules=4", 11, "NumRules=4 but [Rules] lists 3"),
+    ("NumInputs=1", "NumInputs=2", 9, "NumInputs=2 is unsupported"),
+    ("NumOutputs=1", "NumOutputs=3", 10, "NumOutputs=3 is unsupported"),
+    ("[Output1]", "[Input2]", 27, "only one input"),
+    ("[Rules]", "[Output2]", 39, "only one output"),
+    ("Type='sugeno'", "Type='mamdani'", 7, "mamdani"),
+    ("DefuzzMethod='wtaver'", "DefuzzMethod='wtsum'", 16, "wtsum"),
+    ("DefuzzMethod='wtaver'", "DefuzzMethod='centroid'", 16, "only 'wtaver'"),
+    ("MF2='zero':'constant',[0.000]", "MF2='zero':'linear',[0.5 0.000]", 36, "'linear' consequents"),
+    ("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'sigmf',[2 0]", 24, "'sigmf' is unsupported"),
+    ("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'trimf',[1 0 2]", 24, "a ≤ b ≤ c"),
+    ("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'gaussmf',[0.250]", 24, "takes 2 parameters"),
+    ("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z' gaussmf 0.25 0", 24, "expected a membership function"),
+    ("2.000 , 2.000 (1.000) : 1", "-2.000 , 2.000 (1.000) : 1", 41, "`not`"),
+    ("2.000 , 2.000 (1.000) : 1", "2.300 , 2.000 (1.000) : 1", 41, "hedge"),
+    ("2.000 , 2.000 (1.000) : 1", "0 , 2.000 (1.000) : 1", 41, "rule input index 0"),
+    ("2.000 , 2.000 (1.000) : 1", "2 1 , 2 (1) : 1", 41, "2 antecedents"),
+    ("2.000 , 2.000 (1.000) : 1", "2, 2 1 (1) : 1", 41, "2 consequents"),
+    ("2.000 , 2.000 (1.000) : 1", "4, 2 (1) : 1", 41, "[Input1] has 3 MFs"),
+    ("2.000 , 2.000 (1.000) : 1", "2, 2 (1.5) : 1", 41, "outside [0, 1]"),
+    ("2.000 , 2.000 (1.000) : 1", "2, 2 (1) : 3", 41, "connective"),
+    ("2.000 , 2.000 (1.000) : 1", "2 2 1 1", 41, "expected a rule like"),
+    ("2.000 , 2.000 (1.000) : 1", "If (e is Z) and (e is N) then (omega is zero) (1)", 41, "`and`/`or`"),
+    ("2.000 , 2.000 (1.000) : 1", "If (e is not Z) then (omega is zero) (1)", 41, "`not`"),
+    ("Version=6.0\nNumInputs", "Colour=blue\nNumInputs", 8, "unknown key Colour"),
+    ("Enabled=1\nName='e'", "Enabled=0\nName='e'", 19, "Enabled=0"),
+    ("Name='fl-style'", "Name='fl-style'\n[System]", 7, "appears twice"),
+    ("[System]", "Name='x'\n[System]", 5, "before the first section"),
+    ("MF3='P':'gaussmf',[0.400 1.047]", "MF4='P':'gaussmf',[0.400 1.047]", 25, "MF4 without MF3"),
+];
+
+/// FLL files made from `fuzzylite6.fll`, and their refusals.
+#[rustfmt::skip]
+const HOSTILE_FLL: &[Edit] = &[
+    ("term: N Gaussian -1.047 0.400", "term: N Gaussian nan 0.400", 11, "NaN"),
+    ("term: N Gaussian -1.047 0.400", "term: N Sigmoid -1.047 0.400", 11, "Sigmoid is unsupported"),
+    ("term: N Gaussian -1.047 0.400", "term: N Gaussian -1.047 0.400 0.5", 11, "height 0.5"),
+    ("term: zero Constant 0.000", "term: zero Linear 0.5 0", 23, "Linear consequents"),
+    ("term: zero Constant 0.000", "term: zero Function sin(e)", 23, "Function consequents"),
+    ("OutputVariable: omega", "InputVariable: e2\nOutputVariable: omega", 14, "a second InputVariable"),
+    ("RuleBlock: mamdani", "OutputVariable: w2\nRuleBlock: mamdani", 25, "a second OutputVariable"),
+    ("defuzzifier: WeightedAverage TakagiSugeno", "defuzzifier: Centroid 100", 19, "Centroid 100 is unsupported"),
+    ("defuzzifier: WeightedAverage TakagiSugeno", "defuzzifier: WeightedSum", 19, "WeightedSum"),
+    ("rule: if e is Z then", "rule: if e is very Z then", 32, "hedge `very`"),
+    ("rule: if e is Z then", "rule: if e is not Z then", 32, "hedge `not`"),
+    ("rule: if e is Z then", "rule: if e is Z or e is N then", 32, "`or`"),
+    ("rule: if e is Z then", "rule: if e is Q then", 32, "input term `Q`, which is not defined"),
+    ("rule: if e is Z then omega is zero", "rule: if e is Z then omega is zero with 2", 32, "outside [0, 1]"),
+    ("rule: if e is Z then omega is zero", "rule: if e is Z then omega is zero and w2 is x", 32, "`and`"),
+    ("  activation: General", "  activation: Highest 2", 30, "Highest 2 is unsupported"),
+    ("enabled: true\n  range: -1.571", "enabled: false\n  range: -1.571", 8, "enabled: false"),
+    ("lock-range: false", "lock-range: maybe", 10, "true or false"),
+    ("lock-range: false", "colour: blue", 10, "unknown key `colour`"),
+    ("  term: P Gaussian 1.047 0.400", "  term P Gaussian 1.047 0.400", 13, "expected `key: value`"),
+    // Maximum aggregation is harmless until two rules share a consequent.
+    ("rule: if e is Z then omega is zero", "rule: if e is Z then omega is left", 18, "aggregation Maximum with two rules sharing the consequent `left`"),
+];
+
 #[test]
 fn hostile_files_are_refused_with_their_line() {
-    refused(b"", "x.fis", 1, "empty");
-    refused(b"\n  \n% only a comment\n", "x.fis", 1, "empty");
-    refused(b"", "x.fll", 1, "empty");
-    refused(b"", "x.txt", 1, "empty");
-    refused(b"[System]\nName='a\0b'\n", "x.fis", 2, "binary data");
-    refused(b"Engine: x\n\xff\xfe\x00\x01", "x.fll", 2, "not UTF-8");
+    let mut long_line = b"[System]\nName='".to_vec();
+    long_line.extend(std::iter::repeat(b'a').take(100_000));
+    // Files that no edit of a good one makes: (bytes, name, line, words).
+    let raw: Vec<(Vec<u8>, &str, usize, &str)> = vec![
+        (b"".to_vec(), "x.fis", 1, "empty"),
+        (b"\n  \n% only a comment\n".to_vec(), "x.fis", 1, "empty"),
+        (b"".to_vec(), "x.fll", 1, "empty"),
+        (b"".to_vec(), "x.txt", 1, "empty"),
+        (
+            b"[System]\nName='a\0b'\n".to_vec(),
+            "x.fis",
+            2,
+            "binary data",
+        ),
+        (
+            b"Engine: x\n\xff\xfe\x00\x01".to_vec(),
+            "x.fll",
+            2,
+            "not UTF-8",
+        ),
+        (long_line, "x.fis", 2, "line of 100006 characters"),
+        (b"hello world\n".to_vec(), "x.txt", 1, "neither a FIS file"),
+    ];
+    for (i, (bytes, name, line, needle)) in raw.iter().enumerate() {
+        refused(&format!("raw row {i} ({name})"), bytes, name, *line, needle);
+    }
     let mut long = b"[System]\nName='".to_vec();
     long.extend(std::iter::repeat(b'a').take(2 << 20));
     // The whole file is too large: no line is to blame, so none is named.
@@ -708,405 +716,14 @@ fn hostile_files_are_refused_with_their_line() {
         import(&long, "x.fis").unwrap_err(),
         "the file is larger than 1 MiB (1048576 bytes): not a controller file"
     );
-    let mut long_line = b"[System]\nName='".to_vec();
-    long_line.extend(std::iter::repeat(b'a').take(100_000));
-    refused(&long_line, "x.fis", 2, "line of 100006 characters");
-    refused(b"hello world\n", "x.txt", 1, "neither a FIS file");
-
-    // FIS.
-    refused(
-        &fis_with(
-            "MF1='N':'gaussmf',[0.400 -1.047]",
-            "MF1='N':'gaussmf',[NaN -1.047]",
-        ),
-        "x.fis",
-        23,
-        "NaN",
-    );
-    refused(
-        &fis_with(
-            "MF1='N':'gaussmf',[0.400 -1.047]",
-            "MF1='N':'gaussmf',[Inf -1.047]",
-        ),
-        "x.fis",
-        23,
-        "finite",
-    );
-    refused(
-        &fis_with(
-            "MF1='N':'gaussmf',[0.400 -1.047]",
-            "MF1='N':'gaussmf',[-0.4 -1.047]",
-        ),
-        "x.fis",
-        23,
-        "σ must be > 0",
-    );
-    refused(
-        &fis_with("NumMFs=3\nMF1='N'", "NumMFs=1000000000\nMF1='N'"),
-        "x.fis",
-        22,
-        "NumMFs 1000000000 is out of range",
-    );
-    refused(
-        &fis_with("NumRules=3", "NumRules=1e12"),
-        "x.fis",
-        11,
-        "NumRules 1e12 is out of range",
-    );
-    refused(
-        &fis_with("NumRules=3", "NumRules=4"),
-        "x.fis",
-        11,
-        "NumRules=4 but [Rules] lists 3",
-    );
-    refused(
-        &fis_with("NumInputs=1", "NumInputs=2"),
-        "x.fis",
-        9,
-        "NumInputs=2 is unsupported",
-    );
-    refused(
-        &fis_with("NumOutputs=1", "NumOutputs=3"),
-        "x.fis",
-        10,
-        "NumOutputs=3 is unsupported",
-    );
-    refused(
-        &fis_with("[Output1]", "[Input2]"),
-        "x.fis",
-        27,
-        "only one input",
-    );
-    refused(
-        &fis_with("[Rules]", "[Output2]"),
-        "x.fis",
-        39,
-        "only one output",
-    );
-    refused(
-        &fis_with("Type='sugeno'", "Type='mamdani'"),
-        "x.fis",
-        7,
-        "mamdani",
-    );
-    refused(
-        &fis_with("DefuzzMethod='wtaver'", "DefuzzMethod='wtsum'"),
-        "x.fis",
-        16,
-        "wtsum",
-    );
-    refused(
-        &fis_with("DefuzzMethod='wtaver'", "DefuzzMethod='centroid'"),
-        "x.fis",
-        16,
-        "only 'wtaver'",
-    );
-    refused(
-        &fis_with(
-            "MF2='zero':'constant',[0.000]",
-            "MF2='zero':'linear',[0.5 0.000]",
-        ),
-        "x.fis",
-        36,
-        "'linear' consequents",
-    );
-    refused(
-        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'sigmf',[2 0]"),
-        "x.fis",
-        24,
-        "'sigmf' is unsupported",
-    );
-    refused(
-        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'trimf',[1 0 2]"),
-        "x.fis",
-        24,
-        "a ≤ b ≤ c",
-    );
-    refused(
-        &fis_with(
-            "MF2='Z':'gaussmf',[0.250 0.000]",
-            "MF2='Z':'gaussmf',[0.250]",
-        ),
-        "x.fis",
-        24,
-        "takes 2 parameters",
-    );
-    refused(
-        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z' gaussmf 0.25 0"),
-        "x.fis",
-        24,
-        "expected a membership function",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "-2.000 , 2.000 (1.000) : 1"),
-        "x.fis",
-        41,
-        "`not`",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2.300 , 2.000 (1.000) : 1"),
-        "x.fis",
-        41,
-        "hedge",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "0 , 2.000 (1.000) : 1"),
-        "x.fis",
-        41,
-        "rule input index 0",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2 1 , 2 (1) : 1"),
-        "x.fis",
-        41,
-        "2 antecedents",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 1 (1) : 1"),
-        "x.fis",
-        41,
-        "2 consequents",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "4, 2 (1) : 1"),
-        "x.fis",
-        41,
-        "[Input1] has 3 MFs",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 (1.5) : 1"),
-        "x.fis",
-        41,
-        "outside [0, 1]",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 (1) : 3"),
-        "x.fis",
-        41,
-        "connective",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2 2 1 1"),
-        "x.fis",
-        41,
-        "expected a rule like",
-    );
-    refused(
-        &fis_with(
-            "2.000 , 2.000 (1.000) : 1",
-            "If (e is Z) and (e is N) then (omega is zero) (1)",
-        ),
-        "x.fis",
-        41,
-        "`and`/`or`",
-    );
-    refused(
-        &fis_with(
-            "2.000 , 2.000 (1.000) : 1",
-            "If (e is not Z) then (omega is zero) (1)",
-        ),
-        "x.fis",
-        41,
-        "`not`",
-    );
-    refused(
-        &fis_with("Version=6.0\nNumInputs", "Colour=blue\nNumInputs"),
-        "x.fis",
-        8,
-        "unknown key Colour",
-    );
-    refused(
-        &fis_with("Enabled=1\nName='e'", "Enabled=0\nName='e'"),
-        "x.fis",
-        19,
-        "Enabled=0",
-    );
-    refused(
-        &fis_with("Name='fl-style'", "Name='fl-style'\n[System]"),
-        "x.fis",
-        7,
-        "appears twice",
-    );
-    refused(
-        &fis_with("[System]", "Name='x'\n[System]"),
-        "x.fis",
-        5,
-        "before the first section",
-    );
-    refused(
-        &fis_with(
-            "MF3='P':'gaussmf',[0.400 1.047]",
-            "MF4='P':'gaussmf',[0.400 1.047]",
-        ),
-        "x.fis",
-        25,
-        "MF4 without MF3",
-    );
-
-    // FLL.
-    refused(
-        &fll_with(
-            "term: N Gaussian -1.047 0.400",
-            "term: N Gaussian nan 0.400",
-        ),
-        "x.fll",
-        11,
-        "NaN",
-    );
-    refused(
-        &fll_with(
-            "term: N Gaussian -1.047 0.400",
-            "term: N Sigmoid -1.047 0.400",
-        ),
-        "x.fll",
-        11,
-        "Sigmoid is unsupported",
-    );
-    refused(
-        &fll_with(
-            "term: N Gaussian -1.047 0.400",
-            "term: N Gaussian -1.047 0.400 0.5",
-        ),
-        "x.fll",
-        11,
-        "height 0.5",
-    );
-    refused(
-        &fll_with("term: zero Constant 0.000", "term: zero Linear 0.5 0"),
-        "x.fll",
-        23,
-        "Linear consequents",
-    );
-    refused(
-        &fll_with("term: zero Constant 0.000", "term: zero Function sin(e)"),
-        "x.fll",
-        23,
-        "Function consequents",
-    );
-    refused(
-        &fll_with(
-            "OutputVariable: omega",
-            "InputVariable: e2\nOutputVariable: omega",
-        ),
-        "x.fll",
-        14,
-        "a second InputVariable",
-    );
-    refused(
-        &fll_with(
-            "RuleBlock: mamdani",
-            "OutputVariable: w2\nRuleBlock: mamdani",
-        ),
-        "x.fll",
-        25,
-        "a second OutputVariable",
-    );
-    refused(
-        &fll_with(
-            "defuzzifier: WeightedAverage TakagiSugeno",
-            "defuzzifier: Centroid 100",
-        ),
-        "x.fll",
-        19,
-        "Centroid 100 is unsupported",
-    );
-    refused(
-        &fll_with(
-            "defuzzifier: WeightedAverage TakagiSugeno",
-            "defuzzifier: WeightedSum",
-        ),
-        "x.fll",
-        19,
-        "WeightedSum",
-    );
-    refused(
-        &fll_with("rule: if e is Z then", "rule: if e is very Z then"),
-        "x.fll",
-        32,
-        "hedge `very`",
-    );
-    refused(
-        &fll_with("rule: if e is Z then", "rule: if e is not Z then"),
-        "x.fll",
-        32,
-        "hedge `not`",
-    );
-    refused(
-        &fll_with("rule: if e is Z then", "rule: if e is Z or e is N then"),
-        "x.fll",
-        32,
-        "`or`",
-    );
-    refused(
-        &fll_with("rule: if e is Z then", "rule: if e is Q then"),
-        "x.fll",
-        32,
-        "input term `Q`, which is not defined",
-    );
-    refused(
-        &fll_with(
-            "rule: if e is Z then omega is zero",
-            "rule: if e is Z then omega is zero with 2",
-        ),
-        "x.fll",
-        32,
-        "outside [0, 1]",
-    );
-    refused(
-        &fll_with(
-            "rule: if e is Z then omega is zero",
-            "rule: if e is Z then omega is zero and w2 is x",
-        ),
-        "x.fll",
-        32,
-        "`and`",
-    );
-    refused(
-        &fll_with("  activation: General", "  activation: Highest 2"),
-        "x.fll",
-        30,
-        "Highest 2 is unsupported",
-    );
-    refused(
-        &fll_with(
-            "enabled: true\n  range: -1.571",
-            "enabled: false\n  range: -1.571",
-        ),
-        "x.fll",
-        8,
-        "enabled: false",
-    );
-    refused(
-        &fll_with("lock-range: false", "lock-range: maybe"),
-        "x.fll",
-        10,
-        "true or false",
-    );
-    refused(
-        &fll_with("lock-range: false", "colour: blue"),
-        "x.fll",
-        10,
-        "unknown key `colour`",
-    );
-    refused(
-        &fll_with(
-            "  term: P Gaussian 1.047 0.400",
-            "  term P Gaussian 1.047 0.400",
-        ),
-        "x.fll",
-        13,
-        "expected `key: value`",
-    );
-    // Maximum aggregation is harmless until two rules share a consequent.
-    refused(
-        &fll_with(
-            "rule: if e is Z then omega is zero",
-            "rule: if e is Z then omega is left",
-        ),
-        "x.fll",
-        18,
-        "aggregation Maximum with two rules sharing the consequent `left`",
-    );
+    for (i, &(from, to, line, needle)) in HOSTILE_FIS.iter().enumerate() {
+        let case = format!("HOSTILE_FIS row {i} (`{from}` → `{to}`)");
+        refused(&case, &fis_with(from, to), "x.fis", line, needle);
+    }
+    for (i, &(from, to, line, needle)) in HOSTILE_FLL.iter().enumerate() {
+        let case = format!("HOSTILE_FLL row {i} (`{from}` → `{to}`)");
+        refused(&case, &fll_with(from, to), "x.fll", line, needle);
+    }
 }
 
 /// No error message is ever more than one line, whatever the input.
@@ -1160,6 +777,7 @@ fn verbose_and_symbolic_rules_read_like_indexed_ones() {
     let got = import(weighted.as_bytes(), "c.fis").unwrap().scenario;
     assert_eq!(got.fuzzy.rules.as_ref().map(|r| r[2].weight), Some(0.5));
     refused(
+        "an output MF not defined",
         src.replace("3.000 , 3.000 (1.000) : 1", "(e==P) => (omega=nowhere) (1)")
             .as_bytes(),
         "d.fis",
@@ -1167,6 +785,7 @@ fn verbose_and_symbolic_rules_read_like_indexed_ones() {
         "output MF \"nowhere\", which is not defined",
     );
     refused(
+        "an `or` in a symbolic rule",
         src.replace(
             "3.000 , 3.000 (1.000) : 1",
             "(e==P) | (e==N) => (omega=right) (1)",
@@ -1186,6 +805,7 @@ fn format_detection() {
     assert!(import(&read("fuzzylite6.fll"), "CONTROLLER.FLL").is_ok());
     // A name that says FIS wins over FLL content: refused, not tried both ways.
     refused(
+        "FLL text named .fis",
         &read("fuzzylite6.fll"),
         "x.fis",
         4,
