@@ -9,7 +9,7 @@
 //! permutation of it.
 
 use crate::model::Membership;
-use crate::Format;
+use crate::{Error, Format};
 use std::f64::consts::SQRT_2;
 
 /// How one format spells a shape.
@@ -119,25 +119,46 @@ impl Shape {
     }
 
     /// The core's shape from the first [`Shape::arity`] parameters as
-    /// `format` writes them (the caller has checked their number).
-    pub fn read(&self, format: Format, params: &[f64]) -> Membership {
+    /// `format` writes them (the caller has checked their number), or a
+    /// refusal at `line` saying, after `what: `, why they make no valid set.
+    pub fn read(
+        &self,
+        format: Format,
+        params: &[f64],
+        line: usize,
+        what: &str,
+    ) -> Result<Membership, Error> {
         let mut p = [0.0; 4];
         for (&k, &v) in self.spelling(format).order.iter().zip(params) {
             p[k] = v;
         }
-        (self.build)(&p)
+        let shape = (self.build)(&p);
+        match crate::model::problem(&shape) {
+            Some(problem) => Err(Error::new(line, format!("{what}: {problem}"))),
+            None => Ok(shape),
+        }
     }
 }
 
-/// The shape `format` names `name`, if it is one of the core's.
-pub(crate) fn named(format: Format, name: &str) -> Option<&'static Shape> {
-    SHAPES.into_iter().find(|s| s.spelling(format).name == name)
-}
-
-/// The names `format` gives the shapes, for a refusal: `gaussmf, trimf, …`.
-pub(crate) fn names(format: Format) -> String {
-    let names: Vec<&str> = SHAPES.iter().map(|s| s.spelling(format).name).collect();
-    names.join(", ")
+/// The shape `format` names `name`, or a refusal at `line`: `what` (the
+/// name as the reader's messages say it) is unsupported, and the names that
+/// are supported.
+pub(crate) fn named(
+    format: Format,
+    name: &str,
+    line: usize,
+    what: &str,
+) -> Result<&'static Shape, Error> {
+    SHAPES
+        .into_iter()
+        .find(|s| s.spelling(format).name == name)
+        .ok_or_else(|| {
+            let names: Vec<&str> = SHAPES.iter().map(|s| s.spelling(format).name).collect();
+            Error::new(
+                line,
+                format!("{what} is unsupported (supported: {})", names.join(", ")),
+            )
+        })
 }
 
 /// A shape as `format` writes it: its name and its parameters in the file's

@@ -183,6 +183,38 @@ pub fn clip(s: &str) -> String {
     out
 }
 
+/// The index of the one name in `names` that is `want`, for a rule naming
+/// a term: a name not defined, or defined more than once, is refused at
+/// `line` (the rule would mean nothing, or be ambiguous). `what` says which
+/// kind of term; `quote` is the format's way of quoting a name in messages.
+pub fn named_once(
+    names: &[&str],
+    want: &str,
+    line: usize,
+    what: &str,
+    quote: char,
+) -> Result<usize, Error> {
+    let hits: Vec<usize> = (0..names.len()).filter(|&i| names[i] == want).collect();
+    let q = quote;
+    match hits.as_slice() {
+        [i] => Ok(*i),
+        [] => Err(Error::new(
+            line,
+            format!(
+                "rule names {what} {q}{}{q}, which is not defined",
+                clip(want)
+            ),
+        )),
+        _ => Err(Error::new(
+            line,
+            format!(
+                "rule names {what} {q}{}{q}, which is defined more than once",
+                clip(want)
+            ),
+        )),
+    }
+}
+
 /// What a set name that is not safe as it is gets made of (`mf1`, `mf_2x`).
 pub const SET_PREFIX: &str = "mf";
 

@@ -549,22 +549,10 @@ fn input_shape(t: &str, p: &[f64], ln: usize) -> Result<Membership, Error> {
             format!("'{t}' is an output function, not an input membership function"),
         ));
     }
-    let Some(row) = shape::named(Format::Fis, t) else {
-        return Err(Error::new(
-            ln,
-            format!(
-                "membership function type '{}' is unsupported (supported: {})",
-                clip(t),
-                shape::names(Format::Fis)
-            ),
-        ));
-    };
+    let what = format!("membership function type '{}'", clip(t));
+    let row = shape::named(Format::Fis, t, ln, &what)?;
     arity(t, p, row.arity, ln)?;
-    let shape = row.read(Format::Fis, p);
-    if let Some(p) = crate::model::problem(&shape) {
-        return Err(Error::new(ln, format!("'{t}': {p}")));
-    }
-    Ok(shape)
+    row.read(Format::Fis, p, ln, &format!("'{t}'"))
 }
 
 /// An output MF: a constant only.

@@ -59,8 +59,8 @@ impl Rules {
                 "no rules: the controller needs at least one".into(),
             ));
         }
-        let set_names: Vec<String> = sets.iter().map(|(_, s)| s.label.clone()).collect();
-        let out_names: Vec<String> = consequents.iter().map(|c| c.label.clone()).collect();
+        let set_names: Vec<&str> = sets.iter().map(|(_, s)| s.label.as_str()).collect();
+        let out_names: Vec<&str> = consequents.iter().map(|c| c.label.as_str()).collect();
         let mut out_rules = Vec::with_capacity(rules.len());
         for (ln, r) in rules {
             let rule = match r {
@@ -119,8 +119,14 @@ impl Rules {
                         ));
                     }
                     Rule {
-                        set: find(&set_names, &set, ln, "input MF")?,
-                        consequent: find(&out_names, &consequent, ln, "output MF")?,
+                        set: text::named_once(&set_names, &set, ln, "input MF", '"')?,
+                        consequent: text::named_once(
+                            &out_names,
+                            &consequent,
+                            ln,
+                            "output MF",
+                            '"',
+                        )?,
                         weight,
                     }
                 }
@@ -128,26 +134,6 @@ impl Rules {
             out_rules.push(rule);
         }
         Ok(out_rules)
-    }
-}
-
-/// The one membership function of `list` named `want`: a name not defined,
-/// or defined more than once, is refused (the rule would be ambiguous).
-fn find(list: &[String], want: &str, ln: usize, what: &str) -> Result<usize, Error> {
-    let hits: Vec<usize> = (0..list.len()).filter(|&i| list[i] == want).collect();
-    match hits.as_slice() {
-        [i] => Ok(*i),
-        [] => Err(Error::new(
-            ln,
-            format!("rule names {what} \"{}\", which is not defined", clip(want)),
-        )),
-        _ => Err(Error::new(
-            ln,
-            format!(
-                "rule names {what} \"{}\", which is defined more than once",
-                clip(want)
-            ),
-        )),
     }
 }
 

@@ -166,22 +166,10 @@ fn params(class: &str, p: &[f64], n: usize, ln: usize) -> Result<(), Error> {
 /// An input term in the core's parameterisation, its class looked up in the
 /// crate's shape table.
 fn input_shape(class: &str, p: &[f64], ln: usize) -> Result<Membership, Error> {
-    let Some(row) = shape::named(Format::Fll, class) else {
-        return Err(Error::new(
-            ln,
-            format!(
-                "term class {} is unsupported (supported: {})",
-                clip(class),
-                shape::names(Format::Fll)
-            ),
-        ));
-    };
+    let what = format!("term class {}", clip(class));
+    let row = shape::named(Format::Fll, class, ln, &what)?;
     params(class, p, row.arity, ln)?;
-    let s = row.read(Format::Fll, p);
-    if let Some(p) = crate::model::problem(&s) {
-        return Err(Error::new(ln, format!("{class}: {p}")));
-    }
-    Ok(s)
+    row.read(Format::Fll, p, ln, class)
 }
 
 /// An output term: a constant only.
@@ -409,23 +397,8 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
             "no rules: the controller needs at least one".into(),
         ));
     }
-    let find = |names: Vec<&str>, want: &str, ln: usize, what: &str| -> Result<usize, Error> {
-        let hits: Vec<usize> = (0..names.len()).filter(|&i| names[i] == want).collect();
-        match hits.as_slice() {
-            [i] => Ok(*i),
-            [] => Err(Error::new(
-                ln,
-                format!("rule names {what} `{}`, which is not defined", clip(want)),
-            )),
-            _ => Err(Error::new(
-                ln,
-                format!(
-                    "rule names {what} `{}`, which is defined more than once",
-                    clip(want)
-                ),
-            )),
-        }
-    };
+    let set_names: Vec<&str> = sets.iter().map(|x| x.1.label.as_str()).collect();
+    let out_names: Vec<&str> = consequents.iter().map(|x| x.1.label.as_str()).collect();
     let mut out_rules = Vec::new();
     for (ln, vi, s, vo, c, weight) in &rules {
         if *vi != in_name {
@@ -447,18 +420,8 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
             ));
         }
         out_rules.push(Rule {
-            set: find(
-                sets.iter().map(|x| x.1.label.as_str()).collect(),
-                s,
-                *ln,
-                "input term",
-            )?,
-            consequent: find(
-                consequents.iter().map(|x| x.1.label.as_str()).collect(),
-                c,
-                *ln,
-                "output term",
-            )?,
+            set: text::named_once(&set_names, s, *ln, "input term", '`')?,
+            consequent: text::named_once(&out_names, c, *ln, "output term", '`')?,
             weight: *weight,
         });
     }
