@@ -1,6 +1,9 @@
-//! Reading an FLL file: its blocks (`Engine:`, `InputVariable:`,
-//! `OutputVariable:`, `RuleBlock:`) line by line, then the rules resolved
-//! against the variables' terms.
+//! Reading an FLL file block by block, like the FIS reader's sections:
+//! `InputVariable:`, `OutputVariable:` and `RuleBlock:` each have a reader
+//! for their `key: value` lines (`Engine:`, `enabled:` and `description:`
+//! are read here), then the rules are resolved against the variables'
+//! terms. One pass over the lines, so that a file is refused for its first
+//! problem in file order.
 
 use crate::model::{Constant, Membership, Model, Rule, Set, Variable};
 use crate::shape;
@@ -207,17 +210,9 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
     let mut name = String::new();
     let mut block: Option<Block> = None;
     let mut block_lines: Vec<(Block, usize)> = Vec::new();
-    let mut in_name = String::new();
-    let mut out_name = String::new();
-    let mut in_range: Option<(f64, f64)> = None;
-    let mut in_lock: Option<usize> = None;
-    let mut out_lock: Option<usize> = None;
-    let mut out_range: Option<(f64, f64)> = None;
-    let mut sets: Vec<(usize, Set)> = Vec::new();
-    let mut consequents: Vec<(usize, Constant)> = Vec::new();
-    let mut defuzzifier: Option<usize> = None;
-    let mut aggregation: Option<(usize, String)> = None;
-    let mut rules: Vec<RawRule> = Vec::new();
+    let mut input = Input::default();
+    let mut output = Output::default();
+    let mut rule_block = RuleBlock::default();
     let mut any = false;
 
     for &(ln, raw) in &lines {
@@ -230,31 +225,11 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
             .split_once(':')
             .ok_or_else(|| Error::new(ln, format!("expected `key: value`, got \"{}\"", clip(l))))?;
         let (key, value) = (key.trim(), value.trim());
-        let start = match key {
-            "InputVariable" => Some(Block::Input),
-            "OutputVariable" => Some(Block::Output),
-            "RuleBlock" => Some(Block::Rules),
-            _ => None,
-        };
-        if let Some(b) = start {
-            if let Some((_, first)) = block_lines.iter().find(|(x, _)| *x == b) {
-                let what = match b {
-                    Block::Input => {
-                        "a second InputVariable: only one input (the heading error e) is supported"
-                    }
-                    Block::Output => "a second OutputVariable: only one output (ω) is supported",
-                    Block::Rules => "a second RuleBlock is unsupported",
-                };
-                return Err(Error::new(
-                    ln,
-                    format!("{what} (the first is on line {first})"),
-                ));
-            }
-            block_lines.push((b, ln));
+        if let Some(b) = start(key, ln, &mut block_lines)? {
             block = Some(b);
             match b {
-                Block::Input => in_name = text::label(value, ln)?,
-                Block::Output => out_name = text::label(value, ln)?,
+                Block::Input => input.name = text::label(value, ln)?,
+                Block::Output => output.name = text::label(value, ln)?,
                 Block::Rules => {}
             }
             continue;
@@ -270,24 +245,168 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
                     return Err(Error::new(ln, "enabled: false is unsupported (a disabled variable or rule block)".into()));
                 }
             }
-            (Some(Block::Input), "range") => in_range = Some(range(value, ln)?),
-            (Some(Block::Output), "range") => out_range = Some(range(value, ln)?),
-            (Some(b @ (Block::Input | Block::Output)), "lock-range") => {
-                let on = boolean(value, ln, key)?.then_some(ln);
-                if b == Block::Input {
-                    in_lock = on;
-                } else {
-                    out_lock = on;
-                }
+            (Some(Block::Input), _) => input.line(ln, key, value)?,
+            (Some(Block::Output), _) => output.line(ln, key, value, &mut warnings)?,
+            (Some(Block::Rules), _) => rule_block.line(ln, key, value)?,
+        }
+    }
+
+    let end = text::end_line(&lines);
+    if !any {
+        return Err(Error::new(1, "the file is empty".into()));
+    }
+    let bl = |b: Block| block_lines.iter().find(|(x, _)| *x == b).map(|(_, l)| *l);
+    let in_line = bl(Block::Input).ok_or_else(|| Error::new(end, "no InputVariable".into()))?;
+    let out_line = bl(Block::Output).ok_or_else(|| Error::new(end, "no OutputVariable".into()))?;
+    let rb_line = bl(Block::Rules).ok_or_else(|| Error::new(end, "no RuleBlock".into()))?;
+    if output.defuzzifier.is_none() {
+        return Err(Error::new(
+            out_line,
+            "the OutputVariable has no defuzzifier (only WeightedAverage is supported)".into(),
+        ));
+    }
+    let in_range = input
+        .range
+        .ok_or_else(|| Error::new(in_line, "the InputVariable has no range".into()))?;
+    let out_range = output
+        .range
+        .ok_or_else(|| Error::new(out_line, "the OutputVariable has no range".into()))?;
+    if input.sets.is_empty() {
+        return Err(Error::new(in_line, "the InputVariable has no terms".into()));
+    }
+    if output.consequents.is_empty() {
+        return Err(Error::new(
+            out_line,
+            "the OutputVariable has no terms".into(),
+        ));
+    }
+    let rules = rule_block.resolve(rb_line, &input, &output)?;
+    let (set_lines, sets): (Vec<usize>, Vec<Set>) = input.sets.into_iter().unzip();
+    Ok((
+        Model {
+            name,
+            input: Variable {
+                name: input.name,
+                range: in_range,
+                lock: input.lock,
+            },
+            output: Variable {
+                name: output.name,
+                range: out_range,
+                lock: output.lock,
+            },
+            sets,
+            consequents: output.consequents.into_iter().map(|c| c.1).collect(),
+            rules,
+            set_lines,
+        },
+        warnings,
+    ))
+}
+
+/// The block a key of `InputVariable`, `OutputVariable` or `RuleBlock`
+/// starts, recorded in `seen` with its line; `None` for any other key. Only
+/// one of each is supported.
+fn start(key: &str, ln: usize, seen: &mut Vec<(Block, usize)>) -> Result<Option<Block>, Error> {
+    let b = match key {
+        "InputVariable" => Block::Input,
+        "OutputVariable" => Block::Output,
+        "RuleBlock" => Block::Rules,
+        _ => return Ok(None),
+    };
+    if let Some((_, first)) = seen.iter().find(|(x, _)| *x == b) {
+        let what = match b {
+            Block::Input => {
+                "a second InputVariable: only one input (the heading error e) is supported"
             }
-            (Some(Block::Output), "lock-previous" | "lock-valid") => {
+            Block::Output => "a second OutputVariable: only one output (ω) is supported",
+            Block::Rules => "a second RuleBlock is unsupported",
+        };
+        return Err(Error::new(
+            ln,
+            format!("{what} (the first is on line {first})"),
+        ));
+    }
+    seen.push((b, ln));
+    Ok(Some(b))
+}
+
+/// The refusal of a key the block `bname` does not have.
+fn unknown(ln: usize, key: &str, bname: &str) -> Error {
+    Error::new(ln, format!("unknown key `{}` in {bname}", clip(key)))
+}
+
+/// What the `InputVariable` block says.
+#[derive(Default)]
+struct Input {
+    name: String,
+    range: Option<(f64, f64)>,
+    /// The line of `lock-range: true`.
+    lock: Option<usize>,
+    /// The terms, each with its line.
+    sets: Vec<(usize, Set)>,
+}
+
+impl Input {
+    /// Reads one `key: value` line of the block (other than `enabled` and
+    /// `description`, which every block has).
+    fn line(&mut self, ln: usize, key: &str, value: &str) -> Result<(), Error> {
+        match key {
+            "range" => self.range = Some(range(value, ln)?),
+            "lock-range" => self.lock = boolean(value, ln, key)?.then_some(ln),
+            "term" => {
+                if self.sets.len() >= MAX_TERMS {
+                    return Err(Error::new(
+                        ln,
+                        format!("more than {MAX_TERMS} terms on the input"),
+                    ));
+                }
+                let (label, class, p) = term(value, ln)?;
+                let shape = input_shape(&class, &p, ln)?;
+                self.sets.push((ln, Set { label, shape }));
+            }
+            _ => return Err(unknown(ln, key, "InputVariable")),
+        }
+        Ok(())
+    }
+}
+
+/// What the `OutputVariable` block says.
+#[derive(Default)]
+struct Output {
+    name: String,
+    range: Option<(f64, f64)>,
+    /// The line of `lock-range: true`.
+    lock: Option<usize>,
+    /// The constant terms, each with its line.
+    consequents: Vec<(usize, Constant)>,
+    /// The line of the (accepted) defuzzifier.
+    defuzzifier: Option<usize>,
+    /// The aggregation (or fuzzylite 5's accumulation) and its line.
+    aggregation: Option<(usize, String)>,
+}
+
+impl Output {
+    /// Reads one `key: value` line of the block (other than `enabled` and
+    /// `description`); keys accepted but ignored add to `warnings`.
+    fn line(
+        &mut self,
+        ln: usize,
+        key: &str,
+        value: &str,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<(), Error> {
+        match key {
+            "range" => self.range = Some(range(value, ln)?),
+            "lock-range" => self.lock = boolean(value, ln, key)?.then_some(ln),
+            "lock-previous" | "lock-valid" => {
                 if boolean(value, ln, key)? {
                     warnings.push(Warning::new(ln, format!(
                         "{key}: true is ignored: when no rule fires the playground uses the nearest set's rule (spec §3)"
                     )));
                 }
             }
-            (Some(Block::Output), "default") => {
+            "default" => {
                 if !value.eq_ignore_ascii_case("nan") {
                     number(value, ln, "default")?;
                     warnings.push(Warning::new(ln, format!(
@@ -295,10 +414,10 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
                     )));
                 }
             }
-            (Some(Block::Output), "defuzzifier") => {
+            "defuzzifier" => {
                 let t: Vec<&str> = value.split_whitespace().collect();
                 match t.as_slice() {
-                    ["WeightedAverage"] | ["WeightedAverage", "TakagiSugeno" | "Automatic"] => defuzzifier = Some(ln),
+                    ["WeightedAverage"] | ["WeightedAverage", "TakagiSugeno" | "Automatic"] => self.defuzzifier = Some(ln),
                     ["WeightedAverage", "Tsukamoto"] => {
                         return Err(Error::new(ln, "WeightedAverage Tsukamoto is unsupported: only Takagi–Sugeno".into()))
                     }
@@ -313,149 +432,120 @@ pub fn parse(src: &str) -> Result<(Model, Vec<Warning>), Error> {
                     }
                 }
             }
-            (Some(Block::Output), "aggregation" | "accumulation") => aggregation = Some((ln, value.to_string())),
-            (Some(Block::Input), "term") => {
-                if sets.len() >= MAX_TERMS {
-                    return Err(Error::new(ln, format!("more than {MAX_TERMS} terms on the input")));
-                }
-                let (label, class, p) = term(value, ln)?;
-                let shape = input_shape(&class, &p, ln)?;
-                sets.push((ln, Set { label, shape }));
-            }
-            (Some(Block::Output), "term") => {
-                if consequents.len() >= MAX_TERMS {
-                    return Err(Error::new(ln, format!("more than {MAX_TERMS} terms on the output")));
+            "aggregation" | "accumulation" => self.aggregation = Some((ln, value.to_string())),
+            "term" => {
+                if self.consequents.len() >= MAX_TERMS {
+                    return Err(Error::new(
+                        ln,
+                        format!("more than {MAX_TERMS} terms on the output"),
+                    ));
                 }
                 let (label, class, p) = term(value, ln)?;
                 let value = output_constant(&class, &p, ln)?;
-                consequents.push((ln, Constant { label, value }));
+                self.consequents.push((ln, Constant { label, value }));
             }
+            _ => return Err(unknown(ln, key, "OutputVariable")),
+        }
+        Ok(())
+    }
+}
+
+/// What the `RuleBlock` says: its rules, not yet resolved.
+#[derive(Default)]
+struct RuleBlock {
+    rules: Vec<RawRule>,
+}
+
+impl RuleBlock {
+    /// Reads one `key: value` line of the block (other than `enabled` and
+    /// `description`).
+    fn line(&mut self, ln: usize, key: &str, value: &str) -> Result<(), Error> {
+        match key {
             // Nothing to conjoin or disjoin with one antecedent, and a
             // Takagi–Sugeno average does not use the implication.
-            (Some(Block::Rules), "conjunction" | "disjunction" | "implication") => {}
-            (Some(Block::Rules), "activation") => {
+            "conjunction" | "disjunction" | "implication" => {}
+            "activation" => {
                 let t = value.split_whitespace().next().unwrap_or("");
                 match t {
                     "" | "none" | "General" => {}
                     "First" | "Last" | "Highest" | "Lowest" | "Proportional" | "Threshold" => {
                         return Err(Error::new(
                             ln,
-                            format!("activation {} is unsupported: only General (every rule fires)", clip(value)),
+                            format!(
+                                "activation {} is unsupported: only General (every rule fires)",
+                                clip(value)
+                            ),
                         ))
                     }
                     // fuzzylite 5 wrote the implication T-norm here.
                     _ => {}
                 }
             }
-            (Some(Block::Rules), "rule") => {
-                if rules.len() >= MAX_RULES {
+            "rule" => {
+                if self.rules.len() >= MAX_RULES {
                     return Err(Error::new(ln, format!("more than {MAX_RULES} rules")));
                 }
-                rules.push(rule(value, ln)?);
+                self.rules.push(rule(value, ln)?);
             }
-            (Some(b), _) => {
-                let bname = match b {
-                    Block::Input => "InputVariable",
-                    Block::Output => "OutputVariable",
-                    Block::Rules => "RuleBlock",
-                };
-                return Err(Error::new(ln, format!("unknown key `{}` in {bname}", clip(key))));
-            }
+            _ => return Err(unknown(ln, key, "RuleBlock")),
         }
+        Ok(())
     }
 
-    let end = text::end_line(&lines);
-    if !any {
-        return Err(Error::new(1, "the file is empty".into()));
-    }
-    let bl = |b: Block| block_lines.iter().find(|(x, _)| *x == b).map(|(_, l)| *l);
-    let in_line = bl(Block::Input).ok_or_else(|| Error::new(end, "no InputVariable".into()))?;
-    let out_line = bl(Block::Output).ok_or_else(|| Error::new(end, "no OutputVariable".into()))?;
-    let rb_line = bl(Block::Rules).ok_or_else(|| Error::new(end, "no RuleBlock".into()))?;
-    if defuzzifier.is_none() {
-        return Err(Error::new(
-            out_line,
-            "the OutputVariable has no defuzzifier (only WeightedAverage is supported)".into(),
-        ));
-    }
-    let in_range =
-        in_range.ok_or_else(|| Error::new(in_line, "the InputVariable has no range".into()))?;
-    let out_range =
-        out_range.ok_or_else(|| Error::new(out_line, "the OutputVariable has no range".into()))?;
-    if sets.is_empty() {
-        return Err(Error::new(in_line, "the InputVariable has no terms".into()));
-    }
-    if consequents.is_empty() {
-        return Err(Error::new(
-            out_line,
-            "the OutputVariable has no terms".into(),
-        ));
-    }
-    if rules.is_empty() {
-        return Err(Error::new(
-            rb_line,
-            "no rules: the controller needs at least one".into(),
-        ));
-    }
-    let set_names: Vec<&str> = sets.iter().map(|x| x.1.label.as_str()).collect();
-    let out_names: Vec<&str> = consequents.iter().map(|x| x.1.label.as_str()).collect();
-    let mut out_rules = Vec::new();
-    for (ln, vi, s, vo, c, weight) in &rules {
-        if *vi != in_name {
+    /// The rules against the variables: there must be one (the block's
+    /// header on `rb_line` is blamed if not), each must name the input and
+    /// output and one of their terms, and an aggregation other than a sum
+    /// is refused when two rules share a consequent.
+    fn resolve(self, rb_line: usize, input: &Input, output: &Output) -> Result<Vec<Rule>, Error> {
+        let rules = self.rules;
+        let (in_name, out_name) = (&input.name, &output.name);
+        let consequents = &output.consequents;
+        if rules.is_empty() {
             return Err(Error::new(
-                *ln,
-                format!(
-                    "rule names input `{}`, but the input is `{in_name}`",
-                    clip(vi)
-                ),
+                rb_line,
+                "no rules: the controller needs at least one".into(),
             ));
         }
-        if *vo != out_name {
-            return Err(Error::new(
-                *ln,
-                format!(
-                    "rule names output `{}`, but the output is `{out_name}`",
-                    clip(vo)
-                ),
-            ));
+        let set_names: Vec<&str> = input.sets.iter().map(|x| x.1.label.as_str()).collect();
+        let out_names: Vec<&str> = consequents.iter().map(|x| x.1.label.as_str()).collect();
+        let mut out_rules = Vec::new();
+        for (ln, vi, s, vo, c, weight) in &rules {
+            if vi != in_name {
+                return Err(Error::new(
+                    *ln,
+                    format!(
+                        "rule names input `{}`, but the input is `{in_name}`",
+                        clip(vi)
+                    ),
+                ));
+            }
+            if vo != out_name {
+                return Err(Error::new(
+                    *ln,
+                    format!(
+                        "rule names output `{}`, but the output is `{out_name}`",
+                        clip(vo)
+                    ),
+                ));
+            }
+            out_rules.push(Rule {
+                set: text::named_once(&set_names, s, *ln, "input term", '`')?,
+                consequent: text::named_once(&out_names, c, *ln, "output term", '`')?,
+                weight: *weight,
+            });
         }
-        out_rules.push(Rule {
-            set: text::named_once(&set_names, s, *ln, "input term", '`')?,
-            consequent: text::named_once(&out_names, c, *ln, "output term", '`')?,
-            weight: *weight,
-        });
-    }
-    if let Some((ln, agg)) = &aggregation {
-        if !is_sum(agg) {
-            for (i, r) in out_rules.iter().enumerate() {
-                if out_rules[..i].iter().any(|q| q.consequent == r.consequent) {
-                    return Err(Error::new(*ln, format!(
-                        "aggregation {} with two rules sharing the consequent `{}` (line {}): fuzzylite 7+ and pyfuzzylite 8 combine them with it, fuzzylite 6 adds them; only none or UnboundedSum is unambiguous",
-                        clip(agg), consequents[r.consequent].1.label, rules[i].0
-                    )));
+        if let Some((ln, agg)) = &output.aggregation {
+            if !is_sum(agg) {
+                for (i, r) in out_rules.iter().enumerate() {
+                    if out_rules[..i].iter().any(|q| q.consequent == r.consequent) {
+                        return Err(Error::new(*ln, format!(
+                            "aggregation {} with two rules sharing the consequent `{}` (line {}): fuzzylite 7+ and pyfuzzylite 8 combine them with it, fuzzylite 6 adds them; only none or UnboundedSum is unambiguous",
+                            clip(agg), consequents[r.consequent].1.label, rules[i].0
+                        )));
+                    }
                 }
             }
         }
+        Ok(out_rules)
     }
-    let (set_lines, sets): (Vec<usize>, Vec<Set>) = sets.into_iter().unzip();
-    Ok((
-        Model {
-            name,
-            input: Variable {
-                name: in_name,
-                range: in_range,
-                lock: in_lock,
-            },
-            output: Variable {
-                name: out_name,
-                range: out_range,
-                lock: out_lock,
-            },
-            sets,
-            consequents: consequents.into_iter().map(|c| c.1).collect(),
-            rules: out_rules,
-            set_lines,
-        },
-        warnings,
-    ))
 }
