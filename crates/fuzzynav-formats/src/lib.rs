@@ -18,6 +18,9 @@
 //!
 //! Both parsers produce a [`model::Model`]; `core.rs` alone maps a model to
 //! and from the core's controller.
+//! Each format is a reader (`read.rs`) and a writer (`write.rs`); the
+//! shapes' names, parameter counts and orders in both are one table
+//! (`shape.rs`), so the two formats cannot disagree on a shape.
 
 mod core;
 pub mod fis;

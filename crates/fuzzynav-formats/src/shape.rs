@@ -209,3 +209,51 @@ fn next_toward(x: f64, to: f64) -> f64 {
     let up = (to > x) == (x > 0.0);
     f64::from_bits(if up { bits + 1 } else { bits - 1 })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each format's order is a permutation of the shape's parameters, and
+    /// what a writer prints its reader reads back to the same shape.
+    #[test]
+    fn orders_are_permutations_and_round_trip() {
+        let shapes = [
+            Membership::Gaussian {
+                center: 0.25,
+                width: 0.5,
+            },
+            Membership::Triangle {
+                a: -1.0,
+                b: 0.0,
+                c: 2.0,
+            },
+            Membership::Trapezoid {
+                a: -2.0,
+                b: -1.0,
+                c: 1.0,
+                d: 3.0,
+            },
+            Membership::Bell {
+                center: 0.5,
+                width: 0.3,
+                slope: 2.0,
+            },
+        ];
+        for row in SHAPES {
+            for format in [Format::Fis, Format::Fll] {
+                let mut order = row.spelling(format).order.to_vec();
+                order.sort_unstable();
+                assert_eq!(order, (0..row.arity).collect::<Vec<_>>(), "{format:?}");
+            }
+        }
+        for shape in shapes {
+            for format in [Format::Fis, Format::Fll] {
+                let (name, params) = written(format, &shape);
+                let row = named(format, name, 1, name).expect("a name the writer prints");
+                assert_eq!(params.len(), row.arity, "{name}");
+                assert_eq!(row.read(format, &params, 1, name), Ok(shape), "{name}");
+            }
+        }
+    }
+}
