@@ -124,8 +124,16 @@ fn rule(v: &str, ln: usize) -> Result<RawRule, Error> {
     ))
 }
 
-/// `NAME Class p1 p2 …`, the class and parameters split off.
-fn term(v: &str, ln: usize) -> Result<(String, String, Vec<f64>), Error> {
+/// `NAME Class p1 p2 …`, the class and parameters split off; refused when
+/// the variable (the `side`, input or output) already has `count` terms,
+/// the most accepted.
+fn term(v: &str, ln: usize, count: usize, side: &str) -> Result<(String, String, Vec<f64>), Error> {
+    if count >= MAX_TERMS {
+        return Err(Error::new(
+            ln,
+            format!("more than {MAX_TERMS} terms on the {side}"),
+        ));
+    }
     let t: Vec<&str> = v.split_whitespace().collect();
     if t.len() < 2 {
         return Err(Error::new(
@@ -355,13 +363,7 @@ impl Input {
             "range" => self.range = Some(range(value, ln)?),
             "lock-range" => self.lock = boolean(value, ln, key)?.then_some(ln),
             "term" => {
-                if self.sets.len() >= MAX_TERMS {
-                    return Err(Error::new(
-                        ln,
-                        format!("more than {MAX_TERMS} terms on the input"),
-                    ));
-                }
-                let (label, class, p) = term(value, ln)?;
+                let (label, class, p) = term(value, ln, self.sets.len(), "input")?;
                 let shape = input_shape(&class, &p, ln)?;
                 self.sets.push((ln, Set { label, shape }));
             }
@@ -434,13 +436,7 @@ impl Output {
             }
             "aggregation" | "accumulation" => self.aggregation = Some((ln, value.to_string())),
             "term" => {
-                if self.consequents.len() >= MAX_TERMS {
-                    return Err(Error::new(
-                        ln,
-                        format!("more than {MAX_TERMS} terms on the output"),
-                    ));
-                }
-                let (label, class, p) = term(value, ln)?;
+                let (label, class, p) = term(value, ln, self.consequents.len(), "output")?;
                 let value = output_constant(&class, &p, ln)?;
                 self.consequents.push((ln, Constant { label, value }));
             }
