@@ -1,32 +1,15 @@
-//! The formats' contract (spec §10): golden files per shape, round trips,
-//! evaluations against formulas written here from MATLAB's and fuzzylite's
-//! definitions (not the engine's), both FLL dialects alike, and hostile
-//! files refused with their line.
+//! The formats' contract (spec §10): golden files per shape, round trips
+//! and both FLL dialects alike. Evaluations against MATLAB's and fuzzylite's
+//! formulas are in `evaluations.rs`, refusals and warnings in `refusals.rs`.
 
 use fuzzynav::scenario::preset;
 use fuzzynav::{FuzzySet, Membership, Scenario};
 use fuzzynav_formats::model::{Constant, Model, Rule, Set, Variable};
 use fuzzynav_formats::{export, import_into, Format};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI, SQRT_2};
-use std::path::PathBuf;
 
-fn data(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
-        .join(name)
-}
-
-fn read(name: &str) -> Vec<u8> {
-    std::fs::read(data(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
-fn base() -> Scenario {
-    preset("paper-static").expect("preset")
-}
-
-fn import(bytes: &[u8], name: &str) -> Result<fuzzynav_formats::Imported, String> {
-    import_into(bytes, name, &base()).map_err(|e| e.to_string())
-}
+mod common;
+use common::{base, data, import, read, refused, Lcg};
 
 fn set(label: &str, shape: Membership) -> Set {
     Set {
@@ -63,46 +46,57 @@ fn model(name: &str, sets: Vec<Set>, consequents: Vec<Constant>, rules: Vec<Rule
     }
 }
 
+/// "Set i → consequent i, weight 1" for every i.
 fn identity(n: usize) -> Vec<Rule> {
-    (0..n)
-        .map(|i| Rule {
-            set: i,
-            consequent: i,
-            weight: 1.0,
+    rules(&(0..n).map(|i| (i, i, 1.0)).collect::<Vec<_>>())
+}
+
+/// The core's shapes, one line each in the tables below.
+fn gaussian(center: f64, width: f64) -> Membership {
+    Membership::Gaussian { center, width }
+}
+
+fn triangle(a: f64, b: f64, c: f64) -> Membership {
+    Membership::Triangle { a, b, c }
+}
+
+fn trapezoid(a: f64, b: f64, c: f64, d: f64) -> Membership {
+    Membership::Trapezoid { a, b, c, d }
+}
+
+fn bell(center: f64, width: f64, slope: f64) -> Membership {
+    Membership::Bell {
+        center,
+        width,
+        slope,
+    }
+}
+
+/// Rules from rows `(set, consequent, weight)`.
+fn rules(rows: &[(usize, usize, f64)]) -> Vec<Rule> {
+    rows.iter()
+        .map(|&(set, consequent, weight)| Rule {
+            set,
+            consequent,
+            weight,
         })
         .collect()
 }
 
 /// One controller per shape (and the rules a rule table can express), the
-/// golden files' content.
+/// golden files' content: a row a shape, its sets, its constants and its
+/// rules.
 fn golden_models() -> Vec<(&'static str, Model)> {
+    let h = FRAC_PI_2;
     vec![
         (
             "gaussian",
             model(
                 "gaussian",
                 vec![
-                    set(
-                        "N",
-                        Membership::Gaussian {
-                            center: -FRAC_PI_3,
-                            width: PI / 12.0,
-                        },
-                    ),
-                    set(
-                        "Z",
-                        Membership::Gaussian {
-                            center: 0.0,
-                            width: 0.3,
-                        },
-                    ),
-                    set(
-                        "P",
-                        Membership::Gaussian {
-                            center: FRAC_PI_3,
-                            width: PI / 12.0,
-                        },
-                    ),
+                    set("N", gaussian(-FRAC_PI_3, PI / 12.0)),
+                    set("Z", gaussian(0.0, 0.3)),
+                    set("P", gaussian(FRAC_PI_3, PI / 12.0)),
                 ],
                 vec![constant("N", -0.3), constant("Z", 0.0), constant("P", 0.3)],
                 identity(3),
@@ -114,53 +108,16 @@ fn golden_models() -> Vec<(&'static str, Model)> {
                 "triangle",
                 vec![
                     // a = b: a left shoulder, μ(a) = 1.
-                    set(
-                        "N",
-                        Membership::Triangle {
-                            a: -FRAC_PI_2,
-                            b: -FRAC_PI_2,
-                            c: 0.0,
-                        },
-                    ),
-                    set(
-                        "Z",
-                        Membership::Triangle {
-                            a: -0.5,
-                            b: 0.0,
-                            c: 0.5,
-                        },
-                    ),
-                    set(
-                        "P",
-                        Membership::Triangle {
-                            a: 0.0,
-                            b: FRAC_PI_2,
-                            c: FRAC_PI_2,
-                        },
-                    ),
+                    set("N", triangle(-h, -h, 0.0)),
+                    set("Z", triangle(-0.5, 0.0, 0.5)),
+                    set("P", triangle(0.0, h, h)),
                 ],
                 vec![
                     constant("y1", -0.25),
                     constant("y2", 0.25),
                     constant("y3", 0.0),
                 ],
-                vec![
-                    Rule {
-                        set: 0,
-                        consequent: 0,
-                        weight: 1.0,
-                    },
-                    Rule {
-                        set: 1,
-                        consequent: 2,
-                        weight: 0.5,
-                    },
-                    Rule {
-                        set: 2,
-                        consequent: 1,
-                        weight: 1.0,
-                    },
-                ],
+                rules(&[(0, 0, 1.0), (1, 2, 0.5), (2, 1, 1.0)]),
             ),
         ),
         (
@@ -168,33 +125,9 @@ fn golden_models() -> Vec<(&'static str, Model)> {
             model(
                 "trapezoid",
                 vec![
-                    set(
-                        "N",
-                        Membership::Trapezoid {
-                            a: -2.0,
-                            b: -FRAC_PI_2,
-                            c: -0.7,
-                            d: -0.1,
-                        },
-                    ),
-                    set(
-                        "Z",
-                        Membership::Trapezoid {
-                            a: -0.4,
-                            b: -0.1,
-                            c: 0.1,
-                            d: 0.4,
-                        },
-                    ),
-                    set(
-                        "P",
-                        Membership::Trapezoid {
-                            a: 0.1,
-                            b: 0.7,
-                            c: FRAC_PI_2,
-                            d: 2.0,
-                        },
-                    ),
+                    set("N", trapezoid(-2.0, -h, -0.7, -0.1)),
+                    set("Z", trapezoid(-0.4, -0.1, 0.1, 0.4)),
+                    set("P", trapezoid(0.1, 0.7, h, 2.0)),
                 ],
                 vec![constant("N", -0.2), constant("Z", 0.0), constant("P", 0.2)],
                 identity(3),
@@ -205,59 +138,22 @@ fn golden_models() -> Vec<(&'static str, Model)> {
             model(
                 "bell",
                 vec![
-                    set(
-                        "N",
-                        Membership::Bell {
-                            center: -1.0,
-                            width: 0.4,
-                            slope: 2.5,
-                        },
-                    ),
-                    set(
-                        "Z",
-                        Membership::Bell {
-                            center: 0.0,
-                            width: 0.25,
-                            slope: 1.0,
-                        },
-                    ),
-                    set(
-                        "P",
-                        Membership::Bell {
-                            center: 1.0,
-                            width: 0.4,
-                            slope: 2.5,
-                        },
-                    ),
+                    set("N", bell(-1.0, 0.4, 2.5)),
+                    set("Z", bell(0.0, 0.25, 1.0)),
+                    set("P", bell(1.0, 0.4, 2.5)),
                 ],
                 vec![
                     constant("y1", -0.3),
                     constant("y2", 0.0),
                     constant("y3", 0.3),
                 ],
-                vec![
-                    Rule {
-                        set: 0,
-                        consequent: 0,
-                        weight: 0.75,
-                    },
-                    Rule {
-                        set: 1,
-                        consequent: 1,
-                        weight: 1.0,
-                    },
-                    Rule {
-                        set: 2,
-                        consequent: 2,
-                        weight: 0.75,
-                    },
+                rules(&[
+                    (0, 0, 0.75),
+                    (1, 1, 1.0),
+                    (2, 2, 0.75),
                     // A second rule to the same consequent: Σ over rules.
-                    Rule {
-                        set: 1,
-                        consequent: 2,
-                        weight: 0.125,
-                    },
-                ],
+                    (1, 2, 0.125),
+                ]),
             ),
         ),
     ]
@@ -301,18 +197,6 @@ fn gaussian_sigma_is_width_over_sqrt2() {
         fll.contains(&format!("term: N Gaussian {} {sigma}", -FRAC_PI_3)),
         "{fll}"
     );
-}
-
-/// Pseudo-random controllers (a fixed LCG, so failures reproduce).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 /// The playground's export of each golden file's controller is the golden
@@ -467,87 +351,6 @@ fn scenario_round_trips() {
     assert!(exact * 10 > gaussians * 6, "{exact} of {gaussians}");
 }
 
-/// Evaluations of the non-Gaussian golden files against MATLAB's and
-/// fuzzylite's definitions (trimf, trapmf, gbellmf; Σwμz/Σwμ over rules),
-/// with the numbers as the files print them.
-#[test]
-fn evaluations_of_every_shape_match_the_definitions() {
-    fn tri(x: f64, a: f64, b: f64, c: f64) -> f64 {
-        if x < a || x > c {
-            0.0
-        } else if x == b {
-            1.0
-        } else if x < b {
-            (x - a) / (b - a)
-        } else {
-            (c - x) / (c - b)
-        }
-    }
-    fn trap(x: f64, a: f64, b: f64, c: f64, d: f64) -> f64 {
-        if x < a || x > d {
-            0.0
-        } else if x < b {
-            (x - a) / (b - a)
-        } else if x <= c {
-            1.0
-        } else {
-            (d - x) / (d - c)
-        }
-    }
-    fn bell(x: f64, a: f64, b: f64, c: f64) -> f64 {
-        1.0 / (1.0 + ((x - c) / a).abs().powf(2.0 * b))
-    }
-    let avg = |terms: &[(f64, f64)]| {
-        let den: f64 = terms.iter().map(|t| t.0).sum();
-        terms.iter().map(|t| t.0 * t.1).sum::<f64>() / den
-    };
-    let h = FRAC_PI_2;
-    for k in 0..=400 {
-        let e = -h + PI * k as f64 / 400.0;
-        let cases: [(&str, f64); 3] = [
-            (
-                "triangle",
-                avg(&[
-                    (tri(e, -h, -h, 0.0), -0.25),
-                    (0.5 * tri(e, -0.5, 0.0, 0.5), 0.0),
-                    (tri(e, 0.0, h, h), 0.25),
-                ]),
-            ),
-            (
-                "trapezoid",
-                avg(&[
-                    (trap(e, -2.0, -h, -0.7, -0.1), -0.2),
-                    (trap(e, -0.4, -0.1, 0.1, 0.4), 0.0),
-                    (trap(e, 0.1, 0.7, h, 2.0), 0.2),
-                ]),
-            ),
-            (
-                "bell",
-                avg(&[
-                    (0.75 * bell(e, 0.4, 2.5, -1.0), -0.3),
-                    (bell(e, 0.25, 1.0, 0.0), 0.0),
-                    (0.75 * bell(e, 0.4, 2.5, 1.0), 0.3),
-                    (0.125 * bell(e, 0.25, 1.0, 0.0), 0.3),
-                ]),
-            ),
-        ];
-        for (name, want) in cases {
-            if !want.is_finite() {
-                continue; // no rule fires: the playground's fallback, not Eq. 9
-            }
-            for f in ["fis", "fll"] {
-                let file = format!("golden/{name}.{f}");
-                let s = import(&read(&file), &file).unwrap().scenario;
-                let got = s.fuzzy.output(e);
-                assert!(
-                    (got - want).abs() <= 1e-12,
-                    "{file} at e = {e}: engine {got}, formula {want}"
-                );
-            }
-        }
-    }
-}
-
 /// FIS → scenario → FIS (and FLL likewise): a file not in our writer's
 /// layout reads to a scenario whose export reads to the same scenario.
 #[test]
@@ -575,41 +378,6 @@ fn file_round_trips() {
     }
 }
 
-/// MATLAB's gaussmf, `exp(−(x − c)²/(2σ²))`, with σ and c as written in the
-/// file, and the weighted average Σwμz/Σwμ: written from MATLAB's
-/// documentation, not from the engine.
-fn matlab_sugeno(e: f64, mfs: &[(f64, f64)], z: &[f64]) -> f64 {
-    let mut num = 0.0;
-    let mut den = 0.0;
-    for ((sigma, c), z) in mfs.iter().zip(z) {
-        let mu = (-(e - c) * (e - c) / (2.0 * sigma * sigma)).exp();
-        num += mu * z;
-        den += mu;
-    }
-    num / den
-}
-
-#[test]
-// The numbers are the file's, as written (1.0472, not π/3).
-#[allow(clippy::approx_constant)]
-fn evaluations_match_matlab_formula() {
-    let imported = import(&read("matlab-style.fis"), "matlab-style.fis").unwrap();
-    let f = &imported.scenario.fuzzy;
-    let mfs = [(0.4, -1.0472), (0.25, 0.0), (0.4, 1.0472)];
-    let z = [-0.25, 0.0, 0.25];
-    for k in 0..=200 {
-        let e = -FRAC_PI_2 + PI * k as f64 / 200.0;
-        let want = matlab_sugeno(e, &mfs, &z);
-        let got = f.output(e);
-        assert!(
-            (got - want).abs() <= 1e-12,
-            "e = {e}: engine {got}, formula {want}"
-        );
-    }
-    // One point by hand: at e = 0 only symmetry matters, ω = 0.
-    assert_eq!(f.output(0.0).abs(), 0.0);
-}
-
 /// Both dialects and both formats of the same controller read alike.
 #[test]
 fn dialects_read_alike() {
@@ -628,516 +396,6 @@ fn dialects_read_alike() {
     assert_eq!(a, b);
     // FIS labels the same sets the same way; the numbers are the same text.
     assert_eq!(a, c);
-}
-
-#[test]
-fn input_range_other_than_half_pi_warns_and_is_not_rescaled() {
-    let src = String::from_utf8(read("fuzzylite6.fll"))
-        .unwrap()
-        .replace("range: -1.571 1.571", "range: 0 10");
-    let got = import(src.as_bytes(), "x.fll").unwrap();
-    assert_eq!(got.warnings.len(), 1, "{:?}", got.warnings);
-    let w = got.warnings[0].to_string();
-    assert!(
-        w.contains("[0, 10] is not [−π/2, π/2]") && w.contains("unscaled"),
-        "{w}"
-    );
-    assert_eq!(got.scenario.fuzzy.sets[0].membership.center(), -1.047);
-    // ±1.5708 (4 decimals) is the playground's range: no warning.
-    let ok = import(&read("matlab-style.fis"), "m.fis").unwrap();
-    assert!(ok.warnings.is_empty(), "{:?}", ok.warnings);
-}
-
-#[test]
-fn lock_previous_and_default_warn() {
-    let src = String::from_utf8(read("fuzzylite6.fll"))
-        .unwrap()
-        .replace("lock-previous: false", "lock-previous: true")
-        .replace("default: nan", "default: 0");
-    let got = import(src.as_bytes(), "x.fll").unwrap();
-    let w: Vec<String> = got.warnings.iter().map(|w| w.to_string()).collect();
-    assert!(
-        w.iter().any(|w| w.starts_with("20: default: 0 is ignored")),
-        "{w:?}"
-    );
-    assert!(
-        w.iter()
-            .any(|w| w.starts_with("21: lock-previous: true is ignored")),
-        "{w:?}"
-    );
-}
-
-/// Every refusal is one line `LINE: reason`.
-fn refused(src: &[u8], name: &str, line: usize, needle: &str) {
-    let e = match import(src, name) {
-        Ok(_) => panic!("{name}: accepted, expected `{line}: …{needle}…`"),
-        Err(e) => e,
-    };
-    assert!(!e.contains('\n'), "{e}");
-    assert!(
-        e.starts_with(&format!("{line}: ")),
-        "{name}: `{e}` should start with line {line}"
-    );
-    assert!(e.contains(needle), "{name}: `{e}` should say `{needle}`");
-}
-
-fn fis_with(from: &str, to: &str) -> Vec<u8> {
-    let src = String::from_utf8(read("fuzzylite-export.fis")).unwrap();
-    assert!(src.contains(from), "{from}");
-    src.replacen(from, to, 1).into_bytes()
-}
-
-fn fll_with(from: &str, to: &str) -> Vec<u8> {
-    let src = String::from_utf8(read("fuzzylite6.fll")).unwrap();
-    assert!(src.contains(from), "{from}");
-    src.replacen(from, to, 1).into_bytes()
-}
-
-#[test]
-fn hostile_files_are_refused_with_their_line() {
-    refused(b"", "x.fis", 1, "empty");
-    refused(b"\n  \n% only a comment\n", "x.fis", 1, "empty");
-    refused(b"", "x.fll", 1, "empty");
-    refused(b"", "x.txt", 1, "empty");
-    refused(b"[System]\nName='a\0b'\n", "x.fis", 2, "binary data");
-    refused(b"Engine: x\n\xff\xfe\x00\x01", "x.fll", 2, "not UTF-8");
-    let mut long = b"[System]\nName='".to_vec();
-    long.extend(std::iter::repeat(b'a').take(2 << 20));
-    // The whole file is too large: no line is to blame, so none is named.
-    assert_eq!(
-        import(&long, "x.fis").unwrap_err(),
-        "the file is larger than 1 MiB (1048576 bytes): not a controller file"
-    );
-    let mut long_line = b"[System]\nName='".to_vec();
-    long_line.extend(std::iter::repeat(b'a').take(100_000));
-    refused(&long_line, "x.fis", 2, "line of 100006 characters");
-    refused(b"hello world\n", "x.txt", 1, "neither a FIS file");
-
-    // FIS.
-    refused(
-        &fis_with(
-            "MF1='N':'gaussmf',[0.400 -1.047]",
-            "MF1='N':'gaussmf',[NaN -1.047]",
-        ),
-        "x.fis",
-        23,
-        "NaN",
-    );
-    refused(
-        &fis_with(
-            "MF1='N':'gaussmf',[0.400 -1.047]",
-            "MF1='N':'gaussmf',[Inf -1.047]",
-        ),
-        "x.fis",
-        23,
-        "finite",
-    );
-    refused(
-        &fis_with(
-            "MF1='N':'gaussmf',[0.400 -1.047]",
-            "MF1='N':'gaussmf',[-0.4 -1.047]",
-        ),
-        "x.fis",
-        23,
-        "σ must be > 0",
-    );
-    refused(
-        &fis_with("NumMFs=3\nMF1='N'", "NumMFs=1000000000\nMF1='N'"),
-        "x.fis",
-        22,
-        "NumMFs 1000000000 is out of range",
-    );
-    refused(
-        &fis_with("NumRules=3", "NumRules=1e12"),
-        "x.fis",
-        11,
-        "NumRules 1e12 is out of range",
-    );
-    refused(
-        &fis_with("NumRules=3", "NumRules=4"),
-        "x.fis",
-        11,
-        "NumRules=4 but [Rules] lists 3",
-    );
-    refused(
-        &fis_with("NumInputs=1", "NumInputs=2"),
-        "x.fis",
-        9,
-        "NumInputs=2 is unsupported",
-    );
-    refused(
-        &fis_with("NumOutputs=1", "NumOutputs=3"),
-        "x.fis",
-        10,
-        "NumOutputs=3 is unsupported",
-    );
-    refused(
-        &fis_with("[Output1]", "[Input2]"),
-        "x.fis",
-        27,
-        "only one input",
-    );
-    refused(
-        &fis_with("[Rules]", "[Output2]"),
-        "x.fis",
-        39,
-        "only one output",
-    );
-    refused(
-        &fis_with("Type='sugeno'", "Type='mamdani'"),
-        "x.fis",
-        7,
-        "mamdani",
-    );
-    refused(
-        &fis_with("DefuzzMethod='wtaver'", "DefuzzMethod='wtsum'"),
-        "x.fis",
-        16,
-        "wtsum",
-    );
-    refused(
-        &fis_with("DefuzzMethod='wtaver'", "DefuzzMethod='centroid'"),
-        "x.fis",
-        16,
-        "only 'wtaver'",
-    );
-    refused(
-        &fis_with(
-            "MF2='zero':'constant',[0.000]",
-            "MF2='zero':'linear',[0.5 0.000]",
-        ),
-        "x.fis",
-        36,
-        "'linear' consequents",
-    );
-    refused(
-        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'sigmf',[2 0]"),
-        "x.fis",
-        24,
-        "'sigmf' is unsupported",
-    );
-    refused(
-        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z':'trimf',[1 0 2]"),
-        "x.fis",
-        24,
-        "a ≤ b ≤ c",
-    );
-    refused(
-        &fis_with(
-            "MF2='Z':'gaussmf',[0.250 0.000]",
-            "MF2='Z':'gaussmf',[0.250]",
-        ),
-        "x.fis",
-        24,
-        "takes 2 parameters",
-    );
-    refused(
-        &fis_with("MF2='Z':'gaussmf',[0.250 0.000]", "MF2='Z' gaussmf 0.25 0"),
-        "x.fis",
-        24,
-        "expected a membership function",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "-2.000 , 2.000 (1.000) : 1"),
-        "x.fis",
-        41,
-        "`not`",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2.300 , 2.000 (1.000) : 1"),
-        "x.fis",
-        41,
-        "hedge",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "0 , 2.000 (1.000) : 1"),
-        "x.fis",
-        41,
-        "rule input index 0",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2 1 , 2 (1) : 1"),
-        "x.fis",
-        41,
-        "2 antecedents",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 1 (1) : 1"),
-        "x.fis",
-        41,
-        "2 consequents",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "4, 2 (1) : 1"),
-        "x.fis",
-        41,
-        "[Input1] has 3 MFs",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 (1.5) : 1"),
-        "x.fis",
-        41,
-        "outside [0, 1]",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2, 2 (1) : 3"),
-        "x.fis",
-        41,
-        "connective",
-    );
-    refused(
-        &fis_with("2.000 , 2.000 (1.000) : 1", "2 2 1 1"),
-        "x.fis",
-        41,
-        "expected a rule like",
-    );
-    refused(
-        &fis_with(
-            "2.000 , 2.000 (1.000) : 1",
-            "If (e is Z) and (e is N) then (omega is zero) (1)",
-        ),
-        "x.fis",
-        41,
-        "`and`/`or`",
-    );
-    refused(
-        &fis_with(
-            "2.000 , 2.000 (1.000) : 1",
-            "If (e is not Z) then (omega is zero) (1)",
-        ),
-        "x.fis",
-        41,
-        "`not`",
-    );
-    refused(
-        &fis_with("Version=6.0\nNumInputs", "Colour=blue\nNumInputs"),
-        "x.fis",
-        8,
-        "unknown key Colour",
-    );
-    refused(
-        &fis_with("Enabled=1\nName='e'", "Enabled=0\nName='e'"),
-        "x.fis",
-        19,
-        "Enabled=0",
-    );
-    refused(
-        &fis_with("Name='fl-style'", "Name='fl-style'\n[System]"),
-        "x.fis",
-        7,
-        "appears twice",
-    );
-    refused(
-        &fis_with("[System]", "Name='x'\n[System]"),
-        "x.fis",
-        5,
-        "before the first section",
-    );
-    refused(
-        &fis_with(
-            "MF3='P':'gaussmf',[0.400 1.047]",
-            "MF4='P':'gaussmf',[0.400 1.047]",
-        ),
-        "x.fis",
-        25,
-        "MF4 without MF3",
-    );
-
-    // FLL.
-    refused(
-        &fll_with(
-            "term: N Gaussian -1.047 0.400",
-            "term: N Gaussian nan 0.400",
-        ),
-        "x.fll",
-        11,
-        "NaN",
-    );
-    refused(
-        &fll_with(
-            "term: N Gaussian -1.047 0.400",
-            "term: N Sigmoid -1.047 0.400",
-        ),
-        "x.fll",
-        11,
-        "Sigmoid is unsupported",
-    );
-    refused(
-        &fll_with(
-            "term: N Gaussian -1.047 0.400",
-            "term: N Gaussian -1.047 0.400 0.5",
-        ),
-        "x.fll",
-        11,
-        "height 0.5",
-    );
-    refused(
-        &fll_with("term: zero Constant 0.000", "term: zero Linear 0.5 0"),
-        "x.fll",
-        23,
-        "Linear consequents",
-    );
-    refused(
-        &fll_with("term: zero Constant 0.000", "term: zero Function sin(e)"),
-        "x.fll",
-        23,
-        "Function consequents",
-    );
-    refused(
-        &fll_with(
-            "OutputVariable: omega",
-            "InputVariable: e2\nOutputVariable: omega",
-        ),
-        "x.fll",
-        14,
-        "a second InputVariable",
-    );
-    refused(
-        &fll_with(
-            "RuleBlock: mamdani",
-            "OutputVariable: w2\nRuleBlock: mamdani",
-        ),
-        "x.fll",
-        25,
-        "a second OutputVariable",
-    );
-    refused(
-        &fll_with(
-            "defuzzifier: WeightedAverage TakagiSugeno",
-            "defuzzifier: Centroid 100",
-        ),
-        "x.fll",
-        19,
-        "Centroid 100 is unsupported",
-    );
-    refused(
-        &fll_with(
-            "defuzzifier: WeightedAverage TakagiSugeno",
-            "defuzzifier: WeightedSum",
-        ),
-        "x.fll",
-        19,
-        "WeightedSum",
-    );
-    refused(
-        &fll_with("rule: if e is Z then", "rule: if e is very Z then"),
-        "x.fll",
-        32,
-        "hedge `very`",
-    );
-    refused(
-        &fll_with("rule: if e is Z then", "rule: if e is not Z then"),
-        "x.fll",
-        32,
-        "hedge `not`",
-    );
-    refused(
-        &fll_with("rule: if e is Z then", "rule: if e is Z or e is N then"),
-        "x.fll",
-        32,
-        "`or`",
-    );
-    refused(
-        &fll_with("rule: if e is Z then", "rule: if e is Q then"),
-        "x.fll",
-        32,
-        "input term `Q`, which is not defined",
-    );
-    refused(
-        &fll_with(
-            "rule: if e is Z then omega is zero",
-            "rule: if e is Z then omega is zero with 2",
-        ),
-        "x.fll",
-        32,
-        "outside [0, 1]",
-    );
-    refused(
-        &fll_with(
-            "rule: if e is Z then omega is zero",
-            "rule: if e is Z then omega is zero and w2 is x",
-        ),
-        "x.fll",
-        32,
-        "`and`",
-    );
-    refused(
-        &fll_with("  activation: General", "  activation: Highest 2"),
-        "x.fll",
-        30,
-        "Highest 2 is unsupported",
-    );
-    refused(
-        &fll_with(
-            "enabled: true\n  range: -1.571",
-            "enabled: false\n  range: -1.571",
-        ),
-        "x.fll",
-        8,
-        "enabled: false",
-    );
-    refused(
-        &fll_with("lock-range: false", "lock-range: maybe"),
-        "x.fll",
-        10,
-        "true or false",
-    );
-    refused(
-        &fll_with("lock-range: false", "colour: blue"),
-        "x.fll",
-        10,
-        "unknown key `colour`",
-    );
-    refused(
-        &fll_with(
-            "  term: P Gaussian 1.047 0.400",
-            "  term P Gaussian 1.047 0.400",
-        ),
-        "x.fll",
-        13,
-        "expected `key: value`",
-    );
-    // Maximum aggregation is harmless until two rules share a consequent.
-    refused(
-        &fll_with(
-            "rule: if e is Z then omega is zero",
-            "rule: if e is Z then omega is left",
-        ),
-        "x.fll",
-        18,
-        "aggregation Maximum with two rules sharing the consequent `left`",
-    );
-}
-
-/// No error message is ever more than one line, whatever the input.
-#[test]
-fn random_bytes_never_panic() {
-    let seeds: Vec<Vec<u8>> = vec![
-        read("fuzzylite-export.fis"),
-        read("fuzzylite6.fll"),
-        read("matlab-style.fis"),
-    ];
-    let mut rng = Lcg(1);
-    for k in 0..3000 {
-        let mut b = seeds[k % seeds.len()].clone();
-        for _ in 0..1 + (rng.next() * 8.0) as usize {
-            let i = (rng.next() * b.len() as f64) as usize % b.len();
-            match (rng.next() * 3.0) as u32 {
-                0 => b[i] = (rng.next() * 256.0) as u8,
-                1 => {
-                    b.remove(i);
-                }
-                _ => b.insert(i, b" ,:()[]=.-01e#%\n'"[(rng.next() * 17.0) as usize % 17]),
-            }
-        }
-        let name = if k % 2 == 0 { "x.fis" } else { "x.fll" };
-        if let Err(e) = import(&b, name) {
-            assert!(
-                !e.contains('\n') && e.split(':').next().unwrap().parse::<usize>().is_ok(),
-                "{e}"
-            );
-        }
-    }
 }
 
 /// MATLAB's verbose and symbolic rule texts read like the indexed form.
@@ -1160,6 +418,7 @@ fn verbose_and_symbolic_rules_read_like_indexed_ones() {
     let got = import(weighted.as_bytes(), "c.fis").unwrap().scenario;
     assert_eq!(got.fuzzy.rules.as_ref().map(|r| r[2].weight), Some(0.5));
     refused(
+        "an output MF not defined",
         src.replace("3.000 , 3.000 (1.000) : 1", "(e==P) => (omega=nowhere) (1)")
             .as_bytes(),
         "d.fis",
@@ -1167,6 +426,7 @@ fn verbose_and_symbolic_rules_read_like_indexed_ones() {
         "output MF \"nowhere\", which is not defined",
     );
     refused(
+        "an `or` in a symbolic rule",
         src.replace(
             "3.000 , 3.000 (1.000) : 1",
             "(e==P) | (e==N) => (omega=right) (1)",
@@ -1175,53 +435,6 @@ fn verbose_and_symbolic_rules_read_like_indexed_ones() {
         "d.fis",
         42,
         "`and`/`or`",
-    );
-}
-
-/// Detection: the extension decides; without one, the first line does.
-#[test]
-fn format_detection() {
-    assert!(import(&read("fuzzylite6.fll"), "controller").is_ok());
-    assert!(import(&read("matlab-style.fis"), "controller.txt").is_ok());
-    assert!(import(&read("fuzzylite6.fll"), "CONTROLLER.FLL").is_ok());
-    // A name that says FIS wins over FLL content: refused, not tried both ways.
-    refused(
-        &read("fuzzylite6.fll"),
-        "x.fis",
-        4,
-        "text before the first section",
-    );
-}
-
-/// A clamp the file asks for that the playground does not do is said.
-#[test]
-fn lock_range_that_acts_warns() {
-    let src = String::from_utf8(read("fuzzylite6.fll")).unwrap();
-    // Input clamp to [-1.571, 1.571] ⊇ [−π/2, π/2] and output clamp around
-    // every consequent: nothing to say.
-    let quiet = src.replacen("lock-range: false", "lock-range: true", 2);
-    assert!(import(quiet.as_bytes(), "q.fll")
-        .unwrap()
-        .warnings
-        .is_empty());
-    let loud = quiet
-        .replace("range: -1.571 1.571", "range: -1 1")
-        .replace("range: -0.300 0.300", "range: -0.2 0.2");
-    let w: Vec<String> = import(loud.as_bytes(), "l.fll")
-        .unwrap()
-        .warnings
-        .iter()
-        .map(|w| w.to_string())
-        .collect();
-    assert!(
-        w.iter()
-            .any(|w| w.starts_with("10: the file clamps e to its range [-1, 1]")),
-        "{w:?}"
-    );
-    assert!(
-        w.iter()
-            .any(|w| w.starts_with("17: the file clamps ω to its range [-0.2, 0.2]")),
-        "{w:?}"
     );
 }
 
