@@ -13,6 +13,11 @@ step() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
 step "setup"
 bash scripts/setup.sh
 
+# The page's pure modules (undo, persist, lesson checks, placement, the tune
+# driver) need neither a build nor a browser: first, so they fail in a second.
+step "the page's unit tests (web/test)"
+node --test web/test/
+
 step "format and lints"
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --locked -- -D warnings

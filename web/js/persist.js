@@ -7,6 +7,16 @@
 export const STORAGE_KEY = 'fuzzynav.scenario.v1';
 export const CORRUPT_KEY = 'fuzzynav.scenario.unreadable';
 
+/**
+ * Where the scenario is kept: the page's URL hash and localStorage. Getters,
+ * so that a disabled storage throws where it is read (inside the try below).
+ * The unit tests, which have no browser, pass their own `{hash, storage}`.
+ */
+const PAGE = {
+  get hash() { return location.hash; },
+  get storage() { return localStorage; },
+};
+
 export function base64urlEncode(text) {
   const bytes = new TextEncoder().encode(text);
   let bin = '';
@@ -45,17 +55,17 @@ export function hashFor(json) {
   return '#s=' + base64urlEncode(json);
 }
 
-export function readStorage() {
+export function readStorage(where = PAGE) {
   try {
-    return localStorage.getItem(STORAGE_KEY);
+    return where.storage.getItem(STORAGE_KEY);
   } catch {
     return null; // storage disabled: nothing to restore
   }
 }
 
-export function writeStorage(json) {
+export function writeStorage(json, where = PAGE) {
   try {
-    localStorage.setItem(STORAGE_KEY, json);
+    where.storage.setItem(STORAGE_KEY, json);
     return true;
   } catch {
     return false;
@@ -63,9 +73,9 @@ export function writeStorage(json) {
 }
 
 /** Moves an unreadable entry aside so it is not lost when the next edit saves. */
-export function keepUnreadable(raw) {
+export function keepUnreadable(raw, where = PAGE) {
   try {
-    localStorage.setItem(CORRUPT_KEY, raw);
+    where.storage.setItem(CORRUPT_KEY, raw);
   } catch { /* best effort */ }
 }
 
@@ -73,25 +83,25 @@ export function keepUnreadable(raw) {
  * Picks the scenario to start with: URL hash first, then localStorage, then
  * the default preset. Returns {doc, source, problems: [{source, error, raw}]}.
  */
-export function loadInitial(wasm, defaultPreset) {
+export function loadInitial(wasm, defaultPreset, where = PAGE) {
   const problems = [];
-  const param = hashScenarioParam();
+  const param = hashScenarioParam(where.hash);
   if (param !== null) {
     let text = null;
     try {
       text = base64urlDecode(decodeURIComponent(param));
       return { doc: wasm.parseScenario(text), source: 'link', problems };
     } catch (err) {
-      problems.push({ source: 'link', error: err.message || String(err), raw: text ?? location.hash });
+      problems.push({ source: 'link', error: err.message || String(err), raw: text ?? where.hash });
     }
   }
-  const stored = readStorage();
+  const stored = readStorage(where);
   if (stored !== null) {
     try {
       return { doc: wasm.parseScenario(stored), source: 'storage', problems };
     } catch (err) {
       problems.push({ source: 'storage', error: err.message || String(err), raw: stored });
-      keepUnreadable(stored);
+      keepUnreadable(stored, where);
     }
   }
   return { doc: wasm.preset(defaultPreset), source: 'default', problems };

@@ -36,15 +36,25 @@ function editsText(target) {
   return false;
 }
 
+/** The text field that has the keyboard focus, or null. */
+function focusedTextField() {
+  const focus = document.activeElement;
+  return editsText(focus) ? focus : null;
+}
+
 export class UndoStack {
   /**
    * @param apply `(doc, kind) => void`: puts a document back (kind 'edit' or
    *   'replace'); it must not call `record` (the stack is muted meanwhile).
    * @param onChange called after every change of what can be undone.
+   * @param textFocus `() => field or null`: the text field being typed in,
+   *   whose edits fold into one entry; the page's focused field by default
+   *   (the unit tests, which have no document, pass their own).
    */
-  constructor(apply, onChange = () => {}) {
+  constructor(apply, onChange = () => {}, textFocus = focusedTextField) {
     this.apply = apply;
     this.onChange = onChange;
+    this.textFocus = textFocus;
     this.done = [];
     this.undone = [];
     this.muted = false;
@@ -58,8 +68,7 @@ export class UndoStack {
   record(before, after, { kind = 'edit', transient = false } = {}) {
     if (this.muted) return;
     const top = this.done[this.done.length - 1];
-    const focus = document.activeElement;
-    const source = transient ? 'gesture' : kind === 'edit' && editsText(focus) ? focus : null;
+    const source = transient ? 'gesture' : kind === 'edit' ? this.textFocus() : null;
     if (source && top && top.open && top.kind === kind && top.source === source) {
       top.after = structuredClone(after);
       if (same(top.before, top.after)) this.done.pop();
