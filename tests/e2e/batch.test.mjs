@@ -11,16 +11,12 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { execFileSync } from 'node:child_process';
-import { ROOT, useBrowser, openPage } from './helpers.mjs';
+import { ROOT, useBrowser, openPage, cli } from './helpers.mjs';
 
-const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
 const ALL = ['fuzzy', 'sign', 'saturation'];
 
 function cliSummary(seed, episodes) {
-  if (!fs.existsSync(CLI)) throw new Error(`${CLI} is missing: run \`cargo build --release -p fuzzynav-cli\` first`);
-  const out = execFileSync(CLI, ['batch', '--seed', String(seed), '--episodes', String(episodes)], { encoding: 'utf8' });
-  return JSON.parse(out);
+  return JSON.parse(cli(['batch', '--seed', String(seed), '--episodes', String(episodes)]));
 }
 
 let page, log;
@@ -56,10 +52,10 @@ test('seed 7, 200 episodes: the same summary with the pool, 1 worker and 3 worke
 });
 
 test('seed 7, 200 episodes: the page summary equals `fuzzynav batch --seed 7 --episodes 200`', async () => {
-  const cli = cliSummary(7, 200);
-  assert.deepEqual(cli.config.controllers, ALL, 'the CLI default compares all three controllers');
+  const want = cliSummary(7, 200);
+  assert.deepEqual(want.config.controllers, ALL, 'the CLI default compares all three controllers');
   assert.ok(summaries.pool, 'the page ran the batch');
-  assert.deepEqual(summaries.pool, cli.summary);
+  assert.deepEqual(summaries.pool, want.summary);
 });
 
 test('the Run button uses the panel inputs, clamped to the core limits', async () => {
@@ -167,9 +163,9 @@ test('the batch runs the scenario on screen, names it, marks it stale, and keeps
   const dir = fs.mkdtempSync(path.join(ROOT, 'target', 'e2e-batch-'));
   const file = path.join(dir, 'mine.json');
   fs.writeFileSync(file, await page.evaluate(() => playground.wasm.scenarioToJson(playground.scenario())));
-  const cli = JSON.parse(execFileSync(CLI, ['batch', '--scenario', file, '--seed', '5', '--episodes', '60'], { encoding: 'utf8' }));
+  const want = JSON.parse(cli(['batch', '--scenario', file, '--seed', '5', '--episodes', '60']));
   fs.rmSync(dir, { recursive: true, force: true });
-  assert.deepEqual(got, cli.summary, 'the page batch equals `fuzzynav batch --scenario FILE`');
+  assert.deepEqual(got, want.summary, 'the page batch equals `fuzzynav batch --scenario FILE`');
   const paper = cliSummary(5, 60).summary;
   const fz = (s) => s.controllers.find((c) => c.controller === 'fuzzy');
   assert.notDeepEqual(fz(got), fz(paper), 'the edited fuzzy controller changed the fuzzy figures');

@@ -13,21 +13,19 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { execFileSync, spawnSync } from 'node:child_process';
-import { ROOT, useBrowser, openPage } from './helpers.mjs';
+import { useBrowser, openPage, cli, cliResult, requireCli } from './helpers.mjs';
 
-const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
 const web = useBrowser();
 let tmp;
 
 before(() => {
-  if (!fs.existsSync(CLI)) throw new Error(`${CLI} is missing: run \`cargo build --release -p fuzzynav-cli\` first`);
+  requireCli();
   tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-ctl-'));
 });
 after(() => { if (tmp) fs.rmSync(tmp, { recursive: true, force: true }); });
 
 function cliJson(args) {
-  const { fuzzynav: _b, scenario_sha256: _s, ...rest } = JSON.parse(execFileSync(CLI, args, { encoding: 'utf8', cwd: tmp }));
+  const { fuzzynav: _b, scenario_sha256: _s, ...rest } = JSON.parse(cli(args, { cwd: tmp }));
   return rest;
 }
 
@@ -177,11 +175,11 @@ describe('the fuzzy editor and the tuner on a named controller', () => {
     // document whose top-level controller is that one.
     const alone = path.join(tmp, 'alone.json');
     fs.writeFileSync(alone, JSON.stringify({ ...doc, fuzzy: own, controllers: ['fuzzy'] }));
-    const fisWant = execFileSync(CLI, ['export', alone, '--format', 'fis'], { encoding: 'utf8' });
+    const fisWant = cli(['export', alone, '--format', 'fis']);
     assert.equal(await page.evaluate(() => window.playground.exportController('fis')), fisWant);
-    assert.notEqual(fisWant, execFileSync(CLI, ['export', file, '--format', 'fis'], { encoding: 'utf8' }), 'the top-level controller exports otherwise');
+    assert.notEqual(fisWant, cli(['export', file, '--format', 'fis']), 'the top-level controller exports otherwise');
     // Importing a file goes into the picked controller too.
-    const topFis = execFileSync(CLI, ['export', file, '--format', 'fis'], { encoding: 'utf8' });
+    const topFis = cli(['export', file, '--format', 'fis']);
     await page.evaluate((t) => window.playground.importController(t, 'top.fis'), topFis);
     const imported = await page.evaluate(() => window.playground.scenario());
     assert.deepEqual(imported.fuzzy, start.fuzzy);
@@ -245,7 +243,7 @@ describe('batch episodes and fields', () => {
     const base = await page.evaluate(() => window.playground.scenario());
     const file = await exportDoc(page, 'base.json');
     const csv = path.join(tmp, 'episodes.csv');
-    execFileSync(CLI, ['batch', '--scenario', file, '--seed', '7', '--episodes', '40', '--per-episode', csv], { cwd: tmp, stdio: 'ignore' });
+    cli(['batch', '--scenario', file, '--seed', '7', '--episodes', '40', '--per-episode', csv], { cwd: tmp });
     const [head, ...lines] = fs.readFileSync(csv, 'utf8').trim().split('\n');
     const cols = head.split(',');
     const rows = lines.map((l) => Object.fromEntries(l.split(',').map((v, i) => [cols[i], v])));
@@ -316,7 +314,7 @@ describe('batch episodes and fields', () => {
     const bad = path.join(tmp, 'bad.jsonl');
     const badLines = [fields[0], { obstacles: [{ x: 3, y: 0, radius: -1, heading: 0, speed: 0 }] }];
     fs.writeFileSync(bad, badLines.map((f) => JSON.stringify(f)).join('\n') + '\n');
-    const r = spawnSync(CLI, ['batch', '--scenario', file, '--fields', 'bad.jsonl'], { cwd: tmp, encoding: 'utf8' });
+    const r = cliResult(['batch', '--scenario', file, '--fields', 'bad.jsonl'], { cwd: tmp });
     assert.notEqual(r.status, 0);
     const cliMsg = r.stderr.trim().replace(/^error: /, '');
     assert.match(cliMsg, /^bad\.jsonl:2: obstacles\[0\]\.radius/);

@@ -9,12 +9,9 @@
 
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage, drag } from './helpers.mjs';
+import { useBrowser, openPage, drag, nextFrames } from './helpers.mjs';
 
 const web = useBrowser();
-
-/** Waits for two animation frames (the page draws in requestAnimationFrame). */
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 /** Obstacle i's centre at the time shown, from the frame the page drew. */
 const obstacleAt = (page, i) => page.evaluate((k) => {
@@ -46,13 +43,13 @@ describe('issue 17: interaction', () => {
       pg.seek(40);
       pg.seek(20);
     });
-    await frames(page);
+    await nextFrames(page);
     const before = await obstacleAt(page, 2);
     const scale = await page.evaluate(() => window.playground._app.scene.view.scale);
     const top0 = await page.evaluate(() => document.getElementById('scene').getBoundingClientRect().top);
     const from = await page.evaluate(([x, y]) => window.playground.worldToClient(x, y), [before.x, before.y]);
     await drag(page, from, { x: from.x - 40, y: from.y }, 16);
-    await frames(page);
+    await nextFrames(page);
     assert.match(await page.locator('#notices').textContent(), /Edited at t = 20\.0 s/, 'the notice did appear mid-drag');
     const top1 = await page.evaluate(() => document.getElementById('scene').getBoundingClientRect().top);
     assert.equal(top1, top0, 'the notice did not move the scene');
@@ -72,7 +69,7 @@ describe('issue 17: interaction', () => {
     const setup = (await page.evaluate(() => window.playground.lesson())).setup;
     assert.equal(await page.isDisabled('#btn-undo'), true, 'Undo is disabled at the start of a step');
     await page.keyboard.press('Control+z');
-    await frames(page);
+    await nextFrames(page);
     assert.deepEqual(await page.evaluate(() => window.playground.scenario()), setup, 'the step\'s scene stays');
     assert.equal((await page.evaluate(() => window.playground.lesson())).done, false, 'no false ✓ Done');
     // The next step starts with nothing to undo either.
@@ -103,13 +100,13 @@ describe('issue 17: interaction', () => {
     await drag(page, from1, { x: from1.x + 30, y: from1.y });
     assert.deepEqual(await page.evaluate(() => window.playground.undoState()), { undo: 1, redo: 0 }, 'the lesson\'s own edit, alone');
     await page.click('#lesson button:has-text("Leave lesson")');
-    await frames(page);
+    await nextFrames(page);
     const back = await page.evaluate(() => ({ doc: window.playground.scenario(), t: window.playground.time(), undo: window.playground.undoState() }));
     assert.deepEqual(back.doc, user.doc);
     assert.equal(back.t, user.t);
     assert.deepEqual(back.undo, user.undo, 'the user\'s stack, as it was');
     await page.keyboard.press('Control+z');
-    await frames(page);
+    await nextFrames(page);
     assert.deepEqual(await page.evaluate(() => window.playground.scenario()), preset, 'Undo takes back the user\'s own drag');
     assert.ok(Math.abs((await page.evaluate(() => window.playground.time())) - 20) < 1e-9, 'at the user\'s time, not t = 0');
     assert.deepEqual(log.errors, []);
@@ -178,7 +175,7 @@ describe('issue 17: interaction', () => {
     await page.keyboard.press('Control+A');
     await page.keyboard.type('-1');
     await page.keyboard.press('Enter');
-    await frames(page);
+    await nextFrames(page);
     assert.deepEqual(await page.evaluate(() => window.playground.scenario()), before, 'nothing changed');
     assert.equal(await field.inputValue(), shown, 'the field shows the value in force');
     assert.equal(await field.getAttribute('aria-invalid'), 'true');
@@ -234,7 +231,7 @@ describe('issue 17: interaction', () => {
     const targets = { 2: '#plot-omega', 3: '#plot-omega', 4: '#curve-canvas', 5: '#curve-canvas', 6: '#scene' };
     for (let n = 2; n <= 6; n += 1) {
       await page.click(`#lesson .lesson-dot >> nth=${n - 1}`);
-      await frames(page);
+      await nextFrames(page);
       const card = await page.locator('#lesson').boundingBox();
       const t = await page.locator(targets[n]).boundingBox();
       assert.ok(inView(t, 1280, 800) > 0.9, `step ${n}: ${targets[n]} is in view (${JSON.stringify(t)})`);
@@ -259,7 +256,7 @@ describe('issue 17: interaction', () => {
     await page.tap('#btn-lesson');
     await page.waitForFunction(() => window.playground.lesson().open);
     await page.tap('#lesson .lesson-nav button.primary');
-    await frames(page);
+    await nextFrames(page);
     assert.equal((await page.evaluate(() => window.playground.lesson())).step, 2);
     const card = await page.locator('#lesson').boundingBox();
     assert.ok(card.height <= 844 * 0.36, `the card is ${card.height} px high (${(100 * card.height / 844).toFixed(0)} %)`);
@@ -267,7 +264,7 @@ describe('issue 17: interaction', () => {
     assert.ok(t.y + t.height * 0.5 < card.y && t.y >= 0, `ω(t) is above the card: ${JSON.stringify(t)}`);
     await page.tap('#lesson .lesson-actions button:has-text("Play")');
     await page.waitForFunction(() => window.playground.lesson().done, null, { timeout: 60000 });
-    await frames(page);
+    await nextFrames(page);
     const check = await page.evaluate(() => {
       const seen = (el) => {
         if (!el) return false;
@@ -292,7 +289,7 @@ describe('issue 17: interaction', () => {
     await page.click('#btn-lesson');
     await page.waitForFunction(() => window.playground.lesson().open);
     await page.goBack();
-    await frames(page);
+    await nextFrames(page);
     assert.equal(await page.evaluate(() => window.__samePage === true), true, 'still the same page');
     const after = await page.evaluate(() => ({ open: window.playground.lesson().open, doc: window.playground.scenario(), t: window.playground.time(), hash: location.hash }));
     assert.equal(after.open, false, 'the lesson is closed');
@@ -343,7 +340,7 @@ describe('issue 17: interaction', () => {
     // Select the set (its feet are drawn while it is selected): click its peak.
     const peak = await page.evaluate((i) => window.playground.mfCenterClient(i), last);
     await page.mouse.click(Math.min(peak.x, (await page.locator('#mf-canvas').boundingBox()).x + (await page.locator('#mf-canvas').boundingBox()).width - 14), peak.y);
-    await frames(page);
+    await nextFrames(page);
     const handles = await page.evaluate((i) => window.playground.fuzzyEditor().handleClients(i), last);
     const foot = handles.find((hd) => hd.e > Math.PI / 2);
     assert.ok(foot, `a foot lies off the plot: ${JSON.stringify(handles.map((hd) => hd.e))}`);
@@ -363,7 +360,7 @@ describe('issue 17: interaction', () => {
     await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 30000 });
     await page.evaluate(() => window.playground.tune({ seed: 4, episodes: 16, budget: 10, workers: 2 }));
     await page.locator('#tune-scatter').scrollIntoViewIfNeeded();
-    await frames(page);
+    await nextFrames(page);
     const ds = await page.evaluate(() => ({ ...document.getElementById('tune-scatter').dataset }));
     assert.equal(ds.logX, 'true', 'sign is far off: a log axis');
     const ticks = JSON.parse(ds.xTicks);

@@ -12,12 +12,11 @@
 
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage } from './helpers.mjs';
+import { useBrowser, openPage, nextFrames, focusedLook } from './helpers.mjs';
 
 const web = useBrowser();
 
 /** Waits for two animation frames (the page draws in requestAnimationFrame). */
-const nextFrames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 /** Every number field on the page that is shown, with whether the browser finds its value valid. */
 const numberFields = (page) => page.evaluate(() => [...document.querySelectorAll('input[type="number"]')]
@@ -216,12 +215,7 @@ describe('issue 17: the page, polished', () => {
     // The last control before the fuzzy panel: the list of robots' Add button.
     await page.focus('#ctl-add');
     await page.keyboard.press('Tab');
-    const focus = await page.evaluate(() => {
-      const el = document.activeElement;
-      const r = el.getBoundingClientRect();
-      const cs = getComputedStyle(el);
-      return { tag: el.tagName, text: el.textContent.trim(), w: r.width, h: r.height, outline: cs.outlineStyle, outlineWidth: parseFloat(cs.outlineWidth), visible: el.matches(':focus-visible') };
-    });
+    const focus = await focusedLook(page);
     assert.equal(focus.text, 'Import FIS/FLL', JSON.stringify(focus));
     assert.ok(focus.w > 20 && focus.h > 10, `the focused element is visible (${focus.w}×${focus.h})`);
     assert.ok(focus.visible && focus.outline !== 'none' && focus.outlineWidth >= 2, JSON.stringify(focus));

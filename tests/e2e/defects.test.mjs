@@ -6,12 +6,11 @@
 
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage, base64url } from './helpers.mjs';
+import { useBrowser, openPage, base64url, nextFrames, focusedLook } from './helpers.mjs';
 
 const web = useBrowser();
 
 /** Waits for two animation frames (the page draws in requestAnimationFrame). */
-const nextFrames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 const statuses = (page) => page.evaluate(() => window.playground.state().robots.map((r) => r.status));
 const playing = async (page) => (await page.getAttribute('#btn-play', 'aria-pressed')) === 'true';
 
@@ -197,12 +196,7 @@ describe('issue 14 defects', () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.focus('#btn-export');
     await page.keyboard.press('Tab');
-    const focus = await page.evaluate(() => {
-      const el = document.activeElement;
-      const r = el.getBoundingClientRect();
-      const cs = getComputedStyle(el);
-      return { text: el.textContent.trim(), w: r.width, h: r.height, outline: cs.outlineStyle, outlineWidth: parseFloat(cs.outlineWidth), visible: el.matches(':focus-visible') };
-    });
+    const focus = await focusedLook(page);
     assert.equal(focus.text, 'Import JSON');
     assert.ok(focus.w > 20 && focus.h > 10, `the focused element is visible (${focus.w}×${focus.h})`);
     assert.ok(focus.visible && focus.outline !== 'none' && focus.outlineWidth >= 2, JSON.stringify(focus));
@@ -223,13 +217,9 @@ describe('issue 14 defects', () => {
     // Tab into the canvas: it shows a focus ring.
     await page.focus('#speed-select');
     await page.keyboard.press('Tab');
-    const focus = await page.evaluate(() => {
-      const el = document.activeElement;
-      const cs = getComputedStyle(el);
-      return { id: el.id, visible: el.matches(':focus-visible'), outline: cs.outlineStyle, width: parseFloat(cs.outlineWidth) };
-    });
+    const focus = await focusedLook(page);
     assert.equal(focus.id, 'scene');
-    assert.ok(focus.visible && focus.outline !== 'none' && focus.width >= 2, JSON.stringify(focus));
+    assert.ok(focus.visible && focus.outline !== 'none' && focus.outlineWidth >= 2, JSON.stringify(focus));
     const inspector = () => page.locator('#inspector h3').first().textContent().catch(() => '');
     const scrollY = () => page.evaluate(() => window.scrollY);
     const y0 = await scrollY();

@@ -8,10 +8,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { execFileSync } from 'node:child_process';
-import { useBrowser, openPage, ROOT } from './helpers.mjs';
-
-const CLI = path.join(ROOT, 'target', 'release', process.platform === 'win32' ? 'fuzzynav.exe' : 'fuzzynav');
+import { useBrowser, openPage, CLI, cli } from './helpers.mjs';
 
 let page;
 let tmp;
@@ -97,7 +94,7 @@ describe('native CLI and wasm agree', () => {
       const file = path.join(tmp, `${doc.name}.json`);
       const csv = path.join(tmp, `${doc.name}.csv`);
       fs.writeFileSync(file, JSON.stringify(valid));
-      execFileSync(CLI, ['run', file, '--trace', csv], { stdio: ['ignore', 'pipe', 'pipe'] });
+      cli(['run', file, '--trace', csv]);
       const native = fs.readFileSync(csv, 'utf8');
       const wasm = await page.evaluate((d) => window.playground.wasm.traceCsv(d), valid);
       assert.ok(native.split('\n').length > 10, `${doc.name}: native trace is too short`);
@@ -107,7 +104,7 @@ describe('native CLI and wasm agree', () => {
         assert.fail(`${doc.name}: traces differ first at line ${k + 1}:\n  wasm:   ${a[k]}\n  native: ${b[k]}`);
       }
       // The metrics agree too (the CLI's JSON vs. runMetrics in the page).
-      const out = JSON.parse(execFileSync(CLI, ['run', file], { encoding: 'utf8' }));
+      const out = JSON.parse(cli(['run', file]));
       const pageMetrics = await page.evaluate((d) => window.playground.wasm.runMetrics(d), valid);
       assert.deepEqual(pageMetrics, out.robots, `${doc.name}: metrics differ`);
     }

@@ -11,17 +11,15 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { execFileSync } from 'node:child_process';
-import { useBrowser, openPage, ROOT } from './helpers.mjs';
+import { useBrowser, openPage, cli, requireCli } from './helpers.mjs';
 
-const CLI = process.env.FUZZYNAV_CLI || path.join(ROOT, 'target', 'release', 'fuzzynav');
 const KINDS = ['scene', 'omega', 'x', 'y', 'e'];
 
 const web = useBrowser();
 let tmp;
 
 before(() => {
-  if (!fs.existsSync(CLI)) throw new Error(`${CLI} is missing: run \`cargo build --release -p fuzzynav-cli\` first`);
+  requireCli();
   tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-figures-'));
 });
 after(() => {
@@ -34,7 +32,7 @@ function cliFigure(doc, kind, { width, height, t }) {
   fs.writeFileSync(file, JSON.stringify(doc));
   const args = ['figure', file, '--kind', kind, '--width', String(width), '--height', String(height), '--out', '-'];
   if (t !== undefined && t !== null) args.push('--t', String(t));
-  return execFileSync(CLI, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
+  return cli(args);
 }
 
 describe('figures from the Rust renderer', () => {

@@ -11,17 +11,9 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { spawnSync } from 'node:child_process';
-import { ROOT, useBrowser, openPage } from './helpers.mjs';
+import { ROOT, useBrowser, openPage, cliResult } from './helpers.mjs';
 
-const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
 const DATA = path.join(ROOT, 'crates', 'fuzzynav-formats', 'tests', 'data');
-
-function cli(...args) {
-  if (!fs.existsSync(CLI)) throw new Error(`${CLI} is missing: run \`cargo build --release -p fuzzynav-cli\` first`);
-  const r = spawnSync(CLI, args, { encoding: 'utf8' });
-  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
-}
 
 const dataFiles = () => [
   ...fs.readdirSync(DATA).filter((f) => /\.f(is|ll)$/.test(f)).map((f) => path.join(DATA, f)),
@@ -43,17 +35,17 @@ after(() => {
 });
 
 async function setPreset(name) {
-  const doc = JSON.parse(cli('show', name).stdout);
+  const doc = JSON.parse(cliResult(['show', name]).stdout);
   await page.evaluate((d) => playground.setScenario(d), doc);
   return doc;
 }
 
 test('exportController gives the bytes of `fuzzynav export` for every preset and both formats', async () => {
-  const presets = cli('presets').stdout.split('\n').filter(Boolean);
+  const presets = cliResult(['presets']).stdout.split('\n').filter(Boolean);
   for (const name of presets) {
     await setPreset(name);
     for (const format of ['fis', 'fll']) {
-      const want = cli('export', name, '--format', format).stdout;
+      const want = cliResult(['export', name, '--format', format]).stdout;
       const got = await page.evaluate((f) => playground.exportController(f), format);
       assert.equal(got, want, `${name} as ${format}`);
     }
@@ -67,7 +59,7 @@ test('importController gives the scenario of `fuzzynav import`, or its error mes
     const name = path.basename(file);
     const before = await setPreset('paper-static');
     const text = fs.readFileSync(file, 'utf8');
-    const r = cli('import', file);
+    const r = cliResult(['import', file]);
     if (r.status === 0) {
       const warnings = await page.evaluate(({ text, name }) => playground.importController(text, name), { text, name });
       assert.deepEqual(await page.evaluate(() => playground.scenario()), JSON.parse(r.stdout), name);
@@ -98,7 +90,7 @@ test('hostile files: the page throws the CLI message and changes nothing', async
   for (const [name, text] of Object.entries(cases)) {
     const file = path.join(tmp, name);
     fs.writeFileSync(file, text);
-    const r = cli('import', file);
+    const r = cliResult(['import', file]);
     assert.equal(r.status, 1, name);
     const msg = await page.evaluate(async ({ text, name }) => {
       try { await playground.importController(text, name); return null; } catch (e) { return e.message; }
@@ -111,7 +103,7 @@ test('hostile files: the page throws the CLI message and changes nothing', async
 
 test('the Import button and a dropped file import; the Export buttons download the CLI bytes', async () => {
   const file = path.join(DATA, 'matlab-style.fis');
-  const want = JSON.parse(cli('import', file).stdout);
+  const want = JSON.parse(cliResult(['import', file]).stdout);
   await setPreset('paper-static');
   await page.setInputFiles('#file-import-controller', file);
   await page.waitForFunction((w) => JSON.stringify(playground.scenario().fuzzy) === w, JSON.stringify(want.fuzzy));
@@ -119,7 +111,7 @@ test('the Import button and a dropped file import; the Export buttons download t
   // A file that is not UTF-8, through the button: the CLI's message, shown.
   const bad = path.join(tmp, 'latin1.fis');
   fs.writeFileSync(bad, Buffer.from('[System]\nName=\'caf\xe9\'\n', 'latin1'));
-  const badMsg = cli('import', bad).stderr.replace(/^error: /, '').trim();
+  const badMsg = cliResult(['import', bad]).stderr.replace(/^error: /, '').trim();
   const keep = await page.evaluate(() => playground.scenario());
   await page.setInputFiles('#file-import-controller', bad);
   // Said under the panel's file buttons, where the user is (issue 17).
@@ -128,7 +120,7 @@ test('the Import button and a dropped file import; the Export buttons download t
 
   await setPreset('paper-static');
   const fll = fs.readFileSync(path.join(DATA, 'fuzzylite5.fll'), 'utf8');
-  const wantDrop = JSON.parse(cli('import', path.join(DATA, 'fuzzylite5.fll')).stdout);
+  const wantDrop = JSON.parse(cliResult(['import', path.join(DATA, 'fuzzylite5.fll')]).stdout);
   await page.evaluate((text) => {
     const dt = new DataTransfer();
     dt.items.add(new File([text], 'fuzzylite5.fll', { type: 'text/plain' }));
@@ -143,7 +135,7 @@ test('the Import button and a dropped file import; the Export buttons download t
     await download.saveAs(saved);
     const doc = path.join(tmp, 'doc.json');
     fs.writeFileSync(doc, JSON.stringify(await page.evaluate(() => playground.scenario())));
-    assert.equal(fs.readFileSync(saved, 'utf8'), cli('export', doc, '--format', format).stdout, format);
+    assert.equal(fs.readFileSync(saved, 'utf8'), cliResult(['export', doc, '--format', format]).stdout, format);
     assert.equal(download.suggestedFilename(), `paper-static.${format}`);
   }
   assert.deepEqual(log.errors, []);

@@ -1,7 +1,9 @@
 // Shared helpers of the end-to-end tests: a static file server over dist/ on
 // an ephemeral loopback port (node:http, correct MIME types incl.
-// application/wasm), and Debian's headless Chromium through playwright-core.
+// application/wasm), Debian's headless Chromium through playwright-core, and
+// the release build of the CLI that many tests compare the page with.
 
+import { spawnSync } from 'node:child_process';
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -11,6 +13,42 @@ import { chromium } from 'playwright-core';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 export const DIST = path.join(ROOT, 'dist');
+
+/** The `fuzzynav` binary the tests compare with: the release build
+ *  (scripts/test.sh builds it), or the one FUZZYNAV_CLI names. */
+export const CLI = process.env.FUZZYNAV_CLI
+  || path.join(ROOT, 'target', 'release', process.platform === 'win32' ? 'fuzzynav.exe' : 'fuzzynav');
+
+/** Throws, saying how to build it, when the CLI is not there. */
+export function requireCli() {
+  if (!fs.existsSync(CLI)) throw new Error(`${CLI} is missing: run \`cargo build --release -p fuzzynav-cli\` first`);
+}
+
+/**
+ * Runs the CLI with `args` (strings) and returns `{status, stdout, stderr}`
+ * whatever its exit status, for tests of its errors. `cwd` is where it runs.
+ * @param {string[]} args
+ * @param {{cwd?: string}} [options]
+ */
+export function cliResult(args, { cwd } = {}) {
+  requireCli();
+  // Figures and traces can be megabytes; spawnSync's default buffer is 1 MiB.
+  const r = spawnSync(CLI, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], maxBuffer: 64 << 20 });
+  if (r.error) throw r.error;
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+/**
+ * Runs the CLI with `args` and returns its standard output; throws with its
+ * standard error when it fails.
+ * @param {string[]} args
+ * @param {{cwd?: string}} [options]
+ */
+export function cli(args, options = {}) {
+  const r = cliResult(args, options);
+  if (r.status !== 0) throw new Error(`fuzzynav ${args.join(' ')} exited with ${r.status}: ${r.stderr.trim()}`);
+  return r.stdout;
+}
 
 const MIME = {
   '.html': 'text/html; charset=utf-8',
@@ -128,6 +166,26 @@ export async function drag(page, from, to, steps = 12) {
     await page.mouse.move(from.x + ((to.x - from.x) * i) / steps, from.y + ((to.y - from.y) * i) / steps);
   }
   await page.mouse.up();
+}
+
+/** Waits for two animation frames: the page draws in requestAnimationFrame,
+ *  so what an edit changes is on screen after them. */
+export function nextFrames(page) {
+  return page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+/** How the element with the keyboard focus looks: `{id, tag, text, w, h,
+ *  outline (its style), outlineWidth (px), visible (:focus-visible)}`. */
+export function focusedLook(page) {
+  return page.evaluate(() => {
+    const el = document.activeElement;
+    const r = el.getBoundingClientRect();
+    const cs = getComputedStyle(el);
+    return {
+      id: el.id, tag: el.tagName, text: el.textContent.trim(), w: r.width, h: r.height,
+      outline: cs.outlineStyle, outlineWidth: parseFloat(cs.outlineWidth), visible: el.matches(':focus-visible'),
+    };
+  });
 }
 
 /** base64url of UTF-8 text, as the page writes #s=… */

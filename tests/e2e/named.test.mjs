@@ -13,15 +13,13 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { execFileSync } from 'node:child_process';
-import { ROOT, useBrowser, openPage } from './helpers.mjs';
+import { useBrowser, openPage, cli } from './helpers.mjs';
 
-const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
 const web = useBrowser();
 
 /** paper-static with four controllers, two of them named with their own parameters. */
 function namedDoc() {
-  const doc = JSON.parse(execFileSync(CLI, ['show', 'paper-static'], { encoding: 'utf8' }));
+  const doc = JSON.parse(cli(['show', 'paper-static']));
   doc.version = 3;
   const wide = { ...doc.fuzzy, sets: doc.fuzzy.sets.map((s) => ({ ...s, width: s.width * 1.5 })) };
   doc.controllers = ['fuzzy', 'sign', { name: 'fuzzy-wide', kind: 'fuzzy', fuzzy: wide }, { name: 'sat-45', kind: 'saturation', boundary: Math.PI / 4 }];
@@ -56,7 +54,7 @@ describe('named controllers on the page', () => {
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-named-'));
     const file = path.join(dir, 'named.json');
     fs.writeFileSync(file, JSON.stringify(await page.evaluate(() => window.playground.scenario())));
-    const want = JSON.parse(execFileSync(CLI, ['batch', '--scenario', file, '--seed', '5', '--episodes', '30'], { encoding: 'utf8' })).summary;
+    const want = JSON.parse(cli(['batch', '--scenario', file, '--seed', '5', '--episodes', '30'])).summary;
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
     await page.fill('#batch-seed', '5');
     await page.fill('#batch-episodes', '30');

@@ -6,7 +6,7 @@
 
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage } from './helpers.mjs';
+import { useBrowser, openPage, nextFrames } from './helpers.mjs';
 
 const web = useBrowser();
 
@@ -25,7 +25,7 @@ describe('time plots', () => {
     await page.locator('#plot-omega').scrollIntoViewIfNeeded();
     const before = await pixels(page, '#plot-omega');
     await page.evaluate(() => { window.playground.seek(12.5); });
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await nextFrames(page);
     assert.equal(await pixels(page, '#plot-omega'), before, 'the plot canvas is not redrawn by a seek');
     const at = await page.evaluate(() => {
       const c = /** @type {HTMLCanvasElement} */ (document.getElementById('plot-omega'));

@@ -10,10 +10,8 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { createRequire } from 'node:module';
-import { execFileSync } from 'node:child_process';
-import { useBrowser, openPage, ROOT, base64url } from './helpers.mjs';
+import { useBrowser, openPage, base64url, cli, focusedLook } from './helpers.mjs';
 
-const CLI = path.join(ROOT, 'target', 'release', process.platform === 'win32' ? 'fuzzynav.exe' : 'fuzzynav');
 const require = createRequire(import.meta.url);
 const AXE = require.resolve('axe-core/axe.min.js');
 
@@ -29,11 +27,11 @@ after(() => {
 });
 
 /** The CLI's trace and metrics for a scenario document. */
-function cli(doc, name) {
+function cliTrace(doc, name) {
   const file = path.join(tmp, `${name}.json`);
   const trace = path.join(tmp, `${name}.csv`);
   fs.writeFileSync(file, JSON.stringify(doc));
-  const out = execFileSync(CLI, ['run', file, '--trace', trace], { encoding: 'utf8' });
+  const out = cli(['run', file, '--trace', trace]);
   const csv = fs.readFileSync(trace, 'utf8');
   return { csv, metrics: JSON.parse(out).robots };
 }
@@ -62,7 +60,7 @@ describe('timeline', () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const pg = (fn, ...a) => page.evaluate(fn, ...a);
     const doc = await pg(() => { window.playground.setScenario(window.playground.wasm.preset('paper-dynamic')); return window.playground.scenario(); });
-    const ref = cli(doc, 'dynamic');
+    const ref = cliTrace(doc, 'dynamic');
     // Forward seeks simulate up to t; backward ones rebuild the past.
     const dt = doc.dt;
     for (const k of [120, 37, 250, 0, 1, 199]) {
@@ -135,7 +133,7 @@ describe('timeline', () => {
       await ctx.close();
       return d;
     })();
-    const ref = cli(doc, 'static');
+    const ref = cliTrace(doc, 'static');
     const { page, ctx, log } = await openPage(web.browser, `${web.server.url}#s=${base64url(JSON.stringify(doc))}&t=12.3`);
     const state = await page.evaluate(() => window.playground.state());
     const t = 123 * doc.dt;
@@ -209,7 +207,7 @@ describe('timeline', () => {
     }
     // The trace CSV, byte for byte the CLI's (no mid-run edits here).
     const csv = await save('#btn-trace-csv');
-    assert.equal(csv.bytes.toString('utf8'), cli(doc, 'default').csv);
+    assert.equal(csv.bytes.toString('utf8'), cliTrace(doc, 'default').csv);
     assert.equal(await page.evaluate(() => window.playground.time()), shownT, 'the download changed nothing shown');
     assert.deepEqual(log.errors, []);
     assert.deepEqual(log.consoleErrors, []);
@@ -277,12 +275,8 @@ describe('timeline', () => {
     const reached = new Map();
     for (let i = 0; i < 80; i += 1) {
       await page.keyboard.press('Tab');
-      const f = await page.evaluate(() => {
-        const el = document.activeElement;
-        const cs = getComputedStyle(el);
-        return { id: el.id, outline: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2 };
-      });
-      if (f.id) reached.set(f.id, f.outline);
+      const f = await focusedLook(page);
+      if (f.id) reached.set(f.id, f.outline !== 'none' && f.outlineWidth >= 2);
     }
     for (const id of ['scene', 'time-scrub', 'btn-latest', 'fig-select', 'btn-fig-png', 'btn-fig-svg', 'btn-trace-csv', 'btn-copy-link-t']) {
       assert.ok(reached.has(id), `Tab reaches #${id}`);

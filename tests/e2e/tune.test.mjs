@@ -12,16 +12,9 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { execFileSync } from 'node:child_process';
-import { ROOT, useBrowser, openPage } from './helpers.mjs';
+import { ROOT, useBrowser, openPage, cli } from './helpers.mjs';
 
-const CLI = path.join(ROOT, 'target', 'release', 'fuzzynav');
 const ARGS = { seed: 4, episodes: 16, budget: 10 };
-
-function cli(args) {
-  if (!fs.existsSync(CLI)) throw new Error(`${CLI} is missing: run \`cargo build --release -p fuzzynav-cli\` first`);
-  return execFileSync(CLI, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-}
 
 /** The CLI's tune report without its provenance (spec §14: which build and
  *  which document made it), which only the command line writes; the rest is
