@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every performance figure of fuzzynav in one command (issue 4):
+# Every performance figure of fuzzynav in one command:
 #
 #   bash scripts/bench.sh
 #

@@ -16,7 +16,7 @@
 // 2. Custom sections: the `name` and `producers` sections are dropped from
 //    every .wasm (scripts/strip-wasm.mjs; a third of the module's bytes).
 // 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), on by
-//    default since issue 11 (FUZZYNAV_WASM_OPT=0 skips it). Plain `-Oz`
+//    by default (FUZZYNAV_WASM_OPT=0 skips it). Plain `-Oz`
 //    made the module smaller raw but *larger* gzipped; the pass set below
 //    (`-Oz` without inlining) measured on this round's modules: lean
 //    154.6 → 149.7 KB gzipped, whole 280.7 → 273.8 KB, for ~15 s of CPU per

@@ -1,4 +1,4 @@
-// Batch mode in the page (issue 4): the worker pool's summary equals the
+// Batch mode in the page: the worker pool's summary equals the
 // CLI's, for any worker count; Cancel stops a run; the page stays responsive.
 //
 // Needs a release build of the page and of the CLI (scripts/test.sh does both):

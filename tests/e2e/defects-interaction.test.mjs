@@ -1,4 +1,4 @@
-// Regression tests of issue 17's page items about interaction: a drag under
+// Regression tests of the page's interaction: a drag under
 // a notice, the lesson's own undo scope, cancelling a batch while its workers
 // start, refusals said next to the field, the lesson card's action, target
 // and size, and the friction list (Back and Copy link in a lesson, triangle
@@ -31,11 +31,11 @@ function inView(a, vw, vh) {
   return covered(a, { x: 0, y: 0, width: vw, height: vh });
 }
 
-describe('issue 17: interaction', () => {
+describe('interaction regressions', () => {
   // The "Edited at t = 20.0 s" notice was inserted above the scene during
   // the drag and pushed the canvas 48 px down under the pointer: the
   // obstacle landed 1.84 m higher although the drag was sideways.
-  it('1: a drag follows the pointer when a notice appears mid-drag', async () => {
+  it('a drag follows the pointer when a notice appears mid-drag', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => {
       const pg = window.playground;
@@ -62,7 +62,7 @@ describe('issue 17: interaction', () => {
 
   // Undo before doing anything put the user's own scenario in place of
   // step 1's scene while the card stayed on step 1.
-  it('2: in a lesson, undo has nothing to take back before the student edits', async () => {
+  it('in a lesson, undo has nothing to take back before the student edits', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.click('#btn-lesson');
     await page.waitForFunction(() => window.playground.lesson().open);
@@ -81,7 +81,7 @@ describe('issue 17: interaction', () => {
 
   // After leaving, the lesson's edits were still on the user's stack: Undo
   // brought the lesson's scene back, and a second Undo the user's at t = 0.
-  it('2: leaving a lesson gives back the user\'s undo stack as it was, at the user\'s time', async () => {
+  it('leaving a lesson gives back the user\'s undo stack as it was, at the user\'s time', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const preset = await page.evaluate(() => window.playground.scenario());
     const o = await obstacleAt(page, 0);
@@ -116,7 +116,7 @@ describe('issue 17: interaction', () => {
   // Cancel 60–300 ms after Run with many workers left an uncaught
   // CancelledError, the red "bad state" banner, and the panel stuck at
   // "Running: 0 / 100" with Run disabled.
-  it('3: Cancel while the workers start leaves the batch panel usable, with no uncaught error', async () => {
+  it('Cancel while the workers start leaves the batch panel usable, with no uncaught error', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
     await page.locator('#batch-panel').scrollIntoViewIfNeeded();
@@ -145,7 +145,7 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('3: 500 workers is said to become 64, next to the field', async () => {
+  it('500 workers is said to become 64, next to the field', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
     const field = page.locator('#batch-workers');
@@ -164,7 +164,7 @@ describe('issue 17: interaction', () => {
 
   // Typing −1 in a σ field just reverted it, the reason ~1000 px above the
   // viewport.
-  it('4: a refused width is said next to its field (aria-invalid, aria-describedby), in the viewport', async () => {
+  it('a refused width is said next to its field (aria-invalid, aria-describedby), in the viewport', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const before = await page.evaluate(() => window.playground.scenario());
     const sel = '#rules tbody tr[data-index="3"] input[data-field="width"]';
@@ -203,7 +203,7 @@ describe('issue 17: interaction', () => {
   });
 
   // On the phone the fuzzy panel is ~2000 px below the notices at the top.
-  it('4: an import refusal from the fuzzy panel is said in the panel, in the viewport (390×844)', async () => {
+  it('an import refusal from the fuzzy panel is said in the panel, in the viewport (390×844)', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url, { viewport: { width: 390, height: 844 } });
     await page.evaluate(() => document.querySelector('.controller-files').scrollIntoView({ block: 'end' }));
     const y = await page.evaluate(() => window.scrollY);
@@ -224,7 +224,7 @@ describe('issue 17: interaction', () => {
 
   // The card covered the curve of step 5, scrolled to the membership plot in
   // step 4, and sent the student 950 px up to Play in steps 2–3.
-  it('5: the lesson card has the step\'s own action and leaves its target in view (1280×800)', async () => {
+  it('the lesson card has the step\'s own action and leaves its target in view (1280×800)', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.click('#btn-lesson');
     await page.waitForFunction(() => window.playground.lesson().open);
@@ -250,7 +250,7 @@ describe('issue 17: interaction', () => {
 
   // On the phone the card covered 46 % of the screen, and its ✓ needed
   // scrolling inside the card.
-  it('5: on a 390×844 phone the card takes at most a third of the screen, plays, and shows its ✓', async () => {
+  it('on a 390×844 phone the card takes at most a third of the screen, plays, and shows its ✓', async () => {
     const ctx = await web.browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
     const { page, log } = await openPage(web.browser, web.server.url, { context: ctx });
     await page.tap('#btn-lesson');
@@ -282,7 +282,7 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('16: the browser\'s Back during a lesson leaves the lesson, not the page', async () => {
+  it('the browser\'s Back during a lesson leaves the lesson, not the page', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => { window.__samePage = true; window.playground.step(100); window.playground.flush(); });
     const user = await page.evaluate(() => ({ doc: window.playground.scenario(), t: window.playground.time(), hash: location.hash }));
@@ -306,7 +306,7 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('16: Copy link in a lesson copies the lesson step, not the user\'s scenario', async () => {
+  it('Copy link in a lesson copies the lesson step, not the user\'s scenario', async () => {
     const ctx = await web.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
     await ctx.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(web.server.url).origin });
     const { page, log } = await openPage(web.browser, web.server.url, { context: ctx });
@@ -329,7 +329,7 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('16: a triangle foot outside ±π/2 is grabbed at the plot\'s edge and dragged in', async () => {
+  it('a triangle foot outside ±π/2 is grabbed at the plot\'s edge and dragged in', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const n = await page.evaluate(() => window.playground.scenario().fuzzy.sets.length);
     const last = n - 1;
@@ -355,7 +355,7 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('16: the tune scatter\'s log axis has more than one tick', async () => {
+  it('the tune scatter\'s log axis has more than one tick', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport: { width: 1400, height: 900 } });
     await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 30000 });
     await page.evaluate(() => window.playground.tune({ seed: 4, episodes: 16, budget: 10, workers: 2 }));

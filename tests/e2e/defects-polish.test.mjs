@@ -1,5 +1,5 @@
-// Regression tests of issue 17's page polish ("What a new user trips over,
-// round two"): number fields and their steps, narrow columns, disabled
+// Regression tests of what a new user tripped over on the page, in its
+// details: number fields and their steps, narrow columns, disabled
 // buttons, the controller import's focus, the scene's live text, Compare
 // after applying a candidate, drops and lesson files, file names, the
 // planner mode select and plurals in the lesson. Real keyboard, mouse and
@@ -53,8 +53,8 @@ const dropFiles = (page, files) => page.evaluate((files) => {
 
 const noticeTexts = (page) => page.$$eval('#notices .banner', (bs) => bs.map((b) => b.textContent));
 
-describe('issue 17: the page, polished', () => {
-  it('6: every number field\'s value is valid for the browser, and ↑/↓ step to round values', async () => {
+describe('polish regressions', () => {
+  it('every number field\'s value is valid for the browser, and ↑/↓ step to round values', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     for (const name of await page.evaluate(() => window.playground.wasm.presets().map((p) => p.name))) {
       await page.evaluate((n) => window.playground.setScenario(window.playground.wasm.preset(n)), name);
@@ -109,7 +109,7 @@ describe('issue 17: the page, polished', () => {
     await ctx.close();
   });
 
-  it('7: at 1280 px the sets and rules tables show every parameter and "μ now", and the batch table its digits and that it scrolls', async () => {
+  it('at 1280 px the sets and rules tables show every parameter and "μ now", and the batch table its digits and that it scrolls', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     // A width typed as 1e-300 (valid: widths need only be > 0) is shown as
     // the number it is, not as "1.00".
@@ -172,7 +172,7 @@ describe('issue 17: the page, polished', () => {
     await ctx.close();
   });
 
-  it('10: disabled buttons look disabled (Undo/Redo, Run batch while it runs, Apply best before a tune)', async () => {
+  it('disabled buttons look disabled (Undo/Redo, Run batch while it runs, Apply best before a tune)', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 30000 });
     // Undo before any edit, then after one (typed in a field).
@@ -210,7 +210,7 @@ describe('issue 17: the page, polished', () => {
     await ctx.close();
   });
 
-  it('11: Tab reaches Import FIS/FLL with a visible focus ring; Enter opens the file picker', async () => {
+  it('Tab reaches Import FIS/FLL with a visible focus ring; Enter opens the file picker', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     // The last control before the fuzzy panel: the list of robots' Add button.
     await page.focus('#ctl-add');
@@ -240,7 +240,7 @@ describe('issue 17: the page, polished', () => {
     await ctx.close();
   });
 
-  it('13: the scene\'s live text follows a keyboard move of the start and the deletion of an obstacle', async () => {
+  it('the scene\'s live text follows a keyboard move of the start and the deletion of an obstacle', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     const summary = () => page.textContent('#scene-summary');
     const status = () => page.textContent('#scene-status');
@@ -268,7 +268,7 @@ describe('issue 17: the page, polished', () => {
     await ctx.close();
   });
 
-  it('14: Compare after "Apply candidate k" compares candidate k; Compare and Batch say "reached"', async () => {
+  it('Compare after "Apply candidate k" compares candidate k; Compare and Batch say "reached"', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport: { width: 1400, height: 900 } });
     await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 30000 });
     const report = await page.evaluate(() => window.playground.tune({ seed: 4, episodes: 16, budget: 10, workers: 2 }));
@@ -305,7 +305,7 @@ describe('issue 17: the page, polished', () => {
     await ctx.close();
   });
 
-  it('15: drops: two files are named, a scenario .json loads, a lesson .json opens; a scenario as a lesson is told so', async () => {
+  it('drops: two files are named, a scenario .json loads, a lesson .json opens; a scenario as a lesson is told so', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const scenario = await page.evaluate(() => { const d = window.playground.wasm.preset('gap'); d.name = 'dropped scene'; return JSON.stringify(d); });
     const fis = await page.evaluate(() => window.playground.exportController('fis'));
@@ -337,7 +337,7 @@ describe('issue 17: the page, polished', () => {
     await ctx.close();
   });
 
-  it('17: file names keep Unicode letters and never come out empty; the mode select is not cut off; the lesson says "once"', async () => {
+  it('file names keep Unicode letters and never come out empty; the mode select is not cut off; the lesson says "once"', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const exportName = async (button) => {
       const [d] = await Promise.all([page.waitForEvent('download'), page.click(button)]);

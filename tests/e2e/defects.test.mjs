@@ -1,5 +1,8 @@
-// Regression tests of issue 14 ("What a new user trips over on the page
-// today"), one per numbered defect, with real mouse, keyboard and touch input
+// Regression tests of what a new user first tripped over on the page
+// (t_max applied per keystroke, lost ω traces, the preset menu, a robot's
+// explanation inside an obstacle, the import's focus, the scene's keyboard,
+// messages without a subject, touch on the canvases, clipped tick labels,
+// then smaller friction), with real mouse, keyboard and touch input
 // in headless Chromium. Each of these failed on the page before its fix.
 // Run from the repo root after `trunk build --release`:
 //   node --test tests/e2e/defects.test.mjs
@@ -45,8 +48,8 @@ function runs(cols, gap) {
   return out;
 }
 
-describe('issue 14 defects', () => {
-  it('1: t_max applies when committed, not per keystroke; below "now" it is refused with a note', async () => {
+describe('first-use regressions', () => {
+  it('t_max applies when committed, not per keystroke; below "now" it is refused with a note', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.selectOption('#speed-select', '0.25');
     await page.evaluate(() => window.playground.step(300)); // t = 30 s of paper-static (t_max 300 s)
@@ -72,7 +75,7 @@ describe('issue 14 defects', () => {
     assert.equal(await page.evaluate(() => window.playground.scenario().t_max), 120);
     assert.equal(await playing(page), true);
     assert.equal(await field.inputValue(), '120');
-    // Said next to the field (issue 17: not in the notices at the top of the page).
+    // Said next to the field, where the user is looking, not in the notices at the top of the page.
     const note = page.locator('.field-note', { hasText: 'below the current time' });
     assert.equal(await note.count(), 1);
     assert.match(await note.textContent(), /t\s*max/);
@@ -84,7 +87,7 @@ describe('issue 14 defects', () => {
   // the sign robot's next sliver (it starts at its previous point) then
   // covered the smooth lines drawn in the frame before, so beyond the last
   // full redraw they vanished under the band.
-  it('2: the ω(t) plot keeps every trace when frames add less than a pixel each', async () => {
+  it('the ω(t) plot keeps every trace when frames add less than a pixel each', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => {
       const pgd = window.playground;
@@ -134,7 +137,7 @@ describe('issue 14 defects', () => {
     await ctx.close();
   });
 
-  it('3: a custom scenario from a link shows "custom"; Reset to preset keeps it one Back away', async () => {
+  it('a custom scenario from a link shows "custom"; Reset to preset keeps it one Back away', async () => {
     const { page: p0, ctx: c0 } = await openPage(web.browser, web.server.url);
     const custom = await p0.evaluate(() => {
       const d = window.playground.wasm.preset('paper-static');
@@ -162,7 +165,7 @@ describe('issue 14 defects', () => {
     await ctx.close();
   });
 
-  it('7: a robot inside an obstacle is not explained as a blind spot inside C, and the labels do not overlap', async () => {
+  it('a robot inside an obstacle is not explained as a blind spot inside C, and the labels do not overlap', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     // Obstacle 0 of paper-static at (0.3, 2.5) with radius 3 contains the start and all of C.
     await page.evaluate(() => {
@@ -192,7 +195,7 @@ describe('issue 14 defects', () => {
     await ctx.close();
   });
 
-  it('8: Tab reaches Import JSON with a visible focus ring, and Enter opens the file picker', async () => {
+  it('Tab reaches Import JSON with a visible focus ring, and Enter opens the file picker', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.focus('#btn-export');
     await page.keyboard.press('Tab');
@@ -212,7 +215,7 @@ describe('issue 14 defects', () => {
     await ctx.close();
   });
 
-  it('9: the scene works from the keyboard: select, move, delete, deselect, play; no key scrolls the page', async () => {
+  it('the scene works from the keyboard: select, move, delete, deselect, play; no key scrolls the page', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     // Tab into the canvas: it shows a focus ring.
     await page.focus('#speed-select');
@@ -261,7 +264,7 @@ describe('issue 14 defects', () => {
     await ctx.close();
   });
 
-  it('10: error messages name their subject; a bad link is called a link', async () => {
+  it('error messages name their subject; a bad link is called a link', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.setInputFiles('#file-import', { name: 'notjson.json', mimeType: 'application/json', buffer: Buffer.from('this is not json') });
     const err = page.locator('.banner-error');
@@ -282,7 +285,7 @@ describe('issue 14 defects', () => {
     await bad.ctx.close();
   });
 
-  it('11: on a phone, vertical swipes that start on the canvases scroll the page; a touch on an obstacle still drags it', async () => {
+  it('on a phone, vertical swipes that start on the canvases scroll the page; a touch on an obstacle still drags it', async () => {
     const context = await web.browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
     const { page } = await openPage(web.browser, web.server.url, { context });
     const cdp = await context.newCDPSession(page);
@@ -344,7 +347,7 @@ describe('issue 14 defects', () => {
     await context.close();
   });
 
-  it('12: the x(t)/y(t) tick labels are not clipped at the right edge and do not touch the axis title', async () => {
+  it('the x(t)/y(t) tick labels are not clipped at the right edge and do not touch the axis title', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     // Robots that never move, so the run lasts to t_max = 1500 s: the t axis ends at 1500.
     await page.evaluate(() => {
@@ -380,7 +383,7 @@ describe('issue 14 defects', () => {
   });
 });
 
-describe('issue 14 friction', () => {
+describe('first-use friction', () => {
   it('a decimal comma, a clamped value, repeated notices, Add obstacle, a collided robot in the legend', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     // "1,5" is 1.5, not 15; a value over the limit is clamped with a note.

@@ -1,4 +1,4 @@
-// Controller files in the page (issue 9, spec §10): Export FIS/FLL and
+// Controller files in the page (spec §10): Export FIS/FLL and
 // playground.exportController give the CLI's bytes; Import (button, drop,
 // playground.importController) gives the CLI's scenario, or the CLI's error
 // message with nothing changed.
@@ -114,7 +114,7 @@ test('the Import button and a dropped file import; the Export buttons download t
   const badMsg = cliResult(['import', bad]).stderr.replace(/^error: /, '').trim();
   const keep = await page.evaluate(() => playground.scenario());
   await page.setInputFiles('#file-import-controller', bad);
-  // Said under the panel's file buttons, where the user is (issue 17).
+  // Said under the panel's file buttons, where the user is, not in the notices at the top.
   await page.waitForFunction((m) => [...document.querySelectorAll('.field-note')].some((n) => n.textContent.endsWith(`: ${m}`)), badMsg);
   assert.deepEqual(await page.evaluate(() => playground.scenario()), keep);
 

@@ -1,6 +1,8 @@
 // The fuzzy editor in headless Chromium: every set shape drawn and dragged
-// through the core's handles, the shape selector, the rule table, and the
-// regressions of issue 14's defects 4, 5, 6 and 12 (membership labels).
+// through the core's handles, the shape selector, the rule table, and
+// regressions of the editor's numbers and labels: values below display
+// precision, crowded ±ω_max labels, sets outside the input universe, and
+// long set labels.
 // Run from the repo root after `trunk build --release`:
 //   node --test tests/e2e/fuzzy-editor.test.mjs
 // SHOTS=1 also writes screenshots of the editor with mixed shapes to
@@ -62,8 +64,8 @@ async function typeInto(page, selector, text) {
   await page.waitForTimeout(100);
 }
 
-describe('issue 14 regressions', () => {
-  it('defect 4: values below display precision read 0, the exact value is in a tooltip', async () => {
+describe('numbers and labels regressions', () => {
+  it('values below display precision read 0, the exact value is in a tooltip', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => window.playground.step(0));
     const text = await page.textContent('#eq9');
@@ -82,7 +84,7 @@ describe('issue 14 regressions', () => {
     await ctx.close();
   });
 
-  it('defect 5: the consequents plot labels do not collide when a consequent exceeds ω_max', async () => {
+  it('the consequents plot labels do not collide when a consequent exceeds ω_max', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await typeInto(page, '#rules tbody tr[data-index="6"] input[data-field="y"]', '3');
     const doc = await page.evaluate(() => window.playground.scenario());
@@ -95,7 +97,7 @@ describe('issue 14 regressions', () => {
     await ctx.close();
   });
 
-  it('defect 6: Add set puts sets inside the input universe; centres outside it are flagged', async () => {
+  it('Add set puts sets inside the input universe; centres outside it are flagged', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await typeInto(page, '#rules tbody tr[data-index="0"] input[data-field="center"]', '-3');
     let doc = await page.evaluate(() => window.playground.scenario());
@@ -157,7 +159,7 @@ describe('issue 14 regressions', () => {
     await ctx.close();
   });
 
-  it('defect 12: long set labels do not overrun their neighbours on the membership plot', async () => {
+  it('long set labels do not overrun their neighbours on the membership plot', async () => {
     for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
       const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport });
       await page.evaluate(() => {

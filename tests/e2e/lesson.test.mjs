@@ -1,4 +1,4 @@
-// Lesson mode (issue 13) in headless Chromium: every step of the paper's
+// Lesson mode in headless Chromium: every step of the paper's
 // lesson is walked through the page's own buttons; each figure the step
 // quotes is checked against the live source it names, read independently of
 // the lesson code (metrics(), state(), the wasm planner and rule viewer at the

@@ -1,4 +1,4 @@
-// The time plots while a run plays and while it is scrubbed (issue 18):
+// The time plots while a run plays and while it is scrubbed:
 // a playing run redraws only the strip of columns its new rows reach, and
 // the cursor lives on its own canvas laid over each plot, so a seek leaves
 // the plot's pixels alone; the strips add up to what a whole drawing shows.

@@ -1,4 +1,4 @@
-// The timeline (issue 10, spec §11) in a real browser: seek/state against
+// The timeline (spec §11) in a real browser: seek/state against
 // the CLI's trace, playing on to the CLI's metrics, the scene's time keys, a
 // link that opens at t, figure downloads (PNG 2×, SVG), the trace CSV
 // download, and axe-core's accessibility audit.

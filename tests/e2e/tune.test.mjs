@@ -1,4 +1,4 @@
-// The Tune panel (issue 8, web/js/tune/*) in headless Chromium: the page's
+// The Tune panel (web/js/tune/*) in headless Chromium: the page's
 // tune equals `fuzzynav tune` for 1 and 3 workers, bad input is one line
 // naming the field, a click on the scatter previews without editing, Apply is
 // one undoable edit (undone with Ctrl+Z), Compare shows before and after on

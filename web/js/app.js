@@ -155,8 +155,8 @@ export class App {
     this.speed = Number(speed.value);
     speed.addEventListener('change', () => { this.speed = Number(speed.value); });
     $('btn-add-obstacle').addEventListener('click', () => {
-      // Near the view's centre, but not on top of another obstacle, the
-      // start, the goal or a robot (issue 14).
+      // Near the view's centre, where the user will see it, but not on top
+      // of another obstacle, the start, the goal or a robot (placement.js).
       const r = this.newObstacleRadius();
       const [x, y] = freeSpot(this, r);
       this.addObstacle(x, y);
@@ -306,7 +306,8 @@ export class App {
     return this.presetList.find((p) => this.presetJson.get(p.name) === json)?.name ?? null;
   }
 
-  /** The preset menu says which preset this is, or "custom" (issue 14, defect 3). */
+  /** The preset menu says which preset this is, or "custom": a scenario
+   *  from a link or an edit must not look like the preset it started from. */
   syncPresetMenu() {
     const select = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
     const name = this.presetOf(this.doc);
@@ -436,7 +437,7 @@ export class App {
     if (id) host.querySelector(`[data-notice-id="${id}"]`)?.remove();
     // The same notice again (eight failed imports of one file) is counted,
     // not stacked; and at most MAX_NOTICES are shown, so they never push the
-    // app off the screen (issue 14).
+    // app off the screen.
     const same = /** @type {HTMLElement[]} */ ([...host.children]).find((b) => b.dataset.title === title && b.dataset.message === message);
     if (same) {
       const n = Number(same.dataset.count || 1) + 1;

@@ -101,7 +101,7 @@ const LABEL_MAX_PX = 84;
 
 /** A number as shown: values below the display precision read 0 (their
  *  exact value goes in a tooltip), so rounding noise such as 2.2e-16 never
- *  looks like a result (issue 14, defect 4). */
+ *  looks like a result. */
 export function shown(v, digits = 4) {
   if (v === null || v === undefined) return '—';
   if (!Number.isFinite(v)) return String(v);
@@ -495,9 +495,10 @@ export class FuzzyEditor {
   }
 
   /** Set labels above μ = 1, at each set's centre: truncated to a readable
-   *  width, placed in two rows so that none overruns another (issue 14,
-   *  defect 12), and pinned to the plot's edge with an arrow for a centre
-   *  outside the input universe (defect 6). Unplaceable labels of unselected
+   *  width, placed in two rows so that none overruns another (long labels
+   *  of close sets did), and pinned to the plot's edge with an arrow for a
+   *  centre outside the input universe, so that such a set is still found
+   *  and can be dragged back. Unplaceable labels of unselected
    *  sets are left out (the table names every set). */
   drawMfLabels(ctx) {
     const f = this.mf;
@@ -642,8 +643,8 @@ export class FuzzyEditor {
     ctx.textBaseline = 'top';
     // Each label sits outside its line (−ω_max to the left, +ω_max to the
     // right); when the lines are too close for both, one "±ω_max" label
-    // between them (issue 14, defect 5: a consequent far beyond ω_max
-    // squeezes the lines together).
+    // between them (a consequent far beyond ω_max squeezes the lines
+    // together).
     const y = M.t - 11;
     const lw = ctx.measureText('−ω_max').width;
     const xl = f.px(-wmax), xr = f.px(wmax);
@@ -1082,7 +1083,7 @@ export class FuzzyEditor {
 
   /** A new set in the middle of the widest gap between the centres inside
    *  the input universe (a centre outside it counts as its edge), so it lands
-   *  where it can be seen and used (issue 14, defect 6); in the selected
+   *  where it can be seen and used, not off the plot; in the selected
    *  set's shape, with the spread of a Gaussian of width π/12. */
   addSet() {
     const d = this.view();

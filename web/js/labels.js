@@ -1,10 +1,10 @@
 // @ts-check
 // Text labels that do not overlap, on the scene and the tuner's scatter
-// (issue 14, defect 7: "not seen by the planner", "drag to set velocity"
-// and the case badge piled up when a big obstacle contained the sensing
-// disc). Each frame starts an empty list
-// of placed boxes; a label goes where it was asked if that is free, else to
-// the nearest free slot above or below, else where it was asked.
+// ("not seen by the planner", "drag to set velocity" and the case badge
+// would pile up when a big obstacle contains the sensing disc). Each frame
+// starts an empty list of placed boxes; a label goes where it was asked if
+// that is free, else to the nearest free slot above or below, else where it
+// was asked.
 
 const SLOTS = [0, 16, -16, 32, -32, 48, -48];
 

@@ -3,8 +3,8 @@
 // fault ("obstacles[2].radius must be > 0, got -1"); when the whole document
 // is at fault (not JSON, cut short, not an object) the field path is empty
 // and the message starts with its verb: "is invalid: expected value at line
-// 1 column 1". Shown after a title, that reads "notjson.json: is invalid: …"
-// (issue 14, defect 10), so the page supplies the subject.
+// 1 column 1". Shown after a title, that reads "notjson.json: is invalid: …",
+// which does not say what is invalid, so the page supplies the subject.
 
 /** `message` with `subject` in front when it has none ("is …", "must …", "expected …"). */
 export function withSubject(message, subject) {

@@ -113,7 +113,8 @@ export class Panels {
       get: (d) => d.t_max, set: (d, v) => { d.t_max = v; },
       min: 0.1, max: () => Math.min(L.max_t_max, app.doc.dt * L.max_steps),
       commit: true,
-      // A t_max below "now" would end the run on the spot (issue 14, defect 1).
+      // A t_max below "now" would end the run on the spot: refused, with a
+      // note saying what to choose instead.
       check: (v) => {
         const t = app.sim.time();
         return v < t ? `t_max = ${fmt(v, 4)} s is below the current time t = ${fmtFixed(t, 1)} s and would end the run at once. Choose at least ${fmtFixed(Math.ceil(t * 10) / 10, 1)} s, or Reset to t = 0 first.` : null;

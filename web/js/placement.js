@@ -2,8 +2,9 @@
 // Where "Add obstacle" puts a new obstacle: near the centre of the view, but
 // clear of the obstacles (where they are now), the start, the goal and the
 // robots, and inside the view, so it neither lands on top of something nor
-// off-screen (issue 14). This is layout for a UI button, not physics: the
-// positions come from the frame wasm computed.
+// off-screen, where the user would not see that it was added. This is layout
+// for a UI button, not physics: the positions come from the frame wasm
+// computed.
 
 /**
  * The first free point on a spiral around the view's centre for a new

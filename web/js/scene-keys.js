@@ -1,5 +1,6 @@
 // @ts-check
-// The scene canvas's keyboard (issue 14, defect 9). With the canvas focused:
+// The scene canvas's keyboard, so that the scene can be used without a
+// pointer. With the canvas focused:
 //
 //   N / Shift+N      select the next / previous item: start, goal, obstacle 0, 1, …
 //   S, G             select the start, the goal

@@ -148,7 +148,7 @@ export class ScenePointer {
     }
     e.preventDefault();
     // Whatever is dragged stays inside the canvas: an obstacle dropped
-    // outside it would be lost off-screen (issue 14).
+    // outside it would be lost off-screen, where nothing can grab it again.
     const inset = 6;
     const [wx, wy] = dr.kind === 'pan' ? this.scene.toWorld(sx, sy)
       : this.scene.toWorld(clamp(sx, inset, this.scene.cssWidth - inset), clamp(sy, inset, this.scene.cssHeight - inset));

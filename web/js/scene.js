@@ -28,7 +28,8 @@ export class Scene {
     this.cssHeight = 1;
     this.dpr = 1;
     // False until the user pans or zooms: while false, the view refits when
-    // the canvas is resized or rotated, and follows the robots (issue 14).
+    // the canvas is resized or rotated, and follows the robots, so that a
+    // phone turned sideways or a robot driving off still shows the scene.
     this.userView = false;
     this.refit = false;
     /** The background layer (grid) and the view it was drawn for (scene-draw.js). @type {HTMLCanvasElement | null} */

@@ -1,7 +1,7 @@
 // @ts-check
-// Touch on the canvases (issue 14, defect 11): a vertical swipe that starts on
-// a canvas scrolls the page, as it does everywhere else, unless the touch
-// starts on something the canvas drags.
+// Touch on the canvases: a vertical swipe that starts on a canvas scrolls the
+// page, as it does everywhere else (else a phone user whose thumb lands on a
+// canvas is stuck), unless the touch starts on something the canvas drags.
 //
 // The canvases have `touch-action: pan-y` (style.css): the browser scrolls
 // vertically and leaves horizontal drags to the page's pointer handlers. That

@@ -1,5 +1,5 @@
 // @ts-check
-// Undo and redo of scenario edits (issue 8).
+// Undo and redo of scenario edits.
 //
 // Every change of the scenario document goes through App.commit (edits) or
 // App.replaceDoc (preset, import, link, setScenario), and both report it here

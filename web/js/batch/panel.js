@@ -1,5 +1,5 @@
 // @ts-check
-// Batch panel (issue 4): a seeded Monte Carlo over random obstacle fields, run
+// Batch panel: a seeded Monte Carlo over random obstacle fields, run
 // by a pool of Web Workers (pool.js) so the page stays responsive, reduced on
 // this thread by the wasm `summarize` (the core's Summary::from_results), so
 // the summary equals `fuzzynav batch --seed S --episodes N`'s `summary` for
@@ -307,7 +307,7 @@ class BatchPanel {
     }, base);
     const prev = this.last;
     // The last finished run's results stay on screen if this one is
-    // cancelled or fails (issue 14: cancelling wiped them).
+    // cancelled or fails: a Cancel must not cost the user what they had.
     if (this.status.state === 'done') this.previous = { summary: this.status.summary, config: this.status.config };
     this.status = {
       state: 'running', done: 0, total: n, workers: k, ms: null, config,

@@ -1,5 +1,5 @@
 // @ts-check
-// Lesson mode (issue 13): a guided walk through the paper on the live
+// Lesson mode: a guided walk through the paper on the live
 // playground. A lesson is data (web/lessons/paper.json, format in
 // docs/lesson.md): each step sets up a scene, says what to look at with
 // figures read live from the run, and asks for one action, which the page

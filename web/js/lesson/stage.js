@@ -13,7 +13,7 @@
 // Time: a step's scene is a fresh run at t = 0, so reaching its `seek` time is
 // running it forward with the step API (`App.stepN`), which is exactly the
 // state the run has at that time. When the page has a timeline
-// (`playground.seek`, issue 10), `seekTo` hands the call to it instead.
+// (`playground.seek`, timeline.js), `seekTo` hands the call to it instead.
 
 import { History } from '../history.js';
 
@@ -97,7 +97,7 @@ export function setOverlay(app, on) {
 
 /**
  * Shows time `t` (seconds, or 'end') of the current run; returns the time
- * shown. With the timeline (issue 10) this is `playground.seek`, which
+ * shown. With the timeline (timeline.js) this is `playground.seek`, which
  * simulates up to t if needed. Without it, the run is simulated from t = 0
  * with the step API, which is the same state for a freshly set-up step.
  * @param {App} app

@@ -1,5 +1,5 @@
 // @ts-check
-// Tune panel (issue 8, spec §9): searches the fuzzy controller's parameters
+// Tune panel (spec §9): searches the fuzzy controller's parameters
 // on random fields along the scenario on screen, in the page's Web Worker
 // pool, with the same tuner (crates/fuzzynav-tune through the wasm façade)
 // and the same report as `fuzzynav tune`.
