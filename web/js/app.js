@@ -7,16 +7,16 @@
 
 import { h, download, safeFileName } from './dom.js';
 import { onFailure, showFailure } from './errors.js';
-import { History } from './history.js';
+import { History } from './robot-history.js';
 import { Scene, ARROW_SECONDS } from './scene.js';
 import { FuzzyEditor } from './fuzzy.js';
-import { TimePlots } from './plots.js';
+import { TimePlots } from './time-plots.js';
 import { UndoStack } from './undo.js';
-import { Panels } from './panels.js';
-import { fmtFixed } from './format.js';
+import { Panels } from './scenario-panels.js';
+import { fmtFixed } from './number-format.js';
 import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './persist.js';
 import { Timeline } from './timeline.js';
-import { bindFigures } from './figures.js';
+import { bindFigures } from './figure-export.js';
 import { withSubject } from './messages.js';
 import { describeSelection } from './scene-keys.js';
 import { freeSpot } from './placement.js';

@@ -15,7 +15,7 @@ import {
   addController, boundaryOf, ctlKind, ctlName, duplicateController, removeController, renameController,
 } from './controllers.js';
 import { h } from './dom.js';
-import { DEG, fmt } from './format.js';
+import { DEG, fmt } from './number-format.js';
 import { fieldNote } from './field-note.js';
 
 export class ControllerList {

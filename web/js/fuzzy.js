@@ -8,10 +8,10 @@
 
 import { ctlKind, ctlName, fuzzyEntries, resolveFuzzy, withFuzzyOf, writableFuzzy } from './controllers.js';
 import { fitCanvas, h } from './dom.js';
-import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './format.js';
+import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './number-format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
-import { clamp } from './numbers.js';
-import { beginPlot, drawAxes, ticksAt } from './plot.js';
+import { clamp } from './number-fields.js';
+import { beginPlot, drawAxes, ticksAt } from './chart.js';
 
 const HALF_PI = Math.PI / 2;
 /** How far inside the MF plot's edge a handle off the plot is drawn, px. */
@@ -69,8 +69,8 @@ class PlotFrame {
   iy(py) { return this.y0 + (1 - (py - M.t) / (this.h - M.t - M.b)) * (this.y1 - this.y0); }
 
   /**
-   * @param {import('./plot.js').Tick[]} xTicks
-   * @param {import('./plot.js').Tick[]} yTicks
+   * @param {import('./chart.js').Tick[]} xTicks
+   * @param {import('./chart.js').Tick[]} yTicks
    * @param {string} xTitle
    * @param {string} yTitle
    */
@@ -762,7 +762,7 @@ export class FuzzyEditor {
         h('span', { class: 'param-name', text: p === 'center' ? 'c' : p === 'width' ? (shape === 'gaussian' ? 'σ' : 'w') : p }),
         // step "any": the paper's centres and widths (π/6, π/12) lie on no
         // round grid, and a field must not fail the browser's validity check
-        // on them; ↑/↓ go to round values all the same (numbers.js, data-step).
+        // on them; ↑/↓ go to round values all the same (number-fields.js, data-step).
         h('input', { type: 'number', step: 'any', 'data-step': p === 'slope' ? '0.1' : '0.01', 'aria-label': `${p} of set ${i + 1}`, 'data-field': p, 'data-param': 'true', 'data-index': String(i) }))));
       const y = i < d.fuzzy.consequents.length
         ? h('input', { type: 'number', step: '0.01', min: -L.max_omega, max: L.max_omega, 'aria-label': `consequent y${i + 1} in rad/s`, 'data-field': 'y', 'data-index': String(i) })

@@ -82,8 +82,8 @@ async function boot() {
   const app = new App(bindings);
   app.start();
   Object.assign(window.playground, app.api());
-  // figureSvg (spec §15): figures.js is in app.js's graph, so this is at hand.
-  Object.assign(window.playground, (await import('./figures.js')).figuresApi(app));
+  // figureSvg (spec §15): figure-export.js is in app.js's graph, so this is at hand.
+  Object.assign(window.playground, (await import('./figure-export.js')).figuresApi(app));
   // The app has rendered its first frame's state and asked for the frame:
   // body[data-ready] marks that (the bench's first_frame_ms is the end of
   // the next animation frame). The console API is complete, and

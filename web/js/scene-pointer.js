@@ -8,7 +8,7 @@
 // geometry). Keys: scene-keys.js.
 
 import { ARROW_SECONDS } from './scene-draw.js';
-import { clamp } from './numbers.js';
+import { clamp } from './number-fields.js';
 import { claimTouches } from './touch.js';
 
 export class ScenePointer {

@@ -6,7 +6,7 @@
 // pointer input (drag, pan, pinch, wheel) scene-pointer.js, keys
 // scene-keys.js.
 
-import { clamp } from './numbers.js';
+import { clamp } from './number-fields.js';
 import { handleSceneKey } from './scene-keys.js';
 import { ScenePointer } from './scene-pointer.js';
 import { ARROW_SECONDS, drawScene, fitCanvasSize } from './scene-draw.js';

@@ -11,7 +11,7 @@
 // Also here: links that open at a time (#s=…&t=…), and the scene's text
 // alternative (a polite, throttled live region).
 
-import { fmtFixed } from './format.js';
+import { fmtFixed } from './number-format.js';
 import { hashFor } from './persist.js';
 import { describeSelection } from './scene-keys.js';
 

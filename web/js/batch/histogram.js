@@ -3,8 +3,8 @@
 // per controller, on a canvas. Axes are labelled; the bins are the core's
 // (summary.controllers[k].path_length_histogram), nothing is re-binned here.
 
-import { ticks as tickValues } from '../format.js';
-import { beginPlot, drawAxes, niceStepUp, placeholder, ticksAt } from '../plot.js';
+import { ticks as tickValues } from '../number-format.js';
+import { beginPlot, drawAxes, niceStepUp, placeholder, ticksAt } from '../chart.js';
 import { COLORS, PALETTE } from '../theme.js';
 
 /**

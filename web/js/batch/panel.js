@@ -46,7 +46,7 @@ import { drawHistogram } from './histogram.js';
 import { CONTROLLERS } from '../theme.js';
 import { loadFullWasm, playgroundReady } from '../wasm-full.js';
 import { fieldNote } from '../field-note.js';
-import { clampNote, fieldName } from '../numbers.js';
+import { clampNote, fieldName } from '../number-fields.js';
 
 const MAX_WORKERS = 64;
 const $ = (id) => document.getElementById(id);

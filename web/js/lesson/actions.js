@@ -9,8 +9,8 @@
 // noticed the same way whichever was used.
 
 import { h } from '../dom.js';
-import { fmt } from '../format.js';
-import { getPath } from './figures.js';
+import { fmt } from '../number-format.js';
+import { getPath } from './placeholders.js';
 
 /** The page's field for a scenario path, for "Show the field". */
 const FIELDS = {

@@ -16,7 +16,7 @@
 //                                         or throws an Error naming the field
 
 import { parseLesson } from './validate.js';
-import { resolve, isRunSource } from './figures.js';
+import { resolve, isRunSource } from './placeholders.js';
 import { taskDone, neutral } from './tasks.js';
 import { LessonPanel } from './panel.js';
 import { stash, restore, stage, atRunStart } from './stage.js';

@@ -6,7 +6,7 @@
 // input).
 
 import { h } from '../dom.js';
-import { formatValue, isRunSource } from './figures.js';
+import { formatValue, isRunSource } from './placeholders.js';
 
 /** Where each highlight name lives on the page: an element id, and the
  *  ancestor to outline (so a canvas's caption is outlined with it). A name

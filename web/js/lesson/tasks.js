@@ -6,7 +6,7 @@
 // edit on a copy of the document, so that "you changed the scene" means a
 // change other than the one the step asked for.
 
-import { getPath } from './figures.js';
+import { getPath } from './placeholders.js';
 
 /** Task kinds, in the order the docs list them. */
 export const TASK_KINDS = ['play', 'move-obstacle', 'edit-set', 'edit-consequent', 'set-field', 'explain', 'run-batch', 'none'];

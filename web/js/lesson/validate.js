@@ -9,7 +9,7 @@
 // has no other dependency.
 
 import { CONTROLLERS } from '../theme.js';
-import { parseText, checkSource } from './figures.js';
+import { parseText, checkSource } from './placeholders.js';
 import { checkTask } from './tasks.js';
 
 export const LESSON_FORMAT = 'fuzzynav-lesson';

@@ -6,9 +6,9 @@
 // computed here but screen positions: the numbers are the tuner's.
 
 import { COLORS, PALETTE } from '../theme.js';
-import { ticks as tickValues } from '../format.js';
+import { ticks as tickValues } from '../number-format.js';
 import { LabelPlacer } from '../labels.js';
-import { beginPlot, drawAxes, logTicks, niceStepUp, placeholder, tickLabel, ticksAt } from '../plot.js';
+import { beginPlot, drawAxes, logTicks, niceStepUp, placeholder, tickLabel, ticksAt } from '../chart.js';
 
 const PAD = { l: 52, r: 12, t: 12, b: 34 };
 

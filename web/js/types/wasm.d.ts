@@ -108,7 +108,7 @@ export function fuzzyLimits(): any;
 export function importController(doc: Scenario, bytes: Uint8Array, fileName: string): any;
 export function exportController(doc: Scenario, format: string): string;
 
-// Figures (figures.rs, spec §15), behind `lazy`: web/js/figures.js loads the
+// Figures (figures.rs, spec §15), behind `lazy`: web/js/figure-export.js loads the
 // whole module for them.
 export function figureSvg(doc: Scenario, kind: string, width: number, height: number, t?: number): string;
 

@@ -10,7 +10,7 @@
 // a canvas of its own over the plot, so a seek redraws no data.
 
 import { fitCanvas } from './dom.js';
-import { niceCeil } from './format.js';
+import { niceCeil } from './number-format.js';
 
 /** The renderer's plot margins (crates/fuzzynav-draw/src/plot.rs, MARGINS). */
 const M = { l: 48, r: 10, t: 8, b: 24 };

@@ -7,7 +7,7 @@
 // always decimal, so a comma typed into any number field is entered as a
 // decimal point instead.
 
-import { fmt } from './format.js';
+import { fmt } from './number-format.js';
 
 /** The visible name of a field: its label's first text (e.g. "t_max [s]"). */
 export function fieldName(input) {

@@ -7,7 +7,7 @@
 // A download is the figure at its on-screen size and the time shown.
 
 import { download, safeFileName } from './dom.js';
-import { fmtFixed } from './format.js';
+import { fmtFixed } from './number-format.js';
 import { loadFullWasm } from './wasm-full.js';
 
 const PNG_SCALE = 2;

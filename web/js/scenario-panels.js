@@ -7,9 +7,9 @@
 
 import { ctlKind, ctlName, hasNamed } from './controllers.js';
 import { h, installScrollHints } from './dom.js';
-import { DEG, fmt, fmtDeg, fmtFixed } from './format.js';
+import { DEG, fmt, fmtDeg, fmtFixed } from './number-format.js';
 import { COLORS } from './theme.js';
-import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, gridCeil } from './numbers.js';
+import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, gridCeil } from './number-fields.js';
 import { fieldNote } from './field-note.js';
 import { ControllerList } from './controller-list.js';
 

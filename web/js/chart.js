@@ -1,9 +1,9 @@
 // @ts-check
-// The page's one plotting module: what every chart on the page draws the same
-// way — the fuzzy editor's three plots (fuzzy.js), the time plots (plots.js),
-// the batch histogram (batch/histogram.js), the tuner's convergence and
-// scatter plots (tune/plots.js) and the exported figures (figures.js, which
-// draw with the same functions on the SVG context of svg.js). A chart is a
+// What every chart the page draws in JavaScript draws the same way: the
+// fuzzy editor's three plots (fuzzy.js), the batch histogram
+// (batch/histogram.js) and the tuner's convergence and scatter plots
+// (tune/plots.js). The scene, the time plots and the exported figures are the
+// Rust renderer's (time-plots.js, figure-export.js). A chart is a
 // canvas with margins `m` ({l, r, t, b}, CSS pixels) around its plot area;
 // each module keeps its own data-to-pixel mapping and hands drawAxes the
 // ticks, already placed.
