@@ -1,4 +1,4 @@
-// Regression tests of issue 17's page items about interaction: a drag under
+// Regression tests of the page's interaction: a drag under
 // a notice, the lesson's own undo scope, cancelling a batch while its workers
 // start, refusals said next to the field, the lesson card's action, target
 // and size, and the friction list (Back and Copy link in a lesson, triangle
@@ -9,12 +9,9 @@
 
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage, drag } from './helpers.mjs';
+import { useBrowser, openPage, drag, nextFrames } from './helpers.mjs';
 
 const web = useBrowser();
-
-/** Waits for two animation frames (the page draws in requestAnimationFrame). */
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 /** Obstacle i's centre at the time shown, from the frame the page drew. */
 const obstacleAt = (page, i) => page.evaluate((k) => {
@@ -34,11 +31,11 @@ function inView(a, vw, vh) {
   return covered(a, { x: 0, y: 0, width: vw, height: vh });
 }
 
-describe('issue 17: interaction', () => {
+describe('interaction regressions', () => {
   // The "Edited at t = 20.0 s" notice was inserted above the scene during
   // the drag and pushed the canvas 48 px down under the pointer: the
   // obstacle landed 1.84 m higher although the drag was sideways.
-  it('1: a drag follows the pointer when a notice appears mid-drag', async () => {
+  it('a drag follows the pointer when a notice appears mid-drag', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => {
       const pg = window.playground;
@@ -46,13 +43,13 @@ describe('issue 17: interaction', () => {
       pg.seek(40);
       pg.seek(20);
     });
-    await frames(page);
+    await nextFrames(page);
     const before = await obstacleAt(page, 2);
     const scale = await page.evaluate(() => window.playground._app.scene.view.scale);
     const top0 = await page.evaluate(() => document.getElementById('scene').getBoundingClientRect().top);
     const from = await page.evaluate(([x, y]) => window.playground.worldToClient(x, y), [before.x, before.y]);
     await drag(page, from, { x: from.x - 40, y: from.y }, 16);
-    await frames(page);
+    await nextFrames(page);
     assert.match(await page.locator('#notices').textContent(), /Edited at t = 20\.0 s/, 'the notice did appear mid-drag');
     const top1 = await page.evaluate(() => document.getElementById('scene').getBoundingClientRect().top);
     assert.equal(top1, top0, 'the notice did not move the scene');
@@ -65,14 +62,14 @@ describe('issue 17: interaction', () => {
 
   // Undo before doing anything put the user's own scenario in place of
   // step 1's scene while the card stayed on step 1.
-  it('2: in a lesson, undo has nothing to take back before the student edits', async () => {
+  it('in a lesson, undo has nothing to take back before the student edits', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.click('#btn-lesson');
     await page.waitForFunction(() => window.playground.lesson().open);
     const setup = (await page.evaluate(() => window.playground.lesson())).setup;
     assert.equal(await page.isDisabled('#btn-undo'), true, 'Undo is disabled at the start of a step');
     await page.keyboard.press('Control+z');
-    await frames(page);
+    await nextFrames(page);
     assert.deepEqual(await page.evaluate(() => window.playground.scenario()), setup, 'the step\'s scene stays');
     assert.equal((await page.evaluate(() => window.playground.lesson())).done, false, 'no false ✓ Done');
     // The next step starts with nothing to undo either.
@@ -84,7 +81,7 @@ describe('issue 17: interaction', () => {
 
   // After leaving, the lesson's edits were still on the user's stack: Undo
   // brought the lesson's scene back, and a second Undo the user's at t = 0.
-  it('2: leaving a lesson gives back the user\'s undo stack as it was, at the user\'s time', async () => {
+  it('leaving a lesson gives back the user\'s undo stack as it was, at the user\'s time', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const preset = await page.evaluate(() => window.playground.scenario());
     const o = await obstacleAt(page, 0);
@@ -103,13 +100,13 @@ describe('issue 17: interaction', () => {
     await drag(page, from1, { x: from1.x + 30, y: from1.y });
     assert.deepEqual(await page.evaluate(() => window.playground.undoState()), { undo: 1, redo: 0 }, 'the lesson\'s own edit, alone');
     await page.click('#lesson button:has-text("Leave lesson")');
-    await frames(page);
+    await nextFrames(page);
     const back = await page.evaluate(() => ({ doc: window.playground.scenario(), t: window.playground.time(), undo: window.playground.undoState() }));
     assert.deepEqual(back.doc, user.doc);
     assert.equal(back.t, user.t);
     assert.deepEqual(back.undo, user.undo, 'the user\'s stack, as it was');
     await page.keyboard.press('Control+z');
-    await frames(page);
+    await nextFrames(page);
     assert.deepEqual(await page.evaluate(() => window.playground.scenario()), preset, 'Undo takes back the user\'s own drag');
     assert.ok(Math.abs((await page.evaluate(() => window.playground.time())) - 20) < 1e-9, 'at the user\'s time, not t = 0');
     assert.deepEqual(log.errors, []);
@@ -119,7 +116,7 @@ describe('issue 17: interaction', () => {
   // Cancel 60–300 ms after Run with many workers left an uncaught
   // CancelledError, the red "bad state" banner, and the panel stuck at
   // "Running: 0 / 100" with Run disabled.
-  it('3: Cancel while the workers start leaves the batch panel usable, with no uncaught error', async () => {
+  it('Cancel while the workers start leaves the batch panel usable, with no uncaught error', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
     await page.locator('#batch-panel').scrollIntoViewIfNeeded();
@@ -148,7 +145,7 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('3: 500 workers is said to become 64, next to the field', async () => {
+  it('500 workers is said to become 64, next to the field', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
     const field = page.locator('#batch-workers');
@@ -167,7 +164,7 @@ describe('issue 17: interaction', () => {
 
   // Typing −1 in a σ field just reverted it, the reason ~1000 px above the
   // viewport.
-  it('4: a refused width is said next to its field (aria-invalid, aria-describedby), in the viewport', async () => {
+  it('a refused width is said next to its field (aria-invalid, aria-describedby), in the viewport', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const before = await page.evaluate(() => window.playground.scenario());
     const sel = '#rules tbody tr[data-index="3"] input[data-field="width"]';
@@ -178,7 +175,7 @@ describe('issue 17: interaction', () => {
     await page.keyboard.press('Control+A');
     await page.keyboard.type('-1');
     await page.keyboard.press('Enter');
-    await frames(page);
+    await nextFrames(page);
     assert.deepEqual(await page.evaluate(() => window.playground.scenario()), before, 'nothing changed');
     assert.equal(await field.inputValue(), shown, 'the field shows the value in force');
     assert.equal(await field.getAttribute('aria-invalid'), 'true');
@@ -206,7 +203,7 @@ describe('issue 17: interaction', () => {
   });
 
   // On the phone the fuzzy panel is ~2000 px below the notices at the top.
-  it('4: an import refusal from the fuzzy panel is said in the panel, in the viewport (390×844)', async () => {
+  it('an import refusal from the fuzzy panel is said in the panel, in the viewport (390×844)', async () => {
     const { page, ctx } = await openPage(web.browser, web.server.url, { viewport: { width: 390, height: 844 } });
     await page.evaluate(() => document.querySelector('.controller-files').scrollIntoView({ block: 'end' }));
     const y = await page.evaluate(() => window.scrollY);
@@ -227,14 +224,14 @@ describe('issue 17: interaction', () => {
 
   // The card covered the curve of step 5, scrolled to the membership plot in
   // step 4, and sent the student 950 px up to Play in steps 2–3.
-  it('5: the lesson card has the step\'s own action and leaves its target in view (1280×800)', async () => {
+  it('the lesson card has the step\'s own action and leaves its target in view (1280×800)', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.click('#btn-lesson');
     await page.waitForFunction(() => window.playground.lesson().open);
     const targets = { 2: '#plot-omega', 3: '#plot-omega', 4: '#curve-canvas', 5: '#curve-canvas', 6: '#scene' };
     for (let n = 2; n <= 6; n += 1) {
       await page.click(`#lesson .lesson-dot >> nth=${n - 1}`);
-      await frames(page);
+      await nextFrames(page);
       const card = await page.locator('#lesson').boundingBox();
       const t = await page.locator(targets[n]).boundingBox();
       assert.ok(inView(t, 1280, 800) > 0.9, `step ${n}: ${targets[n]} is in view (${JSON.stringify(t)})`);
@@ -253,13 +250,13 @@ describe('issue 17: interaction', () => {
 
   // On the phone the card covered 46 % of the screen, and its ✓ needed
   // scrolling inside the card.
-  it('5: on a 390×844 phone the card takes at most a third of the screen, plays, and shows its ✓', async () => {
+  it('on a 390×844 phone the card takes at most a third of the screen, plays, and shows its ✓', async () => {
     const ctx = await web.browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
     const { page, log } = await openPage(web.browser, web.server.url, { context: ctx });
     await page.tap('#btn-lesson');
     await page.waitForFunction(() => window.playground.lesson().open);
     await page.tap('#lesson .lesson-nav button.primary');
-    await frames(page);
+    await nextFrames(page);
     assert.equal((await page.evaluate(() => window.playground.lesson())).step, 2);
     const card = await page.locator('#lesson').boundingBox();
     assert.ok(card.height <= 844 * 0.36, `the card is ${card.height} px high (${(100 * card.height / 844).toFixed(0)} %)`);
@@ -267,7 +264,7 @@ describe('issue 17: interaction', () => {
     assert.ok(t.y + t.height * 0.5 < card.y && t.y >= 0, `ω(t) is above the card: ${JSON.stringify(t)}`);
     await page.tap('#lesson .lesson-actions button:has-text("Play")');
     await page.waitForFunction(() => window.playground.lesson().done, null, { timeout: 60000 });
-    await frames(page);
+    await nextFrames(page);
     const check = await page.evaluate(() => {
       const seen = (el) => {
         if (!el) return false;
@@ -285,14 +282,14 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('16: the browser\'s Back during a lesson leaves the lesson, not the page', async () => {
+  it('the browser\'s Back during a lesson leaves the lesson, not the page', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     await page.evaluate(() => { window.__samePage = true; window.playground.step(100); window.playground.flush(); });
     const user = await page.evaluate(() => ({ doc: window.playground.scenario(), t: window.playground.time(), hash: location.hash }));
     await page.click('#btn-lesson');
     await page.waitForFunction(() => window.playground.lesson().open);
     await page.goBack();
-    await frames(page);
+    await nextFrames(page);
     assert.equal(await page.evaluate(() => window.__samePage === true), true, 'still the same page');
     const after = await page.evaluate(() => ({ open: window.playground.lesson().open, doc: window.playground.scenario(), t: window.playground.time(), hash: location.hash }));
     assert.equal(after.open, false, 'the lesson is closed');
@@ -309,7 +306,7 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('16: Copy link in a lesson copies the lesson step, not the user\'s scenario', async () => {
+  it('Copy link in a lesson copies the lesson step, not the user\'s scenario', async () => {
     const ctx = await web.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
     await ctx.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(web.server.url).origin });
     const { page, log } = await openPage(web.browser, web.server.url, { context: ctx });
@@ -332,7 +329,7 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('16: a triangle foot outside ±π/2 is grabbed at the plot\'s edge and dragged in', async () => {
+  it('a triangle foot outside ±π/2 is grabbed at the plot\'s edge and dragged in', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const n = await page.evaluate(() => window.playground.scenario().fuzzy.sets.length);
     const last = n - 1;
@@ -343,7 +340,7 @@ describe('issue 17: interaction', () => {
     // Select the set (its feet are drawn while it is selected): click its peak.
     const peak = await page.evaluate((i) => window.playground.mfCenterClient(i), last);
     await page.mouse.click(Math.min(peak.x, (await page.locator('#mf-canvas').boundingBox()).x + (await page.locator('#mf-canvas').boundingBox()).width - 14), peak.y);
-    await frames(page);
+    await nextFrames(page);
     const handles = await page.evaluate((i) => window.playground.fuzzyEditor().handleClients(i), last);
     const foot = handles.find((hd) => hd.e > Math.PI / 2);
     assert.ok(foot, `a foot lies off the plot: ${JSON.stringify(handles.map((hd) => hd.e))}`);
@@ -358,12 +355,12 @@ describe('issue 17: interaction', () => {
     await ctx.close();
   });
 
-  it('16: the tune scatter\'s log axis has more than one tick', async () => {
+  it('the tune scatter\'s log axis has more than one tick', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url, { viewport: { width: 1400, height: 900 } });
     await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 30000 });
     await page.evaluate(() => window.playground.tune({ seed: 4, episodes: 16, budget: 10, workers: 2 }));
     await page.locator('#tune-scatter').scrollIntoViewIfNeeded();
-    await frames(page);
+    await nextFrames(page);
     const ds = await page.evaluate(() => ({ ...document.getElementById('tune-scatter').dataset }));
     assert.equal(ds.logX, 'true', 'sign is far off: a log axis');
     const ticks = JSON.parse(ds.xTicks);

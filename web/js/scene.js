@@ -6,7 +6,7 @@
 // pointer input (drag, pan, pinch, wheel) scene-pointer.js, keys
 // scene-keys.js.
 
-import { clamp } from './numbers.js';
+import { clamp } from './number-fields.js';
 import { handleSceneKey } from './scene-keys.js';
 import { ScenePointer } from './scene-pointer.js';
 import { ARROW_SECONDS, drawScene, fitCanvasSize } from './scene-draw.js';
@@ -28,7 +28,8 @@ export class Scene {
     this.cssHeight = 1;
     this.dpr = 1;
     // False until the user pans or zooms: while false, the view refits when
-    // the canvas is resized or rotated, and follows the robots (issue 14).
+    // the canvas is resized or rotated, and follows the robots, so that a
+    // phone turned sideways or a robot driving off still shows the scene.
     this.userView = false;
     this.refit = false;
     /** The background layer (grid) and the view it was drawn for (scene-draw.js). @type {HTMLCanvasElement | null} */

@@ -1,5 +1,5 @@
 // @ts-check
-// Lesson mode (issue 13): a guided walk through the paper on the live
+// Lesson mode: a guided walk through the paper on the live
 // playground. A lesson is data (web/lessons/paper.json, format in
 // docs/lesson.md): each step sets up a scene, says what to look at with
 // figures read live from the run, and asks for one action, which the page
@@ -16,7 +16,7 @@
 //                                         or throws an Error naming the field
 
 import { parseLesson } from './validate.js';
-import { resolve, isRunSource } from './figures.js';
+import { resolve, isRunSource } from './placeholders.js';
 import { taskDone, neutral } from './tasks.js';
 import { LessonPanel } from './panel.js';
 import { stash, restore, stage, atRunStart } from './stage.js';
