@@ -41,7 +41,15 @@ async function setPreset(name) {
 }
 
 test('exportController gives the bytes of `fuzzynav export` for every preset and both formats', async () => {
-  const presets = cliResult(['presets']).stdout.split('\n').filter(Boolean);
+  // The page's lean first frame lists the presets it can run; the CLI lists
+  // those and, after them, the ones that need the general engine (spec §16).
+  const presets = await page.evaluate(() => window.playground.wasm.presets().map((p) => p.name));
+  const all = cliResult(['presets']).stdout.split('\n').filter(Boolean);
+  assert.deepEqual(all.slice(0, presets.length), presets);
+  for (const name of all.slice(presets.length)) {
+    const doc = JSON.parse(cliResult(['show', name]).stdout);
+    assert.ok(doc.controllers.some((c) => typeof c === 'object' && c.fll), `${name} needs the general engine`);
+  }
   for (const name of presets) {
     await setPreset(name);
     for (const format of ['fis', 'fll']) {

@@ -72,7 +72,9 @@ pub struct TuneArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub finalists: Option<String>,
     /// The fuzzy controller to tune, by name (default: the first fuzzy
-    /// one; with none in the list, the document's top-level `fuzzy`).
+    /// one that is not a general `fll` one; with none in the list, the
+    /// document's top-level `fuzzy`). A general controller (spec §16) is
+    /// tuned in every term parameter and rule weight, from itself.
     #[arg(long, value_name = "NAME", allow_hyphen_values = true)]
     pub controller: Option<String>,
     /// Write the scenario with only the tuned controller's `fuzzy` replaced
@@ -262,6 +264,7 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         })?,
         None => TuneOptions::default().start,
     };
+    let start_given = a.start.is_some();
     let finalists = match &a.finalists {
         Some(f) => whole("--finalists", f, 0, MAX_FINALISTS)?,
         None => fuzzynav_tune::DEFAULT_FINALISTS,
@@ -273,6 +276,14 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
     let tuned_name = tuned_name(&doc, a.name.as_deref())?;
     let scenario_sha256 = crate::provenance::scenario_sha256(&doc);
     let target = tuned_controller(&doc, a.controller.as_deref())?;
+    // A general controller (spec §16) is tuned as it is written: it starts
+    // from itself unless --start says otherwise (which the tuner refuses).
+    let general = target.filter(|&i| doc.controllers[i].own_fll().is_some());
+    let start = if general.is_some() && !start_given {
+        Start::Current
+    } else {
+        start
+    };
     // The tuner works on a document's top-level `fuzzy`: it gets the
     // document with that replaced by the chosen controller's (the same
     // document, byte for byte, when the controller is a string entry).
@@ -297,7 +308,11 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         start,
         finalists,
     };
-    let mut tuner = Tuner::new(base, options).map_err(option_error)?;
+    let mut tuner = match general {
+        Some(i) => Tuner::for_general(doc.clone(), i, options),
+        None => Tuner::new(base, options),
+    }
+    .map_err(option_error)?;
 
     // A signal (SIGINT, SIGTERM) stops the search; the best so far is still
     // validated and written, and the exit status says which signal it was.
@@ -351,14 +366,14 @@ pub fn tune(out: &mut impl Write, a: TuneArgs) -> Result<()> {
         .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?;
     eprintln!("tune: {}", report.message);
     if let Some(path) = &a.out {
-        let best = tuner
+        let tuned = tuner
             .tuned_scenario()
-            .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?
-            .fuzzy;
+            .ok_or_else(|| Fail::Input("the tuner did not finish".into()))?;
         let mut s = doc.clone();
-        match target.map(|i| &mut s.controllers[i]) {
-            Some(ControllerEntry::Named(n)) => n.fuzzy = Some(best),
-            _ => s.fuzzy = best,
+        match (general, target.map(|i| &mut s.controllers[i])) {
+            (Some(i), Some(entry)) => *entry = tuned.controllers[i].clone(),
+            (_, Some(ControllerEntry::Named(n))) => n.fuzzy = Some(tuned.fuzzy),
+            _ => s.fuzzy = tuned.fuzzy,
         }
         s.name = tuned_name;
         let shown = path.display();
@@ -404,13 +419,7 @@ fn tuned_controller(doc: &fuzzynav::Scenario, name: Option<&str>) -> Result<Opti
             .iter()
             .position(|e| e.kind() == ControllerKind::Fuzzy && e.own_fll().is_none()));
     };
-    let i = crate::fuzzy_controller_named(doc, name)?;
-    if doc.controllers[i].own_fll().is_some() {
-        return Err(Fail::Input(format!(
-            "--controller {name:?} is a general fuzzy controller (fll): the tuner searches the paper's controller's sets and consequents; tuning a general one is not built yet"
-        )));
-    }
-    Ok(Some(i))
+    crate::fuzzy_controller_named(doc, name).map(Some)
 }
 
 /// The name of the scenario `--out` writes: `--name`, checked as the

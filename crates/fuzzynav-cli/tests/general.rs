@@ -198,9 +198,43 @@ fn eval_of_a_general_controller_reads_its_inputs_and_clamps_as_the_robot() {
 }
 
 #[test]
-fn the_tuner_says_plainly_it_does_not_tune_a_general_controller() {
+fn tune_controller_tunes_a_general_one_and_writes_back_only_its_fll() {
+    let dir = temp_dir("tune_general");
+    let out = dir.join("tuned.json");
+    let args = |threads: &'static str| {
+        vec![
+            "tune",
+            "mamdani",
+            "--seed",
+            "3",
+            "--controller",
+            "mamdani",
+            "--episodes",
+            "4",
+            "--budget",
+            "3",
+            "--finalists",
+            "0",
+            "--threads",
+            threads,
+        ]
+    };
+    let mut with_out = args("2");
+    with_out.extend(["--out", out.to_str().unwrap()]);
+    let report = ok(&with_out);
+    assert_eq!(report, ok(&args("1")), "the same bytes on any --threads");
+    let r: Value = serde_json::from_str(&report).unwrap();
+    assert_eq!(r["controller"], "mamdani");
+    assert_eq!(r["options"]["start"], "current");
+    let best = r["best"].as_str().expect("the best is FLL text");
+    let tuned: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let mut want: Value = serde_json::from_str(&ok_quiet(&["show", "mamdani"])).unwrap();
+    want["controllers"][3]["fll"] = Value::from(best);
+    want["name"] = Value::from("mamdani-tuned");
+    assert_eq!(tuned, want);
+    assert_eq!(robots(&ok_quiet(&["run", out.to_str().unwrap()])).len(), 4);
     assert_eq!(
-        input_error(&["tune", "mamdani", "--seed", "1", "--controller", "mamdani"]),
-        "error: --controller \"mamdani\" is a general fuzzy controller (fll): the tuner searches the paper's controller's sets and consequents; tuning a general one is not built yet"
+        input_error(&["tune", "mamdani", "--seed", "1", "--controller", "mamdani", "--start", "saturation"]),
+        "error: --start must be current for a general controller (the saturation fit is the paper's controller's)"
     );
 }

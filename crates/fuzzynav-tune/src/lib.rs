@@ -35,11 +35,13 @@
 
 pub mod eval;
 pub mod fit;
+pub mod general;
 pub mod objective;
 pub mod params;
 pub mod search;
 
 pub use eval::{evaluate, Job, Outcome, Score};
+pub use general::GeneralSpace;
 pub use objective::{Objective, Pairs, Terms};
 pub use params::{ParamKind, Space};
 
@@ -333,6 +335,78 @@ pub enum Phase {
     Done,
 }
 
+/// The controller a tuner moves: the paper's (its sets and consequents,
+/// the document's `fuzzy`) or a general one (spec §16: FLL text, a named
+/// controller's `fll`). It serializes as the controller itself, so a
+/// report of the paper's controller keeps its bytes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Subject {
+    /// The paper's zero-order Sugeno controller.
+    Paper(FuzzyController),
+    /// A general controller, as FLL.
+    General(String),
+}
+
+impl Subject {
+    /// The paper's controller, if this is one.
+    pub fn paper(&self) -> Option<&FuzzyController> {
+        match self {
+            Subject::Paper(f) => Some(f),
+            Subject::General(_) => None,
+        }
+    }
+
+    /// The FLL text, if this is a general controller.
+    pub fn fll(&self) -> Option<&str> {
+        match self {
+            Subject::General(t) => Some(t),
+            Subject::Paper(_) => None,
+        }
+    }
+}
+
+impl PartialEq<FuzzyController> for Subject {
+    fn eq(&self, other: &FuzzyController) -> bool {
+        self.paper() == Some(other)
+    }
+}
+
+impl PartialEq<Subject> for FuzzyController {
+    fn eq(&self, other: &Subject) -> bool {
+        other == self
+    }
+}
+
+/// The search space of either kind of [`Subject`].
+enum SearchSpace {
+    Paper(Space),
+    General(GeneralSpace),
+}
+
+impl SearchSpace {
+    fn dim(&self) -> usize {
+        match self {
+            SearchSpace::Paper(s) => s.dim(),
+            SearchSpace::General(s) => s.dim(),
+        }
+    }
+
+    fn start(&self) -> Subject {
+        match self {
+            SearchSpace::Paper(s) => Subject::Paper(s.start().clone()),
+            SearchSpace::General(s) => Subject::General(s.start().to_string()),
+        }
+    }
+
+    fn decode(&self, x: &[f64]) -> Subject {
+        match self {
+            SearchSpace::Paper(s) => Subject::Paper(s.decode(x)),
+            SearchSpace::General(s) => Subject::General(s.decode(x)),
+        }
+    }
+}
+
 /// One evaluated candidate (the page's scatter and convergence plot).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Candidate {
@@ -341,7 +415,7 @@ pub struct Candidate {
     /// Its objective and terms on the training episodes.
     pub training: Terms,
     /// The controller.
-    pub fuzzy: FuzzyController,
+    pub fuzzy: Subject,
 }
 
 /// How far the tuner is (the progress bar and the page's progress line).
@@ -384,7 +458,7 @@ pub struct FrontPoint {
     /// Training objective.
     pub objective: f64,
     /// The controller.
-    pub fuzzy: FuzzyController,
+    pub fuzzy: Subject,
 }
 
 /// A contender of the selection round.
@@ -476,7 +550,7 @@ pub struct Report {
     pub confidence: Confidence,
     /// The tuned controller (the scenario's, unchanged, when nothing was
     /// better).
-    pub best: FuzzyController,
+    pub best: Subject,
     /// Best training objective after each evaluation (the convergence curve).
     pub convergence: Vec<f64>,
     /// The non-dominated candidates (training collision rate vs mean ω total
@@ -498,7 +572,7 @@ enum Role {
 /// when all have been told.
 struct Unit {
     role: Role,
-    fuzzy: FuzzyController,
+    fuzzy: Subject,
     parts: Vec<Option<Vec<Outcome>>>,
 }
 
@@ -531,8 +605,13 @@ impl Pooled {
 /// The ask/tell tuner. See the crate documentation for the loop.
 pub struct Tuner {
     base: Scenario,
+    /// The controller Tune was pressed on.
+    current: Subject,
+    /// For a general controller, its index in the base's `controllers`
+    /// (its name and its place in the tuned scenario).
+    target: Option<usize>,
     options: TuneOptions,
-    space: Space,
+    space: SearchSpace,
     search: Search,
     phase: Phase,
     next_id: u64,
@@ -559,7 +638,19 @@ pub struct Tuner {
     validation: BTreeMap<&'static str, Pooled>,
 }
 
-fn controller_key(f: &FuzzyController) -> Vec<u64> {
+fn controller_key(subject: &Subject) -> Vec<u64> {
+    let f = match subject {
+        Subject::Paper(f) => f,
+        // The text is the controller: equal texts run alike.
+        Subject::General(t) => {
+            return t
+                .as_bytes()
+                .chunks(8)
+                .map(|c| c.iter().fold(0u64, |a, &b| a << 8 | u64::from(b)))
+                .chain([t.len() as u64])
+                .collect()
+        }
+    };
     let mut k: Vec<u64> = f.consequents.iter().map(|v| v.to_bits()).collect();
     for s in &f.sets {
         k.push(params::center_of(s).to_bits());
@@ -613,9 +704,83 @@ impl Tuner {
             .unwrap_or_else(|| params::is_mirrored(&origin));
         options.symmetric = Some(symmetric);
         let space = Space::new(&origin, base.robot.omega_max, options.params, symmetric)?;
-        let search = Search::new(space.dim());
-        Ok(Tuner {
+        Ok(Tuner::with_space(
+            base.clone(),
+            Subject::Paper(base.fuzzy.clone()),
+            None,
+            options,
+            SearchSpace::Paper(space),
+        ))
+    }
+
+    /// A tuner for the general controller (spec §16) at `index` of `base`'s
+    /// controllers: every numeric parameter of its terms and every rule
+    /// weight ([`GeneralSpace`]), from the controller as it is. Errors name
+    /// the option: `start` must be `current` (the saturation fit is the
+    /// paper's), `params` `all`, `symmetric` not asked for.
+    pub fn for_general(
+        base: Scenario,
+        index: usize,
+        mut options: TuneOptions,
+    ) -> Result<Tuner, ScenarioError> {
+        options.validate()?;
+        base.validate()?;
+        let fail = |path: &str, message: String| ScenarioError {
+            path: path.into(),
+            message,
+        };
+        let Some(fll) = base.controllers.get(index).and_then(|e| e.own_fll()) else {
+            return Err(fail(
+                "controller",
+                format!("controllers[{index}] is not a general (fll) controller"),
+            ));
+        };
+        if options.start != Start::Current {
+            return Err(fail(
+                "start",
+                "must be current for a general controller (the saturation fit is the paper's controller's)".into(),
+            ));
+        }
+        if options.params != ParamKind::All {
+            return Err(fail(
+                "params",
+                format!(
+                    "must be all for a general controller (every term parameter and rule weight), got {}",
+                    options.params.name()
+                ),
+            ));
+        }
+        if options.symmetric == Some(true) {
+            return Err(fail(
+                "symmetric",
+                "is for the paper's controller; a general controller is tuned as it is written"
+                    .into(),
+            ));
+        }
+        options.symmetric = Some(false);
+        let space = GeneralSpace::new(fll)?;
+        let current = Subject::General(fll.to_string());
+        Ok(Tuner::with_space(
             base,
+            current,
+            Some(index),
+            options,
+            SearchSpace::General(space),
+        ))
+    }
+
+    fn with_space(
+        base: Scenario,
+        current: Subject,
+        target: Option<usize>,
+        options: TuneOptions,
+        space: SearchSpace,
+    ) -> Tuner {
+        let search = Search::new(space.dim());
+        Tuner {
+            base,
+            current,
+            target,
             options,
             space,
             search,
@@ -638,7 +803,7 @@ impl Tuner {
             chosen: None,
             selected: false,
             validation: BTreeMap::new(),
-        })
+        }
     }
 
     /// The options, with defaults filled in (`symmetric` resolved).
@@ -696,13 +861,7 @@ impl Tuner {
     }
 
     /// Queues one controller on one suite and returns its jobs.
-    fn unit(
-        &mut self,
-        role: Role,
-        kind: ControllerKind,
-        fuzzy: FuzzyController,
-        which: Suite,
-    ) -> Vec<Job> {
+    fn unit(&mut self, role: Role, kind: ControllerKind, fuzzy: Subject, which: Suite) -> Vec<Job> {
         let unit = self.next_unit;
         self.next_unit += 1;
         let label = match &role {
@@ -718,14 +877,32 @@ impl Tuner {
             let id = self.next_id;
             self.next_id += 1;
             let mut scenario = self.base.clone();
-            scenario.fuzzy = fuzzy.clone();
-            scenario.controllers = vec![kind.into()];
+            // The one controller the job runs: a kind on the document's
+            // parameters, or for a general candidate its entry with the
+            // candidate's text (named as the controller tuned).
+            let entry: fuzzynav::ControllerEntry = match (&fuzzy, kind, self.target) {
+                (Subject::General(text), ControllerKind::Fuzzy, Some(i)) => {
+                    fuzzynav::ControllerEntry::Named(fuzzynav::NamedController {
+                        name: self.base.controllers[i].name().to_string(),
+                        kind,
+                        fuzzy: None,
+                        boundary: None,
+                        fll: Some(text.clone()),
+                    })
+                }
+                (Subject::Paper(f), _, _) => {
+                    scenario.fuzzy = f.clone();
+                    kind.into()
+                }
+                _ => kind.into(),
+            };
+            scenario.controllers = vec![entry.clone()];
             let job = Job {
                 id,
                 role: label.clone(),
                 scenario,
                 config: BatchConfig {
-                    controllers: vec![kind.into()],
+                    controllers: vec![entry],
                     ..c
                 },
             };
@@ -749,7 +926,7 @@ impl Tuner {
         if !self.pending.is_empty() {
             return self.pending.values().map(|(j, _, _)| j.clone()).collect();
         }
-        let current = self.base.fuzzy.clone();
+        let current = self.current.clone();
         match self.phase {
             Phase::References => {
                 let mut jobs = self.unit(
@@ -799,7 +976,7 @@ impl Tuner {
                 jobs.extend(self.unit(
                     Role::Finalist(None),
                     ControllerKind::Fuzzy,
-                    self.base.fuzzy.clone(),
+                    self.current.clone(),
                     Suite::Selection,
                 ));
                 for k in finalists {
@@ -890,7 +1067,7 @@ impl Tuner {
             for x in self.search.ask() {
                 let fuzzy =
                     if self.candidates.is_empty() && asked == 0 && x.iter().all(|v| *v == 0.0) {
-                        self.space.start().clone()
+                        self.space.start()
                     } else {
                         self.space.decode(&x)
                     };
@@ -923,10 +1100,10 @@ impl Tuner {
         }
     }
 
-    fn best_controller(&self) -> FuzzyController {
+    fn best_controller(&self) -> Subject {
         match (self.improved(), self.best_index()) {
             (true, Some(k)) => self.candidates[k].fuzzy.clone(),
-            _ => self.base.fuzzy.clone(),
+            _ => self.current.clone(),
         }
     }
 
@@ -1035,7 +1212,7 @@ impl Tuner {
         Ok(())
     }
 
-    fn finish(&mut self, role: Role, fuzzy: FuzzyController, pooled: Pooled) {
+    fn finish(&mut self, role: Role, fuzzy: Subject, pooled: Pooled) {
         match role {
             Role::Reference(which) => {
                 self.references.insert(which, pooled);
@@ -1325,12 +1502,21 @@ impl Tuner {
         front
     }
 
-    /// The base scenario with only `fuzzy` replaced by the report's best
-    /// (what `--out` writes), once done.
+    /// The base scenario with only the tuned controller replaced by the
+    /// report's best (what `--out` writes), once done: the document's
+    /// `fuzzy`, or a general controller's `fll`.
     pub fn tuned_scenario(&self) -> Option<Scenario> {
         let r = self.report()?;
         let mut s = self.base.clone();
-        s.fuzzy = r.best;
+        match (r.best, self.target) {
+            (Subject::Paper(f), _) => s.fuzzy = f,
+            (Subject::General(text), Some(i)) => {
+                if let fuzzynav::ControllerEntry::Named(n) = &mut s.controllers[i] {
+                    n.fll = Some(text);
+                }
+            }
+            (Subject::General(_), None) => unreachable!("a general tuner has a target"),
+        }
         Some(s)
     }
 }
