@@ -25,11 +25,13 @@
 mod core;
 pub mod fis;
 pub mod fll;
+mod general;
 pub mod model;
 mod shape;
 pub mod text;
 
 pub use crate::core::{export, import_into, model_of, Imported};
+pub use general::{import_general, GeneralImportError};
 pub use model::Model;
 
 /// A refusal: the 1-based line it concerns and what is wrong there.
