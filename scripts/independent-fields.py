@@ -16,7 +16,9 @@ and, for every fuzzy controller, its collisions against `sign`'s and
         [--fields 500] [--seed 2026] [--distribution corridor|open]
 
 TUNED.json is a scenario written by `fuzzynav tune … --out`; only its `fuzzy`
-object is used, on `paper-static`'s robot, planner and time limit.
+object is used, on `paper-static`'s robot, planner and time limit; or, when it
+has general controllers (spec §16: controller objects with `fll`), those,
+each named `TUNED.json:NAME`.
 
 Two distributions, neither of them the tuner's training generators:
 - `corridor` (the default): the straight `paper-static` route, start (0, 0),
@@ -166,7 +168,11 @@ def main():
     tuned = []
     for path in a.tuned:
         with open(path) as f:
-            tuned.append((path, json.load(f)["fuzzy"]))
+            doc = json.load(f)
+        # A general controller (spec §16: a controller object with `fll`)
+        # runs as itself; otherwise the document's `fuzzy` is the tuned one.
+        general = [c for c in doc.get("controllers", []) if isinstance(c, dict) and c.get("fll")]
+        tuned.append((path, doc["fuzzy"], general))
     base = json.loads(cli("show", "paper-static"))
     rng = random.Random(a.seed)
     # Per controller name: a list of (collided, reached, tv) per field.
@@ -181,10 +187,14 @@ def main():
             ref = copy.deepcopy(field)
             ref.update(controllers=["sign", "saturation", "fuzzy"])
             docs.append((ref, {"fuzzy": "fuzzy (default)"}))
-            for path, fuzzy in tuned:
+            for path, fuzzy, general in tuned:
                 d = copy.deepcopy(field)
-                d.update(fuzzy=fuzzy, controllers=["fuzzy"])
-                docs.append((d, {"fuzzy": path}))
+                if general:
+                    d.update(version=3, controllers=general)
+                    docs.append((d, {c["name"]: f"{path}:{c['name']}" for c in general}))
+                else:
+                    d.update(fuzzy=fuzzy, controllers=["fuzzy"])
+                    docs.append((d, {"fuzzy": path}))
             for d, names in docs:
                 p = os.path.join(tmp, "field.json")
                 with open(p, "w") as f:

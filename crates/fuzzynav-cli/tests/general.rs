@@ -110,24 +110,18 @@ fn import_as_binds_inputs_by_name_and_the_result_runs_and_batches() {
     .unwrap();
     assert_eq!(again["controllers"].as_array().unwrap().len(), 4);
     // The batch runs it, the same bytes on one thread and on two.
-    let one = ok(&[
-        "batch",
-        "--scenario",
-        file,
-        "--episodes",
-        "6",
-        "--threads",
-        "1",
-    ]);
-    let two = ok(&[
-        "batch",
-        "--scenario",
-        file,
-        "--episodes",
-        "6",
-        "--threads",
-        "2",
-    ]);
+    let batch = |threads| {
+        ok(&[
+            "batch",
+            "--scenario",
+            file,
+            "--episodes",
+            "6",
+            "--threads",
+            threads,
+        ])
+    };
+    let (one, two) = (batch("1"), batch("2"));
     assert_eq!(one, two);
     let b: Value = serde_json::from_str(&one).unwrap();
     assert_eq!(b["summary"]["controllers"][3]["controller"], "mam");
