@@ -2,7 +2,7 @@
 //! defuzzification, in pyfuzzylite 8.0.6's order of evaluation.
 
 use crate::ops::{Hedge, SNorm, TNorm};
-use crate::term::{nmax, Kind, Term};
+use crate::term::{nmax, nmin, Kind, Term};
 
 /// A fuzzy inference system: Mamdani, Takagi–Sugeno, Tsukamoto or a mix
 /// (fuzzylite's hybrid), with any number of inputs and outputs.
@@ -494,6 +494,42 @@ impl OutputVariable {
             .map_or(0.0, |g| g.1)
     }
 
+    /// For the classic Mamdani output (every activation implied by
+    /// `Minimum`, aggregated by `Maximum`): each activated term once, with
+    /// the largest degree any rule gave it. The maximum over rules of
+    /// min(d, μ(x)) is exactly min(max d, μ(x)) per term (min and max round
+    /// nothing and propagate NaN whatever the order), so the aggregated
+    /// output is the same to the bit with each term evaluated once per point
+    /// instead of once per rule. `None` for any other engine.
+    fn min_max_degrees(&self) -> Option<Vec<(usize, f64)>> {
+        if self.aggregation != Some(SNorm::Maximum)
+            || self.fuzzy.is_empty()
+            || self
+                .fuzzy
+                .iter()
+                .any(|a| a.implication != Some(TNorm::Minimum))
+        {
+            return None;
+        }
+        let mut best: Vec<(usize, f64)> = Vec::new();
+        for a in &self.fuzzy {
+            match best.iter_mut().find(|g| g.0 == a.term) {
+                Some(g) => g.1 = nmax(g.1, a.degree),
+                None => best.push((a.term, a.degree)),
+            }
+        }
+        Some(best)
+    }
+
+    /// The aggregated output at `x` from [`Self::min_max_degrees`]'s terms.
+    fn min_max_at(&self, best: &[(usize, f64)], x: f64, inputs: &[f64]) -> f64 {
+        let mut y = 0.0;
+        for &(t, d) in best {
+            y = nmax(y, nmin(d, self.var.terms[t].membership(x, inputs)));
+        }
+        y
+    }
+
     /// The aggregated fuzzy output at `x`.
     fn aggregated(&self, x: f64, inputs: &[f64]) -> f64 {
         let Some(agg) = self.aggregation else {
@@ -570,7 +606,10 @@ impl OutputVariable {
                 let (lo, hi) = (self.var.minimum, self.var.maximum);
                 let dx = (hi - lo) / resolution as f64;
                 let xs = (0..resolution).map(|i| lo + (i as f64 + 0.5) * dx);
-                let pts: Vec<(f64, f64)> = xs.map(|x| (x, self.aggregated(x, inputs))).collect();
+                let pts: Vec<(f64, f64)> = match self.min_max_degrees() {
+                    Some(best) => xs.map(|x| (x, self.min_max_at(&best, x, inputs))).collect(),
+                    None => xs.map(|x| (x, self.aggregated(x, inputs))).collect(),
+                };
                 integral(kind, &pts)
             }
         }
@@ -678,5 +717,51 @@ fn mean(v: &[f64]) -> f64 {
         f64::NAN
     } else {
         pairwise_sum(v) / v.len() as f64
+    }
+}
+
+#[cfg(test)]
+mod min_max_tests {
+    /// The classic Mamdani shortcut gives the aggregated output of the
+    /// general fold, to the bit, at every sample of every output.
+    #[test]
+    fn the_min_max_shortcut_is_the_general_fold_bit_for_bit() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/");
+        let mut checked = 0;
+        for name in [
+            "mamdani.fll",
+            "mamdani.fis",
+            "norms.fll",
+            "defuzzifiers.fll",
+        ] {
+            let text = std::fs::read_to_string(format!("{dir}{name}")).unwrap();
+            let mut e = crate::parse(name, &text).unwrap();
+            for k in 0..60 {
+                for i in 0..e.inputs.len() {
+                    let v = &e.inputs[i].var;
+                    let x =
+                        v.minimum + (v.maximum - v.minimum) * ((k * 13 + i * 7) % 59) as f64 / 58.0;
+                    e.set_input(i, x);
+                }
+                e.process();
+                let inputs: Vec<f64> = e.inputs.iter().map(|v| v.value).collect();
+                for o in &e.outputs {
+                    let Some(best) = o.min_max_degrees() else {
+                        continue;
+                    };
+                    for j in 0..101 {
+                        let x = o.var.minimum + (o.var.maximum - o.var.minimum) * j as f64 / 100.0;
+                        let y = o.min_max_at(&best, x, &inputs);
+                        assert_eq!(
+                            y.to_bits(),
+                            o.aggregated(x, &inputs).to_bits(),
+                            "{name} x={x}"
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
     }
 }
