@@ -3,7 +3,7 @@
 //! Every controller sees the same planner output; they differ only here.
 
 use crate::check::Checker;
-use crate::fuzzy::{FuzzyController, FuzzyEngine};
+use crate::fuzzy::{Explanation, FuzzyController, FuzzyEngine};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_2;
 
@@ -58,10 +58,19 @@ pub enum Controller {
     General(Box<crate::general::GeneralLaw>),
 }
 
-/// Clamps a heading error to the fuzzy input universe [−π/2, π/2].
+/// Clamps a heading error to the fuzzy input universe [−π/2, π/2]: the
+/// input clamp of every law that reads e alone, written here once (the
+/// fuzzy module computes on the clamped e it is given).
 #[inline]
 pub fn clamp_error(e: f64) -> f64 {
     e.clamp(-FRAC_PI_2, FRAC_PI_2)
+}
+
+/// Clamps a law's ω to ±`omega_max`: the output clamp of every law, the
+/// general one's and the rule viewer's account included, written here once.
+#[inline]
+fn clamp_omega(w: f64, omega_max: f64) -> f64 {
+    w.clamp(-omega_max, omega_max)
 }
 
 impl Controller {
@@ -112,7 +121,17 @@ impl Controller {
             #[cfg(feature = "engine")]
             Controller::General(_) => unreachable!("answered above"),
         };
-        w.clamp(-omega_max, omega_max)
+        clamp_omega(w, omega_max)
+    }
+
+    /// The rule viewer's account of the ω [`Controller::omega`] gives at
+    /// heading error `e`, with the same clamps (so its `omega` is that ω bit
+    /// for bit); `None` for a law that has no rules to show.
+    pub fn explain(&self, e: f64, omega_max: f64) -> Option<Explanation> {
+        match self {
+            Controller::Fuzzy(f) => Some(f.explain(e, omega_max)),
+            _ => None,
+        }
     }
 
     /// The robot's ω at one step, from the signals the world computed
@@ -130,7 +149,7 @@ impl Controller {
                 if w.is_nan() {
                     0.0
                 } else {
-                    w.clamp(-omega_max, omega_max)
+                    clamp_omega(w, omega_max)
                 }
             }
             _ => self.omega(s.heading_error, omega_max),
@@ -146,6 +165,29 @@ impl Controller {
             Controller::General(_) => self.clone().command(s, omega_max),
             _ => self.omega(s.heading_error, omega_max),
         }
+    }
+}
+
+// The rule viewer's entry points are methods of the fuzzy document and its
+// engine, but they live here, beside the clamps they apply, so that the
+// fuzzy module stays a leaf that knows nothing of robots or their limits.
+impl FuzzyController {
+    /// How the controller turns heading error `e` into ω, for the rule
+    /// viewer: `e` is clamped and ω computed exactly as the simulation does
+    /// ([`FuzzyEngine::explain`]).
+    pub fn explain(&self, e: f64, omega_max: f64) -> Explanation {
+        self.compile().explain(e, omega_max)
+    }
+}
+
+impl FuzzyEngine {
+    /// The rule viewer's account of one evaluation at `e`, inside the
+    /// clamps every law runs in (e to [−π/2, π/2], ω to ±`omega_max`), so
+    /// its `omega` is exactly what [`Controller::omega`] gives.
+    pub fn explain(&self, e: f64, omega_max: f64) -> Explanation {
+        let mut x = self.explanation(clamp_error(e));
+        x.omega = clamp_omega(x.omega, omega_max);
+        x
     }
 }
 
@@ -166,6 +208,9 @@ pub mod limits {
     /// Longest `fll` text of a controller, in bytes (the formats' 1 MiB
     /// file limit would let one robot's controller dwarf the scenario).
     pub const MAX_FLL_BYTES: usize = 256 * 1024;
+    /// Largest saturation boundary b, radians (0 < b ≤ π): a heading error is
+    /// never larger than π, so a wider linear band would be meaningless.
+    pub const MAX_BOUNDARY: f64 = std::f64::consts::PI;
 }
 
 /// Whether `name` is a valid controller name: 1 to
@@ -369,7 +414,7 @@ pub(crate) fn check_controllers(c: &mut Checker, path: &str, list: &[ControllerE
                     b,
                     0.0,
                     false,
-                    crate::scenario::limits::MAX_BOUNDARY,
+                    limits::MAX_BOUNDARY,
                 );
             } else {
                 c.fail(

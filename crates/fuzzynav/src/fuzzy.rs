@@ -8,8 +8,7 @@
 //! engine is built from them once per edit and keeps the paper's all-Gaussian,
 //! rule-less controller on today's fast path, bit for bit.
 
-use crate::check::Checker;
-use crate::scenario::ScenarioError;
+use crate::check::{Checker, ScenarioError};
 use serde::de::Error as _;
 use serde::ser::SerializeMap;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
@@ -280,7 +279,7 @@ impl FuzzyController {
 
     /// Raw Sugeno output for an already clamped `e`, before the ω clamp, with
     /// the no-set-fires fallback. Compiles on every call: loops should hold a
-    /// [`FuzzyEngine`] (or a [`crate::Controller`]) instead.
+    /// [`FuzzyEngine`] (or the controller built from it) instead.
     pub fn output(&self, e: f64) -> f64 {
         self.compile().output(e)
     }
@@ -288,12 +287,6 @@ impl FuzzyController {
     /// Each set's activation μ_i(e) at `e` (already clamped), for the rule viewer.
     pub fn activations(&self, e: f64) -> Vec<f64> {
         self.sets.iter().map(|s| s.membership.eval(e)).collect()
-    }
-
-    /// How the controller turns heading error `e` into ω, for the rule
-    /// viewer: `e` is clamped and ω computed exactly as the simulation does.
-    pub fn explain(&self, e: f64, omega_max: f64) -> Explanation {
-        self.compile().explain(e, omega_max)
     }
 
     /// Checks every field against [`limits`]; errors name the path under

@@ -270,9 +270,9 @@ pub mod limits {
     /// Largest |coordinate| and |length|, metres: beyond this f64 positions
     /// lose the millimetre precision the geometry relies on.
     pub const MAX_COORD: f64 = 1e6;
-    /// Largest saturation boundary b, radians (0 < b ≤ π): a heading error is
-    /// never larger than π, so a wider linear band would be meaningless.
-    pub const MAX_BOUNDARY: f64 = std::f64::consts::PI;
+    /// Largest saturation boundary b, radians (the bound lives with the
+    /// controllers, which check an entry's own `boundary` against it too).
+    pub use crate::controller::limits::MAX_BOUNDARY;
     /// Most episodes in one batch: keeps a typo from running for days.
     pub const MAX_EPISODES: u64 = 1_000_000;
     /// Most obstacles per batch episode.

@@ -38,7 +38,8 @@ fn no_set_fires(z2_min: f64) -> bool {
 /// One fuzzy evaluation spelled out (the page's rule viewer and Eq. 9 readout).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Explanation {
-    /// The heading error, clamped to [−π/2, π/2].
+    /// The heading error the controller read (a robot's controller, and
+    /// `FuzzyController::explain`, clamp it to [−π/2, π/2] first).
     pub e: f64,
     /// Each set's activation μ_i(e).
     pub mu: Vec<f64>,
@@ -53,7 +54,8 @@ pub struct Explanation {
     pub fallback: bool,
     /// With `fallback`, the set whose centre is nearest `e`.
     pub nearest: Option<usize>,
-    /// The command, clamped to ±ω_max.
+    /// The command: clamped to ±ω_max by `FuzzyController::explain`, the
+    /// raw Sugeno output from [`FuzzyEngine::explanation`].
     pub omega: f64,
 }
 
@@ -477,10 +479,11 @@ impl FuzzyEngine {
         }
     }
 
-    /// The rule viewer's account of one evaluation at `e` (clamped here to
-    /// [−π/2, π/2]); `omega` is exactly what [`crate::Controller::omega`] gives.
-    pub fn explain(&self, e: f64, omega_max: f64) -> Explanation {
-        let e = crate::controller::clamp_error(e);
+    /// The rule viewer's account of one evaluation at an already clamped
+    /// `e`, with `omega` the raw output [`FuzzyEngine::output`] gives: the
+    /// clamps are the controller's, so this module reads nothing of it
+    /// (`FuzzyEngine::explain` applies them).
+    pub fn explanation(&self, e: f64) -> Explanation {
         match &self.imp {
             Imp::Paper(p) => {
                 let (v, nearest) = self.mirrored(e).unwrap_or_else(|| p.output(e));
@@ -500,7 +503,7 @@ impl FuzzyEngine {
                     sum_mu_y,
                     fallback: nearest.is_some(),
                     nearest,
-                    omega: v.clamp(-omega_max, omega_max),
+                    omega: v,
                 }
             }
             Imp::Rules(r) => {
@@ -523,7 +526,7 @@ impl FuzzyEngine {
                     sum_mu_y,
                     fallback: nearest.is_some(),
                     nearest,
-                    omega: v.clamp(-omega_max, omega_max),
+                    omega: v,
                 }
             }
         }
