@@ -8,7 +8,7 @@
 
 use clap::{Parser, Subcommand};
 use fuzzynav::controller::ControllerKind;
-use fuzzynav::scenario::{self, all_presets, limits, preset};
+use fuzzynav::scenario::{all_presets, limits, preset};
 use fuzzynav::world::{csv_number, World, TRACE_CSV_HEADER};
 use fuzzynav::{format_number, DVec2, Metrics, Scenario, ScenarioError};
 use serde::Serialize;
@@ -32,7 +32,7 @@ mod tune;
 
 /// Most samples `surface` accepts: enough for any plot, small enough that a
 /// typo cannot fill the disk (the core's bound, shared with the page).
-const MAX_SAMPLES: usize = limits::MAX_SAMPLES;
+const MAX_SAMPLES: usize = fuzzynav::sampling::MAX_SAMPLES;
 
 /// Preset used by `surface` when no scenario is given: its fuzzy controller is
 /// spec §3's default and its ω_max the paper's 0.3 rad/s.
@@ -502,7 +502,7 @@ fn surface(
     let w = s.robot.omega_max;
     writeln!(out, "e,fuzzy,sign").map_err(stdout_error)?;
     for i in 0..samples {
-        let e = scenario::grid_point(from, to, i, samples);
+        let e = fuzzynav::sampling::grid_point(from, to, i, samples);
         // The trace's spelling: shortest round-trip, exponent when shorter.
         writeln!(
             out,

@@ -42,17 +42,15 @@ use std::f64::consts::PI;
 /// The preset the CLI and the page use as the base scenario when none is given.
 pub const BASE_PRESET: &str = "paper-static";
 
-/// Most episodes in one batch and most obstacles per episode: the bounds
-/// live with every other bound in [`limits`](crate::scenario::limits); re-exported here, where
-/// batch code has always found them.
-pub use crate::scenario::limits::{MAX_BATCH_OBSTACLES, MAX_EPISODES};
-
 mod config;
 pub mod fields;
 mod rng;
 mod summary;
 
-pub use config::{BatchConfig, CountRange, Range};
+pub use config::{limits, BatchConfig, CountRange, Range};
+/// Most episodes in one batch and most obstacles per episode, at the paths
+/// batch code has always found them ([`limits`] has every batch bound).
+pub use limits::{MAX_BATCH_OBSTACLES, MAX_EPISODES};
 pub use rng::{episode_seed, SplitMix64};
 pub use summary::{
     ControllerSummary, Histogram, HistogramSpec, Summary, HISTOGRAM_BINS, HISTOGRAM_BIN_WIDTH,

@@ -25,6 +25,7 @@ pub mod math;
 pub mod metrics;
 pub mod planner;
 pub mod recording;
+pub mod sampling;
 pub mod scenario;
 pub mod signals;
 pub mod stats;

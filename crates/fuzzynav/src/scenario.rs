@@ -270,62 +270,25 @@ pub mod limits {
     /// Largest |coordinate| and |length|, metres: beyond this f64 positions
     /// lose the millimetre precision the geometry relies on.
     pub const MAX_COORD: f64 = 1e6;
+    /// The batch's bounds, which live with the batch configuration
+    /// ([`crate::batch::limits`]); re-exported here, where the page reads
+    /// every bound it clamps its inputs to.
+    pub use crate::batch::limits::{
+        MAX_BATCH_CLEARANCE, MAX_BATCH_FIELD, MAX_BATCH_OBSTACLES, MAX_BATCH_RADIUS, MAX_EPISODES,
+        MAX_EXACT_INTEGER,
+    };
     /// Largest saturation boundary b, radians (the bound lives with the
     /// controllers, which check an entry's own `boundary` against it too).
     pub use crate::controller::limits::MAX_BOUNDARY;
-    /// Most episodes in one batch: keeps a typo from running for days.
-    pub const MAX_EPISODES: u64 = 1_000_000;
-    /// Most obstacles per batch episode.
-    pub const MAX_BATCH_OBSTACLES: u32 = 100;
-    /// Largest radius of a batch episode's obstacles, metres.
-    pub const MAX_BATCH_RADIUS: f64 = 10.0;
-    /// Largest |coordinate| of a batch field's bounds (`field_x`,
-    /// `field_y`), metres.
-    pub const MAX_BATCH_FIELD: f64 = 1000.0;
-    /// Largest clearance kept free around a batch route's start and goal,
-    /// metres.
-    pub const MAX_BATCH_CLEARANCE: f64 = 100.0;
-    /// Largest whole number a JS number (an f64) holds exactly, 2⁵³ − 1: the
-    /// largest seed, episode index or count the page can pass without
-    /// rounding (the core itself accepts any u64 seed).
-    pub const MAX_EXACT_INTEGER: f64 = 9_007_199_254_740_991.0;
-    /// Most points of a sampled curve (`fuzzynav surface --samples`, the
-    /// page's control curves and membership plots).
-    pub const MAX_SAMPLES: usize = 1_000_000;
-    /// Most points of one curve the page's wasm plots (`curves`,
-    /// `memberships`); a request for more gets this many, since a plot never
-    /// needs more and each point crosses the JS boundary.
-    pub const MAX_PLOT_SAMPLES: usize = 10_000;
+    /// The sampled curves' bounds, which live with the sampling grid
+    /// ([`crate::sampling`]); re-exported here for the same readers.
+    pub use crate::sampling::{MAX_PLOT_SAMPLES, MAX_SAMPLES};
 }
 
-/// The `i`-th of `n` ≥ 2 points evenly spaced from `from` to `to`, both
-/// endpoints exact: the one sampling grid of the CLI's `surface` and the
-/// page's curves and membership plots, so both sample the same e.
-///
-/// Interior points are `from + (to − from)·i/(n − 1)`; if `to − from`
-/// overflows (both near ±f64::MAX) the weighted form
-/// `from·(1 − s) + to·s` is used instead, which cannot.
-pub fn grid_point(from: f64, to: f64, i: usize, n: usize) -> f64 {
-    if i == 0 {
-        return from;
-    }
-    if i + 1 >= n {
-        return to;
-    }
-    let d = to - from;
-    if d.is_finite() {
-        from + d * i as f64 / (n - 1) as f64
-    } else {
-        let s = i as f64 / (n - 1) as f64;
-        from * (1.0 - s) + to * s
-    }
-}
-
-/// The whole grid of [`grid_point`]: `n` points from `from` to `to` (`n` < 2
-/// gives just `from`, `n` = 0 nothing).
-pub fn grid(from: f64, to: f64, n: usize) -> impl Iterator<Item = f64> {
-    (0..n).map(move |i| grid_point(from, to, i, n))
-}
+/// The one sampling grid, which lives in its own module
+/// ([`crate::sampling`]); re-exported here, where the page has always found
+/// it.
+pub use crate::sampling::{grid, grid_point};
 
 use crate::check::num;
 pub(crate) use crate::check::Checker;

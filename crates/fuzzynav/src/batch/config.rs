@@ -1,10 +1,32 @@
 //! What a batch runs: [`BatchConfig`], its ranges and its validator.
 
-use super::{route_length, FIELD_END_MARGIN, MAX_BATCH_OBSTACLES, MAX_EPISODES};
-use crate::check::num;
+use super::{route_length, FIELD_END_MARGIN};
+use crate::check::{num, Checker, ScenarioError};
 use crate::controller::{ControllerEntry, ControllerKind};
-use crate::scenario::{limits, Checker, Scenario, ScenarioError};
+use crate::scenario::Scenario;
+use limits::{MAX_BATCH_OBSTACLES, MAX_EPISODES};
 use serde::{Deserialize, Serialize};
+
+/// Bounds on a batch, enforced by [`BatchConfig::validate`] (and, for the
+/// episode count, by the fields reader and the CLI's shards).
+pub mod limits {
+    /// Most episodes in one batch: keeps a typo from running for days.
+    pub const MAX_EPISODES: u64 = 1_000_000;
+    /// Most obstacles per batch episode.
+    pub const MAX_BATCH_OBSTACLES: u32 = 100;
+    /// Largest radius of a batch episode's obstacles, metres.
+    pub const MAX_BATCH_RADIUS: f64 = 10.0;
+    /// Largest |coordinate| of a batch field's bounds (`field_x`,
+    /// `field_y`), metres.
+    pub const MAX_BATCH_FIELD: f64 = 1000.0;
+    /// Largest clearance kept free around a batch route's start and goal,
+    /// metres.
+    pub const MAX_BATCH_CLEARANCE: f64 = 100.0;
+    /// Largest whole number a JS number (an f64) holds exactly, 2⁵³ − 1: the
+    /// largest seed, episode index or count the page can pass without
+    /// rounding (the core itself accepts any u64 seed).
+    pub const MAX_EXACT_INTEGER: f64 = 9_007_199_254_740_991.0;
+}
 
 /// A range of reals; values are drawn uniformly from [min, max).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -190,7 +212,7 @@ impl BatchConfig {
             self.speed,
             0.0,
             true,
-            limits::MAX_OBSTACLE_SPEED,
+            crate::scenario::limits::MAX_OBSTACLE_SPEED,
         );
         check_range(
             &mut c,
