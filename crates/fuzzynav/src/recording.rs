@@ -13,7 +13,8 @@
 //! bit for bit.
 
 use crate::controller::ControllerKind;
-use crate::scenario::{Scenario, ScenarioError};
+use crate::kinematics::wheel_speeds;
+use crate::scenario::{RobotParams, Scenario, ScenarioError};
 use crate::world::{Status, StepRecord, World, TRACE_CSV_HEADER};
 
 /// Steps between two checkpoints. Seeking costs at most this many world
@@ -110,61 +111,49 @@ impl Track {
     }
 
     /// Row `i` as a trace row of robot `robot` (this track's index in the
-    /// recording; wheel speeds are not kept: they are 0 here).
-    pub fn row(&self, robot: usize, i: usize) -> Option<TraceRow> {
+    /// recording), its wheel speeds worked out from its ω with `params`,
+    /// the robot parameters in force at that step ([`Recording::row`] passes
+    /// them), by the step's own arithmetic, so the row is the step's bit for
+    /// bit (a track keeps no wheel speeds: the plots do not need them).
+    pub fn row(&self, robot: usize, i: usize, params: &RobotParams) -> Option<TraceRow> {
+        let omega = *self.omega.get(i)?;
+        let (v_left, v_right) = wheel_speeds(params.speed, omega, params.wheel_base);
         Some(TraceRow {
-            t: *self.t.get(i)?,
+            t: self.t[i],
             robot,
             kind: self.kind,
             x: self.x[i],
             y: self.y[i],
             heading: self.heading[i],
-            omega: self.omega[i],
+            omega,
             e: self.e[i],
             case: self.case[i],
+            v_left,
+            v_right,
         })
     }
-}
 
-/// A row of the trace CSV (spec §7's `t,controller,x,y,heading,omega,e,case`).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct TraceRow {
-    /// Time t = k·τ.
-    pub t: f64,
-    /// Which robot: its index in the scenario's `controllers`.
-    pub robot: usize,
-    /// The kind of controller that drove it.
-    pub kind: ControllerKind,
-    /// Position at t.
-    pub x: f64,
-    /// Position at t.
-    pub y: f64,
-    /// Heading at t.
-    pub heading: f64,
-    /// Command ω applied over [t, t + τ).
-    pub omega: f64,
-    /// Heading error e from the planner.
-    pub e: f64,
-    /// Planner case (0–4).
-    pub case: u8,
-}
-
-impl TraceRow {
-    /// The CSV row, formatted exactly as [`StepRecord::csv_row`]; `name`
-    /// is the robot's controller's name.
-    pub fn csv_row(&self, name: &str) -> String {
+    /// Row `i` of the trace CSV, without the line break, as
+    /// [`StepRecord::csv_row`] spells it (the CSV has no wheel speeds, so
+    /// this needs no robot parameters).
+    fn csv_row(&self, i: usize) -> String {
         crate::world::csv_row(
-            self.t,
-            name,
-            self.x,
-            self.y,
-            self.heading,
-            self.omega,
-            self.e,
-            self.case,
+            self.t[i],
+            &self.name,
+            self.x[i],
+            self.y[i],
+            self.heading[i],
+            self.omega[i],
+            self.e[i],
+            self.case[i],
         )
     }
 }
+
+/// A row of the trace CSV (spec §7's `t,controller,x,y,heading,omega,e,case`)
+/// is a step's record: one type, so a recorded row, a peeked one
+/// ([`next_row`]) and the step's own are the same value.
+pub type TraceRow = StepRecord;
 
 /// A run with its edit log, checkpoints and trace: any past step can be
 /// rebuilt exactly.
@@ -347,7 +336,17 @@ impl Recording {
         let tr = self.tracks.get(robot)?;
         let t = k as f64 * self.head.scenario().dt;
         let i = tr.rows_before(t);
-        tr.row(robot, i).filter(|r| r.t == t)
+        tr.row(robot, i, &self.scenario_at(k).robot)
+            .filter(|r| r.t == t)
+    }
+
+    /// The scenario in force at step `k` (k ≤ the head's): the last edit
+    /// applied at or before k, else the one the run started with.
+    pub fn scenario_at(&self, k: usize) -> &Scenario {
+        let applied = self.edits.partition_point(|e| e.k <= k);
+        self.edits[..applied]
+            .last()
+            .map_or(&self.initial, |e| &e.scenario)
     }
 
     /// The recorded trace as CSV, header first, rows in step order and, within
@@ -371,11 +370,7 @@ impl Recording {
             let t = self.tracks[i].t[next[i]];
             for (j, tr) in self.tracks.iter().enumerate() {
                 if next[j] < tr.len() && tr.t[next[j]] == t {
-                    out.push_str(
-                        &tr.row(j, next[j])
-                            .map(|r| r.csv_row(&tr.name))
-                            .unwrap_or_default(),
-                    );
+                    out.push_str(&tr.csv_row(next[j]));
                     out.push('\n');
                     next[j] += 1;
                 }
@@ -400,45 +395,10 @@ impl Recording {
 }
 
 /// The trace row robot `i` of `world` will write with its next step, or
-/// `None` if it will not step (arrived, timed out, or about to be either).
-/// The same arithmetic as [`World::step`] (the planner through
-/// [`Scenario::plan_at`], then the controller), so it is that row bit for bit.
+/// `None` if it will not step (arrived, timed out, or about to be either):
+/// [`World::peek`], the step's own arithmetic, so it is that row bit for bit.
 pub fn next_row(world: &World, i: usize) -> Option<TraceRow> {
-    let r = world.robots().get(i)?;
-    if r.status != Status::Running {
-        return None;
-    }
-    let s = world.scenario();
-    let p = r.pose.position();
-    if p.distance(s.goal.into()) <= s.goal_tolerance || world.k() >= world.n() {
-        return None;
-    }
-    let t = world.time();
-    let plan = s.plan_at(p, r.pose.heading, t);
-    Some(TraceRow {
-        t,
-        robot: i,
-        kind: r.metrics.kind(),
-        x: r.pose.x,
-        y: r.pose.y,
-        heading: r.pose.heading,
-        omega: {
-            let signals = crate::signals::Signals::compute(
-                p,
-                s.robot.radius,
-                plan.e,
-                r.last.map(|l| l.e),
-                s.dt,
-                plan.disc_center,
-                plan.disc_radius,
-                s.goal.into(),
-                s.obstacles.iter().map(|o| (o.center_at(t), o.radius)),
-            );
-            r.controller.peek(&signals, s.robot.omega_max)
-        },
-        e: plan.e,
-        case: plan.case,
-    })
+    world.peek(i)
 }
 
 impl Recording {

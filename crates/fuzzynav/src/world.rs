@@ -6,6 +6,7 @@ use crate::kinematics::{wheel_speeds, Pose};
 use crate::metrics::Metrics;
 use crate::planner::Plan;
 use crate::scenario::{Scenario, ScenarioError};
+use crate::signals::Signals;
 use glam::DVec2;
 use serde::Serialize;
 
@@ -21,7 +22,9 @@ pub enum Status {
     TimedOut,
 }
 
-/// One row of the trace: the state at time t and the command applied from it.
+/// One row of the trace: the state at time t and the command applied from
+/// it. A recording's rows are this type too
+/// ([`crate::recording::TraceRow`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct StepRecord {
     /// Time t = k·τ.
@@ -65,7 +68,7 @@ pub struct Robot {
     /// Its latest step record, if it has taken one.
     pub last: Option<StepRecord>,
     /// The signals of its latest step (spec §16; all 0 before the first).
-    pub signals: crate::signals::Signals,
+    pub signals: Signals,
 }
 
 /// A running simulation.
@@ -121,7 +124,7 @@ impl World {
                 metrics: Metrics::new(entry.name(), entry.kind(), s.shows_kinds()),
                 plan: Plan::default(),
                 last: None,
-                signals: crate::signals::Signals::default(),
+                signals: Signals::default(),
             })
             .collect()
     }
@@ -227,103 +230,226 @@ impl World {
         if self.finished() {
             return false;
         }
-        let s = &self.scenario;
-        let t = self.k as f64 * s.dt;
+        let t = self.time();
         // 1. Obstacle positions at t (computed from t, never accumulated).
-        self.centers.clear();
-        // Same arithmetic as `Obstacle::center_at`, so the same bits.
-        self.centers.extend(
-            s.obstacles
-                .iter()
-                .zip(&self.directions)
-                .map(|(o, u)| DVec2::new(o.x, o.y) + *u * (o.speed * t)),
-        );
-        let goal: DVec2 = s.goal.into();
-        for (robot, r) in self.robots.iter_mut().enumerate() {
+        centers_into(&self.scenario, &self.directions, t, &mut self.centers);
+        let at = StepAt {
+            scenario: &self.scenario,
+            k: self.k,
+            n: self.n,
+            centers: &self.centers,
+        };
+        for (i, r) in self.robots.iter_mut().enumerate() {
             if r.status != Status::Running {
                 continue;
             }
-            let p = r.pose.position();
-            // 2. Clearance sample.
-            if !s.obstacles.is_empty() {
-                let clearance = self
-                    .centers
-                    .iter()
-                    .zip(&s.obstacles)
-                    .map(|(c, o)| p.distance(*c) - o.radius - s.robot.radius)
-                    .fold(f64::INFINITY, f64::min);
-                r.metrics.sample_clearance(clearance);
-            }
-            // 3. Arrival, or the end of the run.
-            if p.distance(goal) <= s.goal_tolerance {
-                r.status = Status::Arrived;
-                r.metrics.reached = true;
-                r.metrics.time_to_goal = Some(t);
-                continue;
-            }
-            if self.k >= self.n {
-                r.status = Status::TimedOut;
-                continue;
-            }
-            // 4. Plan.
-            s.planner.plan_into(
-                p,
-                r.pose.heading,
-                goal,
-                s.robot.radius,
-                self.centers
-                    .iter()
-                    .zip(&s.obstacles)
-                    .map(|(c, o)| (*c, o.radius)),
-                &mut r.plan,
-            );
-            // The signals a controller may read (spec §16), beside e.
-            r.signals = crate::signals::Signals::compute(
-                p,
-                s.robot.radius,
-                r.plan.e,
+            // The step refills the robot's plan in place (no allocation) and
+            // steps its controller, whose state (a general controller's)
+            // moves on; it only reads the rest of the robot.
+            let outcome = at.next(
+                i,
+                r.pose,
                 r.last.map(|l| l.e),
-                s.dt,
-                r.plan.disc_center,
-                r.plan.disc_radius,
-                goal,
-                self.centers
-                    .iter()
-                    .zip(&s.obstacles)
-                    .map(|(c, o)| (*c, o.radius)),
+                r.metrics.kind(),
+                &mut r.plan,
+                |signals, omega_max| r.controller.command(signals, omega_max),
             );
-            // 5. Control.
-            let omega = r.controller.command(&r.signals, s.robot.omega_max);
-            // 6. Integrate with (V, ω) held over τ.
-            let next = r.pose.integrate(s.robot.speed, omega, s.dt);
-            let (v_left, v_right) = wheel_speeds(s.robot.speed, omega, s.robot.wheel_base);
-            let rec = StepRecord {
-                t,
-                robot,
-                kind: r.metrics.kind(),
-                x: r.pose.x,
-                y: r.pose.y,
-                heading: r.pose.heading,
-                omega,
-                e: r.plan.e,
-                case: r.plan.case,
-                v_left,
-                v_right,
-            };
-            r.metrics
-                .command(omega, r.last.map(|l| l.omega), next.position().distance(p));
-            r.pose = next;
-            r.last = Some(rec);
-            record(&rec);
+            if let Some(c) = outcome.clearance {
+                r.metrics.sample_clearance(c);
+            }
+            match outcome.next {
+                Next::Arrives => {
+                    r.status = Status::Arrived;
+                    r.metrics.reached = true;
+                    r.metrics.time_to_goal = Some(t);
+                }
+                Next::TimesOut => r.status = Status::TimedOut,
+                Next::Moves { row, pose, signals } => {
+                    let moved = pose.position().distance(r.pose.position());
+                    r.metrics.command(row.omega, r.last.map(|l| l.omega), moved);
+                    r.signals = signals;
+                    r.pose = pose;
+                    r.last = Some(row);
+                    record(&row);
+                }
+            }
         }
         self.k += 1;
         !self.finished()
+    }
+
+    /// The row robot `i` will write with its next step, worked out exactly
+    /// as [`World::step`] will (so it is that row bit for bit) but leaving
+    /// the world alone: a general controller answers on a copy of its state
+    /// ([`Controller::peek`]). `None` if the robot will not step (arrived,
+    /// timed out, or about to be either, or no such robot).
+    pub fn peek(&self, i: usize) -> Option<StepRecord> {
+        let r = self.robots.get(i)?;
+        if r.status != Status::Running {
+            return None;
+        }
+        let mut centers = Vec::with_capacity(self.scenario.obstacles.len());
+        centers_into(&self.scenario, &self.directions, self.time(), &mut centers);
+        let at = StepAt {
+            scenario: &self.scenario,
+            k: self.k,
+            n: self.n,
+            centers: &centers,
+        };
+        let outcome = at.next(
+            i,
+            r.pose,
+            r.last.map(|l| l.e),
+            r.metrics.kind(),
+            &mut Plan::default(),
+            |signals, omega_max| r.controller.peek(signals, omega_max),
+        );
+        match outcome.next {
+            Next::Moves { row, .. } => Some(row),
+            Next::Arrives | Next::TimesOut => None,
+        }
     }
 
     /// Runs to the end and returns the metrics.
     pub fn run(&mut self) -> Vec<Metrics> {
         while self.step() {}
         self.metrics()
+    }
+}
+
+/// Obstacle centres at `t`, into `out`: `directions` are the obstacles'
+/// `(cos heading, sin heading)`, so this is the arithmetic of
+/// [`crate::Obstacle::center_at`] (the same bits) without a cos and a sin per
+/// obstacle and step.
+fn centers_into(s: &Scenario, directions: &[DVec2], t: f64, out: &mut Vec<DVec2>) {
+    out.clear();
+    out.extend(
+        s.obstacles
+            .iter()
+            .zip(directions)
+            .map(|(o, u)| DVec2::new(o.x, o.y) + *u * (o.speed * t)),
+    );
+}
+
+/// The world as every robot's step k reads it: the scenario in force, k,
+/// the run's length and the obstacles' centres at t = k·τ. It borrows the
+/// world's parts rather than the world, so that a step can read it while
+/// the robot it moves is borrowed mutably.
+struct StepAt<'a> {
+    scenario: &'a Scenario,
+    k: usize,
+    n: usize,
+    centers: &'a [DVec2],
+}
+
+/// What a robot's step does, as [`StepAt::next`] works it out.
+struct Outcome {
+    /// Item 2's clearance sample, if there are obstacles.
+    clearance: Option<f64>,
+    /// What happens next.
+    next: Next,
+}
+
+/// The three ways a robot's step ends (spec §1, items 3–6).
+enum Next {
+    /// It is within the goal tolerance: it stops, arrived.
+    Arrives,
+    /// The run's last step is past: it stops, timed out.
+    TimesOut,
+    /// It applies `row`'s command and ends the step at `pose`, having read
+    /// `signals`.
+    Moves {
+        row: StepRecord,
+        pose: Pose,
+        signals: Signals,
+    },
+}
+
+impl StepAt<'_> {
+    /// Robot `robot`'s step (spec §1, items 2–6) from `pose`, after a step
+    /// whose error was `previous_e`: the one place the step's order and
+    /// arithmetic live, for [`World::step_with`], which applies the outcome,
+    /// and [`World::peek`], which only reads it. It changes nothing but
+    /// `plan`, which it refills, and whatever `steer` changes: `steer` turns
+    /// the signals and ω_max into ω (the robot's controller stepped or
+    /// peeked).
+    fn next(
+        &self,
+        robot: usize,
+        pose: Pose,
+        previous_e: Option<f64>,
+        kind: ControllerKind,
+        plan: &mut Plan,
+        steer: impl FnOnce(&Signals, f64) -> f64,
+    ) -> Outcome {
+        let s = self.scenario;
+        let t = self.k as f64 * s.dt;
+        let goal: DVec2 = s.goal.into();
+        let p = pose.position();
+        let obstacles = || {
+            self.centers
+                .iter()
+                .zip(&s.obstacles)
+                .map(|(c, o)| (*c, o.radius))
+        };
+        // 2. Clearance sample.
+        let clearance = (!s.obstacles.is_empty()).then(|| {
+            obstacles()
+                .map(|(c, radius)| p.distance(c) - radius - s.robot.radius)
+                .fold(f64::INFINITY, f64::min)
+        });
+        // 3. Arrival, or the end of the run.
+        let stop = if p.distance(goal) <= s.goal_tolerance {
+            Some(Next::Arrives)
+        } else if self.k >= self.n {
+            Some(Next::TimesOut)
+        } else {
+            None
+        };
+        if let Some(next) = stop {
+            return Outcome { clearance, next };
+        }
+        // 4. Plan.
+        s.planner
+            .plan_into(p, pose.heading, goal, s.robot.radius, obstacles(), plan);
+        // The signals a controller may read (spec §16), beside e.
+        let signals = Signals::compute(
+            p,
+            s.robot.radius,
+            plan.e,
+            previous_e,
+            s.dt,
+            plan.disc_center,
+            plan.disc_radius,
+            goal,
+            obstacles(),
+        );
+        // 5. Control.
+        let omega = steer(&signals, s.robot.omega_max);
+        // 6. Integrate with (V, ω) held over τ.
+        let next = pose.integrate(s.robot.speed, omega, s.dt);
+        let (v_left, v_right) = wheel_speeds(s.robot.speed, omega, s.robot.wheel_base);
+        let row = StepRecord {
+            t,
+            robot,
+            kind,
+            x: pose.x,
+            y: pose.y,
+            heading: pose.heading,
+            omega,
+            e: plan.e,
+            case: plan.case,
+            v_left,
+            v_right,
+        };
+        Outcome {
+            clearance,
+            next: Next::Moves {
+                row,
+                pose: next,
+                signals,
+            },
+        }
     }
 }
 
@@ -345,8 +471,8 @@ pub fn csv_number(v: f64) -> String {
 }
 
 /// One trace CSV row, without the line break: the one place that spells the
-/// trace's rows ([`csv_number`]), for [`StepRecord::csv_row`] and
-/// [`crate::recording::TraceRow::csv_row`] alike.
+/// trace's rows ([`csv_number`]), for a step's record
+/// ([`StepRecord::csv_row`]) and a recording's tracks alike.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn csv_row(
     t: f64,
