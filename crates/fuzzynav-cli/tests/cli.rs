@@ -44,8 +44,10 @@ fn robot<'a>(run: &'a Value, kind: &str) -> &'a Value {
 #[test]
 fn presets_lists_every_preset_name() {
     let names: Vec<String> = ok(&["presets"]).lines().map(str::to_string).collect();
-    let expected: Vec<&str> = fuzzynav::scenario::PRESETS.iter().map(|p| p.0).collect();
+    // The command line has the general engine, so it lists its presets too.
+    let expected: Vec<&str> = fuzzynav::scenario::all_presets().map(|p| p.0).collect();
     assert_eq!(names, expected);
+    assert!(names.len() > fuzzynav::scenario::PRESETS.len());
     for required in ["paper-static", "paper-dynamic", "blind-spot"] {
         assert!(names.iter().any(|n| n == required));
     }
@@ -53,7 +55,7 @@ fn presets_lists_every_preset_name() {
 
 #[test]
 fn show_prints_the_preset_document() {
-    for (name, _) in fuzzynav::scenario::PRESETS {
+    for (name, _) in fuzzynav::scenario::all_presets() {
         let text = ok(&["show", name]);
         let parsed = fuzzynav::Scenario::from_json(&text).expect("show output is a valid scenario");
         assert_eq!(Some(parsed), fuzzynav::scenario::preset(name));
