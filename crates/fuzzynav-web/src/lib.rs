@@ -110,7 +110,10 @@ fn scenario_from_js(doc: JsValue) -> Result<Scenario, JsError> {
     )
 }
 
-/// The preset names and descriptions, as `[{name, description}]`.
+/// The preset names and descriptions, as `[{name, description}]`: those
+/// this module can run (`fuzzynav presets`' list in the whole module, whose
+/// core has the general engine; without `mamdani` and the other presets
+/// with a general controller in the lean one).
 #[wasm_bindgen]
 pub fn presets() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
@@ -118,8 +121,7 @@ pub fn presets() -> Result<JsValue, JsError> {
         name: &'static str,
         description: &'static str,
     }
-    let list: Vec<P> = scenario::PRESETS
-        .iter()
+    let list: Vec<P> = scenario::all_presets()
         .map(|(name, description)| P { name, description })
         .collect();
     to_js(&list)

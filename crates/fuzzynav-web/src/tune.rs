@@ -49,6 +49,30 @@ impl Tuner {
         })
     }
 
+    /// A tuner for the general controller (spec §16) at `index` of
+    /// `scenario`'s controllers, as `fuzzynav tune --controller NAME` of a
+    /// general one: every term parameter and rule weight, from the
+    /// controller as it is (`start` must be `current`, which is this
+    /// constructor's default; `params` `all`; no `symmetric`). Throws an
+    /// `Error` naming the option, as the CLI does.
+    #[wasm_bindgen(js_name = forGeneral)]
+    pub fn for_general(scenario: JsValue, index: f64, options: JsValue) -> Result<Tuner, JsError> {
+        let base = crate::scenario_from_js(scenario)?;
+        let explicit_start = !options.is_undefined()
+            && !options.is_null()
+            && js_sys::Reflect::get(&options, &JsValue::from_str("start"))
+                .map(|v| !v.is_undefined() && !v.is_null())
+                .unwrap_or(false);
+        let mut options = options_from_js(options)?;
+        if !explicit_start {
+            options.start = tune::Start::Current;
+        }
+        let index = whole("index", index)? as usize;
+        Ok(Tuner {
+            inner: tune::Tuner::for_general(base, index, options).map_err(js_error)?,
+        })
+    }
+
     /// The jobs to evaluate now, `[{id, role, scenario, config}]`; `[]` when
     /// done. While some job has not been told, returns the untold jobs again.
     pub fn ask(&mut self) -> Result<JsValue, JsError> {
