@@ -22,6 +22,8 @@ import { describeSelection } from './scene-keys.js';
 import { freeSpot } from './placement.js';
 import { DocStore } from './store.js';
 import { fieldNote } from './field-note.js';
+import { loadFullWasm } from './wasm-full.js';
+import { needsGeneralEngine } from './controllers.js';
 
 const DEFAULT_PRESET = 'paper-static';
 /** The preset menu's entry for a scenario that is not (or no longer) a preset. */
@@ -53,7 +55,14 @@ const MAX_NOTICES = 3;
 export class App {
   /** @param {Wasm} wasm */
   constructor(wasm) {
+    /** The module the Sim, the validator and the presets come from: the
+     *  lean first-frame one, until a document needs the general engine
+     *  (`useWholeModule`). */
     this.wasm = wasm;
+    /** Whether `wasm` is the whole module (it stays so once it is). */
+    this.whole = typeof wasm.importGeneral === 'function';
+    /** @type {Promise<void> | null} */
+    this.switching = null;
     this.limits = wasm.limits();
     this.presetList = wasm.presets();
     /** The scenario and its version (web/js/store.js); `doc` and
@@ -107,8 +116,18 @@ export class App {
 
   // ---- start-up ----------------------------------------------------------
 
+  /** Starts on the lean module, or, when the saved or linked scenario has a
+   *  general fuzzy controller, on the whole one (then it returns a promise).
+   *  @returns {void | Promise<void>} */
   start() {
-    const init = loadInitial(this.wasm, DEFAULT_PRESET);
+    const wants = (text) => !this.whole && needsGeneralEngine(text);
+    const init = loadInitial(this.wasm, DEFAULT_PRESET, undefined, wants);
+    if (init.wants) return this.useWholeModule().then(() => this.startWith(loadInitial(this.wasm, DEFAULT_PRESET)));
+    this.startWith(init);
+  }
+
+  /** @param {{doc: Scenario, source: string, problems: any[]}} init */
+  startWith(init) {
     this.scene = new Scene(/** @type {HTMLCanvasElement} */ (document.getElementById('scene')), this);
     this.doc = init.doc;
     this.sim = new this.wasm.Sim(init.doc);
@@ -139,11 +158,70 @@ export class App {
 
   fillPresets() {
     const select = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
+    this.fillPresetOptions();
+    select.addEventListener('change', () => { if (select.value !== CUSTOM) this.loadPreset(select.value); });
+  }
+
+  /** The preset menu's entries: the module's presets (the whole module's
+   *  list adds those with general controllers, e.g. `mamdani`). */
+  fillPresetOptions() {
+    const select = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
     select.replaceChildren(
       ...this.presetList.map((p) => h('option', { value: p.name, title: p.description, text: p.name })),
       h('option', { value: CUSTOM, text: 'custom', disabled: true, title: 'This scenario is not one of the presets (edited, imported or from a link)' }),
     );
-    select.addEventListener('change', () => { if (select.value !== CUSTOM) this.loadPreset(select.value); });
+  }
+
+  // ---- which wasm module runs the page ------------------------------------------
+
+  /** The one place the page's module is chosen: from now on the Sim, the
+   *  validator, the presets and `playground.wasm` are the whole module's
+   *  (loadFullWasm), whose core has the general fuzzy engine (spec §16).
+   *  Called when a document with a general controller arrives; the page
+   *  boots on the lean module otherwise. The current document is run again
+   *  from t = 0 by the new Sim (every caller then replaces or edits it,
+   *  which starts a fresh run anyway). Resolves once switched; idempotent.
+   *  @returns {Promise<void>} */
+  useWholeModule() {
+    if (this.whole) return Promise.resolve();
+    this.switching ??= (async () => {
+      const full = /** @type {Wasm} */ (await loadFullWasm());
+      if (full !== this.wasm) {
+        if (this.sim) {
+          const sim = new full.Sim(this.doc);
+          this.pause();
+          this.sim.free();
+          this.sim = sim;
+        }
+        this.wasm = full;
+        this.limits = full.limits();
+        this.presetList = full.presets();
+        this.presetJson = null;
+        const pg = /** @type {any} */ (window).playground;
+        if (pg && this.sim) pg.wasm = full;
+      }
+      this.whole = true;
+      if (this.sim) {
+        this.fillPresetOptions();
+        this.histories = this.doc.controllers.map(() => new History());
+        this.acc = 0;
+        this.plots.resetAxis();
+        this.afterDocChange({ persist: false });
+      }
+    })();
+    return this.switching;
+  }
+
+  /** Runs `then` on the module `input` (a document or its JSON text) needs:
+   *  at once, or (a general controller on the lean module) after
+   *  `useWholeModule`, as a promise.
+   *  @template T
+   *  @param {unknown} input
+   *  @param {() => T} then
+   *  @returns {T | Promise<T>} */
+  inModuleFor(input, then) {
+    if (this.whole || !needsGeneralEngine(input)) return then();
+    return this.useWholeModule().then(then);
   }
 
   bindToolbar() {
@@ -248,6 +326,10 @@ export class App {
    * @param {{fit?: boolean, persist?: boolean}} [options]
    */
   replaceDoc(doc, { fit = true, persist = true } = {}) {
+    if (!this.whole && needsGeneralEngine(doc)) {
+      this.useWholeModule().then(() => this.replaceDoc(doc, { fit, persist })).catch((err) => showFailure(err, 'The whole module could not load'));
+      return;
+    }
     const sim = new this.wasm.Sim(doc); // throws on an invalid document, before anything changes
     this.sim.free();
     this.sim = sim;
@@ -354,6 +436,11 @@ export class App {
    * @param {string} fileName
    */
   importText(text, fileName) {
+    if (!this.whole && needsGeneralEngine(text)) {
+      return this.useWholeModule().then(() => this.importText(text, fileName), (err) => {
+        this.notice('error', `Could not import ${fileName}`, err.message || String(err));
+      });
+    }
     try {
       const doc = this.wasm.parseScenario(text);
       this.replaceKeepingHistory(doc);
@@ -398,6 +485,10 @@ export class App {
     let text = null;
     try {
       text = base64urlDecode(decodeURIComponent(param));
+      if (!this.whole && needsGeneralEngine(text)) {
+        this.useWholeModule().then(() => this.onHashChange(), (err) => showFailure(err, 'The whole module could not load'));
+        return;
+      }
       const doc = this.wasm.parseScenario(text);
       this.pause();
       this.replaceDoc(doc);
@@ -785,7 +876,7 @@ export class App {
       /** The current scenario document (a copy). */
       scenario: () => structuredClone(this.doc),
       /** Replaces the scenario; throws an Error naming the field on bad input and changes nothing. */
-      setScenario: (obj) => {
+      setScenario: (obj) => this.inModuleFor(obj, () => {
         let doc;
         try {
           doc = this.wasm.validate(obj);
@@ -796,7 +887,10 @@ export class App {
         this.replaceDoc(doc);
         this.persistNow();
         this.render();
-      },
+      }),
+      /** Switches the page to the whole wasm module (what a general fuzzy
+       *  controller needs; App.useWholeModule). */
+      useWholeModule: () => this.useWholeModule(),
       /** Takes back the last scenario edit (a drag is one edit); whether there was one. */
       undo: () => { const r = this.undoStack.undo(); this.render(); return r; },
       /** Puts back the last edit taken back; whether there was one. */

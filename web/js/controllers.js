@@ -21,6 +21,34 @@ export function ctlKind(c) {
   return typeof c === 'string' ? c : c.kind;
 }
 
+/** Whether an entry is a general fuzzy controller (spec §16: an object with
+ *  `fll`, run by the general engine of the page's whole wasm module).
+ * @param {ControllerEntry} c */
+export function isGeneral(c) {
+  return typeof c !== 'string' && typeof c?.fll === 'string';
+}
+
+/** Whether a document, or a JSON text of one (or of a lesson, whose scenes
+ *  are documents), has a general fuzzy controller anywhere: what the lean
+ *  first-frame module cannot run. Text that is not JSON has none.
+ * @param {unknown} input */
+export function needsGeneralEngine(input) {
+  let obj = input;
+  if (typeof input === 'string') {
+    if (!input.includes('"fll"')) return false;
+    try { obj = JSON.parse(input); } catch { return false; }
+  }
+  /** @param {unknown} v @returns {boolean} */
+  const has = (v) => {
+    if (Array.isArray(v)) return v.some(has);
+    if (v === null || typeof v !== 'object') return false;
+    const o = /** @type {{fll?: unknown, name?: unknown}} */ (v);
+    if (typeof o.fll === 'string' && typeof o.name === 'string') return true;
+    return Object.values(v).some(has);
+  };
+  return has(obj);
+}
+
 /** Whether a list has named controllers (objects). The page's on/off boxes
  *  edit lists of kind names only; they leave such a list as it is rather than
  *  replace the user's named controllers with kind names.
@@ -143,7 +171,9 @@ export function fuzzyOf(doc, i) {
  * @returns {FuzzyController} */
 export function writableFuzzy(doc, i) {
   const c = i === null ? undefined : doc.controllers[i];
-  if (c && typeof c !== 'string' && c.kind === 'fuzzy') {
+  // A general controller has no sets of the paper's shape (its `fll` is
+  // its whole law): edits of sets go to the top-level `fuzzy`.
+  if (c && typeof c !== 'string' && c.kind === 'fuzzy' && !isGeneral(c)) {
     if (!c.fuzzy) c.fuzzy = structuredClone(doc.fuzzy);
     return c.fuzzy;
   }
@@ -198,9 +228,14 @@ export function withFuzzyOf(doc, i) {
  *  (`fuzzynav tune --out`'s rule, spec §12).
  * @param {Scenario} doc a copy being edited
  * @param {number | null} i
- * @param {FuzzyController} fuzzy */
+ * @param {FuzzyController | string} fuzzy a general controller's: its FLL text */
 export function setFuzzyOf(doc, i, fuzzy) {
   const c = i === null ? undefined : doc.controllers[i];
+  // A general controller's tuned form is its FLL text (`tune --out`).
+  if (typeof fuzzy === 'string') {
+    if (c && typeof c !== 'string') c.fll = fuzzy;
+    return;
+  }
   if (c && typeof c !== 'string') c.fuzzy = structuredClone(fuzzy);
   else doc.fuzzy = structuredClone(fuzzy);
 }
@@ -213,7 +248,7 @@ export function setFuzzyOf(doc, i, fuzzy) {
 export function withoutFuzzyOf(doc, i) {
   const d = structuredClone(doc);
   const c = i === null ? undefined : d.controllers[i];
-  if (c && typeof c !== 'string') delete c.fuzzy;
+  if (c && typeof c !== 'string') { delete c.fuzzy; delete c.fll; }
   d.fuzzy = null;
   return d;
 }

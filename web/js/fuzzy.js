@@ -6,7 +6,7 @@
 // table, and the control curve e → ω of every controller. The curves come
 // from wasm (memberships, curves, Sim.activations, Sim.omegas).
 
-import { ctlKind, ctlName, fuzzyEntries, resolveFuzzy, withFuzzyOf, writableFuzzy } from './controllers.js';
+import { ctlKind, ctlName, fuzzyEntries, isGeneral, resolveFuzzy, withFuzzyOf, writableFuzzy } from './controllers.js';
 import { fitCanvas, h } from './dom.js';
 import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './number-format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
@@ -199,7 +199,9 @@ export class FuzzyEditor {
     this.picker.replaceChildren(...fuzzy.map((i) => {
       const c = list[i];
       const own = typeof c !== 'string' && !!c.fuzzy;
-      const note = typeof c === 'string' ? 'the top-level sets' : own ? 'its own sets' : 'the top-level sets until edited';
+      // A general controller (spec §16) is its FLL: Export and Tune work on
+      // it, the sets shown and edited here stay the top-level ones.
+      const note = typeof c === 'string' ? 'the top-level sets' : isGeneral(c) ? 'general, FLL; sets shown: the top-level ones' : own ? 'its own sets' : 'the top-level sets until edited';
       return h('option', { value: String(i), text: `${ctlName(c)} (${note})` });
     }));
     if (this.target !== null) this.picker.value = String(this.target);

@@ -80,7 +80,9 @@ async function boot() {
   window.wasmBindings = bindings;
   const { App } = await appModule;
   const app = new App(bindings);
-  app.start();
+  // A saved or linked scenario with a general fuzzy controller starts on
+  // the whole module (App.useWholeModule); any other on the lean one.
+  await app.start();
   Object.assign(window.playground, app.api());
   // figureSvg (spec §15): figure-export.js is in app.js's graph, so this is at hand.
   Object.assign(window.playground, (await import('./figure-export.js')).figuresApi(app));

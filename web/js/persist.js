@@ -82,14 +82,18 @@ export function keepUnreadable(raw, where = PAGE) {
 /**
  * Picks the scenario to start with: URL hash first, then localStorage, then
  * the default preset. Returns {doc, source, problems: [{source, error, raw}]}.
+ * `wants(text)`: whether a text needs another module than `wasm` (a general
+ * fuzzy controller on the lean one); the first that does is not parsed but
+ * answered with `{wants: true}`, and the caller asks again on that module.
  */
-export function loadInitial(wasm, defaultPreset, where = PAGE) {
+export function loadInitial(wasm, defaultPreset, where = PAGE, wants = null) {
   const problems = [];
   const param = hashScenarioParam(where.hash);
   if (param !== null) {
     let text = null;
     try {
       text = base64urlDecode(decodeURIComponent(param));
+      if (wants?.(text)) return { wants: true, doc: null, source: 'link', problems };
       return { doc: wasm.parseScenario(text), source: 'link', problems };
     } catch (err) {
       problems.push({ source: 'link', error: err.message || String(err), raw: text ?? where.hash });
@@ -97,6 +101,7 @@ export function loadInitial(wasm, defaultPreset, where = PAGE) {
   }
   const stored = readStorage(where);
   if (stored !== null) {
+    if (wants?.(stored)) return { wants: true, doc: null, source: 'storage', problems };
     try {
       return { doc: wasm.parseScenario(stored), source: 'storage', problems };
     } catch (err) {

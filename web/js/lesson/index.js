@@ -232,6 +232,9 @@ class LessonController {
 
   /** Validates and opens a lesson (JSON text or object) at its first step. */
   async load(input) {
+    // A lesson whose scenes have a general fuzzy controller is read and run
+    // by the whole module (App.useWholeModule).
+    await this.app.inModuleFor(input, () => null);
     const lesson = parseLesson(input, this.env);
     return this.open(0, lesson);
   }

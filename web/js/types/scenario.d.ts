@@ -14,6 +14,9 @@ export interface NamedController {
   kind: ControllerKind;
   fuzzy?: FuzzyController;
   boundary?: number;
+  /** A general fuzzy controller's fuzzylite FLL text (spec §16; the whole
+   *  wasm module runs it). */
+  fll?: string;
 }
 
 export interface Point { x: number; y: number }

@@ -67,6 +67,8 @@ export class Sim {
 /** The tuner's ask/tell loop (crates/fuzzynav-web/src/tune.rs; the whole module only). */
 export class Tuner {
   constructor(scenario: Scenario, options: any);
+  /** A general controller's tuner (spec §16), as `fuzzynav tune --controller NAME`. */
+  static forGeneral(scenario: Scenario, index: number, options: any): Tuner;
   free(): void;
   ask(): any;
   tell(id: number, outcomes: any): void;
@@ -107,6 +109,8 @@ export function fuzzyLimits(): any;
 // whole module for them.
 export function importController(doc: Scenario, bytes: Uint8Array, fileName: string): any;
 export function exportController(doc: Scenario, format: string): string;
+export function importGeneral(doc: Scenario, bytes: Uint8Array, fileName: string, asName?: string): { scenario: Scenario; name: string };
+export function exportNamedController(doc: Scenario, name: string, format: string): string;
 
 // Figures (figures.rs, spec §15), behind `lazy`: web/js/figure-export.js loads the
 // whole module for them.
