@@ -103,8 +103,25 @@ test('hostile files: the page throws the CLI message and changes nothing', async
     const msg = await page.evaluate(async ({ text, name }) => {
       try { await playground.importController(text, name); return null; } catch (e) { return e.message; }
     }, { text, name });
-    assert.equal(`error: ${msg}\n`, r.stderr, name);
-    assert.match(msg, /^\d+: /, name);
+    // Not the paper's shape: the page imports any engine the general one
+    // reads as a general controller (spec §16), as `import --as NAME`
+    // does, and refuses with the validator's line when that refuses it
+    // (tests/e2e/general.test.mjs); otherwise the reader's line stands.
+    const into = path.join(tmp, 'into.json');
+    fs.writeFileSync(into, JSON.stringify(before));
+    if (msg === null) {
+      const now = await page.evaluate(() => playground.scenario());
+      const added = now.controllers[now.controllers.length - 1];
+      const general = cliResult(['import', file, '--as', added.name, '--into', into]);
+      assert.equal(general.status, 0, `${name}: the CLI imports it --as ${added.name}: ${general.stderr}`);
+      assert.deepEqual(now, JSON.parse(general.stdout), name);
+      await setPreset('paper-dynamic');
+      continue;
+    }
+    const general = cliResult(['import', file, '--as', 'general', '--into', into]);
+    const bound = /^error: controllers\[\d+\]/.test(general.stderr);
+    assert.equal(`error: ${msg}\n`, bound ? general.stderr : r.stderr, name);
+    if (!bound) assert.match(msg, /^\d+: /, name);
   }
   assert.deepEqual(await page.evaluate(() => playground.scenario()), before);
 });

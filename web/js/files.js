@@ -13,7 +13,7 @@
 import { download, safeFileName } from './dom.js';
 import { loadFullWasm } from './wasm-full.js';
 import { fieldNote, clearFieldNote } from './field-note.js';
-import { withFuzzyOf, writableFuzzy } from './controllers.js';
+import { withFuzzyOf, writableFuzzy, isGeneral } from './controllers.js';
 
 const EXTENSIONS = /\.(fis|fll)$/i;
 const JSON_FILE = /\.json$/i;
@@ -132,7 +132,12 @@ export class ControllerFiles {
     try {
       result = w.importController(this.app.doc, bytes, String(fileName ?? ''));
     } catch (err) {
-      throw new Error(err.message || String(err));
+      // Not the paper's shape: any engine the general one reads comes in as
+      // a general fuzzy controller of its own (spec §16), else the reader's
+      // refusal stands.
+      const general = this.general(w, bytes, String(fileName ?? ''));
+      if (general.error === null) return this.applyGeneral(general.result);
+      throw new Error(general.bound ? general.error : (err.message || String(err)));
     }
     // The imported controller goes where the fuzzy editor's edits go: the
     // picked named controller's own `fuzzy`, or the top-level one (spec §12).
@@ -151,12 +156,52 @@ export class ControllerFiles {
     return result.warnings;
   }
 
-  /** The file the CLI's `fuzzynav export SCENARIO --format F` prints. */
+  /** The file as the page's equivalent of `fuzzynav import FILE --as NAME
+   *  --into <this scenario>` reads it (wasm importGeneral, the CLI's
+   *  function; NAME: the engine's name, else the file's stem, made a valid
+   *  and unused controller name). `bound`: the engine was read, and the
+   *  scenario's validator refused it (its one line is the answer then, e.g.
+   *  an input bound to no signal).
+   * @param {Wasm} w @param {Uint8Array} bytes @param {string} fileName
+   * @returns {{result: any, error: string | null, bound: boolean}} */
+  general(w, bytes, fileName) {
+    if (typeof w.importGeneral !== 'function') return { result: null, error: 'no general engine in this build', bound: false };
+    try {
+      return { result: w.importGeneral(this.app.doc, bytes, fileName), error: null, bound: true };
+    } catch (err) {
+      const why = err.message || String(err);
+      return { result: null, error: why, bound: /^controllers\[\d+\]/.test(why) };
+    }
+  }
+
+  /** Puts the scenario importGeneral made on screen as one edit (the page
+   *  switches to the whole module first, which runs it) and has the fuzzy
+   *  editor pick the new controller, so Export writes it back. */
+  async applyGeneral(result) {
+    await this.app.useWholeModule();
+    const ok = this.app.edit((d) => {
+      for (const k of Object.keys(d)) delete d[k];
+      Object.assign(d, structuredClone(result.scenario));
+    });
+    if (!ok) throw new Error('the imported controller was refused by the scenario');
+    const at = this.app.doc.controllers.findIndex((c) => typeof c !== 'string' && c.name === result.name);
+    if (at >= 0) this.app.fuzzy.pick(at);
+    this.app.persistNow();
+    this.app.render();
+    return [];
+  }
+
+  /** The file the CLI's `fuzzynav export SCENARIO --format F` prints (for a
+   *  general controller, `… --controller NAME`). */
   async text(format) {
     const w = await loadFullWasm();
     try {
+      const doc = this.app.doc;
+      const target = this.app.fuzzy.target;
+      const c = target === null ? null : doc.controllers[target];
+      if (c && isGeneral(c) && typeof c !== 'string') return w.exportNamedController(doc, c.name, String(format));
       // The controller the fuzzy editor shows (a named one's own sets, too).
-      return w.exportController(withFuzzyOf(this.app.doc, this.app.fuzzy.target), String(format));
+      return w.exportController(withFuzzyOf(doc, target), String(format));
     } catch (err) {
       throw new Error(err.message || String(err));
     }

@@ -61,11 +61,21 @@ export function resolvedSymmetric(w, scenario, options) {
 export function validate(w, scenario, options) {
   if (typeof w.Tuner !== 'function') return 'this build of the page has no tuner';
   try {
-    new w.Tuner(scenario, tunerOptions(options)).free();
+    makeTuner(w, scenario, options).free();
     return null;
   } catch (err) {
     return String(err.message || err);
   }
+}
+
+/** The wasm tuner for `scenario`: of its general fuzzy controller at index
+ *  `options.general` (a page-only option; spec §16, `Tuner.forGeneral`, as
+ *  `fuzzynav tune --controller NAME` of a general one), else of its
+ *  top-level `fuzzy`. */
+function makeTuner(w, scenario, options) {
+  const o = tunerOptions(options);
+  if (options.general !== undefined && options.general !== null) return w.Tuner.forGeneral(scenario, options.general, o);
+  return new w.Tuner(scenario, o);
 }
 
 /** The options the wasm tuner takes: the page-only `workers` left out, and
@@ -84,7 +94,7 @@ function tunerOptions(o) {
  * validate the best so far. Resolves to the report.
  */
 export async function run(w, pool, scenario, options, hooks, control = {}) {
-  const tuner = new w.Tuner(scenario, tunerOptions(options));
+  const tuner = makeTuner(w, scenario, options);
   const n = options.workers;
   let seen = 0;
   const publish = () => {

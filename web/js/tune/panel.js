@@ -43,7 +43,7 @@ import { h } from '../dom.js';
 import { drawConvergence, drawScatter } from './plots.js';
 import { Preview } from './preview.js';
 import * as driver from './driver.js';
-import { ctlName, fuzzyEntries, setFuzzyOf, withFuzzyOf, withoutFuzzyOf } from '../controllers.js';
+import { ctlName, fuzzyEntries, isGeneral, setFuzzyOf, withFuzzyOf, withoutFuzzyOf } from '../controllers.js';
 
 const MAX_WORKERS = 64;
 
@@ -256,7 +256,10 @@ class TunePanel {
   syncSymmetric() {
     if (this.symmetricTouched || !this.el) return;
     const doc = this.pg.scenario();
-    const sc = withFuzzyOf(doc, this.target(doc, this.el.controller.value).index);
+    const at = this.target(doc, this.el.controller.value).index;
+    // A general controller has no mirrored start: nothing to resolve.
+    if (at !== null && isGeneral(doc.controllers[at])) return;
+    const sc = withFuzzyOf(doc, at);
     const key = JSON.stringify([sc.fuzzy, sc.saturation, sc.robot?.omega_max, this.el.params.value]);
     if (key === this.symmetricKey) return;
     this.symmetricKey = key;
@@ -357,8 +360,12 @@ class TunePanel {
     // The tuner works on a document's top-level `fuzzy`: it gets the
     // document with that replaced by the chosen controller's, as the CLI's
     // `tune --controller` does (the same document for the string "fuzzy").
-    const scenario = withFuzzyOf(doc, target);
-    const { controller: _c, ...tuneOptions } = options;
+    // A general controller (spec §16) is tuned in the document as it is
+    // (Tuner.forGeneral, what the CLI runs for one), from itself.
+    const general = target !== null && isGeneral(doc.controllers[target]);
+    const scenario = general ? doc : withFuzzyOf(doc, target);
+    const { controller: _c, ...rest } = options;
+    const tuneOptions = general ? { ...rest, general: target } : rest;
     const issue = driver.validate(this.wasm, scenario, tuneOptions);
     if (issue) {
       this.showError(issue);
@@ -476,7 +483,9 @@ class TunePanel {
       this.preview.clear();
     } else {
       this.selected = index;
-      this.preview.show(ev.fuzzy, `candidate ${index + 1}`);
+      // The MF preview draws the paper's sets; a general candidate is FLL text.
+      if (typeof ev.fuzzy === 'string') this.preview.clear();
+      else this.preview.show(ev.fuzzy, `candidate ${index + 1}`);
     }
     this.renderPreview();
     this.draw();
@@ -514,6 +523,7 @@ class TunePanel {
     const k = opts.workers ?? this.status.options.workers;
     const err = checkInt('workers', k, 1, MAX_WORKERS);
     if (err) throw new Error(err);
+    if (typeof driver.bestFuzzy(report) === 'string') throw new Error('the comparison runs the paper\'s controllers only: run the batch panel on the scenario for a general one');
     const v = driver.validation(report);
     const now = this.pg.scenario();
     const before = { ...now, fuzzy: this.scenario.fuzzy, controllers: ['fuzzy'] };
