@@ -15,7 +15,8 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { ROOT, useBrowser, openPage, cli, cliResult, base64url, nextFrames } from './helpers.mjs';
+import { spawnSync } from 'node:child_process';
+import { ROOT, CLI, useBrowser, openPage, cli, cliResult, base64url, nextFrames } from './helpers.mjs';
 
 const FIS = path.join(ROOT, 'crates', 'fuzzynav-engine', 'tests', 'fixtures', 'mamdani.fis');
 const FLL = path.join(ROOT, 'crates', 'fuzzynav', 'src', 'scenario', 'mamdani-pd.fll');
@@ -235,6 +236,46 @@ test('the Tune panel tunes a general controller picked in its menu: `fuzzynav tu
   const after = await page.evaluate(() => window.playground.scenario());
   assert.equal(after.controllers[3].fll, want.best);
   assert.deepEqual(after.controllers.slice(0, 3), doc.controllers.slice(0, 3));
+  assert.deepEqual(log.errors, []);
+  await ctx.close();
+});
+
+test('the fuzzy editor shows a two-input general controller\'s control surface, ω as `fuzzynav eval DOC --controller NAME`, with its robot\'s (e, ė) now', async () => {
+  const doc = JSON.parse(cli(['show', 'mamdani']));
+  const { page, ctx, log } = await openPage(web.browser, `${web.server.url}#s=${base64url(JSON.stringify(doc))}`, { viewport: { width: 1400, height: 900 } });
+  assert.equal(await page.isVisible('#fig-surface'), false, 'no surface for the paper\'s controller');
+  await page.selectOption('#fuzzy-target', '3');
+  await page.waitForSelector('#fig-surface', { state: 'visible', timeout: 10000 });
+  await nextFrames(page);
+  const s = await page.evaluate(() => window.playground.fuzzyEditor().surface);
+  assert.ok(s, 'the surface is drawn');
+  assert.deepEqual([s.x.name, s.y.name], ['e', 'de']);
+  assert.equal(s.omega.length, s.xs.length * s.ys.length);
+  // The same points, in the same order, through the CLI's evaluator.
+  const csv = ['e,de', ...s.ys.flatMap((y) => s.xs.map((x) => `${x},${y}`))].join('\n') + '\n';
+  const r = spawnSync(CLI, ['eval', save(doc, 'surface'), '--controller', 'mamdani'], { input: csv, encoding: 'utf8', maxBuffer: 64 << 20 });
+  assert.equal(r.status, 0, r.stderr);
+  const want = r.stdout.trim().split('\n').slice(1).map(Number);
+  assert.deepEqual(s.omega, want);
+  assert.ok(Math.min(...want) < 0 && Math.max(...want) > 0, 'the surface turns both ways');
+  // The marked point is what the mamdani robot's controller read at its
+  // latest step, the one that led to the step shown: e then (the trace's e
+  // of the step before) and ė = (e_k − e_{k−1})/dt; stepped with the Step button.
+  await page.evaluate(() => window.playground.step(40));
+  const ea = await page.evaluate(() => window.playground.state().robots[3].e);
+  await page.click('#btn-step');
+  const eb = await page.evaluate(() => window.playground.state().robots[3].e);
+  await page.click('#btn-step');
+  await nextFrames(page);
+  const p = await page.evaluate(() => window.playground.fuzzyEditor().surface.point);
+  assert.equal(p.x, eb);
+  assert.equal(p.y, (eb - ea) / doc.dt);
+  const box = await page.locator('#surface-canvas').boundingBox();
+  assert.ok(p.client.x > box.x && p.client.x < box.x + box.width && p.client.y > box.y && p.client.y < box.y + box.height, 'the marker is on the map');
+  // Picking the paper's controller hides it again.
+  await page.selectOption('#fuzzy-target', '0');
+  await nextFrames(page);
+  assert.equal(await page.isVisible('#fig-surface'), false);
   assert.deepEqual(log.errors, []);
   await ctx.close();
 });

@@ -7,6 +7,7 @@
 // from wasm (memberships, curves, Sim.activations, Sim.omegas).
 
 import { ctlKind, ctlName, fuzzyEntries, isGeneral, resolveFuzzy, withFuzzyOf, writableFuzzy } from './controllers.js';
+import { SurfaceMap } from './surface-map.js';
 import { fitCanvas, h } from './dom.js';
 import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './number-format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
@@ -164,6 +165,8 @@ export class FuzzyEditor {
     this.targetKey = '';
     this.picker = /** @type {HTMLSelectElement} */ (document.getElementById('fuzzy-target'));
     this.picker.addEventListener('change', () => this.pick(Number(this.picker.value)));
+    /** A general two-input controller's heat map, under the curve (surface-map.js). */
+    this.surfaceMap = new SurfaceMap(app);
     this.syncTarget();
     this.bindPointer(this.mf, (e) => this.mfDown(e), (e) => this.mfMove(e));
     this.bindPointer(this.cons, (e) => this.consDown(e), (e) => this.consMove(e));
@@ -1145,6 +1148,7 @@ export class FuzzyEditor {
     return {
       mfLabels: this.mfLabels ?? [], consLabels: this.consLabels ?? [],
       mfSize: { w: this.mf.w, h: this.mf.h }, consSize: { w: this.cons.w, h: this.cons.h },
+      surface: this.surfaceMap.hooks(),
       handleClients: (i) => (this.geo[i]?.handles ?? []).map((hd) => {
         // `drawn`: where it is drawn and grabbed (pinned to the edge when off the plot).
         const c = this.mf.toClient(hd.e, hd.mu);
@@ -1164,6 +1168,7 @@ export class FuzzyEditor {
     this.drawMf();
     this.drawCons();
     this.drawCurve();
+    this.surfaceMap.draw(this.target);
     this.syncRows();
     this.drawEq();
   }

@@ -54,6 +54,10 @@ pub mod fields;
 /// module (feature `lazy`).
 #[cfg(feature = "lazy")]
 pub mod figures;
+// The control surface of a general two-input controller (spec §16), for
+// the fuzzy editor's heat map: only the whole module runs such controllers.
+#[cfg(feature = "lazy")]
+pub mod surface;
 
 #[wasm_bindgen]
 extern "C" {

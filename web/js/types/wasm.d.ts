@@ -61,6 +61,8 @@ export class Sim {
   historyView(i: number, column: string): Float64Array;
   historyCases(i: number): Uint8Array;
   recordedTraceCsv(): string;
+  /** The whole module only: robot i's [e, de, d, g] at the step shown. */
+  signals(i: number): Float64Array;
   runTraceCsv(): string;
 }
 
@@ -110,6 +112,7 @@ export function fuzzyLimits(): any;
 export function importController(doc: Scenario, bytes: Uint8Array, fileName: string): any;
 export function exportController(doc: Scenario, format: string): string;
 export function importGeneral(doc: Scenario, bytes: Uint8Array, fileName: string, asName?: string): { scenario: Scenario; name: string };
+export function generalSurface(doc: Scenario, index: number, n: number): any;
 export function exportNamedController(doc: Scenario, name: string, format: string): string;
 
 // Figures (figures.rs, spec §15), behind `lazy`: web/js/figure-export.js loads the
