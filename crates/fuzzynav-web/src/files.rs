@@ -168,3 +168,52 @@ pub fn export_named_controller(doc: JsValue, name: &str, format: &str) -> Result
     s.fuzzy = s.fuzzy_at(i).clone();
     Ok(export(&s, f))
 }
+
+// Native only: the wasm suites (wasm-pack test) run wasm_bindgen_test tests.
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::general_name;
+
+    fn base() -> fuzzynav::Scenario {
+        fuzzynav::scenario::preset("paper-static").expect("a preset")
+    }
+
+    #[test]
+    fn the_engine_name_else_the_stem_made_valid_and_unused() {
+        let fll = include_str!("../../fuzzynav/src/scenario/mamdani-pd.fll");
+        assert_eq!(general_name(&base(), fll.as_bytes(), "x.fll"), "mamdani-pd");
+        let odd = fll.replace("Engine: mamdani-pd", "Engine: My_Engine!");
+        assert_eq!(general_name(&base(), odd.as_bytes(), "x.fll"), "my_engine");
+        // No engine name (or an unreadable file): the file's stem.
+        assert_eq!(
+            general_name(&base(), b"Engine:\n", "dir/PD Law.fll"),
+            "pd-law"
+        );
+        assert_eq!(
+            general_name(&base(), b"\xff", "C:\\a\\Odd__name.v2.fis"),
+            "odd__name.v2"
+        );
+        assert_eq!(general_name(&base(), b"", "!!!.fll"), "general");
+        // Taken names get -2, -3, …, cut to 40 characters with the suffix.
+        let taken = fll.replace("Engine: mamdani-pd", "Engine: fuzzy");
+        assert_eq!(general_name(&base(), taken.as_bytes(), "a.fll"), "fuzzy-2");
+        let long = fll.replace("Engine: mamdani-pd", &format!("Engine: {}", "a".repeat(60)));
+        let name = general_name(&base(), long.as_bytes(), "a.fll");
+        assert_eq!(name, "a".repeat(40));
+        let mut s = base();
+        s.version = 3;
+        s.controllers.push(fuzzynav::ControllerEntry::Named(
+            fuzzynav::NamedController {
+                name: name.clone(),
+                kind: fuzzynav::ControllerKind::Fuzzy,
+                fuzzy: None,
+                boundary: None,
+                fll: None,
+            },
+        ));
+        assert_eq!(
+            general_name(&s, long.as_bytes(), "a.fll"),
+            format!("{}-2", "a".repeat(38))
+        );
+    }
+}
