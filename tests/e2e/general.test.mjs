@@ -91,6 +91,18 @@ test('a plain page stays lean; a link with a general controller boots on the who
   assert.equal(await plain.inputValue('#preset-select'), 'mamdani');
   await plainCtx.close();
 
+  // Import JSON (the toolbar's file input) of such a document, on a lean page.
+  const { page: imp, ctx: impCtx } = await openPage(web.browser, web.server.url);
+  assert.equal((await moduleState(imp)).whole, false);
+  const json = path.join(tmp, 'mamdani-import.json');
+  fs.writeFileSync(json, JSON.stringify(doc));
+  await imp.setInputFiles('#file-import', json);
+  await imp.waitForFunction(() => window.playground.scenario().name === 'mamdani', null, { timeout: 20000 });
+  assert.deepEqual(await imp.evaluate(() => window.playground.scenario()), doc);
+  assert.equal((await moduleState(imp)).whole, true);
+  sameTrace(await pageRunTrace(imp), cliTrace(save(doc, 'mamdani-imported')), 'the imported JSON');
+  await impCtx.close();
+
   const { page, ctx, log } = await openPage(web.browser, `${web.server.url}#s=${base64url(JSON.stringify(doc))}`);
   assert.deepEqual(await moduleState(page), { whole: true, fetched: true, hasFull: true });
   assert.deepEqual(await page.evaluate(() => window.playground.scenario()), doc, 'the linked document is on screen');
