@@ -61,12 +61,16 @@ export class Sim {
   historyView(i: number, column: string): Float64Array;
   historyCases(i: number): Uint8Array;
   recordedTraceCsv(): string;
+  /** The whole module only: robot i's [e, de, d, g] at the step shown. */
+  signals(i: number): Float64Array;
   runTraceCsv(): string;
 }
 
 /** The tuner's ask/tell loop (crates/fuzzynav-web/src/tune.rs; the whole module only). */
 export class Tuner {
   constructor(scenario: Scenario, options: any);
+  /** A general controller's tuner (spec §16), as `fuzzynav tune --controller NAME`. */
+  static forGeneral(scenario: Scenario, index: number, options: any): Tuner;
   free(): void;
   ask(): any;
   tell(id: number, outcomes: any): void;
@@ -107,6 +111,9 @@ export function fuzzyLimits(): any;
 // whole module for them.
 export function importController(doc: Scenario, bytes: Uint8Array, fileName: string): any;
 export function exportController(doc: Scenario, format: string): string;
+export function importGeneral(doc: Scenario, bytes: Uint8Array, fileName: string, asName?: string): { scenario: Scenario; name: string };
+export function generalSurface(doc: Scenario, index: number, n: number): any;
+export function exportNamedController(doc: Scenario, name: string, format: string): string;
 
 // Figures (figures.rs, spec §15), behind `lazy`: web/js/figure-export.js loads the
 // whole module for them.
