@@ -1,18 +1,13 @@
 //! `fuzzynav eval` (spec §16), through the real binary: CSV in on stdin,
 //! CSV out on stdout, one `error: …` line and exit status 1 on bad input.
 
-use std::path::PathBuf;
 use std::process::Output;
 
 mod common;
 use common::ok;
 
 fn fixture(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../fuzzynav-engine/tests/fixtures")
-        .join(name)
-        .to_string_lossy()
-        .into_owned()
+    common::crate_file("../fuzzynav-engine/tests/fixtures", name)
 }
 
 fn eval(file: &str, stdin: &str) -> Output {

@@ -1,18 +1,13 @@
 //! `fuzzynav import` and `fuzzynav export` (spec §10), through the real
 //! binary: stdout, stderr and exit statuses.
 
-use std::path::PathBuf;
 use std::process::Output;
 
 mod common;
 use common::fuzzynav;
 
 fn data(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../fuzzynav-formats/tests/data")
-        .join(name)
-        .to_string_lossy()
-        .into_owned()
+    common::crate_file("../fuzzynav-formats/tests/data", name)
 }
 
 fn stdout(o: &Output) -> String {

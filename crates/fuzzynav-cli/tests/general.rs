@@ -8,11 +8,7 @@ use serde_json::Value;
 use std::path::PathBuf;
 
 fn engine_fixture(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../fuzzynav-engine/tests/fixtures")
-        .join(name)
-        .to_string_lossy()
-        .into_owned()
+    common::crate_file("../fuzzynav-engine/tests/fixtures", name)
 }
 
 fn preset_fll() -> String {

@@ -82,3 +82,13 @@ pub fn with_stdin(args: &[&str], stdin: &str) -> Output {
     }
     child.wait_with_output().unwrap()
 }
+
+/// The path of a file under another crate's folder, from this crate's
+/// (`../fuzzynav-engine/tests/fixtures`, `mamdani.fis`), as an argument.
+pub fn crate_file(dir: &str, name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join(dir)
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
+}
