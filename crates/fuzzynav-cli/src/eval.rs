@@ -57,12 +57,7 @@ impl Evaluator {
                 // The robot's signals, each input where its file reads it.
                 let mut s = fuzzynav::Signals::default();
                 for ((_, k), &v) in inputs.iter().zip(x) {
-                    match k {
-                        0 => s.heading_error = v,
-                        1 => s.heading_error_rate = v,
-                        2 => s.obstacle_distance = v,
-                        _ => s.goal_distance = v,
-                    }
+                    s.set_at(*k, v);
                 }
                 out.push(c.command(&s, *w));
             }

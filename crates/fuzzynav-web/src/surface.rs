@@ -102,12 +102,7 @@ pub fn general_surface(doc: JsValue, index: f64, n: f64) -> Result<JsValue, JsEr
         for &vx in &xs {
             let mut sig = fuzzynav::Signals::default();
             for (signal, v) in [(x.signal, vx), (y.signal, vy)] {
-                match signal {
-                    0 => sig.heading_error = v,
-                    1 => sig.heading_error_rate = v,
-                    2 => sig.obstacle_distance = v,
-                    _ => sig.goal_distance = v,
-                }
+                sig.set_at(signal, v);
             }
             omega.push(c.command(&sig, w));
         }

@@ -47,15 +47,6 @@ impl PartialEq for GeneralLaw {
     }
 }
 
-fn signal(s: &Signals, i: usize) -> f64 {
-    match i {
-        0 => s.heading_error,
-        1 => s.heading_error_rate,
-        2 => s.obstacle_distance,
-        _ => s.goal_distance,
-    }
-}
-
 impl GeneralLaw {
     /// Reads FLL text and binds it: every input by its name to a signal,
     /// ω to the output named `omega` or `w`, else to the only output. The
@@ -135,7 +126,7 @@ impl GeneralLaw {
     /// NaN, for example when no rule fires and the output has no default).
     pub fn command(&mut self, s: &Signals) -> f64 {
         for (i, &k) in self.signal_of_input.iter().enumerate() {
-            self.engine.set_input(i, signal(s, k));
+            self.engine.set_input(i, s.at(k));
         }
         self.engine.process();
         self.engine.output(self.output)

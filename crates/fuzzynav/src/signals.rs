@@ -34,13 +34,31 @@ impl Signals {
 
     /// The signal of that name.
     pub fn get(&self, name: &str) -> Option<f64> {
-        Some(match name {
-            "heading_error" => self.heading_error,
-            "heading_error_rate" => self.heading_error_rate,
-            "obstacle_distance" => self.obstacle_distance,
-            "goal_distance" => self.goal_distance,
-            _ => return None,
-        })
+        Self::NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| self.at(i))
+    }
+
+    /// Signal `i` of [`Signals::NAMES`] (the last for any larger `i`).
+    pub fn at(&self, i: usize) -> f64 {
+        match i {
+            0 => self.heading_error,
+            1 => self.heading_error_rate,
+            2 => self.obstacle_distance,
+            _ => self.goal_distance,
+        }
+    }
+
+    /// Sets signal `i` of [`Signals::NAMES`] (the last for any larger `i`),
+    /// as an evaluation at chosen points (`eval`, the page's surface) does.
+    pub fn set_at(&mut self, i: usize, v: f64) {
+        match i {
+            0 => self.heading_error = v,
+            1 => self.heading_error_rate = v,
+            2 => self.obstacle_distance = v,
+            _ => self.goal_distance = v,
+        }
     }
 
     /// The signals of a robot at `p` (radius `robot_radius`) whose plan gave
