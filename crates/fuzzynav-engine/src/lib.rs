@@ -73,23 +73,25 @@ impl std::fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// Reads an engine from a file's text: FIS if `file_name` ends in `.fis`
-/// (any case), FLL if it ends in `.fll`, else by its first significant line
+/// Whether [`parse`] reads the file as FIS: if `file_name` ends in `.fis`
+/// (any case); not if it ends in `.fll`; else by its first significant line
 /// (`[System]` → FIS, anything else → FLL).
-pub fn parse(file_name: &str, text: &str) -> Result<Engine, Error> {
+pub fn is_fis(file_name: &str, text: &str) -> bool {
     let lower = file_name.to_ascii_lowercase();
-    if lower.ends_with(".fis") {
-        return fis::parse(text);
+    if lower.ends_with(".fis") || lower.ends_with(".fll") {
+        return lower.ends_with(".fis");
     }
-    if lower.ends_with(".fll") {
-        return fll::parse(text);
-    }
-    let first = text
-        .lines()
+    text.lines()
         .map(str::trim)
-        .find(|l| !l.is_empty() && !l.starts_with(['%', '#']));
-    match first {
-        Some(l) if l.starts_with('[') => fis::parse(text),
-        _ => fll::parse(text),
+        .find(|l| !l.is_empty() && !l.starts_with(['%', '#']))
+        .is_some_and(|l| l.starts_with('['))
+}
+
+/// Reads an engine from a file's text, as FIS or FLL by [`is_fis`].
+pub fn parse(file_name: &str, text: &str) -> Result<Engine, Error> {
+    if is_fis(file_name, text) {
+        fis::parse(text)
+    } else {
+        fll::parse(text)
     }
 }

@@ -45,10 +45,9 @@ pub fn import_general(
     let text =
         std::str::from_utf8(bytes).map_err(|_| File(format!("{file_name} is not UTF-8 text")))?;
     let engine = fuzzynav_engine::parse(file_name, text).map_err(|e| File(e.to_string()))?;
-    let fis = file_name.to_ascii_lowercase().ends_with(".fis")
-        || (!file_name.to_ascii_lowercase().ends_with(".fll")
-            && text.trim_start().starts_with('['));
-    let fll = if fis {
+    // The same choice of reader as the engine's, so a FIS is never stored
+    // as if it were FLL text.
+    let fll = if fuzzynav_engine::is_fis(file_name, text) {
         fuzzynav_engine::write::fll(&engine).map_err(|m| File(format!("{file_name}: {m}")))?
     } else {
         text.to_string()
