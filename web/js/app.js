@@ -9,7 +9,7 @@ import { h, download, safeFileName } from './dom.js';
 import { onFailure, showFailure } from './errors.js';
 import { History } from './robot-history.js';
 import { Scene, ARROW_SECONDS } from './scene.js';
-import { FuzzyEditor } from './fuzzy.js';
+import { FuzzyEditor } from './fuzzy/editor.js';
 import { TimePlots } from './time-plots.js';
 import { UndoStack } from './undo.js';
 import { Panels } from './scenario-panels.js';

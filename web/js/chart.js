@@ -1,6 +1,6 @@
 // @ts-check
 // What every chart the page draws in JavaScript draws the same way: the
-// fuzzy editor's three plots (fuzzy.js), the batch histogram
+// fuzzy editor's three plots (fuzzy/), the batch histogram
 // (batch/histogram.js) and the tuner's convergence and scatter plots
 // (tune/plots.js). The scene, the time plots and the exported figures are the
 // Rust renderer's (time-plots.js, figure-export.js). A chart is a

@@ -5,6 +5,7 @@
 //! objects in, JS objects out, and errors as JS `Error`s.
 #![cfg(target_family = "wasm")]
 
+use fuzzynav_web::fuzzy::effective_rules;
 use fuzzynav_web::*;
 use js_sys::{Object, Reflect, JSON};
 use wasm_bindgen::{JsCast, JsValue};
@@ -224,6 +225,35 @@ fn activations_explain_eq9() {
     // Z (centre 0) and PS (centre π/6 ≈ 0.524) fire most at e = 0.3.
     let best = (0..7).max_by(|&i, &j| mu[i].total_cmp(&mu[j])).unwrap();
     assert!(best == 3 || best == 4);
+}
+
+#[wasm_bindgen_test]
+fn effective_rules_are_the_cores_implicit_or_explicit_rules() {
+    let doc = paper_static();
+    let fuzzy = get(&doc, "fuzzy");
+    // The paper's controller has no explicit rules: set i → consequent i.
+    let rules = js_sys::Array::from(&effective_rules(fuzzy.clone()).unwrap());
+    assert_eq!(rules.length(), 7);
+    for (i, r) in rules.iter().enumerate() {
+        assert_eq!(num(&r, "if"), i as f64);
+        assert_eq!(num(&r, "then"), i as f64);
+        assert_eq!(num(&r, "weight"), 1.0);
+    }
+    // Explicit rules come back as written, the omitted weight as 1.
+    let explicit =
+        JSON::parse(r#"[{"if": 2, "then": 0, "weight": 0.5}, {"if": 1, "then": 6}]"#).unwrap();
+    set(&fuzzy, "rules", explicit);
+    let rules = js_sys::Array::from(&effective_rules(fuzzy.clone()).unwrap());
+    assert_eq!(rules.length(), 2);
+    assert_eq!(num(&rules.get(0), "if"), 2.0);
+    assert_eq!(num(&rules.get(0), "then"), 0.0);
+    assert_eq!(num(&rules.get(0), "weight"), 0.5);
+    assert_eq!(num(&rules.get(1), "then"), 6.0);
+    assert_eq!(num(&rules.get(1), "weight"), 1.0);
+    // Not a controller: one line naming it.
+    set(&fuzzy, "sets", JsValue::from_str("none"));
+    let err = message(effective_rules(fuzzy).unwrap_err());
+    assert!(err.starts_with("fuzzy is invalid"), "{err}");
 }
 
 #[wasm_bindgen_test]

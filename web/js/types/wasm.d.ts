@@ -7,7 +7,7 @@
 // the `#[wasm_bindgen]` items of crates/fuzzynav-web/src/*.rs: a function the
 // page calls that is missing here is a type error.
 
-import type { Scenario, FuzzySet, Limits, Plan, Activations } from './scenario.js';
+import type { Scenario, FuzzySet, FuzzyController, Rule, Limits, Plan, Activations } from './scenario.js';
 
 /** A running world (crates/fuzzynav-web/src/lib.rs and timeline.rs). */
 export class Sim {
@@ -106,6 +106,7 @@ export function shiftSet(set: FuzzySet, delta: number): FuzzySet;
 export function scaleSet(set: FuzzySet, factor: number): FuzzySet;
 export function setWithShape(set: FuzzySet, shape: string): FuzzySet;
 export function fuzzyLimits(): any;
+export function effectiveRules(fuzzy: FuzzyController): Rule[];
 
 // Controller files (files.rs), behind `lazy` too: web/js/files.js loads the
 // whole module for them.
