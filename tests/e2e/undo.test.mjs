@@ -1,4 +1,4 @@
-// Undo/redo of scenario edits (web/js/undo.js) in headless Chromium:
+// Undo/redo of scenario edits (web/js/shared/undo.js) in headless Chromium:
 // one step per drag and per field, preset loads, imports and setScenario,
 // Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y and the two buttons, and the browser's own
 // text undo left alone inside text fields.

@@ -5,25 +5,25 @@
 // resets when it must), and redraws on the next frame. Nothing physical is
 // computed here.
 
-import { h, download, safeFileName } from './dom.js';
-import { onFailure, showFailure } from './errors.js';
-import { History } from './robot-history.js';
-import { Scene, ARROW_SECONDS } from './scene.js';
+import { h, download, safeFileName } from './shared/dom.js';
+import { onFailure, showFailure } from './shared/errors.js';
+import { History } from './shared/robot-history.js';
+import { Scene, ARROW_SECONDS } from './scene/scene.js';
 import { FuzzyEditor } from './fuzzy/editor.js';
-import { TimePlots } from './time-plots.js';
-import { UndoStack } from './undo.js';
-import { Panels } from './scenario-panels.js';
-import { fmtFixed } from './number-format.js';
-import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './persist.js';
-import { Timeline } from './timeline.js';
-import { bindFigures } from './figure-export.js';
-import { withSubject } from './messages.js';
-import { describeSelection } from './scene-keys.js';
-import { freeSpot } from './placement.js';
-import { DocStore } from './store.js';
-import { fieldNote } from './field-note.js';
+import { TimePlots } from './plots/time-plots.js';
+import { UndoStack } from './shared/undo.js';
+import { Panels } from './controls/scenario-panels.js';
+import { fmtFixed } from './shared/number-format.js';
+import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './shared/persist.js';
+import { Timeline } from './plots/timeline.js';
+import { bindFigures } from './plots/figure-export.js';
+import { withSubject } from './shared/messages.js';
+import { describeSelection } from './scene/keys.js';
+import { freeSpot } from './scene/placement.js';
+import { DocStore } from './shared/store.js';
+import { fieldNote } from './shared/field-note.js';
 import { loadFullWasm } from './wasm-full.js';
-import { needsGeneralEngine } from './controllers.js';
+import { needsGeneralEngine } from './shared/controllers.js';
 
 const DEFAULT_PRESET = 'paper-static';
 /** The preset menu's entry for a scenario that is not (or no longer) a preset. */
@@ -65,7 +65,7 @@ export class App {
     this.switching = null;
     this.limits = wasm.limits();
     this.presetList = wasm.presets();
-    /** The scenario and its version (web/js/store.js); `doc` and
+    /** The scenario and its version (web/js/shared/store.js); `doc` and
      *  `docVersion` below read it. */
     this.store = new DocStore();
     /** @type {Sim} */
@@ -593,7 +593,7 @@ export class App {
   }
 
   /** Time stepping from the scene's keyboard when nothing is selected
-   *  (←/→, Home/End; see scene-keys.js). The replay feature overrides this;
+   *  (←/→, Home/End; see scene/keys.js). The replay feature overrides this;
    *  returning false means "not handled".
    * @param {KeyboardEvent} event
    * @returns {boolean}

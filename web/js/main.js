@@ -11,7 +11,7 @@
 // the first frame: it is imported once the page is idle after it (or at once
 // if the Batch section scrolls into view or is interacted with first).
 
-import { installFailureHandlers, showFailure } from './errors.js';
+import { installFailureHandlers, showFailure } from './shared/errors.js';
 
 installFailureHandlers();
 
@@ -73,7 +73,7 @@ async function boot() {
   appModule.catch(() => { /* awaited below */ });
   const lessonModule = import('./lesson/index.js');
   lessonModule.catch(() => { /* awaited below */ });
-  const filesModule = import('./files.js');
+  const filesModule = import('./controls/files.js');
   filesModule.catch(() => { /* awaited below */ });
   const bindings = await import(bindingsUrl);
   const instance = await bindings.default({ module_or_path: await compiled });
@@ -85,7 +85,7 @@ async function boot() {
   await app.start();
   Object.assign(window.playground, app.api());
   // figureSvg (spec §15): figure-export.js is in app.js's graph, so this is at hand.
-  Object.assign(window.playground, (await import('./figure-export.js')).figuresApi(app));
+  Object.assign(window.playground, (await import('./plots/figure-export.js')).figuresApi(app));
   // The app has rendered its first frame's state and asked for the frame:
   // body[data-ready] marks that (the bench's first_frame_ms is the end of
   // the next animation frame). The console API is complete, and
@@ -97,7 +97,7 @@ async function boot() {
   } catch (err) {
     console.error('lesson mode failed to load:', err);
   }
-  // Controller files (.fis/.fll): a small module of its own (web/js/files.js).
+  // Controller files (.fis/.fll): a small module of its own (web/js/controls/files.js).
   const { ControllerFiles } = await filesModule;
   Object.assign(window.playground, new ControllerFiles(app).api());
   dispatchEvent(new CustomEvent('TrunkApplicationStarted', { detail: { wasm: instance } }));

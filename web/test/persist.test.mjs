@@ -1,4 +1,4 @@
-// Unit tests of web/js/persist.js (the scenario in the URL hash and in
+// Unit tests of web/js/shared/persist.js (the scenario in the URL hash and in
 // localStorage), without a browser: the functions that read the page's hash
 // and storage take a `{hash, storage}` of the test's own.
 import { describe, it } from 'node:test';
@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import {
   STORAGE_KEY, CORRUPT_KEY, base64urlEncode, base64urlDecode, hashScenarioParam, hashFor,
   readStorage, writeStorage, keepUnreadable, loadInitial,
-} from '../js/persist.js';
+} from '../js/shared/persist.js';
 
 /** A localStorage of a Map. */
 function memoryStorage(entries = {}) {

@@ -1,9 +1,9 @@
-// Unit tests of web/js/placement.js (where "Add obstacle" puts a new
+// Unit tests of web/js/scene/placement.js (where "Add obstacle" puts a new
 // obstacle). freeSpot reads only the app's scene view, document and frame,
 // so a plain object stands in for the app.
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { freeSpot } from '../js/placement.js';
+import { freeSpot } from '../js/scene/placement.js';
 
 /**
  * An app showing a `width` × `height` px view of `scale` px/m centred on

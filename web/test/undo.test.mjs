@@ -1,9 +1,9 @@
-// Unit tests of web/js/undo.js (the scenario's undo/redo stack), without a
+// Unit tests of web/js/shared/undo.js (the scenario's undo/redo stack), without a
 // browser: the stack's one tie to the document, the text field that has the
 // focus, is passed in (`textFocus`).
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { UndoStack } from '../js/undo.js';
+import { UndoStack } from '../js/shared/undo.js';
 
 /** A stack whose `apply` logs what it puts back; `focus.field` is the text
  *  field being typed in (null: none). */

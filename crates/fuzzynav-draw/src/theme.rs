@@ -1,4 +1,4 @@
-//! The palette (the same as the page's web/js/theme.js) and each
+//! The palette (the same as the page's web/js/shared/theme.js) and each
 //! controller's colour and dash pattern.
 
 use crate::surface::Color;

@@ -40,7 +40,7 @@ pub mod tune;
 
 /// Controller files: `importController` / `exportController`.
 /// Only in the whole module (feature `lazy`): the page loads it on the
-/// first import or export (web/js/files.js).
+/// first import or export (web/js/controls/files.js).
 #[cfg(feature = "lazy")]
 pub mod files;
 

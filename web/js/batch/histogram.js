@@ -3,9 +3,9 @@
 // per controller, on a canvas. Axes are labelled; the bins are the core's
 // (summary.controllers[k].path_length_histogram), nothing is re-binned here.
 
-import { ticks as tickValues } from '../number-format.js';
-import { beginPlot, drawAxes, niceStepUp, placeholder, ticksAt } from '../chart.js';
-import { COLORS, PALETTE } from '../theme.js';
+import { ticks as tickValues } from '../shared/number-format.js';
+import { beginPlot, drawAxes, niceStepUp, placeholder, ticksAt } from '../shared/chart.js';
+import { COLORS, PALETTE } from '../shared/theme.js';
 
 /**
  * @param {HTMLCanvasElement} canvas

@@ -40,13 +40,13 @@
 //   playground.batchOpenEpisode(k) → opens it as the scenario on screen, one
 //       undoable replacement (Undo or Back returns); whether it opened.
 
-import { ctlName } from '../controllers.js';
+import { ctlName } from '../shared/controllers.js';
 import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
 import { drawHistogram } from './histogram.js';
-import { CONTROLLERS } from '../theme.js';
+import { CONTROLLERS } from '../shared/theme.js';
 import { loadFullWasm, playgroundReady } from '../wasm-full.js';
-import { fieldNote } from '../field-note.js';
-import { clampNote, fieldName } from '../number-fields.js';
+import { fieldNote } from '../shared/field-note.js';
+import { clampNote, fieldName } from '../shared/number-fields.js';
 
 const MAX_WORKERS = 64;
 const $ = (id) => document.getElementById(id);

@@ -3,10 +3,10 @@
 // consequent y as a draggable stem on the ω axis, its height the strongest
 // activation now of a rule that concludes it, ±ω_max, and ω now.
 
-import { fmt, niceStep, ticks as tickValues } from '../number-format.js';
-import { COLORS, PALETTE, setColor } from '../theme.js';
-import { clamp } from '../number-fields.js';
-import { ticksAt } from '../chart.js';
+import { fmt, niceStep, ticks as tickValues } from '../shared/number-format.js';
+import { COLORS, PALETTE, setColor } from '../shared/theme.js';
+import { clamp } from '../shared/number-fields.js';
+import { ticksAt } from '../shared/chart.js';
 import { M, PlotFrame, shown } from './plot-frame.js';
 
 export class ConsequentPlot {

@@ -3,10 +3,10 @@
 // (wasm's curves), the live marker of each at the explained robot's e, a
 // curve previewed from elsewhere (the editor's `overlay`), and the legend.
 
-import { ctlKind } from '../controllers.js';
-import { fmt, niceStep, ticks as tickValues } from '../number-format.js';
-import { COLORS, CONTROLLERS, PALETTE } from '../theme.js';
-import { ticksAt } from '../chart.js';
+import { ctlKind } from '../shared/controllers.js';
+import { fmt, niceStep, ticks as tickValues } from '../shared/number-format.js';
+import { COLORS, CONTROLLERS, PALETTE } from '../shared/theme.js';
+import { ticksAt } from '../shared/chart.js';
 import { E_TICKS, HALF_PI, M, PlotFrame } from './plot-frame.js';
 
 export class ControlCurve {

@@ -12,9 +12,9 @@
 //   rule-table.js       the rule table
 //   eq9.js              the Eq. 9 readout
 
-import { ctlKind, ctlName, fuzzyEntries, isGeneral, resolveFuzzy, withFuzzyOf, writableFuzzy } from '../controllers.js';
-import { h } from '../dom.js';
-import { clamp } from '../number-fields.js';
+import { ctlKind, ctlName, fuzzyEntries, isGeneral, resolveFuzzy, withFuzzyOf, writableFuzzy } from '../shared/controllers.js';
+import { h } from '../shared/dom.js';
+import { clamp } from '../shared/number-fields.js';
 import { HALF_PI, shown } from './plot-frame.js';
 import { MfPlot } from './mf-plot.js';
 import { ConsequentPlot } from './consequent-plot.js';

@@ -3,9 +3,9 @@
 // the weighted average and ω (or the fallback when no rule fires), built
 // once per shape; each frame only its texts change.
 
-import { ctlName } from '../controllers.js';
-import { h } from '../dom.js';
-import { fmt, fmtDeg } from '../number-format.js';
+import { ctlName } from '../shared/controllers.js';
+import { h } from '../shared/dom.js';
+import { fmt, fmtDeg } from '../shared/number-format.js';
 import { shown } from './plot-frame.js';
 
 export class Eq9Readout {

@@ -3,8 +3,8 @@
 // selected set's drag handles (their geometry is the core's, setHandles and
 // moveHandle), the set labels, and the live marker at the explained robot's e.
 
-import { PALETTE, setColor } from '../theme.js';
-import { clamp } from '../number-fields.js';
+import { PALETTE, setColor } from '../shared/theme.js';
+import { clamp } from '../shared/number-fields.js';
 import { E_TICKS, HALF_PI, M, PlotFrame } from './plot-frame.js';
 
 /** How far inside the plot's edge a handle off the plot is drawn, px. */

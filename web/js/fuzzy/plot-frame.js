@@ -3,9 +3,9 @@
 // margins, data-to-pixel mapping and a cached static layer), the e axis's
 // ticks, and how a number is shown.
 
-import { fitCanvas } from '../dom.js';
-import { piLabel } from '../number-format.js';
-import { beginPlot, drawAxes, ticksAt } from '../chart.js';
+import { fitCanvas } from '../shared/dom.js';
+import { piLabel } from '../shared/number-format.js';
+import { beginPlot, drawAxes, ticksAt } from '../shared/chart.js';
 
 export const HALF_PI = Math.PI / 2;
 /** The plots' margins, px. */
@@ -63,8 +63,8 @@ export class PlotFrame {
   iy(py) { return this.y0 + (1 - (py - M.t) / (this.h - M.t - M.b)) * (this.y1 - this.y0); }
 
   /**
-   * @param {import('../chart.js').Tick[]} xTicks
-   * @param {import('../chart.js').Tick[]} yTicks
+   * @param {import('../shared/chart.js').Tick[]} xTicks
+   * @param {import('../shared/chart.js').Tick[]} yTicks
    * @param {string} xTitle
    * @param {string} yTitle
    */

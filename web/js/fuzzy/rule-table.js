@@ -4,9 +4,9 @@
 // force are the core's (effectiveRules): without explicit rules, set i →
 // consequent i; the first edit writes them out as explicit rules.
 
-import { h } from '../dom.js';
-import { fmt } from '../number-format.js';
-import { clamp } from '../number-fields.js';
+import { h } from '../shared/dom.js';
+import { fmt } from '../shared/number-format.js';
+import { clamp } from '../shared/number-fields.js';
 import { muCells, showMu } from './sets-table.js';
 
 export class RuleTable {

@@ -3,10 +3,10 @@
 // shape's parameters as the core names them, its consequent, μ now), and
 // adding and removing sets.
 
-import { h } from '../dom.js';
-import { fmt } from '../number-format.js';
-import { setColor } from '../theme.js';
-import { clamp } from '../number-fields.js';
+import { h } from '../shared/dom.js';
+import { fmt } from '../shared/number-format.js';
+import { setColor } from '../shared/theme.js';
+import { clamp } from '../shared/number-fields.js';
 import { HALF_PI, shown } from './plot-frame.js';
 
 const SHAPE_NOTES = {

@@ -6,7 +6,7 @@
 // `fuzzynav eval DOC --controller NAME` computes them, and `Sim.signals`);
 // this module only colours pixels and places the marker.
 
-import { isGeneral, ctlName } from '../controllers.js';
+import { isGeneral, ctlName } from '../shared/controllers.js';
 
 /** Grid points per input. */
 const N = 61;

@@ -8,8 +8,8 @@
 // consequent. The page's own controls keep working as well; the task is
 // noticed the same way whichever was used.
 
-import { h } from '../dom.js';
-import { fmt } from '../number-format.js';
+import { h } from '../shared/dom.js';
+import { fmt } from '../shared/number-format.js';
 import { getPath } from './placeholders.js';
 
 /** The page's field for a scenario path, for "Show the field". */

@@ -20,7 +20,7 @@ import { resolve, isRunSource } from './placeholders.js';
 import { taskDone, neutral } from './tasks.js';
 import { LessonPanel } from './panel.js';
 import { stash, restore, stage, atRunStart } from './stage.js';
-import { hashFor } from '../persist.js';
+import { hashFor } from '../shared/persist.js';
 import { taskActions } from './actions.js';
 
 export const DEFAULT_LESSON_URL = 'lessons/paper.json';

@@ -5,7 +5,7 @@
 // what to show. All text goes in through textContent (lesson files are user
 // input).
 
-import { h } from '../dom.js';
+import { h } from '../shared/dom.js';
 import { formatValue, isRunSource } from './placeholders.js';
 
 /** Where each highlight name lives on the page: an element id, and the

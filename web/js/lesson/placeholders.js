@@ -22,7 +22,7 @@
 //                   never says "switched sign 1 times")
 //   (none)  integers as they are, other numbers to 3 decimals, null as "—".
 
-import { CONTROLLERS } from '../theme.js';
+import { CONTROLLERS } from '../shared/theme.js';
 
 export const METRIC_FIELDS = ['reached', 'time_to_goal', 'path_length', 'min_clearance', 'collided', 'omega_total_variation', 'omega_sign_flips', 'steps'];
 export const STATE_FIELDS = ['x', 'y', 'heading', 'omega', 'e', 'case', 'status'];

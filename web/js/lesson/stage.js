@@ -15,7 +15,7 @@
 // state the run has at that time. When the page has a timeline
 // (`playground.seek`, timeline.js), `seekTo` hands the call to it instead.
 
-import { History } from '../robot-history.js';
+import { History } from '../shared/robot-history.js';
 
 /** Takes the user's run out of the app; returns what `restore` needs.
  * @param {App} app

@@ -8,7 +8,7 @@
 // and `validate(doc)` (the wasm functions of the same names), so this module
 // has no other dependency.
 
-import { CONTROLLERS } from '../theme.js';
+import { CONTROLLERS } from '../shared/theme.js';
 import { parseText, checkSource } from './placeholders.js';
 import { checkTask } from './tasks.js';
 

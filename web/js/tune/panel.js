@@ -39,11 +39,11 @@
 
 import { WorkerPool, CancelledError, defaultWorkers } from '../batch/pool.js';
 import { loadFullWasm, playgroundReady } from '../wasm-full.js';
-import { h } from '../dom.js';
+import { h } from '../shared/dom.js';
 import { drawConvergence, drawScatter } from './plots.js';
 import { Preview } from './preview.js';
 import * as driver from './driver.js';
-import { ctlName, fuzzyEntries, isGeneral, setFuzzyOf, withFuzzyOf, withoutFuzzyOf } from '../controllers.js';
+import { ctlName, fuzzyEntries, isGeneral, setFuzzyOf, withFuzzyOf, withoutFuzzyOf } from '../shared/controllers.js';
 
 const MAX_WORKERS = 64;
 

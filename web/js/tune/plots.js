@@ -5,10 +5,10 @@
 // non-dominated front and the reference controllers labelled). Nothing is
 // computed here but screen positions: the numbers are the tuner's.
 
-import { COLORS, PALETTE } from '../theme.js';
-import { ticks as tickValues } from '../number-format.js';
-import { LabelPlacer } from '../labels.js';
-import { beginPlot, drawAxes, logTicks, niceStepUp, placeholder, tickLabel, ticksAt } from '../chart.js';
+import { COLORS, PALETTE } from '../shared/theme.js';
+import { ticks as tickValues } from '../shared/number-format.js';
+import { LabelPlacer } from '../shared/labels.js';
+import { beginPlot, drawAxes, logTicks, niceStepUp, placeholder, tickLabel, ticksAt } from '../shared/chart.js';
 
 const PAD = { l: 52, r: 12, t: 12, b: 34 };
 

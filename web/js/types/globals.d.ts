@@ -14,8 +14,8 @@ type Wasm = typeof import('./wasm.js');
 type Sim = import('./wasm.js').Sim;
 /** The playground (web/js/app.js), handed to every component. */
 type App = import('../app.js').App;
-/** The scenario store (web/js/store.js). */
-type DocStore = import('../store.js').DocStore;
+/** The scenario store (web/js/shared/store.js). */
+type DocStore = import('../shared/store.js').DocStore;
 
 interface Window {
   /** The console API (web/README.md, "Console API"). */

@@ -108,7 +108,7 @@ export function setWithShape(set: FuzzySet, shape: string): FuzzySet;
 export function fuzzyLimits(): any;
 export function effectiveRules(fuzzy: FuzzyController): Rule[];
 
-// Controller files (files.rs), behind `lazy` too: web/js/files.js loads the
+// Controller files (files.rs), behind `lazy` too: web/js/controls/files.js loads the
 // whole module for them.
 export function importController(doc: Scenario, bytes: Uint8Array, fileName: string): any;
 export function exportController(doc: Scenario, format: string): string;
@@ -116,7 +116,7 @@ export function importGeneral(doc: Scenario, bytes: Uint8Array, fileName: string
 export function generalSurface(doc: Scenario, index: number, n: number): any;
 export function exportNamedController(doc: Scenario, name: string, format: string): string;
 
-// Figures (figures.rs, spec §15), behind `lazy`: web/js/figure-export.js loads the
+// Figures (figures.rs, spec §15), behind `lazy`: web/js/plots/figure-export.js loads the
 // whole module for them.
 export function figureSvg(doc: Scenario, kind: string, width: number, height: number, t?: number): string;
 

@@ -6,9 +6,9 @@
 // (spec §15). The PNG is that SVG rasterised by the browser on a 2× canvas.
 // A download is the figure at its on-screen size and the time shown.
 
-import { download, safeFileName } from './dom.js';
-import { fmtFixed } from './number-format.js';
-import { loadFullWasm } from './wasm-full.js';
+import { download, safeFileName } from '../shared/dom.js';
+import { fmtFixed } from '../shared/number-format.js';
+import { loadFullWasm } from '../wasm-full.js';
 
 const PNG_SCALE = 2;
 

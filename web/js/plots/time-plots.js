@@ -9,8 +9,8 @@
 // drawn whole only when its size, axes or document change; the cursor is on
 // a canvas of its own over the plot, so a seek redraws no data.
 
-import { fitCanvas } from './dom.js';
-import { niceCeil } from './number-format.js';
+import { fitCanvas } from '../shared/dom.js';
+import { niceCeil } from '../shared/number-format.js';
 
 /** The renderer's plot margins (crates/fuzzynav-draw/src/plot.rs, MARGINS). */
 const M = { l: 48, r: 10, t: 8, b: 24 };

@@ -2,14 +2,14 @@
 // The scene canvas: its view (centre and scale), the world ↔ pixel
 // transform, fitting the view to the scenario and following the robots; the
 // geometry of the glyphs that can be dragged and the hit test come from the
-// renderer (through Sim). Drawing is scene-draw.js,
-// pointer input (drag, pan, pinch, wheel) scene-pointer.js, keys
-// scene-keys.js.
+// renderer (through Sim). Drawing is scene/draw.js,
+// pointer input (drag, pan, pinch, wheel) scene/pointer.js, keys
+// scene/keys.js.
 
-import { clamp } from './number-fields.js';
-import { handleSceneKey } from './scene-keys.js';
-import { ScenePointer } from './scene-pointer.js';
-import { ARROW_SECONDS, drawScene, fitCanvasSize } from './scene-draw.js';
+import { clamp } from '../shared/number-fields.js';
+import { handleSceneKey } from './keys.js';
+import { ScenePointer } from './pointer.js';
+import { ARROW_SECONDS, drawScene, fitCanvasSize } from './draw.js';
 
 export { ARROW_SECONDS };
 
@@ -32,7 +32,7 @@ export class Scene {
     // phone turned sideways or a robot driving off still shows the scene.
     this.userView = false;
     this.refit = false;
-    /** The background layer (grid) and the view it was drawn for (scene-draw.js). @type {HTMLCanvasElement | null} */
+    /** The background layer (grid) and the view it was drawn for (scene/draw.js). @type {HTMLCanvasElement | null} */
     this.bg = null;
     this.bgKey = '';
     this.pointer = new ScenePointer(this);
@@ -152,7 +152,7 @@ export class Scene {
     this.app.invalidate('scene');
   }
 
-  // ---- glyph geometry (drawn by scene-draw.js, hit by scene-pointer.js) ----
+  // ---- glyph geometry (drawn by scene/draw.js, hit by scene/pointer.js) ----
 
   /** Pixel position of the start's heading handle (the renderer's geometry). */
   headingHandle() {
@@ -190,7 +190,7 @@ export class Scene {
     handleSceneKey(this, e);
   }
 
-  // ---- drawing (scene-draw.js) -------------------------------------------------
+  // ---- drawing (scene/draw.js) -------------------------------------------------
 
   draw() {
     drawScene(this);

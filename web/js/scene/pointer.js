@@ -5,11 +5,11 @@
 // an obstacle. Edits go through the app (App.edit and friends), the view
 // through the Scene; what is hit is found from the Scene's glyph geometry
 // (Scene.hit, Scene.headingHandle, arrowTip, obstacleHandles: the renderer's
-// geometry). Keys: scene-keys.js.
+// geometry). Keys: scene/keys.js.
 
-import { ARROW_SECONDS } from './scene-draw.js';
-import { clamp } from './number-fields.js';
-import { claimTouches } from './touch.js';
+import { ARROW_SECONDS } from './draw.js';
+import { clamp } from '../shared/number-fields.js';
+import { claimTouches } from '../shared/touch.js';
 
 export class ScenePointer {
   /** @param {import('./scene.js').Scene} scene */

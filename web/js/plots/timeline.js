@@ -11,9 +11,9 @@
 // Also here: links that open at a time (#s=…&t=…), and the scene's text
 // alternative (a polite, throttled live region).
 
-import { fmtFixed } from './number-format.js';
-import { hashFor } from './persist.js';
-import { describeSelection } from './scene-keys.js';
+import { fmtFixed } from '../shared/number-format.js';
+import { hashFor } from '../shared/persist.js';
+import { describeSelection } from '../scene/keys.js';
 
 /** Least time between two announcements of the live region, ms. */
 const ANNOUNCE_MS = 4000;

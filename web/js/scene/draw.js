@@ -7,8 +7,8 @@
 // What stays here is the canvas's size and the background layer, which is
 // redrawn only when the view or the canvas size changes.
 
-import { fitCanvas } from './dom.js';
-import { PALETTE } from './theme.js';
+import { fitCanvas } from '../shared/dom.js';
+import { PALETTE } from '../shared/theme.js';
 
 /** The velocity arrow shows where a moving obstacle will be this many seconds ahead (the renderer's ARROW_SECONDS). */
 export const ARROW_SECONDS = 10;

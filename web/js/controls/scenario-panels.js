@@ -5,12 +5,12 @@
 // limits (wasm `limits()`) before it reaches the document, so the UI's own
 // controls cannot produce an invalid scenario.
 
-import { ctlKind, ctlName, hasNamed } from './controllers.js';
-import { h, installScrollHints } from './dom.js';
-import { DEG, fmt, fmtDeg, fmtFixed } from './number-format.js';
-import { COLORS } from './theme.js';
-import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, gridCeil } from './number-fields.js';
-import { fieldNote } from './field-note.js';
+import { ctlKind, ctlName, hasNamed } from '../shared/controllers.js';
+import { h, installScrollHints } from '../shared/dom.js';
+import { DEG, fmt, fmtDeg, fmtFixed } from '../shared/number-format.js';
+import { COLORS } from '../shared/theme.js';
+import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, gridCeil } from '../shared/number-fields.js';
+import { fieldNote } from '../shared/field-note.js';
 import { ControllerList } from './controller-list.js';
 
 /** Gives the `selector` part of each robot's element (`els[i]` is robot i)

@@ -13,10 +13,10 @@
 
 import {
   addController, boundaryOf, ctlKind, ctlName, duplicateController, removeController, renameController,
-} from './controllers.js';
-import { h } from './dom.js';
-import { DEG, fmt } from './number-format.js';
-import { fieldNote } from './field-note.js';
+} from '../shared/controllers.js';
+import { h } from '../shared/dom.js';
+import { DEG, fmt } from '../shared/number-format.js';
+import { fieldNote } from '../shared/field-note.js';
 
 export class ControllerList {
   /** @param {App} app */

@@ -10,10 +10,10 @@
 // export loads it (loadFullWasm) and the console API's two functions return
 // promises.
 
-import { download, safeFileName } from './dom.js';
-import { loadFullWasm } from './wasm-full.js';
-import { fieldNote, clearFieldNote } from './field-note.js';
-import { withFuzzyOf, writableFuzzy, isGeneral } from './controllers.js';
+import { download, safeFileName } from '../shared/dom.js';
+import { loadFullWasm } from '../wasm-full.js';
+import { fieldNote, clearFieldNote } from '../shared/field-note.js';
+import { withFuzzyOf, writableFuzzy, isGeneral } from '../shared/controllers.js';
 
 const EXTENSIONS = /\.(fis|fll)$/i;
 const JSON_FILE = /\.json$/i;

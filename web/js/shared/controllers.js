@@ -4,8 +4,8 @@
 // {name, kind, fuzzy | boundary}. The page reads every entry through these,
 // so a robot is named by its name and coloured by its kind everywhere.
 
-/** @typedef {import('./types/scenario').ControllerEntry} ControllerEntry */
-/** @typedef {import('./types/scenario').ControllerKind} ControllerKind */
+/** @typedef {import('../types/scenario').ControllerEntry} ControllerEntry */
+/** @typedef {import('../types/scenario').ControllerKind} ControllerKind */
 
 /** The entry's name (what the legend, the plots and the metrics call the robot).
  * @param {ControllerEntry} c
@@ -64,8 +64,8 @@ export function hasNamed(list) {
 // the page keeps no copy of the core's rules. An edit that creates an object
 // entry raises the document to version 3, which objects need.
 
-/** @typedef {import('./types/scenario').NamedController} NamedController */
-/** @typedef {import('./types/scenario').FuzzyController} FuzzyController */
+/** @typedef {import('../types/scenario').NamedController} NamedController */
+/** @typedef {import('../types/scenario').FuzzyController} FuzzyController */
 
 /** Version 3: what a list with objects needs (never lowered).
  * @param {Scenario} doc */
