@@ -8,6 +8,7 @@
 //! plans) and knows nothing of the DOM beyond the canvas backend.
 
 pub mod figure;
+mod hit;
 pub mod layout;
 mod metrics;
 pub mod plot;
@@ -15,6 +16,7 @@ pub mod scene;
 pub mod surface;
 pub mod svg;
 pub mod theme;
+mod view;
 
 #[cfg(feature = "canvas")]
 pub mod canvas;

@@ -13,6 +13,9 @@ use fuzzynav::world::Status;
 use fuzzynav::{Scenario, World};
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
+pub use crate::hit::{heading_handle, hit, obstacle_handles, Hit, Selection};
+pub use crate::view::View;
+
 /// A velocity arrow shows where a moving obstacle will be this many seconds
 /// ahead.
 pub const ARROW_SECONDS: f64 = 10.0;
@@ -26,107 +29,6 @@ pub const MAX_DASHED_RINGS: usize = 200;
 
 /// Below this on-screen radius an obstacle's number goes beside it.
 const SMALL_PX: f64 = 13.0;
-
-/// The world → pixel mapping: the world point (cx, cy) at the middle of a
-/// `width` × `height` surface, `scale` pixels per metre, y up.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct View {
-    /// World x at the middle.
-    pub cx: f64,
-    /// World y at the middle.
-    pub cy: f64,
-    /// Pixels per metre.
-    pub scale: f64,
-    /// Surface width, CSS pixels.
-    pub width: f64,
-    /// Surface height, CSS pixels.
-    pub height: f64,
-}
-
-impl View {
-    /// Pixel position of a world point.
-    pub fn to_px(&self, x: f64, y: f64) -> (f64, f64) {
-        (
-            self.width / 2.0 + (x - self.cx) * self.scale,
-            self.height / 2.0 - (y - self.cy) * self.scale,
-        )
-    }
-
-    /// World position of a pixel.
-    pub fn to_world(&self, sx: f64, sy: f64) -> (f64, f64) {
-        (
-            self.cx + (sx - self.width / 2.0) / self.scale,
-            self.cy - (sy - self.height / 2.0) / self.scale,
-        )
-    }
-
-    /// The view that fits the start, the goal, the obstacles at t = 0 and
-    /// the given points into a `width` × `height` surface, leaving `top`
-    /// pixels free above (a legend or a title), 36 left and 30 below (the
-    /// tick labels) and 16 right.
-    pub fn fit(s: &Scenario, points: &[(f64, f64)], width: f64, height: f64, top: f64) -> View {
-        let mut x0 = s.start.x.min(s.goal.x);
-        let mut x1 = s.start.x.max(s.goal.x);
-        let mut y0 = s.start.y.min(s.goal.y);
-        let mut y1 = s.start.y.max(s.goal.y);
-        for o in &s.obstacles {
-            x0 = x0.min(o.x - o.radius);
-            x1 = x1.max(o.x + o.radius);
-            y0 = y0.min(o.y - o.radius);
-            y1 = y1.max(o.y + o.radius);
-        }
-        for &(x, y) in points {
-            x0 = x0.min(x);
-            x1 = x1.max(x);
-            y0 = y0.min(y);
-            y1 = y1.max(y);
-        }
-        let pad = 1.0 + 0.06 * (x1 - x0).max(y1 - y0);
-        x0 -= pad;
-        x1 += pad;
-        y0 -= pad;
-        y1 += pad;
-        let (left, right, bottom) = (36.0, 16.0, 30.0);
-        let aw = (width - left - right).max(50.0);
-        let ah = (height - top - bottom).max(50.0);
-        let scale = (aw / (x1 - x0)).min(ah / (y1 - y0)).clamp(0.5, 2000.0);
-        View {
-            cx: (x0 + x1) / 2.0 - (left - right) / 2.0 / scale,
-            cy: (y0 + y1) / 2.0 + (top - bottom) / 2.0 / scale,
-            scale,
-            width,
-            height,
-        }
-    }
-}
-
-/// What the page has selected (drawn with its handles).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Selection {
-    /// The start pose.
-    Start,
-    /// The goal.
-    Goal,
-    /// Obstacle i.
-    Obstacle(usize),
-}
-
-/// What is under a pointer.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Hit {
-    /// The start's heading handle.
-    Heading,
-    /// The selected obstacle's radius handle.
-    Radius(usize),
-    /// An obstacle's velocity handle (arrow tip).
-    Velocity(usize),
-    /// The goal.
-    Goal,
-    /// The start.
-    Start,
-    /// An obstacle's body.
-    Obstacle(usize),
-}
 
 /// Everything the scene is drawn from: the world at the step shown (its
 /// scenario is the document in force there), the run's recorded history
@@ -148,93 +50,6 @@ pub struct SceneInput<'a> {
     pub selection: Option<Selection>,
     /// A figure's title; a figure also gets a legend.
     pub title: Option<String>,
-}
-
-/// The start's heading handle, in pixels.
-pub fn heading_handle(s: &Scenario, v: &View) -> (f64, f64) {
-    let (x, y) = v.to_px(s.start.x, s.start.y);
-    let len = (s.robot.radius * v.scale + 24.0).max(34.0);
-    (
-        x + libm::cos(s.start.heading) * len,
-        y - libm::sin(s.start.heading) * len,
-    )
-}
-
-/// Obstacle i's handles at time t, in world coordinates: the radius handle
-/// (on its rim, up-right) and the velocity handle (the arrow tip, or beside
-/// a static obstacle, where dragging gives it a velocity).
-pub fn obstacle_handles(s: &Scenario, i: usize, t: f64, scale: f64) -> Option<[(f64, f64); 2]> {
-    let o = s.obstacles.get(i)?;
-    let c = o.center_at(t);
-    let k = FRAC_1_SQRT_2;
-    let radius = (c.x + o.radius * k, c.y + o.radius * k);
-    let velocity = if o.speed > 0.0 {
-        let a = o.center_at(t + ARROW_SECONDS);
-        (a.x, a.y)
-    } else {
-        let off = o.radius + 22.0 / scale;
-        (c.x + off * k, c.y - off * k)
-    };
-    Some([radius, velocity])
-}
-
-/// What is under pixel (sx, sy) at time t: the selected obstacle's
-/// handles, the heading handle, a velocity arrow's tip, the goal, the
-/// start, an obstacle (the topmost, i.e. the last), in that order. `touch`
-/// widens the tolerance for a finger.
-pub fn hit(
-    s: &Scenario,
-    v: &View,
-    t: f64,
-    selection: Option<Selection>,
-    sx: f64,
-    sy: f64,
-    touch: bool,
-) -> Option<Hit> {
-    let tol = if touch { 16.0 } else { 9.0 };
-    let near = |x: f64, y: f64, r: f64| {
-        let (px, py) = v.to_px(x, y);
-        libm::hypot(px - sx, py - sy) <= r
-    };
-    if let Some(Selection::Obstacle(i)) = selection {
-        if let Some([r, vel]) = obstacle_handles(s, i, t, v.scale) {
-            if near(r.0, r.1, tol + 2.0) {
-                return Some(Hit::Radius(i));
-            }
-            if near(vel.0, vel.1, tol + 2.0) {
-                return Some(Hit::Velocity(i));
-            }
-        }
-    }
-    let (hx, hy) = heading_handle(s, v);
-    if libm::hypot(hx - sx, hy - sy) <= tol + 2.0 {
-        return Some(Hit::Heading);
-    }
-    for (i, o) in s.obstacles.iter().enumerate().rev() {
-        if o.speed > 0.0 {
-            let a = o.center_at(t + ARROW_SECONDS);
-            if near(a.x, a.y, tol) {
-                return Some(Hit::Velocity(i));
-            }
-        }
-    }
-    if near(s.goal.x, s.goal.y, tol.max(s.goal_tolerance * v.scale)) {
-        return Some(Hit::Goal);
-    }
-    if near(s.start.x, s.start.y, tol.max(s.robot.radius * v.scale)) {
-        return Some(Hit::Start);
-    }
-    for (i, o) in s.obstacles.iter().enumerate().rev() {
-        let c = o.center_at(t);
-        if near(
-            c.x,
-            c.y,
-            (o.radius * v.scale).max(6.0) + if touch { 6.0 } else { 2.0 },
-        ) {
-            return Some(Hit::Obstacle(i));
-        }
-    }
-    None
 }
 
 /// Draws the grid, tick labels and background (what only changes with the
