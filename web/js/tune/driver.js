@@ -196,3 +196,38 @@ export function references(report) {
     ['sign', 'sign'], ['saturation', 'saturation'], ['start', 'current (start)'], ['best', 'tuned'],
   ].map(([key, label]) => ({ key, label, x: t[key].mean_omega_total_variation, y: t[key].collision_rate }));
 }
+
+// ---- a report in words and numbers -------------------------------------------
+
+/** A number to `digits` places; '—' when absent.
+ * @param {number | null | undefined} v
+ * @param {number} digits */
+export function num(v, digits) {
+  if (v === null || v === undefined) return '—';
+  return Number.isFinite(v) ? v.toFixed(digits) : String(v);
+}
+
+/** A rate in per cent; '—' when not a number.
+ * @param {number | null | undefined} v */
+export function pct(v) {
+  return Number.isFinite(v) ? `${(100 * v).toFixed(1)} %` : '—';
+}
+
+/** The verdict of a report in one word (`worse` than either reference,
+ *  else `indistinguishable` from both, else `safer` than at least one;
+ *  `none` without a report's confidence) and in sentences.
+ * @param {any} report the tuner's report, or null
+ * @returns {{verdict: 'none' | 'worse' | 'indistinguishable' | 'safer', text: string}} */
+export function verdictOf(report) {
+  if (!report || !report.confidence) return { verdict: 'none', text: '' };
+  const c = confidence(report);
+  const say = (p, other) => {
+    const counts = `it collided alone in ${p.worse} validation episodes, ${other} alone in ${p.better}; exact McNemar p = ${num(p.p_value, 3)}`;
+    if (p.verdict === 'less safe') return `Worse than ${other}: the tuned controller collides more often (${counts}).`;
+    if (p.verdict === 'safer') return `Safer than ${other} (${counts}).`;
+    return `Not distinguishable from ${other} in safety on these episodes (${counts}).`;
+  };
+  const both = [c.vsSign, c.vsSaturation];
+  const verdict = both.some((p) => p.verdict === 'less safe') ? 'worse' : both.every((p) => p.verdict === 'not distinguishable') ? 'indistinguishable' : 'safer';
+  return { verdict, text: `${say(c.vsSign, 'sign')} ${say(c.vsSaturation, 'saturation')}` };
+}

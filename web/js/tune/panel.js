@@ -43,27 +43,10 @@ import { h } from '../shared/dom.js';
 import { drawConvergence, drawScatter } from './plots.js';
 import { Preview } from './preview.js';
 import * as driver from './driver.js';
+import { MAX_WORKERS, checkInt, checkOptions } from './options.js';
+import { compareRows, reportRows } from './report-view.js';
+import { num, pct, verdictOf } from './driver.js';
 import { ctlName, fuzzyEntries, isGeneral, setFuzzyOf, withFuzzyOf, withoutFuzzyOf } from '../shared/controllers.js';
-
-const MAX_WORKERS = 64;
-
-function num(v, digits) {
-  if (v === null || v === undefined) return '—';
-  return Number.isFinite(v) ? v.toFixed(digits) : String(v);
-}
-
-function pct(v) {
-  return Number.isFinite(v) ? `${(100 * v).toFixed(1)} %` : '—';
-}
-
-/** Why an input's text is not a whole number in [lo, hi], in one line naming `field`; null if it is. */
-export function checkInt(field, text, lo, hi) {
-  const t = String(text ?? '').trim();
-  const v = Number(t);
-  if (t === '' || !Number.isFinite(v) || !Number.isInteger(v)) return `${field} must be a whole number, got ${JSON.stringify(String(text ?? ''))}`;
-  if (v < lo || v > hi) return `${field} must be between ${lo} and ${hi}, got ${v}`;
-  return null;
-}
 
 class TunePanel {
   /** `wasm`: the whole wasm module (the tuner is not in the lean first-frame
@@ -271,7 +254,7 @@ class TunePanel {
   /** The form's values, or the first bad one's message. */
   readForm() {
     const e = this.el;
-    return this.check({
+    return this.checkOptions({
       params: e.params.value,
       episodes: e.episodes.value,
       budget: e.budget.value,
@@ -283,57 +266,9 @@ class TunePanel {
     });
   }
 
-  /** Checks options given as text or numbers; `{options}` or `{error}` (one line naming the field). */
-  check(o) {
-    const L = this.limits;
-    const d = this.defaults;
-    const pick = (k, def) => (o[k] === undefined || o[k] === null ? def : o[k]);
-    const params = pick('params', d.params);
-    if (!L.params.includes(params)) return { error: `params must be one of ${L.params.join(', ')}, got ${JSON.stringify(params)}` };
-    const symmetric = pick('symmetric', d.symmetric);
-    if (symmetric !== undefined && typeof symmetric !== 'boolean') return { error: `symmetric must be true or false, got ${JSON.stringify(symmetric)}` };
-    const ints = [
-      ['episodes', pick('episodes', d.episodes), 1, L.max_episodes],
-      ['budget', pick('budget', d.budget), 1, L.max_budget],
-      ['seed', pick('seed', d.seed), 0, L.max_seed],
-      ['workers', pick('workers', defaultWorkers()), 1, MAX_WORKERS],
-    ];
-    const out = { params };
-    if (o.controller !== undefined && o.controller !== null) {
-      if (typeof o.controller !== 'string') return { error: `controller must be a controller's name, got ${JSON.stringify(o.controller)}` };
-      out.controller = o.controller;
-    }
-    if (symmetric !== undefined) out.symmetric = symmetric;
-    const margin = o.margin;
-    if (margin !== undefined && margin !== null) {
-      const t = String(margin).trim();
-      const m = Number(t);
-      if (t === '' || !Number.isFinite(m) || m < 0 || m > 0.5) return { error: `margin must be a number between 0 and 0.5, got ${JSON.stringify(String(margin))}` };
-      out.margin = m;
-    }
-    for (const [name, hi] of /** @type {[string, number][]} */ ([['z', 5], ['tolerance', 0.5]])) {
-      const v = o[name];
-      if (v === undefined || v === null) continue;
-      const t = String(v).trim();
-      const m = Number(t);
-      if (t === '' || !Number.isFinite(m) || m < 0 || m > hi) return { error: `${name} must be a number between 0 and ${hi}, got ${JSON.stringify(String(v))}` };
-      out[name] = m;
-    }
-    for (const [name, list] of [['fields', L.fields], ['start', L.starts]]) {
-      const v = o[name];
-      if (v === undefined || v === null) continue;
-      if (!list.includes(v)) return { error: `${name} must be one of ${list.join(', ')}, got ${JSON.stringify(v)}` };
-      out[name] = v;
-    }
-    if (o.finalists !== undefined && o.finalists !== null) ints.push(['finalists', o.finalists, 0, L.max_finalists]);
-    for (const [name, v, lo, hi] of ints) {
-      const err = checkInt(name, v, lo, hi);
-      if (err) return { error: err };
-      out[name] = Number(v);
-    }
-    const unknown = Object.keys(o).filter((k) => !['params', 'episodes', 'budget', 'seed', 'workers', 'symmetric', 'margin', 'z', 'tolerance', 'fields', 'start', 'finalists', 'controller'].includes(k));
-    if (unknown.length) return { error: `unknown tune option ${JSON.stringify(unknown[0])}` };
-    return { options: out };
+  /** @param {Record<string, any>} o */
+  checkOptions(o) {
+    return checkOptions(o, this.limits, this.defaults, defaultWorkers());
   }
 
   showError(msg) {
@@ -346,7 +281,7 @@ class TunePanel {
   async run(opts = null) {
     if (this.status.state === 'running') throw new Error('a tune is already running');
     if (this.pool.busy) throw new Error('a comparison is running');
-    const { options, error } = opts ? this.check(opts) : this.readForm();
+    const { options, error } = opts ? this.checkOptions(opts) : this.readForm();
     if (error) {
       this.showError(error);
       throw new Error(error);
@@ -627,64 +562,17 @@ class TunePanel {
    *  saturation on the validation episodes, and is it worse? */
   renderVerdict() {
     const v = this.el.verdict;
-    const report = this.status.report;
-    if (!report || !report.confidence) {
-      v.dataset.verdict = 'none';
-      v.textContent = '';
-      return;
-    }
-    const c = driver.confidence(report);
-    const say = (p, other) => {
-      const counts = `it collided alone in ${p.worse} validation episodes, ${other} alone in ${p.better}; exact McNemar p = ${num(p.p_value, 3)}`;
-      if (p.verdict === 'less safe') return `Worse than ${other}: the tuned controller collides more often (${counts}).`;
-      if (p.verdict === 'safer') return `Safer than ${other} (${counts}).`;
-      return `Not distinguishable from ${other} in safety on these episodes (${counts}).`;
-    };
-    // The panel's one word for tests and styling: worse than either, else
-    // indistinguishable from both, else safer than at least one.
-    const both = [c.vsSign, c.vsSaturation];
-    v.dataset.verdict = both.some((p) => p.verdict === 'less safe') ? 'worse' : both.every((p) => p.verdict === 'not distinguishable') ? 'indistinguishable' : 'safer';
-    v.textContent = `${say(c.vsSign, 'sign')} ${say(c.vsSaturation, 'saturation')}`;
+    const { verdict, text } = verdictOf(this.status.report);
+    v.dataset.verdict = verdict;
+    v.textContent = text;
   }
 
   renderReport() {
-    const body = this.el.report;
-    body.replaceChildren();
-    const rows = this.status.report ? driver.rows(this.status.report) : [];
-    if (!rows.length) {
-      body.append(h('tr', {}, h('td', { colspan: '8', class: 'tune-empty', text: this.status.state === 'running' ? 'Running…' : 'No tune yet.' })));
-      return;
-    }
-    for (const r of rows) {
-      const t = r.training, v = r.validation;
-      body.append(h('tr', { 'data-row': r.key },
-        h('th', { scope: 'row', text: r.label }),
-        h('td', { text: num(r.objective, 4) }),
-        h('td', { text: pct(t?.collision_rate) }), h('td', { text: pct(t?.timeout_rate) }), h('td', { text: num(t?.omega_tv, 3) }),
-        h('td', { text: r.interval ? `${pct(v?.collision_rate)} (${(100 * r.interval[0]).toFixed(1)}–${(100 * r.interval[1]).toFixed(1)})` : pct(v?.collision_rate) }),
-        h('td', { text: pct(v?.timeout_rate) }), h('td', { text: num(v?.omega_tv, 3) })));
-    }
+    this.el.report.replaceChildren(...reportRows(this.status.report, this.status.state));
   }
 
   renderCompare() {
-    const body = this.el.compareBody;
-    body.replaceChildren();
-    const c = this.compare;
-    if (!c || c.state !== 'done') {
-      const text = !c ? 'Press Compare after a tune.' : c.state === 'running' ? `Running the batch on seed ${c.seed}…` : c.state === 'cancelled' ? 'Cancelled.' : `Error: ${c.error}`;
-      body.append(h('tr', {}, h('td', { colspan: '6', class: 'tune-empty', text })));
-      return;
-    }
-    for (const [key, label] of [['before', `before (seed ${c.seed})`], ['after', `after: ${c.afterLabel} (seed ${c.seed})`]]) {
-      const s = c[key];
-      body.append(h('tr', { 'data-row': key },
-        h('th', { scope: 'row', text: label }),
-        h('td', { text: pct(s.success_rate) }),
-        h('td', { text: String(s.collisions) }),
-        h('td', { text: String(s.timeouts) }),
-        h('td', { text: num(s.mean_path_length, 3) }),
-        h('td', { text: num(s.mean_omega_total_variation, 3) })));
-    }
+    this.el.compareBody.replaceChildren(...compareRows(this.compare));
   }
 
   draw() {
