@@ -173,6 +173,26 @@ describe('UndoStack', () => {
     assert.equal(stack.muted, false);
   });
 
+  it('a refused undo or redo keeps its entry, so nothing is lost and it can be tried again', () => {
+    let refuse = true;
+    const applied = [];
+    const stack = new UndoStack((d) => { if (refuse) throw new Error('bad doc'); applied.push(d); }, () => {}, () => null);
+    stack.record(doc(1), doc(2));
+    assert.throws(() => stack.undo(), /bad doc/);
+    assert.equal(stack.canUndo, true);
+    assert.equal(stack.canRedo, false);
+    refuse = false;
+    assert.equal(stack.undo(), true);
+    assert.deepEqual(applied, [doc(1)]);
+    refuse = true;
+    assert.throws(() => stack.redo(), /bad doc/);
+    assert.equal(stack.canRedo, true);
+    assert.equal(stack.canUndo, false);
+    refuse = false;
+    assert.equal(stack.redo(), true);
+    assert.deepEqual(applied, [doc(1), doc(2)]);
+  });
+
   it('keeps the last 200 steps', () => {
     const { stack, applied } = harness();
     for (let i = 0; i < 205; i += 1) stack.record(doc(i), doc(i + 1));

@@ -123,7 +123,7 @@ export class UndoStack {
     this.seal();
     const e = this.done.pop();
     if (!e) return false;
-    if (!this.put(e.before, e.kind)) { this.done.push(e); return false; }
+    this.put(e.before, e.kind, () => this.done.push(e));
     this.undone.push(e);
     this.onChange();
     return true;
@@ -134,17 +134,23 @@ export class UndoStack {
     this.seal();
     const e = this.undone.pop();
     if (!e) return false;
-    if (!this.put(e.after, e.kind)) { this.undone.push(e); return false; }
+    this.put(e.after, e.kind, () => this.undone.push(e));
     this.done.push(e);
     this.onChange();
     return true;
   }
 
-  put(doc, kind) {
+  /** Puts `doc` back through `apply`. Should `apply` throw (a document the
+   *  page can no longer load), `keep` puts the entry back where it was
+   *  taken from before the error goes on to the caller: nothing the user
+   *  made is lost, and the same undo can be tried again. */
+  put(doc, kind, keep) {
     this.muted = true;
     try {
       this.apply(structuredClone(doc), kind);
-      return true;
+    } catch (err) {
+      keep();
+      throw err;
     } finally {
       this.muted = false;
     }
