@@ -28,6 +28,7 @@ pub mod fis;
 pub mod fll;
 mod math;
 pub mod ops;
+mod output;
 mod rules;
 pub mod term;
 mod text;
