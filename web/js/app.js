@@ -53,14 +53,20 @@ const MAX_NOTICES = 3;
  */
 
 export class App {
-  /** @param {Wasm} wasm */
+  /** @param {LeanWasm | Wasm} wasm the module the page booted on */
   constructor(wasm) {
     /** The module the Sim, the validator and the presets come from: the
      *  lean first-frame one, until a document needs the general engine
-     *  (`useWholeModule`). */
+     *  (`useWholeModule`). Typed as the lean one, so that a whole-module
+     *  function called through it is a type error: such calls go through
+     *  `wholeWasm` (or loadFullWasm) instead.
+     *  @type {LeanWasm} */
     this.wasm = wasm;
+    /** The whole module once the page runs on it, else null.
+     *  @type {Wasm | null} */
+    this.wholeWasm = 'importGeneral' in wasm ? wasm : null;
     /** Whether `wasm` is the whole module (it stays so once it is). */
-    this.whole = typeof wasm.importGeneral === 'function';
+    this.whole = this.wholeWasm !== null;
     /** @type {Promise<void> | null} */
     this.switching = null;
     this.limits = wasm.limits();
@@ -194,6 +200,7 @@ export class App {
           this.sim = sim;
         }
         this.wasm = full;
+        this.wholeWasm = full;
         this.limits = full.limits();
         this.presetList = full.presets();
         this.presetJson = null;
@@ -210,6 +217,13 @@ export class App {
       }
     })();
     return this.switching;
+  }
+
+  /** The Sim as the whole module's (with `signals`), or null while the
+   *  page runs on the lean module.
+   *  @returns {WholeSim | null} */
+  wholeSim() {
+    return this.wholeWasm && this.sim ? /** @type {WholeSim} */ (this.sim) : null;
   }
 
   /** Runs `then` on the module `input` (a document or its JSON text) needs:

@@ -43,7 +43,10 @@ export class SurfaceMap {
     const app = this.app;
     const doc = app.doc;
     const c = target === null ? undefined : doc.controllers[target];
-    if (!c || !isGeneral(c) || typeof app.wasm.generalSurface !== 'function') {
+    // Only the whole module has the general engine (app.wholeWasm).
+    const whole = app.wholeWasm;
+    const sim = app.wholeSim();
+    if (!c || !isGeneral(c) || !whole || !sim) {
       this.fig.hidden = true;
       this.data = null;
       return;
@@ -52,7 +55,7 @@ export class SurfaceMap {
     if (key !== this.key) {
       this.key = key;
       try {
-        this.data = app.wasm.generalSurface(doc, target, N);
+        this.data = whole.generalSurface(doc, target, N);
       } catch {
         this.data = null; // not two inputs: no surface to draw
       }
@@ -61,7 +64,7 @@ export class SurfaceMap {
     this.fig.hidden = !this.data;
     if (!this.data) return;
     this.nameEl.textContent = ctlName(c);
-    this.render(app.sim.signals(target));
+    this.render(sim.signals(target));
   }
 
   /** The heat map at one pixel per grid point, rows from the top (the

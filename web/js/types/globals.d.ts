@@ -9,9 +9,14 @@ type Limits = import('./scenario.js').Limits;
 type ControllerKind = import('./scenario.js').ControllerKind;
 type Plan = import('./scenario.js').Plan;
 type Activations = import('./scenario.js').Activations;
-/** The wasm-bindgen bindings (./wasm.d.ts). */
+/** The lean first-frame wasm module's bindings (./wasm-lean.d.ts): App.wasm. */
+type LeanWasm = typeof import('./wasm-lean.js');
+/** The whole wasm module's bindings (./wasm.d.ts): loadFullWasm(). */
 type Wasm = typeof import('./wasm.js');
-type Sim = import('./wasm.js').Sim;
+/** A running world of the lean module (App.sim). */
+type Sim = import('./wasm-lean.js').Sim;
+/** A running world of the whole module (with `signals`). */
+type WholeSim = import('./wasm.js').Sim;
 /** The playground (web/js/app.js), handed to every component. */
 type App = import('../app.js').App;
 /** The scenario store (web/js/shared/store.js). */
