@@ -58,7 +58,7 @@ describe('parseLesson: the whole file', () => {
     assert.equal(s.id, 'step-1');
     assert.deepEqual(s.parts, ['Watch.']);
     assert.deepEqual(s.setup, {
-      preset: 'basic', doc: { ...scenario('basic'), validated: true }, explain: 'fuzzy', seek: 0,
+      preset: 'basic', doc: { ...scenario('basic'), validated: true }, explain: 'fuzzy', editor: null, seek: 0,
       highlight: [], view: 'fit', speed: null, overlay: true,
     });
     assert.deepEqual(s.task, { kind: 'none' });

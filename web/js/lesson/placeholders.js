@@ -8,7 +8,8 @@
 //
 // Grammar: `{source}` or `{source:format}`; `{{` and `}}` are literal braces.
 //   source  t                              time shown, s
-//           CTL.METRIC                     robot CTL's metrics now (metrics())
+//           CTL.METRIC                     robot CTL's metrics now (metrics()); CTL is a kind
+//                                          (fuzzy, sign, saturation) or a named robot of the step's scene
 //           CTL.STATE                      robot CTL's last command/pose (state())
 //           run.CTL.METRIC                 the current scene run from t = 0 to the end (wasm runMetrics)
 //           setup.CTL.METRIC               the scene as the step set it up, run to the end
@@ -23,6 +24,7 @@
 //   (none)  integers as they are, other numbers to 3 decimals, null as "—".
 
 import { CONTROLLERS } from '../theme.js';
+import { ctlName } from '../controllers.js';
 
 export const METRIC_FIELDS = ['reached', 'time_to_goal', 'path_length', 'min_clearance', 'collided', 'omega_total_variation', 'omega_sign_flips', 'steps'];
 export const STATE_FIELDS = ['x', 'y', 'heading', 'omega', 'e', 'case', 'status'];
@@ -31,6 +33,16 @@ export const RULE_FIELDS = ['e', 'omega', 'sum_mu', 'top', 'top_mu', 'firing'];
 export const BATCH_CTL_FIELDS = ['episodes', 'reached', 'success_rate', 'collisions', 'timeouts', 'mean_path_length', 'mean_time_to_goal', 'mean_omega_total_variation', 'mean_omega_sign_flips'];
 export const BATCH_FIELDS = ['episodes', 'mean_obstacles', 'seed'];
 export const FORMATS = ['0', '1', '2', '3', '4', '5', '6', 'deg', 'deg0', 'pct', 'yesno', 'times'];
+
+/** The sources that are not a robot's name. */
+const HEADS = ['t', 'run', 'setup', 'plan', 'rules', 'scenario', 'batch'];
+
+/** The names of the robots a scene runs, and the kinds' names beside them:
+ *  what CTL may be in its figures. */
+function robotNames(doc) {
+  const own = doc.controllers.map(ctlName);
+  return [...CONTROLLERS, ...own.filter((n) => !CONTROLLERS.includes(n) && !HEADS.includes(n))];
+}
 
 /** A rule's μ at or above this counts as firing (the rule table's highlight). */
 export const FIRING_MU = 0.05;
@@ -89,9 +101,11 @@ export function getPath(obj, path) {
  */
 export function checkSource(source, doc) {
   const p = source.split('.');
+  const names = robotNames(doc);
+  const running = doc.controllers.map(ctlName);
   const ctlOk = (c) => {
-    if (!CONTROLLERS.includes(c)) return `"${c}" is not a controller (${CONTROLLERS.join(', ')})`;
-    if (!doc.controllers.includes(c)) return `the ${c} robot does not run in this step (controllers: ${doc.controllers.join(', ')})`;
+    if (!names.includes(c)) return `"${c}" is not a controller (${names.join(', ')})`;
+    if (!running.includes(c)) return `the ${c} robot does not run in this step (controllers: ${running.join(', ')})`;
     return null;
   };
   const field = (name, list, what) => (list.includes(name) ? null : `"${name}" is not ${what} (${list.join(', ')})`);
@@ -119,22 +133,21 @@ export function checkSource(source, doc) {
       if (p.length === 3) return ctlOk(p[1]) ?? field(p[2], BATCH_CTL_FIELDS, 'a batch controller field');
       return 'expected {batch.FIELD} or {batch.CONTROLLER.FIELD}';
     default:
-      if (CONTROLLERS.includes(p[0])) {
+      if (names.includes(p[0])) {
         if (p.length !== 2) return `expected {${p[0]}.METRIC}`;
         if (!METRIC_FIELDS.includes(p[1]) && !STATE_FIELDS.includes(p[1])) {
           return `"${p[1]}" is not a metric or state field (${[...METRIC_FIELDS, ...STATE_FIELDS].join(', ')})`;
         }
         return ctlOk(p[0]);
       }
-      return `unknown source "${p[0]}" (t, fuzzy, sign, saturation, run, setup, plan, rules, scenario, batch)`;
+      return `unknown source "${p[0]}" (t, ${names.join(', ')}, run, setup, plan, rules, scenario, batch)`;
   }
 }
 
 /** Whether a source is read from the run so far (and so goes stale when the
  *  scene is edited after the run began). */
 export function isRunSource(source) {
-  const head = source.split('.')[0];
-  return CONTROLLERS.includes(head);
+  return !HEADS.includes(source.split('.')[0]);
 }
 
 /**
@@ -160,7 +173,10 @@ export function resolve(source, snap) {
         case 'edges': return plan.theta.length;
         case 'blocked': return plan.blocked.length;
         case 'unseen': return plan.unseen ? plan.unseen.length : 0;
-        case 'robot': return snap.doc.controllers[snap.explain];
+        case 'robot': {
+          const c = snap.doc.controllers[snap.explain];
+          return c === undefined ? undefined : ctlName(c);
+        }
         default: return plan[p[1]];
       }
     }

@@ -6,10 +6,43 @@
 // edit on a copy of the document, so that "you changed the scene" means a
 // change other than the one the step asked for.
 
-import { getPath } from './placeholders.js';
+import { getPath, checkSource } from './placeholders.js';
 
 /** Task kinds, in the order the docs list them. */
-export const TASK_KINDS = ['play', 'move-obstacle', 'edit-set', 'edit-consequent', 'set-field', 'explain', 'run-batch', 'none'];
+export const TASK_KINDS = ['play', 'move-obstacle', 'edit-set', 'edit-consequent', 'set-field', 'explain', 'run-batch', 'answer', 'none'];
+
+/** The longest refusal text of an `answer` task. */
+const MAX_WRONG = 600;
+
+/**
+ * Reads a typed answer as a number: a decimal point or comma, an optional
+ * sign (− too) and exponent, and an optional unit after it ("0.3 rad/s").
+ * Returns NaN for anything else.
+ * @param {string} text
+ */
+export function readAnswer(text) {
+  const m = String(text).trim().replace(/\u2212/g, '-').match(/^([+-]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:e[+-]?\d+)?)\s*(?:rad\/s|rad|m|s)?$/i);
+  return m ? Number(m[1].replace(',', '.')) : NaN;
+}
+
+/**
+ * The checker of an `answer` task: is `text` the answer? `expected` is the
+ * number to compare with (the task's `value`, or its `source` read live).
+ * Returns {ok, message}: a refusal says why in one line (the lesson's own
+ * `wrong` text for a wrong number).
+ * @param {{tolerance: number, wrong: string}} task
+ * @param {string} text
+ * @param {number | undefined} expected
+ * @returns {{ok: boolean, message: string}}
+ */
+export function checkAnswer(task, text, expected) {
+  if (!String(text).trim()) return { ok: false, message: 'Type a number first.' };
+  const x = readAnswer(text);
+  if (!Number.isFinite(x)) return { ok: false, message: `“${String(text).trim()}” is not a number: type one, e.g. 0.25.` };
+  if (typeof expected !== 'number' || !Number.isFinite(expected)) return { ok: false, message: 'The answer cannot be checked yet: the figure it is checked against has no value now.' };
+  if (Math.abs(x - expected) <= task.tolerance + 1e-12) return { ok: true, message: '' };
+  return { ok: false, message: `Not ${String(text).trim()}. ${task.wrong}` };
+}
 
 const COMMON = ['kind', 'prompt', 'done'];
 
@@ -104,6 +137,29 @@ export function checkTask(task, doc, seekT, at) {
       if (!doc.controllers.includes(task.controller)) fail('controller', `must be one of this step's robots (${doc.controllers.join(', ')}), got ${JSON.stringify(task.controller)}`);
       out.controller = task.controller;
       break;
+    case 'answer': {
+      // A question the student answers with a number, which the checker
+      // compares with `value` (a number) or with the live figure `source`
+      // names (e.g. "run.mamdani.omega_sign_flips"), to within `tolerance`.
+      allowed('value', 'source', 'tolerance', 'wrong');
+      if ((task.value === undefined) === (task.source === undefined)) fail('value', 'give exactly one of "value" (the number that answers the question) and "source" (a figure whose live value does)');
+      if (task.value !== undefined) {
+        if (typeof task.value !== 'number' || !Number.isFinite(task.value)) fail('value', `must be a number, got ${JSON.stringify(task.value)}`);
+        out.value = task.value;
+      } else {
+        if (typeof task.source !== 'string') fail('source', `must be a figure's source, e.g. "run.fuzzy.omega_sign_flips", got ${JSON.stringify(task.source)}`);
+        const why = checkSource(task.source, doc);
+        if (why) fail('source', why);
+        out.source = task.source;
+      }
+      const tol = task.tolerance ?? 0;
+      if (typeof tol !== 'number' || !Number.isFinite(tol) || tol < 0) fail('tolerance', `must be a number ≥ 0, got ${JSON.stringify(task.tolerance)}`);
+      out.tolerance = tol;
+      if (typeof task.wrong !== 'string' || !task.wrong.trim()) fail('wrong', 'must say, in a sentence, what to look at again when the answer is wrong');
+      if (task.wrong.length > MAX_WRONG) fail('wrong', `must be at most ${MAX_WRONG} characters, got ${task.wrong.length}`);
+      out.wrong = task.wrong.trim();
+      break;
+    }
     case 'run-batch':
     case 'none':
       allowed();
@@ -117,7 +173,7 @@ export function checkTask(task, doc, seekT, at) {
 /**
  * Whether the task is done. `live` = {doc, setup (the step's document),
  * t, finished, explainKind, batchRuns (completed batch runs since the step
- * was set up)}.
+ * was set up), answered (the checker accepted an answer since then)}.
  */
 export function taskDone(task, live) {
   const { doc, setup } = live;
@@ -147,6 +203,8 @@ export function taskDone(task, live) {
       return live.explainKind === task.controller;
     case 'run-batch':
       return live.batchRuns > 0;
+    case 'answer':
+      return live.answered === true;
     default:
       return false;
   }

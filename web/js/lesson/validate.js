@@ -9,6 +9,7 @@
 // has no other dependency.
 
 import { CONTROLLERS } from '../theme.js';
+import { ctlName, ctlKind } from '../controllers.js';
 import { parseText, checkSource } from './placeholders.js';
 import { checkTask } from './tasks.js';
 
@@ -22,17 +23,19 @@ export const HIGHLIGHTS = [
   'scene', 'legend', 'explain', 'transport', 'timeline', 'metrics', 'warnings',
   'omega-plot', 'x-plot', 'y-plot', 'e-plot',
   'planner', 'controllers', 'fuzzy', 'memberships', 'consequents', 'eq9', 'rules', 'curve',
-  'batch', 'tune',
+  'surface', 'batch', 'tune',
 ];
 
 /** The page's speed choices (the transport's select). */
 export const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16];
 
-const TOP = ['format', 'version', 'title', 'description', 'steps'];
+const TOP = ['format', 'version', 'title', 'description', 'steps', 'optional'];
 /** Fields only a scenario document has (spec §6): a scenario given as a lesson is recognised by them. */
 const SCENARIO_FIELDS = ['start', 'goal', 'obstacles', 'robot', 'planner', 'dt', 't_max', 'controllers', 'fuzzy'];
 const STEP = ['id', 'title', 'text', 'setup', 'task'];
-const SETUP = ['preset', 'scenario', 'patch', 'controllers', 'explain', 'seek', 'highlight', 'view', 'speed', 'overlay'];
+/** An optional step has a step's fields and names the step it branches from. */
+const OPTIONAL_STEP = [...STEP, 'after'];
+const SETUP = ['preset', 'scenario', 'patch', 'controllers', 'explain', 'editor', 'seek', 'highlight', 'view', 'speed', 'overlay'];
 
 class LessonError extends Error {}
 
@@ -108,19 +111,35 @@ function checkSetup(setup, path, env) {
   }
   if (setup.controllers !== undefined) {
     const c = setup.controllers;
-    if (!Array.isArray(c) || !c.length) fail(`${path}.controllers`, `must be a non-empty list of robots (${CONTROLLERS.join(', ')})`);
-    c.forEach((k, i) => { if (!CONTROLLERS.includes(k)) fail(`${path}.controllers[${i}]`, `unknown controller ${JSON.stringify(k)} (one of ${CONTROLLERS.join(', ')})`); });
+    // A robot is one of the kinds (run with the scene's parameters) or a
+    // named entry of the scene's own list (e.g. the mamdani preset's
+    // general controller), kept as the scene has it.
+    const kinds = /** @type {string[]} */ (CONTROLLERS);
+    const own = doc.controllers.filter((e) => !kinds.includes(ctlName(e)));
+    const names = [...kinds, ...own.map(ctlName)];
+    if (!Array.isArray(c) || !c.length) fail(`${path}.controllers`, `must be a non-empty list of robots (${names.join(', ')})`);
+    c.forEach((k, i) => { if (!names.includes(k)) fail(`${path}.controllers[${i}]`, `unknown controller ${JSON.stringify(k)} (one of ${names.join(', ')})`); });
     if (new Set(c).size !== c.length) fail(`${path}.controllers`, 'lists a robot twice');
-    // The page keeps the canonical order (fuzzy, sign, saturation).
-    doc = { ...doc, controllers: CONTROLLERS.filter((k) => c.includes(k)) };
+    // The page keeps the canonical order (fuzzy, sign, saturation, then the
+    // scene's named entries in its order).
+    const entry = (k) => doc.controllers.find((e) => ctlName(e) === k) ?? k;
+    doc = { ...doc, controllers: names.filter((k) => c.includes(k)).map(entry) };
     try {
       doc = env.validate(doc);
     } catch (err) {
       fail(`${path}.controllers`, err.message || String(err));
     }
   }
-  const explain = setup.explain ?? doc.controllers[0];
-  if (!doc.controllers.includes(explain)) fail(`${path}.explain`, `must be one of this step's robots (${doc.controllers.join(', ')}), got ${JSON.stringify(setup.explain)}`);
+  const robots = doc.controllers.map(ctlName);
+  const explain = setup.explain ?? robots[0];
+  if (!robots.includes(explain)) fail(`${path}.explain`, `must be one of this step's robots (${robots.join(', ')}), got ${JSON.stringify(setup.explain)}`);
+  // The fuzzy editor's Editing menu: which fuzzy robot it shows (its heat
+  // map, for a two-input general controller).
+  const editor = setup.editor ?? null;
+  if (editor !== null) {
+    const fuzzy = doc.controllers.filter((e) => ctlKind(e) === 'fuzzy').map(ctlName);
+    if (!fuzzy.includes(editor)) fail(`${path}.editor`, `must be one of this step's fuzzy robots (${fuzzy.join(', ') || 'none'}), got ${JSON.stringify(editor)}`);
+  }
 
   let seek = setup.seek ?? 0;
   if (seek !== 'end') {
@@ -149,6 +168,7 @@ function checkSetup(setup, path, env) {
     preset: setup.preset ?? null,
     doc,
     explain,
+    editor,
     seek,
     highlight: [...highlight],
     view,
@@ -160,7 +180,8 @@ function checkSetup(setup, path, env) {
 /**
  * Parses and checks a lesson. `input` is JSON text or an already parsed
  * object. Returns {title, description, steps: [{id, title, text, parts,
- * setup, task}]}; throws an Error with a one-line message naming the field.
+ * setup, task}], optional: [the same, and `after`: the index of the step
+ * it follows]}; throws an Error with a one-line message naming the field.
  */
 export function parseLesson(input, env) {
   let obj = input;
@@ -186,16 +207,15 @@ export function parseLesson(input, env) {
   if (!Array.isArray(obj.steps) || !obj.steps.length) fail('steps', 'must be a non-empty list of steps');
   if (obj.steps.length > MAX_STEPS) fail('steps', `has ${obj.steps.length} steps; at most ${MAX_STEPS} are allowed`);
   const ids = new Set();
-  const steps = obj.steps.map((s, i) => {
-    const p = `steps[${i}]`;
+  const parseStep = (s, p, fields, n) => {
     if (!isObj(s)) fail(p, 'must be an object with "title", "text", "setup" and "task"');
-    only(s, STEP, p);
+    only(s, fields, p);
     let id = s.id;
     if (id !== undefined) {
       if (typeof id !== 'string' || !/^[a-z0-9][a-z0-9-]{0,40}$/.test(id)) fail(`${p}.id`, `must be lowercase letters, digits and dashes, got ${JSON.stringify(id)}`);
       if (ids.has(id)) fail(`${p}.id`, `"${id}" is used by an earlier step`);
     } else {
-      id = `step-${i + 1}`;
+      id = n;
     }
     ids.add(id);
     const stitle = str(s.title, `${p}.title`, { max: 160 });
@@ -214,6 +234,22 @@ export function parseLesson(input, env) {
       task.doneParts = checkFigures(str(t.done, `${p}.task.done`), `${p}.task.done`, setup.doc);
     }
     return { id, title: stitle, text, parts, setup, task };
-  });
-  return { title, description: description ?? null, steps };
+  };
+  const steps = obj.steps.map((s, i) => parseStep(s, `steps[${i}]`, STEP, `step-${i + 1}`));
+  // Optional steps (docs/lesson.md): side steps off the main sequence, each
+  // reached from the step it names in `after`; the main steps keep their
+  // numbers, and Next / Back pass them by.
+  const optional = [];
+  if (obj.optional !== undefined) {
+    if (!Array.isArray(obj.optional)) fail('optional', 'must be a list of optional steps');
+    if (steps.length + obj.optional.length > MAX_STEPS) fail('optional', `makes ${steps.length + obj.optional.length} steps; at most ${MAX_STEPS} are allowed`);
+    obj.optional.forEach((s, k) => {
+      const p = `optional[${k}]`;
+      const host = isObj(s) ? steps.findIndex((m) => m.id === s.after) : -1;
+      if (isObj(s) && host < 0) fail(`${p}.after`, `must be the id of a step it follows (${steps.map((m) => m.id).join(', ')}), got ${JSON.stringify(s.after)}`);
+      const step = parseStep(s, p, OPTIONAL_STEP, `optional-${k + 1}`);
+      optional.push({ ...step, after: host });
+    });
+  }
+  return { title, description: description ?? null, steps, optional };
 }
