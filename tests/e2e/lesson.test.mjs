@@ -388,7 +388,9 @@ describe('lesson mode', () => {
   it('loads a lesson file like a scenario file, and refuses bad ones with one line naming the field', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const bad = [
-      [(l) => { l.steps[2].setup.preset = 'x'; }, 'steps[2].setup.preset: unknown preset "x" (one of paper-static, paper-dynamic, blind-spot, gap, crossing)'],
+      // The paper's lesson has a step on the mamdani preset (its optional
+      // step), so it is checked with the whole module's presets.
+      [(l) => { l.steps[2].setup.preset = 'x'; }, 'steps[2].setup.preset: unknown preset "x" (one of paper-static, paper-dynamic, blind-spot, gap, crossing, mamdani)'],
       [(l) => { l.steps[1].text += ' {sgn.omega_sign_flips}'; }, 'steps[1].text: {sgn.omega_sign_flips}: unknown source "sgn" (t, fuzzy, sign, saturation, run, setup, plan, rules, scenario, batch)'],
       [(l) => { l.steps[1].text += ' {fuzzy.path_length}'; }, 'steps[1].text: {fuzzy.path_length}: the fuzzy robot does not run in this step (controllers: sign)'],
       [(l) => { l.steps[3].task.done += ' {plan.e:rad}'; }, 'steps[3].task.done: "{plan.e:rad}": unknown format "rad" (one of 0, 1, 2, 3, 4, 5, 6, deg, deg0, pct, yesno, times)'],

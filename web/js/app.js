@@ -301,6 +301,14 @@ export class App {
    * @param {{transient?: boolean}} [options]
    */
   commit(next, { transient = false } = {}) {
+    // A run kept from before the switch to the whole module (a lesson puts
+    // the user's aside and back, lesson/stage.js) is the lean module's Sim,
+    // which cannot run a general controller: such an edit adds one, which
+    // restarts the run anyway, so it starts afresh on the whole module.
+    if (this.whole && !(this.sim instanceof this.wasm.Sim) && needsGeneralEngine(next)) {
+      this.replaceDoc(next, { fit: false });
+      return;
+    }
     const past = !this.sim.atHead();
     const shownT = this.sim.time();
     // A field that loses focus re-applies its value even when unchanged; handing

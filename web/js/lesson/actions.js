@@ -35,11 +35,14 @@ function putPath(doc, path, v) {
 /**
  * The buttons for `task` (a validated lesson task), and `sync()`, which
  * keeps their state (Play/Pause, Run batch while one runs) up to date.
+ * `check(text)` is the lesson's checker of an `answer` task: it says
+ * whether the typed text answers the question, and if not why.
  * @param {App} app
  * @param {any} task
+ * @param {{check?: (text: string) => {ok: boolean, message: string}}} [hooks]
  * @returns {{nodes: HTMLElement[], sync: () => void}}
  */
-export function taskActions(app, task) {
+export function taskActions(app, task, hooks = {}) {
   const btn = (text, onclick, extra = {}) => h('button', { type: 'button', class: 'lesson-action', text, onclick, ...extra });
   const L = app.limits;
   let sync = () => {};
@@ -132,6 +135,27 @@ export function taskActions(app, task) {
         btn(`← ${fmt(step, 2)} m`, () => nudge(-step), { title: `Move obstacle ${i} ${fmt(step, 2)} m to the left` }),
         btn(`${fmt(step, 2)} m →`, () => nudge(step), { title: `Move obstacle ${i} ${fmt(step, 2)} m to the right` }),
       ];
+      break;
+    }
+    case 'answer': {
+      // The student's answer, checked on the card: a wrong one is refused
+      // with the lesson's message beside the field; a right one marks the
+      // task done (the lesson controller notices it).
+      const input = /** @type {HTMLInputElement} */ (h('input', {
+        type: 'text', class: 'lesson-answer', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false',
+        'aria-label': 'Your answer (a number)', placeholder: 'a number',
+      }));
+      const note = h('p', { class: 'lesson-answer-note', role: 'status', 'aria-live': 'polite' });
+      const check = () => {
+        const r = hooks.check ? hooks.check(input.value) : { ok: false, message: 'This answer cannot be checked here.' };
+        note.textContent = r.ok ? '' : r.message;
+        note.classList.toggle('refused', !r.ok);
+        input.setAttribute('aria-invalid', String(!r.ok));
+        // The card's text scrolls: bring the refusal into sight under the field.
+        if (!r.ok) note.scrollIntoView({ block: 'nearest', behavior: 'instant' });
+      };
+      input.addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); check(); } });
+      nodes = [input, btn('Check', check, { class: 'lesson-action primary' }), note];
       break;
     }
     default:

@@ -10,14 +10,16 @@
 // file ("Open a lesson file…" on the card), and the console API:
 //   playground.lesson()            → report of the current step (see report())
 //   playground.lessonOpen(n = 1)   → Promise of the report; opens the default lesson at step n
-//   playground.lessonGo(n)         → go to step n (1-based)
+//   playground.lessonGo(n)         → go to step n (1-based), or to the optional step whose id n is
 //   playground.lessonNext(), lessonBack(), lessonLeave()
 //   playground.lessonLoad(textOrObject) → Promise; validates and opens at step 1,
 //                                         or throws an Error naming the field
 
 import { parseLesson } from './validate.js';
 import { resolve, isRunSource } from './placeholders.js';
-import { taskDone, neutral } from './tasks.js';
+import { taskDone, neutral, checkAnswer } from './tasks.js';
+import { needsGeneralEngine } from '../controllers.js';
+import { loadFullWasm } from '../wasm-full.js';
 import { LessonPanel } from './panel.js';
 import { stash, restore, stage, atRunStart } from './stage.js';
 import { hashFor } from '../persist.js';
@@ -53,6 +55,10 @@ class LessonController {
     this.lesson = null;
     this.defaultLesson = null;
     this.index = 0;
+    /** The optional step shown (index into lesson.optional), or null: a main step. @type {number | null} */
+    this.opt = null;
+    /** Bumped by every go: a step waiting for the whole module is dropped if another was asked for meanwhile. */
+    this.goToken = 0;
     this.opened = false;
     this.saved = null;
     this.doneSet = new Set();
@@ -68,7 +74,8 @@ class LessonController {
       next: () => this.next(),
       leave: () => this.leave(),
       go: (i) => this.go(i),
-      restage: () => this.go(this.index),
+      goOptional: (k) => this.goOptional(k),
+      restage: () => (this.opt === null ? this.go(this.index) : this.goOptional(this.opt)),
       resetRun: () => { this.app.reset(); this.app.render(); },
       loadFile: (f) => this.loadFile(f),
     });
@@ -87,9 +94,38 @@ class LessonController {
       const url = new URL(DEFAULT_LESSON_URL, document.baseURI);
       const res = await fetch(url);
       if (!res.ok) throw new Error(`lesson: could not load ${DEFAULT_LESSON_URL} (HTTP ${res.status})`);
-      this.defaultLesson = parseLesson(await res.text(), this.env);
+      const text = await res.text();
+      this.defaultLesson = parseLesson(text, await this.envFor(text));
     }
     return this.defaultLesson;
+  }
+
+  /** What a lesson is checked with: the page's module, or, when a step's
+   *  scene is one only the whole module has (a preset such as `mamdani`, a
+   *  general fuzzy controller), the whole module's presets and validator.
+   *  Loading the whole module for that does not switch the page to it: a
+   *  step that needs it switches when it is entered (`goOptional`). */
+  async envFor(input) {
+    if (this.app.whole) return this.env;
+    let obj = input;
+    if (typeof input === 'string') {
+      try { obj = JSON.parse(input); } catch { return this.env; }
+    }
+    const steps = obj && typeof obj === 'object' ? [...(Array.isArray(obj.steps) ? obj.steps : []), ...(Array.isArray(obj.optional) ? obj.optional : [])] : [];
+    const unknown = steps.some((s) => typeof s?.setup?.preset === 'string' && !this.env.presets.includes(s.setup.preset));
+    if (!unknown && !needsGeneralEngine(obj)) return this.env;
+    const full = /** @type {Wasm} */ (await loadFullWasm());
+    return { presets: full.presets().map((p) => p.name), preset: (name) => full.preset(name), validate: (doc) => full.validate(doc) };
+  }
+
+  /** The step shown: a main step, or the optional one. */
+  current() {
+    return this.opt === null ? this.lesson.steps[this.index] : this.lesson.optional[this.opt];
+  }
+
+  /** The done set's key of the step shown (main steps by index, as the dots). */
+  doneKey() {
+    return this.opt === null ? this.index : `optional-${this.opt}`;
   }
 
   /** Opens `lesson` (default: the paper's) at step index `i`. */
@@ -118,11 +154,50 @@ class LessonController {
     return this.report();
   }
 
+  /** Opens the lesson (if it is not open) at optional step `k`. */
+  async openOptional(k) {
+    const data = this.lesson ?? await this.defaultLessonData();
+    if (!this.opened) await this.open(data.optional[k].after, data);
+    return this.goOptional(k);
+  }
+
   go(i) {
     if (!this.opened) return null;
+    this.goToken += 1;
     const n = this.lesson.steps.length;
     this.index = Math.min(n - 1, Math.max(0, Math.floor(i)));
-    const step = this.lesson.steps[this.index];
+    this.opt = null;
+    return this.enter(this.lesson.steps[this.index]);
+  }
+
+  /** Goes to optional step `k`. A step whose scene needs the general engine
+   *  (the Mamdani step) first switches the page to the whole wasm module
+   *  (App.useWholeModule), so the lean one is never handed it; the user's
+   *  own run, put aside by stash(), stays as it was. Returns the report, or
+   *  a promise of it while the module loads. */
+  goOptional(k) {
+    if (!this.opened) return null;
+    const token = (this.goToken += 1);
+    const step = this.lesson.optional[k];
+    if (!step) return this.report();
+    const show = () => {
+      if (!this.opened || token !== this.goToken) return this.report();
+      this.index = step.after;
+      this.opt = k;
+      return this.enter(step);
+    };
+    if (this.app.whole || !needsGeneralEngine(step.setup.doc)) return show();
+    this.panel.setLoading(step.title);
+    return this.app.useWholeModule().then(show, (err) => {
+      this.panel.setLoading(null);
+      this.app.notice('error', 'Could not open the optional step', `${step.title}: the whole module could not load (${err.message || err})`, { id: 'lesson-error' });
+      return this.report();
+    });
+  }
+
+  /** Sets `step` up and shows it on the card. */
+  enter(step) {
+    this.panel.setLoading(null);
     const shown = stage(this.app, this.pg, step.setup);
     const setupJson = JSON.stringify(this.app.doc);
     this.step = {
@@ -134,25 +209,47 @@ class LessonController {
       // nothing simulated beyond t = 0).
       runJson: setupJson,
       done: false,
+      answered: false,
       key: '',
     };
-    this.panel.showStep(this.lesson, this.index, this.doneSet);
-    this.actions = taskActions(this.app, step.task);
+    this.panel.showStep(this.lesson, this.index, this.doneSet, this.opt);
+    this.actions = taskActions(this.app, step.task, { check: (text) => this.checkAnswer(text) });
     this.panel.setActions(this.actions.nodes);
     this.panel.highlight(step.setup.highlight);
-    this.setHash(this.index + 1);
+    this.setHash(this.opt === null ? this.index + 1 : step.id);
     this.refresh(true);
     return this.report();
   }
 
+  /** The checker of an `answer` task: the typed text against the task's
+   *  value, or its source's live value now. */
+  checkAnswer(text) {
+    const task = this.current().task;
+    if (!this.step || task.kind !== 'answer') return { ok: false, message: 'This step asks no question.' };
+    const expected = task.source !== undefined ? resolve(task.source, this.snapshot()) : task.value;
+    const r = checkAnswer(task, text, typeof expected === 'number' ? expected : undefined);
+    if (r.ok) {
+      this.step.answered = true;
+      this.checkTask(this.liveFor(this.batchKey()));
+      this.refresh(true);
+    }
+    return r;
+  }
+
+  /** Next: the next main step (an optional step is passed by: it is entered
+   *  only from its own link). From an optional step, the step after the one
+   *  it follows. */
   next() {
     if (!this.opened) return null;
     if (this.index >= this.lesson.steps.length - 1) { this.leave(); return null; }
     return this.go(this.index + 1);
   }
 
+  /** Back: the main step before; from an optional step, the one it follows. */
   back() {
-    if (!this.opened || this.index === 0) return this.report();
+    if (!this.opened) return this.report();
+    if (this.opt !== null) return this.go(this.index);
+    if (this.index === 0) return this.report();
     return this.go(this.index - 1);
   }
 
@@ -163,6 +260,9 @@ class LessonController {
     if (!this.opened) return;
     const ownEntry = !fromHistory && history.state?.[HISTORY_KEY] === true;
     this.opened = false;
+    this.goToken += 1;
+    this.opt = null;
+    this.panel.setLoading(null);
     this.panel.show(false);
     // restore() saves the user's document again, which also puts its own
     // `#s=…` back in place of the lesson's hash.
@@ -203,6 +303,10 @@ class LessonController {
     if (!this.opened) return null;
     const base = location.href.split('#')[0];
     const n = this.index + 1;
+    if (this.lesson === this.defaultLesson && this.opt !== null) {
+      const s = this.current();
+      return { url: `${base}#lesson=${s.id}`, message: `The link opens the optional step “${s.title}” of the lesson “${this.lesson.title}” (not your own scenario).` };
+    }
     if (this.lesson === this.defaultLesson) {
       return { url: `${base}#lesson=${n}`, message: `The link opens step ${n} of the lesson “${this.lesson.title}” (not your own scenario).` };
     }
@@ -232,10 +336,11 @@ class LessonController {
 
   /** Validates and opens a lesson (JSON text or object) at its first step. */
   async load(input) {
-    // A lesson whose scenes have a general fuzzy controller is read and run
-    // by the whole module (App.useWholeModule).
-    await this.app.inModuleFor(input, () => null);
-    const lesson = parseLesson(input, this.env);
+    const lesson = parseLesson(input, await this.envFor(input));
+    // A main step whose scene has a general fuzzy controller is run by the
+    // whole module (App.useWholeModule): switch now, so that Next and Back
+    // set every main step up at once. An optional one switches on entry.
+    if (lesson.steps.some((s) => needsGeneralEngine(s.setup.doc))) await this.app.useWholeModule();
     return this.open(0, lesson);
   }
 
@@ -261,8 +366,8 @@ class LessonController {
   snapshot() {
     const app = this.app;
     const sim = app.sim;
-    const step = this.lesson.steps[this.index];
-    const sources = this.panel.figures.map((f) => f.source);
+    const step = this.current();
+    const sources = [...this.panel.figures.map((f) => f.source), ...(step.task.source ? [step.task.source] : [])];
     const needs = (head) => sources.some((s) => s.startsWith(head + '.'));
     const json = JSON.stringify(app.doc);
     return {
@@ -335,22 +440,19 @@ class LessonController {
       finished: app.sim.finished(),
       explainKind: app.doc.controllers[app.explain],
       batchRuns: bk && bk !== this.step.batchBase ? 1 : 0,
+      answered: this.step.answered,
     };
   }
 
   checkTask(live) {
-    const step = this.lesson.steps[this.index];
+    const step = this.current();
     if (this.step.done || step.task.kind === 'none') return;
     if (taskDone(step.task, live)) {
       this.step.done = true;
-      this.doneSet.add(this.index);
+      this.doneSet.add(this.doneKey());
       if (CHANGES_SCENE.includes(step.task.kind) && this.step.baseline) this.panel.freeze(this.step.baseline);
       this.panel.setDone(true);
-      const dot = this.panel.dots.children[this.index]?.firstChild;
-      if (dot) {
-        dot.classList.add('done');
-        dot.setAttribute('aria-label', `Step ${this.index + 1}: ${step.title} (done)`);
-      }
+      this.panel.markDone(this.index, this.opt, step.title);
       this.step.key = ''; // fill the done text's figures on this refresh
     }
   }
@@ -358,12 +460,15 @@ class LessonController {
   /** What playground.lesson() returns. */
   report() {
     if (!this.opened) return { open: false, lesson: this.lesson?.title ?? null };
-    const step = this.lesson.steps[this.index];
+    const step = this.current();
     return {
       open: true,
       lesson: this.lesson.title,
+      // An optional step reports the number of the step it follows.
       step: this.index + 1,
       steps: this.lesson.steps.length,
+      optional: this.opt !== null,
+      optionalSteps: this.lesson.optional.map((s) => ({ id: s.id, title: s.title, after: s.after + 1 })),
       id: step.id,
       title: step.title,
       task: { kind: step.task.kind, prompt: this.panel.prompt.textContent, done: this.step.done },
@@ -393,11 +498,18 @@ export function installLesson(app, pg) {
     if (!Number.isInteger(n) || n < 1 || n > count) throw new Error(`${name}: n must be a whole number from 1 to ${count}, got ${JSON.stringify(n)}`);
     return n - 1;
   };
+  /** The optional step whose id `n` is, or -1. */
+  const optionalIndex = async (n) => {
+    if (typeof n !== 'string') return -1;
+    return (ctl.lesson ?? await ctl.defaultLessonData()).optional.findIndex((s) => s.id === n);
+  };
   const open = async (n = 1) => ctl.open(await stepIndex(n, 'lessonOpen'));
   Object.assign(pg, {
     lesson: () => ctl.report(),
     lessonOpen: open,
     lessonGo: async (n) => {
+      const k = await optionalIndex(n);
+      if (k >= 0) return ctl.openOptional(k);
       const i = await stepIndex(n, 'lessonGo');
       return ctl.opened ? ctl.go(i) : ctl.open(i);
     },
@@ -417,6 +529,8 @@ export function installLesson(app, pg) {
     const n = Number(param);
     const go = (i) => (ctl.opened ? Promise.resolve(ctl.go(i)) : ctl.open(i));
     return ctl.defaultLessonData().then((lesson) => {
+      const k = (ctl.lesson ?? lesson).optional.findIndex((s) => s.id === param);
+      if (k >= 0) return ctl.openOptional(k);
       const count = (ctl.lesson ?? lesson).steps.length;
       if (!Number.isInteger(n) || n < 1 || n > count) {
         app.notice('warn', 'Lesson link', `lesson=${param} in the link is not a step: it must be a whole number from 1 to ${count}; step 1 is shown.`, { id: 'lesson-link' });

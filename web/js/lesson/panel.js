@@ -31,6 +31,7 @@ const PLACES = {
   eq9: ['eq9'],
   rules: ['rules', '.table-wrap'],
   curve: ['curve-canvas', 'figure'],
+  surface: ['surface-canvas', 'figure'],
   batch: ['batch-panel'],
   tune: ['tune-panel'],
 };
@@ -43,7 +44,7 @@ export function highlightElement(name) {
 }
 
 export class LessonPanel {
-  /** `on` = {back, next, leave, go(i), resetRun, restage, loadFile(file)} */
+  /** `on` = {back, next, leave, go(i), goOptional(k), resetRun, restage, loadFile(file)} */
   constructor(on) {
     this.on = on;
     this.figures = [];
@@ -68,6 +69,11 @@ export class LessonPanel {
     this.changedNote = h('p', { class: 'lesson-note', hidden: true },
       h('span', { text: 'You have changed this step\u2019s scene, so the figures above are those of your version. ' }),
       btn('Set this step up again', 'link', () => this.on.restage()));
+    // A main step's optional side steps (lesson.optional), offered under its
+    // task; Next passes them by.
+    this.optionalBox = h('div', { class: 'lesson-optional', hidden: true });
+    // While an optional step waits for the whole wasm module.
+    this.loading = h('p', { class: 'lesson-loading', role: 'status', hidden: true });
     this.staleNote = h('p', { class: 'lesson-note', hidden: true },
       h('span', { text: 'The run so far began before your last change, so its figures (marked ≈) mix old and new settings. ' }),
       btn('Re-run from t = 0', 'link', () => this.on.resetRun()));
@@ -83,7 +89,7 @@ export class LessonPanel {
     });
     // Focusable, so that a keyboard can scroll it when the text is long.
     this.body = h('div', { class: 'lesson-body', tabindex: '0', role: 'group', 'aria-label': 'Step text and task' },
-      this.text, this.taskBox, this.changedNote, this.staleNote);
+      this.text, this.taskBox, this.optionalBox, this.loading, this.changedNote, this.staleNote);
     this.root = h('section', {
       id: 'lesson', class: 'lesson', tabindex: '-1', role: 'region', 'aria-labelledby': 'lesson-title',
       'aria-roledescription': 'lesson', hidden: true,
@@ -125,23 +131,46 @@ export class LessonPanel {
     if (!open) this.clearHighlights();
   }
 
-  /** Builds the card for step `i` of `lesson`. */
-  showStep(lesson, i, doneSet) {
-    const step = lesson.steps[i];
+  /** Builds the card for step `i` of `lesson`, or, when `opt` is a number,
+   *  for its optional step `opt` (which follows step `i`). */
+  showStep(lesson, i, doneSet, opt = null) {
+    const optional = lesson.optional ?? [];
+    const step = opt === null ? lesson.steps[i] : optional[opt];
     const n = lesson.steps.length;
     this.lessonName.textContent = lesson.title;
     this.titleEl.textContent = step.title;
-    this.counter.textContent = `Step ${i + 1} of ${n}`;
+    this.counter.textContent = opt === null ? `Step ${i + 1} of ${n}` : `Optional · after ${i + 1}`;
+    this.root.classList.toggle('is-optional', opt !== null);
+    // One dot per main step (its number); an optional step's dot, marked
+    // "+", sits beside the dot of the step it follows, in the same item, so
+    // the dots' items stay one per main step.
     this.dots.replaceChildren(...lesson.steps.map((s, k) => {
       const b = h('button', {
         type: 'button', class: 'lesson-dot', text: String(k + 1),
         'aria-label': `Step ${k + 1}: ${s.title}${doneSet.has(k) ? ' (done)' : ''}`,
         title: s.title, onclick: () => this.on.go(k),
       });
-      if (k === i) b.setAttribute('aria-current', 'step');
+      if (k === i && opt === null) b.setAttribute('aria-current', 'step');
       if (doneSet.has(k)) b.classList.add('done');
-      return h('li', {}, b);
+      const extra = optional.map((o, j) => [o, j]).filter(([o]) => o.after === k).map(([o, j]) => {
+        const done = doneSet.has(`optional-${j}`);
+        const d = h('button', {
+          type: 'button', class: 'lesson-opt-dot', text: '+', 'data-optional': o.id,
+          'aria-label': `Optional step after step ${k + 1}: ${o.title}${done ? ' (done)' : ''}`,
+          title: `Optional: ${o.title}`, onclick: () => this.on.goOptional(j),
+        });
+        if (j === opt) d.setAttribute('aria-current', 'step');
+        if (done) d.classList.add('done');
+        return d;
+      });
+      return h('li', {}, b, ...extra);
     }));
+    const offers = opt === null ? optional.map((o, j) => [o, j]).filter(([o]) => o.after === i) : [];
+    this.optionalBox.replaceChildren(...offers.map(([o, j]) => h('p', {},
+      h('span', { class: 'lesson-optional-label', text: 'Optional side step: ' }),
+      h('button', { type: 'button', class: 'link lesson-optional-go', text: `${o.title} →`, onclick: () => this.on.goOptional(j) }),
+      h('span', { class: 'muted', text: ' (or skip it: Next goes on to the next step)' }))));
+    this.optionalBox.hidden = offers.length === 0;
     this.figures = [];
     this.text.classList.remove('frozen');
     this.beforeLabel.hidden = true;
@@ -151,10 +180,25 @@ export class LessonPanel {
     this.doneParts = step.task.doneParts ?? null;
     this.doneShown = null;
     this.setDone(false);
-    this.backBtn.disabled = i === 0;
+    this.backBtn.disabled = i === 0 && opt === null;
     this.nextBtn.textContent = i === n - 1 ? 'Finish' : 'Next →';
     this.nextBtn.title = i === n - 1 ? 'Leave the lesson and go back to your own scenario' : '';
     this.body.scrollTop = 0;
+  }
+
+  /** Marks the dot of main step `i` (or of optional step `opt`) done. */
+  markDone(i, opt, title) {
+    const item = this.dots.children[i];
+    const dot = opt === null ? item?.firstElementChild : item?.querySelector('.lesson-opt-dot[aria-current]');
+    if (!dot) return;
+    dot.classList.add('done');
+    dot.setAttribute('aria-label', opt === null ? `Step ${i + 1}: ${title} (done)` : `Optional step after step ${i + 1}: ${title} (done)`);
+  }
+
+  /** Says that an optional step is being set up (the whole module loading), or clears it. */
+  setLoading(title) {
+    this.loading.hidden = title === null;
+    this.loading.textContent = title === null ? '' : `Loading the general fuzzy engine for “${title}”…`;
   }
 
   /** Text parts → nodes; each placeholder becomes a live figure span. */

@@ -36,6 +36,8 @@ export function stash(app) {
     speed: app.speed,
     speedValue: /** @type {HTMLSelectElement} */ ($('speed-select'))?.value,
     overlay: app.showOverlay,
+    // The robot the fuzzy editor's Editing menu shows (a step may pick another).
+    editing: app.fuzzy?.targetName ?? null,
     json: JSON.stringify(app.doc),
     // The lesson has an undo scope of its own: undo inside it never reaches
     // the user's edits, and leaving gives the user's stack back as it was.
@@ -50,6 +52,10 @@ export function stash(app) {
 }
 
 /** Puts the stashed run back and saves it again (the same bytes as before).
+ * The run is the very Sim put aside, even when a step has switched the page
+ * to the whole wasm module meanwhile: a Sim carries its own module, so it
+ * goes on from where it was (App.commit moves to the whole module's Sim
+ * when a later edit needs the general engine).
  * @param {App} app
  */
 export function restore(app, saved) {
@@ -65,6 +71,7 @@ export function restore(app, saved) {
   if (preset) preset.value = saved.lastPreset;
   app.explain = saved.explain;
   app.selection = saved.selection;
+  pickEditing(app, saved.editing);
   app.acc = 0;
   app.plots.resetAxis();
   app.afterDocChange({ persist: false });
@@ -78,6 +85,15 @@ export function restore(app, saved) {
   app.persistSuspended = false;
   app.persistNow();
   app.render();
+}
+
+/** Has the fuzzy editor show the fuzzy robot named `name` (if there is one).
+ * @param {App} app
+ * @param {string | null} name */
+function pickEditing(app, name) {
+  if (!app.fuzzy || name === null || app.fuzzy.targetName === name) return;
+  const i = app.doc.controllers.findIndex((c) => (typeof c === 'string' ? c : c.name) === name);
+  if (i >= 0) app.fuzzy.pick(i);
 }
 
 /** @param {App} app */
@@ -134,7 +150,9 @@ export function stage(app, pg, setup) {
     const sel = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
     if (sel) sel.value = setup.preset;
   }
-  app.setExplain(Math.max(0, app.doc.controllers.indexOf(setup.explain)));
+  const names = app.doc.controllers.map((c) => (typeof c === 'string' ? c : c.name));
+  app.setExplain(Math.max(0, names.indexOf(setup.explain)));
+  pickEditing(app, setup.editor ?? null);
   app.select(null);
   if (setup.speed !== null) setSpeed(app, setup.speed);
   setOverlay(app, setup.overlay);
