@@ -80,7 +80,8 @@ class LessonController {
       loadFile: (f) => this.loadFile(f),
     });
     this.env = {
-      presets: app.presetList.map((p) => p.name),
+      // The module's presets now (the whole module's list has `mamdani`).
+      get presets() { return app.presetList.map((p) => p.name); },
       preset: (name) => app.wasm.preset(name),
       validate: (doc) => app.wasm.validate(doc),
     };
