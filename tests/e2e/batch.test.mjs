@@ -11,7 +11,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { ROOT, useBrowser, openPage, cli } from './helpers.mjs';
+import { ROOT, useBrowser, openPage, cli, useTempDir } from './helpers.mjs';
 
 const ALL = ['fuzzy', 'sign', 'saturation'];
 
@@ -20,6 +20,7 @@ function cliSummary(seed, episodes) {
 }
 
 let page, log;
+const tmp = useTempDir('e2e-batch-', { under: path.join(ROOT, 'target') });
 useBrowser(async ({ browser, server }) => {
   ({ page, log } = await openPage(browser, server.url, { viewport: { width: 1400, height: 900 } }));
   await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 20000 });
@@ -160,11 +161,9 @@ test('the batch runs the scenario on screen, names it, marks it stale, and keeps
   mine.goal = { x: 3, y: 11 };
   await page.evaluate((doc) => playground.setScenario(doc), mine);
   const got = await page.evaluate((ALL) => playground.batch({ seed: 5, episodes: 60, workers: 2, controllers: ALL }), ALL);
-  const dir = fs.mkdtempSync(path.join(ROOT, 'target', 'e2e-batch-'));
-  const file = path.join(dir, 'mine.json');
+  const file = path.join(tmp(), 'mine.json');
   fs.writeFileSync(file, await page.evaluate(() => playground.wasm.scenarioToJson(playground.scenario())));
   const want = JSON.parse(cli(['batch', '--scenario', file, '--seed', '5', '--episodes', '60']));
-  fs.rmSync(dir, { recursive: true, force: true });
   assert.deepEqual(got, want.summary, 'the page batch equals `fuzzynav batch --scenario FILE`');
   const paper = cliSummary(5, 60).summary;
   const fz = (s) => s.controllers.find((c) => c.controller === 'fuzzy');

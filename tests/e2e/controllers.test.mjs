@@ -8,30 +8,27 @@
 //   cargo build --release -p fuzzynav-cli && trunk build --release
 //   node --test tests/e2e/controllers.test.mjs
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { useBrowser, openPage, cli, cliResult, requireCli } from './helpers.mjs';
+import { useBrowser, openPage, cli, cliResult, requireCli, useTempDir } from './helpers.mjs';
 
 const web = useBrowser();
-let tmp;
+const tmp = useTempDir('fuzzynav-ctl-');
 
 before(() => {
   requireCli();
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-ctl-'));
 });
-after(() => { if (tmp) fs.rmSync(tmp, { recursive: true, force: true }); });
 
 function cliJson(args) {
-  const { fuzzynav: _b, scenario_sha256: _s, ...rest } = JSON.parse(cli(args, { cwd: tmp }));
+  const { fuzzynav: _b, scenario_sha256: _s, ...rest } = JSON.parse(cli(args, { cwd: tmp() }));
   return rest;
 }
 
 /** Writes the page's scenario as the page exports it, returns the file. */
 async function exportDoc(page, name) {
-  const file = path.join(tmp, name);
+  const file = path.join(tmp(), name);
   fs.writeFileSync(file, await page.evaluate(() => window.playground.wasm.scenarioToJson(window.playground.scenario())));
   return file;
 }
@@ -173,7 +170,7 @@ describe('the fuzzy editor and the tuner on a named controller', () => {
     assert.notEqual(got[2].omega_total_variation, got[0].omega_total_variation);
     // Export FIS: the picked controller's file, as the CLI writes it for a
     // document whose top-level controller is that one.
-    const alone = path.join(tmp, 'alone.json');
+    const alone = path.join(tmp(), 'alone.json');
     fs.writeFileSync(alone, JSON.stringify({ ...doc, fuzzy: own, controllers: ['fuzzy'] }));
     const fisWant = cli(['export', alone, '--format', 'fis']);
     assert.equal(await page.evaluate(() => window.playground.exportController('fis')), fisWant);
@@ -213,7 +210,7 @@ describe('the fuzzy editor and the tuner on a named controller', () => {
     const wide = { ...start.fuzzy, sets: start.fuzzy.sets.map((s) => ({ ...s, width: s.width * 1.5 })) };
     await page.evaluate((d) => window.playground.setScenario(d), { ...start, version: 3, controllers: ['fuzzy', { name: 'wide', kind: 'fuzzy', fuzzy: wide }] });
     const file = await exportDoc(page, 'tune.json');
-    const out = path.join(tmp, 'tuned.json');
+    const out = path.join(tmp(), 'tuned.json');
     const want = cliJson(['tune', file, '--controller', 'wide', '--seed', '3', '--episodes', '8', '--budget', '4', '--threads', '2', '--out', out]);
     assert.equal(want.controller, 'wide');
     const got = await page.evaluate(() => window.playground.tune({ controller: 'wide', seed: 3, episodes: 8, budget: 4, workers: 2 }));
@@ -242,8 +239,8 @@ describe('batch episodes and fields', () => {
     await page.evaluate((d) => window.playground.setScenario(d), { ...start, version: 3, controllers: ['fuzzy', 'sign', { name: 'sat-45', kind: 'saturation', boundary: Math.PI / 4 }] });
     const base = await page.evaluate(() => window.playground.scenario());
     const file = await exportDoc(page, 'base.json');
-    const csv = path.join(tmp, 'episodes.csv');
-    cli(['batch', '--scenario', file, '--seed', '7', '--episodes', '40', '--per-episode', csv], { cwd: tmp });
+    const csv = path.join(tmp(), 'episodes.csv');
+    cli(['batch', '--scenario', file, '--seed', '7', '--episodes', '40', '--per-episode', csv], { cwd: tmp() });
     const [head, ...lines] = fs.readFileSync(csv, 'utf8').trim().split('\n');
     const cols = head.split(',');
     const rows = lines.map((l) => Object.fromEntries(l.split(',').map((v, i) => [cols[i], v])));
@@ -293,7 +290,7 @@ describe('batch episodes and fields', () => {
       { obstacles: [{ x: 4, y: -0.2, radius: 0.8, heading: 1.2, speed: 0.3 }, { x: 6, y: 0.5, radius: 0.4, heading: 0, speed: 0 }] },
       { obstacles: [], goal: { x: 8, y: 1 } },
     ];
-    const good = path.join(tmp, 'mine.jsonl');
+    const good = path.join(tmp(), 'mine.jsonl');
     fs.writeFileSync(good, fields.map((f) => JSON.stringify(f)).join('\n') + '\n');
     const want = cliJson(['batch', '--scenario', file, '--fields', 'mine.jsonl']).summary;
     await page.setInputFiles('#batch-fields-file', { name: 'mine.jsonl', mimeType: 'application/jsonl', buffer: fs.readFileSync(good) });
@@ -311,10 +308,10 @@ describe('batch episodes and fields', () => {
     assert.deepEqual(ep.obstacles, []);
 
     // A bad second line: the CLI's message, FILE:LINE, on the page too.
-    const bad = path.join(tmp, 'bad.jsonl');
+    const bad = path.join(tmp(), 'bad.jsonl');
     const badLines = [fields[0], { obstacles: [{ x: 3, y: 0, radius: -1, heading: 0, speed: 0 }] }];
     fs.writeFileSync(bad, badLines.map((f) => JSON.stringify(f)).join('\n') + '\n');
-    const r = cliResult(['batch', '--scenario', file, '--fields', 'bad.jsonl'], { cwd: tmp });
+    const r = cliResult(['batch', '--scenario', file, '--fields', 'bad.jsonl'], { cwd: tmp() });
     assert.notEqual(r.status, 0);
     const cliMsg = r.stderr.trim().replace(/^error: /, '');
     assert.match(cliMsg, /^bad\.jsonl:2: obstacles\[0\]\.radius/);

@@ -3,26 +3,17 @@
 // shortest round-trip formatting, so equal text means equal bits).
 // Needs the CLI built first: cargo build --release -p fuzzynav-cli
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { useBrowser, openPage, CLI, cli } from './helpers.mjs';
+import { useBrowser, openPage, CLI, cli, useTempDir } from './helpers.mjs';
 
 let page;
-let tmp;
+const tmp = useTempDir('fuzzynav-e2e-');
 
 useBrowser(async ({ browser, server }) => {
   ({ page } = await openPage(browser, server.url));
-});
-
-before(() => {
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-e2e-'));
-});
-
-after(() => {
-  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
 });
 
 /** A small seeded generator (mulberry32), so the "random" edits are the same every run. */
@@ -91,8 +82,8 @@ describe('native CLI and wasm agree', () => {
     for (const doc of docs) {
       // The edited document must be valid (the page's own validator says so).
       const valid = await page.evaluate((d) => window.playground.wasm.validate(d), doc);
-      const file = path.join(tmp, `${doc.name}.json`);
-      const csv = path.join(tmp, `${doc.name}.csv`);
+      const file = path.join(tmp(), `${doc.name}.json`);
+      const csv = path.join(tmp(), `${doc.name}.csv`);
       fs.writeFileSync(file, JSON.stringify(valid));
       cli(['run', file, '--trace', csv]);
       const native = fs.readFileSync(csv, 'utf8');

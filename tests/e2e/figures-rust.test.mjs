@@ -6,29 +6,24 @@
 // both): trunk build --release && cargo build --release -p fuzzynav-cli
 // (FUZZYNAV_CLI=path/to/fuzzynav picks another build of the CLI).
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { useBrowser, openPage, cli, requireCli } from './helpers.mjs';
+import { useBrowser, openPage, cli, requireCli, useTempDir } from './helpers.mjs';
 
 const KINDS = ['scene', 'omega', 'x', 'y', 'e'];
 
 const web = useBrowser();
-let tmp;
+const tmp = useTempDir('fuzzynav-figures-');
 
 before(() => {
   requireCli();
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-figures-'));
-});
-after(() => {
-  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
 });
 
 /** `fuzzynav figure` of a document, as text (SVG on stdout). */
 function cliFigure(doc, kind, { width, height, t }) {
-  const file = path.join(tmp, `${doc.name || 'doc'}.json`);
+  const file = path.join(tmp(), `${doc.name || 'doc'}.json`);
   fs.writeFileSync(file, JSON.stringify(doc));
   const args = ['figure', file, '--kind', kind, '--width', String(width), '--height', String(height), '--out', '-'];
   if (t !== undefined && t !== null) args.push('--t', String(t));
@@ -87,7 +82,7 @@ describe('figures from the Rust renderer', () => {
         page.waitForEvent('download'),
         page.mouse.click(box.x + box.width / 2, box.y + box.height / 2),
       ]);
-      const file = path.join(tmp, dl.suggestedFilename());
+      const file = path.join(tmp(), dl.suggestedFilename());
       await dl.saveAs(file);
       const got = fs.readFileSync(file, 'utf8');
       const want = cliFigure(doc, kind, { ...size, t });

@@ -6,12 +6,11 @@
 // Needs a release build of the page and of the CLI (scripts/test.sh does both):
 //   trunk build --release && cargo build --release -p fuzzynav-cli
 
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { ROOT, useBrowser, openPage, cliResult } from './helpers.mjs';
+import { ROOT, useBrowser, openPage, cliResult, useTempDir } from './helpers.mjs';
 
 const DATA = path.join(ROOT, 'crates', 'fuzzynav-formats', 'tests', 'data');
 
@@ -20,18 +19,11 @@ const dataFiles = () => [
   ...fs.readdirSync(path.join(DATA, 'golden')).map((f) => path.join(DATA, 'golden', f)),
 ];
 
-let page, log, tmp;
+let page, log;
+const tmp = useTempDir('fuzzynav-files-');
 
 useBrowser(async ({ browser, server }) => {
   ({ page, log } = await openPage(browser, server.url, { viewport: { width: 1400, height: 900 } }));
-});
-
-before(() => {
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-files-'));
-});
-
-after(() => {
-  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
 });
 
 async function setPreset(name) {
@@ -96,7 +88,7 @@ test('hostile files: the page throws the CLI message and changes nothing', async
   };
   const before = await setPreset('paper-dynamic');
   for (const [name, text] of Object.entries(cases)) {
-    const file = path.join(tmp, name);
+    const file = path.join(tmp(), name);
     fs.writeFileSync(file, text);
     const r = cliResult(['import', file]);
     assert.equal(r.status, 1, name);
@@ -107,7 +99,7 @@ test('hostile files: the page throws the CLI message and changes nothing', async
     // reads as a general controller (spec §16), as `import --as NAME`
     // does, and refuses with the validator's line when that refuses it
     // (tests/e2e/general.test.mjs); otherwise the reader's line stands.
-    const into = path.join(tmp, 'into.json');
+    const into = path.join(tmp(), 'into.json');
     fs.writeFileSync(into, JSON.stringify(before));
     if (msg === null) {
       const now = await page.evaluate(() => playground.scenario());
@@ -134,7 +126,7 @@ test('the Import button and a dropped file import; the Export buttons download t
   await page.waitForFunction((w) => JSON.stringify(playground.scenario().fuzzy) === w, JSON.stringify(want.fuzzy));
 
   // A file that is not UTF-8, through the button: the CLI's message, shown.
-  const bad = path.join(tmp, 'latin1.fis');
+  const bad = path.join(tmp(), 'latin1.fis');
   fs.writeFileSync(bad, Buffer.from('[System]\nName=\'caf\xe9\'\n', 'latin1'));
   const badMsg = cliResult(['import', bad]).stderr.replace(/^error: /, '').trim();
   const keep = await page.evaluate(() => playground.scenario());
@@ -156,9 +148,9 @@ test('the Import button and a dropped file import; the Export buttons download t
 
   for (const format of ['fis', 'fll']) {
     const [download] = await Promise.all([page.waitForEvent('download'), page.click(`#btn-export-${format}`)]);
-    const saved = path.join(tmp, `out.${format}`);
+    const saved = path.join(tmp(), `out.${format}`);
     await download.saveAs(saved);
-    const doc = path.join(tmp, 'doc.json');
+    const doc = path.join(tmp(), 'doc.json');
     fs.writeFileSync(doc, JSON.stringify(await page.evaluate(() => playground.scenario())));
     assert.equal(fs.readFileSync(saved, 'utf8'), cliResult(['export', doc, '--format', format]).stdout, format);
     assert.equal(download.suggestedFilename(), `paper-static.${format}`);

@@ -12,9 +12,10 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { useBrowser, openPage, drag, ROOT } from './helpers.mjs';
+import { useBrowser, openPage, drag, ROOT, useTempDir } from './helpers.mjs';
 
 const web = useBrowser();
+const tmp = useTempDir('fuzzynav-edge-');
 
 const HALF_PI = Math.PI / 2;
 
@@ -126,10 +127,7 @@ describe('numbers and labels regressions', () => {
 
   it('a hand-written MATLAB file: centres at ±1.571 and −1.5708 are not flagged, a pi range imports', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
-    const fs = await import('node:fs');
-    const os = await import('node:os');
-    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-edge-'));
-    const file = path.join(dir, 'edges.fis');
+    const file = path.join(tmp(), 'edges.fis');
     fs.writeFileSync(file, [
       '[System]', "Name='edges'", "Type='sugeno'", 'NumInputs=1', 'NumOutputs=1', 'NumRules=3',
       "AndMethod='prod'", "OrMethod='probor'", "ImpMethod='prod'", "AggMethod='sum'", "DefuzzMethod='wtaver'", '',
@@ -155,7 +153,6 @@ describe('numbers and labels regressions', () => {
     h = await hooks(page);
     assert.ok(h.mfLabels.some((b) => b.text.includes('PL') && b.outside), 'PL at 1.6 is marked as off the plot');
     assert.deepEqual(log.errors, []);
-    fs.rmSync(dir, { recursive: true, force: true });
     await ctx.close();
   });
 

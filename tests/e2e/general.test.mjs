@@ -10,33 +10,22 @@
 // Needs a release build of the page and of the CLI (scripts/test.sh does both):
 //   cargo build --release -p fuzzynav-cli && trunk build --release
 
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { ROOT, CLI, useBrowser, openPage, cli, cliResult, base64url, nextFrames } from './helpers.mjs';
+import { ROOT, CLI, useBrowser, openPage, cli, cliResult, base64url, nextFrames, useTempDir, writeDoc } from './helpers.mjs';
 
 const FIS = path.join(ROOT, 'crates', 'fuzzynav-engine', 'tests', 'fixtures', 'mamdani.fis');
 const FLL = path.join(ROOT, 'crates', 'fuzzynav', 'src', 'scenario', 'mamdani-pd.fll');
 
 const web = useBrowser();
-let tmp;
-
-before(() => {
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-general-'));
-});
-
-after(() => {
-  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
-});
+const tmp = useTempDir('fuzzynav-general-');
 
 /** Writes `doc` to a file of the temporary folder and returns its path. */
 function save(doc, name) {
-  const file = path.join(tmp, `${name}.json`);
-  fs.writeFileSync(file, JSON.stringify(doc));
-  return file;
+  return writeDoc(tmp(), doc, name);
 }
 
 /** Asserts that two trace CSVs are equal, naming the first line that differs. */
@@ -94,7 +83,7 @@ test('a plain page stays lean; a link with a general controller boots on the who
   // Import JSON (the toolbar's file input) of such a document, on a lean page.
   const { page: imp, ctx: impCtx } = await openPage(web.browser, web.server.url);
   assert.equal((await moduleState(imp)).whole, false);
-  const json = path.join(tmp, 'mamdani-import.json');
+  const json = path.join(tmp(), 'mamdani-import.json');
   fs.writeFileSync(json, JSON.stringify(doc));
   await imp.setInputFiles('#file-import', json);
   await imp.waitForFunction(() => window.playground.scenario().name === 'mamdani', null, { timeout: 20000 });
@@ -163,7 +152,7 @@ test('Import of a two-input .fis/.fll adds a general controller: `fuzzynav impor
 
   // An input bound to no signal: the validator's one line (the CLI's, after
   // `error: `), said next to the Import button; the scenario is unchanged.
-  const bad = path.join(tmp, 'speed.fll');
+  const bad = path.join(tmp(), 'speed.fll');
   fs.writeFileSync(bad, fs.readFileSync(FLL, 'utf8').replace('InputVariable: de', 'InputVariable: speed').replaceAll(' de is ', ' speed is '));
   const refused = cliResult(['import', bad, '--as', 'speed', '--into', save(got3, 'got3')]);
   assert.equal(refused.status, 1);
@@ -187,7 +176,7 @@ test('Export of a general controller is `fuzzynav export DOC --format fll --cont
   await page.selectOption('#fuzzy-target', '0');
   await page.selectOption('#fuzzy-target', '3');
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#btn-export-fll')]);
-  const saved = path.join(tmp, 'out.fll');
+  const saved = path.join(tmp(), 'out.fll');
   await download.saveAs(saved);
   assert.equal(fs.readFileSync(saved, 'utf8'), cli(['export', file, '--format', 'fll', '--controller', 'mamdani']));
   const r = cliResult(['export', file, '--format', 'fis', '--controller', 'mamdani']);

@@ -6,6 +6,7 @@
 import { spawnSync } from 'node:child_process';
 import http from 'node:http';
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { before, after } from 'node:test';
@@ -138,6 +139,61 @@ export function useBrowser(then = null) {
     await web.server?.close();
   });
   return web;
+}
+
+/**
+ * A temporary folder for a test file's files (documents handed to the CLI,
+ * traces, downloads): registers node:test hooks that make it before the
+ * file's tests (`fs.mkdtempSync`, its name starting with `prefix`) and
+ * remove it, with all it holds, after them. Call it once, at the top level;
+ * it returns a getter of the folder's path, for use inside the tests:
+ *
+ *   const tmp = useTempDir('fuzzynav-files-');
+ *   it('…', () => { fs.writeFileSync(path.join(tmp(), 'doc.json'), …); });
+ *
+ * `under`: the folder it is made in (default: the system's temporary one).
+ * @param {string} prefix
+ * @param {{under?: string}} [options]
+ * @returns {() => string}
+ */
+export function useTempDir(prefix, { under = os.tmpdir() } = {}) {
+  let dir = null;
+  before(() => {
+    dir = fs.mkdtempSync(path.join(under, prefix));
+  });
+  after(() => {
+    if (dir) fs.rmSync(dir, { recursive: true, force: true });
+  });
+  return () => {
+    if (!dir) throw new Error(`useTempDir('${prefix}'): the folder is made before the file's tests; read it inside one`);
+    return dir;
+  };
+}
+
+/** Writes `doc` as JSON to `DIR/NAME.json` (e.g. for the CLI) and returns the file's path. */
+export function writeDoc(dir, doc, name) {
+  const file = path.join(dir, `${name}.json`);
+  fs.writeFileSync(file, JSON.stringify(doc));
+  return file;
+}
+
+/** The user's run as the page shows it now, for the lesson tests' "leaving
+ *  puts it back": the document's and localStorage's bytes, the URL hash,
+ *  the time shown and simulated, the run's state and metrics, and the view
+ *  settings a lesson's steps change (speed, planner overlay, explained robot). */
+export function userRunNow(page) {
+  return page.evaluate((key) => ({
+    json: JSON.stringify(window.playground.scenario()),
+    stored: localStorage.getItem(key),
+    hash: location.hash,
+    t: window.playground.time(),
+    head: window.playground.headTime(),
+    state: window.playground.state(),
+    metrics: window.playground.metrics(),
+    speed: document.getElementById('speed-select').value,
+    overlay: document.getElementById('chk-overlay').checked,
+    explain: document.querySelector('input[name="explain-robot"]:checked')?.value,
+  }), 'fuzzynav.scenario.v1');
 }
 
 /**

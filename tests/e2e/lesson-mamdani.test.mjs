@@ -12,36 +12,22 @@
 // Needs a release build of the page and of the CLI (scripts/test.sh does both):
 //   cargo build --release -p fuzzynav-cli && trunk build --release
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { ROOT, useBrowser, openPage, cli, nextFrames } from './helpers.mjs';
+import { ROOT, useBrowser, openPage, cli, nextFrames, useTempDir, userRunNow, writeDoc } from './helpers.mjs';
 
-const KEY = 'fuzzynav.scenario.v1';
 const LESSON = JSON.parse(fs.readFileSync(path.join(ROOT, 'web', 'lessons', 'paper.json'), 'utf8'));
 const OPT = LESSON.optional.find((s) => s.id === 'mamdani-sugeno');
 const HOST = LESSON.steps.findIndex((s) => s.id === OPT.after); // 0-based
 const FIS = path.join(ROOT, 'crates', 'fuzzynav-engine', 'tests', 'fixtures', 'mamdani.fis');
 
 const web = useBrowser();
-let tmp;
-
-before(() => {
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-lesson-mamdani-'));
-});
-
-after(() => {
-  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
-});
+const tmp = useTempDir('fuzzynav-lesson-mamdani-');
 
 /** Writes `doc` to the temporary folder and returns the file's path. */
-function save(doc, name) {
-  const file = path.join(tmp, `${name}.json`);
-  fs.writeFileSync(file, JSON.stringify(doc));
-  return file;
-}
+const save = (doc, name) => writeDoc(tmp(), doc, name);
 
 const report = (page) => page.evaluate(() => window.playground.lesson());
 const whole = (page) => page.evaluate(() => window.playground._app.whole);
@@ -62,18 +48,6 @@ async function makeUserRun(page) {
   await page.locator('#in-disc').blur();
   await page.evaluate(() => { window.playground.step(30); window.playground.seek(9); window.playground.flush(); });
   return userRunNow(page);
-}
-
-function userRunNow(page) {
-  return page.evaluate((key) => ({
-    json: JSON.stringify(window.playground.scenario()),
-    stored: localStorage.getItem(key),
-    hash: location.hash,
-    t: window.playground.time(),
-    head: window.playground.headTime(),
-    state: window.playground.state(),
-    metrics: window.playground.metrics(),
-  }), KEY);
 }
 
 /** Opens the lesson with its button and goes to the optional step's host by its dot. */
@@ -236,6 +210,7 @@ describe('the lesson\'s optional Mamdani step', () => {
     assert.equal(back.head, before.head);
     assert.deepEqual(back.state, before.state, 'the run itself');
     assert.deepEqual(back.metrics, before.metrics);
+    assert.deepEqual([back.speed, back.overlay, back.explain], [before.speed, before.overlay, before.explain], 'speed, planner overlay, explained robot');
     // The user's undo: their own mid-run edit of the disc radius.
     await page.click('#btn-undo');
     const undone = await page.evaluate(() => window.playground.scenario());

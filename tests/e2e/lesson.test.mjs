@@ -13,7 +13,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
-import { useBrowser, openPage, drag, ROOT } from './helpers.mjs';
+import { useBrowser, openPage, drag, ROOT, userRunNow } from './helpers.mjs';
 
 const KEY = 'fuzzynav.scenario.v1';
 const SHOTS = process.env.LESSON_SHOTS ?? (fs.existsSync('/work/notes') ? '/work/notes/shots' : path.join(ROOT, 'target', 'screenshots'));
@@ -171,21 +171,6 @@ async function makeUserRun(page) {
   await page.selectOption('#speed-select', '2');
   await page.uncheck('#chk-overlay');
   return userRunNow(page);
-}
-
-async function userRunNow(page) {
-  return page.evaluate((key) => ({
-    json: JSON.stringify(window.playground.scenario()),
-    stored: localStorage.getItem(key),
-    hash: location.hash,
-    t: window.playground.time(),
-    head: window.playground.headTime(),
-    state: window.playground.state(),
-    metrics: window.playground.metrics(),
-    speed: document.getElementById('speed-select').value,
-    overlay: document.getElementById('chk-overlay').checked,
-    explain: document.querySelector('input[name="explain-robot"]:checked')?.value,
-  }), KEY);
 }
 
 

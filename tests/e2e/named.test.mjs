@@ -11,11 +11,11 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { useBrowser, openPage, cli } from './helpers.mjs';
+import { useBrowser, openPage, cli, useTempDir } from './helpers.mjs';
 
 const web = useBrowser();
+const tmp = useTempDir('fuzzynav-named-');
 
 /** paper-static with four controllers, two of them named with their own parameters. */
 function namedDoc() {
@@ -51,8 +51,7 @@ describe('named controllers on the page', () => {
     assert.deepEqual((await page.evaluate(() => window.playground.scenario())).controllers, doc.controllers);
 
     // The page's batch runs the document's entries, as the CLI does on the same file.
-    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-named-'));
-    const file = path.join(dir, 'named.json');
+    const file = path.join(tmp(), 'named.json');
     fs.writeFileSync(file, JSON.stringify(await page.evaluate(() => window.playground.scenario())));
     const want = JSON.parse(cli(['batch', '--scenario', file, '--seed', '5', '--episodes', '30'])).summary;
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
@@ -66,7 +65,6 @@ describe('named controllers on the page', () => {
     assert.equal(await page.textContent('#batch-controllers'), 'fuzzy, sign, fuzzy-wide, sat-45');
     assert.equal(await page.locator('#batch-pairs tbody tr').count(), 6);
     assert.deepEqual(log.errors, []);
-    fs.rmSync(dir, { recursive: true, force: true });
     await ctx.close();
   });
 });

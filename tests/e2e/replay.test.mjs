@@ -4,32 +4,23 @@
 // download, and axe-core's accessibility audit.
 // Needs the CLI built first: cargo build --release -p fuzzynav-cli
 
-import { describe, it, before, after } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { createRequire } from 'node:module';
-import { useBrowser, openPage, base64url, cli, focusedLook } from './helpers.mjs';
+import { useBrowser, openPage, base64url, cli, focusedLook, useTempDir } from './helpers.mjs';
 
 const require = createRequire(import.meta.url);
 const AXE = require.resolve('axe-core/axe.min.js');
 
 const web = useBrowser();
-let tmp;
-
-before(() => {
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fuzzynav-replay-'));
-});
-
-after(() => {
-  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
-});
+const tmp = useTempDir('fuzzynav-replay-');
 
 /** The CLI's trace and metrics for a scenario document. */
 function cliTrace(doc, name) {
-  const file = path.join(tmp, `${name}.json`);
-  const trace = path.join(tmp, `${name}.csv`);
+  const file = path.join(tmp(), `${name}.json`);
+  const trace = path.join(tmp(), `${name}.csv`);
   fs.writeFileSync(file, JSON.stringify(doc));
   const out = cli(['run', file, '--trace', trace]);
   const csv = fs.readFileSync(trace, 'utf8');
@@ -159,7 +150,7 @@ describe('timeline', () => {
     const shownT = await page.evaluate(() => window.playground.seek(40));
     const save = async (button) => {
       const [dl] = await Promise.all([page.waitForEvent('download'), page.click(button)]);
-      const file = path.join(tmp, dl.suggestedFilename());
+      const file = path.join(tmp(), dl.suggestedFilename());
       await dl.saveAs(file);
       return { name: dl.suggestedFilename(), bytes: fs.readFileSync(file) };
     };

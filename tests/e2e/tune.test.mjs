@@ -8,11 +8,11 @@
 //   cargo build --release -p fuzzynav-cli && trunk build --release
 // Small episodes/budget keep it quick.
 
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { ROOT, useBrowser, openPage, cli } from './helpers.mjs';
+import { ROOT, useBrowser, openPage, cli, useTempDir } from './helpers.mjs';
 
 const ARGS = { seed: 4, episodes: 16, budget: 10 };
 
@@ -25,19 +25,12 @@ function cliReport(args) {
   return rest;
 }
 
-let page, log, tmp;
+let page, log;
+const tmp = useTempDir('e2e-tune-', { under: path.join(ROOT, 'target') });
 
 useBrowser(async ({ browser, server }) => {
   ({ page, log } = await openPage(browser, server.url, { viewport: { width: 1400, height: 900 } }));
   await page.waitForFunction(() => document.body.dataset.tuneReady === 'true', null, { timeout: 30000 });
-});
-
-before(() => {
-  tmp = fs.mkdtempSync(path.join(ROOT, 'target', 'e2e-tune-'));
-});
-
-after(() => {
-  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
 });
 
 let report;
@@ -78,7 +71,7 @@ test('params, symmetric and a scenario of its own: still the CLI\'s report', asy
   const doc = await page.evaluate(() => playground.wasm.preset('paper-dynamic'));
   doc.name = 'dynamic, mine';
   await page.evaluate((d) => playground.setScenario(d), doc);
-  const file = path.join(tmp, 'mine.json');
+  const file = path.join(tmp(), 'mine.json');
   fs.writeFileSync(file, await page.evaluate(() => playground.wasm.scenarioToJson(playground.scenario())));
   const want = cliReport(['tune', file, '--seed', '2', '--episodes', '8', '--budget', '6', '--params', 'all', '--symmetric', '--margin', '0.2']);
   const got = await page.evaluate(() => playground.tune({ seed: 2, episodes: 8, budget: 6, params: 'all', symmetric: true, margin: 0.2, workers: 2 }));
@@ -182,7 +175,7 @@ test('Compare runs the batch on the validation seed before and after, as the CLI
   for (const [key, fuzzy] of [['before', null], ['after', report.best]]) {
     const doc = await page.evaluate(() => playground.scenario());
     if (fuzzy) doc.fuzzy = fuzzy;
-    const file = path.join(tmp, `${key}.json`);
+    const file = path.join(tmp(), `${key}.json`);
     fs.writeFileSync(file, JSON.stringify(doc));
     const want = JSON.parse(cli(['batch', '--scenario', file, '--seed', String(report.validation.seed), '--episodes', String(ARGS.episodes)]));
     assert.deepEqual(got[key], want.summary.controllers.find((c) => c.controller === 'fuzzy'), key);

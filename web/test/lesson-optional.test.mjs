@@ -8,6 +8,7 @@ import assert from 'node:assert/strict';
 import { parseLesson, MAX_STEPS } from '../js/lesson/validate.js';
 import { checkAnswer, readAnswer, taskDone } from '../js/lesson/tasks.js';
 import { checkSource, resolve, isRunSource } from '../js/lesson/placeholders.js';
+import { refuser } from './lesson-helpers.mjs';
 
 const FLL = 'Engine: pd\n';
 
@@ -39,14 +40,8 @@ const lesson = (over = {}) => ({
   steps: [step({ id: 'a' }), step({ id: 'b' }), step({ id: 'c' })], ...over,
 });
 
-function refuses(input, path, pattern) {
-  assert.throws(() => parseLesson(input, env), (err) => {
-    assert.ok(err.message.startsWith(`${path}: `), `"${err.message}" starts with "${path}: "`);
-    assert.ok(!err.message.includes('\n'), 'one line');
-    if (pattern) assert.match(err.message, pattern);
-    return true;
-  });
-}
+/** Asserts that parsing throws a one-line message starting with `path: `. */
+const refuses = refuser(env);
 
 describe('optional steps', () => {
   it('leave the main steps as they are, and name the step they follow', () => {

@@ -4,6 +4,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { parseLesson, deepMerge, MAX_STEPS, MAX_LESSON_BYTES } from '../js/lesson/validate.js';
+import { refuser } from './lesson-helpers.mjs';
 
 /** A scenario document with the fields the lesson checks read. */
 function scenario(name = 'basic') {
@@ -38,15 +39,7 @@ const step = (over = {}) => ({ title: 'Step', text: 'Watch.', setup: { preset: '
 const lesson = (over = {}) => ({ format: 'fuzzynav-lesson', version: 1, title: 'A lesson', steps: [step()], ...over });
 
 /** Asserts that parsing throws a one-line message starting with `path: `. */
-function refuses(input, path, pattern) {
-  assert.throws(() => parseLesson(input, env), (err) => {
-    assert.ok(err instanceof Error);
-    assert.ok(err.message.startsWith(`${path}: `), `"${err.message}" starts with "${path}: "`);
-    assert.ok(!err.message.includes('\n'), 'one line');
-    if (pattern) assert.match(err.message, pattern);
-    return true;
-  });
-}
+const refuses = refuser(env);
 
 describe('parseLesson: the whole file', () => {
   it('a minimal lesson: defaults filled in, the preset through the validator', () => {
