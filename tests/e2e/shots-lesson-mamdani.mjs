@@ -12,6 +12,11 @@ try {
   for (const [w, h, name] of [[1280, 800, 'desktop'], [390, 844, 'phone']]) {
     const { page, ctx, log } = await openPage(browser, server.url, { viewport: { width: w, height: h } });
     await page.evaluate(() => window.playground.lessonOpen(4));
+    // The host step, its task done (the ✓ badge beside the dots), offering the side step.
+    await page.evaluate(() => window.playground._app.edit((d) => { d.fuzzy.sets[3].width += 0.1; }));
+    await page.waitForFunction(() => window.playground.lesson().done);
+    await page.waitForTimeout(300);
+    await page.screenshot({ path: `${out}/lesson-mamdani-${name}-host.png` });
     await page.click('#lesson .lesson-optional-go');
     await page.waitForFunction(() => window.playground.lesson().optional === true);
     await page.waitForTimeout(300);

@@ -139,7 +139,9 @@ export class LessonPanel {
     const n = lesson.steps.length;
     this.lessonName.textContent = lesson.title;
     this.titleEl.textContent = step.title;
-    this.counter.textContent = opt === null ? `Step ${i + 1} of ${n}` : `Optional · after ${i + 1}`;
+    // On a phone the title says "Optional" already: the counter keeps to "after N".
+    if (opt === null) this.counter.textContent = `Step ${i + 1} of ${n}`;
+    else this.counter.replaceChildren(h('span', { class: 'lesson-opt-word', text: 'Optional · ' }), `after ${i + 1}`);
     this.root.classList.toggle('is-optional', opt !== null);
     // One dot per main step (its number); an optional step's dot, marked
     // "+", sits beside the dot of the step it follows, in the same item, so
