@@ -13,7 +13,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
-import { useBrowser, openPage, drag, ROOT } from './helpers.mjs';
+import { useBrowser, openPage, drag, ROOT, userRunNow } from './helpers.mjs';
 
 const KEY = 'fuzzynav.scenario.v1';
 const SHOTS = process.env.LESSON_SHOTS ?? (fs.existsSync('/work/notes') ? '/work/notes/shots' : path.join(ROOT, 'target', 'screenshots'));
@@ -171,21 +171,6 @@ async function makeUserRun(page) {
   await page.selectOption('#speed-select', '2');
   await page.uncheck('#chk-overlay');
   return userRunNow(page);
-}
-
-async function userRunNow(page) {
-  return page.evaluate((key) => ({
-    json: JSON.stringify(window.playground.scenario()),
-    stored: localStorage.getItem(key),
-    hash: location.hash,
-    t: window.playground.time(),
-    head: window.playground.headTime(),
-    state: window.playground.state(),
-    metrics: window.playground.metrics(),
-    speed: document.getElementById('speed-select').value,
-    overlay: document.getElementById('chk-overlay').checked,
-    explain: document.querySelector('input[name="explain-robot"]:checked')?.value,
-  }), KEY);
 }
 
 
@@ -388,7 +373,9 @@ describe('lesson mode', () => {
   it('loads a lesson file like a scenario file, and refuses bad ones with one line naming the field', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const bad = [
-      [(l) => { l.steps[2].setup.preset = 'x'; }, 'steps[2].setup.preset: unknown preset "x" (one of paper-static, paper-dynamic, blind-spot, gap, crossing)'],
+      // The paper's lesson has a step on the mamdani preset (its optional
+      // step), so it is checked with the whole module's presets.
+      [(l) => { l.steps[2].setup.preset = 'x'; }, 'steps[2].setup.preset: unknown preset "x" (one of paper-static, paper-dynamic, blind-spot, gap, crossing, mamdani)'],
       [(l) => { l.steps[1].text += ' {sgn.omega_sign_flips}'; }, 'steps[1].text: {sgn.omega_sign_flips}: unknown source "sgn" (t, fuzzy, sign, saturation, run, setup, plan, rules, scenario, batch)'],
       [(l) => { l.steps[1].text += ' {fuzzy.path_length}'; }, 'steps[1].text: {fuzzy.path_length}: the fuzzy robot does not run in this step (controllers: sign)'],
       [(l) => { l.steps[3].task.done += ' {plan.e:rad}'; }, 'steps[3].task.done: "{plan.e:rad}": unknown format "rad" (one of 0, 1, 2, 3, 4, 5, 6, deg, deg0, pct, yesno, times)'],
