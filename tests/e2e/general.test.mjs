@@ -53,12 +53,25 @@ function pageRunTrace(page) {
   });
 }
 
-/** Whether the page has fetched its whole module's .wasm, and runs on it. */
+/** An init script that notes when the page's boot ended (main.js sets
+ *  body[data-ready] after its first render), on the page's clock. */
+const NOTE_READY = () => {
+  new MutationObserver((_, o) => {
+    if (document.body?.dataset.ready) { /** @type {any} */ (window).__readyAt = performance.now(); o.disconnect(); }
+  }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
+};
+
+/** Whether the page has fetched its whole module's .wasm, and runs on it.
+ *  `atBoot` (pages opened with NOTE_READY only): whether that fetch started
+ *  before the boot ended; the batch panel may fetch the module later, once
+ *  the page is idle, so only that start tells what the first frame loaded. */
 function moduleState(page) {
   return page.evaluate(() => {
     const full = document.getElementById('fz-boot').dataset.fullWasm;
-    const fetched = performance.getEntriesByType('resource').some((r) => full && r.name.endsWith(full.replace(/^\.\//, '')));
-    return { whole: window.playground._app.whole, fetched, hasFull: Boolean(full) };
+    const entries = performance.getEntriesByType('resource').filter((r) => full && r.name.endsWith(full.replace(/^\.\//, '')));
+    const readyAt = /** @type {any} */ (window).__readyAt;
+    const state = { whole: window.playground._app.whole, fetched: entries.length > 0, hasFull: Boolean(full) };
+    return readyAt === undefined ? state : { ...state, atBoot: entries.some((r) => r.startTime <= readyAt) };
   });
 }
 
@@ -68,10 +81,10 @@ test('a plain page stays lean; a link with a general controller boots on the who
   const doc = JSON.parse(cli(['show', 'mamdani']));
   assert.ok(doc.controllers.some((c) => typeof c === 'object' && c.fll), 'the mamdani preset has a general controller');
 
-  const { page: plain, ctx: plainCtx } = await openPage(web.browser, web.server.url);
+  const { page: plain, ctx: plainCtx } = await openPage(web.browser, web.server.url, { init: NOTE_READY });
   const lean = await moduleState(plain);
   assert.ok(lean.hasFull, 'the build has a lean first-frame module');
-  assert.deepEqual(lean, { whole: false, fetched: false, hasFull: true }, 'nothing loads the whole module at boot');
+  assert.deepEqual({ whole: lean.whole, atBoot: lean.atBoot, hasFull: lean.hasFull }, { whole: false, atBoot: false, hasFull: true }, 'nothing loads the whole module at boot');
   assert.ok(!(await presetMenu(plain)).includes('mamdani'), 'the lean page does not offer mamdani');
   // The console API's setScenario switches too (and the preset menu then offers mamdani).
   await plain.evaluate((d) => window.playground.setScenario(d), doc);
