@@ -7,7 +7,7 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { useBrowser, openPage, CLI, cli, useTempDir } from './helpers.mjs';
+import { useBrowser, openPage, CLI, cli, useTempDir, MIXED_SETS } from './helpers.mjs';
 
 let page;
 const tmp = useTempDir('fuzzynav-e2e-');
@@ -68,13 +68,7 @@ describe('native CLI and wasm agree', () => {
     docs.push(edited(base, 1), edited(dyn, 2), edited(base, 3));
     // Every set shape and explicit weighted rules (spec §8): the rules path.
     docs.push({ ...structuredClone(base), name: 'mixed-shapes', fuzzy: {
-      sets: [
-        { label: 'NL', center: -1.2, width: 0.3 },
-        { label: 'NS', shape: 'bell', center: -0.5, width: 0.2, slope: 2 },
-        { label: 'Z', shape: 'triangle', a: -0.3, b: 0, c: 0.3 },
-        { label: 'PS', shape: 'trapezoid', a: 0.2, b: 0.45, c: 0.7, d: 1 },
-        { label: 'PL', center: 1.3, width: 0.3 },
-      ],
+      sets: structuredClone(MIXED_SETS),
       consequents: [-0.3, -0.1, 0, 0.1, 0.3, 0.2],
       rules: [{ if: 0, then: 0 }, { if: 1, then: 1, weight: 0.8 }, { if: 2, then: 2 }, { if: 3, then: 3, weight: 0.7 },
         { if: 3, then: 5, weight: 0.3 }, { if: 4, then: 4 }],

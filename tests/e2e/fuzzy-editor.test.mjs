@@ -12,7 +12,7 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { useBrowser, openPage, drag, ROOT, useTempDir } from './helpers.mjs';
+import { useBrowser, openPage, drag, ROOT, useTempDir, MIXED_SETS } from './helpers.mjs';
 
 const web = useBrowser();
 const tmp = useTempDir('fuzzynav-edge-');
@@ -30,13 +30,7 @@ async function withFuzzy(page, fuzzy) {
 }
 
 const MIXED = {
-  sets: [
-    { label: 'NL', center: -1.2, width: 0.3 },
-    { label: 'NS', shape: 'bell', center: -0.5, width: 0.2, slope: 2 },
-    { label: 'Z', shape: 'triangle', a: -0.3, b: 0, c: 0.3 },
-    { label: 'PS', shape: 'trapezoid', a: 0.2, b: 0.45, c: 0.7, d: 1 },
-    { label: 'PL', center: 1.3, width: 0.3 },
-  ],
+  sets: MIXED_SETS,
   consequents: [-0.3, -0.1, 0, 0.1, 0.3],
 };
 

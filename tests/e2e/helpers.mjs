@@ -248,3 +248,13 @@ export function focusedLook(page) {
 export function base64url(text) {
   return Buffer.from(text, 'utf8').toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
+
+/** The sets of a fuzzy controller with every set shape (spec §8): a Gaussian
+ *  at each end, a bell, a triangle and a trapezoid between. */
+export const MIXED_SETS = [
+  { label: 'NL', center: -1.2, width: 0.3 },
+  { label: 'NS', shape: 'bell', center: -0.5, width: 0.2, slope: 2 },
+  { label: 'Z', shape: 'triangle', a: -0.3, b: 0, c: 0.3 },
+  { label: 'PS', shape: 'trapezoid', a: 0.2, b: 0.45, c: 0.7, d: 1 },
+  { label: 'PL', center: 1.3, width: 0.3 },
+];
