@@ -238,6 +238,25 @@ pub struct RuleBlock {
     pub rules: Vec<Rule>,
 }
 
+/// How one rule fired in an evaluation ([`Engine::process_explained`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Firing {
+    /// The rule's degree: its weight times its antecedent's degree, as its
+    /// block's activation method compares it (before `Proportional`
+    /// divides it by the sum).
+    pub degree: f64,
+    /// Whether the activation method triggered its conclusions.
+    pub triggered: bool,
+}
+
+impl Firing {
+    /// Not evaluated (a disabled block).
+    const NONE: Firing = Firing {
+        degree: f64::NAN,
+        triggered: false,
+    };
+}
+
 /// Which variable a proposition reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VarRef {
@@ -308,13 +327,33 @@ impl Engine {
 
     /// Runs the rule blocks and defuzzifies every output.
     pub fn process(&mut self) {
+        self.run(None);
+    }
+
+    /// [`Engine::process`], also saying how each rule fired (per block, per
+    /// rule, in file order): the rule viewer's numbers, as the evaluation
+    /// computed them, so a rule reading an output sees it as the rules
+    /// before it left it. A disabled block's rules have degree NaN and are
+    /// not triggered.
+    pub fn process_explained(&mut self) -> Vec<Vec<Firing>> {
+        let mut log: Vec<Vec<Firing>> = self
+            .blocks
+            .iter()
+            .map(|b| vec![Firing::NONE; b.rules.len()])
+            .collect();
+        self.run(Some(&mut log));
+        log
+    }
+
+    fn run(&mut self, mut log: Option<&mut Vec<Vec<Firing>>>) {
         for o in &mut self.outputs {
             o.fuzzy.clear();
         }
         let inputs: Vec<f64> = self.inputs.iter().map(|v| v.value).collect();
         for b in 0..self.blocks.len() {
             if self.blocks[b].enabled {
-                self.activate(b, &inputs);
+                let rec = log.as_deref_mut().map(|l| &mut l[b][..]);
+                self.activate(b, &inputs, rec);
             }
         }
         for o in &mut self.outputs {
@@ -385,13 +424,26 @@ impl Engine {
         }
     }
 
-    fn activate(&mut self, b: usize, inputs: &[f64]) {
+    fn activate(&mut self, b: usize, inputs: &[f64], mut log: Option<&mut [Firing]>) {
         let n = self.blocks[b].rules.len();
+        // What the rule viewer is told: each degree as computed, each trigger.
+        let seen = |log: &mut Option<&mut [Firing]>, r: usize, d: f64| {
+            if let Some(l) = log.as_deref_mut() {
+                l[r].degree = d;
+            }
+        };
+        let fired = |log: &mut Option<&mut [Firing]>, r: usize| {
+            if let Some(l) = log.as_deref_mut() {
+                l[r].triggered = true;
+            }
+        };
         match self.blocks[b].activation {
             Activation::General => {
                 for r in 0..n {
                     let d = self.degree(b, r, inputs);
+                    seen(&mut log, r, d);
                     self.trigger(b, r, d);
+                    fired(&mut log, r);
                 }
             }
             Activation::First(k, thr) | Activation::Last(k, thr) => {
@@ -400,8 +452,10 @@ impl Engine {
                 for i in 0..n {
                     let r = if first { i } else { n - 1 - i };
                     let d = self.degree(b, r, inputs);
+                    seen(&mut log, r, d);
                     if activated < k && d > 0.0 && d >= thr {
                         self.trigger(b, r, d);
+                        fired(&mut log, r);
                         activated += 1;
                     }
                 }
@@ -411,6 +465,7 @@ impl Engine {
                 let mut chosen: Vec<(f64, usize)> = Vec::new();
                 for r in 0..n {
                     let d = self.degree(b, r, inputs);
+                    seen(&mut log, r, d);
                     if d > 0.0 {
                         chosen.push((if highest { -d } else { d }, r));
                     }
@@ -420,6 +475,7 @@ impl Engine {
                 for &(key, r) in chosen.iter().take(k) {
                     let d = if highest { -key } else { key };
                     self.trigger(b, r, d);
+                    fired(&mut log, r);
                 }
             }
             Activation::Proportional => {
@@ -427,6 +483,7 @@ impl Engine {
                 let mut sum = 0.0;
                 for r in 0..n {
                     let d = self.degree(b, r, inputs);
+                    seen(&mut log, r, d);
                     if d > 0.0 {
                         chosen.push((r, d));
                         sum += d;
@@ -434,13 +491,16 @@ impl Engine {
                 }
                 for (r, d) in chosen {
                     self.trigger(b, r, d / sum);
+                    fired(&mut log, r);
                 }
             }
             Activation::Threshold(cmp, thr) => {
                 for r in 0..n {
                     let d = self.degree(b, r, inputs);
+                    seen(&mut log, r, d);
                     if cmp.test(d, thr) {
                         self.trigger(b, r, d);
+                        fired(&mut log, r);
                     }
                 }
             }
@@ -763,5 +823,38 @@ mod min_max_tests {
             }
         }
         assert!(checked > 10_000, "{checked}");
+    }
+}
+
+#[cfg(test)]
+mod firing_tests {
+    use super::Firing;
+
+    /// The rule viewer's record is the evaluation's own: `process_explained`
+    /// gives the outputs `process` gives, to the bit, and each rule's degree
+    /// is its weight times its antecedent (min for `and`, max for `or`,
+    /// `not` as 1 − μ).
+    #[test]
+    fn explained_processing_is_processing_and_says_each_rules_degree() {
+        let src = "Engine: t\nInputVariable: e\n  range: -1 1\n  term: N Triangle -1 -0.5 0\n  term: P Triangle 0 0.5 1\nInputVariable: de\n  range: -1 1\n  term: N Triangle -1 -0.5 0\n  term: P Triangle 0 0.5 1\nOutputVariable: w\n  range: -1 1\n  aggregation: Maximum\n  defuzzifier: Centroid 100\n  default: 0\n  term: L Triangle -1 -0.5 0\n  term: R Triangle 0 0.5 1\nRuleBlock: b\n  conjunction: Minimum\n  disjunction: Maximum\n  implication: Minimum\n  activation: General\n  rule: if e is N and de is N then w is L\n  rule: if e is P or de is not N then w is R with 0.5\n  rule: if e is very P then w is R\n";
+        let mut a = crate::fll::parse(src).unwrap();
+        let mut b = a.clone();
+        let (e, de) = (-0.3, -0.2);
+        for eng in [&mut a, &mut b] {
+            eng.set_input(0, e);
+            eng.set_input(1, de);
+        }
+        a.process();
+        let fired = b.process_explained();
+        assert_eq!(a.output(0).to_bits(), b.output(0).to_bits());
+        let mu_n = |x: f64| if x <= -0.5 { (x + 1.0) / 0.5 } else { -x / 0.5 };
+        let want = [mu_n(e).min(mu_n(de)), 0.5 * 0.0f64.max(1.0 - mu_n(de)), 0.0];
+        let got: Vec<f64> = fired[0].iter().map(|f| f.degree).collect();
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < 1e-15, "{got:?} {want:?}");
+        }
+        assert!(fired[0].iter().all(|f| f.triggered));
+        assert_eq!(fired.len(), 1);
+        assert_ne!(fired[0][0], Firing::NONE);
     }
 }

@@ -247,6 +247,12 @@ fn term(v: &str, line: usize) -> Result<Term, Error> {
 
 /// Reads an FLL file into a runnable engine.
 pub fn parse(src: &str) -> Result<Engine, Error> {
+    parse_at(src).map(|(e, _)| e)
+}
+
+/// [`parse`], also saying where each part was written (for editing the
+/// text in place, `crate::edit`).
+pub(crate) fn parse_at(src: &str) -> Result<(Engine, Lines), Error> {
     let lines = text::lines(src)?;
     let mut engine = Engine {
         name: String::new(),
@@ -462,5 +468,5 @@ pub fn parse(src: &str) -> Result<Engine, Error> {
         at.rules.push(lines);
     }
     text::check(&engine, &at)?;
-    Ok(engine)
+    Ok((engine, at))
 }

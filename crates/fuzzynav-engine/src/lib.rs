@@ -23,6 +23,7 @@
 //! wasm32; the core does not depend on it (the paper's controller keeps its
 //! own fast path, bit for bit).
 
+pub mod edit;
 mod engine;
 pub mod fis;
 pub mod fll;
@@ -34,7 +35,7 @@ mod text;
 pub mod write;
 
 pub use engine::{
-    Activation, Comparator, Conclusion, Defuzzifier, Engine, Expr, InputVariable, Integral,
+    Activation, Comparator, Conclusion, Defuzzifier, Engine, Expr, Firing, InputVariable, Integral,
     OutputVariable, Rule, RuleBlock, VarRef, Variable, WeightedType,
 };
 pub use ops::{Hedge, SNorm, TNorm};
