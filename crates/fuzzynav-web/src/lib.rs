@@ -58,6 +58,10 @@ pub mod figures;
 // the fuzzy editor's heat map: only the whole module runs such controllers.
 #[cfg(feature = "lazy")]
 pub mod surface;
+// The fuzzy editor's view of a general controller (spec §16): its
+// variables and terms, their plots, the rules' firing, a parameter's edit.
+#[cfg(feature = "lazy")]
+pub mod general;
 
 #[wasm_bindgen]
 extern "C" {
