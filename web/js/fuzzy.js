@@ -8,6 +8,7 @@
 
 import { ctlKind, ctlName, fuzzyEntries, isGeneral, resolveFuzzy, withFuzzyOf, writableFuzzy } from './controllers.js';
 import { SurfaceMap } from './surface-map.js';
+import { GeneralEditor } from './fuzzy/general-editor.js';
 import { fitCanvas, h } from './dom.js';
 import { fmt, fmtDeg, piLabel, niceStep, ticks as tickValues } from './number-format.js';
 import { COLORS, CONTROLLERS, PALETTE, setColor } from './theme.js';
@@ -167,6 +168,8 @@ export class FuzzyEditor {
     this.picker.addEventListener('change', () => this.pick(Number(this.picker.value)));
     /** A general two-input controller's heat map, under the curve (surface-map.js). */
     this.surfaceMap = new SurfaceMap(app);
+    /** A general controller's variables, terms and rules (fuzzy/general-editor.js). */
+    this.general = new GeneralEditor(app);
     this.syncTarget();
     this.bindPointer(this.mf, (e) => this.mfDown(e), (e) => this.mfMove(e));
     this.bindPointer(this.cons, (e) => this.consDown(e), (e) => this.consMove(e));
@@ -202,9 +205,9 @@ export class FuzzyEditor {
     this.picker.replaceChildren(...fuzzy.map((i) => {
       const c = list[i];
       const own = typeof c !== 'string' && !!c.fuzzy;
-      // A general controller (spec §16) is its FLL: Export and Tune work on
-      // it, the sets shown and edited here stay the top-level ones.
-      const note = typeof c === 'string' ? 'the top-level sets' : isGeneral(c) ? 'general, FLL; sets shown: the top-level ones' : own ? 'its own sets' : 'the top-level sets until edited';
+      // A general controller (spec §16) is its FLL: the general editor
+      // (fuzzy/general-editor.js) shows and edits it instead.
+      const note = typeof c === 'string' ? 'the top-level sets' : isGeneral(c) ? 'general, FLL' : own ? 'its own sets' : 'the top-level sets until edited';
       return h('option', { value: String(i), text: `${ctlName(c)} (${note})` });
     }));
     if (this.target !== null) this.picker.value = String(this.target);
@@ -1149,6 +1152,7 @@ export class FuzzyEditor {
       mfLabels: this.mfLabels ?? [], consLabels: this.consLabels ?? [],
       mfSize: { w: this.mf.w, h: this.mf.h }, consSize: { w: this.cons.w, h: this.cons.h },
       surface: this.surfaceMap.hooks(),
+      general: this.general.hooks(),
       handleClients: (i) => (this.geo[i]?.handles ?? []).map((hd) => {
         // `drawn`: where it is drawn and grabbed (pinned to the edge when off the plot).
         const c = this.mf.toClient(hd.e, hd.mu);
@@ -1169,6 +1173,7 @@ export class FuzzyEditor {
     this.drawCons();
     this.drawCurve();
     this.surfaceMap.draw(this.target);
+    this.general.render(this.target);
     this.syncRows();
     this.drawEq();
   }

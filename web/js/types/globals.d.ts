@@ -12,6 +12,10 @@ type Activations = import('./scenario.js').Activations;
 /** The wasm-bindgen bindings (./wasm.d.ts). */
 type Wasm = typeof import('./wasm.js');
 type Sim = import('./wasm.js').Sim;
+/** A general controller as the fuzzy editor sees it (wasm generalDescribe, generalSample, generalFire). */
+type GeneralDescription = import('./wasm.js').GeneralDescription;
+type GeneralSamples = import('./wasm.js').GeneralSamples;
+type GeneralFired = import('./wasm.js').GeneralFired;
 /** The playground (web/js/app.js), handed to every component. */
 type App = import('../app.js').App;
 /** The scenario store (web/js/store.js). */

@@ -114,6 +114,17 @@ export function exportController(doc: Scenario, format: string): string;
 export function importGeneral(doc: Scenario, bytes: Uint8Array, fileName: string, asName?: string): { scenario: Scenario; name: string };
 export function generalSurface(doc: Scenario, index: number, n: number): any;
 export function exportNamedController(doc: Scenario, name: string, format: string): string;
+// The fuzzy editor's view of a general controller (general.rs, spec §16), behind `lazy`.
+export interface GeneralTerm { name: string; class: string; params: number[]; names: string[]; height: number; plot: boolean }
+export interface GeneralVariable { name: string; min: number; max: number; signal: number | null; integral: boolean; terms: GeneralTerm[] }
+export interface GeneralBlock { name: string; enabled: boolean; conjunction: string | null; disjunction: string | null; activation: string; rules: { text: string; weight: number }[] }
+export interface GeneralDescription { name: string; inputs: GeneralVariable[]; outputs: GeneralVariable[]; omega: number; blocks: GeneralBlock[] }
+export interface GeneralSamples { x: number[]; mu: number[][] }
+export interface GeneralFired { inputs: number[]; rules: { degree: number; triggered: boolean }[][]; outputs: number[] }
+export function generalDescribe(fll: string): GeneralDescription;
+export function generalSample(fll: string, variable: number, n: number): GeneralSamples;
+export function generalFire(fll: string, inputs: number[] | Float64Array): GeneralFired;
+export function generalSetParameter(fll: string, variable: number, term: number, param: number, text: string): string;
 
 // Figures (figures.rs, spec §15), behind `lazy`: web/js/figure-export.js loads the
 // whole module for them.

@@ -1,0 +1,372 @@
+// @ts-check
+// The fuzzy editor for a general fuzzy controller (spec §16, a controller
+// object with `fll`): a menu of its variables (every input, every output),
+// a plot of the picked variable's terms, one field per term parameter, and
+// the rule viewer (general-rules.js). Shown in place of the paper-shaped
+// editor while such a controller is picked in the editor's Editing menu.
+//
+// The page knows no term formula and no FLL syntax: the variables, terms
+// and parameter names come from wasm `generalDescribe`, the curves from
+// `generalSample` (the engine's own Term::membership), and an edit is
+// wasm `generalSetParameter`, which rewrites that one number of the FLL
+// text (every other byte kept) or refuses in one line naming the field.
+// The new text goes through App.edit like every edit (undo, persistence,
+// the link, the Sim updated with the edited controller).
+
+import { isGeneral } from '../controllers.js';
+import { h } from '../dom.js';
+import { fieldNote, clearFieldNote } from '../field-note.js';
+import { beginPlot, drawAxes, ticksAt, tickLabel } from '../chart.js';
+import { niceStep, ticks } from '../number-format.js';
+import { PALETTE, setColor } from '../theme.js';
+import { GeneralRules } from './general-rules.js';
+
+const M = { l: 34, r: 10, t: 18, b: 24 };
+/** Samples per plotted curve. */
+const SAMPLES = 241;
+
+/** A parameter as its field shows it: the exact number (the shortest text
+ *  that reads back the same), `inf`/`-inf` for open shoulders.
+ * @param {number} v */
+function exact(v) {
+  if (v === Infinity) return 'inf';
+  if (v === -Infinity) return '-inf';
+  return String(v);
+}
+
+export class GeneralEditor {
+  /** @param {App} app */
+  constructor(app) {
+    this.app = app;
+    this.root = document.getElementById('general-editor');
+    this.panel = /** @type {HTMLElement} */ (this.root?.closest('.fuzzy-panel'));
+    /** The variable shown: an index into inputs then outputs. */
+    this.var = 0;
+    this.selected = 0;
+    this.fll = null;
+    /** @type {GeneralDescription | null} */
+    this.desc = null;
+    this.sampleKey = '';
+    /** @type {GeneralSamples | null} */
+    this.samples = null;
+    this.fireKey = '';
+    /** @type {GeneralFired | null} */
+    this.fired = null;
+    this.error = '';
+    this.forceSync = false;
+    if (!this.root) return;
+    this.picker = /** @type {HTMLSelectElement} */ (h('select', { id: 'gen-var', 'aria-describedby': 'gen-var-note' }));
+    this.picker.addEventListener('change', () => this.pickVar(Number(this.picker.value)));
+    this.note = h('p', { class: 'note', id: 'gen-var-note' });
+    this.canvas = /** @type {HTMLCanvasElement} */ (h('canvas', { id: 'gen-canvas', class: 'mini-plot', tabindex: '0', 'aria-label': 'Terms of the picked variable ([ and ] pick the previous or next term)' }));
+    this.canvas.addEventListener('keydown', (e) => this.key(e));
+    this.caption = h('figcaption');
+    this.tbody = h('tbody');
+    const rulesRoot = h('div', { class: 'gen-rules' });
+    this.root.append(
+      h('div', { class: 'gen-head' },
+        h('label', { class: 'field inline' }, h('span', { text: 'Variable' }), this.picker)),
+      this.note,
+      h('figure', { class: 'plot-fig' }, this.caption, this.canvas),
+      h('div', { class: 'rules-head' }, h('h3', { text: 'Terms and their parameters' })),
+      h('p', { class: 'note', text: 'Type a number and press Enter (or leave the field); ↑/↓ step by 0.01 (Shift: 0.1). A term\'s points stay in order; widths stay > 0; inf and -inf are open shoulders. Only that number of the controller\'s FLL text changes.' }),
+      h('div', { class: 'table-wrap', tabindex: '0', role: 'region', 'aria-label': 'Terms of the picked variable (scrolls sideways on narrow screens)' },
+        h('table', { class: 'rules gen-terms', id: 'gen-terms' },
+          h('thead', {}, h('tr', {}, h('th', { scope: 'col', text: 'term' }), h('th', { scope: 'col', text: 'parameters' }))),
+          this.tbody)),
+      rulesRoot,
+    );
+    this.rules = new GeneralRules(rulesRoot);
+    new ResizeObserver(() => app.invalidate('fuzzy')).observe(this.canvas);
+  }
+
+  /** The variable `v` of the description (inputs first, then outputs). */
+  variable(v = this.var) {
+    const d = this.desc;
+    if (!d) return null;
+    return v < d.inputs.length ? d.inputs[v] : d.outputs[v - d.inputs.length] ?? null;
+  }
+
+  /** Shows the editor for fuzzy entry `target` if it is a general
+   *  controller (and hides it, giving the paper editor back, otherwise). */
+  render(target) {
+    if (!this.root) return;
+    const app = this.app;
+    const c = target === null ? undefined : app.doc.controllers[target];
+    const on = !!c && isGeneral(c) && typeof app.wasm.generalDescribe === 'function';
+    this.root.hidden = !on;
+    if (this.panel) this.panel.dataset.general = on ? 'true' : 'false';
+    if (!on || typeof c === 'string') { this.target = null; return; }
+    this.target = target;
+    if (c.fll !== this.fll) this.load(c.fll);
+    if (!this.desc) return;
+    const v = this.variable();
+    const plot = v && v.terms.some((t) => t.plot);
+    const sampleKey = `${this.fll}|${this.var}`;
+    if (sampleKey !== this.sampleKey) {
+      this.sampleKey = sampleKey;
+      try {
+        this.samples = plot ? app.wasm.generalSample(this.fll, this.var, SAMPLES) : null;
+      } catch {
+        this.samples = null; // an unbounded range: fields only
+      }
+    }
+    // The rules fired at what the robot's controller read at its latest step.
+    const signals = app.sim.signals(target);
+    const inputs = this.desc.inputs.map((x) => (x.signal === null ? NaN : signals[x.signal]));
+    const fireKey = `${this.fll}|${inputs.join(',')}`;
+    if (fireKey !== this.fireKey) {
+      this.fireKey = fireKey;
+      this.fired = app.wasm.generalFire(this.fll, inputs);
+    }
+    this.draw();
+    this.syncFields(this.forceSync);
+    this.forceSync = false;
+    this.rules.sync(this.desc, this.fired);
+  }
+
+  /** Reads a new FLL text (a new controller, an edit, an undo). */
+  load(fll) {
+    this.fll = fll;
+    this.fireKey = '';
+    try {
+      this.desc = this.app.wasm.generalDescribe(fll);
+      this.error = '';
+    } catch (err) {
+      this.desc = null;
+      this.error = err.message || String(err);
+      this.note.textContent = this.error;
+      return;
+    }
+    const d = this.desc;
+    const n = d.inputs.length + d.outputs.length;
+    if (this.var >= n) this.var = 0;
+    const options = [
+      ...d.inputs.map((v, i) => h('option', { value: String(i), text: `input ${v.name} (${v.terms.length} terms)` })),
+      ...d.outputs.map((o, k) => h('option', { value: String(d.inputs.length + k), text: `output ${o.name} (${o.integral ? 'Mamdani' : 'weighted'}, ${o.terms.length} terms)${k === d.omega ? ' = ω' : ''}` })),
+    ];
+    const labels = options.map((o) => o.textContent).join('|');
+    if (labels !== this.pickerLabels) {
+      this.pickerLabels = labels;
+      this.picker.replaceChildren(...options);
+    }
+    this.picker.value = String(this.var);
+    this.buildRows();
+  }
+
+  /** @param {number} v */
+  pickVar(v) {
+    if (!this.desc || !(v >= 0 && v < this.desc.inputs.length + this.desc.outputs.length)) return false;
+    this.var = v;
+    this.selected = 0;
+    this.picker.value = String(v);
+    this.buildRows();
+    this.app.invalidate('fuzzy');
+    return true;
+  }
+
+  /** What the term table's structure depends on. */
+  rowsShape() {
+    const v = this.variable();
+    return v ? `${this.var}|${v.name}|${v.terms.map((t) => `${t.name}:${t.class}:${t.names.join(',')}`).join('|')}` : '';
+  }
+
+  buildRows() {
+    const v = this.variable();
+    if (!v) { this.tbody.replaceChildren(); return; }
+    const shape = this.rowsShape();
+    if (shape === this.shape) return;
+    this.shape = shape;
+    const n = v.terms.length;
+    const rows = v.terms.map((t, k) => {
+      const fields = t.names.map((name, p) => {
+        const input = /** @type {HTMLInputElement} */ (h('input', {
+          type: 'text', spellcheck: 'false', autocomplete: 'off',
+          'aria-label': `${name} of term ${t.name} of ${v.name}`,
+          'data-var': String(this.var), 'data-term': String(k), 'data-param': String(p),
+        }));
+        input.addEventListener('change', () => this.commit(input));
+        input.addEventListener('keydown', (e) => this.fieldKey(e, input));
+        return h('label', { class: 'param' }, h('span', { class: 'param-name', text: name }), input);
+      });
+      const swatch = h('span', { class: 'swatch' });
+      swatch.style.background = setColor(k, n); // CSSOM, which the CSP allows (no style attribute)
+      const tr = h('tr', { 'data-term': String(k) },
+        h('td', {}, swatch, t.name,
+          h('div', { class: 'muted gen-class', text: t.class + (t.height !== 1 ? ` × ${t.height}` : '') })),
+        h('td', {}, h('span', { class: 'params gen-params' }, ...fields)));
+      tr.addEventListener('pointerdown', () => this.select(k));
+      tr.addEventListener('focusin', () => this.select(k));
+      return tr;
+    });
+    this.tbody.replaceChildren(...rows);
+    this.syncFields(true);
+  }
+
+  /** Puts the document's values into the fields (not the one being typed in). */
+  syncFields(force = false) {
+    const v = this.variable();
+    if (!v) return;
+    const active = document.activeElement;
+    for (const input of /** @type {NodeListOf<HTMLInputElement>} */ (this.tbody.querySelectorAll('input'))) {
+      if (input === active && !force) continue;
+      const t = v.terms[Number(input.dataset.term)];
+      const value = t ? exact(t.params[Number(input.dataset.param)]) : '';
+      if (input.value !== value) input.value = value;
+    }
+    this.tbody.querySelectorAll('tr').forEach((tr, k) => tr.classList.toggle('selected', k === this.selected));
+    const kind = this.var < this.desc.inputs.length
+      ? `Input ${v.name}, range [${exact(v.min)}, ${exact(v.max)}]${v.signal === null ? '' : `, reads ${['e (heading error, rad)', 'ė (its rate, rad/s)', 'the obstacle distance (m)', 'the goal distance (m)'][v.signal]}`}.`
+      : `Output ${v.name}, range [${exact(v.min)}, ${exact(v.max)}], ${v.integral ? 'Mamdani (its terms are aggregated and integrated)' : 'weighted (Takagi–Sugeno or Tsukamoto: its terms are values, not sets to plot)'}.`;
+    if (this.note.textContent !== kind) this.note.textContent = kind;
+  }
+
+  /** @param {number} k */
+  select(k) {
+    if (k === this.selected) return;
+    this.selected = k;
+    this.tbody.querySelectorAll('tr').forEach((tr, i) => tr.classList.toggle('selected', i === k));
+    this.app.invalidate('fuzzy');
+  }
+
+  /** Applies a field's value: wasm rewrites that one number of the FLL
+   *  text, or says in one line why not (the document is then unchanged
+   *  and the field shows its value again). */
+  commit(input) {
+    const c = this.target === null ? undefined : this.app.doc.controllers[this.target];
+    if (!c || typeof c === 'string' || !isGeneral(c)) return false;
+    const [v, t, p] = ['var', 'term', 'param'].map((k) => Number(input.dataset[k]));
+    let next;
+    try {
+      next = this.app.wasm.generalSetParameter(c.fll, v, t, p, input.value);
+    } catch (err) {
+      fieldNote(input, `Refused: ${err.message || String(err)}`, { invalid: true });
+      this.syncFields(true);
+      return false;
+    }
+    if (next === c.fll) { this.syncFields(true); return true; }
+    clearFieldNote(input);
+    const target = this.target;
+    const ok = this.app.edit((doc) => {
+      const entry = doc.controllers[target];
+      if (typeof entry !== 'string') entry.fll = next;
+    }, { field: input });
+    if (!ok) this.syncFields(true);
+    else this.forceSync = true; // the field shows the number as stored (0,25 → 0.25)
+    this.app.invalidate('fuzzy');
+    return ok;
+  }
+
+  /** ↑/↓ step the field's number to the next multiple of 0.01 (Shift: 0.1)
+   *  and apply it; Escape puts the document's value back. */
+  fieldKey(e, input) {
+    if (e.key === 'Escape') { this.syncFields(true); return; }
+    if (e.key === 'Enter') { input.dispatchEvent(new Event('change')); e.preventDefault(); return; }
+    if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
+    const x = Number(input.value.replace(',', '.'));
+    if (!Number.isFinite(x)) return;
+    e.preventDefault();
+    const step = e.shiftKey ? 0.1 : 0.01;
+    const k = e.key === 'ArrowUp' ? Math.floor(x / step + 1e-9) + 1 : Math.ceil(x / step - 1e-9) - 1;
+    input.value = String(Number((k * step).toFixed(10)));
+    this.commit(input);
+  }
+
+  /** [ and ] on the plot pick the previous or next term. */
+  key(e) {
+    const v = this.variable();
+    if (!v) return;
+    if (e.key === '[' || e.key === ']') {
+      e.preventDefault();
+      const n = v.terms.length;
+      this.select((this.selected + (e.key === ']' ? 1 : n - 1)) % n);
+    }
+  }
+
+  /** The value of the shown variable now: an input as the engine took it,
+   *  an output as it gave it. */
+  now() {
+    const f = this.fired, d = this.desc;
+    if (!f || !d) return NaN;
+    return this.var < d.inputs.length ? f.inputs[this.var] : f.outputs[this.var - d.inputs.length];
+  }
+
+  draw() {
+    const v = this.variable();
+    const s = this.samples;
+    const fig = /** @type {HTMLElement} */ (this.canvas.parentElement);
+    fig.hidden = !s;
+    if (!v || !s) return;
+    this.caption.textContent = `Terms of ${v.name} (the engine's memberships); the dashed line: ${v.name} now`;
+    const { ctx, w, h: height } = beginPlot(this.canvas);
+    if (!w || !height) return;
+    const x0 = v.min, x1 = v.max;
+    let top = 1;
+    for (const mu of s.mu) for (const y of mu) if (y > top && Number.isFinite(y)) top = y;
+    const y1 = top * 1.15;
+    const X = (x) => M.l + ((x - x0) / (x1 - x0)) * (w - M.l - M.r);
+    const Y = (y) => M.t + (1 - y / y1) * (height - M.t - M.b);
+    const step = niceStep((x1 - x0) / Math.max(2, Math.floor((w - M.l - M.r) / 60)));
+    const xTicks = ticksAt(ticks(x0, x1, step), (x) => tickLabel(x, step));
+    const yTicks = ticksAt([0, 0.5, 1], (y) => String(y));
+    drawAxes(ctx, w, height, M, { xTicks, yTicks, X, Y, xTitle: v.name, yTitle: 'μ', xTitleAt: 'corner' });
+    const n = v.terms.length;
+    this.peaks = [];
+    ctx.save();
+    ctx.beginPath(); ctx.rect(M.l, M.t - 2, w - M.l - M.r, height - M.t - M.b + 2); ctx.clip();
+    s.mu.forEach((mu, k) => {
+      if (!mu.length) return;
+      ctx.beginPath();
+      let started = false;
+      let best = -1, bestAt = 0;
+      mu.forEach((y, j) => {
+        if (!Number.isFinite(y)) { started = false; return; }
+        const px = X(s.x[j]), py = Y(y);
+        if (started) ctx.lineTo(px, py); else ctx.moveTo(px, py);
+        started = true;
+        if (y > best) { best = y; bestAt = j; }
+      });
+      ctx.strokeStyle = setColor(k, n);
+      ctx.lineWidth = k === this.selected ? 3 : 1.5;
+      ctx.stroke();
+      this.peaks.push({ term: k, x: s.x[bestAt], mu: best });
+    });
+    ctx.restore();
+    // Term names above their peaks, left out where they would overlap.
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
+    let right = -Infinity;
+    for (const p of [...this.peaks].sort((a, b) => a.x - b.x)) {
+      const name = v.terms[p.term].name;
+      const tw = ctx.measureText(name).width;
+      const cx = Math.min(w - M.r - tw / 2, Math.max(M.l + tw / 2, X(p.x)));
+      if (cx - tw / 2 < right + 3 && p.term !== this.selected) continue;
+      right = cx + tw / 2;
+      ctx.fillStyle = setColor(p.term, n);
+      ctx.fillText(name, cx, Math.max(12, Y(p.mu) - 2));
+    }
+    const x = this.now();
+    if (Number.isFinite(x)) {
+      const px = X(Math.min(x1, Math.max(x0, x)));
+      ctx.setLineDash([4, 3]);
+      ctx.strokeStyle = PALETTE.ink; ctx.lineWidth = 1;
+      ctx.beginPath(); ctx.moveTo(px, M.t); ctx.lineTo(px, height - M.b); ctx.stroke();
+      ctx.setLineDash([]);
+    }
+  }
+
+  /** Test hook: what is shown (`null` when hidden). */
+  hooks() {
+    if (!this.root || this.root.hidden || !this.desc) return null;
+    return {
+      var: this.var, selected: this.selected, desc: this.desc, fired: this.fired,
+      samples: this.samples, now: this.now(),
+      rows: [...this.rules.tbody.querySelectorAll('tr[data-rule]')].map((tr) => ({
+        text: tr.children[1].textContent, weight: tr.children[2].textContent,
+        shown: tr.querySelector('.mu-num').textContent, degree: Number(/** @type {HTMLElement} */ (tr).dataset.degree),
+        connectives: [...tr.querySelectorAll('.gen-conn')].map((e) => e.textContent),
+        hedges: [...tr.querySelectorAll('.gen-hedge')].map((e) => e.textContent),
+      })),
+    };
+  }
+}
