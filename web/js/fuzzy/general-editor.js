@@ -21,7 +21,7 @@ import { niceStep, ticks } from '../number-format.js';
 import { PALETTE, setColor } from '../theme.js';
 import { GeneralRules } from './general-rules.js';
 
-const M = { l: 34, r: 10, t: 18, b: 24 };
+const M = { l: 40, r: 10, t: 18, b: 24 };
 /** Samples per plotted curve. */
 const SAMPLES = 241;
 
