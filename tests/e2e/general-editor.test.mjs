@@ -12,7 +12,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { CLI, useBrowser, openPage, cli, base64url, nextFrames } from './helpers.mjs';
+import { CLI, useBrowser, openPage, cli, base64url, nextFrames, drag } from './helpers.mjs';
 
 const web = useBrowser();
 let tmp;
@@ -240,6 +240,37 @@ test('the rule viewer shows each rule with its and/or, hedges and weight, and it
   // ω is the engine's at those inputs.
   const [omega] = cliEval(save(RULES_FLL, 'again.fll'), 'e,de', h.fired.inputs);
   assert.equal(h.fired.outputs[0], omega);
+  assert.deepEqual(log.errors, []);
+  await ctx.close();
+});
+
+test('on the plot, a handle drags that point of a term and ←/→ move the selected term: each changes only that term\'s line, one undo step each', async () => {
+  const { page, ctx, log, doc } = await openMamdani();
+  const original = doc.controllers[3].fll;
+  await page.selectOption('#gen-var', '1');
+  await page.locator('#gen-canvas').scrollIntoViewIfNeeded();
+  await nextFrames(page);
+  let h = await hooks(page);
+  // de's Z is Triangle -0.4 0 0.4: its three vertices are handles.
+  const z = h.handles.filter((hd) => hd.term === 1);
+  assert.deepEqual(z.map((hd) => [hd.param, hd.x, Number(hd.mu.toFixed(9))]), [[0, -0.4, 0], [1, 0, 1], [2, 0.4, 0]]);
+  // Drag its top to where 0.3 is on the axis (the vertices' pixels are linear in x).
+  const [a, , c] = z.map((hd) => hd.client);
+  const top = z[1].client;
+  await drag(page, top, { x: a.x + ((0.3 + 0.4) / 0.8) * (c.x - a.x), y: top.y });
+  await nextFrames(page);
+  assert.deepEqual(changedLines(original, await fll(page)), [['  term: Z Triangle -0.4 0 0.4', '  term: Z Triangle -0.4 0.3 0.4']]);
+  assert.deepEqual(await page.evaluate(() => window.playground.undoState()), { undo: 1, redo: 0 }, 'a drag is one undo step');
+  h = await hooks(page);
+  assert.equal(h.selected, 1, 'the dragged term is selected');
+  // → moves every point of the selected term by a hundredth of the range.
+  await page.keyboard.press('ArrowRight');
+  await nextFrames(page);
+  assert.deepEqual(changedLines(original, await fll(page)), [['  term: Z Triangle -0.4 0 0.4', '  term: Z Triangle -0.39 0.31 0.41']]);
+  assert.equal(await page.getByLabel('a of term Z of de', { exact: true }).inputValue(), '-0.39');
+  await page.click('#btn-undo');
+  await page.click('#btn-undo');
+  assert.equal(await fll(page), original);
   assert.deepEqual(log.errors, []);
   await ctx.close();
 });

@@ -47,6 +47,18 @@ fn roles(t: &Term) -> (Vec<Role>, bool) {
     }
 }
 
+/// Which of a term's parameters ([`Term::parameters`] order) are points on
+/// its variable's axis (what an editor may drag along it): a Triangle's
+/// vertices, a Gaussian's mean, a Discrete's x, … but not a width, slope,
+/// ordinate or coefficient.
+pub fn positions(t: &Term) -> Vec<bool> {
+    roles(t)
+        .0
+        .into_iter()
+        .map(|r| r == Role::Position)
+        .collect()
+}
+
 /// The names of a term's parameters, in [`Term::parameters`] order:
 /// fuzzylite's own (`sd` for its `standardDeviation`), a Discrete's `x1 y1
 /// x2 y2 …`, a Linear's the engine's input names (`inputs`) and then
@@ -357,6 +369,12 @@ mod tests {
         assert!(set_parameter(&g, 1, 1, 1, 0.3)
             .unwrap()
             .contains("term: Z Gaussian 0 0.3\n"));
+        let z = &crate::fll::parse(&g).unwrap().inputs[1].var.terms[1];
+        assert_eq!(
+            positions(z),
+            [true, false],
+            "a Gaussian's mean moves, its sd does not"
+        );
     }
 
     #[test]

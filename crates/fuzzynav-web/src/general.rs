@@ -28,6 +28,9 @@ pub struct TermView {
     pub params: Vec<f64>,
     /// Their names (`edit::parameter_names`).
     pub names: Vec<String>,
+    /// Which are points on the variable's axis (`edit::positions`): the
+    /// plot's draggable handles.
+    pub positions: Vec<bool>,
     pub height: f64,
     /// Whether it is a membership function to plot (not a Takagi–Sugeno
     /// `Constant`/`Linear`, whose "membership" is the output's value).
@@ -92,6 +95,7 @@ fn terms(v: &Variable, inputs: &[&str]) -> Vec<TermView> {
             class: t.class().to_string(),
             params: t.parameters(),
             names: edit::parameter_names(t, inputs),
+            positions: edit::positions(t),
             height: t.height,
             plot: t.kind() != Kind::TakagiSugeno,
         })
@@ -347,6 +351,7 @@ mod tests {
             ("ZShape", &[-0.6, 0.0][..])
         );
         assert_eq!(n.names, ["start", "end"]);
+        assert_eq!(n.positions, [true, true]);
         assert_eq!(d.blocks[0].conjunction.as_deref(), Some("Minimum"));
         assert_eq!(
             d.blocks[0].rules[1].text,

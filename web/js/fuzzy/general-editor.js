@@ -34,6 +34,12 @@ function exact(v) {
   return String(v);
 }
 
+/** `x` on the grid of `step`, without binary noise (0.1 + 0.2 → 0.3). */
+function round(x, step) {
+  const digits = Math.max(0, Math.min(12, -Math.floor(Math.log10(step))));
+  return Number((Math.round(x / step) * step).toFixed(digits));
+}
+
 export class GeneralEditor {
   /** @param {App} app */
   constructor(app) {
@@ -58,8 +64,15 @@ export class GeneralEditor {
     this.picker = /** @type {HTMLSelectElement} */ (h('select', { id: 'gen-var', 'aria-describedby': 'gen-var-note' }));
     this.picker.addEventListener('change', () => this.pickVar(Number(this.picker.value)));
     this.note = h('p', { class: 'note', id: 'gen-var-note' });
-    this.canvas = /** @type {HTMLCanvasElement} */ (h('canvas', { id: 'gen-canvas', class: 'mini-plot', tabindex: '0', 'aria-label': 'Terms of the picked variable ([ and ] pick the previous or next term)' }));
+    this.canvas = /** @type {HTMLCanvasElement} */ (h('canvas', { id: 'gen-canvas', class: 'mini-plot', tabindex: '0', 'aria-label': 'Terms of the picked variable: drag a handle to move that point; ←/→ move the selected term, [ and ] pick the previous or next term' }));
     this.canvas.addEventListener('keydown', (e) => this.key(e));
+    /** The handle being dragged: {term, param}, or null. */
+    this.drag = null;
+    this.canvas.addEventListener('pointerdown', (e) => this.down(e));
+    this.canvas.addEventListener('pointermove', (e) => { if (this.drag) { e.preventDefault(); this.move(e); } });
+    const up = () => { if (this.drag) this.app.persistSoon(); this.drag = null; };
+    this.canvas.addEventListener('pointerup', up);
+    this.canvas.addEventListener('pointercancel', up);
     this.caption = h('figcaption');
     this.tbody = h('tbody');
     const rulesRoot = h('div', { class: 'gen-rules' });
@@ -261,7 +274,7 @@ export class GeneralEditor {
    *  and apply it; Escape puts the document's value back. */
   fieldKey(e, input) {
     if (e.key === 'Escape') { this.syncFields(true); return; }
-    if (e.key === 'Enter') { input.dispatchEvent(new Event('change')); e.preventDefault(); return; }
+    if (e.key === 'Enter') { input.dispatchEvent(new Event('change', { bubbles: true })); e.preventDefault(); return; }
     if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
     const x = Number(input.value.replace(',', '.'));
     if (!Number.isFinite(x)) return;
@@ -272,7 +285,9 @@ export class GeneralEditor {
     this.commit(input);
   }
 
-  /** [ and ] on the plot pick the previous or next term. */
+  /** The plot's keys: [ and ] pick the previous or next term; ←/→ move
+   *  the selected term (every point of it on the axis) by a hundredth of
+   *  the range (Shift: a tenth), as one edit. */
   key(e) {
     const v = this.variable();
     if (!v) return;
@@ -280,7 +295,97 @@ export class GeneralEditor {
       e.preventDefault();
       const n = v.terms.length;
       this.select((this.selected + (e.key === ']' ? 1 : n - 1)) % n);
+    } else if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
+      e.preventDefault();
+      const t = v.terms[this.selected];
+      if (!t) return;
+      const d = (e.key === 'ArrowRight' ? 1 : -1) * this.step(v) * (e.shiftKey ? 10 : 1);
+      // Every point moves by d; the last point first when moving right, so
+      // each step keeps the term's points in order.
+      const order = t.params.map((_, p) => p).filter((p) => t.positions[p] && Number.isFinite(t.params[p]));
+      if (d > 0) order.reverse();
+      this.apply(order.map((p) => [p, String(round(t.params[p] + d, this.step(v)))]), this.canvas, false);
     }
+  }
+
+  /** The grid a dragged or moved point snaps to: a power of ten near a
+   *  four-hundredth of the range (π/2 ranges: 0.001; [−2, 2]: 0.01). */
+  step(v) {
+    const span = v.max - v.min;
+    return Number.isFinite(span) && span > 0 ? 10 ** Math.floor(Math.log10(span / 400)) : 0.01;
+  }
+
+  /** Applies parameters `[param, text]` of the selected term, one after
+   *  the other, as one edit; a refusal is said next to `field` and changes
+   *  nothing. `transient`: a drag's move (folded into one undo step). */
+  apply(changes, field, transient) {
+    const c = this.target === null ? undefined : this.app.doc.controllers[this.target];
+    if (!c || typeof c === 'string' || !isGeneral(c) || !changes.length) return false;
+    let next = c.fll;
+    try {
+      for (const [p, text] of changes) next = this.app.wasm.generalSetParameter(next, this.var, this.selected, p, text);
+    } catch (err) {
+      if (!transient) fieldNote(field, `Refused: ${err.message || String(err)}`, { invalid: true });
+      return false;
+    }
+    if (next === c.fll) return true;
+    const target = this.target;
+    const ok = this.app.edit((doc) => {
+      const entry = doc.controllers[target];
+      if (typeof entry !== 'string') entry.fll = next;
+    }, { field, transient });
+    this.forceSync = true;
+    this.app.invalidate('fuzzy');
+    return ok;
+  }
+
+  /** Where the handles of every plotted term are, in canvas pixels: each
+   *  point on the axis (`positions`) at the term's μ there (read off the
+   *  engine's samples, so the page knows no term formula). */
+  handles() {
+    const v = this.variable(), s = this.samples, f = this.frame;
+    if (!v || !s || !f) return [];
+    const out = [];
+    v.terms.forEach((t, k) => {
+      const mu = s.mu[k];
+      if (!mu || !mu.length) return;
+      t.params.forEach((x, p) => {
+        if (!t.positions[p] || !(x >= v.min && x <= v.max)) return;
+        const j = Math.min(s.x.length - 2, Math.max(0, Math.floor(((x - v.min) / (v.max - v.min)) * (s.x.length - 1))));
+        const a = (x - s.x[j]) / (s.x[j + 1] - s.x[j]);
+        const y = Number.isFinite(mu[j]) && Number.isFinite(mu[j + 1]) ? mu[j] + a * (mu[j + 1] - mu[j]) : 0;
+        out.push({ term: k, param: p, x, mu: y, px: f.X(x), py: f.Y(y) });
+      });
+    });
+    return out;
+  }
+
+  down(e) {
+    if (this.app.failed) return;
+    this.canvas.focus({ preventScroll: true });
+    const r = this.canvas.getBoundingClientRect();
+    const sx = e.clientX - r.left, sy = e.clientY - r.top;
+    let best = null, dist = e.pointerType === 'mouse' ? 9 : 16;
+    for (const hd of this.handles()) {
+      // The selected term's handles win ties.
+      const d = Math.hypot(hd.px - sx, hd.py - sy) - (hd.term === this.selected ? 2 : 0);
+      if (d < dist) { dist = d; best = hd; }
+    }
+    if (!best) return;
+    e.preventDefault();
+    try { this.canvas.setPointerCapture(e.pointerId); } catch { /* synthetic */ }
+    this.select(best.term);
+    this.drag = { term: best.term, param: best.param };
+  }
+
+  move(e) {
+    const v = this.variable(), f = this.frame;
+    if (!v || !f || !this.drag) return;
+    const r = this.canvas.getBoundingClientRect();
+    const x = Math.min(v.max, Math.max(v.min, f.ix(e.clientX - r.left)));
+    // Past a neighbouring point the engine refuses the value: the handle
+    // stops where the last accepted one put it.
+    this.apply([[this.drag.param, String(round(x, this.step(v)))]], this.canvas, true);
   }
 
   /** The value of the shown variable now: an input as the engine took it,
@@ -306,6 +411,7 @@ export class GeneralEditor {
     const y1 = top * 1.15;
     const X = (x) => M.l + ((x - x0) / (x1 - x0)) * (w - M.l - M.r);
     const Y = (y) => M.t + (1 - y / y1) * (height - M.t - M.b);
+    this.frame = { X, Y, ix: (px) => x0 + ((px - M.l) / (w - M.l - M.r)) * (x1 - x0) };
     const step = niceStep((x1 - x0) / Math.max(2, Math.floor((w - M.l - M.r) / 60)));
     const xTicks = ticksAt(ticks(x0, x1, step), (x) => tickLabel(x, step));
     const yTicks = ticksAt([0, 0.5, 1], (y) => String(y));
@@ -345,6 +451,13 @@ export class GeneralEditor {
       ctx.fillStyle = setColor(p.term, n);
       ctx.fillText(name, cx, Math.max(12, Y(p.mu) - 2));
     }
+    // The handles: every point of the selected term, the others' smaller.
+    for (const hd of this.handles()) {
+      const sel = hd.term === this.selected;
+      ctx.beginPath(); ctx.arc(hd.px, hd.py, sel ? 4.5 : 2.5, 0, 2 * Math.PI);
+      ctx.fillStyle = sel ? '#fff' : setColor(hd.term, n); ctx.fill();
+      ctx.strokeStyle = setColor(hd.term, n); ctx.lineWidth = sel ? 2 : 1; ctx.stroke();
+    }
     const x = this.now();
     if (Number.isFinite(x)) {
       const px = X(Math.min(x1, Math.max(x0, x)));
@@ -361,6 +474,10 @@ export class GeneralEditor {
     return {
       var: this.var, selected: this.selected, desc: this.desc, fired: this.fired,
       samples: this.samples, now: this.now(),
+      handles: this.handles().map((hd) => {
+        const r = this.canvas.getBoundingClientRect();
+        return { term: hd.term, param: hd.param, x: hd.x, mu: hd.mu, client: { x: r.left + hd.px, y: r.top + hd.py } };
+      }),
       rows: [...this.rules.tbody.querySelectorAll('tr[data-rule]')].map((tr) => ({
         text: tr.children[1].textContent, weight: tr.children[2].textContent,
         shown: tr.querySelector('.mu-num').textContent, degree: Number(/** @type {HTMLElement} */ (tr).dataset.degree),

@@ -115,7 +115,7 @@ export function importGeneral(doc: Scenario, bytes: Uint8Array, fileName: string
 export function generalSurface(doc: Scenario, index: number, n: number): any;
 export function exportNamedController(doc: Scenario, name: string, format: string): string;
 // The fuzzy editor's view of a general controller (general.rs, spec §16), behind `lazy`.
-export interface GeneralTerm { name: string; class: string; params: number[]; names: string[]; height: number; plot: boolean }
+export interface GeneralTerm { name: string; class: string; params: number[]; names: string[]; positions: boolean[]; height: number; plot: boolean }
 export interface GeneralVariable { name: string; min: number; max: number; signal: number | null; integral: boolean; terms: GeneralTerm[] }
 export interface GeneralBlock { name: string; enabled: boolean; conjunction: string | null; disjunction: string | null; activation: string; rules: { text: string; weight: number }[] }
 export interface GeneralDescription { name: string; inputs: GeneralVariable[]; outputs: GeneralVariable[]; omega: number; blocks: GeneralBlock[] }
