@@ -21,7 +21,7 @@ import { niceStep, ticks } from '../number-format.js';
 import { PALETTE, setColor } from '../theme.js';
 import { GeneralRules } from './general-rules.js';
 
-const M = { l: 40, r: 10, t: 18, b: 24 };
+const M = { l: 40, r: 10, t: 18, b: 32 };
 /** Samples per plotted curve. */
 const SAMPLES = 241;
 
@@ -402,7 +402,7 @@ export class GeneralEditor {
     const fig = /** @type {HTMLElement} */ (this.canvas.parentElement);
     fig.hidden = !s;
     if (!v || !s) return;
-    this.caption.textContent = `Terms of ${v.name} (the engine's memberships); the dashed line: ${v.name} now`;
+    this.caption.textContent = `Terms of ${v.name} (the engine's memberships): drag a point, or focus and use ←/→; dashed: ${v.name} now`;
     const { ctx, w, h: height } = beginPlot(this.canvas);
     if (!w || !height) return;
     const x0 = v.min, x1 = v.max;
