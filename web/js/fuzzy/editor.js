@@ -8,6 +8,8 @@
 //   consequent-plot.js  Sugeno consequents as stems (the rule viewer)
 //   control-curve.js    e → ω of every controller kind
 //   surface-map.js      a general two-input controller's heat map
+//   general-editor.js   a general controller's variables and terms (with
+//                       general-rules.js, its rules and their firing)
 //   sets-table.js       the sets table, adding and removing sets
 //   rule-table.js       the rule table
 //   eq9.js              the Eq. 9 readout
@@ -20,6 +22,7 @@ import { MfPlot } from './mf-plot.js';
 import { ConsequentPlot } from './consequent-plot.js';
 import { ControlCurve } from './control-curve.js';
 import { SurfaceMap } from './surface-map.js';
+import { GeneralEditor } from './general-editor.js';
 import { SetsTable } from './sets-table.js';
 import { RuleTable } from './rule-table.js';
 import { Eq9Readout } from './eq9.js';
@@ -67,6 +70,8 @@ export class FuzzyEditor {
     this.picker.addEventListener('change', () => this.pick(Number(this.picker.value)));
     /** A general two-input controller's heat map, under the curve. */
     this.surfaceMap = new SurfaceMap(app);
+    /** A general controller's variables, terms and rules (general-editor.js). */
+    this.general = new GeneralEditor(app);
     this.syncTarget();
     this.bindPointer(this.mfPlot);
     this.bindPointer(this.consPlot);
@@ -107,9 +112,9 @@ export class FuzzyEditor {
     this.picker.replaceChildren(...fuzzy.map((i) => {
       const c = list[i];
       const own = typeof c !== 'string' && !!c.fuzzy;
-      // A general controller (spec §16) is its FLL: Export and Tune work on
-      // it, the sets shown and edited here stay the top-level ones.
-      const note = typeof c === 'string' ? 'the top-level sets' : isGeneral(c) ? 'general, FLL; sets shown: the top-level ones' : own ? 'its own sets' : 'the top-level sets until edited';
+      // A general controller (spec §16) is its FLL: the general editor
+      // (general-editor.js) shows and edits it instead.
+      const note = typeof c === 'string' ? 'the top-level sets' : isGeneral(c) ? 'general, FLL' : own ? 'its own sets' : 'the top-level sets until edited';
       return h('option', { value: String(i), text: `${ctlName(c)} (${note})` });
     }));
     if (this.target !== null) this.picker.value = String(this.target);
@@ -322,6 +327,7 @@ export class FuzzyEditor {
       mfLabels: this.mfPlot.labels, consLabels: this.consPlot.labels,
       mfSize: { w: mf.w, h: mf.h }, consSize: { w: this.consPlot.frame.w, h: this.consPlot.frame.h },
       surface: this.surfaceMap.hooks(),
+      general: this.general.hooks(),
       handleClients: (i) => (this.geo[i]?.handles ?? []).map((hd) => {
         // `drawn`: where it is drawn and grabbed (pinned to the edge when off the plot).
         const c = mf.toClient(hd.e, hd.mu);
@@ -342,6 +348,7 @@ export class FuzzyEditor {
     this.consPlot.draw();
     this.curvePlot.draw();
     this.surfaceMap.draw(this.target);
+    this.general.render(this.target);
     this.syncRows();
     this.eq9.draw();
   }

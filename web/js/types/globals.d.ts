@@ -17,6 +17,10 @@ type Wasm = typeof import('./wasm.js');
 type Sim = import('./wasm-lean.js').Sim;
 /** A running world of the whole module (with `signals`). */
 type WholeSim = import('./wasm.js').Sim;
+/** A general controller as the fuzzy editor sees it (wasm generalDescribe, generalSample, generalFire). */
+type GeneralDescription = import('./wasm.js').GeneralDescription;
+type GeneralSamples = import('./wasm.js').GeneralSamples;
+type GeneralFired = import('./wasm.js').GeneralFired;
 /** The playground (web/js/app.js), handed to every component. */
 type App = import('../app.js').App;
 /** The scenario store (web/js/shared/store.js). */
