@@ -88,16 +88,17 @@ pub fn set_with_shape(set: JsValue, shape: &str) -> Result<JsValue, JsError> {
     to_js(&s)
 }
 
-/// The rules in force of a fuzzy controller (the scenario's `fuzzy` object):
-/// its explicit rules, or set i → consequent i with weight 1 (the core's
+/// The rules in force of a document's fuzzy controller (its `fuzzy`): its
+/// explicit rules, or set i → consequent i with weight 1 (the core's
 /// `FuzzyController::effective_rules`), as `[{if, then, weight}]`. The rule
 /// table, the consequent stems and the Eq. 9 readout read these, so the
-/// page keeps no copy of the implicit-rule convention.
+/// page keeps no copy of the implicit-rule convention. It takes the whole
+/// document, read by the one document reader the first-frame module has
+/// anyway: a reader of the `fuzzy` object alone would add about 8 kB to it
+/// (measured), and the page asks once per edit.
 #[wasm_bindgen(js_name = effectiveRules)]
-pub fn effective_rules(fuzzy: JsValue) -> Result<JsValue, JsError> {
-    let f: fuzzynav::fuzzy::FuzzyController = serde_wasm_bindgen::from_value(fuzzy)
-        .map_err(|e| js_error(format!("fuzzy is invalid: {e}")))?;
-    to_js(&f.effective_rules())
+pub fn effective_rules(doc: JsValue) -> Result<JsValue, JsError> {
+    to_js(&crate::scenario_from_js(doc)?.fuzzy.effective_rules())
 }
 
 /// The fuzzy controller's limits: `{max_sets, max_consequents, max_rules,

@@ -230,9 +230,8 @@ fn activations_explain_eq9() {
 #[wasm_bindgen_test]
 fn effective_rules_are_the_cores_implicit_or_explicit_rules() {
     let doc = paper_static();
-    let fuzzy = get(&doc, "fuzzy");
     // The paper's controller has no explicit rules: set i → consequent i.
-    let rules = js_sys::Array::from(&effective_rules(fuzzy.clone()).unwrap());
+    let rules = js_sys::Array::from(&effective_rules(doc.clone()).unwrap());
     assert_eq!(rules.length(), 7);
     for (i, r) in rules.iter().enumerate() {
         assert_eq!(num(&r, "if"), i as f64);
@@ -240,20 +239,22 @@ fn effective_rules_are_the_cores_implicit_or_explicit_rules() {
         assert_eq!(num(&r, "weight"), 1.0);
     }
     // Explicit rules come back as written, the omitted weight as 1.
+    let fuzzy = get(&doc, "fuzzy");
     let explicit =
         JSON::parse(r#"[{"if": 2, "then": 0, "weight": 0.5}, {"if": 1, "then": 6}]"#).unwrap();
     set(&fuzzy, "rules", explicit);
-    let rules = js_sys::Array::from(&effective_rules(fuzzy.clone()).unwrap());
+    set(&doc, "version", JsValue::from_f64(2.0));
+    let rules = js_sys::Array::from(&effective_rules(doc.clone()).unwrap());
     assert_eq!(rules.length(), 2);
     assert_eq!(num(&rules.get(0), "if"), 2.0);
     assert_eq!(num(&rules.get(0), "then"), 0.0);
     assert_eq!(num(&rules.get(0), "weight"), 0.5);
     assert_eq!(num(&rules.get(1), "then"), 6.0);
     assert_eq!(num(&rules.get(1), "weight"), 1.0);
-    // Not a controller: one line naming it.
+    // Not a valid document: the validator's line naming the field.
     set(&fuzzy, "sets", JsValue::from_str("none"));
-    let err = message(effective_rules(fuzzy).unwrap_err());
-    assert!(err.starts_with("fuzzy is invalid"), "{err}");
+    let err = message(effective_rules(doc).unwrap_err());
+    assert!(err.contains("fuzzy"), "{err}");
 }
 
 #[wasm_bindgen_test]

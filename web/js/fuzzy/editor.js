@@ -57,7 +57,7 @@ export class FuzzyEditor {
     this.overlay = null;
     this.shapes = app.wasm.setShapes();
     /** The rules in force of the fuzzy controller last asked for, by object. */
-    this.rulesCache = { fuzzy: null, rules: [] };
+    this.rulesCache = { view: null, rules: [] };
     /** Which fuzzy controller the editor edits (spec §12): an index into the
      *  document's `controllers` (a fuzzy entry), or null when none is fuzzy
      *  (then the top-level `fuzzy`, as before controllers had names). The
@@ -156,12 +156,12 @@ export class FuzzyEditor {
 
   /** The rules in force of the edited controller (the core's
    *  `effective_rules`, through wasm), asked for once per edit: documents
-   *  are replaced, never changed in place, so the `fuzzy` object is the key.
+   *  are replaced, never changed in place, so the view (`view()`) is the key.
    *  Read-only; an edit takes a fresh copy (rule-table.js).
    * @returns {Rule[]} */
   rules() {
-    const fuzzy = this.view().fuzzy;
-    if (this.rulesCache.fuzzy !== fuzzy) this.rulesCache = { fuzzy, rules: this.app.wasm.effectiveRules(fuzzy) };
+    const view = this.view();
+    if (this.rulesCache.view !== view) this.rulesCache = { view, rules: this.app.wasm.effectiveRules(view) };
     return this.rulesCache.rules;
   }
 

@@ -102,7 +102,7 @@ export class RuleTable {
   edit(mutate) {
     this.ed.editFuzzy((d) => {
       // A fresh copy of the rules in force, to edit and write out.
-      const rules = this.ed.app.wasm.effectiveRules(d.fuzzy);
+      const rules = this.ed.app.wasm.effectiveRules(d);
       mutate(rules, d);
       d.fuzzy.rules = rules;
     });

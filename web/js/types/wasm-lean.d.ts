@@ -86,7 +86,7 @@ export function shiftSet(set: FuzzySet, delta: number): FuzzySet;
 export function scaleSet(set: FuzzySet, factor: number): FuzzySet;
 export function setWithShape(set: FuzzySet, shape: string): FuzzySet;
 export function fuzzyLimits(): any;
-export function effectiveRules(fuzzy: FuzzyController): Rule[];
+export function effectiveRules(doc: Scenario): Rule[];
 
 /** Instantiates the module (wasm-bindgen's default export). */
 export default function init(module_or_path?: { module_or_path: any }): Promise<any>;
