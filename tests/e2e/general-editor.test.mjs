@@ -12,7 +12,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { CLI, useBrowser, openPage, cli, base64url, nextFrames, drag } from './helpers.mjs';
+import { CLI, useBrowser, openPage, cli, base64url, nextFrames, drag, twoSteps } from './helpers.mjs';
 
 const web = useBrowser();
 let tmp;
@@ -124,12 +124,7 @@ test('a term of ė and a Mamdani output term are edited by typing: only those nu
   // ė = (e_k − e_{k−1})/dt; the rule viewer's ω is `fuzzynav eval` of the
   // exported controller at them.
   await page.evaluate(() => window.playground.reset());
-  await page.evaluate(() => window.playground.step(40));
-  const ea = await page.evaluate(() => window.playground.state().robots[3].e);
-  await page.click('#btn-step');
-  const eb = await page.evaluate(() => window.playground.state().robots[3].e);
-  await page.click('#btn-step');
-  await nextFrames(page);
+  const { ea, eb } = await twoSteps(page, 3);
   h = await hooks(page);
   assert.deepEqual(h.fired.inputs, [eb, (eb - ea) / doc.dt]);
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#btn-export-fll')]);

@@ -15,7 +15,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { ROOT, CLI, useBrowser, openPage, cli, cliResult, base64url, nextFrames, useTempDir, writeDoc } from './helpers.mjs';
+import { ROOT, CLI, useBrowser, openPage, cli, cliResult, base64url, nextFrames, useTempDir, writeDoc, twoSteps } from './helpers.mjs';
 
 const FIS = path.join(ROOT, 'crates', 'fuzzynav-engine', 'tests', 'fixtures', 'mamdani.fis');
 const FLL = path.join(ROOT, 'crates', 'fuzzynav', 'src', 'scenario', 'mamdani-pd.fll');
@@ -275,12 +275,7 @@ test('the fuzzy editor shows a two-input general controller\'s control surface, 
   // The marked point is what the mamdani robot's controller read at its
   // latest step, the one that led to the step shown: e then (the trace's e
   // of the step before) and ė = (e_k − e_{k−1})/dt; stepped with the Step button.
-  await page.evaluate(() => window.playground.step(40));
-  const ea = await page.evaluate(() => window.playground.state().robots[3].e);
-  await page.click('#btn-step');
-  const eb = await page.evaluate(() => window.playground.state().robots[3].e);
-  await page.click('#btn-step');
-  await nextFrames(page);
+  const { ea, eb } = await twoSteps(page, 3);
   const p = await page.evaluate(() => window.playground.fuzzyEditor().surface.point);
   assert.equal(p.x, eb);
   assert.equal(p.y, (eb - ea) / doc.dt);

@@ -258,3 +258,17 @@ export const MIXED_SETS = [
   { label: 'PS', shape: 'trapezoid', a: 0.2, b: 0.45, c: 0.7, d: 1 },
   { label: 'PL', center: 1.3, width: 0.3 },
 ];
+
+/** Plays 40 steps, then two more with the Step button (real clicks), and
+ *  returns robot `robot`'s heading error after each of those two: what its
+ *  controller read at the second, e = eb and ė = (eb − ea)/dt, the point
+ *  the heat map marks and the general rule viewer fires at. */
+export async function twoSteps(page, robot) {
+  await page.evaluate(() => window.playground.step(40));
+  const ea = await page.evaluate((i) => window.playground.state().robots[i].e, robot);
+  await page.click('#btn-step');
+  const eb = await page.evaluate((i) => window.playground.state().robots[i].e, robot);
+  await page.click('#btn-step');
+  await nextFrames(page);
+  return { ea, eb };
+}
