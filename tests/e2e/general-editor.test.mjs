@@ -263,8 +263,16 @@ test('on the plot, a handle drags that point of a term and ←/→ move the sele
   await nextFrames(page);
   assert.deepEqual(changedLines(original, await fll(page)), [['  term: Z Triangle -0.4 0 0.4', '  term: Z Triangle -0.39 0.31 0.41']]);
   assert.equal(await page.getByLabel('a of term Z of de', { exact: true }).inputValue(), '-0.39');
-  await page.click('#btn-undo');
-  await page.click('#btn-undo');
+  // Points closer together than the move: ⇧→ moves the last point first,
+  // so every point can move and the term stays in order.
+  const b = page.getByLabel('b of term Z of de', { exact: true });
+  await b.fill('0.38');
+  await b.press('Enter');
+  await page.locator('#gen-canvas').focus();
+  await page.keyboard.press('Shift+ArrowRight');
+  await nextFrames(page);
+  assert.deepEqual(changedLines(original, await fll(page)), [['  term: Z Triangle -0.4 0 0.4', '  term: Z Triangle -0.29 0.48 0.51']]);
+  for (let k = 0; k < 4; k += 1) await page.click('#btn-undo');
   assert.equal(await fll(page), original);
   assert.deepEqual(log.errors, []);
   await ctx.close();

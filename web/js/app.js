@@ -888,7 +888,8 @@ export class App {
   syncTime() {
     const out = document.getElementById('time-readout');
     const text = `t = ${fmtFixed(this.frame.t, 1)} s / ${fmtFixed(this.doc.t_max, 0)} s`;
-    if (out.textContent !== text) out.textContent = text;    this.timeline?.sync();
+    if (out.textContent !== text) out.textContent = text;
+    this.timeline?.sync();
   }
 
   // ---- console / test API ---------------------------------------------------------------
