@@ -197,9 +197,7 @@ pub fn sample(fll: &str, var: usize, n: usize) -> Result<Samples, String> {
             v.name
         ));
     }
-    let x: Vec<f64> = (0..n)
-        .map(|k| v.minimum + (v.maximum - v.minimum) * k as f64 / (n - 1) as f64)
-        .collect();
+    let x: Vec<f64> = fuzzynav::scenario::grid(v.minimum, v.maximum, n).collect();
     let none = vec![f64::NAN; e.inputs.len()];
     let mu = v
         .terms

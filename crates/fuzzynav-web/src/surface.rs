@@ -90,11 +90,7 @@ pub fn general_surface(doc: JsValue, index: f64, n: f64) -> Result<JsValue, JsEr
             )))
         }
     };
-    let grid = |a: &Axis| -> Vec<f64> {
-        (0..n)
-            .map(|k| a.min + (a.max - a.min) * k as f64 / (n - 1) as f64)
-            .collect()
-    };
+    let grid = |a: &Axis| -> Vec<f64> { fuzzynav::scenario::grid(a.min, a.max, n).collect() };
     let (xs, ys) = (grid(&x), grid(&y));
     let w = s.robot.omega_max;
     let mut omega = Vec::with_capacity(n * n);
