@@ -120,22 +120,25 @@ export class UndoStack {
 
   /** Takes back the last change. Returns whether there was one. */
   undo() {
-    this.seal();
-    const e = this.done.pop();
-    if (!e) return false;
-    this.put(e.before, e.kind, () => this.done.push(e));
-    this.undone.push(e);
-    this.onChange();
-    return true;
+    return this.move(this.done, this.undone, 'before');
   }
 
   /** Puts back the last change taken back. Returns whether there was one. */
   redo() {
+    return this.move(this.undone, this.done, 'after');
+  }
+
+  /** Moves the top entry of `from` to `to`, putting its `side` document
+   *  back; should that throw, the entry stays on `from` (put).
+   * @param {any[]} from
+   * @param {any[]} to
+   * @param {'before' | 'after'} side */
+  move(from, to, side) {
     this.seal();
-    const e = this.undone.pop();
+    const e = from.pop();
     if (!e) return false;
-    this.put(e.after, e.kind, () => this.undone.push(e));
-    this.done.push(e);
+    this.put(e[side], e.kind, () => from.push(e));
+    to.push(e);
     this.onChange();
     return true;
   }
