@@ -65,8 +65,6 @@ export class App {
     /** The whole module once the page runs on it, else null.
      *  @type {Wasm | null} */
     this.wholeWasm = 'importGeneral' in wasm ? wasm : null;
-    /** Whether `wasm` is the whole module (it stays so once it is). */
-    this.whole = this.wholeWasm !== null;
     /** @type {Promise<void> | null} */
     this.switching = null;
     this.limits = wasm.limits();
@@ -200,14 +198,13 @@ export class App {
           this.sim = sim;
         }
         this.wasm = full;
-        this.wholeWasm = full;
         this.limits = full.limits();
         this.presetList = full.presets();
         this.presetJson = null;
         const pg = /** @type {any} */ (window).playground;
         if (pg && this.sim) pg.wasm = full;
       }
-      this.whole = true;
+      this.wholeWasm = full;
       if (this.sim) {
         this.fillPresetOptions();
         this.histories = this.doc.controllers.map(() => new History());
@@ -217,6 +214,11 @@ export class App {
       }
     })();
     return this.switching;
+  }
+
+  /** Whether the page runs on the whole module (it stays so once it does). */
+  get whole() {
+    return this.wholeWasm !== null;
   }
 
   /** The Sim as the whole module's (with `signals`), or null while the
