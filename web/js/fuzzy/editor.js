@@ -57,7 +57,7 @@ export class FuzzyEditor {
     this.overlay = null;
     this.shapes = app.wasm.setShapes();
     /** The rules in force of the fuzzy controller last asked for, by object. */
-    this.rulesCache = { view: null, rules: [] };
+    this.rulesCache = { key: '', rules: [] };
     /** Which fuzzy controller the editor edits (spec §12): an index into the
      *  document's `controllers` (a fuzzy entry), or null when none is fuzzy
      *  (then the top-level `fuzzy`, as before controllers had names). The
@@ -155,13 +155,17 @@ export class FuzzyEditor {
   }
 
   /** The rules in force of the edited controller (the core's
-   *  `effective_rules`, through wasm), asked for once per edit: documents
-   *  are replaced, never changed in place, so the view (`view()`) is the key.
-   *  Read-only; an edit takes a fresh copy (rule-table.js).
+   *  `effective_rules`, through wasm). They follow from the explicit rules
+   *  and the counts of sets and consequents alone, so wasm (which reads the
+   *  whole document) is asked again only when one of those changes, not on
+   *  every move of a drag. Read-only; an edit takes a fresh copy
+   *  (rule-table.js).
    * @returns {Rule[]} */
   rules() {
     const view = this.view();
-    if (this.rulesCache.view !== view) this.rulesCache = { view, rules: this.app.wasm.effectiveRules(view) };
+    const f = view.fuzzy;
+    const key = JSON.stringify([f.rules ?? null, f.sets.length, f.consequents.length]);
+    if (this.rulesCache.key !== key) this.rulesCache = { key, rules: this.app.wasm.effectiveRules(view) };
     return this.rulesCache.rules;
   }
 
