@@ -13,6 +13,11 @@
 //    script's data-full-bindings/data-full-wasm (web/js/wasm-full.js).
 //    The same Rust code is compiled with the same profile, so the functions
 //    both modules have behave identically (traces stay bit-identical).
+// 1b. TypeScript: wasm-bindgen's own .d.ts of the two modules (Trunk writes
+//    the whole module's, web/index.html's data-typescript; step 1 the lean
+//    one's) are moved out of the build into target/web-types/wasm.d.ts and
+//    wasm-lean.d.ts, where scripts/test.sh compares them with the copies the
+//    page's type check reads (web/js/types/wasm.d.ts, wasm-lean.d.ts).
 // 2. Custom sections: the `name` and `producers` sections are dropped from
 //    every .wasm (scripts/strip-wasm.mjs; a third of the module's bytes).
 // 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), on by
@@ -53,6 +58,8 @@ const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const STAGING = path.resolve(process.argv[2] || process.env.TRUNK_STAGING_DIR || '');
 const HTML = path.join(STAGING, 'index.html');
 const say = (msg) => console.log(`post-build: ${msg}`);
+/** Where wasm-bindgen's declarations of the two modules go (step 1b). */
+const TYPES_OUT = path.join(ROOT, 'target', 'web-types');
 
 if (!process.argv[2] && !process.env.TRUNK_STAGING_DIR) {
   console.error('usage: node scripts/post-build.mjs STAGING_DIR');
@@ -102,7 +109,9 @@ function leanWasm() {
   if (!wasmFile) throw new Error('cargo built no fuzzynav-web .wasm for the lean module');
   const tmp = fs.mkdtempSync(path.join(STAGING, '.lean-'));
   try {
-    execFileSync('wasm-bindgen', ['--target', 'web', '--no-typescript', '--out-dir', tmp, '--out-name', 'lean', wasmFile], { stdio: 'inherit' });
+    execFileSync('wasm-bindgen', ['--target', 'web', '--out-dir', tmp, '--out-name', 'lean', wasmFile], { stdio: 'inherit' });
+    fs.mkdirSync(TYPES_OUT, { recursive: true });
+    fs.copyFileSync(path.join(tmp, 'lean.d.ts'), path.join(TYPES_OUT, 'wasm-lean.d.ts'));
     const wasmBytes = fs.readFileSync(path.join(tmp, 'lean_bg.wasm'));
     const jsText = fs.readFileSync(path.join(tmp, 'lean.js'));
     const base = `fuzzynav-web-lean-${hash16(Buffer.concat([wasmBytes, jsText]))}`;
@@ -117,6 +126,22 @@ function leanWasm() {
     say(`first frame: ${base}_bg.wasm (${wasmBytes.length} bytes before stripping); later: ${fullWasmFile}`);
   } finally {
     fs.rmSync(tmp, { recursive: true, force: true });
+  }
+}
+
+// ---- 1b. TypeScript declarations -----------------------------------------
+
+/** Moves Trunk's .d.ts of the whole module out of the build (the page never
+ *  loads them) to target/web-types/wasm.d.ts. */
+function wholeTypes() {
+  const fullJs = fileOf(attrOf('fz-boot', 'data-full-bindings') ?? attrOf('fz-boot', 'data-bindings') ?? '');
+  const dts = fullJs.replace(/\.js$/, '.d.ts');
+  for (const f of fs.readdirSync(STAGING).filter((n) => n.endsWith('.d.ts'))) {
+    if (f === dts) {
+      fs.mkdirSync(TYPES_OUT, { recursive: true });
+      fs.copyFileSync(path.join(STAGING, f), path.join(TYPES_OUT, 'wasm.d.ts'));
+    }
+    fs.rmSync(path.join(STAGING, f));
   }
 }
 
@@ -261,6 +286,7 @@ function wasmOpt() {
 }
 
 leanWasm();
+wholeTypes();
 stripDir(STAGING);
 wasmOpt();
 await bundle();

@@ -22,10 +22,27 @@ step "format and lints"
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
-# tsc checks the page's plain JavaScript against its JSDoc and the
-# hand-written types in web/js/types (web/tsconfig.json; why: web/README.md).
+# The page's document types are generated from the Rust types (ts-rs);
+# the committed ones must be what the Rust says now.
+step "generated types are current"
+gen_dir="$(mktemp -d)"
+bash scripts/gen-types.sh "$gen_dir"
+if ! diff -r -q "$gen_dir" web/js/types/generated >/dev/null; then
+  echo "error: web/js/types/generated differs from the Rust types: run bash scripts/gen-types.sh and commit it" >&2
+  diff -r "$gen_dir" web/js/types/generated | head -20 >&2 || true
+  exit 1
+fi
+rm -rf "$gen_dir"
+
+# tsc checks the page's plain JavaScript against its JSDoc, the generated
+# types and wasm-bindgen's declarations of the two modules (web/tsconfig.json;
+# why: web/README.md, "Types"). The declarations alone are checked again
+# without skipLibCheck, so a type name they use that resolves nowhere is an
+# error rather than a silent `any`.
 step "the page's JavaScript type-checks"
 node tools/node_modules/typescript/bin/tsc -p web
+node tools/node_modules/typescript/bin/tsc --noEmit --types "" --lib es2023,dom,esnext.disposable \
+  --module esnext --moduleResolution bundler --target es2022 web/js/types/wasm-lean.d.ts web/js/types/wasm.d.ts
 
 step "native tests"
 cargo test --workspace --locked
@@ -46,6 +63,15 @@ if [ -f tests/package.json ]; then
   step "release build of the CLI and the page"
   cargo build --release --locked -p fuzzynav-cli
   trunk build --release
+  # wasm-bindgen's own declarations of the two modules, as this build
+  # emitted them (scripts/post-build.mjs), must be the copies tsc read.
+  step "the committed wasm declarations are the build's"
+  for m in wasm-lean wasm; do
+    if ! cmp -s "target/web-types/$m.d.ts" "web/js/types/$m.d.ts"; then
+      echo "error: web/js/types/$m.d.ts differs from the build's target/web-types/$m.d.ts: copy it over and commit it" >&2
+      exit 1
+    fi
+  done
   step "exported controllers in a third-party engine (pyfuzzylite)"
   python3 scripts/third-party-surface.py target/release/fuzzynav
   step "the general fuzzy engine against pyfuzzylite (fuzzynav eval)"

@@ -12,6 +12,7 @@
 // if the Batch section scrolls into view or is interacted with first).
 
 import { installFailureHandlers, showFailure } from './shared/errors.js';
+import { useControllers } from './shared/theme.js';
 
 installFailureHandlers();
 
@@ -78,6 +79,8 @@ async function boot() {
   const bindings = await import(bindingsUrl);
   const instance = await bindings.default({ module_or_path: await compiled });
   window.wasmBindings = bindings;
+  // The core's controller kinds and their colours, before any panel reads them.
+  useControllers(bindings.controllers());
   const { App } = await appModule;
   const app = new App(bindings);
   // A saved or linked scenario with a general fuzzy controller starts on

@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 /// One controller to run on one seed's episodes.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Job {
     /// Identifies the job in [`crate::Tuner::tell`].
@@ -38,6 +39,7 @@ impl Job {
 
 /// What one episode says about the one controller a job runs.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Outcome {
     /// Episode index.
@@ -73,6 +75,7 @@ pub fn evaluate(job: &Job, start: u64, end: u64) -> Result<Vec<Outcome>, Scenari
 
 /// A controller's figures over one seed's episodes: the objective's terms.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Score {
     /// Episodes run.

@@ -61,6 +61,7 @@ use std::collections::BTreeMap;
 
 /// Where the tuner is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum Phase {
     /// Evaluating `sign`, `saturation` and the scenario's controller on the

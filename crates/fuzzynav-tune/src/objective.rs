@@ -35,6 +35,7 @@ use std::cmp::Ordering;
 /// The safety reference: `sign`'s counts on the episodes scored, and the
 /// bound's settings.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Objective {
     /// Episodes in which `sign` collided.
     pub sign_collisions: u64,
@@ -76,6 +77,7 @@ impl Pairs {
 
 /// A score with its objective value.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Terms {
     /// `excess · penalty + mean_omega_total_variation` (smaller is better).
     pub objective: f64,

@@ -45,6 +45,7 @@ pub fn validation_seed(seed: u64) -> u64 {
 
 /// Which field generators the training (and selection) episodes come from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum Fields {
     /// The batch's own ranges only (the validation seed's generator).
@@ -103,6 +104,7 @@ pub fn wide_ranges() -> BatchConfig {
 
 /// Where the search starts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum Start {
     /// The scenario's sets with widths and consequents fitted to its
@@ -134,6 +136,7 @@ impl Start {
 /// What to tune and how long. Every field may be omitted (defaults below);
 /// unknown fields are errors.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields, default)]
 pub struct TuneOptions {
     /// Training seed (default 1); validation uses [`validation_seed`].

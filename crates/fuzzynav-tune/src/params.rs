@@ -32,6 +32,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Which parameters the tuner searches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum ParamKind {
     /// The rule consequents y_i (the default): the shape of the control

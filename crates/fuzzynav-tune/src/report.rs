@@ -11,6 +11,7 @@ use serde::Serialize;
 
 /// One evaluated candidate (the page's scatter and convergence plot).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Candidate {
     /// 0-based evaluation number; 0 is the search's start.
     pub evaluation: u64,
@@ -22,6 +23,7 @@ pub struct Candidate {
 
 /// How far the tuner is (the progress bar and the page's progress line).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Progress {
     /// The current phase.
     pub phase: Phase,
@@ -35,6 +37,7 @@ pub struct Progress {
 
 /// The four controllers of the report on one set of episodes.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Table {
     /// Seed of these episodes (of the first generator's, for training).
     pub seed: u64,
@@ -50,6 +53,7 @@ pub struct Table {
 
 /// A point of the safety–smoothness front.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FrontPoint {
     /// Its evaluation number.
     pub evaluation: u64,
@@ -65,6 +69,7 @@ pub struct FrontPoint {
 
 /// A contender of the selection round.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Finalist {
     /// Its evaluation number; `None` for the scenario's own controller,
     /// which takes part so that the tuned one must beat it on fresh fields
@@ -80,6 +85,7 @@ pub struct Finalist {
 /// The tuned controller against another on the validation episodes,
 /// episode by episode.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Paired {
     /// Episodes in which the tuned controller collided and the other did not.
     pub worse: u64,
@@ -94,6 +100,7 @@ pub struct Paired {
 
 /// How sure the validation is.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Confidence {
     /// Wilson 95 % interval `[low, high]` of each validation collision rate.
     pub collision_rate: Rows<[f64; 2]>,
@@ -110,6 +117,7 @@ pub struct Confidence {
 
 /// One value per row of a [`Table`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Rows<T> {
     /// The scenario's controller.
     pub start: T,
@@ -124,6 +132,7 @@ pub struct Rows<T> {
 /// The tuner's report: what `fuzzynav tune` prints and `playground.tune`
 /// resolves to.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Report {
     /// The base scenario's name.
     pub scenario: String,

@@ -12,6 +12,7 @@ use serde::Serialize;
 /// controller's `fll`). It serializes as the controller itself, so a
 /// report of the paper's controller keeps its bytes.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum Subject {
     /// The paper's zero-order Sugeno controller.

@@ -35,22 +35,25 @@ fn config_from_js(config: JsValue) -> Result<BatchConfig, JsError> {
 /// The CLI's default batch configuration, as a plain object:
 /// `{seed, episodes, controllers, obstacle_count, radius, speed, field_x,
 /// field_y, clearance}`.
-#[wasm_bindgen(js_name = defaultBatchConfig)]
+#[wasm_bindgen(js_name = defaultBatchConfig, unchecked_return_type = "BatchConfig")]
 pub fn default_batch_config() -> Result<JsValue, JsError> {
     to_js(&BatchConfig::default())
+}
+
+/// The batch limits (`batchLimits`).
+#[derive(serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "BatchLimits"))]
+pub(crate) struct Limits {
+    max_episodes: u64,
+    max_obstacles: u32,
+    max_seed: f64,
 }
 
 /// The core's batch limits, so the page can clamp its inputs:
 /// `{max_episodes, max_obstacles, max_seed}` (`max_seed` is the largest seed
 /// a JS number holds exactly, 2⁵³ − 1; the core accepts any u64).
-#[wasm_bindgen(js_name = batchLimits)]
+#[wasm_bindgen(js_name = batchLimits, unchecked_return_type = "BatchLimits")]
 pub fn batch_limits() -> Result<JsValue, JsError> {
-    #[derive(serde::Serialize)]
-    struct Limits {
-        max_episodes: u64,
-        max_obstacles: u32,
-        max_seed: f64,
-    }
     to_js(&Limits {
         max_episodes: limits::MAX_EPISODES,
         max_obstacles: limits::MAX_BATCH_OBSTACLES,
@@ -61,8 +64,11 @@ pub fn batch_limits() -> Result<JsValue, JsError> {
 /// Validates a batch configuration and returns it with every default filled
 /// in (`field_y` from the base `scenario`'s route, `paper-static` when
 /// omitted); an `Error` naming the field otherwise.
-#[wasm_bindgen(js_name = validateBatchConfig)]
-pub fn validate_batch_config(config: JsValue, scenario: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = validateBatchConfig, unchecked_return_type = "BatchConfig")]
+pub fn validate_batch_config(
+    #[wasm_bindgen(unchecked_param_type = "BatchConfig")] config: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Scenario | null | undefined")] scenario: JsValue,
+) -> Result<JsValue, JsError> {
     let base = base_from_js(scenario)?;
     to_js(&config_from_js(config)?.resolved(&base))
 }
@@ -81,12 +87,12 @@ fn base_from_js(scenario: JsValue) -> Result<Scenario, JsError> {
 /// `config.episodes`) on the base `scenario` (spec §9; `paper-static` when
 /// omitted) on this thread and returns their results, in index order, as
 /// plain objects `{index, obstacles, robots: [metrics…]}`.
-#[wasm_bindgen(js_name = runEpisodes)]
+#[wasm_bindgen(js_name = runEpisodes, unchecked_return_type = "EpisodeResult[]")]
 pub fn run_episodes(
-    config: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "BatchConfig")] config: JsValue,
     start: f64,
     count: f64,
-    scenario: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Scenario | null | undefined")] scenario: JsValue,
 ) -> Result<JsValue, JsError> {
     let config = config_from_js(config)?;
     let base = base_from_js(scenario)?;
@@ -106,8 +112,12 @@ pub fn run_episodes(
 /// I`, with the configuration's controllers), so the page can open it and
 /// show why a robot collided there. Throws an `Error` naming the field for a
 /// bad configuration or index.
-#[wasm_bindgen(js_name = batchEpisode)]
-pub fn batch_episode(scenario: JsValue, config: JsValue, index: f64) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = batchEpisode, unchecked_return_type = "Scenario")]
+pub fn batch_episode(
+    #[wasm_bindgen(unchecked_param_type = "Scenario | null | undefined")] scenario: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "BatchConfig")] config: JsValue,
+    index: f64,
+) -> Result<JsValue, JsError> {
     let config = config_from_js(config)?;
     let base = base_from_js(scenario)?;
     let index = index_arg("index", index)?;
@@ -204,8 +214,11 @@ impl TryFrom<EpisodeIn> for EpisodeResult {
 /// index first: `{episodes, mean_obstacles, controllers: [...]}`, exactly the
 /// CLI's `summary`. The histogram's bins follow the base `scenario`'s route
 /// (`paper-static` when omitted), as the CLI's do.
-#[wasm_bindgen]
-pub fn summarize(results: JsValue, scenario: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "Summary")]
+pub fn summarize(
+    #[wasm_bindgen(unchecked_param_type = "EpisodeResult[]")] results: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Scenario | null | undefined")] scenario: JsValue,
+) -> Result<JsValue, JsError> {
     let base = base_from_js(scenario)?;
     let results: Vec<EpisodeIn> =
         serde_wasm_bindgen::from_value(results).map_err(|e| js_error(format!("results: {e}")))?;

@@ -9,27 +9,31 @@ use fuzzynav::scenario::{self, Scenario};
 use fuzzynav::world::World;
 use fuzzynav::{ControllerKind, DVec2};
 use serde::Serialize;
+use std::collections::BTreeMap;
 use wasm_bindgen::prelude::*;
+
+/// A preset's name and description, as `presets()` lists them.
+#[derive(Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "PresetInfo"))]
+pub(crate) struct PresetInfo {
+    name: &'static str,
+    description: &'static str,
+}
 
 /// The preset names and descriptions, as `[{name, description}]`: those
 /// this module can run (`fuzzynav presets`' list in the whole module, whose
 /// core has the general engine; without `mamdani` and the other presets
 /// with a general controller in the lean one).
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "PresetInfo[]")]
 pub fn presets() -> Result<JsValue, JsError> {
-    #[derive(Serialize)]
-    struct P {
-        name: &'static str,
-        description: &'static str,
-    }
-    let list: Vec<P> = scenario::all_presets()
-        .map(|(name, description)| P { name, description })
+    let list: Vec<PresetInfo> = scenario::all_presets()
+        .map(|(name, description)| PresetInfo { name, description })
         .collect();
     to_js(&list)
 }
 
 /// The full scenario document of a preset; an `Error` for an unknown name.
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "Scenario")]
 pub fn preset(name: &str) -> Result<JsValue, JsError> {
     match scenario::preset(name) {
         Some(s) => to_js(&s),
@@ -38,36 +42,64 @@ pub fn preset(name: &str) -> Result<JsValue, JsError> {
 }
 
 /// Validates a JS scenario object and returns it normalised (defaults filled in).
-#[wasm_bindgen]
-pub fn validate(doc: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "Scenario")]
+pub fn validate(
+    #[wasm_bindgen(unchecked_param_type = "unknown")] doc: JsValue,
+) -> Result<JsValue, JsError> {
     to_js(&scenario_from_js(doc)?)
 }
 
 /// Parses and validates scenario JSON text (import, URL hash, localStorage).
-#[wasm_bindgen(js_name = parseScenario)]
+#[wasm_bindgen(js_name = parseScenario, unchecked_return_type = "Scenario")]
 pub fn parse_scenario(text: &str) -> Result<JsValue, JsError> {
     to_js(&Scenario::from_json(text).map_err(js_error)?)
 }
 
 /// Pretty JSON of a scenario in the CLI's schema, after validation.
 #[wasm_bindgen(js_name = scenarioToJson)]
-pub fn scenario_to_json(doc: JsValue) -> Result<String, JsError> {
+pub fn scenario_to_json(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+) -> Result<String, JsError> {
     Ok(scenario_from_js(doc)?.to_json_pretty())
 }
 
 /// Warnings for a valid but suspicious scenario (e.g. a goal inside an
 /// obstacle). For the loaded scenario, `Sim.warnings` does not parse again.
-#[wasm_bindgen]
-pub fn warnings(doc: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "string[]")]
+pub fn warnings(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+) -> Result<JsValue, JsError> {
     to_js(&scenario_from_js(doc)?.warnings())
 }
 
-/// The control curves e → ω of every controller for a scenario's parameters:
-/// `{e: [...], fuzzy: [...], sign: [...], saturation: [...]}`, `samples`
-/// points evenly spaced from `from` to `to` inclusive (the core's one grid,
-/// `scenario::grid`, which the CLI's `surface` samples too).
-#[wasm_bindgen]
-pub fn curves(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
+/// The control curves e → ω of every controller kind, as `controllers()`
+/// lists them: `{e: [...], fuzzy: [...], sign: [...], saturation: [...]}`,
+/// one column per kind under its name.
+#[derive(Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub(crate) struct Curves {
+    /// The abscissae, radians.
+    e: Vec<f64>,
+    /// ω of each kind at each `e`, rad/s. A map ordered by the kinds' own
+    /// order (`ControllerKind::ALL`'s, which `Ord` follows), so a kind added
+    /// to the core gets its column with no edit here.
+    #[serde(flatten)]
+    #[cfg_attr(feature = "ts", ts(flatten))]
+    columns: BTreeMap<ControllerKind, Vec<f64>>,
+}
+
+/// The control curves e → ω of every controller kind for a scenario's
+/// parameters: `{e: [...], fuzzy: [...], sign: [...], saturation: [...]}`
+/// (one column per kind of `controllers()`), `samples` points evenly spaced
+/// from `from` to `to` inclusive (the core's one grid, `scenario::grid`,
+/// which the CLI's `surface` samples too).
+#[wasm_bindgen(unchecked_return_type = "Curves")]
+pub fn curves(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    from: f64,
+    to: f64,
+    samples: u32,
+) -> Result<JsValue, JsError> {
     curves_of(&scenario_from_js(doc)?, from, to, samples)
 }
 
@@ -77,22 +109,44 @@ pub(crate) fn curves_of(
     to: f64,
     samples: u32,
 ) -> Result<JsValue, JsError> {
-    #[derive(Serialize)]
-    struct Curves {
-        e: Vec<f64>,
-        fuzzy: Vec<f64>,
-        sign: Vec<f64>,
-        saturation: Vec<f64>,
-    }
     let e = plot_grid(from, to, samples);
     let w = s.robot.omega_max;
     let eval = |c: Controller| e.iter().map(|&x| c.omega(x, w)).collect::<Vec<_>>();
-    to_js(&Curves {
-        fuzzy: eval(s.controller(ControllerKind::Fuzzy)),
-        sign: eval(s.controller(ControllerKind::Sign)),
-        saturation: eval(s.controller(ControllerKind::Saturation)),
-        e,
-    })
+    let columns = ControllerKind::ALL
+        .iter()
+        .map(|&k| (k, eval(s.controller(k))))
+        .collect();
+    to_js(&Curves { e, columns })
+}
+
+/// A controller kind as the page shows it: its name and the renderer's
+/// colour and dash for it (the same as the scene's and the plots').
+#[derive(Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub(crate) struct ControllerInfo {
+    /// The kind's name in documents, outputs and the page.
+    kind: ControllerKind,
+    /// Its colour, CSS `#rrggbb`.
+    color: String,
+    /// Its dash pattern, CSS pixels on/off (empty: solid).
+    dash: &'static [f64],
+}
+
+/// The controller kinds of the core, in its order (`ControllerKind::ALL`),
+/// each with the renderer's colour and dash: `[{kind, color, dash}]`. The
+/// page's kind lists, colours and control-curve legend read these, so a
+/// kind added to the core needs no page edit.
+#[wasm_bindgen(unchecked_return_type = "ControllerInfo[]")]
+pub fn controllers() -> Result<JsValue, JsError> {
+    let list: Vec<ControllerInfo> = ControllerKind::ALL
+        .iter()
+        .map(|&kind| ControllerInfo {
+            kind,
+            color: fuzzynav_draw::theme::controller_color(kind).css(),
+            dash: fuzzynav_draw::theme::controller_dash(kind),
+        })
+        .collect();
+    to_js(&list)
 }
 
 /// The abscissae of a plotted curve: the core's one grid, with at most
@@ -104,8 +158,11 @@ fn plot_grid(from: f64, to: f64, samples: u32) -> Vec<f64> {
 
 /// The rule viewer at heading error `e`: each rule's activation μ_i, their
 /// sum, the weighted sum, whether the fallback was used, and the resulting ω.
-#[wasm_bindgen]
-pub fn activations(doc: JsValue, e: f64) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "Explanation")]
+pub fn activations(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    e: f64,
+) -> Result<JsValue, JsError> {
     let s = scenario_from_js(doc)?;
     to_js(&s.fuzzy.explain(e, s.robot.omega_max))
 }
@@ -114,8 +171,13 @@ pub fn activations(doc: JsValue, e: f64) -> Result<JsValue, JsError> {
 /// one row of μ_i(e) per set, `samples` points from `from` to `to` inclusive
 /// (`scenario::grid`)
 /// (the MF editor draws these instead of evaluating Eq. 8 itself).
-#[wasm_bindgen]
-pub fn memberships(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "Memberships")]
+pub fn memberships(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    from: f64,
+    to: f64,
+    samples: u32,
+) -> Result<JsValue, JsError> {
     memberships_of(&scenario_from_js(doc)?, from, to, samples)
 }
 
@@ -125,16 +187,21 @@ pub(crate) fn memberships_of(
     to: f64,
     samples: u32,
 ) -> Result<JsValue, JsError> {
-    #[derive(Serialize)]
-    struct Mf {
-        e: Vec<f64>,
-        mu: Vec<Vec<f64>>,
-    }
     let e = plot_grid(from, to, samples);
     let mu = (0..s.fuzzy.sets.len())
         .map(|k| e.iter().map(|&x| s.fuzzy.membership(k, x)).collect())
         .collect();
-    to_js(&Mf { e, mu })
+    to_js(&Memberships { e, mu })
+}
+
+/// The membership functions sampled for plotting (`memberships`).
+#[derive(Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub(crate) struct Memberships {
+    /// The abscissae, radians.
+    e: Vec<f64>,
+    /// μ_i(e), one row per set.
+    mu: Vec<Vec<f64>>,
 }
 
 /// The validator's limits (the core's `scenario::limits`), so the page can
@@ -144,32 +211,9 @@ pub(crate) fn memberships_of(
 /// max_name_chars, max_coord, max_boundary, universe_tolerance,
 /// controller_kinds, max_controllers, max_controller_name}` (the last three
 /// are the core's controller kinds and `controller::limits`, spec §12).
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "Limits")]
 pub fn limits() -> Result<JsValue, JsError> {
     use scenario::limits as l;
-    #[derive(Serialize)]
-    struct Limits {
-        max_document_bytes: usize,
-        max_dt: f64,
-        max_t_max: f64,
-        max_steps: f64,
-        max_speed: f64,
-        max_omega: f64,
-        max_disc_radius: f64,
-        max_obstacles: usize,
-        max_obstacle_speed: f64,
-        max_sets: usize,
-        max_name_chars: usize,
-        max_coord: f64,
-        max_boundary: f64,
-        universe_tolerance: f64,
-        /// The controller kinds a document's `controllers` may name, in the
-        /// core's order (`ControllerKind::ALL`): the page's Add menu lists
-        /// these, so a new kind in the core needs no page edit to be added.
-        controller_kinds: Vec<&'static str>,
-        max_controllers: usize,
-        max_controller_name: usize,
-    }
     to_js(&Limits {
         max_document_bytes: l::MAX_DOCUMENT_BYTES,
         max_dt: l::MAX_DT,
@@ -185,7 +229,7 @@ pub fn limits() -> Result<JsValue, JsError> {
         max_coord: l::MAX_COORD,
         max_boundary: l::MAX_BOUNDARY,
         universe_tolerance: fuzzynav::fuzzy::limits::UNIVERSE_TOLERANCE,
-        controller_kinds: ControllerKind::ALL.iter().map(|k| k.name()).collect(),
+        controller_kinds: ControllerKind::ALL.to_vec(),
         max_controllers: fuzzynav::controller::limits::MAX_CONTROLLERS,
         max_controller_name: fuzzynav::controller::limits::MAX_CONTROLLER_NAME,
     })
@@ -203,8 +247,14 @@ pub fn obstacle_origin(x: f64, y: f64, heading: f64, speed: f64, t: f64) -> Vec<
 
 /// The planner's explanation for a pose at time `t` (what `fuzzynav plan` prints,
 /// plus the blocked intervals and points).
-#[wasm_bindgen(js_name = planAt)]
-pub fn plan_at(doc: JsValue, x: f64, y: f64, heading: f64, t: f64) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = planAt, unchecked_return_type = "Plan")]
+pub fn plan_at(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    x: f64,
+    y: f64,
+    heading: f64,
+    t: f64,
+) -> Result<JsValue, JsError> {
     let s = scenario_from_js(doc)?;
     let plan = s.plan_at(DVec2::new(x, y), heading, t);
     to_js(&plan)
@@ -213,13 +263,43 @@ pub fn plan_at(doc: JsValue, x: f64, y: f64, heading: f64, t: f64) -> Result<JsV
 /// Runs a scenario to the end and returns the whole trace as CSV, exactly as
 /// `fuzzynav run --trace` writes it (used to check native and wasm agree).
 #[wasm_bindgen(js_name = traceCsv)]
-pub fn trace_csv(doc: JsValue) -> Result<String, JsError> {
+pub fn trace_csv(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+) -> Result<String, JsError> {
     fuzzynav::world::trace_csv(&scenario_from_js(doc)?).map_err(js_error)
 }
 
 /// Runs a scenario to the end and returns the metrics, as the CLI's `robots`.
-#[wasm_bindgen(js_name = runMetrics)]
-pub fn run_metrics(doc: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = runMetrics, unchecked_return_type = "Metrics[]")]
+pub fn run_metrics(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+) -> Result<JsValue, JsError> {
     let mut w = World::new(scenario_from_js(doc)?).map_err(js_error)?;
     to_js(&w.run())
+}
+
+/// The validator's limits (`limits()`).
+#[derive(Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub(crate) struct Limits {
+    max_document_bytes: usize,
+    max_dt: f64,
+    max_t_max: f64,
+    max_steps: f64,
+    max_speed: f64,
+    max_omega: f64,
+    max_disc_radius: f64,
+    max_obstacles: usize,
+    max_obstacle_speed: f64,
+    max_sets: usize,
+    max_name_chars: usize,
+    max_coord: f64,
+    max_boundary: f64,
+    universe_tolerance: f64,
+    /// The controller kinds a document's `controllers` may name, in the
+    /// core's order (`ControllerKind::ALL`): the page's Add menu lists
+    /// these, so a new kind in the core needs no page edit to be added.
+    controller_kinds: Vec<ControllerKind>,
+    max_controllers: usize,
+    max_controller_name: usize,
 }

@@ -40,7 +40,8 @@ fn selection(kind: &str, index: usize) -> Option<Selection> {
 /// A box the scene's labels were placed in, or kept off (empty `text`: a
 /// robot, the scale bar), in CSS pixels of the canvas.
 #[derive(Serialize)]
-struct LabelBox<'a> {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "SceneLabel"))]
+pub(crate) struct LabelBox<'a> {
     text: &'a str,
     x0: f64,
     y0: f64,
@@ -57,15 +58,18 @@ fn plot_kind(kind: &str) -> Result<PlotKind, JsError> {
 }
 
 #[derive(Serialize)]
-struct HitOut {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "SceneHit"))]
+pub(crate) struct HitOut {
     kind: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     index: Option<usize>,
 }
 
 /// A robot's colour and dash as the renderer draws it.
 #[derive(Serialize)]
-struct StyleOut {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "RobotStyle"))]
+pub(crate) struct StyleOut {
     color: String,
     dash: &'static [f64],
 }
@@ -104,7 +108,7 @@ impl Sim {
     /// The renderer's colour (CSS) and dash pattern of every robot, in the
     /// document's `controllers` order, so the page's legends match the
     /// canvas for named controllers too (spec §12): `[{color, dash}]`.
-    #[wasm_bindgen(js_name = robotStyles)]
+    #[wasm_bindgen(js_name = robotStyles, unchecked_return_type = "RobotStyle[]")]
     pub fn robot_styles(&self) -> Result<JsValue, JsError> {
         let styles: Vec<StyleOut> =
             fuzzynav_draw::theme::controller_styles(&self.world.scenario().controllers)
@@ -176,7 +180,7 @@ impl Sim {
     /// The boxes the last `drawScene` placed its labels in, and those they
     /// kept off (empty text), in CSS pixels: `[{text, x0, y0, x1, y1}]`. For
     /// the page's tests, which check that no two labels overlap.
-    #[wasm_bindgen(js_name = sceneLabels)]
+    #[wasm_bindgen(js_name = sceneLabels, unchecked_return_type = "SceneLabel[]")]
     pub fn scene_labels(&self) -> Result<JsValue, JsError> {
         let boxes: Vec<LabelBox> = self
             .labels
@@ -197,6 +201,7 @@ impl Sim {
     /// `radius`, `velocity` or `obstacle`; `null` for nothing.
     #[wasm_bindgen(js_name = sceneHit)]
     #[allow(clippy::too_many_arguments)]
+    #[wasm_bindgen(unchecked_return_type = "SceneHit | null")]
     pub fn scene_hit(
         &self,
         width: f64,

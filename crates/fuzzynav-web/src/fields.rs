@@ -16,8 +16,12 @@ use wasm_bindgen::prelude::*;
 /// `scenario`: `[{obstacles, start?, goal?}]`, one per line (episode i is
 /// line i + 1). Throws `FILE:LINE: reason` naming the file as `file`, with
 /// the CLI's words, for the first bad line.
-#[wasm_bindgen(js_name = parseFields)]
-pub fn parse_fields(bytes: &[u8], file: &str, scenario: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = parseFields, unchecked_return_type = "Field[]")]
+pub fn parse_fields(
+    bytes: &[u8],
+    file: &str,
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+) -> Result<JsValue, JsError> {
     let base = crate::scenario_from_js(scenario)?;
     to_js(&read_fields(bytes, file, &base).map_err(js_error)?)
 }
@@ -39,11 +43,11 @@ fn fields_from_js(fields: JsValue, base: &Scenario) -> Result<Vec<Field>, JsErro
 /// own controllers, and returns their results in index order, in
 /// `runEpisodes`' shape `{index, obstacles, robots}`: what `fuzzynav batch
 /// --scenario FILE --fields FILE.jsonl` runs for those lines.
-#[wasm_bindgen(js_name = runFieldEpisodes)]
+#[wasm_bindgen(js_name = runFieldEpisodes, unchecked_return_type = "EpisodeResult[]")]
 pub fn run_field_episodes(
-    fields: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Field[]")] fields: JsValue,
     start: f64,
-    scenario: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
 ) -> Result<JsValue, JsError> {
     let base = crate::scenario_from_js(scenario)?;
     let fields = fields_from_js(fields, &base)?;
@@ -59,8 +63,11 @@ pub fn run_field_episodes(
 /// The scenario of one field (from `parseFields`) laid onto the base
 /// `scenario`: the episode the batch ran for that line, validated, so the
 /// page can open it.
-#[wasm_bindgen(js_name = fieldEpisode)]
-pub fn field_episode(field: JsValue, scenario: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = fieldEpisode, unchecked_return_type = "Scenario")]
+pub fn field_episode(
+    #[wasm_bindgen(unchecked_param_type = "Field")] field: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+) -> Result<JsValue, JsError> {
     let base = crate::scenario_from_js(scenario)?;
     let field: Field =
         serde_wasm_bindgen::from_value(field).map_err(|e| js_error(format!("field: {e}")))?;

@@ -27,7 +27,7 @@ fn size(name: &str, v: f64) -> Result<u32, JsError> {
 /// input.
 #[wasm_bindgen(js_name = figureSvg)]
 pub fn figure_svg(
-    doc: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
     kind: &str,
     width: f64,
     height: f64,

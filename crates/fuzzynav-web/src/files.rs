@@ -10,7 +10,8 @@ use wasm_bindgen::prelude::*;
 
 /// What `importController` returns.
 #[derive(Serialize)]
-struct Imported {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "ImportedController"))]
+pub(crate) struct Imported {
     /// `doc` with its `fuzzy` replaced by the file's controller (validated).
     scenario: fuzzynav::Scenario,
     /// One line each, as the CLI prints them after `warning: `.
@@ -21,8 +22,12 @@ struct Imported {
 /// extension, else the first line does) into a copy of `doc`. Throws an
 /// `Error` whose message is the CLI's (`LINE: what is wrong`) and changes
 /// nothing.
-#[wasm_bindgen(js_name = importController)]
-pub fn import_controller(doc: JsValue, bytes: &[u8], file_name: &str) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = importController, unchecked_return_type = "ImportedController")]
+pub fn import_controller(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    bytes: &[u8],
+    file_name: &str,
+) -> Result<JsValue, JsError> {
     let base = scenario_from_js(doc)?;
     let got = import_into(bytes, file_name, &base).map_err(js_error)?;
     to_js(&Imported {
@@ -34,7 +39,10 @@ pub fn import_controller(doc: JsValue, bytes: &[u8], file_name: &str) -> Result<
 /// `doc`'s fuzzy controller as a `"fis"` or `"fll"` file: the bytes of
 /// `fuzzynav export SCENARIO --format fis|fll`.
 #[wasm_bindgen(js_name = exportController)]
-pub fn export_controller(doc: JsValue, format: &str) -> Result<String, JsError> {
+pub fn export_controller(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    format: &str,
+) -> Result<String, JsError> {
     let f = Format::from_name(format).ok_or_else(|| {
         js_error(format!(
             "format must be \"fis\" or \"fll\", got \"{format}\""
@@ -45,7 +53,8 @@ pub fn export_controller(doc: JsValue, format: &str) -> Result<String, JsError> 
 
 /// What `importGeneral` returns.
 #[derive(Serialize)]
-struct ImportedGeneral {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub(crate) struct ImportedGeneral {
     /// `doc` with the file as its general fuzzy controller `name` (validated).
     scenario: fuzzynav::Scenario,
     /// The controller's name: `asName`, or the one chosen for it.
@@ -60,9 +69,9 @@ struct ImportedGeneral {
 /// yet used in `doc` (`general_name`). Throws the CLI's one line (`LINE: …`,
 /// or the validator's `controllers[3].fll has input speed, …`) and changes
 /// nothing.
-#[wasm_bindgen(js_name = importGeneral)]
+#[wasm_bindgen(js_name = importGeneral, unchecked_return_type = "ImportedGeneral")]
 pub fn import_general(
-    doc: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
     bytes: &[u8],
     file_name: &str,
     as_name: Option<String>,
@@ -134,7 +143,11 @@ fn general_name(base: &fuzzynav::Scenario, bytes: &[u8], file_name: &str) -> Str
 /// controller as the FLL it runs; FIS of one is refused with the CLI's
 /// line, as is a name that is not a fuzzy controller's).
 #[wasm_bindgen(js_name = exportNamedController)]
-pub fn export_named_controller(doc: JsValue, name: &str, format: &str) -> Result<String, JsError> {
+pub fn export_named_controller(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    name: &str,
+    format: &str,
+) -> Result<String, JsError> {
     let f = Format::from_name(format).ok_or_else(|| {
         js_error(format!(
             "format must be \"fis\" or \"fll\", got \"{format}\""

@@ -20,6 +20,7 @@ use wasm_bindgen::prelude::*;
 
 /// A term as the editor shows it.
 #[derive(Serialize, Debug, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralTerm"))]
 pub struct TermView {
     pub name: String,
     /// fuzzylite's class (`Triangle`, `ZShape`, …).
@@ -39,6 +40,7 @@ pub struct TermView {
 
 /// A variable as the editor shows it.
 #[derive(Serialize, Debug, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralVariable"))]
 pub struct VariableView {
     pub name: String,
     pub min: f64,
@@ -52,6 +54,7 @@ pub struct VariableView {
 
 /// A rule as the rule viewer shows it.
 #[derive(Serialize, Debug, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralRule"))]
 pub struct RuleView {
     /// As written in the file (its `and`/`or`, parentheses, hedges such as
     /// `not` and `very`, and `with WEIGHT`).
@@ -61,6 +64,7 @@ pub struct RuleView {
 
 /// A rule block.
 #[derive(Serialize, Debug, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralBlock"))]
 pub struct BlockView {
     pub name: String,
     pub enabled: bool,
@@ -74,6 +78,7 @@ pub struct BlockView {
 
 /// What `generalDescribe` returns.
 #[derive(Serialize, Debug, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralDescription"))]
 pub struct Description {
     pub name: String,
     pub inputs: Vec<VariableView>,
@@ -170,6 +175,7 @@ pub fn describe(fll: &str) -> Result<Description, String> {
 
 /// What `generalSample` returns.
 #[derive(Serialize, Debug, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralSamples"))]
 pub struct Samples {
     /// `n` points from the variable's minimum to its maximum.
     pub x: Vec<f64>,
@@ -215,6 +221,7 @@ pub fn sample(fll: &str, var: usize, n: usize) -> Result<Samples, String> {
 
 /// One rule's firing.
 #[derive(Serialize, Debug, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralFiring"))]
 pub struct FiringView {
     /// Weight × the antecedent's degree (NaN in a disabled block).
     pub degree: f64,
@@ -224,6 +231,7 @@ pub struct FiringView {
 
 /// What `generalFire` returns.
 #[derive(Serialize, Debug, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralFired"))]
 pub struct Fired {
     /// The inputs as the engine took them (clipped to a locked range).
     pub inputs: Vec<f64>,
@@ -298,19 +306,19 @@ pub fn set_parameter(
 }
 
 /// [`describe`] for the page.
-#[wasm_bindgen(js_name = generalDescribe)]
+#[wasm_bindgen(js_name = generalDescribe, unchecked_return_type = "GeneralDescription")]
 pub fn general_describe(fll: &str) -> Result<JsValue, JsError> {
     to_js(&describe(fll).map_err(js_error)?)
 }
 
 /// [`sample`] for the page.
-#[wasm_bindgen(js_name = generalSample)]
+#[wasm_bindgen(js_name = generalSample, unchecked_return_type = "GeneralSamples")]
 pub fn general_sample(fll: &str, var: usize, n: usize) -> Result<JsValue, JsError> {
     to_js(&sample(fll, var, n).map_err(js_error)?)
 }
 
 /// [`fire`] for the page.
-#[wasm_bindgen(js_name = generalFire)]
+#[wasm_bindgen(js_name = generalFire, unchecked_return_type = "GeneralFired")]
 pub fn general_fire(fll: &str, inputs: Vec<f64>) -> Result<JsValue, JsError> {
     to_js(&fire(fll, &inputs).map_err(js_error)?)
 }

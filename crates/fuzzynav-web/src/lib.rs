@@ -62,8 +62,31 @@ pub mod general;
 
 mod document;
 mod sim;
+// The TypeScript declarations (web/js/types/generated), written by a test.
+#[cfg(all(test, feature = "ts"))]
+mod ts;
 pub use document::*;
 pub use sim::{Sim, HISTORY_COLUMNS};
+
+// The TypeScript types the `unchecked_param_type` / `unchecked_return_type`
+// annotations name, imported into wasm-bindgen's own .d.ts of the module
+// from ts-rs's declarations of the Rust types (web/js/types/generated,
+// feature `ts`), and exported again so the page can name them through the
+// module. The paths are relative to web/js/types, where the page keeps
+// copies of the two modules' .d.ts (web/README.md, "Types").
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = r#"
+import type { ControllerInfo, Curves, Explanation, FuzzyLimits, FuzzySet, Limits, Memberships, Metrics, Plan, PlanUnseen, PresetInfo, RobotStyle, Rule, Scenario, SceneHit, SceneLabel, SetHandles, ShapeInfo, SimState } from "./generated/index.js";
+export type { ControllerInfo, Curves, Explanation, FuzzyLimits, FuzzySet, Limits, Memberships, Metrics, Plan, PlanUnseen, PresetInfo, RobotStyle, Rule, Scenario, SceneHit, SceneLabel, SetHandles, ShapeInfo, SimState };
+"#;
+
+// The types only the whole module's functions name (feature `lazy`).
+#[cfg(feature = "lazy")]
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES_LAZY: &'static str = r#"
+import type { BatchConfig, BatchLimits, Candidate, EpisodeResult, Field, GeneralDescription, GeneralFired, GeneralSamples, GeneralSurface, ImportedController, ImportedGeneral, Job, Outcome, Progress, Report, Summary, TuneLimits, TuneOptions } from "./generated/index.js";
+export type { BatchConfig, BatchLimits, Candidate, EpisodeResult, Field, GeneralDescription, GeneralFired, GeneralSamples, GeneralSurface, ImportedController, ImportedGeneral, Job, Outcome, Progress, Report, Summary, TuneLimits, TuneOptions };
+"#;
 
 #[wasm_bindgen]
 extern "C" {

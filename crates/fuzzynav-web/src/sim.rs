@@ -30,7 +30,8 @@ pub struct Sim {
 }
 
 #[derive(Serialize)]
-struct RobotState<'a> {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub(crate) struct RobotState<'a> {
     /// The controller's name (spec §12; a version-1 or -2 document's names
     /// are its kinds, so pages that read this as the kind still work).
     controller: &'a str,
@@ -51,7 +52,8 @@ struct RobotState<'a> {
 }
 
 #[derive(Serialize)]
-struct ObstacleState {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub(crate) struct ObstacleState {
     x: f64,
     y: f64,
     radius: f64,
@@ -60,7 +62,8 @@ struct ObstacleState {
 }
 
 #[derive(Serialize)]
-struct State<'a> {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "SimState"))]
+pub(crate) struct State<'a> {
     t: f64,
     k: usize,
     n: usize,
@@ -69,12 +72,32 @@ struct State<'a> {
     obstacles: Vec<ObstacleState>,
 }
 
+/// `planNow`'s answer: the core's plan with its unseen obstacles as two
+/// parallel lists. The plan is flattened into it and its own `unseen`
+/// (a list of objects) left out, a shape ts-rs cannot write (the flattened
+/// field and this one share a name), so its TypeScript type is only the two
+/// lists (`PlanUnseen`) and `planNow` is declared as
+/// `Omit<Plan, "unseen"> & PlanUnseen`.
+#[derive(Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "PlanUnseen"))]
+pub(crate) struct PlanNow<'a> {
+    #[serde(flatten)]
+    #[cfg_attr(feature = "ts", ts(skip))]
+    plan: &'a fuzzynav::Plan,
+    /// The obstacles that overlap C and block nothing.
+    unseen: Vec<usize>,
+    /// How each overlaps (in `unseen`'s order).
+    unseen_why: Vec<fuzzynav::Overlap>,
+}
+
 #[wasm_bindgen]
 impl Sim {
     /// Builds a simulation at t = 0 from a scenario object; an `Error` with the
     /// validation message if it is invalid.
     #[wasm_bindgen(constructor)]
-    pub fn new(doc: JsValue) -> Result<Sim, JsError> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    ) -> Result<Sim, JsError> {
         let rec = fuzzynav::Recording::new(scenario_from_js(doc)?).map_err(js_error)?;
         Ok(Sim {
             world: rec.head().clone(),
@@ -103,7 +126,10 @@ impl Sim {
     /// While a past step is shown, the run first goes back to that step (the
     /// later steps were made without this edit and are dropped). An invalid
     /// document throws and changes nothing.
-    pub fn update(&mut self, doc: JsValue) -> Result<bool, JsError> {
+    pub fn update(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    ) -> Result<bool, JsError> {
         // Parsed and validated once (scenario_from_js); the caller's warnings
         // come from `Sim.warnings`, so a drag parses each document once.
         let s = scenario_from_js(doc)?;
@@ -114,6 +140,7 @@ impl Sim {
     }
 
     /// The scenario in force, as a plain object.
+    #[wasm_bindgen(unchecked_return_type = "Scenario")]
     pub fn scenario(&self) -> Result<JsValue, JsError> {
         to_js(self.world.scenario())
     }
@@ -121,18 +148,21 @@ impl Sim {
     /// Warnings for the loaded scenario: the latest one, which the page
     /// edits, also while a past step is shown (the free `warnings`, without
     /// parsing a document again).
+    #[wasm_bindgen(unchecked_return_type = "string[]")]
     pub fn warnings(&self) -> Result<JsValue, JsError> {
         to_js(&self.rec.head().scenario().warnings())
     }
 
     /// The control curves of the loaded (latest) scenario: the free
     /// `curves`, without parsing a document again.
+    #[wasm_bindgen(unchecked_return_type = "Curves")]
     pub fn curves(&self, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
         curves_of(self.rec.head().scenario(), from, to, samples)
     }
 
     /// The membership functions of the loaded (latest) scenario, sampled:
     /// the free `memberships`, without parsing a document again.
+    #[wasm_bindgen(unchecked_return_type = "Memberships")]
     pub fn memberships(&self, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
         memberships_of(self.rec.head().scenario(), from, to, samples)
     }
@@ -148,6 +178,7 @@ impl Sim {
     }
 
     /// Every robot's metrics, as the CLI's `robots`.
+    #[wasm_bindgen(unchecked_return_type = "Metrics[]")]
     pub fn metrics(&self) -> Result<JsValue, JsError> {
         to_js(&self.world.metrics())
     }
@@ -156,6 +187,7 @@ impl Sim {
     /// command ω, e and case applied from it, exactly the CLI's `--trace`
     /// row; null ω/e/case once it has stopped), status and metrics so far,
     /// and the obstacles then.
+    #[wasm_bindgen(unchecked_return_type = "SimState")]
     pub fn state(&self) -> Result<JsValue, JsError> {
         let t = self.world.time();
         let s = self.world.scenario();
@@ -257,7 +289,7 @@ impl Sim {
     /// (the robot is inside it) or `overlaps` (the core's `Plan::unseen`, as
     /// two parallel lists). The scene's teaching overlay
     /// uses it, so an edit made while paused shows at once.
-    #[wasm_bindgen(js_name = planNow)]
+    #[wasm_bindgen(js_name = planNow, unchecked_return_type = "Omit<Plan, \"unseen\"> & PlanUnseen")]
     pub fn plan_now(&self, i: usize) -> Result<JsValue, JsError> {
         let r = self
             .world
@@ -272,13 +304,6 @@ impl Sim {
         let list = std::mem::take(&mut plan.unseen);
         let unseen = list.iter().map(|u| u.obstacle).collect();
         let unseen_why = list.iter().map(|u| u.why).collect();
-        #[derive(Serialize)]
-        struct PlanNow<'a> {
-            #[serde(flatten)]
-            plan: &'a fuzzynav::Plan,
-            unseen: Vec<usize>,
-            unseen_why: Vec<fuzzynav::Overlap>,
-        }
         to_js(&PlanNow {
             plan: &plan,
             unseen,
@@ -298,6 +323,7 @@ impl Sim {
 
     /// The rule viewer at heading error `e` with the parameters in force
     /// (like the free function `activations`, without re-validating a document).
+    #[wasm_bindgen(unchecked_return_type = "Explanation")]
     pub fn activations(&self, e: f64) -> Result<JsValue, JsError> {
         let s = self.world.scenario();
         to_js(&s.fuzzy.explain(e, s.robot.omega_max))
@@ -305,6 +331,7 @@ impl Sim {
 
     /// The latest plan of robot `i` (the planner's full explanation), or null
     /// before its first step.
+    #[wasm_bindgen(unchecked_return_type = "Plan | null")]
     pub fn plan(&self, i: usize) -> Result<JsValue, JsError> {
         match self.world.robots().get(i) {
             Some(r) if r.last.is_some() => to_js(&r.plan),

@@ -12,7 +12,8 @@ use wasm_bindgen::prelude::*;
 
 /// One axis of the surface: an input of the controller's file.
 #[derive(Serialize)]
-struct Axis {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "SurfaceAxis"))]
+pub(crate) struct Axis {
     /// The input's name in the file.
     name: String,
     /// The signal it reads (an index into `[e, de, d, g]`).
@@ -24,7 +25,8 @@ struct Axis {
 
 /// What `generalSurface` returns.
 #[derive(Serialize)]
-struct Surface {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "GeneralSurface"))]
+pub(crate) struct Surface {
     /// The first input (columns) and the second (rows).
     x: Axis,
     y: Axis,
@@ -44,8 +46,12 @@ struct Surface {
 /// DOC --controller NAME` of the same points, in the same order, gives the
 /// same numbers. Throws for a controller that is not general or does not
 /// have exactly two inputs.
-#[wasm_bindgen(js_name = generalSurface)]
-pub fn general_surface(doc: JsValue, index: f64, n: f64) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = generalSurface, unchecked_return_type = "GeneralSurface")]
+pub fn general_surface(
+    #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
+    index: f64,
+    n: f64,
+) -> Result<JsValue, JsError> {
     let s = scenario_from_js(doc)?;
     let i = index as usize;
     if !(index >= 0.0 && index.fract() == 0.0 && i < s.controllers.len()) {

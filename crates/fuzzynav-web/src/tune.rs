@@ -41,7 +41,10 @@ impl Tuner {
     /// Throws an `Error` naming the field (`budget must be between 1 and
     /// 10000, got 0`, `params: …`, `symmetric needs …`).
     #[wasm_bindgen(constructor)]
-    pub fn new(scenario: JsValue, options: JsValue) -> Result<Tuner, JsError> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Partial<TuneOptions>")] options: JsValue,
+    ) -> Result<Tuner, JsError> {
         let base = crate::scenario_from_js(scenario)?;
         let options = options_from_js(options)?;
         Ok(Tuner {
@@ -56,7 +59,11 @@ impl Tuner {
     /// constructor's default; `params` `all`; no `symmetric`). Throws an
     /// `Error` naming the option, as the CLI does.
     #[wasm_bindgen(js_name = forGeneral)]
-    pub fn for_general(scenario: JsValue, index: f64, options: JsValue) -> Result<Tuner, JsError> {
+    pub fn for_general(
+        #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+        index: f64,
+        #[wasm_bindgen(unchecked_param_type = "Partial<TuneOptions>")] options: JsValue,
+    ) -> Result<Tuner, JsError> {
         let base = crate::scenario_from_js(scenario)?;
         let explicit_start = !options.is_undefined()
             && !options.is_null()
@@ -75,13 +82,18 @@ impl Tuner {
 
     /// The jobs to evaluate now, `[{id, role, scenario, config}]`; `[]` when
     /// done. While some job has not been told, returns the untold jobs again.
+    #[wasm_bindgen(unchecked_return_type = "Job[]")]
     pub fn ask(&mut self) -> Result<JsValue, JsError> {
         to_js(&self.inner.ask())
     }
 
     /// Records job `id`'s outcomes: the concatenation, in any order, of
     /// `evaluateJob` answers whose ranges cover its episodes exactly once.
-    pub fn tell(&mut self, id: f64, outcomes: JsValue) -> Result<(), JsError> {
+    pub fn tell(
+        &mut self,
+        id: f64,
+        #[wasm_bindgen(unchecked_param_type = "Outcome[]")] outcomes: JsValue,
+    ) -> Result<(), JsError> {
         let outcomes: Vec<Outcome> = serde_wasm_bindgen::from_value(outcomes)
             .map_err(|e| js_error(format!("outcomes: {e}")))?;
         self.inner.tell(id as u64, &outcomes).map_err(js_error)
@@ -95,11 +107,13 @@ impl Tuner {
 
     /// The options with every default filled in, as the report will give
     /// them (`symmetric` resolved for this scenario's controller).
+    #[wasm_bindgen(unchecked_return_type = "TuneOptions")]
     pub fn options(&self) -> Result<JsValue, JsError> {
         to_js(self.inner.options())
     }
 
     /// `{phase, evaluations, budget, best_objective}`.
+    #[wasm_bindgen(unchecked_return_type = "Progress")]
     pub fn progress(&self) -> Result<JsValue, JsError> {
         to_js(&self.inner.progress())
     }
@@ -108,6 +122,7 @@ impl Tuner {
     /// the new ones): `[{evaluation, training: {objective, excess, episodes,
     /// collisions, timeouts, collision_rate, mean_omega_total_variation,
     /// mean_path_length}, fuzzy}]`.
+    #[wasm_bindgen(unchecked_return_type = "Candidate[]")]
     pub fn candidates(&self, from: f64) -> Result<JsValue, JsError> {
         let all = self.inner.candidates();
         let from = (from.max(0.0) as usize).min(all.len());
@@ -115,6 +130,7 @@ impl Tuner {
     }
 
     /// The report (the CLI's JSON as an object), or `null` until done.
+    #[wasm_bindgen(unchecked_return_type = "Report | null")]
     pub fn report(&self) -> Result<JsValue, JsError> {
         to_js(&self.inner.report())
     }
@@ -130,7 +146,7 @@ impl Tuner {
 
     /// The scenario with only `fuzzy` replaced by the best (what the CLI's
     /// `--out` writes), or `null` until done.
-    #[wasm_bindgen(js_name = tunedScenario)]
+    #[wasm_bindgen(js_name = tunedScenario, unchecked_return_type = "Scenario | null")]
     pub fn tuned_scenario(&self) -> Result<JsValue, JsError> {
         to_js(&self.inner.tuned_scenario())
     }
@@ -139,8 +155,12 @@ impl Tuner {
 /// Runs episodes `start .. end` (clipped to the job's count) of a job from
 /// `Tuner.ask()` on this thread: `[{index, reached, collided,
 /// omega_total_variation, path_length}]` in index order.
-#[wasm_bindgen(js_name = evaluateJob)]
-pub fn evaluate_job(job: JsValue, start: f64, end: f64) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = evaluateJob, unchecked_return_type = "Outcome[]")]
+pub fn evaluate_job(
+    #[wasm_bindgen(unchecked_param_type = "Job")] job: JsValue,
+    start: f64,
+    end: f64,
+) -> Result<JsValue, JsError> {
     let job: Job =
         serde_wasm_bindgen::from_value(job).map_err(|e| js_error(format!("job: {e}")))?;
     job.scenario.validate().map_err(js_error)?;
@@ -161,24 +181,27 @@ fn whole(name: &str, v: f64) -> Result<u64, JsError> {
     }
 }
 
+/// The tuner's limits and defaults (`tuneLimits`).
+#[derive(serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(rename = "TuneLimits"))]
+pub(crate) struct Limits {
+    max_episodes: u64,
+    max_budget: u64,
+    max_finalists: u64,
+    default_episodes: u64,
+    default_budget: u64,
+    default_params: &'static str,
+    validation_offset: u64,
+    params: Vec<&'static str>,
+    fields: Vec<&'static str>,
+    starts: Vec<&'static str>,
+}
+
 /// The tuner's limits and defaults, for the page's inputs: `{max_episodes,
 /// max_budget, max_finalists, default_episodes, default_budget,
 /// default_params, validation_offset, params, fields, starts}`.
-#[wasm_bindgen(js_name = tuneLimits)]
+#[wasm_bindgen(js_name = tuneLimits, unchecked_return_type = "TuneLimits")]
 pub fn tune_limits() -> Result<JsValue, JsError> {
-    #[derive(serde::Serialize)]
-    struct Limits {
-        max_episodes: u64,
-        max_budget: u64,
-        max_finalists: u64,
-        default_episodes: u64,
-        default_budget: u64,
-        default_params: &'static str,
-        validation_offset: u64,
-        params: Vec<&'static str>,
-        fields: Vec<&'static str>,
-        starts: Vec<&'static str>,
-    }
     to_js(&Limits {
         max_episodes: tune::MAX_EPISODES,
         max_budget: tune::MAX_BUDGET,

@@ -152,6 +152,7 @@ pub fn episode(
 
 /// The outcome of one episode.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct EpisodeResult {
     /// Episode index.
     pub index: u64,

@@ -9,6 +9,7 @@ use std::f64::consts::FRAC_PI_2;
 
 /// The controllers a scenario can run, one robot each.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum ControllerKind {
     /// The paper's zero-order Sugeno controller (§3.C, Eqs. 8–9).
@@ -226,6 +227,7 @@ pub fn valid_name(name: &str) -> bool {
 /// its own name, its kind, and optionally its own parameters, which
 /// override the document's top-level `fuzzy` / `saturation` for it alone.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct NamedController {
     /// The robot's name in every output (1–40 characters of `a–z 0–9 - _ .`,
@@ -253,6 +255,7 @@ pub struct NamedController {
 ///
 /// It serializes as it was written, so a document keeps its bytes.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum ControllerEntry {
     /// A string: `{ "name": K, "kind": K }` with the top-level parameters.

@@ -69,10 +69,20 @@ impl FuzzySet {
 
 /// The JSON form of a set, every shape's parameters optional, so that one
 /// pass reads any shape and the conversion says which parameter is wrong.
+///
+/// It is also the set's TypeScript type (feature `ts`): [`FuzzySet`]'s
+/// hand-written `Serialize` is beyond ts-rs, and every set it writes is one
+/// of these (its shape's parameters present, the others absent).
 #[derive(Deserialize)]
+#[cfg_attr(
+    feature = "ts",
+    derive(ts_rs::TS),
+    ts(rename = "FuzzySet", optional_fields)
+)]
 #[serde(deny_unknown_fields)]
 struct RawSet {
     label: String,
+    #[cfg_attr(feature = "ts", ts(as = "Option<Shape>"))]
     shape: Option<String>,
     center: Option<f64>,
     width: Option<f64>,
@@ -189,6 +199,7 @@ fn one() -> f64 {
 /// An explicit rule: "if e is set `set` then ω is consequent `consequent`",
 /// with a weight. JSON `{"if": 0, "then": 2, "weight": 1}`, weight optional (1).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Rule {
     /// Index of the input set (0-based).
@@ -209,9 +220,11 @@ pub struct Rule {
 /// paper's controller, and the sets and consequents must pair up); with them,
 /// `ω = Σ_r w_r μ_{if r} y_{then r} / Σ_r w_r μ_{if r}` (spec §8).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct FuzzyController {
     /// The input sets A_i, 1 to [`limits::MAX_SETS`] of them.
+    #[cfg_attr(feature = "ts", ts(as = "Vec<RawSet>"))]
     pub sets: Vec<FuzzySet>,
     /// The consequents y_j, rad/s.
     pub consequents: Vec<f64>,

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 /// A robot pose: position and heading.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Pose {
     /// x, metres.

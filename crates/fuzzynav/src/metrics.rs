@@ -5,6 +5,7 @@ use serde::Serialize;
 
 /// The metrics of one robot, as the CLI prints them in `robots`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Metrics {
     /// The name of the controller that drove this robot (spec §12; in a
     /// version-1 or -2 document, its kind's name).
@@ -13,6 +14,7 @@ pub struct Metrics {
     /// ([`crate::controller::shows_kinds`]), so that version-1 and -2
     /// documents' outputs keep their bytes. [`Metrics::kind`] always knows it.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub kind: Option<ControllerKind>,
     /// The kind, whether or not it is shown.
     #[serde(skip)]

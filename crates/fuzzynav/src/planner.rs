@@ -14,6 +14,7 @@ use std::f64::consts::FRAC_PI_2;
 
 /// How an obstacle's blocked interval is computed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum PlannerMode {
     /// The paper's Eq. 5: only the two points where C's boundary meets the
@@ -28,6 +29,7 @@ pub enum PlannerMode {
 
 /// Planner parameters (the scenario's `planner` object).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct PlannerConfig {
     /// Radius R of the sensing disc, metres.
@@ -41,6 +43,7 @@ pub struct PlannerConfig {
 
 /// One obstacle's blocked interval of bearings, before merging.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Blocked {
     /// Index of the obstacle in the scenario.
     pub obstacle: usize,
@@ -52,6 +55,7 @@ pub struct Blocked {
 
 /// Kind of a point the planner used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum PointKind {
     /// Where C's boundary meets an inflated obstacle.
@@ -63,6 +67,7 @@ pub enum PointKind {
 
 /// A point the planner used, with the obstacle it belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PlanPoint {
     /// Index of the obstacle in the scenario.
     pub obstacle: usize,
@@ -76,6 +81,7 @@ pub struct PlanPoint {
 
 /// How an obstacle the planner cannot see overlaps the sensing disc C.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Overlap {
     /// The inflated obstacle lies wholly inside C: the paper's blind spot.
@@ -91,6 +97,7 @@ pub enum Overlap {
 /// An obstacle whose inflated circle overlaps C but which gave no blocked
 /// interval: the planner does not see it (spec §2's blind spot and its kin).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Unseen {
     /// Index of the obstacle in the scenario.
     pub obstacle: usize,
@@ -103,8 +110,10 @@ pub struct Unseen {
 /// A `Plan` is reusable: [`PlannerConfig::plan_into`] clears and refills it,
 /// so a running simulation does not allocate once its buffers have grown.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Plan {
     /// Centre Ω of the sensing disc.
+    #[cfg_attr(feature = "ts", ts(type = "[number, number]"))]
     pub disc_center: DVec2,
     /// Radius R of the sensing disc.
     pub disc_radius: f64,
@@ -130,6 +139,7 @@ pub struct Plan {
     /// written when there are none, so `fuzzynav plan` prints it only when
     /// something is unseen).
     #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<Vec<Unseen>>", optional))]
     pub unseen: Vec<Unseen>,
     #[serde(skip)]
     scratch: Scratch,

@@ -21,6 +21,7 @@ pub use presets::{ENGINE_PRESETS, MAMDANI_PD_FLL};
 
 /// Robot parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct RobotParams {
     /// Constant forward speed V, m/s.
@@ -35,6 +36,7 @@ pub struct RobotParams {
 
 /// A point in the plane.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Point {
     /// x, metres.
@@ -51,6 +53,7 @@ impl From<Point> for DVec2 {
 
 /// A circular obstacle moving in a straight line at constant speed.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Obstacle {
     /// Centre at t = 0, metres.
@@ -86,6 +89,7 @@ impl Obstacle {
 
 /// Parameters of the `saturation` baseline.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct SaturationParams {
     /// Boundary-layer half-width b, radians (> 0).
@@ -119,6 +123,7 @@ fn default_controllers() -> Vec<ControllerEntry> {
 
 /// A whole scenario document (spec §6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// Schema version: absent means 1 (before set shapes and rules), 2 adds

@@ -12,6 +12,7 @@ use serde::Serialize;
 
 /// Where a robot is in its run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum Status {
     /// Still moving.

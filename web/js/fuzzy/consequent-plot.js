@@ -19,10 +19,15 @@ export class ConsequentPlot {
     this.frame = new PlotFrame(canvas);
     /** The ω range shown, ±range: fixed while a stem is dragged. */
     this.range = 0.36;
-    /** The ±ω_max label boxes drawn last (a test hook). */
+    /** The ±ω_max label boxes drawn last (a test hook).
+     *  @type {{text: string, x: number, y: number, w: number, h: number}[]} */
     this.labels = [];
   }
 
+  /** The consequent stem at canvas point (sx, sy), CSS px, if any.
+   * @param {number} sx
+   * @param {number} sy
+   * @returns {{kind: 'cons', index: number} | null} */
   hit(sx, sy) {
     const d = this.ed.view();
     const f = this.frame;
@@ -35,6 +40,7 @@ export class ConsequentPlot {
     return best;
   }
 
+  /** @param {PointerEvent} e */
   down(e) {
     const [sx, sy] = this.frame.pos(e);
     const hit = this.hit(sx, sy);
@@ -43,6 +49,7 @@ export class ConsequentPlot {
     this.ed.drag = { frame: 'cons', index: hit.index, range: this.range };
   }
 
+  /** @param {PointerEvent} e */
   move(e) {
     const dr = this.ed.drag;
     if (!dr || dr.frame !== 'cons') return;
@@ -52,7 +59,9 @@ export class ConsequentPlot {
   }
 
   /** Each consequent's stem height now: the strongest rule that concludes it
-   *  (without explicit rules, μ of its set). */
+   *  (without explicit rules, μ of its set).
+   * @param {Activations | null} act
+   * @returns {number[]} */
   levels(act) {
     const d = this.ed.view();
     const levels = d.fuzzy.consequents.map(() => 0);
@@ -100,6 +109,7 @@ export class ConsequentPlot {
   }
 
   /** Axes, ±ω_max and the faint full-height stems (cached until the consequents change). */
+  /** @param {CanvasRenderingContext2D} ctx */
   drawStatic(ctx) {
     const f = this.frame;
     const d = this.ed.view();
@@ -127,6 +137,7 @@ export class ConsequentPlot {
     const y = M.t - 11;
     const lw = ctx.measureText('−ω_max').width;
     const xl = f.px(-wmax), xr = f.px(wmax);
+    /** @param {number} x @param {number} w */
     const fit = (x, w) => clamp(x, 0, f.w - w);
     let boxes;
     if (xr - xl >= 6) {

@@ -63,6 +63,7 @@ export class ControlCurve {
   }
 
   /** Axes and the three control curves (cached until their parameters change). */
+  /** @param {CanvasRenderingContext2D} ctx */
   drawStatic(ctx) {
     const f = this.frame;
     const d = this.ed.view();

@@ -36,6 +36,7 @@ export class FuzzyEditor {
   constructor(app, store) {
     this.app = app;
     this.store = store;
+    /** @param {string} id */
     const canvas = (id) => /** @type {HTMLCanvasElement} */ (document.getElementById(id));
     this.mfPlot = new MfPlot(this, canvas('mf-canvas'));
     this.consPlot = new ConsequentPlot(this, canvas('cons-canvas'));
@@ -48,6 +49,8 @@ export class FuzzyEditor {
     this.drag = null;
     this.mfKey = '';
     this.mfData = null;
+    /** Each set's centre and handles (wasm setHandles), with mfData.
+     *  @type {import('../types/generated/index.js').SetHandles[]} */
     this.geo = [];
     this.curveKey = '';
     this.curveData = null;
@@ -187,12 +190,17 @@ export class FuzzyEditor {
     }, options);
   }
 
-  /** The rule viewer at e for the edited controller (App.computeFrame). */
+  /** The rule viewer at e for the edited controller (App.computeFrame).
+   * @param {number} e
+   * @returns {Activations} */
   activationsAt(e) {
     return this.own() ? this.app.wasm.activations(this.view(), e) : this.app.sim.activations(e);
   }
 
-  /** ω of every kind at e, the fuzzy one the edited controller's. */
+  /** ω of every kind at e, the fuzzy one the edited controller's.
+   * @param {number} e
+   * @param {Activations | null} act
+   * @returns {number[]} */
   omegasAt(e, act) {
     const om = Array.from(this.app.sim.omegas(e));
     if (this.own() && act) om[0] = act.omega;
@@ -234,6 +242,7 @@ export class FuzzyEditor {
     if (view === this.mfPlot) frame.canvas.title = hit && 'param' in hit ? `${this.view().fuzzy.sets[hit.index].label}: ${hit.param} = ${shown(hit.e, 4)}` : '';
   }
 
+  /** @param {number} i the set to select */
   select(i) {
     if (i === this.selected) return;
     this.selected = i;
@@ -303,7 +312,8 @@ export class FuzzyEditor {
 
   /** Whether set i's centre lies outside the input universe [−π/2, π/2],
    *  beyond the tolerance within which the import reads ±1.571 or ±1.5708
-   *  as ±π/2 (the core's `universe_tolerance`). */
+   *  as ±π/2 (the core's `universe_tolerance`).
+   * @param {number} i */
   outside(i) {
     const g = this.geo[i];
     return !!g && Math.abs(g.center) > HALF_PI + this.app.limits.universe_tolerance;
@@ -332,6 +342,7 @@ export class FuzzyEditor {
       mfSize: { w: mf.w, h: mf.h }, consSize: { w: this.consPlot.frame.w, h: this.consPlot.frame.h },
       surface: this.surfaceMap.hooks(),
       general: this.general.hooks(),
+      /** @param {number} i */
       handleClients: (i) => (this.geo[i]?.handles ?? []).map((hd) => {
         // `drawn`: where it is drawn and grabbed (pinned to the edge when off the plot).
         const c = mf.toClient(hd.e, hd.mu);
@@ -341,7 +352,8 @@ export class FuzzyEditor {
     };
   }
 
-  /** Test hook: client coordinates of set i's centre handle on the MF plot. */
+  /** Test hook: client coordinates of set i's centre handle on the MF plot.
+   * @param {number} i */
   centerHandleClient(i) {
     return this.mf.toClient(this.geo[i]?.center ?? 0, 1);
   }

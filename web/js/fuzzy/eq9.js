@@ -16,8 +16,11 @@ export class Eq9Readout {
   constructor(ed, el) {
     this.ed = ed;
     this.el = el;
+    /** What the lines were built for (their count and kinds). @type {string | null} */
     this.eqShape = null;
+    /** The text nodes the numbers go in, one per line. @type {Text[]} */
     this.eqNodes = [];
+    /** The readout's lines. @type {HTMLElement[]} */
     this.eqLines = [];
   }
 
@@ -28,6 +31,7 @@ export class Eq9Readout {
     const robot = ctlName(d.controllers[this.ed.app.explain] ?? d.controllers[0]);
     const rules = this.ed.rules();
     const explicit = !!d.fuzzy.rules;
+    /** @type {string[]} */
     const terms = [];
     rules.forEach((r, k) => {
       const st = act.strength?.[k] ?? 0;

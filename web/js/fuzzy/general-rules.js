@@ -57,6 +57,7 @@ export class GeneralRules {
     if (key === this.key) return;
     this.key = key;
     this.cells = [];
+    /** @type {HTMLElement[]} */
     const rows = [];
     let k = 0;
     desc.blocks.forEach((b, bi) => {

@@ -14,6 +14,10 @@ const MF_TOP = 1.34;
 const LABEL_FONT = 11;
 const LABEL_MAX_PX = 84;
 
+/** @typedef {import('../types/generated/index.js').Handle} Handle */
+/** A set label's box on the MF plot, canvas CSS px.
+ *  @typedef {{text: string, x: number, y: number, w: number, h: number, outside: boolean, index: number}} LabelBox */
+
 export class MfPlot {
   /**
    * @param {import('./editor.js').FuzzyEditor} ed the editor whose selection, data and edits it shares
@@ -22,12 +26,16 @@ export class MfPlot {
   constructor(ed, canvas) {
     this.ed = ed;
     this.frame = new PlotFrame(canvas);
-    /** The label boxes drawn last, in canvas pixels (a test hook). */
+    /** The label boxes drawn last, in canvas pixels (a test hook).
+     *  @type {LabelBox[]} */
     this.labels = [];
   }
 
   /** The handle under the pointer: every handle of the selected set, the
-   *  peaks (μ = 1) of the others. */
+   *  peaks (μ = 1) of the others.
+   * @param {number} sx canvas x, CSS px
+   * @param {number} sy canvas y, CSS px
+   * @returns {{index: number, handle: number, kind: string, param: string, e: number, pinned: boolean} | null} */
   hit(sx, sy) {
     const f = this.frame;
     let best = null;
@@ -47,7 +55,9 @@ export class MfPlot {
   }
 
   /** Where handle `hd` is drawn on the MF plot: at its e, or pinned just
-   *  inside the plot's edge (`out` −1 or 1) when e is off the plot. */
+   *  inside the plot's edge (`out` −1 or 1) when e is off the plot.
+   * @param {Handle} hd
+   * @returns {{x: number, out: number}} */
   handleAt(hd) {
     const f = this.frame;
     const out = hd.e < f.x0 - 1e-9 ? -1 : hd.e > f.x1 + 1e-9 ? 1 : 0;
@@ -55,6 +65,7 @@ export class MfPlot {
     return { x, out };
   }
 
+  /** @param {PointerEvent} e */
   down(e) {
     const [sx, sy] = this.frame.pos(e);
     const hit = this.hit(sx, sy);
@@ -79,6 +90,7 @@ export class MfPlot {
     if (best >= 0) this.ed.select(best);
   }
 
+  /** @param {PointerEvent} e */
   move(e) {
     const dr = this.ed.drag;
     if (!dr || dr.frame !== 'mf') return;
@@ -119,6 +131,7 @@ export class MfPlot {
   }
 
   /** Axes, curves, handles and labels of the MF plot (cached until the sets or the selection change). */
+  /** @param {CanvasRenderingContext2D} ctx */
   drawStatic(ctx) {
     const f = this.frame;
     f.axes(E_TICKS, [[0, '0'], [0.5, '0.5'], [1, '1']], 'e [rad]', 'μ');
@@ -191,7 +204,8 @@ export class MfPlot {
    *  of close sets did), and pinned to the plot's edge with an arrow for a
    *  centre outside the input universe, so that such a set is still found
    *  and can be dragged back. Unplaceable labels of unselected
-   *  sets are left out (the table names every set). */
+   *  sets are left out (the table names every set).
+   * @param {CanvasRenderingContext2D} ctx */
   drawLabels(ctx) {
     const f = this.frame;
     const d = this.ed.view();
@@ -208,6 +222,7 @@ export class MfPlot {
       return { i, text, x: f.px(clamp(c, -HALF_PI, HALF_PI)), sel: i === this.ed.selected, outside: out !== 0 };
     });
     const order = [...items].sort((a, b) => (a.sel !== b.sel ? (a.sel ? -1 : 1) : a.x - b.x));
+    /** @type {LabelBox[]} */
     const placed = [];
     this.labels = [];
     for (const it of order) {

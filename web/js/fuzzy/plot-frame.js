@@ -13,9 +13,14 @@ export const M = { l: 44, r: 12, t: 12, b: 24 };
 
 /** A plot's canvas and its mapping between data and pixels. */
 export class PlotFrame {
+  /** @param {HTMLCanvasElement} canvas */
   constructor(canvas) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
+    /** The offscreen layer of the static parts, made on first use. @type {HTMLCanvasElement | undefined} */
+    this.layer = undefined;
+    /** What the layer was drawn for. @type {string} */
+    this.layerKey = '';
     this.w = 1; this.h = 1; this.dpr = 1;
     this.x0 = -HALF_PI; this.x1 = HALF_PI; this.y0 = 0; this.y1 = 1;
   }
@@ -29,7 +34,10 @@ export class PlotFrame {
   /** Draws the parts that only change with `key` (axes, curves) once into an
    *  offscreen layer, then copies that layer to the canvas: each frame only
    *  the live markers are drawn on top. Returns the canvas's context with the
-   *  plot's transform. */
+   *  plot's transform.
+   * @param {string} key
+   * @param {(ctx: CanvasRenderingContext2D) => void} drawStatic
+   * @returns {CanvasRenderingContext2D} */
   cached(key, drawStatic) {
     const { w, h, dpr } = fitCanvas(this.canvas);
     this.w = w; this.h = h; this.dpr = dpr;
@@ -57,9 +65,13 @@ export class PlotFrame {
     return main;
   }
 
+  /** @param {number} x data @returns {number} px */
   px(x) { return M.l + ((x - this.x0) / (this.x1 - this.x0)) * (this.w - M.l - M.r); }
+  /** @param {number} y data @returns {number} px */
   py(y) { return M.t + (1 - (y - this.y0) / (this.y1 - this.y0)) * (this.h - M.t - M.b); }
+  /** @param {number} px @returns {number} data */
   ix(px) { return this.x0 + ((px - M.l) / (this.w - M.l - M.r)) * (this.x1 - this.x0); }
+  /** @param {number} py @returns {number} data */
   iy(py) { return this.y0 + (1 - (py - M.t) / (this.h - M.t - M.b)) * (this.y1 - this.y0); }
 
   /**
@@ -72,13 +84,18 @@ export class PlotFrame {
     drawAxes(this.ctx, this.w, this.h, M, { xTicks, yTicks, X: (v) => this.px(v), Y: (v) => this.py(v), xTitle, yTitle });
   }
 
+  /** A pointer event's position on the canvas, CSS px.
+   * @param {MouseEvent} e
+   * @returns {[number, number]} */
   pos(e) {
     const c = this.canvas;
     const r = c.getBoundingClientRect();
     return [e.clientX - r.left - c.clientLeft, e.clientY - r.top - c.clientTop];
   }
 
-  /** Client coordinates of a plot point (test hook). */
+  /** Client coordinates of a plot point (test hook).
+   * @param {number} x
+   * @param {number} y */
   toClient(x, y) {
     const c = this.canvas;
     const r = c.getBoundingClientRect();
@@ -91,7 +108,10 @@ export const E_TICKS = ticksAt([-HALF_PI, -Math.PI / 4, 0, Math.PI / 4, HALF_PI]
 
 /** A number as shown: values below the display precision read 0 (their
  *  exact value goes in a tooltip), so rounding noise such as 2.2e-16 never
- *  looks like a result. */
+ *  looks like a result.
+ * @param {number | null | undefined} v
+ * @param {number} [digits]
+ * @returns {string} */
 export function shown(v, digits = 4) {
   if (v === null || v === undefined) return '—';
   if (!Number.isFinite(v)) return String(v);

@@ -21,6 +21,8 @@ export class RuleTable {
     this.cells = null;
   }
 
+  /** What the table's rows were built for: a change rebuilds them.
+   * @param {Scenario} d */
   shape(d) {
     return `${this.ed.rules().length}|${d.fuzzy.sets.map((s) => s.label).join('\u0001')}|${d.fuzzy.consequents.join(',')}|${!!d.fuzzy.rules}`;
   }
@@ -88,7 +90,7 @@ export class RuleTable {
       if (!r) return;
       for (const el of /** @type {NodeListOf<HTMLInputElement | HTMLSelectElement>} */ (tr.querySelectorAll('select, input'))) {
         if (el === active && !force) continue;
-        const v = el.dataset.field === 'weight' ? fmt(r.weight, 4) : String(r[el.dataset.field]);
+        const v = el.dataset.field === 'weight' ? fmt(r.weight, 4) : String(r[/** @type {keyof Rule} */ (el.dataset.field)]);
         if (el.value !== v) el.value = v;
       }
     });
@@ -98,7 +100,8 @@ export class RuleTable {
     /** @type {HTMLButtonElement} */ (document.getElementById('btn-add-rule')).disabled = rules.length >= (this.ed.app.wasm.fuzzyLimits?.().max_rules ?? 1024);
   }
 
-  /** Applies `mutate` to the explicit rules (written out first if implicit). */
+  /** Applies `mutate` to the explicit rules (written out first if implicit).
+   * @param {(rules: Rule[], d: Scenario) => void} mutate */
   edit(mutate) {
     this.ed.editFuzzy((d) => {
       // A fresh copy of the rules in force, to edit and write out.
@@ -109,6 +112,7 @@ export class RuleTable {
     this.ed.syncRows(true);
   }
 
+  /** @param {number} k the rule @param {keyof Rule} field @param {number} v */
   input(k, field, v) {
     this.edit((rules) => { rules[k][field] = v; });
   }
@@ -118,6 +122,7 @@ export class RuleTable {
     this.edit((rules, d) => { rules.push({ if: i, then: Math.min(i, d.fuzzy.consequents.length - 1), weight: 1 }); });
   }
 
+  /** @param {number} k the rule */
   remove(k) {
     this.edit((rules) => { rules.splice(k, 1); });
   }

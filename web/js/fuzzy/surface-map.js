@@ -12,7 +12,9 @@ import { isGeneral, ctlName } from '../shared/controllers.js';
 const N = 61;
 const MARGIN = { l: 44, r: 10, t: 10, b: 30 };
 
-/** sRGB of ω/ω_max in [-1, 1]: blue (Okabe–Ito) below 0, vermilion above, white at 0. */
+/** sRGB of ω/ω_max in [-1, 1]: blue (Okabe–Ito) below 0, vermilion above, white at 0.
+ * @param {number} t
+ * @returns {[number, number, number]} */
 function colour(t) {
   const a = Math.min(1, Math.abs(t));
   const [r, g, b] = t < 0 ? [0, 114, 178] : [213, 94, 0];
@@ -37,7 +39,8 @@ export class SurfaceMap {
   }
 
   /** Draws the surface of fuzzy entry `target` if it is a general
-   *  controller with two inputs (and hides the figure otherwise). */
+   *  controller with two inputs (and hides the figure otherwise).
+   * @param {number | null} target the fuzzy entry's index in `controllers` */
   draw(target) {
     if (!this.fig || !this.canvas) return;
     const app = this.app;
@@ -68,7 +71,8 @@ export class SurfaceMap {
   }
 
   /** The heat map at one pixel per grid point, rows from the top (the
-   *  second input's maximum) down. */
+   *  second input's maximum) down.
+   * @param {import('../types/generated/index.js').GeneralSurface} d */
   paint(d) {
     const n = d.xs.length, m = d.ys.length;
     const img = document.createElement('canvas');
@@ -104,6 +108,7 @@ export class SurfaceMap {
     ctx.drawImage(this.image, L, T, R - L, B - T);
     ctx.strokeStyle = '#444'; ctx.lineWidth = 1; ctx.strokeRect(L, T, R - L, B - T);
     ctx.fillStyle = '#222'; ctx.font = '11px system-ui, sans-serif';
+    /** @param {number} v */
     const f = (v) => String(Number(v.toFixed(2)));
     ctx.textBaseline = 'top'; ctx.textAlign = 'left'; ctx.fillText(f(d.x.min), L, B + 3);
     ctx.textAlign = 'right'; ctx.fillText(f(d.x.max), R, B + 3);
@@ -114,6 +119,7 @@ export class SurfaceMap {
     // The point the robot reads now, kept on the map's edge when outside
     // its range (the file's lock-range clips it there too).
     const x = signals[d.x.signal], y = signals[d.y.signal];
+    /** @param {number} v @param {number} lo @param {number} hi */
     const clip = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
     const px = L + ((clip(x, d.x.min, d.x.max) - d.x.min) / (d.x.max - d.x.min)) * (R - L);
     const py = B - ((clip(y, d.y.min, d.y.max) - d.y.min) / (d.y.max - d.y.min)) * (B - T);

@@ -30,6 +30,7 @@ pub mod limits {
 
 /// A range of reals; values are drawn uniformly from [min, max).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Range {
     /// Lower end (included).
@@ -40,6 +41,7 @@ pub struct Range {
 
 /// A range of counts; values are drawn uniformly from min..=max.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct CountRange {
     /// Fewest (included).
@@ -56,6 +58,7 @@ pub struct CountRange {
 /// base scenario's (see [`episode`](super::episode)); the CLI's default base is
 /// `paper-static`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields, default)]
 pub struct BatchConfig {
     /// Master seed (default 1). From JavaScript, seeds above 2⁵³ cannot be
@@ -83,6 +86,7 @@ pub struct BatchConfig {
     /// 1.5 m before the goal, `1.5..L − 1.5` for a route of length L (on
     /// `paper-static`, 1.5..10.5, which is y); see [`BatchConfig::field_y_for`].
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub field_y: Option<Range>,
     /// Free space kept around the start and the goal at t = 0, metres, on top
     /// of the robot's radius (default 0.5; 0 to 100): an obstacle closer than

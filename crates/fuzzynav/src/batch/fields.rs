@@ -18,6 +18,7 @@ use super::MAX_EPISODES;
 
 /// One line of a fields file.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Field {
     /// Replaces the scenario's obstacles.

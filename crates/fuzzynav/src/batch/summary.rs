@@ -55,6 +55,7 @@ impl HistogramSpec {
 
 /// Counts of reached episodes' path lengths in fixed bins.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Histogram {
     /// Lower edge of the first bin, metres ([`HistogramSpec::min`]).
     pub min: f64,
@@ -94,12 +95,14 @@ impl Histogram {
 
 /// One controller's results over a batch.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ControllerSummary {
     /// Which controller: its name (spec §12).
     pub controller: String,
     /// Its kind, given only where a controller is written as an object
     /// (as [`crate::Metrics`]'s `kind`).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub kind: Option<ControllerKind>,
     /// The kind, whether or not it is shown.
     #[serde(skip)]
@@ -129,6 +132,7 @@ pub struct ControllerSummary {
 
 /// The reduction of a batch.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Summary {
     /// Episodes summarised.
     pub episodes: u64,
@@ -143,6 +147,7 @@ pub struct Summary {
 
 /// Two controllers compared on the same episodes (spec §13).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Pair {
     /// The first controller's name.
     pub a: String,

@@ -37,6 +37,7 @@ fn no_set_fires(z2_min: f64) -> bool {
 
 /// One fuzzy evaluation spelled out (the page's rule viewer and Eq. 9 readout).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Explanation {
     /// The heading error the controller read (a robot's controller, and
     /// `FuzzyController::explain`, clamp it to [−π/2, π/2] first).

@@ -7,6 +7,7 @@ use serde::Serialize;
 
 /// The shapes a set can take, by their JSON names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum Shape {
     /// `exp(−((e − center)/width)²)`, the paper's Eq. 8 (the default).
@@ -101,6 +102,7 @@ pub enum Membership {
 
 /// What dragging a handle changes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum HandleKind {
     /// Moves the whole set.
@@ -115,6 +117,7 @@ pub enum HandleKind {
 
 /// One draggable point of a set on the membership plot.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Handle {
     /// What dragging it changes.
     pub kind: HandleKind,
