@@ -16,12 +16,17 @@ import { useControllers } from './shared/theme.js';
 
 installFailureHandlers();
 
+/** Settles `ready` with the console API once the page runs. @type {(api: any) => void} */
 let resolveReady;
+/** @type {(err: unknown) => void} */
 let rejectReady;
 const ready = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
 ready.catch(() => { /* reported by the banner */ });
 window.playground = { ready };
 
+/** Fetches and compiles the wasm at `wasmUrl`, streaming where it can.
+ * @param {string} wasmUrl
+ * @returns {Promise<WebAssembly.Module>} */
 function compileWasm(wasmUrl) {
   const response = fetch(wasmUrl);
   if (typeof WebAssembly.compileStreaming === 'function') {
@@ -33,6 +38,7 @@ function compileWasm(wasmUrl) {
   return response.then((r) => r.arrayBuffer()).then((b) => WebAssembly.compile(b));
 }
 
+/** The batch and tune panels' modules, loading or loaded. @type {Promise<unknown[]> | null} */
 let batchLoading = null;
 function loadBatch() {
   batchLoading ??= Promise.all([
@@ -45,8 +51,8 @@ function loadBatch() {
 function scheduleBatch() {
   const panel = document.getElementById('batch-panel');
   const idle = window.requestIdleCallback
-    ? (f) => requestIdleCallback(f, { timeout: 1000 })
-    : (f) => setTimeout(f, 200);
+    ? (/** @type {() => void} */ f) => requestIdleCallback(f, { timeout: 1000 })
+    : (/** @type {() => void} */ f) => setTimeout(f, 200);
   // After the first frame has been painted, when the page is idle.
   requestAnimationFrame(() => setTimeout(() => idle(loadBatch), 0));
   for (const el of [panel, document.getElementById('tune-panel')]) {

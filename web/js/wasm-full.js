@@ -20,6 +20,7 @@ export function fullWasmUrls(doc = document) {
   return { bindings: new URL(bindings, doc.baseURI).href, wasm: new URL(wasm, doc.baseURI).href };
 }
 
+/** The whole module, loading or loaded. @type {Promise<Wasm> | null} */
 let loading = null;
 
 /** The whole module's bindings on this thread, initialised once; the boot

@@ -123,11 +123,11 @@ class BatchPanel {
     workers.value = String(defaultWorkers());
     workers.title = `navigator.hardwareConcurrency = ${navigator.hardwareConcurrency ?? 'unknown'}`;
     // Clamp as soon as a value is committed, so what is shown is what runs.
-    for (const [input, lo, hi, def] of [
+    for (const [input, lo, hi, def] of /** @type {[HTMLInputElement, number, number, number][]} */ ([
       [seed, 0, this.limits.max_seed, this.defaults.seed],
       [episodes, 1, this.limits.max_episodes, this.defaults.episodes],
       [workers, 1, MAX_WORKERS, defaultWorkers()],
-    ]) {
+    ])) {
       // A value changed on the way (500 workers → 64) is said next to the field.
       input.addEventListener('change', () => {
         const raw = input.value.trim();

@@ -34,7 +34,10 @@ function exact(v) {
   return String(v);
 }
 
-/** `x` on the grid of `step`, without binary noise (0.1 + 0.2 → 0.3). */
+/** `x` on the grid of `step`, without binary noise (0.1 + 0.2 → 0.3).
+ * @param {number} x
+ * @param {number} step
+ * @returns {number} */
 function round(x, step) {
   const digits = Math.max(0, Math.min(12, -Math.floor(Math.log10(step))));
   return Number((Math.round(x / step) * step).toFixed(digits));
@@ -110,7 +113,8 @@ export class GeneralEditor {
   }
 
   /** Shows the editor for fuzzy entry `target` if it is a general
-   *  controller (and hides it, giving the paper editor back, otherwise). */
+   *  controller (and hides it, giving the paper editor back, otherwise).
+   * @param {number | null} target the fuzzy entry's index in `controllers` */
   render(target) {
     if (!this.root) return;
     const app = this.app;
@@ -149,7 +153,8 @@ export class GeneralEditor {
     this.rules.sync(this.desc, this.fired);
   }
 
-  /** Reads a new FLL text (a new controller, an edit, an undo). */
+  /** Reads a new FLL text (a new controller, an edit, an undo).
+   * @param {string} fll */
   load(fll) {
     this.fll = fll;
     this.fireKey = '';
@@ -170,7 +175,7 @@ export class GeneralEditor {
       ...d.outputs.map((o, k) => h('option', { value: String(d.inputs.length + k), text: `output ${o.name} (${o.integral ? 'Mamdani' : 'weighted'}, ${o.terms.length} terms)${k === d.omega ? ' = ω' : ''}` })),
     ];
     const labels = options.map((o) => o.textContent).join('|');
-    if (labels !== this.pickerLabels) {
+    if (labels !== /** @type {string | undefined} */ (this.pickerLabels)) {
       this.pickerLabels = labels;
       this.picker.replaceChildren(...options);
     }
@@ -199,7 +204,7 @@ export class GeneralEditor {
     const v = this.variable();
     if (!v) { this.tbody.replaceChildren(); return; }
     const shape = this.rowsShape();
-    if (shape === this.shape) return;
+    if (shape === /** @type {string | undefined} */ (this.shape)) return;
     this.shape = shape;
     const n = v.terms.length;
     const rows = v.terms.map((t, k) => {
@@ -238,7 +243,7 @@ export class GeneralEditor {
       const value = t ? exact(t.params[Number(input.dataset.param)]) : '';
       if (input.value !== value) input.value = value;
     }
-    this.tbody.querySelectorAll('tr').forEach((tr, k) => tr.classList.toggle('selected', k === this.selected));
+    this.tbody.querySelectorAll('tr').forEach((/** @type {HTMLTableRowElement} */ tr, /** @type {number} */ k) => tr.classList.toggle('selected', k === this.selected));
     const kind = this.var < this.desc.inputs.length
       ? `Input ${v.name}, range [${exact(v.min)}, ${exact(v.max)}]${v.signal === null ? '' : `, reads ${['e (heading error, rad)', 'ė (its rate, rad/s)', 'the obstacle distance (m)', 'the goal distance (m)'][v.signal]}`}.`
       : `Output ${v.name}, range [${exact(v.min)}, ${exact(v.max)}], ${v.integral ? 'Mamdani (its terms are aggregated and integrated)' : 'weighted (Takagi–Sugeno or Tsukamoto: its terms are values, not sets to plot)'}.`;
@@ -249,13 +254,14 @@ export class GeneralEditor {
   select(k) {
     if (k === this.selected) return;
     this.selected = k;
-    this.tbody.querySelectorAll('tr').forEach((tr, i) => tr.classList.toggle('selected', i === k));
+    this.tbody.querySelectorAll('tr').forEach((/** @type {HTMLTableRowElement} */ tr, /** @type {number} */ i) => tr.classList.toggle('selected', i === k));
     this.app.invalidate('fuzzy');
   }
 
   /** Applies a field's value: wasm rewrites that one number of the FLL
    *  text, or says in one line why not (the document is then unchanged
-   *  and the field shows its value again). */
+   *  and the field shows its value again).
+   * @param {HTMLInputElement} input */
   commit(input) {
     const c = this.target === null ? undefined : this.app.doc.controllers[this.target];
     if (!c || typeof c === 'string' || !isGeneral(c)) return false;
@@ -282,7 +288,9 @@ export class GeneralEditor {
   }
 
   /** ↑/↓ step the field's number to the next multiple of 0.01 (Shift: 0.1)
-   *  and apply it; Escape puts the document's value back. */
+   *  and apply it; Escape puts the document's value back.
+   * @param {KeyboardEvent} e
+   * @param {HTMLInputElement} input */
   fieldKey(e, input) {
     if (e.key === 'Escape') { this.syncFields(true); return; }
     if (e.key === 'Enter') { input.dispatchEvent(new Event('change', { bubbles: true })); e.preventDefault(); return; }
@@ -298,7 +306,8 @@ export class GeneralEditor {
 
   /** The plot's keys: [ and ] pick the previous or next term; ←/→ move
    *  the selected term (every point of it on the axis) by a hundredth of
-   *  the range (Shift: a tenth), as one edit. */
+   *  the range (Shift: a tenth), as one edit.
+   * @param {KeyboardEvent} e */
   key(e) {
     const v = this.variable();
     if (!v) return;
@@ -320,7 +329,8 @@ export class GeneralEditor {
   }
 
   /** The grid a dragged or moved point snaps to: a power of ten near a
-   *  four-hundredth of the range (π/2 ranges: 0.001; [−2, 2]: 0.01). */
+   *  four-hundredth of the range (π/2 ranges: 0.001; [−2, 2]: 0.01).
+   * @param {{min: number, max: number}} v the variable */
   step(v) {
     const span = v.max - v.min;
     return Number.isFinite(span) && span > 0 ? 10 ** Math.floor(Math.log10(span / 400)) : 0.01;
@@ -328,7 +338,10 @@ export class GeneralEditor {
 
   /** Applies parameters `[param, text]` of the selected term, one after
    *  the other, as one edit; a refusal is said next to `field` and changes
-   *  nothing. `transient`: a drag's move (folded into one undo step). */
+   *  nothing. `transient`: a drag's move (folded into one undo step).
+   * @param {[number, string][]} changes
+   * @param {HTMLElement | null} field
+   * @param {boolean} [transient] */
   apply(changes, field, transient) {
     const c = this.target === null ? undefined : this.app.doc.controllers[this.target];
     if (!c || typeof c === 'string' || !isGeneral(c) || !changes.length) return false;
@@ -356,6 +369,7 @@ export class GeneralEditor {
   handles() {
     const v = this.variable(), s = this.samples, f = this.frame;
     if (!v || !s || !f) return [];
+    /** @type {{term: number, param: number, x: number, mu: number, px: number, py: number}[]} */
     const out = [];
     v.terms.forEach((t, k) => {
       const mu = s.mu[k];
@@ -371,6 +385,7 @@ export class GeneralEditor {
     return out;
   }
 
+  /** @param {PointerEvent} e */
   down(e) {
     if (this.app.failed) return;
     this.canvas.focus({ preventScroll: true });
@@ -389,6 +404,7 @@ export class GeneralEditor {
     this.drag = { term: best.term, param: best.param };
   }
 
+  /** @param {PointerEvent} e */
   move(e) {
     const v = this.variable(), f = this.frame;
     if (!v || !f || !this.drag) return;
@@ -420,14 +436,17 @@ export class GeneralEditor {
     let top = 1;
     for (const mu of s.mu) for (const y of mu) if (y > top && Number.isFinite(y)) top = y;
     const y1 = top * 1.15;
+    /** @param {number} x */
     const X = (x) => M.l + ((x - x0) / (x1 - x0)) * (w - M.l - M.r);
+    /** @param {number} y */
     const Y = (y) => M.t + (1 - y / y1) * (height - M.t - M.b);
-    this.frame = { X, Y, ix: (px) => x0 + ((px - M.l) / (w - M.l - M.r)) * (x1 - x0) };
+    this.frame = { X, Y, ix: (/** @type {number} */ px) => x0 + ((px - M.l) / (w - M.l - M.r)) * (x1 - x0) };
     const step = niceStep((x1 - x0) / Math.max(2, Math.floor((w - M.l - M.r) / 60)));
     const xTicks = ticksAt(ticks(x0, x1, step), (x) => tickLabel(x, step));
     const yTicks = ticksAt([0, 0.5, 1], (y) => String(y));
     drawAxes(ctx, w, height, M, { xTicks, yTicks, X, Y, xTitle: v.name, yTitle: 'μ', xTitleAt: 'corner' });
     const n = v.terms.length;
+    /** Each plotted term's peak, for its label. @type {{term: number, x: number, mu: number}[]} */
     this.peaks = [];
     ctx.save();
     ctx.beginPath(); ctx.rect(M.l, M.t - 2, w - M.l - M.r, height - M.t - M.b + 2); ctx.clip();
