@@ -16,7 +16,7 @@ import { useControllers } from './shared/theme.js';
 
 installFailureHandlers();
 
-/** Settles `ready` with the console API once the page runs. @type {(api: any) => void} */
+/** Settles `ready` with the console API once the page runs. @type {(api: unknown) => void} */
 let resolveReady;
 /** @type {(err: unknown) => void} */
 let rejectReady;

@@ -25,6 +25,8 @@ const DEFAULT_SIZE = { scene: { w: 720, h: 540 }, plot: { w: 720, h: 260 } };
 
 /** The figure's on-screen size (CSS px).
  * @param {App} app
+ * @param {string} id the figure: `scene` or a time plot's kind
+ * @returns {{w: number, h: number}}
  */
 function sizeOf(app, id) {
   const canvas = id === 'scene' ? app.scene.canvas : document.getElementById(`plot-${id}`);
@@ -53,13 +55,18 @@ export async function figureSvg(app, kind, opts = {}) {
 
 /** The figure as shown: on-screen size, the time shown.
  * @param {App} app
+ * @param {string} id the figure: `scene` or a time plot's kind
  */
 function shownFigure(app, id) {
   const { w, h } = sizeOf(app, id);
   return { width: w, height: h, t: app.sim.time() };
 }
 
-/** An SVG rasterised at PNG_SCALE× its size, as a PNG Blob. */
+/** An SVG rasterised at PNG_SCALE× its size, as a PNG Blob.
+ * @param {string} svg
+ * @param {number} width CSS px
+ * @param {number} height CSS px
+ * @returns {Promise<Blob>} */
 async function svgToPng(svg, width, height) {
   const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
   try {
@@ -83,6 +90,7 @@ async function svgToPng(svg, width, height) {
 export function figuresApi(app) {
   return {
     /** The figure `kind` as SVG text: {width, height, t}, as `fuzzynav figure`. */
+    /** @param {string} kind @param {{width?: number, height?: number, t?: number}} [opts] */
     figureSvg: (kind, opts) => figureSvg(app, kind, opts),
   };
 }
@@ -98,7 +106,7 @@ function noteEdited(app) {
   }
 }
 
-/** @param {App} app */
+/** @param {App} app @param {string} id the figure */
 function fileBase(app, id) {
   const t = fmtFixed(app.sim.time(), 1);
   return safeFileName(`${app.doc.name}-${id}-t${t}`, '');
@@ -108,8 +116,10 @@ function fileBase(app, id) {
  * @param {App} app
  */
 export function bindFigures(app) {
+  /** @param {string} id */
   const $ = (id) => document.getElementById(id);
   const select = /** @type {HTMLSelectElement} */ ($('fig-select'));
+  /** @param {() => Promise<void> | void} f */
   const busy = (f) => async () => {
     try {
       await f();

@@ -16,6 +16,10 @@ import { niceCeil } from '../shared/number-format.js';
 const M = { l: 48, r: 10, t: 8, b: 24 };
 
 class TimePlot {
+  /**
+   * @param {HTMLCanvasElement} canvas
+   * @param {string} kind the renderer's plot kind: omega, x, y or e
+   */
   constructor(canvas, kind) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
@@ -38,7 +42,11 @@ class TimePlot {
     this.y1 = -Infinity;
   }
 
-  /** @param {App} app */
+  /**
+   * @param {App} app
+   * @param {number} tAxis the shared time axis's end, s
+   * @param {boolean} force draw the plot whole
+   */
   update(app, tAxis, force) {
     const { w, h, dpr } = fitCanvas(this.canvas);
     const fd = app.frame;
@@ -66,6 +74,7 @@ class TimePlot {
       // whole drawing gives it, so the layering of the robots' lines holds.
       // The recording's last row lags the head by a step (a step records
       // the state it started from), so the strip starts two steps back.
+      /** @param {number} t */
       const px = (t) => M.l + (t / tAxis) * (w - M.l - M.r);
       const x0 = Math.floor(px(Math.max(0, this.drawnTo - 2 * app.doc.dt)));
       const x1 = Math.floor(px(tHead)) + 2;
@@ -76,7 +85,13 @@ class TimePlot {
     this.drawCursor(app, w, h, dpr, tAxis, fd.t);
   }
 
-  /** The cursor at t on the overlay, placed over the plot canvas's drawing area. */
+  /** The cursor at t on the overlay, placed over the plot canvas's drawing area.
+   * @param {App} app
+   * @param {number} w CSS px
+   * @param {number} h CSS px
+   * @param {number} dpr
+   * @param {number} tAxis s
+   * @param {number} t s */
   drawCursor(app, w, h, dpr, tAxis, t) {
     const c = this.canvas, o = this.over;
     // Placed only when the plot's box moved or resized (writing the
@@ -110,7 +125,7 @@ export class TimePlots {
   /** @param {App} app */
   constructor(app) {
     this.app = app;
-    this.plots = ['omega', 'x', 'y', 'e'].map((k) => new TimePlot(document.getElementById(`plot-${k}`), k));
+    this.plots = ['omega', 'x', 'y', 'e'].map((k) => new TimePlot(/** @type {HTMLCanvasElement} */ (document.getElementById(`plot-${k}`)), k));
     this.tAxis = 20;
     this.showE = true;
     this.resetAxis();
@@ -139,7 +154,10 @@ export class TimePlots {
     }
   }
 
-  /** The time under client x on a plot's canvas (the timeline seeks there). */
+  /** The time under client x on a plot's canvas (the timeline seeks there).
+   * @param {HTMLCanvasElement} canvas
+   * @param {number} clientX
+   * @returns {number} s */
   timeAt(canvas, clientX) {
     const r = canvas.getBoundingClientRect();
     const x = clientX - r.left - canvas.clientLeft;

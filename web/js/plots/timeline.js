@@ -31,7 +31,10 @@ export function hashTimeParam(hash = location.hash) {
   return null;
 }
 
-/** Parses a time in seconds; throws an Error naming `what` on bad input. */
+/** Parses a time in seconds; throws an Error naming `what` on bad input.
+ * @param {unknown} value what the caller gave (the console API takes anything)
+ * @param {string} [what]
+ * @returns {number} */
 export function parseTime(value, what = 't') {
   const t = typeof value === 'string' && value.trim() !== '' ? Number(value) : value;
   if (typeof t !== 'number' || !Number.isFinite(t) || t < 0) {
@@ -44,6 +47,7 @@ export class Timeline {
   /** @param {App} app */
   constructor(app) {
     this.app = app;
+    /** @param {string} id */
     const $ = (id) => document.getElementById(id);
     this.range = /** @type {HTMLInputElement} */ ($('time-scrub'));
     this.readout = $('time-shown');
@@ -66,8 +70,9 @@ export class Timeline {
 
     // Clicking or dragging on a time plot seeks there.
     for (const id of ['plot-omega', 'plot-x', 'plot-y', 'plot-e']) {
-      const c = $(id);
+      const c = /** @type {HTMLCanvasElement} */ ($(id));
       let down = false;
+      /** @param {MouseEvent} e */
       const at = (e) => {
         const t = app.plots.timeAt(c, e.clientX);
         this.seekTime(Math.min(Math.max(0, t), app.sim.headTime()));
@@ -85,7 +90,9 @@ export class Timeline {
     }
   }
 
-  /** Shows the run at time t (simulating up to it if needed); returns the time shown. */
+  /** Shows the run at time t (simulating up to it if needed); returns the time shown.
+   * @param {unknown} t seconds, as the console API was given it
+   * @returns {number} */
   seek(t) {
     const time = parseTime(t, 'seek: t');
     const app = this.app;
@@ -94,12 +101,14 @@ export class Timeline {
     return shown;
   }
 
-  /** Like seek, for the page's own controls (already valid, clamped to what is simulated). */
+  /** Like seek, for the page's own controls (already valid, clamped to what is simulated).
+   * @param {number} t s */
   seekTime(t) {
     this.app.sim.seek(t);
     this.afterSeek();
   }
 
+  /** @param {number} k the step to show */
   seekStep(k) {
     this.app.sim.seekStep(k);
     this.afterSeek();
@@ -113,7 +122,9 @@ export class Timeline {
     this.announceSoon();
   }
 
-  /** The scene's time keys (called by the scene's keydown when nothing is selected). */
+  /** The scene's time keys (called by the scene's keydown when nothing is selected).
+   * @param {KeyboardEvent} e
+   * @returns {boolean} whether the key was taken */
   onKey(e) {
     const app = this.app;
     if (e.ctrlKey || e.metaKey || e.altKey) return false;
@@ -136,7 +147,8 @@ export class Timeline {
     return true;
   }
 
-  /** Called by the app after an edit made while a past step was shown. */
+  /** Called by the app after an edit made while a past step was shown.
+   * @param {number} t s */
   editedInPast(t) {
     this.app.notice('info', `Edited at t = ${fmtFixed(t, 1)} s`,
       'The steps after it were made without this change, so they were dropped: the run continues from here with it.',

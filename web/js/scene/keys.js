@@ -18,19 +18,28 @@
 // must act on the widget). Keys with a modifier other than Shift (browser and
 // OS shortcuts) are left alone.
 
-/** The items the keyboard cycles through, in order. */
+/** @typedef {import('../app.js').Selection} Selection */
+/** @typedef {import('./scene.js').Scene} Scene */
+
+/** The items the keyboard cycles through, in order.
+ * @param {Scenario} doc
+ * @returns {Selection[]} */
 function items(doc) {
+  /** @type {Selection[]} */
   const list = [{ kind: 'start' }, { kind: 'goal' }];
   for (let i = 0; i < doc.obstacles.length; i += 1) list.push({ kind: 'obstacle', index: i });
   return list;
 }
 
+/** @param {Selection | null} a @param {Selection | null} b */
 function sameItem(a, b) {
   return !!a && !!b && a.kind === b.kind && (a.index ?? -1) === (b.index ?? -1);
 }
 
 /** World position of a selectable item now.
  * @param {App} app
+ * @param {Selection} sel
+ * @returns {[number, number]}
  */
 function itemPosition(app, sel) {
   if (sel.kind === 'start') return [app.doc.start.x, app.doc.start.y];
@@ -40,6 +49,8 @@ function itemPosition(app, sel) {
 
 /** One line for screen readers about what is selected.
  * @param {App} app
+ * @param {Selection | null} sel
+ * @returns {string}
  */
 export function describeSelection(app, sel) {
   if (!sel) return 'Nothing selected.';
@@ -50,7 +61,9 @@ export function describeSelection(app, sel) {
   return `Obstacle ${sel.index} selected, ${at}, radius ${app.doc.obstacles[sel.index].radius} m.`;
 }
 
-/** Selects `sel` and, when it is outside the view, centres the view on it. */
+/** Selects `sel` and, when it is outside the view, centres the view on it.
+ * @param {Scene} scene
+ * @param {Selection} sel */
 function selectAndShow(scene, sel) {
   const app = scene.app;
   app.select(sel);
@@ -67,6 +80,9 @@ function selectAndShow(scene, sel) {
 /**
  * Handles a keydown on the scene canvas. Returns whether the key was used
  * (then its default action, e.g. scrolling, has been prevented).
+ * @param {Scene} scene
+ * @param {KeyboardEvent} e
+ * @returns {boolean}
  */
 export function handleSceneKey(scene, e) {
   const app = scene.app;
@@ -75,6 +91,7 @@ export function handleSceneKey(scene, e) {
   const key = e.key;
   const used = () => { e.preventDefault(); return true; };
   const step = e.shiftKey ? 1 : 0.1;
+  /** @type {Record<string, [number, number]>} */
   const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
 
   if (moves[key] || key === 'Home' || key === 'End') {

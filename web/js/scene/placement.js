@@ -11,6 +11,8 @@
  * obstacle of radius `r`, or the centre itself when the view is full.
  * Returns world [x, y].
  * @param {App} app
+ * @param {number} r the new obstacle's radius, m
+ * @returns {[number, number]}
  */
 export function freeSpot(app, r) {
   const scene = app.scene;
@@ -18,6 +20,7 @@ export function freeSpot(app, r) {
   const fd = app.frame;
   const [cx, cy] = scene.toWorld(scene.cssWidth / 2, scene.cssHeight / 2);
   const gap = 0.2 + d.robot.radius + d.planner.safety_margin;
+  /** Discs to keep clear of: [x, y, distance], m. @type {[number, number, number][]} */
   const keep = [];
   for (let i = 0; i < d.obstacles.length; i += 1) keep.push([fd.obs[2 * i], fd.obs[2 * i + 1], d.obstacles[i].radius + r + gap]);
   keep.push([d.start.x, d.start.y, r + d.robot.radius + gap]);
@@ -26,7 +29,9 @@ export function freeSpot(app, r) {
   const margin = 24 / scene.view.scale + r;
   const [x0, y1] = scene.toWorld(0, 0);
   const [x1, y0] = scene.toWorld(scene.cssWidth, scene.cssHeight);
+  /** @param {number} x @param {number} y */
   const inView = (x, y) => x > x0 + margin && x < x1 - margin && y > y0 + margin && y < y1 - margin;
+  /** @param {number} x @param {number} y */
   const free = (x, y) => keep.every(([kx, ky, kr]) => Math.hypot(x - kx, y - ky) >= kr);
   const stepLen = Math.max(r, 0.25);
   // Archimedean spiral, one point every `stepLen` along it.

@@ -35,7 +35,7 @@ export class ScenePointer {
     canvas.addEventListener('wheel', (e) => this.onWheel(e), { passive: false });
     // A touch on an item (or a pinch) is the scene's; any other touch may
     // scroll the page vertically (touch-action: pan-y).
-    claimTouches(canvas, (e) => {
+    claimTouches(canvas, (/** @type {TouchEvent} */ e) => {
       if (e.touches.length >= 2) return true;
       const t = e.changedTouches[0];
       if (!t || this.app.failed) return false;
@@ -44,7 +44,10 @@ export class ScenePointer {
     });
   }
 
-  /** What is under canvas point (sx, sy): a handle, the start, the goal, an obstacle, or null. */
+  /** What is under canvas point (sx, sy): a handle, the start, the goal, an obstacle, or null.
+   * @param {number} sx CSS px
+   * @param {number} sy CSS px
+   * @param {boolean} touch a finger (wider tolerance) */
   hit(sx, sy, touch) {
     return this.scene.hit(sx, sy, touch);
   }
@@ -60,6 +63,7 @@ export class ScenePointer {
     return o ? [e.clientX - o.left, e.clientY - o.top] : this.scene.eventPos(e);
   }
 
+  /** @param {PointerEvent} e */
   onDown(e) {
     if (this.app.failed) return;
     this.canvas.focus({ preventScroll: true });
@@ -125,6 +129,7 @@ export class ScenePointer {
     this.canvas.style.cursor = 'grabbing';
   }
 
+  /** @param {PointerEvent} e */
   onMove(e) {
     const [sx, sy] = this.pos(e);
     const p = this.pointers.get(e.pointerId);
@@ -154,6 +159,7 @@ export class ScenePointer {
       : this.scene.toWorld(clamp(sx, inset, this.scene.cssWidth - inset), clamp(sy, inset, this.scene.cssHeight - inset));
     const app = this.app;
     const L = app.limits;
+    /** @param {number} v */
     const c = (v) => clamp(v, -L.max_coord, L.max_coord);
     switch (dr.kind) {
       case 'pan':
@@ -197,6 +203,7 @@ export class ScenePointer {
     }
   }
 
+  /** @param {PointerEvent} e */
   onUp(e) {
     this.pointers.delete(e.pointerId);
     if (this.pointers.size < 2) this.pinch = null;
@@ -209,6 +216,7 @@ export class ScenePointer {
     this.canvas.style.cursor = this.hoverCursor || '';
   }
 
+  /** @param {number} sx CSS px @param {number} sy CSS px */
   updateHoverCursor(sx, sy) {
     const t = this.hit(sx, sy, false);
     const cursor = !t ? 'grab'
@@ -220,6 +228,7 @@ export class ScenePointer {
     }
   }
 
+  /** @param {MouseEvent} e */
   onDouble(e) {
     const [sx, sy] = this.scene.eventPos(e);
     if (this.hit(sx, sy, false)) return;
@@ -227,6 +236,7 @@ export class ScenePointer {
     this.app.addObstacle(wx, wy);
   }
 
+  /** @param {WheelEvent} e */
   onWheel(e) {
     e.preventDefault();
     const [sx, sy] = this.scene.eventPos(e);

@@ -79,7 +79,7 @@ export class Scene {
   }
 
   /**
-   * @param {MouseEvent} e
+   * @param {{clientX: number, clientY: number}} e a pointer event or a touch
    * @returns {[number, number]} canvas pixels
    */
   eventPos(e) {
@@ -142,6 +142,10 @@ export class Scene {
     }
   }
 
+  /** Zooms by `factor` about canvas point (sx, sy), CSS px.
+   * @param {number} sx
+   * @param {number} sy
+   * @param {number} factor */
   zoomAt(sx, sy, factor) {
     this.userView = true;
     const [wx, wy] = this.toWorld(sx, sy);
@@ -161,13 +165,16 @@ export class Scene {
     return [x, y];
   }
 
-  /** World position of obstacle i's velocity-arrow tip (where it will be ARROW_SECONDS ahead). */
+  /** World position of obstacle i's velocity-arrow tip (where it will be ARROW_SECONDS ahead).
+   * @param {number} i
+   * @returns {[number, number]} */
   arrowTip(i) {
     const a = this.app.frame.obsAhead;
     return [a[2 * i], a[2 * i + 1]];
   }
 
-  /** World positions of obstacle i's radius and velocity handles (the renderer's geometry). */
+  /** World positions of obstacle i's radius and velocity handles (the renderer's geometry).
+   * @param {number} i */
   obstacleHandles(i) {
     const h = this.app.sim.obstacleHandles(i, this.view.scale);
     return { radius: [h[0], h[1]], velocity: [h[2], h[3]] };
@@ -186,6 +193,7 @@ export class Scene {
       sel?.kind ?? '', sel?.index ?? 0, sx, sy, !!touch);
   }
 
+  /** @param {KeyboardEvent} e */
   onKey(e) {
     handleSceneKey(this, e);
   }
