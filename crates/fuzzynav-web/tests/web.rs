@@ -211,6 +211,36 @@ fn curves_follow_eq9_and_sign() {
     }
 }
 
+/// `controllers()` is the core's list of kinds, in its order, each with a
+/// colour, and `curves` has one column per kind under its name, after `e`:
+/// what lets the page take a new kind without an edit.
+#[wasm_bindgen_test]
+fn controllers_and_curve_columns_are_the_cores_kinds() {
+    let core: Vec<String> = fuzzynav::ControllerKind::ALL
+        .iter()
+        .map(|k| k.name().to_string())
+        .collect();
+    let list = js_sys::Array::from(&controllers().unwrap());
+    let kinds: Vec<String> = list
+        .iter()
+        .map(|c| get(&c, "kind").as_string().unwrap())
+        .collect();
+    assert_eq!(kinds, core);
+    for c in list.iter() {
+        let color = get(&c, "color").as_string().unwrap();
+        assert!(color.len() == 7 && color.starts_with('#'), "{color}");
+        assert!(js_sys::Array::is_array(&get(&c, "dash")));
+    }
+    let curves = curves(paper_static(), -1.0, 1.0, 5).unwrap();
+    let keys: Vec<String> = Object::keys(curves.unchecked_ref())
+        .iter()
+        .map(|k| k.as_string().unwrap())
+        .collect();
+    let mut want = vec!["e".to_string()];
+    want.extend(core);
+    assert_eq!(keys, want);
+}
+
 #[wasm_bindgen_test]
 fn activations_explain_eq9() {
     let a = activations(paper_static(), 0.3).unwrap();
