@@ -232,7 +232,7 @@ fn controllers_and_curve_columns_are_the_cores_kinds() {
         assert!(js_sys::Array::is_array(&get(&c, "dash")));
     }
     let curves = curves(paper_static(), -1.0, 1.0, 5).unwrap();
-    let keys: Vec<String> = Object::keys(curves.unchecked_ref())
+    let keys: Vec<String> = Object::keys(curves.unchecked_ref::<Object>())
         .iter()
         .map(|k| k.as_string().unwrap())
         .collect();
