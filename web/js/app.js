@@ -5,7 +5,6 @@
 // resets when it must), and redraws on the next frame. Nothing physical is
 // computed here.
 
-import { h, download, safeFileName } from './shared/dom.js';
 import { onFailure, showFailure } from './shared/errors.js';
 import { History } from './shared/robot-history.js';
 import { Scene, ARROW_SECONDS } from './scene/scene.js';
@@ -14,26 +13,57 @@ import { TimePlots } from './plots/time-plots.js';
 import { UndoStack } from './shared/undo.js';
 import { Panels } from './controls/scenario-panels.js';
 import { fmtFixed } from './shared/number-format.js';
-import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './shared/persist.js';
+import { loadInitial } from './shared/persist.js';
 import { Timeline } from './plots/timeline.js';
 import { bindFigures } from './plots/figure-export.js';
 import { withSubject } from './shared/messages.js';
+import { Notices } from './shared/notices.js';
+import { Keeping } from './shared/keeping.js';
+import { Toolbar } from './controls/toolbar.js';
+import { consoleApi } from './api.js';
 import { describeSelection } from './scene/keys.js';
-import { freeSpot } from './scene/placement.js';
-import { DocStore } from './shared/store.js';
+import { PageStore, initialView, select } from './shared/store.js';
 import { fieldNote } from './shared/field-note.js';
 import { loadFullWasm } from './wasm-full.js';
 import { needsGeneralEngine } from './shared/controllers.js';
 
 const DEFAULT_PRESET = 'paper-static';
-/** The preset menu's entry for a scenario that is not (or no longer) a preset. */
-const CUSTOM = '__custom';
-/** At most this many notices are shown at once; the oldest go first. */
-const MAX_NOTICES = 3;
+
+/** @typedef {import('./shared/store.js').Selection} Selection */
 
 /**
- * What a selection in the scene is: the start, the goal or obstacle `index`.
- * @typedef {{kind: 'start' | 'goal' | 'obstacle', index?: number}} Selection
+ * What the frame loop redraws: a part is marked dirty by a change
+ * (`App.invalidate`) and drawn on the next frame.
+ * @typedef {'scene' | 'plots' | 'fuzzy' | 'metrics'} Part
+ */
+
+/**
+ * The one contract of the page's components (ARCHITECTURE.md, "Adding a
+ * panel"): the frame loop calls `render` on a frame where one of the parts
+ * it was registered with is dirty; it returns false to keep them dirty for
+ * a later frame (held back, as the metrics are while a run plays).
+ * @typedef {object} Component
+ * @property {(frame: Frame, dirty: ReadonlySet<Part>, ts: number) => (boolean | void)} render
+ */
+
+/**
+ * The context a panel loaded later is mounted with (`App.registerPanel`).
+ * @typedef {object} PageContext
+ * @property {import('./shared/store.js').PageStore} store the document and the view; `update` and `subscribe`
+ * @property {() => Sim} sim the running Sim
+ * @property {LeanWasm} wasm the module the page runs on now
+ * @property {(mutate: (doc: Scenario) => void, options?: {transient?: boolean, field?: HTMLElement | null}) => boolean} edit an edit of the document (App.edit)
+ * @property {(doc: Scenario) => boolean} replace replaces the document keeping the old one in the browser history; whether it changed
+ * @property {(kind: 'info' | 'warn' | 'error', title: string, message: string, options?: import('./shared/notices.js').NoticeOptions) => HTMLElement} notice
+ * @property {(...parts: Part[]) => void} invalidate
+ * @property {() => void} render redraws now (what is dirty)
+ * @property {() => {color: string, dash: number[]}[]} robotStyles each robot's colour and dash
+ * @property {<T>(mount: (ctx: PageContext) => T) => T} registerPanel
+ */
+
+/**
+ * A run: the Sim, its document and the trace rows the plots draw (`App.swapRun`).
+ * @typedef {{sim: Sim, doc: Scenario, histories: History[]}} Run
  */
 
 /**
@@ -71,20 +101,12 @@ export class App {
     this.presetList = wasm.presets();
     /** The scenario and its version (web/js/shared/store.js); `doc` and
      *  `docVersion` below read it. */
-    this.store = new DocStore();
+    this.store = new PageStore(initialView(DEFAULT_PRESET));
     /** @type {Sim} */
     this.sim = null;
     /** One per controller: the recorded trace rows the plots draw. @type {History[]} */
     this.histories = [];
-    this.playing = false;
-    this.speed = 4;
     this.acc = 0;
-    /** The robot whose planner is drawn and explained (index into doc.controllers). */
-    this.explain = 0;
-    /** @type {Selection | null} */
-    this.selection = null;
-    this.showOverlay = true;
-    this.showInflated = true;
     this.failed = false;
     /** @type {Frame} */
     this.frame = null;
@@ -95,14 +117,11 @@ export class App {
     this.metricsCache = [];
     /** @type {string[]} */
     this.warningsList = [];
-    this.persistTimer = 0;
-    this.lastTs = 0;
-    this.lastPreset = DEFAULT_PRESET;
-    this.ownHash = '';
-    /** Set while a lesson shows its own scenes (lesson/stage.js): nothing is saved. */
-    this.persistSuspended = false;
-    /** Set by lesson mode: what Copy link copies instead of the page's URL. @type {(() => {url: string, message: string} | null) | null} */
+    this.notices = new Notices(DEFAULT_PRESET);
+    this.keeping = new Keeping(this);
+    /** What Copy link copies instead of the page's URL (`provideLink`). @type {(() => {url: string, message: string} | null) | null} */
     this.linkOverride = null;
+    this.lastTs = 0;
     onFailure(() => {
       this.failed = true;
       this.pause();
@@ -113,10 +132,41 @@ export class App {
    *  mutated (the store's). @type {Scenario} */
   get doc() { return this.store.doc; }
 
-  set doc(doc) { this.store.set(doc); }
+  set doc(doc) { this.store.update(() => ({ doc })); }
 
   /** Bumped by every scenario change (the store's version). */
   get docVersion() { return this.store.version; }
+
+  // The view lives in the store (shared/store.js); these read it. They have
+  // no setters on purpose: a change goes through `store.update`, so that
+  // whatever shows it (the toolbar's controls, the scene) hears of it.
+
+  /** Whether the run is playing. */
+  get playing() { return this.store.view.playing; }
+
+  /** Simulated seconds per wall-clock second. */
+  get speed() { return this.store.view.speed; }
+
+  /** The robot whose planner is drawn and explained (index into doc.controllers). */
+  get explain() { return this.store.view.explain; }
+
+  /** What is selected in the scene. @returns {Selection | null} */
+  get selection() { return this.store.view.selection; }
+
+  /** Whether the planner's overlay is drawn. */
+  get showOverlay() { return this.store.view.overlays.planner; }
+
+  /** Whether the inflated radii are drawn. */
+  get showInflated() { return this.store.view.overlays.inflated; }
+
+  /** The preset the page last loaded (what Reset to preset loads). */
+  get lastPreset() { return this.store.view.preset; }
+
+  /** The URL hash the page itself last wrote. */
+  get ownHash() { return this.store.view.ownHash; }
+
+  /** Set while a lesson shows its own scenes (lesson/stage.js): nothing is saved. */
+  get persistSuspended() { return this.store.view.persistSuspended; }
 
   // ---- start-up ----------------------------------------------------------
 
@@ -130,10 +180,10 @@ export class App {
     this.startWith(init);
   }
 
-  /** @param {{doc: Scenario, source: string, problems: any[]}} init */
+  /** Builds the page around the first document and starts the frame loop.
+   * @param {{doc: Scenario, source: string, problems: any[]}} init */
   startWith(init) {
     this.scene = new Scene(/** @type {HTMLCanvasElement} */ (document.getElementById('scene')), this);
-    this.doc = init.doc;
     this.sim = new this.wasm.Sim(init.doc);
     this.doc = this.sim.scenario();
     this.histories = this.doc.controllers.map(() => new History());
@@ -141,7 +191,8 @@ export class App {
     this.fuzzy = new FuzzyEditor(this, this.store);
     this.plots = new TimePlots(this);
     this.panels = new Panels(this);
-    this.bindToolbar();
+    this.toolbar = new Toolbar(this);
+    this.toolbar.mount();
     this.timeline = new Timeline(this);
     bindFigures(this);
     this.undoStack = new UndoStack((doc, kind) => this.putBack(doc, kind), () => this.undoStack.syncButtons());
@@ -149,31 +200,106 @@ export class App {
       undoButton: /** @type {HTMLButtonElement} */ (document.getElementById('btn-undo')),
       redoButton: /** @type {HTMLButtonElement} */ (document.getElementById('btn-redo')),
     });
-    this.fillPresets();
-    for (const p of init.problems) this.showUnreadable(p, init.source);
-    if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;
+    this.registerComponents();
+    this.subscribeView();
+    for (const p of init.problems) this.notices.unreadable(p, init.source);
+    if (this.presetList.some((p) => p.name === this.doc.name)) this.store.setView({ preset: this.doc.name });
     this.afterDocChange({ persist: false });
     this.scene.fit();
-    window.addEventListener('hashchange', () => this.onHashChange());
+    this.keeping.mount();
     this.timeline.openAtLinkTime();
-    window.addEventListener('pagehide', () => this.persistNow());
     requestAnimationFrame((ts) => this.loop(ts));
   }
 
-  fillPresets() {
-    const select = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
-    this.fillPresetOptions();
-    select.addEventListener('change', () => { if (select.value !== CUSTOM) this.loadPreset(select.value); });
+  // ---- components -----------------------------------------------------------------
+
+  /** The page's components, in the order they draw. Each has one contract
+   *  (`Component`): `render(frame, dirty, ts)` draws what changed of it. */
+  registerComponents() {
+    /** @type {{component: Component, parts: Part[], first: boolean}[]} */
+    this.components = [];
+    this.register(this.scene, ['scene'], { first: true });
+    this.register(this.plots, ['plots']);
+    this.register(this.fuzzy, ['fuzzy']);
+    this.register({ render: (frame) => this.panels.syncExplain(frame) }, ['scene', 'fuzzy']);
+    this.register({ render: (frame, _dirty, ts) => this.renderMetrics(frame, ts) }, ['metrics']);
+    // The inspector follows a selected obstacle as it moves, every frame.
+    this.register({ render: () => { if (this.selection) this.panels.syncInspector(); } }, []);
+    this.register({ render: () => this.syncTime() }, [], { first: true });
   }
 
-  /** The preset menu's entries: the module's presets (the whole module's
-   *  list adds those with general controllers, e.g. `mamdani`). */
-  fillPresetOptions() {
-    const select = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
-    select.replaceChildren(
-      ...this.presetList.map((p) => h('option', { value: p.name, title: p.description, text: p.name })),
-      h('option', { value: CUSTOM, text: 'custom', disabled: true, title: 'This scenario is not one of the presets (edited, imported or from a link)' }),
-    );
+  /** Adds a component to the frame loop.
+   * @param {Component} component
+   * @param {Part[]} parts what it draws: it is rendered on a frame where one of them is dirty, or on every frame when there are none
+   * @param {{first?: boolean}} [options] `first`: it draws on the first frame too (which shows the scene only)
+   */
+  register(component, parts, { first = false } = {}) {
+    this.components.push({ component, parts, first });
+  }
+
+  /** What a change of the view redraws: a subscription each, so that
+   *  whoever changes the view (the toolbar, the keyboard, a lesson step,
+   *  the console) need not know who shows it. */
+  subscribeView() {
+    const { store } = this;
+    store.subscribe(select.overlays, (now, before) => {
+      if (now.planner !== before.planner || now.inflated !== before.inflated) this.invalidate('scene');
+      if (now.curve !== before.curve) this.invalidate('fuzzy');
+    });
+    store.subscribe(select.explain, () => {
+      this.computeFrame();
+      this.panels.buildLegend();
+      this.invalidate('scene', 'fuzzy');
+    });
+    store.subscribe(select.selection, () => {
+      this.panels.syncInspector();
+      this.invalidate('scene');
+    });
+  }
+
+  /** The context a panel loaded after the first frame (batch/panel.js,
+   *  tune/panel.js) is mounted with: what it may read and do, and nothing
+   *  of App's own fields.
+   *  @returns {PageContext} */
+  context() {
+    const app = this;
+    return {
+      store: this.store,
+      sim: () => this.sim,
+      get wasm() { return app.wasm; },
+      edit: (mutate, options) => this.edit(mutate, options),
+      replace: (doc) => this.replaceKeepingHistory(doc),
+      notice: (kind, title, message, options) => this.notice(kind, title, message, options),
+      invalidate: (...parts) => this.invalidate(...parts),
+      render: () => this.render(),
+      robotStyles: () => this.robotStyles(),
+      registerPanel: (mount) => this.registerPanel(mount),
+    };
+  }
+
+  /** Mounts a panel loaded later with the page's context (instead of
+   *  handing it the App); returns what its `mount` returns.
+   * @template T
+   * @param {(ctx: PageContext) => T} mount
+   * @returns {T} */
+  registerPanel(mount) {
+    return mount(this.context());
+  }
+
+  /** Puts another run in place of the current one — its Sim, document and
+   *  histories — and returns the one taken out, freeing nothing: a lesson
+   *  puts the user's run aside while it shows its own scenes and gives the
+   *  same run back afterwards (lesson/stage.js). The caller redraws
+   *  (afterDocChange, afterSteps) once the rest of its view is set.
+   * @param {Run} run
+   * @returns {Run} */
+  swapRun(run) {
+    const out = { sim: this.sim, doc: this.doc, histories: this.histories };
+    this.sim = run.sim;
+    this.doc = run.doc;
+    this.histories = run.histories;
+    this.acc = 0;
+    return out;
   }
 
   // ---- which wasm module runs the page ------------------------------------------
@@ -206,7 +332,7 @@ export class App {
       }
       this.wholeWasm = full;
       if (this.sim) {
-        this.fillPresetOptions();
+        this.toolbar.fillPresets();
         this.histories = this.doc.controllers.map(() => new History());
         this.acc = 0;
         this.plots.resetAxis();
@@ -238,53 +364,6 @@ export class App {
   inModuleFor(input, then) {
     if (this.whole || !needsGeneralEngine(input)) return then();
     return this.useWholeModule().then(then);
-  }
-
-  bindToolbar() {
-    const $ = (id) => document.getElementById(id);
-    $('btn-play').addEventListener('click', () => (this.playing ? this.pause() : this.play()));
-    $('btn-step').addEventListener('click', () => this.stepN(1));
-    $('btn-reset').addEventListener('click', () => this.reset());
-    const speed = /** @type {HTMLSelectElement} */ ($('speed-select'));
-    this.speed = Number(speed.value);
-    speed.addEventListener('change', () => { this.speed = Number(speed.value); });
-    $('btn-add-obstacle').addEventListener('click', () => {
-      // Near the view's centre, where the user will see it, but not on top
-      // of another obstacle, the start, the goal or a robot (placement.js).
-      const r = this.newObstacleRadius();
-      const [x, y] = freeSpot(this, r);
-      this.addObstacle(x, y);
-    });
-    $('btn-delete').addEventListener('click', () => this.deleteSelected());
-    $('btn-fit').addEventListener('click', () => this.scene.fit());
-    $('chk-overlay').addEventListener('change', (e) => { this.showOverlay = /** @type {HTMLInputElement} */ (e.target).checked; this.invalidate('scene'); });
-    $('chk-inflated').addEventListener('change', (e) => { this.showInflated = /** @type {HTMLInputElement} */ (e.target).checked; this.invalidate('scene'); });
-    $('chk-eplot').addEventListener('change', (e) => {
-      const on = /** @type {HTMLInputElement} */ (e.target).checked;
-      this.plots.showE = on;
-      $('fig-e').hidden = !on;
-      this.invalidate('plots');
-    });
-    $('btn-reset-preset').addEventListener('click', () => this.loadPreset(this.lastPreset, { reset: true }));
-    $('btn-export').addEventListener('click', () => {
-      download(safeFileName(this.doc.name, '.json'), this.wasm.scenarioToJson(this.doc) + '\n');
-    });
-    $('btn-share').addEventListener('click', () => this.copyLink());
-    const file = /** @type {HTMLInputElement} */ ($('file-import'));
-    // A real button opens the file picker, so keyboard focus lands on
-    // something visible (the input itself is hidden and out of the tab order).
-    $('btn-import').addEventListener('click', () => file.click());
-    file.addEventListener('change', async () => {
-      const f = file.files?.[0];
-      file.value = '';
-      if (!f) return;
-      const text = await f.text();
-      this.importText(text, f.name);
-    });
-    document.addEventListener('keydown', (e) => {
-      if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement || e.target instanceof HTMLTextAreaElement) return;
-      if (e.key === ' ' && e.target === document.body) { e.preventDefault(); this.playing ? this.pause() : this.play(); }
-    });
   }
 
   // ---- documents ---------------------------------------------------------------
@@ -360,12 +439,14 @@ export class App {
     const before = this.doc;
     this.doc = sim.scenario();
     this.undoStack.record(before, this.doc, { kind: 'replace' });
-    if (this.presetList.some((p) => p.name === this.doc.name)) this.lastPreset = this.doc.name;
     this.histories = this.doc.controllers.map(() => new History());
-    this.selection = null;
     this.acc = 0;
     this.plots.resetAxis();
-    this.afterDocChange({ persist });
+    this.store.batch(() => {
+      if (this.presetList.some((p) => p.name === this.doc.name)) this.store.setView({ preset: this.doc.name });
+      this.store.setView({ selection: null });
+      this.afterDocChange({ persist });
+    });
     if (fit) this.scene.fit();
   }
 
@@ -385,17 +466,19 @@ export class App {
 
   /** @param {{persist?: boolean}} [options] */
   afterDocChange({ persist = true } = {}) {
-    if (this.explain >= this.doc.controllers.length) this.explain = 0;
-    if (this.selection?.kind === 'obstacle' && this.selection.index >= this.doc.obstacles.length) this.selection = null;
-    this.warningsList = this.sim.warnings();
-    this.syncPresetMenu();
-    this.computeFrame();
-    this.panels.syncDoc();
-    this.invalidate('scene', 'plots', 'fuzzy', 'metrics');
-    if (persist) this.persistSoon();
-    // The version moves and the subscribers (the batch and tune panels)
-    // hear of it once App's own state follows the new document.
-    this.store.publish();
+    // One batch: the subscribers hear of the new document, and of the view
+    // it changed, once App's own state follows it.
+    this.store.batch(() => {
+      const view = this.store.view;
+      if (view.explain >= this.doc.controllers.length) this.store.setView({ explain: 0 });
+      if (view.selection?.kind === 'obstacle' && view.selection.index >= this.doc.obstacles.length) this.store.setView({ selection: null });
+      this.warningsList = this.sim.warnings();
+      this.computeFrame();
+      this.panels.syncDoc();
+      this.invalidate('scene', 'plots', 'fuzzy', 'metrics');
+      if (persist) this.persistSoon();
+      this.store.publish();
+    });
   }
 
   /** The preset the document is, unedited (its normalised form), or null.
@@ -410,18 +493,6 @@ export class App {
     }
     const json = JSON.stringify(doc);
     return this.presetList.find((p) => this.presetJson.get(p.name) === json)?.name ?? null;
-  }
-
-  /** The preset menu says which preset this is, or "custom": a scenario
-   *  from a link or an edit must not look like the preset it started from. */
-  syncPresetMenu() {
-    const select = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
-    const name = this.presetOf(this.doc);
-    select.value = name ?? CUSTOM;
-    const reset = document.getElementById('btn-reset-preset');
-    reset.title = `Load the preset “${this.lastPreset}” (the browser's Back button brings this scenario back)`;
-    select.title = name ? (this.presetList.find((p) => p.name === name)?.description ?? '')
-      : `Custom scenario (edited, imported or from a link); Reset to preset loads “${this.lastPreset}”`;
   }
 
   /** Replaces the scenario by a user's choice (preset, reset, import) so that
@@ -445,7 +516,7 @@ export class App {
    * @param {{reset?: boolean}} [options]
    */
   loadPreset(name, { reset = false } = {}) {
-    this.lastPreset = name;
+    this.store.setView({ preset: name });
     const custom = this.presetOf(this.doc) === null;
     const changed = this.replaceKeepingHistory(this.wasm.preset(name));
     if (reset && changed && custom) {
@@ -474,138 +545,45 @@ export class App {
     }
   }
 
-  // ---- persistence ----------------------------------------------------------------
+  // ---- keeping and sharing (shared/keeping.js) ------------------------------------
 
+  /** Saves to storage and the URL shortly (edits in a burst save once). */
   persistSoon() {
-    clearTimeout(this.persistTimer);
-    this.persistTimer = setTimeout(() => this.persistNow(), 150);
+    this.keeping.saveSoon();
   }
 
-  /** Saves now. `push`: the document gets a new browser-history entry
-   *  (a replaced scenario), instead of updating the current one (an edit).
-   * @param {{push?: boolean}} [options]
-   */
-  persistNow({ push = false } = {}) {
-    clearTimeout(this.persistTimer);
-    // A lesson shows its own scenes; the user's saved one must survive it.
-    if (!this.doc || this.persistSuspended) return;
-    const json = JSON.stringify(this.doc);
-    writeStorage(json);
-    const hash = hashFor(json);
-    this.ownHash = hash;
-    if (location.hash !== hash) {
-      if (push) history.pushState(null, '', hash);
-      else history.replaceState(history.state, '', hash); // an entry keeps its state (lesson mode marks its own)
-    }
+  /** Saves now; `push` gives the document a browser-history entry of its own.
+   * @param {{push?: boolean}} [options] */
+  persistNow(options) {
+    this.keeping.saveNow(options);
   }
 
-  onHashChange() {
-    if (location.hash === this.ownHash) return;
-    const param = hashScenarioParam();
-    if (param === null) return;
-    // The scenario the page itself last wrote (only another parameter, such
-    // as lesson=N, differs): nothing to load, and the run keeps its time.
-    if (param === hashScenarioParam(this.ownHash)) return;
-    let text = null;
-    try {
-      text = base64urlDecode(decodeURIComponent(param));
-      if (!this.whole && needsGeneralEngine(text)) {
-        this.useWholeModule().then(() => this.onHashChange(), (err) => showFailure(err, 'The whole module could not load'));
-        return;
-      }
-      const doc = this.wasm.parseScenario(text);
-      this.pause();
-      this.replaceDoc(doc);
-      // This entry's hash is now ours: a later Back/Forward to another
-      // entry must be seen as a change.
-      this.ownHash = location.hash;
-    } catch (err) {
-      this.showUnreadable({ source: 'link', error: err.message || String(err), raw: text ?? location.hash }, 'current');
-    }
+  /** What Copy link copies instead of the page's URL while a lesson names
+   *  its own (lesson/index.js), or null for the page's.
+   * @param {(() => {url: string, message: string} | null) | null} fn */
+  provideLink(fn) {
+    this.linkOverride = fn;
   }
 
-  async copyLink() {
-    this.persistNow();
-    // A lesson names what its link is (lesson/index.js): the step, not the
-    // user's own scenario that it keeps aside.
-    const custom = this.linkOverride?.() ?? null;
-    const url = custom?.url ?? location.href;
-    try {
-      await navigator.clipboard.writeText(url);
-      this.notice('info', 'Link copied', custom?.message ?? 'The link reproduces this scenario, fuzzy parameters included.', { timeout: 3000 });
-    } catch {
-      this.notice('info', 'Copy this link', url, { raw: url, rawName: 'link.txt' });
-    }
-  }
+  // ---- notices (shared/notices.js) ------------------------------------------------
 
-  // ---- notices ---------------------------------------------------------------------
-
-  /** A dismissible notice. Text only (textContent); `raw` adds a copy/download box.
+  /** A dismissible notice (Notices.show).
    * @param {'info' | 'warn' | 'error'} kind
    * @param {string} title
    * @param {string} message
-   * @param {{raw?: string | null, rawName?: string, timeout?: number, id?: string | null, action?: {text: string, onclick: () => void} | null}} [options]
+   * @param {import('./shared/notices.js').NoticeOptions} [options]
    * @returns {HTMLElement}
    */
-  notice(kind, title, message, { raw = null, rawName = 'unreadable.txt', timeout = 0, id = null, action = null } = {}) {
-    const host = document.getElementById('notices');
-    if (id) host.querySelector(`[data-notice-id="${id}"]`)?.remove();
-    // The same notice again (eight failed imports of one file) is counted,
-    // not stacked; and at most MAX_NOTICES are shown, so they never push the
-    // app off the screen.
-    const same = /** @type {HTMLElement[]} */ ([...host.children]).find((b) => b.dataset.title === title && b.dataset.message === message);
-    if (same) {
-      const n = Number(same.dataset.count || 1) + 1;
-      same.dataset.count = String(n);
-      same.querySelector('.notice-count').textContent = ` (×${n})`;
-      host.append(same);
-      return same;
-    }
-    const box = h('div', { class: `banner banner-${kind}`, role: kind === 'error' || kind === 'warn' ? 'alert' : 'status', 'data-notice-id': id ?? undefined });
-    box.dataset.title = title;
-    box.dataset.message = message;
-    const close = h('button', { type: 'button', class: 'close', 'aria-label': 'Dismiss', text: '×', onclick: () => box.remove() });
-    box.append(close, h('strong', { text: title + ': ' }), h('span', { class: 'notice-message', text: message }), h('span', { class: 'notice-count' }));
-    if (action) {
-      box.append(h('div', { class: 'banner-actions' }, h('button', { type: 'button', text: action.text, onclick: () => { box.remove(); action.onclick(); } })));
-    }
-    if (raw !== null) {
-      const area = h('textarea', { class: 'raw-text', readonly: true, rows: '3', spellcheck: 'false', 'aria-label': 'Unreadable text' });
-      area.value = raw;
-      box.append(
-        h('div', { class: 'banner-actions' },
-          h('button', { type: 'button', text: 'Copy text', onclick: () => { area.select(); navigator.clipboard?.writeText(raw).catch(() => {}); } }),
-          h('button', { type: 'button', text: 'Download text', onclick: () => download(rawName, raw, 'text/plain') }),
-        ),
-        area,
-      );
-    }
-    host.append(box);
-    while (host.children.length > MAX_NOTICES) host.firstElementChild.remove();
-    if (timeout) setTimeout(() => box.remove(), timeout);
-    return box;
-  }
-
-  showUnreadable(p, loaded) {
-    const link = p.source === 'link';
-    const where = link ? 'The scenario in the link (URL #s=…)' : 'The scenario saved in this browser (localStorage)';
-    const fallback = loaded === 'storage' ? 'the scenario saved in this browser was loaded instead'
-      : loaded === 'current' ? 'the current scenario was kept'
-        : `the default scenario “${DEFAULT_PRESET}” was loaded instead`;
-    const kept = p.source === 'storage' ? ` The unreadable text is kept below (and in localStorage as “${CORRUPT_KEY}”).` : ' The unreadable text is kept below.';
-    const why = withSubject(p.error, 'it');
-    this.notice('warn', link ? 'Could not read the link' : 'Could not read the saved scenario', `${where} is unreadable: ${why}. So ${fallback}.${kept}`, {
-      raw: p.raw, rawName: p.source === 'link' ? 'unreadable-link.txt' : 'unreadable-saved-scenario.json', id: `unreadable-${p.source}`,
-    });
+  notice(kind, title, message, options) {
+    return this.notices.show(kind, title, message, options);
   }
 
   // ---- scene edits (semantics documented in web/README.md) ----------------------------
 
   /** @param {Selection | null} sel */
   select(sel) {
-    this.selection = sel;
-    this.panels.syncInspector();
-    this.invalidate('scene');
+    // The inspector and the scene follow the store (subscribeView).
+    this.store.setView({ selection: sel });
     this.sayStatus(describeSelection(this, sel));
     this.timeline?.announceSoon(true);
   }
@@ -617,14 +595,13 @@ export class App {
   }
 
   /** Time stepping from the scene's keyboard when nothing is selected
-   *  (←/→, Home/End; see scene/keys.js). The replay feature overrides this;
-   *  returning false means "not handled".
+   *  (←/→, Home/End; see scene/keys.js): the timeline's; false means "not
+   *  handled".
    * @param {KeyboardEvent} event
    * @returns {boolean}
    */
   timeKey(event) {
-    void event;
-    return false;
+    return this.timeline ? this.timeline.onKey(event) : false;
   }
 
   /** Radius of a new obstacle: 1 m, or smaller when zoomed out so it does not cover the view. */
@@ -634,10 +611,8 @@ export class App {
 
   /** @param {number} i */
   setExplain(i) {
-    this.explain = i;
-    this.computeFrame();
-    this.panels.buildLegend();
-    this.invalidate('scene', 'fuzzy');
+    // The frame, the legend and the redraw follow the store (subscribeView).
+    this.store.setView({ explain: i });
   }
 
   /** Sets obstacle i's c(0) so that it is at (x, y) now: c(0) = (x, y) − v·t (computed by wasm).
@@ -743,22 +718,15 @@ export class App {
     if (this.failed) return;
     // At the end of the run, play replays it from 0 (the recording is kept).
     if (this.sim.finished()) this.timeline.seekStep(0);
-    this.playing = true;
     this.acc = 0;
-    const b = document.getElementById('btn-play');
-    b.textContent = 'Pause';
-    b.setAttribute('aria-pressed', 'true');
+    // The Play button follows the store (controls/toolbar.js).
+    this.store.setView({ playing: true });
   }
 
   pause() {
-    this.playing = false;
+    this.store.setView({ playing: false });
     // One more plot update, so the plots show everything up to now.
     this.invalidate('plots');
-    const b = document.getElementById('btn-play');
-    if (b) {
-      b.textContent = 'Play';
-      b.setAttribute('aria-pressed', 'false');
-    }
   }
 
   reset() {
@@ -865,26 +833,32 @@ export class App {
    */
   render(ts = performance.now(), { sceneOnly = false } = {}) {
     const d = this.dirty;
-    if (sceneOnly) {
-      if (d.has('scene')) this.scene.draw();
-      d.delete('scene');
-      this.syncTime();
-      return;
+    /** @type {Set<Part>} */
+    const kept = new Set();
+    for (const { component, parts, first } of this.components) {
+      if (sceneOnly && !first) continue;
+      if (parts.length && !parts.some((p) => d.has(p))) continue;
+      if (component.render(this.frame, d, ts) === false) for (const p of parts) kept.add(p);
     }
-    if (d.has('scene')) this.scene.draw();
-    if (d.has('plots')) this.plots.update();
-    if (d.has('fuzzy')) this.fuzzy.render();
-    if (d.has('scene') || d.has('fuzzy')) this.panels.syncExplain(this.frame);
-    if (d.has('metrics') && (!this.playing || ts - this.lastMetrics > 200)) {
-      this.lastMetrics = ts;
-      this.metricsCache = this.sim.metrics();
-      this.panels.syncMetrics(this.metricsCache, this.frame);
-      this.panels.syncLegendStatus(this.frame, this.metricsCache);
-      d.delete('metrics');
-    }
-    d.delete('scene'); d.delete('plots'); d.delete('fuzzy');
-    if (this.selection) this.panels.syncInspector();
-    this.syncTime();
+    // The first frame leaves the other parts dirty for the next one.
+    if (sceneOnly) d.delete('scene');
+    else d.clear();
+    for (const p of kept) d.add(p);
+  }
+
+  /** The metrics table and the legend's status, at most five times a
+   *  second while a run plays (they are text: redrawing them every frame
+   *  is what a screen reader would hear); false while held back.
+   * @param {Frame} frame
+   * @param {number} ts
+   * @returns {boolean} */
+  renderMetrics(frame, ts) {
+    if (this.playing && ts - this.lastMetrics <= 200) return false;
+    this.lastMetrics = ts;
+    this.metricsCache = this.sim.metrics();
+    this.panels.syncMetrics(this.metricsCache, frame);
+    this.panels.syncLegendStatus(frame, this.metricsCache);
+    return true;
   }
 
   syncTime() {
@@ -894,70 +868,8 @@ export class App {
     this.timeline?.sync();
   }
 
-  // ---- console / test API ---------------------------------------------------------------
-
+  /** The console and test API (api.js): window.playground. */
   api() {
-    return {
-      /** The current scenario document (a copy). */
-      scenario: () => structuredClone(this.doc),
-      /** Replaces the scenario; throws an Error naming the field on bad input and changes nothing. */
-      setScenario: (obj) => this.inModuleFor(obj, () => {
-        let doc;
-        try {
-          doc = this.wasm.validate(obj);
-        } catch (err) {
-          throw new Error(err.message || String(err));
-        }
-        this.pause();
-        this.replaceDoc(doc);
-        this.persistNow();
-        this.render();
-      }),
-      /** Switches the page to the whole wasm module (what a general fuzzy
-       *  controller needs; App.useWholeModule). */
-      useWholeModule: () => this.useWholeModule(),
-      /** Takes back the last scenario edit (a drag is one edit); whether there was one. */
-      undo: () => { const r = this.undoStack.undo(); this.render(); return r; },
-      /** Puts back the last edit taken back; whether there was one. */
-      redo: () => { const r = this.undoStack.redo(); this.render(); return r; },
-      /** How many edits can be undone and redone. */
-      undoState: () => ({ undo: this.undoStack.done.length, redo: this.undoStack.undone.length }),
-      /** Metrics of every robot, as the CLI's `robots`. */
-      metrics: () => this.sim.metrics(),
-      time: () => this.sim.time(),
-      /** The step shown: t, k and per robot the CLI trace row at t (controller, x, y, heading, omega, e, case), status, metrics; obstacles. */
-      state: () => this.sim.state(),
-      /** Shows the run at time t (simulating up to it if needed); returns the time shown. */
-      seek: (t) => this.timeline.seek(t),
-      /** The furthest time simulated (the scrubber's end). */
-      headTime: () => this.sim.headTime(),
-      /** The trace CSV of the whole run (recorded steps, completed to the end), as the page downloads it. */
-      runTraceCsv: () => this.sim.runTraceCsv(),
-      worldToClient: (x, y) => this.scene.worldToClient(x, y),
-      /** Client coordinates of fuzzy set i's centre handle on the MF plot. */
-      mfCenterClient: (i) => this.fuzzy.centerHandleClient(i),
-      /** The fuzzy editor's test hooks (drawn label boxes, handle positions). */
-      fuzzyEditor: () => this.fuzzy.testHooks(),
-      play: () => this.play(),
-      pause: () => this.pause(),
-      reset: () => { this.reset(); this.render(); },
-      step: (n = 1) => { const r = this.stepN(n); this.render(); return r; },
-      /** Runs the current scenario to the end in wasm and returns the trace CSV (the CLI's --trace). */
-      traceCsv: (doc) => this.wasm.traceCsv(doc ?? this.doc),
-      fit: () => this.scene.fit(),
-      /** Centres the scene on (x, y) at `scale` pixels per metre. */
-      view: (x, y, scale) => {
-        Object.assign(this.scene.view, { cx: x, cy: y, scale: Math.min(2000, Math.max(0.5, scale ?? this.scene.view.scale)) });
-        this.scene.userView = true; // a chosen view stays put (no refit on resize)
-        this.invalidate('scene');
-        this.render();
-      },
-      /** Selects the robot whose planner is explained (index into controllers). */
-      explain: (i) => { this.setExplain(i); this.render(); },
-      flush: () => this.persistNow(),
-      wasm: this.wasm,
-      /** The app object itself, for debugging from the console (not a stable API). */
-      _app: this,
-    };
+    return consoleApi(this);
   }
 }

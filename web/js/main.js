@@ -33,29 +33,36 @@ function compileWasm(wasmUrl) {
 }
 
 let batchLoading = null;
-function loadBatch() {
+/** Loads the batch and tune panels and mounts them with the page's context
+ *  (App.registerPanel), once.
+ * @param {App} app */
+function loadBatch(app) {
+  const mount = (/** @type {Promise<{mount: (ctx: PageContext) => Promise<void>}>} */ module, /** @type {string} */ name) =>
+    module.then((m) => app.registerPanel(m.mount)).catch((err) => console.error(`${name} panel failed to load:`, err));
   batchLoading ??= Promise.all([
-    import('./batch/panel.js').catch((err) => console.error('batch panel failed to load:', err)),
-    import('./tune/panel.js').catch((err) => console.error('tune panel failed to load:', err)),
+    mount(import('./batch/panel.js'), 'batch'),
+    mount(import('./tune/panel.js'), 'tune'),
   ]);
   return batchLoading;
 }
 
-function scheduleBatch() {
+/** @param {App} app */
+function scheduleBatch(app) {
+  const load = () => loadBatch(app);
   const panel = document.getElementById('batch-panel');
   const idle = window.requestIdleCallback
-    ? (f) => requestIdleCallback(f, { timeout: 1000 })
-    : (f) => setTimeout(f, 200);
+    ? (/** @type {() => void} */ f) => requestIdleCallback(f, { timeout: 1000 })
+    : (/** @type {() => void} */ f) => setTimeout(f, 200);
   // After the first frame has been painted, when the page is idle.
-  requestAnimationFrame(() => setTimeout(() => idle(loadBatch), 0));
+  requestAnimationFrame(() => setTimeout(() => idle(load), 0));
   for (const el of [panel, document.getElementById('tune-panel')]) {
     if (!el) continue;
-    for (const type of ['pointerenter', 'focusin']) el.addEventListener(type, loadBatch, { once: true });
+    for (const type of ['pointerenter', 'focusin']) el.addEventListener(type, load, { once: true });
   }
   if (panel) {
     if (window.IntersectionObserver) {
       const io = new IntersectionObserver((entries) => {
-        if (entries.some((e) => e.isIntersecting)) { io.disconnect(); loadBatch(); }
+        if (entries.some((e) => e.isIntersecting)) { io.disconnect(); load(); }
       });
       io.observe(panel);
     }
@@ -102,7 +109,7 @@ async function boot() {
   Object.assign(window.playground, new ControllerFiles(app).api());
   dispatchEvent(new CustomEvent('TrunkApplicationStarted', { detail: { wasm: instance } }));
   resolveReady(window.playground);
-  scheduleBatch();
+  scheduleBatch(app);
 }
 
 boot().catch((err) => {

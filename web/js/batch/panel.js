@@ -45,6 +45,7 @@ import { BatchPool, CancelledError, defaultWorkers } from './pool.js';
 import { drawHistogram } from './histogram.js';
 import { CONTROLLERS } from '../shared/theme.js';
 import { loadFullWasm, playgroundReady } from '../wasm-full.js';
+import { select } from '../shared/store.js';
 import { fieldNote } from '../shared/field-note.js';
 import { clampNote, fieldName } from '../shared/number-fields.js';
 
@@ -74,10 +75,12 @@ class BatchPanel {
    *  lean first-frame module, see ../wasm-full.js).
    * @param {any} pg the console API (window.playground)
    * @param {Wasm} wasm
+   * @param {PageContext} ctx the page's context (App.registerPanel)
    */
-  constructor(pg, wasm) {
+  constructor(pg, wasm, ctx) {
     this.pg = pg;
     this.wasm = wasm;
+    this.ctx = ctx;
     this.limits = this.wasm.batchLimits();
     this.defaults = this.wasm.defaultBatchConfig();
     this.pool = new BatchPool();
@@ -167,12 +170,12 @@ class BatchPanel {
         fieldNote(episode, `Episode not opened: ${err.message || String(err)}`, { invalid: true });
       }
     });
-    // The scenario's controllers change through inputs, imports and presets:
-    // refresh the note on any of those (cheap), and before every run.
-    document.addEventListener('change', () => this.showControllers());
-    this.el.panel.addEventListener('pointerenter', () => this.showControllers());
-    // Every scenario change (edits, undo, presets, imports) goes through the store.
-    this.pg._app.store.subscribe(() => this.checkStale());
+    // Every scenario change (edits, undo, presets, imports) goes through the
+    // store: the controllers' note and the staleness of the shown results follow it.
+    this.ctx.store.subscribe(select.docVersion, () => {
+      this.showControllers();
+      this.checkStale();
+    });
     this.showControllers();
     new ResizeObserver(() => drawHistogram(this.el.hist, this.shownSummary(), this.last?.colors)).observe(this.el.hist);
     this.render();
@@ -262,9 +265,8 @@ class BatchPanel {
    * @param {number} k */
   openEpisode(k) {
     const doc = this.episode(k);
-    const app = this.pg._app;
-    const changed = app.replaceKeepingHistory(doc);
-    app.render();
+    const changed = this.ctx.replace(doc);
+    this.ctx.render();
     return changed;
   }
 
@@ -327,7 +329,7 @@ class BatchPanel {
       const summary = this.wasm.summarize(results, base);
       // The renderer's colour of each robot, as the scene and the legend
       // draw them, when the batch ran the scenario's own list.
-      const colors = opts.controllers ? null : this.pg._app.robotStyles().map((st) => st.color);
+      const colors = opts.controllers ? null : this.ctx.robotStyles().map((st) => st.color);
       this.last = { summary, config, name: base.name, key: batchKey(base), base, fields, file: this.fields?.file ?? null, results, colors };
       this.status = { ...this.status, state: 'done', done: this.status.total, ms: performance.now() - t0, summary, scenario: base.name, stale: false };
       this.checkStale();
@@ -515,9 +517,12 @@ function pValue(p) {
   return p >= 0.001 ? p.toFixed(3) : p.toExponential(1);
 }
 
-async function install() {
+/** Mounts the panel (main.js, through App.registerPanel) and adds its calls
+ *  to the console API.
+ * @param {PageContext} ctx */
+export async function mount(ctx) {
   const pg = await playgroundReady();
-  const panel = new BatchPanel(pg, await loadFullWasm());
+  const panel = new BatchPanel(pg, await loadFullWasm(), ctx);
   panel.start();
   const api = {
     batch: (opts) => panel.run(opts),
@@ -531,6 +536,4 @@ async function install() {
   window.fuzzynavBatch = api;
   document.body.dataset.batchReady = 'true';
 }
-
-install().catch((err) => console.error('batch panel failed to start:', err));
 

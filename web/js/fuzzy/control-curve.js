@@ -1,7 +1,7 @@
 // @ts-check
 // The control curve of the fuzzy editor: e → ω of every controller kind
 // (wasm's curves), the live marker of each at the explained robot's e, a
-// curve previewed from elsewhere (the editor's `overlay`), and the legend.
+// curve previewed from elsewhere (the store's `view.overlays.curve`), and the legend.
 
 import { ctlKind } from '../shared/controllers.js';
 import { fmt, niceStep, ticks as tickValues } from '../shared/number-format.js';
@@ -44,7 +44,7 @@ export class ControlCurve {
     }
     // A curve previewed from elsewhere (the Tune panel's scatter), drawn
     // over the live one without being an edit: `overlay(ctx, frame, plotRect)`.
-    this.ed.overlay?.(ctx, f, { l: M.l, t: M.t, r: f.w - M.r, b: f.h - M.b });
+    this.ed.store.view.overlays.curve?.(ctx, f, { l: M.l, t: M.t, r: f.w - M.r, b: f.h - M.b });
     // Legend (on top of the marker), at the offsets measured once.
     ctx.font = '600 11px system-ui, sans-serif';
     ctx.textBaseline = 'middle'; ctx.textAlign = 'left';

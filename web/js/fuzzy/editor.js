@@ -52,9 +52,6 @@ export class FuzzyEditor {
     this.curveKey = '';
     this.curveData = null;
     this.dataVersion = -1;
-    /** A curve previewed from elsewhere (tune/preview.js), drawn over the control curve.
-     *  @type {((ctx: CanvasRenderingContext2D, frame: import('./plot-frame.js').PlotFrame, rect: {l: number, t: number, r: number, b: number}) => void) | null} */
-    this.overlay = null;
     this.shapes = app.wasm.setShapes();
     /** The rules in force of the fuzzy controller last asked for, by object. */
     this.rulesCache = { key: '', rules: [] };

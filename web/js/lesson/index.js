@@ -143,7 +143,7 @@ class LessonController {
       const entry = withLessonParam(location.hash, i + 1);
       if (history.state?.[HISTORY_KEY]) history.replaceState(history.state, '', entry);
       else history.pushState({ [HISTORY_KEY]: true }, '', entry);
-      this.app.ownHash = location.hash;
+      this.app.store.setView({ ownHash: location.hash });
       this.opened = true;
       this.panel.show(true);
       this.panel.toggleMin(false);
@@ -281,14 +281,14 @@ class LessonController {
    *  would land on the entry being left) and a new lesson waits to open. */
   stepBackOverEntry() {
     const app = this.app;
-    app.persistSuspended = true;
+    app.store.setView({ persistSuspended: true });
     let done = () => {};
     this.backPending = new Promise((resolve) => { done = resolve; });
     const finish = () => {
       if (this.backFinish !== finish) return;
       this.backFinish = null;
       this.backPending = null;
-      app.persistSuspended = false;
+      app.store.setView({ persistSuspended: false });
       app.persistNow();
       done();
     };
@@ -322,7 +322,7 @@ class LessonController {
     // While the lesson is open the app does not save, so its own `#s=…`
     // stays in the URL; the lesson only adds or drops `lesson=N`.
     const next = withLessonParam(location.hash, n);
-    this.app.ownHash = next;
+    this.app.store.setView({ ownHash: next });
     if (location.hash !== next) history.replaceState(history.state, '', next);
   }
 
@@ -545,7 +545,7 @@ export function installLesson(app, pg) {
     if (ctl.backFinish) { ctl.backFinish(); return; }
     if (ctl.opened && !e.state?.[HISTORY_KEY]) ctl.leave({ fromHistory: true });
   });
-  app.linkOverride = () => ctl.link();
+  app.provideLink(() => ctl.link());
   window.addEventListener('hashchange', () => {
     if (ctl.opened && location.hash === app.ownHash) return;
     fromHash();

@@ -7,8 +7,10 @@
 // the app from saving to localStorage and the URL while the lesson shows its
 // own scenes. `restore` puts that very run back: the same document object
 // (so the same bytes), the same time, trails and metrics, mid-run edits
-// included, then saves as before. This module is the one place that reaches
-// into App's fields; everything else goes through App's methods.
+// included, then saves as before. The run goes aside and back through one
+// call (`App.swapRun`), the view through the store (`store.setView`): the
+// toolbar's controls and the scene follow the store, so nothing here sets
+// them by hand.
 //
 // Time: a step's scene is a fresh run at t = 0, so reaching its `seek` time is
 // running it forward with the step API (`App.stepN`), which is exactly the
@@ -26,9 +28,8 @@ export function stash(app) {
   app.persistNow();
   const $ = (id) => document.getElementById(id);
   const saved = {
-    sim: app.sim,
-    doc: app.doc,
-    histories: app.histories,
+    /** @type {import('../app.js').Run | null} */
+    run: null,
     lastPreset: app.lastPreset,
     explain: app.explain,
     selection: app.selection,
@@ -43,11 +44,10 @@ export function stash(app) {
     // the user's edits, and leaving gives the user's stack back as it was.
     undo: app.undoStack.openScope(),
   };
-  app.persistSuspended = true;
+  app.store.setView({ persistSuspended: true });
   // App.replaceDoc frees the Sim it replaces: hand it a throwaway one, so the
   // user's stays alive.
-  app.sim = new app.wasm.Sim(app.doc);
-  app.histories = app.doc.controllers.map(() => new History());
+  saved.run = app.swapRun({ sim: new app.wasm.Sim(app.doc), doc: app.doc, histories: app.doc.controllers.map(() => new History()) });
   return saved;
 }
 
@@ -61,18 +61,12 @@ export function stash(app) {
 export function restore(app, saved) {
   app.pause();
   const $ = (id) => document.getElementById(id);
-  const lessonSim = app.sim;
-  app.sim = saved.sim;
-  lessonSim.free();
-  app.doc = saved.doc;
-  app.histories = saved.histories;
-  app.lastPreset = saved.lastPreset;
+  const lesson = app.swapRun(saved.run);
+  lesson.sim.free();
+  app.store.setView({ preset: saved.lastPreset, explain: saved.explain, selection: saved.selection });
   const preset = /** @type {HTMLSelectElement} */ ($('preset-select'));
   if (preset) preset.value = saved.lastPreset;
-  app.explain = saved.explain;
-  app.selection = saved.selection;
   pickEditing(app, saved.editing);
-  app.acc = 0;
   app.plots.resetAxis();
   app.afterDocChange({ persist: false });
   app.afterSteps(); // the histories' views follow the Sim they belong to
@@ -82,7 +76,7 @@ export function restore(app, saved) {
   app.panels.syncInspector(true);
   app.undoStack.restoreScope(saved.undo);
   app.invalidate('scene', 'plots', 'fuzzy', 'metrics');
-  app.persistSuspended = false;
+  app.store.setView({ persistSuspended: false });
   app.persistNow();
   app.render();
 }
@@ -96,19 +90,23 @@ function pickEditing(app, name) {
   if (i >= 0) app.fuzzy.pick(i);
 }
 
-/** @param {App} app */
-export function setSpeed(app, speed, value = String(speed)) {
-  app.speed = speed;
+/** Sets the run's speed; the speed menu follows the store
+ *  (controls/toolbar.js), and shows `value` when given (the user's own
+ *  choice, put back as it was).
+ * @param {App} app
+ * @param {number} speed
+ * @param {string} [value] */
+export function setSpeed(app, speed, value) {
+  app.store.setView({ speed });
   const sel = /** @type {HTMLSelectElement} */ (document.getElementById('speed-select'));
   if (sel && value !== undefined) sel.value = value;
 }
 
-/** @param {App} app */
+/** Whether the planner's overlay is drawn (the box and the scene follow the store).
+ * @param {App} app
+ * @param {boolean} on */
 export function setOverlay(app, on) {
-  app.showOverlay = on;
-  const box = /** @type {HTMLInputElement} */ (document.getElementById('chk-overlay'));
-  if (box) box.checked = on;
-  app.invalidate('scene');
+  app.store.update((s) => ({ view: { overlays: { ...s.view.overlays, planner: on } } }));
 }
 
 /**
@@ -146,7 +144,7 @@ export function stage(app, pg, setup) {
   app.pause();
   app.replaceDoc(structuredClone(setup.doc), { fit: true, persist: false });
   if (setup.preset) {
-    app.lastPreset = setup.preset;
+    app.store.setView({ preset: setup.preset });
     const sel = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
     if (sel) sel.value = setup.preset;
   }

@@ -139,6 +139,11 @@ export class TimePlots {
     }
   }
 
+  /** The component contract (App.register): the plots follow the run when dirty. */
+  render() {
+    this.update();
+  }
+
   /** The time under client x on a plot's canvas (the timeline seeks there). */
   timeAt(canvas, clientX) {
     const r = canvas.getBoundingClientRect();

@@ -60,7 +60,6 @@ export class Timeline {
     });
     $('btn-latest').addEventListener('click', () => this.seekStep(app.sim.headStep()));
     $('btn-copy-link-t').addEventListener('click', () => this.copyLinkAtTime());
-    app.timeKey = (e) => this.onKey(e);
     // The scene's text alternative: its canvas is described by the live summary.
     $('scene').setAttribute('aria-describedby', 'scene-summary');
 

@@ -196,4 +196,9 @@ export class Scene {
     drawScene(this);
   }
 
+  /** The component contract (App.register): the scene draws when dirty. */
+  render() {
+    this.draw();
+  }
+
 }

@@ -39,6 +39,7 @@
 
 import { WorkerPool, CancelledError, defaultWorkers } from '../batch/pool.js';
 import { loadFullWasm, playgroundReady } from '../wasm-full.js';
+import { select } from '../shared/store.js';
 import { h } from '../shared/dom.js';
 import { drawConvergence, drawScatter } from './plots.js';
 import { Preview } from './preview.js';
@@ -53,13 +54,14 @@ class TunePanel {
    *  one, see ../wasm-full.js).
    * @param {any} pg the console API (window.playground)
    * @param {Wasm} wasm
+   * @param {PageContext} ctx the page's context (App.registerPanel)
    */
-  constructor(pg, wasm) {
+  constructor(pg, wasm, ctx) {
     this.pg = pg;
-    this.app = pg._app;
+    this.ctx = ctx;
     this.wasm = wasm;
     this.pool = new WorkerPool('fuzzynav-tune');
-    this.preview = new Preview(this.app);
+    this.preview = new Preview(ctx);
     this.limits = driver.limits(this.wasm);
     this.defaults = driver.defaults(this.wasm);
     this.evaluations = [];
@@ -185,7 +187,7 @@ class TunePanel {
     // The default symmetry needs the tuner's fit of the start (a few ms of
     // wasm): asked for once edits pause, and only when the controller (or
     // what the fit reads) changed.
-    this.app.store.subscribe(() => {
+    this.ctx.store.subscribe(select.docVersion, () => {
       this.syncControllers();
       this.checkStale();
       clearTimeout(this.symmetricTimer);
@@ -438,13 +440,13 @@ class TunePanel {
       at = doc.controllers.findIndex((c) => ctlName(c) === this.tuned.name);
       if (at < 0) throw new Error(`the tuned controller ${JSON.stringify(this.tuned.name)} is no longer in the scenario`);
     }
-    const ok = this.app.edit((d) => setFuzzyOf(d, at, fuzzy));
+    const ok = this.ctx.edit((d) => setFuzzyOf(d, at, fuzzy));
     if (ok) {
       // Compare then runs what was applied, named as it was on the button.
       this.applied = { fuzzy: structuredClone(fuzzy), label: which === 'best' ? 'best' : `candidate ${which + 1}` };
       this.preview.clear();
       this.selected = null;
-      this.app.render();
+      this.ctx.render();
     }
     this.render();
     return ok;
@@ -585,9 +587,12 @@ class TunePanel {
   }
 }
 
-async function install() {
+/** Mounts the panel (main.js, through App.registerPanel) and adds its calls
+ *  to the console API.
+ * @param {PageContext} ctx */
+export async function mount(ctx) {
   const pg = await playgroundReady();
-  const panel = new TunePanel(pg, await loadFullWasm());
+  const panel = new TunePanel(pg, await loadFullWasm(), ctx);
   panel.start();
   Object.assign(pg, {
     tune: (opts = {}) => panel.run(opts),
@@ -607,5 +612,3 @@ async function install() {
   });
   document.body.dataset.tuneReady = 'true';
 }
-
-install().catch((err) => console.error('tune panel failed to start:', err));

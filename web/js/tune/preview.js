@@ -1,7 +1,8 @@
 // @ts-check
 // Previewing a tuned candidate in the fuzzy editor without editing anything:
 // the candidate's control curve e → ω is drawn dashed over the editor's
-// control-curve plot (FuzzyEditor.overlay), computed by the wasm `curves`
+// control-curve plot (the store's `view.overlays.curve`, which the fuzzy
+// editor draws and subscribes to), computed by the wasm `curves`
 // with the candidate's `fuzzy` in place of the scenario's. The scenario, the
 // run and the undo history are untouched; Apply is what makes it an edit.
 
@@ -12,9 +13,9 @@ const HALF_PI = Math.PI / 2;
 const SAMPLES = 361;
 
 export class Preview {
-  /** @param {App} app */
-  constructor(app) {
-    this.app = app;
+  /** @param {PageContext} ctx */
+  constructor(ctx) {
+    this.ctx = ctx;
     this.fuzzy = null;
     this.label = '';
     this.cache = null;
@@ -27,29 +28,33 @@ export class Preview {
     this.fuzzy = structuredClone(fuzzy);
     this.label = label;
     this.cache = null;
-    this.app.fuzzy.overlay = (ctx, frame, rect) => this.draw(ctx, frame, rect);
-    this.app.invalidate('fuzzy');
+    this.setCurve((ctx, frame, rect) => this.draw(ctx, frame, rect));
   }
 
   clear() {
     if (!this.active) return;
     this.fuzzy = null;
     this.cache = null;
-    this.app.fuzzy.overlay = null;
-    this.app.invalidate('fuzzy');
+    this.setCurve(null);
+  }
+
+  /** What the fuzzy editor draws over its control curve (it redraws when this changes).
+   * @param {import('../shared/store.js').CurveOverlay | null} curve */
+  setCurve(curve) {
+    this.ctx.store.update((s) => ({ view: { overlays: { ...s.view.overlays, curve } } }));
   }
 
   /** The candidate's curve on the current robot (ω_max clamps it), recomputed when the scenario changes. */
   curve() {
-    const app = this.app;
-    if (this.cache && this.cache.version === app.docVersion) return this.cache.data;
+    const { store } = this.ctx;
+    if (this.cache && this.cache.version === store.version) return this.cache.data;
     let data = null;
     try {
-      data = app.wasm.curves({ ...app.doc, fuzzy: this.fuzzy }, -HALF_PI, HALF_PI, SAMPLES);
+      data = this.ctx.wasm.curves({ ...store.doc, fuzzy: this.fuzzy }, -HALF_PI, HALF_PI, SAMPLES);
     } catch {
       data = null; // e.g. the candidate does not fit the scenario any more
     }
-    this.cache = { version: app.docVersion, data };
+    this.cache = { version: store.version, data };
     return data;
   }
 

@@ -23,8 +23,12 @@ type GeneralSamples = import('./wasm.js').GeneralSamples;
 type GeneralFired = import('./wasm.js').GeneralFired;
 /** The playground (web/js/app.js), handed to every component. */
 type App = import('../app.js').App;
-/** The scenario store (web/js/shared/store.js). */
-type DocStore = import('../shared/store.js').DocStore;
+/** The page's store: the document and the view (web/js/shared/store.js). */
+type PageStore = import('../shared/store.js').PageStore;
+/** The page's store under its old name. */
+type DocStore = PageStore;
+/** What a panel loaded later is mounted with (App.registerPanel). */
+type PageContext = import('../app.js').PageContext;
 
 interface Window {
   /** The console API (web/README.md, "Console API"). */
