@@ -9,7 +9,7 @@ import { COLORS, PALETTE } from '../shared/theme.js';
 
 /**
  * @param {HTMLCanvasElement} canvas
- * @param {any} summary
+ * @param {import('./panel.js').BatchSummary | null} summary
  * @param {string[] | null} [colors] each controller's colour (the renderer's,
  *   so two fuzzy controllers are told apart); else its kind's
  */
@@ -28,7 +28,9 @@ export function drawHistogram(canvas, summary, colors = null) {
   const maxCount = Math.max(1, ...ctls.flatMap((c) => c.path_length_histogram.counts));
   const yStep = niceStepUp(maxCount / 5);
   const yMax = Math.max(yStep, Math.ceil(maxCount / yStep) * yStep);
+  /** @param {number} v */
   const X = (v) => pad.l + ((v - x0) / (x1 - x0)) * pw;
+  /** @param {number} v */
   const Y = (v) => pad.t + ph - (v / yMax) * ph;
 
   // Axes under the bars: y grid lines, x ticks every 2 m from the first bin.
@@ -43,7 +45,8 @@ export function drawHistogram(canvas, summary, colors = null) {
   const gap = Math.min(2, bw * 0.15);
   const each = Math.max(1, (bw - gap) / ctls.length);
   ctls.forEach((c, j) => {
-    ctx.fillStyle = colors?.[j] || COLORS[c.kind ?? c.controller] || PALETTE.ink;
+    // A named controller's name is no key of COLORS: it falls through to ink.
+    ctx.fillStyle = colors?.[j] || /** @type {Record<string, string>} */ (COLORS)[c.kind ?? c.controller] || PALETTE.ink;
     c.path_length_histogram.counts.forEach((n, k) => {
       if (!n) return;
       const x = X(x0 + k * h0.bin_width) + gap / 2 + j * each;

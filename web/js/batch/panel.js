@@ -48,9 +48,118 @@ import { loadFullWasm, playgroundReady } from '../wasm-full.js';
 import { fieldNote } from '../shared/field-note.js';
 import { clampNote, fieldName } from '../shared/number-fields.js';
 
+/**
+ * A batch's reduction, as the wasm `summarize` returns it (the core's
+ * batch::Summary, what `fuzzynav batch` prints as `summary`).
+ * @typedef {object} BatchSummary
+ * @property {number} episodes episodes summarised
+ * @property {number} mean_obstacles mean obstacle count per episode
+ * @property {ControllerSummary[]} controllers one per controller, in order of first appearance
+ * @property {BatchPair[]} pairs every two controllers a before b compared on the same episodes (spec §13)
+ */
+
+/**
+ * One controller's results over a batch (the core's ControllerSummary).
+ * @typedef {object} ControllerSummary
+ * @property {string} controller its name
+ * @property {ControllerKind} [kind] its kind, given only for a controller written as an object
+ * @property {number} episodes
+ * @property {number} reached
+ * @property {number} success_rate reached / episodes
+ * @property {number} collisions episodes with any contact
+ * @property {number} timeouts
+ * @property {number | null} mean_path_length over the reached episodes, null if none
+ * @property {number | null} mean_time_to_goal over the reached episodes, null if none
+ * @property {number} mean_omega_total_variation
+ * @property {number} mean_omega_sign_flips
+ * @property {PathHistogram} path_length_histogram path lengths of the reached episodes
+ */
+
+/**
+ * A histogram of path lengths (the core's summary::Histogram).
+ * @typedef {object} PathHistogram
+ * @property {number} min the first bin's lower edge, m
+ * @property {number} bin_width m
+ * @property {number[]} counts episodes per bin
+ * @property {number} below episodes below `min`
+ * @property {number} above episodes beyond the last bin
+ */
+
+/**
+ * Two controllers compared on the same episodes (the core's summary::Pair).
+ * @typedef {object} BatchPair
+ * @property {string} a
+ * @property {string} b
+ * @property {number} collided_only_a
+ * @property {number} collided_only_b
+ * @property {number} mcnemar_p the exact two-sided McNemar p
+ * @property {number} tv_diff_mean mean of a's ω total variation minus b's
+ * @property {[number, number] | null} tv_diff_ci95 its 95 % interval; null below two episodes
+ */
+
+/**
+ * A batch configuration, as `validateBatchConfig` returns it with every
+ * default filled in (the core's BatchConfig).
+ * @typedef {object} BatchConfig
+ * @property {number} seed
+ * @property {number} episodes
+ * @property {Scenario['controllers']} controllers
+ * @property {{min: number, max: number}} obstacle_count
+ * @property {{min: number, max: number}} radius
+ * @property {{min: number, max: number}} speed
+ * @property {{min: number, max: number}} field_x
+ * @property {{min: number, max: number} | null} [field_y]
+ * @property {number} clearance
+ */
+
+/** The core's batch limits (wasm `batchLimits`).
+ * @typedef {{max_episodes: number, max_obstacles: number, max_seed: number}} BatchLimits */
+
+/** The user's fields, as wasm `parseFields` reads them.
+ * @typedef {ReturnType<Wasm['parseFields']>} Fields */
+
+/**
+ * The panel's state (`playground.batchState()`, without `fields`).
+ * @typedef {object} BatchStatus
+ * @property {'idle' | 'running' | 'done' | 'cancelled' | 'error'} state
+ * @property {number} done episodes finished
+ * @property {number} total
+ * @property {number} workers
+ * @property {number | null} ms how long the run took
+ * @property {BatchConfig | null} config
+ * @property {BatchSummary | null} summary
+ * @property {string | null} error
+ * @property {string | null} scenario the base's name
+ * @property {boolean} stale
+ * @property {string} [fieldsFile] the fields file the run used, if any
+ */
+
+/** What `playground.batchState()` returns.
+ * @typedef {BatchStatus & {fields: {file: string, episodes: number} | null}} BatchState */
+
+/**
+ * What `playground.batch(opts)` and the Run button ask for; missing fields
+ * are the panel's (the header comment). Seed, episodes and workers may be
+ * the inputs' text: they are clamped like the inputs.
+ * @typedef {object} BatchOptions
+ * @property {number | string} [seed]
+ * @property {number | string} [episodes]
+ * @property {number | string} [workers]
+ * @property {Scenario['controllers']} [controllers]
+ * @property {Partial<BatchConfig>} [config]
+ */
+
 const MAX_WORKERS = 64;
+/** @param {string} id */
 const $ = (id) => document.getElementById(id);
 
+/**
+ * `v` as a whole number clamped to [lo, hi]; `fallback` if it is not a number.
+ * @param {unknown} v
+ * @param {number} lo
+ * @param {number} hi
+ * @param {number} fallback
+ */
 function clampInt(v, lo, hi, fallback) {
   const n = Math.floor(Number(v));
   if (!Number.isFinite(n)) return fallback;
@@ -58,12 +167,14 @@ function clampInt(v, lo, hi, fallback) {
 }
 
 /** What a batch reads from its base scenario: everything but the obstacles
- *  (replaced by the random fields) and the name. */
+ *  (replaced by the random fields) and the name.
+ * @param {Scenario} doc */
 export function batchKey(doc) {
   const { name: _n, obstacles: _o, ...rest } = doc;
   return JSON.stringify(rest);
 }
 
+/** @param {number | null | undefined} v @param {number} digits */
 function num(v, digits) {
   if (v === null || v === undefined) return '—';
   return Number.isFinite(v) ? v.toFixed(digits) : String(v);
@@ -72,19 +183,24 @@ function num(v, digits) {
 class BatchPanel {
   /** `wasm`: the whole wasm module's bindings (batch functions are not in the
    *  lean first-frame module, see ../wasm-full.js).
-   * @param {any} pg the console API (window.playground)
+   * @param {ReturnType<App['api']>} pg the console API (window.playground)
    * @param {Wasm} wasm
    */
   constructor(pg, wasm) {
     this.pg = pg;
     this.wasm = wasm;
+    /** @type {BatchLimits} */
     this.limits = this.wasm.batchLimits();
+    /** @type {BatchConfig} */
     this.defaults = this.wasm.defaultBatchConfig();
     this.pool = new BatchPool();
+    /** @type {BatchStatus} */
     this.status = { state: 'idle', done: 0, total: 0, workers: 0, ms: null, config: null, summary: null, error: null, scenario: null, stale: false };
-    /** The user's fields file, while loaded: {file, bytes, fields}. */
+    /** The user's fields file, while loaded: {file, bytes, fields}.
+     *  @type {{file: string, bytes: Uint8Array, fields: Fields} | null} */
     this.fields = null;
     // The last completed run, kept on show through a cancel or an error.
+    /** @type {{summary: BatchSummary, config: BatchConfig, name: string, key: string, base: Scenario, fields: Fields | null, file: string | null, results: import('./pool.js').EpisodeResult[], colors: string[] | null} | null} */
     this.last = null;
     this.el = {
       panel: $('batch-panel'),
@@ -123,11 +239,11 @@ class BatchPanel {
     workers.value = String(defaultWorkers());
     workers.title = `navigator.hardwareConcurrency = ${navigator.hardwareConcurrency ?? 'unknown'}`;
     // Clamp as soon as a value is committed, so what is shown is what runs.
-    for (const [input, lo, hi, def] of [
+    for (const [input, lo, hi, def] of /** @type {[HTMLInputElement, number, number, number][]} */ ([
       [seed, 0, this.limits.max_seed, this.defaults.seed],
       [episodes, 1, this.limits.max_episodes, this.defaults.episodes],
       [workers, 1, MAX_WORKERS, defaultWorkers()],
-    ]) {
+    ])) {
       // A value changed on the way (500 workers → 64) is said next to the field.
       input.addEventListener('change', () => {
         const raw = input.value.trim();
@@ -179,6 +295,7 @@ class BatchPanel {
   }
 
   controllers() {
+    /** @type {Scenario['controllers']} */
     let on = [];
     try { on = this.pg.scenario().controllers || []; } catch { /* no scenario yet */ }
     // The scenario's own entries, in its order, named ones included: what
@@ -268,6 +385,7 @@ class BatchPanel {
     return changed;
   }
 
+  /** @param {BatchOptions} [opts] */
   async run(opts = {}) {
     if (this.status.state === 'running') throw new Error('a batch is already running');
     const { seed, episodes, workers } = this.el;
@@ -285,7 +403,7 @@ class BatchPanel {
     if (this.fields) {
       // As the CLI's --fields: the file's lines are the episodes, and the
       // scenario's own controllers run them.
-      for (const k of ['seed', 'episodes', 'config', 'controllers']) {
+      for (const k of /** @type {const} */ (['seed', 'episodes', 'config', 'controllers'])) {
         if (opts[k] !== undefined) throw new Error(`a fields file cannot be combined with ${k}: the file's lines are the episodes (batchFields(null) goes back to random fields)`);
       }
       try {
@@ -317,6 +435,7 @@ class BatchPanel {
     this.render();
     const t0 = performance.now();
     try {
+      /** @param {number} done */
       const progress = (done) => {
         this.status.done = done;
         this.renderProgress();
@@ -324,6 +443,7 @@ class BatchPanel {
       const running = fields ? this.pool.runFields(fields, k, progress, base) : this.pool.runAll(config, k, progress, base);
       this.renderProgress(); // "Starting k workers…" while they load
       const results = await running;
+      /** @type {BatchSummary} */
       const summary = this.wasm.summarize(results, base);
       // The renderer's colour of each robot, as the scene and the legend
       // draw them, when the batch ran the scenario's own list.
@@ -350,6 +470,7 @@ class BatchPanel {
     return this.pool.cancel();
   }
 
+  /** @returns {BatchState} */
   state() {
     return structuredClone({ ...this.status, fields: this.fields ? { file: this.fields.file, episodes: this.fields.fields.length } : null });
   }
@@ -429,7 +550,8 @@ class BatchPanel {
   }
 
   /** The summary's pairs, one row each: the page's view of `fuzzynav batch`'s
-   *  `pairs` (spec §13), computed by the core from the same episodes. */
+   *  `pairs` (spec §13), computed by the core from the same episodes.
+   * @param {BatchSummary | null} summary */
   renderPairs(summary) {
     const table = this.el.pairs;
     if (!table) return;
@@ -452,6 +574,7 @@ class BatchPanel {
     }
   }
 
+  /** @param {BatchSummary | null} summary */
   renderTable(summary) {
     const kept = !summary && this.previous && (this.status.state === 'cancelled' || this.status.state === 'error');
     if (kept) summary = this.previous.summary;
@@ -470,6 +593,7 @@ class BatchPanel {
       this.el.histNote.textContent = '';
       return;
     }
+    /** @type {string[]} */
     const notes = [];
     summary.controllers.forEach((c, row) => {
       const color = this.last?.colors?.[row];
@@ -511,6 +635,7 @@ class BatchPanel {
 }
 
 /** The p of an exact test, to three significant digits (small ones in e-notation). */
+/** @param {number} p */
 function pValue(p) {
   return p >= 0.001 ? p.toFixed(3) : p.toExponential(1);
 }
@@ -520,12 +645,13 @@ async function install() {
   const panel = new BatchPanel(pg, await loadFullWasm());
   panel.start();
   const api = {
-    batch: (opts) => panel.run(opts),
+    batch: (/** @type {BatchOptions} */ opts) => panel.run(opts),
     batchCancel: () => panel.cancel(),
     batchState: () => panel.state(),
+    /** @param {string | null} text @param {string} [fileName] */
     batchFields: async (text, fileName = 'fields.jsonl') => (text === null ? panel.loadFields(null) : panel.loadFields(new TextEncoder().encode(String(text)), String(fileName))),
-    batchEpisode: (k) => panel.episode(k),
-    batchOpenEpisode: (k) => panel.openEpisode(k),
+    batchEpisode: (/** @type {number} */ k) => panel.episode(k),
+    batchOpenEpisode: (/** @type {number} */ k) => panel.openEpisode(k),
   };
   Object.assign(pg, api);
   window.fuzzynavBatch = api;

@@ -16,6 +16,20 @@
 
 import { fullWasmUrls } from '../wasm-full.js';
 
+/**
+ * One episode's outcome, as the wasm `runEpisodes` and `runFieldEpisodes`
+ * return them (the core's batch::EpisodeResult).
+ * @typedef {object} EpisodeResult
+ * @property {number} index the episode's index
+ * @property {number} obstacles obstacles in its scene
+ * @property {import('../lesson/placeholders.js').RobotMetrics[]} robots one per controller, in the configuration's order
+ */
+
+/**
+ * A job for a pool worker: the wasm export `fn` called with `args`.
+ * @typedef {{fn: string, args: any[]}} PoolJob
+ */
+
 /** Where the whole module's wasm-bindgen glue and .wasm are: the hashed
  *  names on js/main.js's <script id="fz-boot"> (Trunk.toml's pattern_script;
  *  data-full-* once scripts/post-build.mjs has added a lean first-frame
@@ -40,6 +54,7 @@ export function defaultWorkers() {
 
 /** Episodes per chunk: small enough for smooth progress and load balance
  *  (about 12 chunks per worker), large enough that messaging stays cheap. */
+/** @param {number} episodes @param {number} workers */
 export function chunkSize(episodes, workers) {
   return Math.max(1, Math.min(50, Math.ceil(episodes / (workers * 12))));
 }
@@ -65,7 +80,9 @@ export function ranges(total, size) {
   return out;
 }
 
-/** Cuts episodes 0..total into the batch's chunks (`chunkSize`). */
+/** Cuts episodes 0..total into the batch's chunks (`chunkSize`).
+ * @param {number} total
+ * @param {number} workers */
 export function chunks(total, workers) {
   return ranges(total, chunkSize(total, workers));
 }
@@ -81,9 +98,13 @@ export function chunks(total, workers) {
 export class WorkerPool {
   constructor(name = 'fuzzynav-pool') {
     this.name = name;
+    /** @type {Worker[]} */
     this.workers = [];
+    /** The map in progress, if any: `reject` ends it with CancelledError.
+     *  @type {{reject: (err: Error) => void, what: string} | null} */
     this.run = null;
-    /** The workers' start-up in progress, if any: `abort` rejects it. */
+    /** The workers' start-up in progress, if any: `abort` rejects it.
+     *  @type {{abort: (err: Error) => void, promise: Promise<void>} | null} */
     this.starting = null;
   }
 
@@ -94,7 +115,8 @@ export class WorkerPool {
   /** Starts `n` workers (reusing the pool if it already has that size).
    *  Rejects with CancelledError if the pool is terminated before they are
    *  all ready (Cancel during start-up): a terminated worker never answers,
-   *  so without this the start would wait forever. */
+   *  so without this the start would wait forever.
+   * @param {number} n */
   async ensure(n) {
     if (this.workers.length === n && !this.starting) return;
     if (this.workers.length === n && this.starting) return this.starting.promise;
@@ -120,8 +142,9 @@ export class WorkerPool {
     /** @type {(err: Error) => void} */
     let abort = () => {};
     const aborted = new Promise((_, reject) => { abort = reject; });
+    /** @type {{abort: (err: Error) => void, promise: Promise<void>}} */
     const start = { abort, promise: null };
-    start.promise = Promise.race([Promise.all(starting), aborted]).then(() => undefined);
+    start.promise = Promise.race([Promise.all(starting), aborted]).then(/** @returns {void} */ () => undefined);
     this.starting = start;
     try {
       await start.promise;
@@ -163,13 +186,17 @@ export class WorkerPool {
   map(jobs, n, onProgress = () => {}, { what = 'batch' } = {}) {
     if (this.run) return Promise.reject(new Error(`a ${this.run.what} is already running`));
     const results = new Array(jobs.length);
-    let resolve, reject;
+    /** @type {(results: any[]) => void} */
+    let resolve;
+    /** @type {(err: Error) => void} */
+    let reject;
     // The promise handed back at once, so that a cancel during the workers'
     // start-up rejects a promise the caller already awaits (a rejection
     // nobody listens to would show the failure banner).
     const promise = new Promise((res, rej) => { resolve = res; reject = rej; });
     const run = { reject, what };
     this.run = run;
+    /** @param {Error} err */
     const fail = (err) => {
       if (this.run !== run) return;
       this.run = null;
@@ -180,6 +207,7 @@ export class WorkerPool {
       if (this.run !== run) return; // cancelled while starting: already rejected
       if (jobs.length === 0) { this.run = null; resolve(results); return; }
       let next = 0, finished = 0;
+      /** @param {Worker} w */
       const feed = (w) => {
         if (next >= jobs.length) return;
         const job = next++;
@@ -187,6 +215,7 @@ export class WorkerPool {
       };
       for (const w of this.workers) {
         w.onerror = (ev) => fail(new Error(ev.message || 'a worker failed'));
+        /** @param {MessageEvent} ev a worker's answer: {type: 'done', job, result} or {type: 'error', message} */
         w.onmessage = (ev) => {
           if (this.run !== run) return;
           const m = ev.data;

@@ -8,6 +8,10 @@
 // depends on (base scenario, config, i) alone, a tune evaluation on its
 // candidate and episodes alone.
 
+/** The module's bindings once 'init' has loaded them, called by the name a
+ *  job message gives (checked against CALLABLE); their arguments and results
+ *  are whatever the message carries, structured-cloned, hence `any`.
+ *  @type {Record<string, (...args: any[]) => unknown> | null} */
 let wasm = null;
 
 /** The exports a job may call: pure functions of their arguments. */

@@ -26,6 +26,59 @@
 import { CONTROLLERS } from '../shared/theme.js';
 import { ctlName } from '../shared/controllers.js';
 
+/**
+ * One robot's metrics, as `Sim.metrics()`, wasm `runMetrics` and a batch
+ * episode give them (the core's Metrics; the CLI's `robots`).
+ * @typedef {object} RobotMetrics
+ * @property {string} controller the robot's controller's name
+ * @property {ControllerKind} [kind] given only for a controller written as an object
+ * @property {boolean} reached
+ * @property {number | null} time_to_goal
+ * @property {number} path_length
+ * @property {number | null} min_clearance null when there are no obstacles
+ * @property {boolean} collided
+ * @property {number} omega_total_variation
+ * @property {number} omega_sign_flips
+ * @property {number} steps
+ */
+
+/**
+ * One robot in `Sim.state()`: its trace row at the time shown (ω, e and
+ * case null once it has stopped) and its status.
+ * @typedef {object} RobotState
+ * @property {string} controller
+ * @property {number} x
+ * @property {number} y
+ * @property {number} heading
+ * @property {number | null} omega
+ * @property {number | null} e
+ * @property {number | null} case
+ * @property {string} status
+ */
+
+/**
+ * A placeholder of a lesson's text: `{source:format}` as written (`raw`).
+ * @typedef {{source: string, format: string, raw: string}} Placeholder
+ */
+
+/** A piece of a lesson's text: literal text, or a live figure.
+ * @typedef {string | Placeholder} TextPart */
+
+/**
+ * What a figure can read (`resolve`): a snapshot of the live state.
+ * @typedef {object} Snapshot
+ * @property {number} t the time shown
+ * @property {Scenario} doc the document shown
+ * @property {number} explain the explained robot's index
+ * @property {RobotMetrics[]} metrics every robot's metrics now
+ * @property {{robots?: RobotState[]} | null} state `Sim.state()`
+ * @property {Plan | null} plan the explained robot's plan
+ * @property {Activations | null} act the rule viewer at the plan's e
+ * @property {RobotMetrics[] | null} run the current scene run to the end
+ * @property {RobotMetrics[] | null} setup the step's own scene run to the end
+ * @property {{summary: import('../batch/panel.js').BatchSummary, config: import('../batch/panel.js').BatchConfig | null} | null} batch the batch panel's last summary
+ */
+
 export const METRIC_FIELDS = ['reached', 'time_to_goal', 'path_length', 'min_clearance', 'collided', 'omega_total_variation', 'omega_sign_flips', 'steps'];
 export const STATE_FIELDS = ['x', 'y', 'heading', 'omega', 'e', 'case', 'status'];
 export const PLAN_FIELDS = ['case', 'e', 'phi', 'gamma', 'index', 'edges', 'blocked', 'unseen', 'robot'];
@@ -39,9 +92,11 @@ const HEADS = ['t', 'run', 'setup', 'plan', 'rules', 'scenario', 'batch'];
 
 /** The names of the robots a scene runs, and the kinds' names beside them:
  *  what CTL may be in its figures. */
+/** @param {Scenario} doc */
 function robotNames(doc) {
   const own = doc.controllers.map(ctlName);
-  return [...CONTROLLERS, ...own.filter((n) => !CONTROLLERS.includes(n) && !HEADS.includes(n))];
+  const kinds = /** @type {string[]} */ (CONTROLLERS);
+  return [...CONTROLLERS, ...own.filter((n) => !kinds.includes(n) && !HEADS.includes(n))];
 }
 
 /** A rule's μ at or above this counts as firing (the rule table's highlight). */
@@ -53,8 +108,11 @@ const PLACEHOLDER = /\{\{|\}\}|\{([^{}]*)\}|[{}]/g;
  * Splits a text into literal strings and placeholders
  * `{source, format, raw}`. Throws a message (no field path; the caller adds
  * it) on a malformed placeholder.
+ * @param {string} text
+ * @returns {TextPart[]}
  */
 export function parseText(text) {
+  /** @type {TextPart[]} */
   const parts = [];
   let last = 0;
   let lit = '';
@@ -79,8 +137,12 @@ export function parseText(text) {
   return parts;
 }
 
-/** Follows a dotted path (array indices as numbers) into a plain object. */
+/** Follows a dotted path (array indices as numbers) into a plain object.
+ * @param {unknown} obj
+ * @param {string[]} path
+ * @returns {unknown} whatever is there (undefined if nothing is) */
 export function getPath(obj, path) {
+  /** @type {unknown} */
   let v = obj;
   for (const key of path) {
     if (v === null || typeof v !== 'object') return undefined;
@@ -89,7 +151,7 @@ export function getPath(obj, path) {
       v = v[Number(key)];
     } else {
       if (!Object.prototype.hasOwnProperty.call(v, key)) return undefined;
-      v = v[key];
+      v = /** @type {Record<string, unknown>} */ (v)[key];
     }
   }
   return v;
@@ -98,16 +160,21 @@ export function getPath(obj, path) {
 /**
  * Checks a placeholder's source against a step's scene (`doc`, the document
  * the step sets up). Returns null if it is fine, else why not.
+ * @param {string} source
+ * @param {Scenario} doc
+ * @returns {string | null}
  */
 export function checkSource(source, doc) {
   const p = source.split('.');
   const names = robotNames(doc);
   const running = doc.controllers.map(ctlName);
+  /** @param {string} c */
   const ctlOk = (c) => {
     if (!names.includes(c)) return `"${c}" is not a controller (${names.join(', ')})`;
     if (!running.includes(c)) return `the ${c} robot does not run in this step (controllers: ${running.join(', ')})`;
     return null;
   };
+  /** @param {string} name @param {string[]} list @param {string} what */
   const field = (name, list, what) => (list.includes(name) ? null : `"${name}" is not ${what} (${list.join(', ')})`);
   switch (p[0]) {
     case 't':
@@ -145,7 +212,8 @@ export function checkSource(source, doc) {
 }
 
 /** Whether a source is read from the run so far (and so goes stale when the
- *  scene is edited after the run began). */
+ *  scene is edited after the run began).
+ * @param {string} source */
 export function isRunSource(source) {
   return !HEADS.includes(source.split('.')[0]);
 }
@@ -156,9 +224,15 @@ export function isRunSource(source) {
  * `setup` are metrics arrays of whole runs and `batch` is {summary, config}.
  * Returns the raw value, or undefined when the source has no value now
  * (e.g. before the batch has run).
+ * @param {string} source
+ * @param {Snapshot} snap
+ * @returns {unknown}
  */
 export function resolve(source, snap) {
   const p = source.split('.');
+  // The rows are read by a field name the lesson chose (checked by checkSource).
+  /** @param {{controller: string}[] | null | undefined} rows @param {string} c
+   *  @returns {Record<string, unknown> | undefined} */
   const byCtl = (rows, c) => rows?.find((r) => r.controller === c);
   switch (p[0]) {
     case 't':
@@ -177,7 +251,7 @@ export function resolve(source, snap) {
           const c = snap.doc.controllers[snap.explain];
           return c === undefined ? undefined : ctlName(c);
         }
-        default: return plan[p[1]];
+        default: return /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (plan))[p[1]];
       }
     }
     case 'rules': {
@@ -190,25 +264,27 @@ export function resolve(source, snap) {
         if (p[1] === 'top_mu') return act.mu[best];
         return snap.doc.fuzzy.sets[best]?.label ?? String(best);
       }
-      return act[p[1]];
+      return /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (act))[p[1]];
     }
     case 'scenario':
       return getPath(snap.doc, p.slice(1));
     case 'batch': {
       const s = snap.batch?.summary;
       if (!s) return undefined;
-      if (p.length === 2) return p[1] === 'seed' ? snap.batch.config?.seed : s[p[1]];
+      if (p.length === 2) return p[1] === 'seed' ? snap.batch.config?.seed : /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (s))[p[1]];
       return byCtl(s.controllers, p[1])?.[p[2]];
     }
     default: {
       if (METRIC_FIELDS.includes(p[1])) return byCtl(snap.metrics, p[0])?.[p[1]];
       const r = snap.state?.robots?.find((x) => x.controller === p[0]);
-      return r?.[p[1]];
+      return /** @type {Record<string, unknown> | undefined} */ (r)?.[p[1]];
     }
   }
 }
 
-/** Formats a raw value for the text (see the module comment). */
+/** Formats a raw value for the text (see the module comment).
+ * @param {unknown} v
+ * @param {string} format */
 export function formatValue(v, format) {
   if (v === undefined) return '…';
   if (v === null) return '—';
@@ -216,6 +292,7 @@ export function formatValue(v, format) {
   if (typeof v === 'string') return v;
   if (typeof v !== 'number') return String(v);
   if (!Number.isFinite(v)) return String(v);
+  /** @param {string} s */
   const minus = (s) => s.replace(/^-/, '−');
   switch (format) {
     case 'deg': return minus(((v * 180) / Math.PI).toFixed(1)) + '°';

@@ -11,6 +11,42 @@ import { getPath, checkSource } from './placeholders.js';
 /** Task kinds, in the order the docs list them. */
 export const TASK_KINDS = ['play', 'move-obstacle', 'edit-set', 'edit-consequent', 'set-field', 'explain', 'run-batch', 'answer', 'none'];
 
+/**
+ * A step's task as `checkTask` normalises it: its kind and the fields that
+ * kind takes (docs/lesson.md); validate.js adds the prompt's and the done
+ * text's parts.
+ * @typedef {object} Task
+ * @property {string} kind one of TASK_KINDS
+ * @property {number | 'end'} [until] play: the time to play to
+ * @property {number} [obstacle] move-obstacle: which obstacle
+ * @property {number} [distance] move-obstacle: how far, m
+ * @property {number} [set] edit-set: which fuzzy set
+ * @property {string} [field] edit-set: which of its parameters
+ * @property {number} [change] edit-set, edit-consequent, set-field: how much it must change
+ * @property {number[]} [consequents] edit-consequent: which consequents
+ * @property {'out' | 'in' | 'any'} [direction] edit-consequent: which way
+ * @property {string[]} [path] set-field: the scenario path, split at the dots
+ * @property {string | number | boolean} [value] set-field: the value to reach; answer: the number that answers
+ * @property {string} [source] answer: the live figure that answers
+ * @property {number} [tolerance] answer
+ * @property {string} [wrong] answer: what a wrong answer is told
+ * @property {string} [controller] explain: which robot
+ * @property {import('./placeholders.js').TextPart[]} [promptParts]
+ * @property {import('./placeholders.js').TextPart[]} [doneParts]
+ */
+
+/**
+ * What `taskDone` reads of the live page.
+ * @typedef {object} LiveState
+ * @property {Scenario} doc the document now
+ * @property {Scenario} setup the step's document
+ * @property {number} t the time shown
+ * @property {boolean} finished whether the run has ended
+ * @property {Scenario['controllers'][number]} explainKind the explained robot's entry
+ * @property {number} batchRuns completed batch runs since the step was set up
+ * @property {boolean} answered whether the checker accepted an answer since then
+ */
+
 /** The longest refusal text of an `answer` task. */
 const MAX_WRONG = 600;
 
@@ -50,23 +86,34 @@ const COMMON = ['kind', 'prompt', 'done'];
  * Validates the kind-specific fields of `task` (a plain object) for the scene
  * `doc`; `at(field)` builds the error path. Returns the normalised task.
  * Throws an Error whose message starts with the field's path.
+ * @param {any} task the lesson file's task as parsed from JSON, not checked
+ *   yet: what this function checks, field by field
+ * @param {Scenario} doc
+ * @param {number | null} seekT the time the step seeks to (null: the end)
+ * @param {(field: string) => string} at
+ * @returns {Task}
  */
 export function checkTask(task, doc, seekT, at) {
+  /** @param {string} field @param {string} msg */
   const fail = (field, msg) => { throw new Error(`${at(field)}: ${msg}`); };
+  /** @param {...string} extra */
   const allowed = (...extra) => {
     for (const k of Object.keys(task)) if (!COMMON.includes(k) && !extra.includes(k)) fail(k, `unknown field for a "${task.kind}" task`);
   };
+  /** @param {string} field @param {number} n @param {string} what @returns {number} */
   const index = (field, n, what) => {
     const v = task[field];
     if (!Number.isInteger(v) || v < 0) fail(field, `must be a ${what} index (an integer ≥ 0), got ${JSON.stringify(v)}`);
     if (v >= n) fail(field, `no ${what} ${v} in this step's scene (it has ${n})`);
     return v;
   };
+  /** @param {string} field @param {number} [def] @returns {number} */
   const positive = (field, def) => {
     const v = task[field] ?? def;
     if (typeof v !== 'number' || !Number.isFinite(v) || v <= 0) fail(field, `must be a number > 0, got ${JSON.stringify(task[field])}`);
     return v;
   };
+  /** @type {Task} */
   const out = { kind: task.kind };
   switch (task.kind) {
     case 'play': {
@@ -104,7 +151,8 @@ export function checkTask(task, doc, seekT, at) {
       const n = doc.fuzzy.consequents.length;
       const list = task.consequents;
       if (!Array.isArray(list) || !list.length) fail('consequents', `must be a non-empty list of consequent indices, got ${JSON.stringify(list)}`);
-      list.forEach((v, i) => {
+      // An entry of the file's list, not checked yet (hence any).
+      list.forEach((/** @type {any} */ v, /** @type {number} */ i) => {
         if (!Number.isInteger(v) || v < 0 || v >= n) fail(`consequents[${i}]`, `no consequent ${JSON.stringify(v)} in this step's scene (it has ${n})`);
       });
       out.consequents = [...new Set(list)];
@@ -174,6 +222,9 @@ export function checkTask(task, doc, seekT, at) {
  * Whether the task is done. `live` = {doc, setup (the step's document),
  * t, finished, explainKind, batchRuns (completed batch runs since the step
  * was set up), answered (the checker accepted an answer since then)}.
+ * @param {Task} task
+ * @param {LiveState} live
+ * @returns {boolean}
  */
 export function taskDone(task, live) {
   const { doc, setup } = live;
@@ -185,7 +236,8 @@ export function taskDone(task, live) {
       return !!a && Math.hypot(a.x - b.x, a.y - b.y) >= task.distance;
     }
     case 'edit-set': {
-      const a = doc.fuzzy.sets[task.set]?.[task.field], b = setup.fuzzy.sets[task.set][task.field];
+      // checkTask made sure the step's set has a number there.
+      const a = doc.fuzzy.sets[task.set]?.[task.field], b = /** @type {number} */ (setup.fuzzy.sets[task.set][task.field]);
       return typeof a === 'number' && Math.abs(a - b) >= task.change - 1e-12;
     }
     case 'edit-consequent':
@@ -196,7 +248,8 @@ export function taskDone(task, live) {
         return d >= task.change - 1e-12;
       });
     case 'set-field': {
-      const a = getPath(doc, task.path), b = getPath(setup, task.path);
+      // With `change`, checkTask made sure the step's value is a number.
+      const a = getPath(doc, task.path), b = /** @type {number} */ (getPath(setup, task.path));
       return task.value !== undefined ? a === task.value : typeof a === 'number' && Math.abs(a - b) >= task.change - 1e-12;
     }
     case 'explain':
@@ -210,13 +263,19 @@ export function taskDone(task, live) {
   }
 }
 
-/** A copy of `doc` with the task's own edit put back to the step's value. */
+/** A copy of `doc` with the task's own edit put back to the step's value.
+ * @param {Task} task
+ * @param {Scenario} doc
+ * @param {Scenario} setup
+ * @returns {Scenario} */
 export function neutral(task, doc, setup) {
   const d = structuredClone(doc);
+  /** @param {string[]} path @param {unknown} v */
   const put = (path, v) => {
+    /** @type {unknown} */
     let o = d;
-    for (const k of path.slice(0, -1)) { if (o === null || typeof o !== 'object') return; o = o[k]; }
-    if (o !== null && typeof o === 'object') o[path[path.length - 1]] = v;
+    for (const k of path.slice(0, -1)) { if (o === null || typeof o !== 'object') return; o = /** @type {Record<string, unknown>} */ (o)[k]; }
+    if (o !== null && typeof o === 'object') /** @type {Record<string, unknown>} */ (o)[path[path.length - 1]] = v;
   };
   switch (task.kind) {
     case 'move-obstacle':
