@@ -13,6 +13,52 @@ import { ctlName, ctlKind } from '../shared/controllers.js';
 import { parseText, checkSource } from './placeholders.js';
 import { checkTask } from './tasks.js';
 
+/**
+ * What a lesson is checked with: the module's preset names, a preset by
+ * name, and the scenario validator (the wasm functions of those names).
+ * @typedef {object} LessonEnv
+ * @property {string[]} presets
+ * @property {(name: string) => Scenario} preset
+ * @property {(doc: unknown) => Scenario} validate
+ */
+
+/**
+ * A step's setup, checked and normalised (docs/lesson.md, "setup").
+ * @typedef {object} LessonSetup
+ * @property {string | null} preset the preset it starts from, if any
+ * @property {Scenario} doc the scene, through the validator
+ * @property {string} explain the robot explained
+ * @property {string | null} editor the fuzzy robot the fuzzy editor shows
+ * @property {number | 'end'} seek the time shown, s
+ * @property {string[]} highlight the panels outlined (HIGHLIGHTS)
+ * @property {'fit' | {x: number, y: number, span: number}} view
+ * @property {number | null} speed one of SPEEDS, or null: left as it is
+ * @property {boolean} overlay
+ */
+
+/**
+ * A checked step: its text's parts, its setup and its task.
+ * @typedef {object} LessonStep
+ * @property {string} id its own id, or `step-N` / `optional-N`
+ * @property {string} title
+ * @property {string} text
+ * @property {import('./placeholders.js').TextPart[]} parts
+ * @property {LessonSetup} setup
+ * @property {import('./tasks.js').Task} task
+ */
+
+/** An optional step: a step, and the index of the main step it follows.
+ * @typedef {LessonStep & {after: number}} OptionalStep */
+
+/**
+ * A checked lesson (what `parseLesson` returns).
+ * @typedef {object} Lesson
+ * @property {string} title
+ * @property {string | null} description
+ * @property {LessonStep[]} steps
+ * @property {OptionalStep[]} optional
+ */
+
 export const LESSON_FORMAT = 'fuzzynav-lesson';
 export const LESSON_VERSION = 1;
 export const MAX_STEPS = 40;
@@ -39,16 +85,25 @@ const SETUP = ['preset', 'scenario', 'patch', 'controllers', 'explain', 'editor'
 
 class LessonError extends Error {}
 
+/** @param {string} path @param {string} msg @returns {never} */
 function fail(path, msg) {
   throw new LessonError(`${path}: ${msg}`);
 }
 
+/** @param {unknown} v */
 const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
+/** @param {object} obj @param {string[]} allowed @param {string} path */
 function only(obj, allowed, path) {
   for (const k of Object.keys(obj)) if (!allowed.includes(k)) fail(`${path}.${k}`.replace(/^\./, ''), `unknown field (allowed: ${allowed.join(', ')})`);
 }
 
+/** `v`, checked to be a non-empty string of at most `max` characters
+ *  (undefined, when it is not required and absent).
+ * @param {unknown} v a field of the lesson file, not checked yet
+ * @param {string} path
+ * @param {{max?: number, required?: boolean}} [options]
+ * @returns {string | undefined} */
 function str(v, path, { max = 4000, required = true } = {}) {
   if (v === undefined && !required) return undefined;
   if (typeof v !== 'string') fail(path, `must be a string, got ${v === undefined ? 'nothing' : JSON.stringify(v)}`);
@@ -57,14 +112,22 @@ function str(v, path, { max = 4000, required = true } = {}) {
   return v;
 }
 
-/** Objects merge key by key; anything else (arrays included) replaces. */
+/** Objects merge key by key; anything else (arrays included) replaces.
+ * @param {unknown} base
+ * @param {unknown} patch
+ * @returns {unknown} the merge, not validated */
 export function deepMerge(base, patch) {
   if (!isObj(base) || !isObj(patch)) return structuredClone(patch);
-  const out = structuredClone(base);
-  for (const [k, v] of Object.entries(patch)) out[k] = isObj(v) && isObj(out[k]) ? deepMerge(out[k], v) : structuredClone(v);
+  const out = /** @type {Record<string, unknown>} */ (structuredClone(base));
+  for (const [k, v] of Object.entries(/** @type {Record<string, unknown>} */ (patch))) out[k] = isObj(v) && isObj(out[k]) ? deepMerge(out[k], v) : structuredClone(v);
   return out;
 }
 
+/** The parts of a text whose figures all name sources of the scene `doc`.
+ * @param {string} text
+ * @param {string} path
+ * @param {Scenario} doc
+ * @returns {import('./placeholders.js').TextPart[]} */
 function checkFigures(text, path, doc) {
   let parts;
   try {
@@ -80,9 +143,17 @@ function checkFigures(text, path, doc) {
   return parts;
 }
 
+/**
+ * @param {any} setup the step's setup as parsed from JSON, not checked yet:
+ *   what this function checks
+ * @param {string} path
+ * @param {LessonEnv} env
+ * @returns {LessonSetup}
+ */
 function checkSetup(setup, path, env) {
   if (!isObj(setup)) fail(path, `must be an object, got ${JSON.stringify(setup)}`);
   only(setup, SETUP, path);
+  /** @type {Scenario} */
   let base;
   if ((setup.preset === undefined) === (setup.scenario === undefined)) fail(`${path}.preset`, 'give exactly one of "preset" (a preset name) and "scenario" (a whole scenario document)');
   if (setup.preset !== undefined) {
@@ -102,7 +173,8 @@ function checkSetup(setup, path, env) {
   let doc = base;
   if (setup.patch !== undefined) {
     if (!isObj(setup.patch)) fail(`${path}.patch`, 'must be an object of scenario fields to change');
-    doc = deepMerge(doc, setup.patch);
+    // Not a scenario until the validator below has said so.
+    doc = /** @type {Scenario} */ (deepMerge(doc, setup.patch));
     try {
       doc = env.validate(doc);
     } catch (err) {
@@ -122,7 +194,9 @@ function checkSetup(setup, path, env) {
     if (new Set(c).size !== c.length) fail(`${path}.controllers`, 'lists a robot twice');
     // The page keeps the canonical order (fuzzy, sign, saturation, then the
     // scene's named entries in its order).
-    const entry = (k) => doc.controllers.find((e) => ctlName(e) === k) ?? k;
+    // A name that is none of the scene's own entries is a kind's.
+    /** @param {string} k @returns {Scenario['controllers'][number]} */
+    const entry = (k) => doc.controllers.find((e) => ctlName(e) === k) ?? /** @type {ControllerKind} */ (k);
     doc = { ...doc, controllers: names.filter((k) => c.includes(k)).map(entry) };
     try {
       doc = env.validate(doc);
@@ -182,8 +256,12 @@ function checkSetup(setup, path, env) {
  * object. Returns {title, description, steps: [{id, title, text, parts,
  * setup, task}], optional: [the same, and `after`: the index of the step
  * it follows]}; throws an Error with a one-line message naming the field.
+ * @param {unknown} input
+ * @param {LessonEnv} env
+ * @returns {Lesson}
  */
 export function parseLesson(input, env) {
+  /** The lesson as parsed, checked field by field below (hence any). @type {any} */
   let obj = input;
   if (typeof input === 'string') {
     if (input.length > MAX_LESSON_BYTES) fail('lesson', `is ${input.length} characters long; at most ${MAX_LESSON_BYTES} are allowed`);
@@ -207,6 +285,13 @@ export function parseLesson(input, env) {
   if (!Array.isArray(obj.steps) || !obj.steps.length) fail('steps', 'must be a non-empty list of steps');
   if (obj.steps.length > MAX_STEPS) fail('steps', `has ${obj.steps.length} steps; at most ${MAX_STEPS} are allowed`);
   const ids = new Set();
+  /**
+   * @param {any} s the step as parsed, not checked yet
+   * @param {string} p its path
+   * @param {string[]} fields the fields it may have
+   * @param {string} n its id when it gives none
+   * @returns {LessonStep}
+   */
   const parseStep = (s, p, fields, n) => {
     if (!isObj(s)) fail(p, 'must be an object with "title", "text", "setup" and "task"');
     only(s, fields, p);
@@ -235,15 +320,18 @@ export function parseLesson(input, env) {
     }
     return { id, title: stitle, text, parts, setup, task };
   };
-  const steps = obj.steps.map((s, i) => parseStep(s, `steps[${i}]`, STEP, `step-${i + 1}`));
+  /** @type {LessonStep[]} */
+  const steps = obj.steps.map((/** @type {unknown} */ s, /** @type {number} */ i) => parseStep(s, `steps[${i}]`, STEP, `step-${i + 1}`));
   // Optional steps (docs/lesson.md): side steps off the main sequence, each
   // reached from the step it names in `after`; the main steps keep their
   // numbers, and Next / Back pass them by.
+  /** @type {OptionalStep[]} */
   const optional = [];
   if (obj.optional !== undefined) {
     if (!Array.isArray(obj.optional)) fail('optional', 'must be a list of optional steps');
     if (steps.length + obj.optional.length > MAX_STEPS) fail('optional', `makes ${steps.length + obj.optional.length} steps; at most ${MAX_STEPS} are allowed`);
-    obj.optional.forEach((s, k) => {
+    // An optional step as parsed, not checked yet (hence any).
+    obj.optional.forEach((/** @type {any} */ s, /** @type {number} */ k) => {
       const p = `optional[${k}]`;
       const host = isObj(s) ? steps.findIndex((m) => m.id === s.after) : -1;
       if (isObj(s) && host < 0) fail(`${p}.after`, `must be the id of a step it follows (${steps.map((m) => m.id).join(', ')}), got ${JSON.stringify(s.after)}`);
