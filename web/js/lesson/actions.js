@@ -12,7 +12,8 @@ import { h } from '../shared/dom.js';
 import { fmt } from '../shared/number-format.js';
 import { getPath } from './placeholders.js';
 
-/** The page's field for a scenario path, for "Show the field". */
+/** The page's field for a scenario path, for "Show the field".
+ * @type {Record<string, string>} */
 const FIELDS = {
   'planner.mode': 'in-mode',
   'planner.disc_radius': 'in-disc',
@@ -25,11 +26,15 @@ const FIELDS = {
   'saturation.boundary': 'in-boundary',
 };
 
-/** Writes `v` at `path` in `doc`. */
+/** Writes `v` at `path` in `doc` (a path checkTask found in the step's scene).
+ * @param {Scenario} doc
+ * @param {string[]} path
+ * @param {unknown} v */
 function putPath(doc, path, v) {
+  /** @type {unknown} */
   let o = doc;
-  for (const k of path.slice(0, -1)) o = o[k];
-  o[path[path.length - 1]] = v;
+  for (const k of path.slice(0, -1)) o = /** @type {Record<string, unknown>} */ (o)[k];
+  /** @type {Record<string, unknown>} */ (o)[path[path.length - 1]] = v;
 }
 
 /**
@@ -38,12 +43,13 @@ function putPath(doc, path, v) {
  * `check(text)` is the lesson's checker of an `answer` task: it says
  * whether the typed text answers the question, and if not why.
  * @param {App} app
- * @param {any} task
+ * @param {import('./tasks.js').Task} task
  * @param {{check?: (text: string) => {ok: boolean, message: string}}} [hooks]
  * @returns {{nodes: HTMLElement[], sync: () => void}}
  */
 export function taskActions(app, task, hooks = {}) {
-  const btn = (text, onclick, extra = {}) => h('button', { type: 'button', class: 'lesson-action', text, onclick, ...extra });
+  /** @param {string} text @param {() => void} onclick @param {Record<string, string>} [extra] */
+  const btn = (text, onclick, extra = {}) => /** @type {HTMLButtonElement} */ (h('button', { type: 'button', class: 'lesson-action', text, onclick, ...extra }));
   const L = app.limits;
   let sync = () => {};
   /** @type {HTMLElement[]} */
@@ -77,6 +83,7 @@ export function taskActions(app, task, hooks = {}) {
       if (task.value !== undefined) {
         nodes.push(btn(`Set ${name} to ${task.value}`, () => app.edit((d) => putPath(d, task.path, task.value))));
       } else {
+        /** @param {number} sign */
         const by = (sign) => app.edit((d) => {
           const v = getPath(d, task.path);
           if (typeof v === 'number') putPath(d, task.path, v + sign * task.change);
@@ -96,6 +103,7 @@ export function taskActions(app, task, hooks = {}) {
     }
     case 'edit-set': {
       const f = task.field;
+      /** @param {number} sign */
       const by = (sign) => app.edit((d) => {
         const set = /** @type {Record<string, any>} */ (d.fuzzy.sets[task.set]);
         set[f] = Number(set[f]) + sign * task.change;
@@ -109,6 +117,7 @@ export function taskActions(app, task, hooks = {}) {
       break;
     }
     case 'edit-consequent': {
+      /** @param {boolean} away */
       const move = (away) => app.edit((d) => {
         for (const i of task.consequents) {
           const y = d.fuzzy.consequents[i];
@@ -127,6 +136,7 @@ export function taskActions(app, task, hooks = {}) {
       // A little past the task's distance (a metre is not always exactly
       // reached in floating point), and at least half a metre, to be seen.
       const step = Math.max(0.5, task.distance * 1.5);
+      /** @param {number} dx */
       const nudge = (dx) => {
         const fd = app.frame;
         app.moveObstacleTo(i, fd.obs[2 * i] + dx, fd.obs[2 * i + 1]);

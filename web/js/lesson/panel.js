@@ -8,9 +8,43 @@
 import { h } from '../shared/dom.js';
 import { formatValue, isRunSource } from './placeholders.js';
 
+/** @typedef {import('./validate.js').Lesson} Lesson */
+/** @typedef {import('./validate.js').OptionalStep} OptionalStep */
+/** @typedef {import('./placeholders.js').TextPart} TextPart */
+
+/**
+ * A live figure on the card: a placeholder's span and what it shows.
+ * @typedef {object} Figure
+ * @property {HTMLElement} el its span
+ * @property {string} source
+ * @property {string} format
+ * @property {string} group where it is: 'text', 'prompt' or 'done'
+ * @property {unknown} value the raw value shown (undefined: none yet)
+ * @property {string | null} text the text shown
+ * @property {boolean} stale read from a run that began before the last edit
+ * @property {boolean} frozen kept at its value from before the task's edit
+ */
+
+/**
+ * What the card's controls ask of the controller (index.js).
+ * @typedef {object} PanelHooks
+ * @property {() => void} back
+ * @property {() => void} next
+ * @property {() => void} leave
+ * @property {(i: number) => void} go
+ * @property {(k: number) => void} goOptional
+ * @property {() => void} resetRun
+ * @property {() => void} restage
+ * @property {(file: File) => void} loadFile
+ */
+
+/** The text's and the prompt's figures as they were (LessonPanel.values).
+ * @typedef {{f: Figure, value: unknown, stale: boolean}[]} Baseline */
+
 /** Where each highlight name lives on the page: an element id, and the
  *  ancestor to outline (so a canvas's caption is outlined with it). A name
- *  whose element is not on the page (e.g. a panel not built yet) is skipped. */
+ *  whose element is not on the page (e.g. a panel not built yet) is skipped.
+ * @type {Record<string, string[]>} */
 const PLACES = {
   scene: ['scene', '.scene-wrap'],
   legend: ['legend'],
@@ -36,6 +70,9 @@ const PLACES = {
   tune: ['tune-panel'],
 };
 
+/** The element outlined for the highlight `name`, or null.
+ * @param {string} name
+ * @returns {Element | null} */
 export function highlightElement(name) {
   const [id, up] = PLACES[name] ?? [];
   const el = id ? document.getElementById(id) : null;
@@ -44,12 +81,16 @@ export function highlightElement(name) {
 }
 
 export class LessonPanel {
-  /** `on` = {back, next, leave, go(i), goOptional(k), resetRun, restage, loadFile(file)} */
+  /** `on` = {back, next, leave, go(i), goOptional(k), resetRun, restage, loadFile(file)}
+   * @param {PanelHooks} on */
   constructor(on) {
     this.on = on;
+    /** @type {Figure[]} */
     this.figures = [];
+    /** @type {Element[]} */
     this.highlighted = [];
-    const btn = (text, cls, onclick, extra = {}) => h('button', { type: 'button', class: cls, text, onclick, ...extra });
+    /** @param {string} text @param {string} cls @param {() => void} onclick @param {Record<string, string>} [extra] */
+    const btn = (text, cls, onclick, extra = {}) => /** @type {HTMLButtonElement} */ (h('button', { type: 'button', class: cls, text, onclick, ...extra }));
     this.titleEl = h('h2', { id: 'lesson-title', class: 'lesson-step-title' });
     this.lessonName = h('span', { class: 'lesson-name' });
     this.counter = h('span', { class: 'lesson-counter', 'aria-live': 'off' });
@@ -81,7 +122,7 @@ export class LessonPanel {
     this.nextBtn = btn('Next →', 'primary', () => this.on.next(), { 'aria-keyshortcuts': 'ArrowRight' });
     this.leaveBtn = btn('Leave lesson', '', () => this.on.leave(), { 'aria-keyshortcuts': 'Escape', title: 'Back to your own scenario, as you left it (Esc)' });
     this.minBtn = btn('–', 'lesson-min', () => this.toggleMin(), { 'aria-label': 'Minimise the lesson', 'aria-expanded': 'true', title: 'Minimise / expand' });
-    const fileInput = h('input', { id: 'lesson-file', class: 'visually-hidden', type: 'file', accept: '.json,application/json' });
+    const fileInput = /** @type {HTMLInputElement} */ (h('input', { id: 'lesson-file', class: 'visually-hidden', type: 'file', accept: '.json,application/json' }));
     fileInput.addEventListener('change', () => {
       const f = fileInput.files?.[0];
       fileInput.value = '';
@@ -104,10 +145,11 @@ export class LessonPanel {
       h('label', { class: 'button-like link', for: 'lesson-file', title: 'Load a lesson file you wrote (docs/lesson.md)', text: 'Open a lesson file…' }),
       fileInput,
       h('span', { class: 'lesson-keys muted', text: '←/→ steps · Esc leaves' })));
-    this.root.addEventListener('keydown', (e) => this.onKey(e));
+    this.root.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => this.onKey(e));
     document.body.append(this.root);
   }
 
+  /** @param {KeyboardEvent} e */
   onKey(e) {
     const t = e.target;
     const typing = t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement;
@@ -117,6 +159,7 @@ export class LessonPanel {
     if (e.key === 'ArrowLeft') { e.preventDefault(); this.on.back(); }
   }
 
+  /** @param {boolean} [force] minimised or not; else the other way */
   toggleMin(force) {
     const min = force ?? !this.root.classList.contains('minimised');
     this.root.classList.toggle('minimised', min);
@@ -125,6 +168,7 @@ export class LessonPanel {
     this.minBtn.setAttribute('aria-expanded', String(!min));
   }
 
+  /** @param {boolean} open */
   show(open) {
     this.root.hidden = !open;
     document.body.classList.toggle('lesson-open', open);
@@ -132,7 +176,11 @@ export class LessonPanel {
   }
 
   /** Builds the card for step `i` of `lesson`, or, when `opt` is a number,
-   *  for its optional step `opt` (which follows step `i`). */
+   *  for its optional step `opt` (which follows step `i`).
+   * @param {Lesson} lesson
+   * @param {number} i
+   * @param {Set<number | string>} doneSet the done steps' keys (index.js doneKey)
+   * @param {number | null} [opt] */
   showStep(lesson, i, doneSet, opt = null) {
     const optional = lesson.optional ?? [];
     const step = opt === null ? lesson.steps[i] : optional[opt];
@@ -154,7 +202,7 @@ export class LessonPanel {
       });
       if (k === i && opt === null) b.setAttribute('aria-current', 'step');
       if (doneSet.has(k)) b.classList.add('done');
-      const extra = optional.map((o, j) => [o, j]).filter(([o]) => o.after === k).map(([o, j]) => {
+      const extra = optional.map((o, j) => /** @type {[OptionalStep, number]} */ ([o, j])).filter(([o]) => o.after === k).map(([o, j]) => {
         const done = doneSet.has(`optional-${j}`);
         const d = h('button', {
           type: 'button', class: 'lesson-opt-dot', text: '+', 'data-optional': o.id,
@@ -167,7 +215,7 @@ export class LessonPanel {
       });
       return h('li', {}, b, ...extra);
     }));
-    const offers = opt === null ? optional.map((o, j) => [o, j]).filter(([o]) => o.after === i) : [];
+    const offers = opt === null ? optional.map((o, j) => /** @type {[OptionalStep, number]} */ ([o, j])).filter(([o]) => o.after === i) : [];
     this.optionalBox.replaceChildren(...offers.map(([o, j]) => h('p', {},
       h('span', { class: 'lesson-optional-label', text: 'Optional side step: ' }),
       h('button', { type: 'button', class: 'link lesson-optional-go', text: `${o.title} →`, onclick: () => this.on.goOptional(j) }),
@@ -180,6 +228,7 @@ export class LessonPanel {
     this.taskBox.hidden = step.task.kind === 'none' && !step.task.promptParts;
     this.prompt.replaceChildren(...this.build(step.task.promptParts ?? [], 'prompt'));
     this.doneParts = step.task.doneParts ?? null;
+    /** The done state shown (null: not yet shown for this step). @type {boolean | null} */
     this.doneShown = null;
     this.setDone(false);
     this.backBtn.disabled = i === 0 && opt === null;
@@ -188,7 +237,8 @@ export class LessonPanel {
     this.body.scrollTop = 0;
   }
 
-  /** Marks the dot of main step `i` (or of optional step `opt`) done. */
+  /** Marks the dot of main step `i` (or of optional step `opt`) done.
+   * @param {number} i @param {number | null} opt @param {string} title */
   markDone(i, opt, title) {
     const item = this.dots.children[i];
     const dot = opt === null ? item?.firstElementChild : item?.querySelector('.lesson-opt-dot[aria-current]');
@@ -197,13 +247,15 @@ export class LessonPanel {
     dot.setAttribute('aria-label', opt === null ? `Step ${i + 1}: ${title} (done)` : `Optional step after step ${i + 1}: ${title} (done)`);
   }
 
-  /** Says that an optional step is being set up (the whole module loading), or clears it. */
+  /** Says that an optional step is being set up (the whole module loading), or clears it.
+   * @param {string | null} title */
   setLoading(title) {
     this.loading.hidden = title === null;
     this.loading.textContent = title === null ? '' : `Loading the general fuzzy engine for “${title}”…`;
   }
 
-  /** Text parts → nodes; each placeholder becomes a live figure span. */
+  /** Text parts → nodes; each placeholder becomes a live figure span.
+   * @param {TextPart[]} parts @param {string} group */
   build(parts, group) {
     return parts.map((p) => {
       if (typeof p === 'string') return document.createTextNode(p);
@@ -213,7 +265,8 @@ export class LessonPanel {
     });
   }
 
-  /** The text's and the prompt's figures as they are now (for `freeze`). */
+  /** The text's and the prompt's figures as they are now (for `freeze`).
+   * @returns {Baseline} */
   values() {
     return this.figures.filter((f) => f.group !== 'done').map((f) => ({ f, value: f.value, stale: f.stale }));
   }
@@ -223,6 +276,7 @@ export class LessonPanel {
    * the scene *before* the change: its figures keep the live values they had
    * then (`baseline`, from values()) and the text says so; the done text
    * carries the live figures of the scene now.
+   * @param {Baseline} baseline
    */
   freeze(baseline) {
     for (const { f, value, stale } of baseline) {
@@ -245,6 +299,7 @@ export class LessonPanel {
     this.actions.hidden = nodes.length === 0;
   }
 
+  /** @param {boolean} done */
   setDone(done) {
     if (done === this.doneShown) return;
     this.doneShown = done;
@@ -269,7 +324,8 @@ export class LessonPanel {
     }
   }
 
-  /** Fills every figure from `read(source)`; `stale` marks run figures. */
+  /** Fills every figure from `read(source)`; `stale` marks run figures.
+   * @param {(source: string) => unknown} read @param {boolean} stale */
   updateFigures(read, stale) {
     for (const f of this.figures) {
       if (f.frozen) continue;
@@ -294,6 +350,7 @@ export class LessonPanel {
     }
   }
 
+  /** @param {boolean} changed @param {boolean} stale */
   setNotes(changed, stale) {
     this.changedNote.hidden = !changed;
     this.staleNote.hidden = !stale;
@@ -301,7 +358,8 @@ export class LessonPanel {
 
   /** Outlines the step's panels, brings the first (what the step is about)
    *  into view with as many of the others as fit, and docks the card where
-   *  it hides least of them, the first above all. */
+   *  it hides least of them, the first above all.
+   * @param {string[]} names */
   highlight(names) {
     this.clearHighlights();
     const els = names.map(highlightElement).filter(Boolean);
@@ -334,12 +392,14 @@ export class LessonPanel {
   }
 
   /** Docks the card in the corner where it hides least of `els`, counting
-   *  the first (what the step is about) four times. */
+   *  the first (what the step is about) four times.
+   * @param {Element[]} els */
   dock(els) {
     if (this.sheet()) { this.root.dataset.dock = 'right'; this.root.dataset.dockV = 'bottom'; return; }
     const card = this.root.getBoundingClientRect();
     const W = document.documentElement.clientWidth, H = window.innerHeight;
     const rects = els.map((el) => el.getBoundingClientRect());
+    /** @param {number} x0 @param {number} y0 */
     const cover = (x0, y0) => {
       const x1 = x0 + card.width, y1 = y0 + card.height;
       let sum = 0;
@@ -350,6 +410,7 @@ export class LessonPanel {
       });
       return sum;
     };
+    /** @type {[string, string, number, number][]} */
     const corners = [
       ['right', 'bottom', W - 14 - card.width, H - 14 - card.height],
       ['left', 'bottom', 14, H - 14 - card.height],

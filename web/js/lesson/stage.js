@@ -17,6 +17,9 @@
 
 import { History } from '../shared/robot-history.js';
 
+/** What `stash` took out of the app, for `restore`.
+ * @typedef {ReturnType<typeof stash>} Stashed */
+
 /** Takes the user's run out of the app; returns what `restore` needs.
  * @param {App} app
  */
@@ -24,6 +27,7 @@ export function stash(app) {
   app.pause();
   // Whatever the user did last is saved before saving is switched off.
   app.persistNow();
+  /** @param {string} id */
   const $ = (id) => document.getElementById(id);
   const saved = {
     sim: app.sim,
@@ -57,9 +61,11 @@ export function stash(app) {
  * goes on from where it was (App.commit moves to the whole module's Sim
  * when a later edit needs the general engine).
  * @param {App} app
+ * @param {Stashed} saved
  */
 export function restore(app, saved) {
   app.pause();
+  /** @param {string} id */
   const $ = (id) => document.getElementById(id);
   const lessonSim = app.sim;
   app.sim = saved.sim;
@@ -96,14 +102,14 @@ function pickEditing(app, name) {
   if (i >= 0) app.fuzzy.pick(i);
 }
 
-/** @param {App} app */
+/** @param {App} app @param {number} speed @param {string} [value] the speed select's value */
 export function setSpeed(app, speed, value = String(speed)) {
   app.speed = speed;
   const sel = /** @type {HTMLSelectElement} */ (document.getElementById('speed-select'));
   if (sel && value !== undefined) sel.value = value;
 }
 
-/** @param {App} app */
+/** @param {App} app @param {boolean} on */
 export function setOverlay(app, on) {
   app.showOverlay = on;
   const box = /** @type {HTMLInputElement} */ (document.getElementById('chk-overlay'));
@@ -117,6 +123,9 @@ export function setOverlay(app, on) {
  * simulates up to t if needed. Without it, the run is simulated from t = 0
  * with the step API, which is the same state for a freshly set-up step.
  * @param {App} app
+ * @param {{seek?: (t: number) => number}} pg the console API (window.playground): its timeline's seek, if any
+ * @param {number | 'end'} t
+ * @returns {number}
  */
 export function seekTo(app, pg, t) {
   const d = app.doc;
@@ -140,7 +149,10 @@ export function atRunStart(app) {
 /**
  * Sets up a step's scene (see validate.js for `setup`): a fresh run of its
  * document, the robot explained, the time, the view, speed and overlay.
+ * Returns the time shown.
  * @param {App} app
+ * @param {{seek?: (t: number) => number}} pg the console API (window.playground), as seekTo
+ * @param {import('./validate.js').LessonSetup} setup
  */
 export function stage(app, pg, setup) {
   app.pause();

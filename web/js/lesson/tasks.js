@@ -30,7 +30,8 @@ export const TASK_KINDS = ['play', 'move-obstacle', 'edit-set', 'edit-consequent
  * @property {string} [source] answer: the live figure that answers
  * @property {number} [tolerance] answer
  * @property {string} [wrong] answer: what a wrong answer is told
- * @property {string} [controller] explain: which robot
+ * @property {ControllerKind} [controller] explain: which robot (an entry of
+ *   the scene's list, so a kind's name: a named robot is not one)
  * @property {import('./placeholders.js').TextPart[]} [promptParts]
  * @property {import('./placeholders.js').TextPart[]} [doneParts]
  */
