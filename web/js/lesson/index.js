@@ -25,6 +25,42 @@ import { stash, restore, stage, atRunStart } from './stage.js';
 import { hashFor } from '../shared/persist.js';
 import { taskActions } from './actions.js';
 
+/** @typedef {import('./validate.js').Lesson} Lesson */
+/** @typedef {import('./validate.js').LessonStep} LessonStep */
+/** @typedef {import('./validate.js').LessonEnv} LessonEnv */
+/** @typedef {import('./placeholders.js').RobotMetrics} RobotMetrics */
+/** @typedef {import('./tasks.js').LiveState} LiveState */
+
+/**
+ * The part of the console API (window.playground) the lesson reads and
+ * writes besides adding its own functions: the timeline's seek, the batch
+ * panel's state (once that panel is there), and `lessonReady`.
+ * @typedef {object} LessonConsole
+ * @property {(t: number) => number} [seek]
+ * @property {() => import('../batch/panel.js').BatchState} [batchState]
+ * @property {Promise<unknown>} [lessonReady] settles once a `#lesson=N` link has been opened
+ */
+
+/**
+ * The live state of the step shown (LessonController.step).
+ * @typedef {object} StepState
+ * @property {Scenario} setupDoc the document the step set up
+ * @property {string} setupJson its JSON
+ * @property {number} shown the time the step showed when set up
+ * @property {string} batchBase the batch panel's last run when the step was set up (batchKey)
+ * @property {string} runJson the document the current run began with
+ * @property {boolean} done
+ * @property {boolean} answered whether the checker has accepted an answer
+ * @property {string} key what the figures were last filled for (refresh)
+ * @property {number} [at] when they were last filled (performance.now)
+ * @property {boolean} [changed] whether the scene differs from the step's beyond the task's own edit
+ * @property {boolean} [stale] whether run figures mix old and new settings
+ * @property {import('./panel.js').Baseline} [baseline] the figures before the task's edit
+ */
+
+/** A whole run's metrics, kept while the document it ran is the same.
+ * @typedef {{json: string | null, metrics: RobotMetrics[] | null}} RunCache */
+
 export const DEFAULT_LESSON_URL = 'lessons/paper.json';
 /** Marks the browser-history entry the open lesson pushed. */
 const HISTORY_KEY = 'fuzzynavLesson';
@@ -41,6 +77,7 @@ export function hashLessonParam(hash = location.hash) {
   return null;
 }
 
+/** @param {string} hash @param {number | string} n a step's number or an optional step's id */
 function withLessonParam(hash, n) {
   const parts = hash.replace(/^#/, '').split('&').filter((p) => p && !p.startsWith('lesson='));
   parts.push(`lesson=${n}`);
@@ -48,11 +85,13 @@ function withLessonParam(hash, n) {
 }
 
 class LessonController {
-  /** @param {App} app */
+  /** @param {App} app @param {LessonConsole} pg */
   constructor(app, pg) {
     this.app = app;
     this.pg = pg;
+    /** @type {Lesson | null} */
     this.lesson = null;
+    /** @type {Lesson | null} */
     this.defaultLesson = null;
     this.index = 0;
     /** The optional step shown (index into lesson.optional), or null: a main step. @type {number | null} */
@@ -60,8 +99,11 @@ class LessonController {
     /** Bumped by every go: a step waiting for the whole module is dropped if another was asked for meanwhile. */
     this.goToken = 0;
     this.opened = false;
+    /** @type {import('./stage.js').Stashed | null} */
     this.saved = null;
+    /** The done steps: main ones by index, optional ones as `optional-K`. @type {Set<number | string>} */
     this.doneSet = new Set();
+    /** @type {StepState | null} */
     this.step = null; // per-step live state
     /** The card's buttons for the step's task (actions.js). @type {{nodes: HTMLElement[], sync: () => void} | null} */
     this.actions = null;
@@ -79,17 +121,21 @@ class LessonController {
       resetRun: () => { this.app.reset(); this.app.render(); },
       loadFile: (f) => this.loadFile(f),
     });
+    /** @type {LessonEnv} */
     this.env = {
       // The module's presets now (the whole module's list has `mamdani`).
       get presets() { return app.presetList.map((p) => p.name); },
       preset: (name) => app.wasm.preset(name),
       validate: (doc) => app.wasm.validate(doc),
     };
+    /** @type {RunCache} */
     this.runCache = { json: null, metrics: null };
+    /** @type {RunCache} */
     this.setupCache = { json: null, metrics: null };
     this.tick = this.tick.bind(this);
   }
 
+  /** @returns {Promise<Lesson>} */
   async defaultLessonData() {
     if (!this.defaultLesson) {
       const url = new URL(DEFAULT_LESSON_URL, document.baseURI);
@@ -105,9 +151,12 @@ class LessonController {
    *  scene is one only the whole module has (a preset such as `mamdani`, a
    *  general fuzzy controller), the whole module's presets and validator.
    *  Loading the whole module for that does not switch the page to it: a
-   *  step that needs it switches when it is entered (`goOptional`). */
+   *  step that needs it switches when it is entered (`goOptional`).
+   * @param {unknown} input a lesson, as text or parsed
+   * @returns {Promise<LessonEnv>} */
   async envFor(input) {
     if (this.app.whole) return this.env;
+    /** The lesson as parsed, not checked yet (parseLesson does that), hence any. @type {any} */
     let obj = input;
     if (typeof input === 'string') {
       try { obj = JSON.parse(input); } catch { return this.env; }
@@ -119,7 +168,8 @@ class LessonController {
     return { presets: full.presets().map((p) => p.name), preset: (name) => full.preset(name), validate: (doc) => full.validate(doc) };
   }
 
-  /** The step shown: a main step, or the optional one. */
+  /** The step shown: a main step, or the optional one.
+   * @returns {LessonStep} */
   current() {
     return this.opt === null ? this.lesson.steps[this.index] : this.lesson.optional[this.opt];
   }
@@ -129,7 +179,9 @@ class LessonController {
     return this.opt === null ? this.index : `optional-${this.opt}`;
   }
 
-  /** Opens `lesson` (default: the paper's) at step index `i`. */
+  /** Opens `lesson` (default: the paper's) at step index `i`.
+   * @param {number} [i]
+   * @param {Lesson | null} [lesson] */
   async open(i = 0, lesson = null) {
     if (this.backPending) await this.backPending;
     const data = lesson ?? this.lesson ?? await this.defaultLessonData();
@@ -155,13 +207,15 @@ class LessonController {
     return this.report();
   }
 
-  /** Opens the lesson (if it is not open) at optional step `k`. */
+  /** Opens the lesson (if it is not open) at optional step `k`.
+   * @param {number} k */
   async openOptional(k) {
     const data = this.lesson ?? await this.defaultLessonData();
     if (!this.opened) await this.open(data.optional[k].after, data);
     return this.goOptional(k);
   }
 
+  /** Goes to main step index `i` (clamped to the lesson's steps). @param {number} i */
   go(i) {
     if (!this.opened) return null;
     this.goToken += 1;
@@ -175,7 +229,8 @@ class LessonController {
    *  (the Mamdani step) first switches the page to the whole wasm module
    *  (App.useWholeModule), so the lean one is never handed it; the user's
    *  own run, put aside by stash(), stays as it was. Returns the report, or
-   *  a promise of it while the module loads. */
+   *  a promise of it while the module loads.
+   * @param {number} k */
   goOptional(k) {
     if (!this.opened) return null;
     const token = (this.goToken += 1);
@@ -196,7 +251,8 @@ class LessonController {
     });
   }
 
-  /** Sets `step` up and shows it on the card. */
+  /** Sets `step` up and shows it on the card.
+   * @param {LessonStep} step */
   enter(step) {
     this.panel.setLoading(null);
     const shown = stage(this.app, this.pg, step.setup);
@@ -223,7 +279,9 @@ class LessonController {
   }
 
   /** The checker of an `answer` task: the typed text against the task's
-   *  value, or its source's live value now. */
+   *  value, or its source's live value now.
+   * @param {string} text
+   * @returns {{ok: boolean, message: string}} */
   checkAnswer(text) {
     const task = this.current().task;
     if (!this.step || task.kind !== 'answer') return { ok: false, message: 'This step asks no question.' };
@@ -317,7 +375,8 @@ class LessonController {
     };
   }
 
-  /** Puts `lesson=N` into the URL hash, next to whatever else it holds. */
+  /** Puts `lesson=N` into the URL hash, next to whatever else it holds.
+   * @param {number | string} n a step's number or an optional step's id */
   setHash(n) {
     // While the lesson is open the app does not save, so its own `#s=…`
     // stays in the URL; the lesson only adds or drops `lesson=N`.
@@ -326,6 +385,7 @@ class LessonController {
     if (location.hash !== next) history.replaceState(history.state, '', next);
   }
 
+  /** @param {File} file */
   async loadFile(file) {
     const text = await file.text();
     try {
@@ -335,7 +395,8 @@ class LessonController {
     }
   }
 
-  /** Validates and opens a lesson (JSON text or object) at its first step. */
+  /** Validates and opens a lesson (JSON text or object) at its first step.
+   * @param {unknown} input */
   async load(input) {
     const lesson = parseLesson(input, await this.envFor(input));
     // A main step whose scene has a general fuzzy controller is run by the
@@ -355,6 +416,10 @@ class LessonController {
     return s && s.summary ? { summary: s.summary, config: s.config } : null;
   }
 
+  /** The metrics of `doc` (whose JSON is `json`) run to the end, from
+   *  `cache` while it is the same document.
+   * @param {RunCache} cache @param {string} json @param {Scenario} doc
+   * @returns {RobotMetrics[]} */
   wholeRun(cache, json, doc) {
     if (cache.json !== json) {
       cache.json = json;
@@ -363,12 +428,14 @@ class LessonController {
     return cache.metrics;
   }
 
-  /** A snapshot of everything a figure can read. */
+  /** A snapshot of everything a figure can read.
+   * @returns {import('./placeholders.js').Snapshot & {json: string, step: LessonStep}} */
   snapshot() {
     const app = this.app;
     const sim = app.sim;
     const step = this.current();
     const sources = [...this.panel.figures.map((f) => f.source), ...(step.task.source ? [step.task.source] : [])];
+    /** @param {string} head */
     const needs = (head) => sources.some((s) => s.startsWith(head + '.'));
     const json = JSON.stringify(app.doc);
     return {
@@ -398,7 +465,8 @@ class LessonController {
     requestAnimationFrame(this.tick);
   }
 
-  /** Re-reads the live figures and the task when anything they depend on changed. */
+  /** Re-reads the live figures and the task when anything they depend on changed.
+   * @param {boolean} force */
   refresh(force) {
     if (!this.opened || !this.step) return;
     const app = this.app;
@@ -432,6 +500,7 @@ class LessonController {
     }
   }
 
+  /** @param {string} bk the batch panel's last run (batchKey) @returns {LiveState} */
   liveFor(bk) {
     const app = this.app;
     return {
@@ -445,6 +514,7 @@ class LessonController {
     };
   }
 
+  /** @param {LiveState} live */
   checkTask(live) {
     const step = this.current();
     if (this.step.done || step.task.kind === 'none') return;
@@ -490,16 +560,19 @@ class LessonController {
 
 /** Installs lesson mode on the app and the console API; opens `#lesson=N`.
  * @param {App} app
+ * @param {LessonConsole} pg the console API (window.playground)
  */
 export function installLesson(app, pg) {
   const ctl = new LessonController(app, pg);
   // Step numbers from the console are checked like every other input.
+  /** @param {any} n what the console was given, checked here (hence any) @param {string} name */
   const stepIndex = async (n, name) => {
     const count = (ctl.lesson ?? await ctl.defaultLessonData()).steps.length;
     if (!Number.isInteger(n) || n < 1 || n > count) throw new Error(`${name}: n must be a whole number from 1 to ${count}, got ${JSON.stringify(n)}`);
     return n - 1;
   };
-  /** The optional step whose id `n` is, or -1. */
+  /** The optional step whose id `n` is, or -1.
+   * @param {unknown} n */
   const optionalIndex = async (n) => {
     if (typeof n !== 'string') return -1;
     return (ctl.lesson ?? await ctl.defaultLessonData()).optional.findIndex((s) => s.id === n);
@@ -508,6 +581,7 @@ export function installLesson(app, pg) {
   Object.assign(pg, {
     lesson: () => ctl.report(),
     lessonOpen: open,
+    /** @param {unknown} n a step's number or an optional step's id */
     lessonGo: async (n) => {
       const k = await optionalIndex(n);
       if (k >= 0) return ctl.openOptional(k);
@@ -517,7 +591,7 @@ export function installLesson(app, pg) {
     lessonNext: () => ctl.next(),
     lessonBack: () => ctl.back(),
     lessonLeave: () => ctl.leave(),
-    lessonLoad: (input) => ctl.load(input),
+    lessonLoad: (/** @type {unknown} */ input) => ctl.load(input),
   });
   const button = document.getElementById('btn-lesson');
   button?.addEventListener('click', () => {
@@ -528,6 +602,7 @@ export function installLesson(app, pg) {
     const param = hashLessonParam();
     if (param === null) return null;
     const n = Number(param);
+    /** @param {number} i */
     const go = (i) => (ctl.opened ? Promise.resolve(ctl.go(i)) : ctl.open(i));
     return ctl.defaultLessonData().then((lesson) => {
       const k = (ctl.lesson ?? lesson).optional.findIndex((s) => s.id === param);

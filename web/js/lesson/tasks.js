@@ -67,7 +67,7 @@ export function readAnswer(text) {
  * number to compare with (the task's `value`, or its `source` read live).
  * Returns {ok, message}: a refusal says why in one line (the lesson's own
  * `wrong` text for a wrong number).
- * @param {{tolerance: number, wrong: string}} task
+ * @param {Pick<Task, 'tolerance' | 'wrong'>} task an `answer` task (checkTask gives it both)
  * @param {string} text
  * @param {number | undefined} expected
  * @returns {{ok: boolean, message: string}}
