@@ -26,7 +26,9 @@ import { fullWasmUrls } from '../wasm-full.js';
  */
 
 /**
- * A job for a pool worker: the wasm export `fn` called with `args`.
+ * A job for a pool worker: the wasm export `fn` called with `args`. The
+ * arguments, and the answer, are whatever that export takes and gives,
+ * structured-cloned through a message: any.
  * @typedef {{fn: string, args: any[]}} PoolJob
  */
 
@@ -177,7 +179,7 @@ export class WorkerPool {
    * Runs `jobs` (each `{fn, args}`) on `n` workers, handing the next job to
    * whichever worker is idle. `onProgress(finished, total, result, index)` is
    * called after every job. Resolves to the results in job order.
-   * @param {{fn: string, args: any[]}[]} jobs
+   * @param {PoolJob[]} jobs
    * @param {number} n
    * @param {(finished: number, total: number, result: any, index: number) => void} [onProgress]
    * @param {{what?: string}} [options]
@@ -250,11 +252,11 @@ export class WorkerPool {
    * Runs batch episodes 0..config.episodes of the base scenario `base` on `n`
    * workers (`runEpisodes` on contiguous ranges). `onProgress(done, total)`
    * counts episodes. Resolves to every episode's result in index order.
-   * @param {any} config the batch configuration (wasm `validateBatchConfig`)
+   * @param {import('./panel.js').BatchConfig} config the batch configuration (wasm `validateBatchConfig`)
    * @param {number} n
    * @param {(done: number, total: number) => void} [onProgress]
    * @param {Scenario} [base]
-   * @returns {Promise<any[]>}
+   * @returns {Promise<EpisodeResult[]>}
    */
   async runAll(config, n, onProgress = () => {}, base = undefined) {
     const total = config.episodes;
@@ -273,11 +275,11 @@ export class WorkerPool {
    * i) on the base scenario `base` on `n` workers, each job one contiguous
    * slice (`runFieldEpisodes`), cut as `runAll` cuts random episodes.
    * Resolves to every episode's result in index order.
-   * @param {any[]} fields
+   * @param {import('./panel.js').Fields} fields
    * @param {number} n
    * @param {(done: number, total: number) => void} onProgress
    * @param {Scenario} base
-   * @returns {Promise<any[]>}
+   * @returns {Promise<EpisodeResult[]>}
    */
   async runFields(fields, n, onProgress, base) {
     const total = fields.length;
