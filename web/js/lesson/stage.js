@@ -19,6 +19,9 @@
 
 import { History } from '../shared/robot-history.js';
 
+/** What `stash` took out of the app, for `restore`.
+ * @typedef {ReturnType<typeof stash>} Stashed */
+
 /** Takes the user's run out of the app; returns what `restore` needs.
  * @param {App} app
  */
@@ -26,6 +29,7 @@ export function stash(app) {
   app.pause();
   // Whatever the user did last is saved before saving is switched off.
   app.persistNow();
+  /** @param {string} id */
   const $ = (id) => document.getElementById(id);
   const saved = {
     /** @type {import('../app.js').Run | null} */
@@ -57,9 +61,11 @@ export function stash(app) {
  * goes on from where it was (App.commit moves to the whole module's Sim
  * when a later edit needs the general engine).
  * @param {App} app
+ * @param {Stashed} saved
  */
 export function restore(app, saved) {
   app.pause();
+  /** @param {string} id */
   const $ = (id) => document.getElementById(id);
   const lesson = app.swapRun(saved.run);
   lesson.sim.free();
@@ -115,6 +121,9 @@ export function setOverlay(app, on) {
  * simulates up to t if needed. Without it, the run is simulated from t = 0
  * with the step API, which is the same state for a freshly set-up step.
  * @param {App} app
+ * @param {{seek?: (t: number) => number}} pg the console API (window.playground): its timeline's seek, if any
+ * @param {number | 'end'} t
+ * @returns {number}
  */
 export function seekTo(app, pg, t) {
   const d = app.doc;
@@ -138,7 +147,10 @@ export function atRunStart(app) {
 /**
  * Sets up a step's scene (see validate.js for `setup`): a fresh run of its
  * document, the robot explained, the time, the view, speed and overlay.
+ * Returns the time shown.
  * @param {App} app
+ * @param {{seek?: (t: number) => number}} pg the console API (window.playground), as seekTo
+ * @param {import('./validate.js').LessonSetup} setup
  */
 export function stage(app, pg, setup) {
   app.pause();
