@@ -318,6 +318,7 @@ export class Panels {
     if (!plan) { this.explain.replaceChildren(); return; }
     const deg = (v) => fmtDeg(v);
     const th = plan.theta.map((v, k) => `θ${k + 1} = ${deg(v)}`).join(', ');
+    /** @type {HTMLElement[]} */
     const lines = [h('h3', {}, h('span', { class: `dot dot-${kind}` }), `Why the ${entry === undefined ? kind : ctlName(entry)} robot turns`)];
     const I = plan.index;
     const n2 = plan.theta.length;

@@ -2,15 +2,30 @@
 // Small DOM helpers. Text always goes in through textContent, never innerHTML:
 // scenario names and set labels come from imported files and links.
 
-/** Creates an element with attributes and children (strings become text nodes). */
+/** What `h` puts in an element: a node, or text (a string or a number);
+ *  null, undefined and false are left out, and arrays are flattened.
+ *  @typedef {Node | string | number | boolean | null | undefined | Child[]} Child */
+
+/**
+ * Creates an element with attributes and children (strings become text nodes).
+ * `attrs` are of any kind: 'class' and 'text' set className and
+ * textContent, 'on…' functions become listeners, a non-string value whose
+ * name is a property of the element sets that property, and anything else
+ * becomes an attribute (true: present and empty; null, undefined, false: absent).
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {Record<string, unknown>} [attrs]
+ * @param {...Child} children
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 export function h(tag, attrs = {}, ...children) {
   const el = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
     if (v === undefined || v === null || v === false) continue;
-    if (k === 'class') el.className = v;
-    else if (k === 'text') el.textContent = v;
-    else if (k.startsWith('on') && typeof v === 'function') el.addEventListener(k.slice(2), v);
-    else if (k in el && typeof v !== 'string') el[k] = v;
+    if (k === 'class') el.className = String(v);
+    else if (k === 'text') el.textContent = String(v);
+    else if (k.startsWith('on') && typeof v === 'function') el.addEventListener(k.slice(2), /** @type {EventListener} */ (v));
+    else if (k in el && typeof v !== 'string') /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (el))[k] = v;
     else el.setAttribute(k, v === true ? '' : String(v));
   }
   for (const c of children.flat()) {
@@ -20,11 +35,20 @@ export function h(tag, attrs = {}, ...children) {
   return el;
 }
 
+/**
+ * The first element under `root` that matches `sel`, or null. Typed as any
+ * HTMLElement: the page's selectors are ids of elements it made itself
+ * (index.html), whose kind each caller knows.
+ * @param {string} sel
+ * @param {ParentNode} [root]
+ * @returns {HTMLElement | null}
+ */
 export const $ = (sel, root = document) => root.querySelector(sel);
 
 // Canvas sizes come from one ResizeObserver instead of getBoundingClientRect
 // on every frame: reading layout right after the frame's DOM writes (time
 // readout, tables) would force a synchronous layout each time.
+/** @type {WeakMap<Element, {w: number, h: number}>} */
 const sizes = new WeakMap();
 const observer = new ResizeObserver((entries) => {
   for (const e of entries) {
@@ -36,7 +60,10 @@ const observer = new ResizeObserver((entries) => {
 });
 
 /** Sets a canvas's backing store to its CSS size × devicePixelRatio; returns
- *  {w, h, dpr, changed} in CSS pixels. */
+ *  {w, h, dpr, changed} in CSS pixels.
+ * @param {HTMLCanvasElement} canvas
+ * @returns {{w: number, h: number, dpr: number, changed: boolean}}
+ */
 export function fitCanvas(canvas) {
   const dpr = Math.min(window.devicePixelRatio || 1, 3);
   let size = sizes.get(canvas);
@@ -66,8 +93,14 @@ export function fitCanvas(canvas) {
 // past that rate wait for the window to clear instead of being lost.
 const DOWNLOADS_PER_WINDOW = 10;
 const DOWNLOAD_WINDOW_MS = 1000;
+/** When each recent download left (or is booked to), performance.now() ms.
+ * @type {number[]} */
 const recentDownloads = [];
 
+/**
+ * @param {string} filename
+ * @param {Blob} blob
+ */
 function startDownload(filename, blob) {
   const url = URL.createObjectURL(blob);
   const a = h('a', { href: url, download: filename });
@@ -81,6 +114,9 @@ function startDownload(filename, blob) {
  * Triggers a download of `text` (a string or Blob) as a file. The Blob is made
  * now, so a download that has to wait for Chromium's rate still saves what
  * was asked for at the click.
+ * @param {string} filename
+ * @param {string | Blob} text
+ * @param {string} [type] the MIME type of a string's Blob
  */
 export function download(filename, text, type = 'application/json') {
   const blob = text instanceof Blob ? text : new Blob([text], { type });
@@ -100,7 +136,11 @@ export function download(filename, text, type = 'application/json') {
  *  dots and dashes go, so a name such as ".." cannot make a hidden file or a
  *  path step (the browser would replace it with a name of its own); what
  *  is left empty becomes "scenario". At most 60 characters, never cut inside
- *  one. */
+ *  one.
+ * @param {string | null | undefined} name
+ * @param {string} ext appended as it is (with its dot, or '' for none)
+ * @returns {string}
+ */
 export function safeFileName(name, ext) {
   const cleaned = String(name || 'scenario').normalize('NFC')
     .replace(/[^\p{L}\p{M}\p{N}._-]+/gu, '-')
@@ -120,6 +160,7 @@ let hinting = false;
 export function installScrollHints() {
   if (hinting) return;
   hinting = true;
+  /** @param {HTMLElement} wrap */
   const check = (wrap) => {
     const over = wrap.scrollWidth > wrap.clientWidth + 1;
     const value = over ? 'true' : 'false';
@@ -129,6 +170,7 @@ export function installScrollHints() {
   // mark is set on the next frame: set inside the callback, its caption
   // would resize the wrap again within the same frame (a ResizeObserver loop).
   const resize = new ResizeObserver((entries) => {
+    /** @type {Set<HTMLElement>} */
     const wraps = new Set();
     for (const e of entries) {
       const wrap = e.target.classList.contains('table-wrap') ? e.target : e.target.closest('.table-wrap');
@@ -136,9 +178,13 @@ export function installScrollHints() {
     }
     requestAnimationFrame(() => wraps.forEach(check));
   });
+  /** @type {WeakSet<HTMLElement>} */
   const watched = new WeakSet();
+  /** @param {HTMLElement} root */
   const watch = (root) => {
-    const wraps = root.classList?.contains('table-wrap') ? [root] : [...(root.querySelectorAll?.('.table-wrap') ?? [])];
+    // The wraps are the page's own <div class="table-wrap">s.
+    const wraps = root.classList?.contains('table-wrap') ? [root]
+      : /** @type {HTMLElement[]} */ ([...(root.querySelectorAll?.('.table-wrap') ?? [])]);
     for (const wrap of wraps) {
       if (watched.has(wrap)) continue;
       watched.add(wrap);
