@@ -79,7 +79,7 @@ export class Scene {
   }
 
   /**
-   * @param {MouseEvent} e
+   * @param {MouseEvent | Touch} e a pointer event, or a touch (scene/pointer.js)
    * @returns {[number, number]} canvas pixels
    */
   eventPos(e) {

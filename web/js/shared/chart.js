@@ -198,6 +198,10 @@ export function drawLegend(ctx, entries, x1, y0) {
 export function logTicks(lo, hi, max) {
   if (!Number.isFinite(lo) || !Number.isFinite(hi) || !(hi > lo)) return [];
   const cap = Math.max(2, Math.floor(max));
+  /** Every multiple of `step` (in decades) within [lo, hi].
+   * @param {number} step
+   * @returns {number[]}
+   */
   const decades = (step) => {
     const out = [];
     for (let k = Math.ceil(lo / step - 1e-9); k * step <= hi + 1e-9; k += 1) out.push(k * step);

@@ -5,21 +5,31 @@
 
 import { h } from './dom.js';
 
+/** @type {((err: unknown) => void)[]} */
 const listeners = [];
 let shown = 0;
 
-/** Registers a callback run on every failure (the app pauses itself). */
+/** Registers a callback run on every failure (the app pauses itself).
+ * @param {(err: unknown) => void} fn called with what failed
+ */
 export function onFailure(fn) {
   listeners.push(fn);
 }
 
+/** The banner's one-line message and its details, from whatever was thrown.
+ * @param {unknown} err
+ * @returns {{message: string, detail: string}}
+ */
 function describe(err) {
   if (err instanceof Error) return { message: err.message || String(err), detail: err.stack || String(err) };
   if (err && typeof err === 'object' && 'message' in err) return { message: String(err.message), detail: String(err.message) };
   return { message: String(err), detail: String(err) };
 }
 
-/** Shows the failure banner (idempotent: later failures are appended). */
+/** Shows the failure banner (idempotent: later failures are appended).
+ * @param {unknown} err what was thrown or rejected (an Error, a message, anything)
+ * @param {string} [context] the banner's title
+ */
 export function showFailure(err, context = 'Something went wrong') {
   const { message, detail } = describe(err);
   const box = document.getElementById('failure');

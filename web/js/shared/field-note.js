@@ -21,7 +21,10 @@ const shown = new Map();
 let frame = 0;
 let counter = 0;
 
-/** The id of the note of `el`, made once per element. */
+/** The id of the note of `el`, made once per element.
+ * @param {HTMLElement} el
+ * @returns {string}
+ */
 function noteId(el) {
   if (!el.dataset.noteId) {
     counter += 1;
@@ -30,6 +33,10 @@ function noteId(el) {
   return el.dataset.noteId;
 }
 
+/** Puts `note` just under `el` (or above it), or hides it while `el` is.
+ * @param {HTMLElement} el
+ * @param {HTMLElement} note
+ */
 function place(el, note) {
   const r = el.getBoundingClientRect();
   const visible = r.width > 0 || r.height > 0;

@@ -8,9 +8,15 @@
 
 const SLOTS = [0, 16, -16, 32, -32, 48, -48];
 
+/** A box in canvas CSS pixels: x0 ≤ x1, y0 ≤ y1.
+ *  @typedef {{x0: number, y0: number, x1: number, y1: number}} Box */
+/** A placed or reserved box and the text it holds ('' for a reserved one).
+ *  @typedef {Box & {text: string}} LabelBox */
+
 export class LabelPlacer {
   constructor() {
-    /** Boxes placed this frame: {text, x0, y0, x1, y1} in canvas CSS pixels. */
+    /** Boxes placed this frame: {text, x0, y0, x1, y1} in canvas CSS pixels.
+     * @type {LabelBox[]} */
     this.boxes = [];
   }
 
@@ -21,7 +27,13 @@ export class LabelPlacer {
     this.h = h;
   }
 
-  /** Reserves a box without moving it (things drawn that labels must avoid). */
+  /** Reserves a box without moving it (things drawn that labels must avoid).
+   * @param {number} x0
+   * @param {number} y0
+   * @param {number} x1
+   * @param {number} y1
+   * @param {string} [text]
+   */
   reserve(x0, y0, x1, y1, text = '') {
     this.boxes.push({ text, x0, y0, x1, y1 });
   }
@@ -31,6 +43,13 @@ export class LabelPlacer {
    * `align` ('left' | 'center' | 'right') and a middle baseline: returns
    * the anchor {x, y} to draw at, and records the box. A label that would
    * stick out of the canvas is moved inside it.
+   * @param {string} text
+   * @param {number} x
+   * @param {number} y
+   * @param {number} width
+   * @param {number} height
+   * @param {'left' | 'center' | 'right'} align
+   * @returns {{x: number, y: number}}
    */
   place(text, x, y, width, height, align) {
     let x0 = align === 'left' ? x : align === 'right' ? x - width : x - width / 2;
@@ -50,6 +69,11 @@ export class LabelPlacer {
   }
 }
 
+/** Whether two boxes share some area (touching edges do not count).
+ * @param {Box} a
+ * @param {Box} b
+ * @returns {boolean}
+ */
 export function overlaps(a, b) {
   return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
 }

@@ -6,7 +6,11 @@
 // 1 column 1". Shown after a title, that reads "notjson.json: is invalid: …",
 // which does not say what is invalid, so the page supplies the subject.
 
-/** `message` with `subject` in front when it has none ("is …", "must …", "expected …"). */
+/** `message` with `subject` in front when it has none ("is …", "must …", "expected …").
+ * @param {string | null | undefined} message
+ * @param {string} subject what the message is about ("the file", "it")
+ * @returns {string}
+ */
 export function withSubject(message, subject) {
   const text = String(message ?? '').trim();
   // serde's syntax errors: the text is not JSON (or is cut short).

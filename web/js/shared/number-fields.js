@@ -9,7 +9,10 @@
 
 import { fmt } from './number-format.js';
 
-/** The visible name of a field: its label's first text (e.g. "t_max [s]"). */
+/** The visible name of a field: its label's first text (e.g. "t_max [s]").
+ * @param {HTMLElement} input
+ * @returns {string}
+ */
 export function fieldName(input) {
   const label = input.closest('label');
   const span = label?.querySelector('span');
@@ -27,7 +30,13 @@ export function clamp(v, lo, hi) {
   return Math.min(hi, Math.max(lo, v));
 }
 
-/** "15 is above the maximum 10, so 10 is used." */
+/** "15 is above the maximum 10, so 10 is used."
+ * @param {number} typed
+ * @param {number} used
+ * @param {number} lo
+ * @param {number} hi
+ * @returns {string}
+ */
 export function clampNote(typed, used, lo, hi) {
   const why = typed > hi ? `above the maximum ${fmt(hi, 6)}` : typed < lo ? `below the minimum ${fmt(lo, 6)}` : 'out of range';
   return `${fmt(typed, 6)} is ${why}, so ${fmt(used, 6)} is used.`;
@@ -57,7 +66,10 @@ export function installDecimalComma(app) {
   }, true);
 }
 
-/** Decimals of a step such as 0.05 (2) or 10 (0). */
+/** Decimals of a step such as 0.05 (2) or 10 (0).
+ * @param {number} step
+ * @returns {number}
+ */
 function stepDecimals(step) {
   const text = String(step);
   const e = text.match(/e-(\d+)$/);

@@ -70,6 +70,7 @@ export function piLabel(v) {
   if (r === 0) return '0';
   const sign = r < 0 ? '−' : '';
   const n = Math.abs(r);
+  /** @type {Record<number, string>} */
   const table = { 1: 'π/4', 2: 'π/2', 3: '3π/4', 4: 'π', 6: '3π/2', 8: '2π' };
   return sign + (table[n] || `${n}π/4`);
 }
@@ -81,6 +82,7 @@ export function piLabel(v) {
  * @returns {number[]}
  */
 export function ticks(lo, hi, step) {
+  /** @type {number[]} */
   const out = [];
   if (!(step > 0) || !Number.isFinite(lo) || !Number.isFinite(hi)) return out;
   const k0 = Math.ceil(lo / step - 1e-9), k1 = Math.floor(hi / step + 1e-9);

@@ -7,16 +7,35 @@
 export const STORAGE_KEY = 'fuzzynav.scenario.v1';
 export const CORRUPT_KEY = 'fuzzynav.scenario.unreadable';
 
+/** Where the scenario is kept: a URL hash and a storage.
+ *  @typedef {{hash: string, storage: Pick<Storage, 'getItem' | 'setItem'>}} Where */
+/** A scenario that could not be read: where from, why, and its text.
+ *  @typedef {{source: 'link' | 'storage', error: string, raw: string}} Problem */
+/**
+ * What to start with. `doc` is null only with `wants` (the text needs the
+ * whole module); `source` says where `doc` came from.
+ * @typedef {object} Initial
+ * @property {Scenario | null} doc
+ * @property {'link' | 'storage' | 'default'} source
+ * @property {Problem[]} problems
+ * @property {boolean} [wants]
+ */
+
 /**
  * Where the scenario is kept: the page's URL hash and localStorage. Getters,
  * so that a disabled storage throws where it is read (inside the try below).
  * The unit tests, which have no browser, pass their own `{hash, storage}`.
+ * @type {Where}
  */
 const PAGE = {
   get hash() { return location.hash; },
   get storage() { return localStorage; },
 };
 
+/** `text` as UTF-8, in base64url without padding.
+ * @param {string} text
+ * @returns {string}
+ */
 export function base64urlEncode(text) {
   const bytes = new TextEncoder().encode(text);
   let bin = '';
@@ -26,7 +45,10 @@ export function base64urlEncode(text) {
   return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
 
-/** Decodes base64url to text; throws on bad characters or invalid UTF-8. */
+/** Decodes base64url to text; throws on bad characters or invalid UTF-8.
+ * @param {string} s
+ * @returns {string}
+ */
 export function base64urlDecode(s) {
   if (!/^[A-Za-z0-9_-]*$/.test(s)) throw new Error('the link\'s scenario is not valid base64url');
   const b64 = s.replace(/-/g, '+').replace(/_/g, '/') + '==='.slice((s.length + 3) % 4);
@@ -40,7 +62,10 @@ export function base64urlDecode(s) {
   return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
 }
 
-/** The `s` parameter of the hash, or null when the hash holds no scenario. */
+/** The `s` parameter of the hash, or null when the hash holds no scenario.
+ * @param {string} [hash]
+ * @returns {string | null}
+ */
 export function hashScenarioParam(hash = location.hash) {
   const body = hash.replace(/^#/, '');
   if (!body) return null;
@@ -51,10 +76,18 @@ export function hashScenarioParam(hash = location.hash) {
   return null;
 }
 
+/** The URL hash that holds the scenario `json`.
+ * @param {string} json
+ * @returns {string}
+ */
 export function hashFor(json) {
   return '#s=' + base64urlEncode(json);
 }
 
+/** The saved scenario's text, or null when there is none (or no storage).
+ * @param {Where} [where]
+ * @returns {string | null}
+ */
 export function readStorage(where = PAGE) {
   try {
     return where.storage.getItem(STORAGE_KEY);
@@ -63,6 +96,11 @@ export function readStorage(where = PAGE) {
   }
 }
 
+/** Saves the scenario's text; returns whether the storage took it.
+ * @param {string} json
+ * @param {Where} [where]
+ * @returns {boolean}
+ */
 export function writeStorage(json, where = PAGE) {
   try {
     where.storage.setItem(STORAGE_KEY, json);
@@ -72,7 +110,10 @@ export function writeStorage(json, where = PAGE) {
   }
 }
 
-/** Moves an unreadable entry aside so it is not lost when the next edit saves. */
+/** Moves an unreadable entry aside so it is not lost when the next edit saves.
+ * @param {string} raw
+ * @param {Where} [where]
+ */
 export function keepUnreadable(raw, where = PAGE) {
   try {
     where.storage.setItem(CORRUPT_KEY, raw);
@@ -85,8 +126,14 @@ export function keepUnreadable(raw, where = PAGE) {
  * `wants(text)`: whether a text needs another module than `wasm` (a general
  * fuzzy controller on the lean one); the first that does is not parsed but
  * answered with `{wants: true}`, and the caller asks again on that module.
+ * @param {Pick<LeanWasm, 'parseScenario' | 'preset'>} wasm
+ * @param {string} defaultPreset a preset's name
+ * @param {Where} [where]
+ * @param {((text: string) => boolean) | null} [wants]
+ * @returns {Initial}
  */
 export function loadInitial(wasm, defaultPreset, where = PAGE, wants = null) {
+  /** @type {Problem[]} */
   const problems = [];
   const param = hashScenarioParam(where.hash);
   if (param !== null) {

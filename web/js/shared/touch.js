@@ -14,6 +14,8 @@
 /**
  * Calls `claims(touchEvent)` on every touchstart of `canvas`; when it returns
  * true, the touch belongs to the canvas and does not scroll the page.
+ * @param {HTMLCanvasElement} canvas
+ * @param {(e: TouchEvent) => boolean} claims
  */
 export function claimTouches(canvas, claims) {
   canvas.addEventListener('touchstart', (e) => {

@@ -21,11 +21,34 @@
 
 const LIMIT = 200;
 
+/** 'edit': through App.commit; 'replace': through App.replaceDoc.
+ *  @typedef {'edit' | 'replace'} ChangeKind */
+/**
+ * One undo step. `source` is what its edits came from while it is `open`:
+ * 'gesture' (a drag), the text field typed in, or null (a change of its own).
+ * @typedef {object} UndoEntry
+ * @property {ChangeKind} kind
+ * @property {Scenario} before
+ * @property {Scenario} after
+ * @property {boolean} open
+ * @property {'gesture' | Element | null} source
+ */
+/** The two stacks of a scope (openScope, restoreScope).
+ *  @typedef {{done: UndoEntry[], undone: UndoEntry[]}} Scope */
+
+/** Whether two documents are the same (as JSON).
+ * @param {Scenario} a
+ * @param {Scenario} b
+ * @returns {boolean}
+ */
 function same(a, b) {
   return JSON.stringify(a) === JSON.stringify(b);
 }
 
-/** Whether keyboard focus is somewhere the browser undoes text itself. */
+/** Whether keyboard focus is somewhere the browser undoes text itself.
+ * @param {EventTarget | null} target
+ * @returns {boolean}
+ */
 function editsText(target) {
   if (!(target instanceof Element)) return false;
   if (target instanceof HTMLElement && target.isContentEditable) return true;
@@ -36,7 +59,9 @@ function editsText(target) {
   return false;
 }
 
-/** The text field that has the keyboard focus, or null. */
+/** The text field that has the keyboard focus, or null.
+ * @returns {Element | null}
+ */
 function focusedTextField() {
   const focus = document.activeElement;
   return editsText(focus) ? focus : null;
@@ -44,10 +69,10 @@ function focusedTextField() {
 
 export class UndoStack {
   /**
-   * @param apply `(doc, kind) => void`: puts a document back (kind 'edit' or
+   * @param {(doc: Scenario, kind: ChangeKind) => void} apply puts a document back (kind 'edit' or
    *   'replace'); it must not call `record` (the stack is muted meanwhile).
-   * @param onChange called after every change of what can be undone.
-   * @param textFocus `() => field or null`: the text field being typed in,
+   * @param {() => void} [onChange] called after every change of what can be undone.
+   * @param {() => Element | null} [textFocus] the text field being typed in,
    *   whose edits fold into one entry; the page's focused field by default
    *   (the unit tests, which have no document, pass their own).
    */
@@ -55,7 +80,9 @@ export class UndoStack {
     this.apply = apply;
     this.onChange = onChange;
     this.textFocus = textFocus;
+    /** @type {UndoEntry[]} */
     this.done = [];
+    /** @type {UndoEntry[]} */
     this.undone = [];
     this.muted = false;
   }
@@ -64,7 +91,11 @@ export class UndoStack {
   get canRedo() { return this.undone.length > 0; }
 
   /** Records a change from `before` to `after`. Transient changes extend the
-   *  open entry of the same kind (a drag) instead of starting a new one. */
+   *  open entry of the same kind (a drag) instead of starting a new one.
+   * @param {Scenario} before
+   * @param {Scenario} after
+   * @param {{kind?: ChangeKind, transient?: boolean}} [options]
+   */
   record(before, after, { kind = 'edit', transient = false } = {}) {
     if (this.muted) return;
     const top = this.done[this.done.length - 1];
@@ -85,7 +116,7 @@ export class UndoStack {
   /** Starts a scope of its own (a lesson): hands back the stacks as they
    *  are and leaves both empty, so undo cannot reach what came before.
    *  `restoreScope` puts them back.
-   * @returns {{done: any[], undone: any[]}}
+   * @returns {Scope}
    */
   openScope() {
     this.seal();
@@ -104,7 +135,7 @@ export class UndoStack {
   }
 
   /** Ends a scope: the stacks `openScope` handed back replace this scope's.
-   * @param {{done: any[], undone: any[]}} saved
+   * @param {Scope} saved
    */
   restoreScope(saved) {
     this.done = saved.done;
@@ -130,8 +161,8 @@ export class UndoStack {
 
   /** Moves the top entry of `from` to `to`, putting its `side` document
    *  back; should that throw, the entry stays on `from` (put).
-   * @param {any[]} from
-   * @param {any[]} to
+   * @param {UndoEntry[]} from
+   * @param {UndoEntry[]} to
    * @param {'before' | 'after'} side */
   move(from, to, side) {
     this.seal();
@@ -146,7 +177,11 @@ export class UndoStack {
   /** Puts `doc` back through `apply`. Should `apply` throw (a document the
    *  page can no longer load), `keep` puts the entry back where it was
    *  taken from before the error goes on to the caller: nothing the user
-   *  made is lost, and the same undo can be tried again. */
+   *  made is lost, and the same undo can be tried again.
+   * @param {Scenario} doc
+   * @param {ChangeKind} kind
+   * @param {() => void} keep
+   */
   put(doc, kind, keep) {
     this.muted = true;
     try {
