@@ -82,7 +82,8 @@ export class ControllerList {
     }, { field: input });
   }
 
-  /** Moves the focus, after the rebuild the edit causes, to the control `id`. */
+  /** Moves the focus, after the rebuild the edit causes, to the control `id`.
+   * @param {string} id */
   focusAfter(id) {
     this.sync();
     /** @type {HTMLElement | null} */ (document.getElementById(id))?.focus();

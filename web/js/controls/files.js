@@ -18,7 +18,17 @@ import { withFuzzyOf, writableFuzzy, isGeneral } from '../shared/controllers.js'
 const EXTENSIONS = /\.(fis|fll)$/i;
 const JSON_FILE = /\.json$/i;
 
-/** Whether a JSON text is a lesson file (docs/lesson.md) rather than a scenario. */
+/** What wasm importController gives back (crates/fuzzynav-web/src/files.rs):
+ *  the scenario with the file's controller in it, and the reader's warnings.
+ *  @typedef {{scenario: Scenario, warnings: string[]}} Imported */
+/** What wasm importGeneral gives back: the scenario with the file's engine
+ *  added as a general controller, and that controller's name.
+ *  @typedef {{scenario: Scenario, name: string}} ImportedGeneral */
+
+/** Whether a JSON text is a lesson file (docs/lesson.md) rather than a scenario.
+ * @param {string} text
+ * @returns {boolean}
+ */
 function isLessonText(text) {
   try {
     const obj = JSON.parse(text);
@@ -32,6 +42,7 @@ export class ControllerFiles {
   /** @param {App} app */
   constructor(app) {
     this.app = app;
+    /** @param {string} id */
     const $ = (id) => document.getElementById(id);
     $('btn-export-fis')?.addEventListener('click', () => this.download('fis'));
     $('btn-export-fll')?.addEventListener('click', () => this.download('fll'));
@@ -68,7 +79,9 @@ export class ControllerFiles {
 
   /** Files dropped on the page: a controller file is imported, a JSON file
    *  opens as Import JSON would (or as a lesson, if it is one). One file is
-   *  opened per drop; the others are named, not silently ignored. */
+   *  opened per drop; the others are named, not silently ignored.
+   * @param {File[]} files at least one
+   */
   async dropped(files) {
     const app = this.app;
     const [f, ...rest] = files;
@@ -125,9 +138,14 @@ export class ControllerFiles {
   }
 
   /** Imports into the current scenario as one edit; throws the CLI's message
-   *  (`LINE: what is wrong`) and changes nothing on failure. */
+   *  (`LINE: what is wrong`) and changes nothing on failure.
+   * @param {Uint8Array} bytes the file as it is
+   * @param {string} [fileName] its extension says the format
+   * @returns {Promise<string[]>} the reader's warnings
+   */
   async apply(bytes, fileName) {
     const w = await loadFullWasm();
+    /** @type {Imported} */
     let result;
     try {
       result = w.importController(this.app.doc, bytes, String(fileName ?? ''));
@@ -145,7 +163,7 @@ export class ControllerFiles {
     const target = this.app.fuzzy.target;
     const ok = this.app.edit((d) => {
       const f = writableFuzzy(d, target);
-      for (const k of Object.keys(f)) delete f[k];
+      for (const k of /** @type {(keyof typeof f)[]} */ (Object.keys(f))) delete f[k];
       Object.assign(f, structuredClone(fuzzy));
       // Set shapes may need version 2 (the import raised it if so).
       d.version = Math.max(d.version ?? 1, result.scenario.version ?? 1);
@@ -163,7 +181,7 @@ export class ControllerFiles {
    *  scenario's validator refused it (its one line is the answer then, e.g.
    *  an input bound to no signal).
    * @param {Wasm} w @param {Uint8Array} bytes @param {string} fileName
-   * @returns {{result: any, error: string | null, bound: boolean}} */
+   * @returns {{result: ImportedGeneral | null, error: string | null, bound: boolean}} */
   general(w, bytes, fileName) {
     if (typeof w.importGeneral !== 'function') return { result: null, error: 'no general engine in this build', bound: false };
     try {
@@ -176,11 +194,14 @@ export class ControllerFiles {
 
   /** Puts the scenario importGeneral made on screen as one edit (the page
    *  switches to the whole module first, which runs it) and has the fuzzy
-   *  editor pick the new controller, so Export writes it back. */
+   *  editor pick the new controller, so Export writes it back.
+   * @param {ImportedGeneral} result
+   * @returns {Promise<string[]>} no warnings (the general reader gives none)
+   */
   async applyGeneral(result) {
     await this.app.useWholeModule();
     const ok = this.app.edit((d) => {
-      for (const k of Object.keys(d)) delete d[k];
+      for (const k of /** @type {(keyof Scenario)[]} */ (Object.keys(d))) delete d[k];
       Object.assign(d, structuredClone(result.scenario));
     });
     if (!ok) throw new Error('the imported controller was refused by the scenario');
@@ -192,7 +213,10 @@ export class ControllerFiles {
   }
 
   /** The file the CLI's `fuzzynav export SCENARIO --format F` prints (for a
-   *  general controller, `… --controller NAME`). */
+   *  general controller, `… --controller NAME`).
+   * @param {string} format 'fis' or 'fll' (wasm refuses any other)
+   * @returns {Promise<string>}
+   */
   async text(format) {
     const w = await loadFullWasm();
     try {
@@ -207,6 +231,9 @@ export class ControllerFiles {
     }
   }
 
+  /** Saves the controller as a .fis or .fll file; a failure is a notice.
+   * @param {string} format 'fis' or 'fll'
+   */
   async download(format) {
     try {
       download(safeFileName(this.app.doc.name, `.${format}`), await this.text(format), 'text/plain');
@@ -219,12 +246,18 @@ export class ControllerFiles {
   api() {
     return {
       /** Applies a .fis/.fll file's text as one edit; resolves to its
-       *  warnings. Rejects with the CLI's message and changes nothing on failure. */
+       *  warnings. Rejects with the CLI's message and changes nothing on failure.
+       * @param {unknown} text checked here: the console can pass anything
+       * @param {string} [fileName]
+       * @returns {Promise<string[]>}
+       */
       importController: async (text, fileName) => {
         if (typeof text !== 'string') throw new Error('importController: text must be a string');
         return this.apply(new TextEncoder().encode(text), fileName);
       },
-      /** Resolves to the current controller as 'fis' or 'fll' text (the CLI's bytes). */
+      /** Resolves to the current controller as 'fis' or 'fll' text (the CLI's bytes).
+       * @param {string} format
+       */
       exportController: (format) => this.text(format),
     };
   }

@@ -13,6 +13,36 @@ import { clamp, fieldName, clampNote, installDecimalComma, installGridStepping, 
 import { fieldNote } from '../shared/field-note.js';
 import { ControllerList } from './controller-list.js';
 
+/** @typedef {import('../app.js').Frame} Frame */
+
+/**
+ * One robot's row of wasm `Sim.metrics()` (crates/fuzzynav/src/metrics.rs
+ * `Metrics`, as serde writes it).
+ * @typedef {object} RobotMetrics
+ * @property {string} controller the controller's name (a kind's name in a version-1 or -2 document)
+ * @property {ControllerKind} [kind] given only where the controller is written as an object
+ * @property {boolean} reached
+ * @property {number | null} time_to_goal
+ * @property {number} path_length
+ * @property {number | null} min_clearance null when there are no obstacles
+ * @property {boolean} collided
+ * @property {number} omega_total_variation
+ * @property {number} omega_sign_flips
+ * @property {number} steps
+ */
+
+/**
+ * How a number input is bound to a document field (bindNumber).
+ * @typedef {object} NumberBinding
+ * @property {(doc: Scenario) => number} get the value to display
+ * @property {(doc: Scenario, v: number) => void} set writes the clamped value
+ * @property {number | (() => number)} min
+ * @property {number | (() => number)} max
+ * @property {boolean} [resets] the field resets the run (so it applies on commit)
+ * @property {boolean} [commit] apply on Enter/blur only
+ * @property {((v: number) => string | null) | null} [check] a reason to refuse v, or null
+ */
+
 /** Gives the `selector` part of each robot's element (`els[i]` is robot i)
  *  the renderer's colour of that robot as its `prop`, so a second fuzzy
  *  controller is not shown in the first one's colour; set through the CSSOM,
@@ -34,6 +64,9 @@ function paintRobots(app, els, selector, prop) {
  *  only, not on each keystroke. `check(v)`: a reason to refuse v, or null.
  *  A committed value outside [min, max] is clamped and says so.
  * @param {App} app
+ * @param {string} id the input's id
+ * @param {NumberBinding} binding
+ * @returns {(force?: boolean) => void} puts the document's value in the field
  */
 function bindNumber(app, id, { get, set, min, max, resets = false, commit = resets, check = null }) {
   const input = /** @type {HTMLInputElement} */ (document.getElementById(id));
@@ -48,6 +81,7 @@ function bindNumber(app, id, { get, set, min, max, resets = false, commit = rese
   const minAttr = () => String(gridCeil(lo(), step));
   input.min = minAttr();
   input.max = String(hi());
+  /** @param {boolean} final the field committed its value (change), not a keystroke */
   const apply = (final) => {
     const v = input.valueAsNumber;
     if (!Number.isFinite(v)) { if (final) sync(true); return; }
@@ -87,6 +121,8 @@ export class Panels {
     installGridStepping();
     installScrollHints();
     const L = app.limits;
+    /** What puts the document's values in the panel's fields, after each change.
+     * @type {(() => void)[]} */
     const syncs = [];
     this.syncs = syncs;
     syncs.push(bindNumber(app, 'in-disc', {
@@ -211,7 +247,10 @@ export class Panels {
     paintRobots(app, keys, '.key-line', 'borderTopColor');
   }
 
-  /** Live text of the legend chips (status per robot). */
+  /** Live text of the legend chips (status per robot).
+   * @param {Frame} fd
+   * @param {RobotMetrics[]} metrics
+   */
   syncLegendStatus(fd, metrics) {
     for (const el of /** @type {NodeListOf<HTMLElement>} */ (this.legend.querySelectorAll('.chip-status'))) {
       const i = Number(el.dataset.robot);
@@ -244,10 +283,20 @@ export class Panels {
     const key = sel ? `${sel.kind}:${sel.index ?? ''}:${d.obstacles.length}` : 'none';
     if (key !== this.inspectorKey) {
       this.inspectorKey = key;
+      /** The inspector's inputs and what each shows. @type {{input: HTMLInputElement, get: (doc: Scenario) => number}[]} */
       this.fields = [];
+      /**
+       * A number field of the inspector.
+       * @param {string} label
+       * @param {(doc: Scenario) => number} get the value to display
+       * @param {(doc: Scenario, v: number) => void} set writes the clamped value
+       * @param {{min?: number, max?: number, step?: string}} [range]
+       * @returns {HTMLLabelElement}
+       */
       const field = (label, get, set, { min = -L.max_coord, max = L.max_coord, step = '0.05' } = {}) => {
         // The min attribute on the step grid, as in bindNumber (the browser's step base).
         const input = h('input', { type: 'number', step, min: String(gridCeil(min, Number(step))), max: String(max) });
+        /** @param {boolean} final */
         const apply = (final) => {
           const v = input.valueAsNumber;
           const ok = Number.isFinite(v) && app.edit((doc) => set(doc, clamp(v, min, max)), { field: input });
@@ -308,7 +357,9 @@ export class Panels {
     /** @type {HTMLButtonElement} */ (document.getElementById('btn-delete')).disabled = !(sel && sel.kind === 'obstacle');
   }
 
-  /** The planner's decision in words, for the explained robot. */
+  /** The planner's decision in words, for the explained robot.
+   * @param {Frame} fd
+   */
   syncExplain(fd) {
     const app = this.app;
     const plan = fd.plan;
@@ -316,6 +367,7 @@ export class Panels {
     const entry = d.controllers[app.explain];
     const kind = entry === undefined ? undefined : ctlKind(entry);
     if (!plan) { this.explain.replaceChildren(); return; }
+    /** @param {number | null} v radians */
     const deg = (v) => fmtDeg(v);
     const th = plan.theta.map((v, k) => `θ${k + 1} = ${deg(v)}`).join(', ');
     /** @type {HTMLElement[]} */
@@ -354,6 +406,10 @@ export class Panels {
     this.explain.replaceChildren(...lines);
   }
 
+  /** The metrics table, one row per robot.
+   * @param {RobotMetrics[]} metrics
+   * @param {Frame} fd
+   */
   syncMetrics(metrics, fd) {
     const app = this.app;
     const statusText = ['running', 'arrived', 'timed out'];
@@ -376,8 +432,13 @@ export class Panels {
 }
 
 /** Why each unseen obstacle gives no interval, in words (the core says
- *  which way it overlaps C: Sim.planNow's unseen_why). */
+ *  which way it overlaps C: Sim.planNow's unseen_why).
+ * @param {Plan} plan
+ * @param {Scenario['planner']['mode']} mode
+ * @returns {string}
+ */
 function unseenWhy(plan, mode) {
+  /** Each reason, and the obstacles ('#2') it is the reason for. @type {Map<string, string[]>} */
   const groups = new Map();
   plan.unseen.forEach((i, k) => {
     const why = plan.unseen_why?.[k] ?? 'overlaps';
