@@ -48,6 +48,27 @@ import { compareRows, reportRows } from './report-view.js';
 import { num, pct, verdictOf } from './driver.js';
 import { ctlName, fuzzyEntries, isGeneral, setFuzzyOf, withFuzzyOf, withoutFuzzyOf } from '../shared/controllers.js';
 
+/** @typedef {import('./driver.js').Report} Report */
+/** @typedef {import('./driver.js').Evaluation} Evaluation */
+/** @typedef {import('./driver.js').Subject} Subject */
+/** @typedef {import('./report-view.js').SummaryRow} SummaryRow */
+
+/**
+ * Where the tune is, as tuneState() gives it.
+ * @typedef {object} TuneStatus
+ * @property {'idle' | 'running' | 'done' | 'cancelled' | 'error'} state
+ * @property {number} done evaluations finished
+ * @property {number} budget
+ * @property {number | null} best the best objective so far
+ * @property {number} workers
+ * @property {number | null} ms how long the tune took, once it ended
+ * @property {import('./options.js').TuneOptions | null} options
+ * @property {Report | null} report
+ * @property {string | null} error
+ * @property {boolean} stale the scenario changed since, beyond the tuned controller
+ * @property {import('./driver.js').Phase} [phase] the tuner's, while it runs
+ */
+
 class TunePanel {
   /** `wasm`: the whole wasm module (the tuner is not in the lean first-frame
    *  one, see ../wasm-full.js).
@@ -62,11 +83,17 @@ class TunePanel {
     this.preview = new Preview(this.app);
     this.limits = driver.limits(this.wasm);
     this.defaults = driver.defaults(this.wasm);
+    /** Every evaluated candidate, in evaluation order. @type {Evaluation[]} */
     this.evaluations = [];
+    /** The best objective up to each evaluation. @type {number[]} */
     this.history = [];
+    /** Where the scatter drew each candidate. @type {import('./plots.js').ScreenPoint[]} */
     this.screen = [];
+    /** The previewed candidate's index, or null. @type {number | null} */
     this.selected = null;
+    /** @type {import('./report-view.js').CompareState | null} */
     this.compare = null;
+    /** @type {TuneStatus} */
     this.status = { state: 'idle', done: 0, budget: 0, best: null, workers: 0, ms: null, options: null, report: null, error: null, stale: false };
   }
 
@@ -75,7 +102,9 @@ class TunePanel {
   build() {
     const panel = document.getElementById('tune-panel');
     this.panel = panel;
+    /** @param {string} id @param {Record<string, unknown>} [attrs] */
     const input = (id, attrs = {}) => h('input', { id, type: 'number', step: '1', inputmode: 'numeric', ...attrs });
+    /** @param {string} label @param {HTMLElement} control @param {string} [cls] */
     const field = (label, control, cls = 'field') => h('label', { class: cls }, h('span', { text: label }), control);
     this.el = {
       params: h('select', { id: 'tune-params' }, ...this.limits.params.map((p) => h('option', { value: p, text: p }))),
@@ -103,6 +132,7 @@ class TunePanel {
       compareBody: h('tbody'),
     };
     const e = this.el;
+    /** @param {...string} cols */
     const head = (...cols) => h('thead', {}, h('tr', {}, ...cols.map((c) => h('th', { scope: 'col', text: c }))));
     panel.replaceChildren(
       h('div', { class: 'panel-head' },
@@ -203,10 +233,12 @@ class TunePanel {
    *  CLI does). */
   syncControllers() {
     const sel = this.el.controller;
+    /** @type {Scenario['controllers']} */
     const list = this.pg.scenario().controllers;
     const names = fuzzyEntries(list).map((i) => ctlName(list[i]));
     const key = names.join('\u0001');
     if (key === this.controllersKey) return;
+    /** The menu's names, as last built. @type {string} */
     this.controllersKey = key;
     const was = sel.value;
     sel.replaceChildren(...(names.length ? names.map((n) => h('option', { value: n, text: n })) : [h('option', { value: '', text: 'fuzzy (top-level, not running)' })]));
@@ -238,6 +270,7 @@ class TunePanel {
    *  the user has set the box. */
   syncSymmetric() {
     if (this.symmetricTouched || !this.el) return;
+    /** @type {Scenario} */
     const doc = this.pg.scenario();
     const at = this.target(doc, this.el.controller.value).index;
     // A general controller has no mirrored start: nothing to resolve.
@@ -245,6 +278,7 @@ class TunePanel {
     const sc = withFuzzyOf(doc, at);
     const key = JSON.stringify([sc.fuzzy, sc.saturation, sc.robot?.omega_max, this.el.params.value]);
     if (key === this.symmetricKey) return;
+    /** What the default symmetry was last resolved for. @type {string} */
     this.symmetricKey = key;
     const d = this.defaults;
     const auto = driver.resolvedSymmetric(this.wasm, sc, { seed: d.seed, episodes: d.episodes, budget: d.budget, params: this.el.params.value || d.params });
@@ -271,6 +305,9 @@ class TunePanel {
     return checkOptions(o, this.limits, this.defaults, defaultWorkers());
   }
 
+  /** Shows `msg` under the form, or hides the line when there is none.
+   * @param {string | null | undefined} msg
+   */
   showError(msg) {
     this.el.error.hidden = !msg;
     this.el.error.textContent = msg ? `error: ${msg}` : '';
@@ -278,6 +315,10 @@ class TunePanel {
 
   // ---- running ---------------------------------------------------------------------
 
+  /** Runs a tune of the form's options, or of `opts` (playground.tune's).
+   * @param {Record<string, any> | null} [opts] the console's options, checked here
+   * @returns {Promise<Report>}
+   */
   async run(opts = null) {
     if (this.status.state === 'running') throw new Error('a tune is already running');
     if (this.pool.busy) throw new Error('a comparison is running');
@@ -286,6 +327,7 @@ class TunePanel {
       this.showError(error);
       throw new Error(error);
     }
+    /** @type {Scenario} */
     const doc = this.pg.scenario();
     const { index: target, error: which } = this.target(doc, options.controller);
     if (which) {
@@ -318,6 +360,7 @@ class TunePanel {
     this.preview.clear();
     this.selected = null;
     this.compare = null;
+    /** What Apply last put in from this tune, for Compare. @type {{fuzzy: Subject, label: string} | null} */
     this.applied = null;
     this.evaluations = [];
     this.history = [];
@@ -385,6 +428,7 @@ class TunePanel {
     if (!this.status.report) return;
     let stale = true;
     try {
+      /** @type {Scenario} */
       const now = this.pg.scenario();
       // Applying the result changes only the tuned controller's `fuzzy`:
       // that is not stale.
@@ -399,7 +443,9 @@ class TunePanel {
 
   // ---- preview, apply, compare ----------------------------------------------------
 
-  /** The candidate under a click on the scatter (within 10 px), previewed. */
+  /** The candidate under a click on the scatter (within 10 px), previewed.
+   * @param {MouseEvent} ev
+   */
   pick(ev) {
     const r = this.el.scatter.getBoundingClientRect();
     const x = ev.clientX - r.left - this.el.scatter.clientLeft, y = ev.clientY - r.top - this.el.scatter.clientTop;
@@ -411,6 +457,11 @@ class TunePanel {
     this.setPreview(best ? best.id : null);
   }
 
+  /** Previews candidate `index` in the fuzzy editor (null: stops the
+   *  preview); whether there was such a candidate.
+   * @param {number | null | undefined} index
+   * @returns {boolean}
+   */
   setPreview(index) {
     const ev = index === null || index === undefined ? null : this.evaluations[index];
     if (!ev) {
@@ -427,18 +478,22 @@ class TunePanel {
     return Boolean(ev);
   }
 
-  /** Puts a controller into the scenario as one edit: the best of the report, or candidate `which`. */
+  /** Puts a controller into the scenario as one edit: the best of the report, or candidate `which`.
+   * @param {'best' | number} [which]
+   * @returns {boolean} whether the scenario changed
+   */
   apply(which = 'best') {
     const fuzzy = which === 'best' ? this.status.report && driver.bestFuzzy(this.status.report) : this.evaluations[which]?.fuzzy;
     if (!fuzzy) throw new Error(which === 'best' ? 'no tune result to apply' : `no candidate ${which}`);
     // Back where it came from (spec §12): the tuned entry, found by name.
+    /** @type {Scenario} */
     const doc = this.pg.scenario();
     let at = null;
     if (this.tuned.index !== null) {
       at = doc.controllers.findIndex((c) => ctlName(c) === this.tuned.name);
       if (at < 0) throw new Error(`the tuned controller ${JSON.stringify(this.tuned.name)} is no longer in the scenario`);
     }
-    const ok = this.app.edit((d) => setFuzzyOf(d, at, fuzzy));
+    const ok = this.app.edit((/** @type {Scenario} */ d) => setFuzzyOf(d, at, fuzzy));
     if (ok) {
       // Compare then runs what was applied, named as it was on the button.
       this.applied = { fuzzy: structuredClone(fuzzy), label: which === 'best' ? 'best' : `candidate ${which + 1}` };
@@ -450,7 +505,10 @@ class TunePanel {
     return ok;
   }
 
-  /** The batch on the validation seed, with the start controller and with the tuned one. */
+  /** The batch on the validation seed, with the start controller and with the tuned one.
+   * @param {{workers?: unknown}} [opts] the console's; `workers` is checked here
+   * @returns {Promise<{before?: SummaryRow, after?: SummaryRow}>}
+   */
   async runCompare(opts = {}) {
     const report = this.status.report;
     if (!report) throw new Error('run the tuner first');
@@ -460,17 +518,22 @@ class TunePanel {
     if (err) throw new Error(err);
     if (typeof driver.bestFuzzy(report) === 'string') throw new Error('the comparison runs the paper\'s controllers only: run the batch panel on the scenario for a general one');
     const v = driver.validation(report);
+    /** @type {Scenario} */
     const now = this.pg.scenario();
+    /** @type {Scenario} */
     const before = { ...now, fuzzy: this.scenario.fuzzy, controllers: ['fuzzy'] };
     // "After" is the controller Apply put in from this tune (a candidate
     // picked on the scatter, say); before any Apply, the best.
     const applied = this.applied ?? { fuzzy: driver.bestFuzzy(report), label: 'best' };
-    const after = { ...now, fuzzy: applied.fuzzy, controllers: ['fuzzy'] };
+    // The paper's controller: a general one's result was refused above.
+    /** @type {Scenario} */
+    const after = { ...now, fuzzy: /** @type {Scenario['fuzzy']} */ (applied.fuzzy), controllers: ['fuzzy'] };
     this.compare = { state: 'running', seed: v.seed, episodes: v.episodes, afterLabel: applied.label };
     this.render();
     try {
+      /** @type {{before?: SummaryRow, after?: SummaryRow}} */
       const rows = {};
-      for (const [key, base] of [['before', before], ['after', after]]) {
+      for (const [key, base] of /** @type {['before' | 'after', Scenario][]} */ ([['before', before], ['after', after]])) {
         const config = this.wasm.validateBatchConfig({ ...this.wasm.defaultBatchConfig(), seed: v.seed, episodes: v.episodes, controllers: ['fuzzy'] }, base);
         const results = await this.pool.runAll(config, Number(k), () => {}, base);
         rows[key] = this.wasm.summarize(results, base).controllers[0];
@@ -594,11 +657,11 @@ async function install() {
     tuneCancel: () => panel.cancel(),
     tuneStop: () => panel.stop(),
     tuneState: () => panel.state(),
-    tuneApply: (which = 'best') => panel.apply(which),
-    tunePreview: (index) => panel.setPreview(index),
-    tuneCompare: (opts) => panel.runCompare(opts),
+    tuneApply: (/** @type {'best' | number} */ which = 'best') => panel.apply(which),
+    tunePreview: (/** @type {number | null} */ index) => panel.setPreview(index),
+    tuneCompare: (/** @type {{workers?: unknown}} */ opts) => panel.runCompare(opts),
     /** Client coordinates of candidate i on the scatter (test hook). */
-    tunePointClient: (i) => {
+    tunePointClient: (/** @type {number} */ i) => {
       const p = panel.screen.find((s) => s.id === i);
       if (!p) return null;
       const r = panel.el.scatter.getBoundingClientRect();

@@ -12,13 +12,27 @@ import { beginPlot, drawAxes, logTicks, niceStepUp, placeholder, tickLabel, tick
 
 const PAD = { l: 52, r: 12, t: 12, b: 34 };
 
-/** Starts a plot: sizes the canvas, clears it, returns the drawing context and the plot area. */
+/** A candidate on the scatter: `x` its mean ω total variation, `y` its
+ *  collision rate, `id` its index among the evaluations.
+ *  @typedef {{id: number, x: number, y: number}} ScatterPoint */
+/** Where a candidate was drawn, in canvas CSS pixels (for hit-testing clicks).
+ *  @typedef {{id: number, sx: number, sy: number}} ScreenPoint */
+/** A reference point's marker.
+ *  @typedef {'square' | 'diamond' | 'triangle' | 'star' | 'circle'} MarkerShape */
+
+/** Starts a plot: sizes the canvas, clears it, returns the drawing context and the plot area.
+ * @param {HTMLCanvasElement} canvas
+ * @returns {{ctx: CanvasRenderingContext2D, w: number, h: number, pw: number, ph: number}}
+ */
 function begin(canvas) {
   const { ctx, w, h } = beginPlot(canvas);
   return { ctx, w, h, pw: w - PAD.l - PAD.r, ph: h - PAD.t - PAD.b };
 }
 
-/** A label on a log axis whose values are log10 of the data. */
+/** A label on a log axis whose values are log10 of the data.
+ * @param {number} v
+ * @returns {string}
+ */
 const logLabel = (v) => {
   const x = 10 ** v;
   if (x >= 10000 || x < 0.01) {
@@ -29,9 +43,24 @@ const logLabel = (v) => {
   return String(Number(x.toPrecision(2)));
 };
 
-/** Axes with nice ticks over [x0, x1] × [y0, y1]; returns the mapping. */
+/** Axes with nice ticks over [x0, x1] × [y0, y1]; returns the mapping.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {number} w
+ * @param {number} h
+ * @param {number} pw the plot area's width
+ * @param {number} ph the plot area's height
+ * @param {[number, number]} xRange
+ * @param {[number, number]} yRange
+ * @param {string} xTitle
+ * @param {string} yTitle
+ * @param {boolean} [log] the y values are log10 of the data
+ * @param {boolean} [logX] the x values are log10 of the data
+ * @returns {{X: (v: number) => number, Y: (v: number) => number}} value → canvas pixels
+ */
 function axes(ctx, w, h, pw, ph, [x0, x1], [y0, y1], xTitle, yTitle, log = false, logX = false) {
+  /** @param {number} v */
   const X = (v) => PAD.l + ((v - x0) / (x1 - x0)) * pw;
+  /** @param {number} v */
   const Y = (v) => PAD.t + ph - ((v - y0) / (y1 - y0)) * ph;
   const xn = Math.max(2, Math.floor(pw / 70)), yn = Math.max(2, Math.floor(ph / 40));
   const xs = niceStepUp((x1 - x0) / xn);
@@ -72,6 +101,10 @@ function range(values, { zero = false, pad = 0.06 } = {}) {
  * Convergence: `history` is one number per evaluation, the best objective
  * found up to it (smaller is better), drawn as a step line; `all` (optional)
  * each evaluation's own objective, as faint dots.
+ * @param {HTMLCanvasElement} canvas
+ * @param {number[]} history
+ * @param {number[]} [all]
+ * @param {number | null} [budget] the x axis spans at least this many evaluations
  */
 export function drawConvergence(canvas, history, all = [], budget = null) {
   const { ctx, w, h, pw, ph } = begin(canvas);
@@ -86,9 +119,10 @@ export function drawConvergence(canvas, history, all = [], budget = null) {
   // axis when they are all positive and far apart.
   const lo = Math.min(...finite), hi = Math.max(...finite);
   const log = lo > 0 && hi / lo > 30;
-  const t = log ? Math.log10 : (v) => v;
+  const t = log ? Math.log10 : (/** @type {number} */ v) => v;
   const [y0, y1] = range([t(lo), t(hi)]);
   const { X, Y: Yl } = axes(ctx, w, h, pw, ph, [0, n], [y0, y1], 'evaluations', log ? 'objective (log)' : 'objective', log);
+  /** @param {number} v */
   const Y = (v) => Yl(t(v));
   ctx.save();
   ctx.beginPath(); ctx.rect(PAD.l, PAD.t, pw, ph); ctx.clip();
@@ -108,7 +142,11 @@ export function drawConvergence(canvas, history, all = [], budget = null) {
   ctx.restore();
 }
 
-/** The non-dominated subset of points (minimising both x and y), sorted by x. */
+/** The non-dominated subset of points (minimising both x and y), sorted by x.
+ * @template {{x: number, y: number}} P
+ * @param {P[]} points
+ * @returns {P[]}
+ */
 export function front(points) {
   const sorted = points.filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y)).slice().sort((a, b) => a.x - b.x || a.y - b.y);
   const out = [];
@@ -117,6 +155,7 @@ export function front(points) {
   return out;
 }
 
+/** @type {Record<string, {color: string, shape: MarkerShape}>} */
 const REF_STYLE = {
   sign: { color: COLORS.sign, shape: 'square' },
   saturation: { color: COLORS.saturation, shape: 'diamond' },
@@ -124,6 +163,13 @@ const REF_STYLE = {
   best: { color: '#138a4a', shape: 'star' },
 };
 
+/** Traces a marker of `shape` and size `r` at (x, y); the caller fills and strokes it.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {number} x
+ * @param {number} y
+ * @param {MarkerShape} shape
+ * @param {number} r
+ */
 function marker(ctx, x, y, shape, r) {
   ctx.beginPath();
   if (shape === 'square') ctx.rect(x - r, y - r, 2 * r, 2 * r);
@@ -143,6 +189,11 @@ function marker(ctx, x, y, shape, r) {
  * candidate; `refs`: `{key, label, x, y}` reference points (sign, saturation,
  * start, best); `selected`: the id of the previewed candidate. Returns the
  * screen positions of the candidates, for hit-testing clicks.
+ * @param {HTMLCanvasElement} canvas
+ * @param {ScatterPoint[]} points
+ * @param {import('./driver.js').Reference[]} [refs]
+ * @param {number | null} [selected]
+ * @returns {ScreenPoint[]}
  */
 export function drawScatter(canvas, points, refs = [], selected = null) {
   const { ctx, w, h, pw, ph } = begin(canvas);
@@ -156,15 +207,17 @@ export function drawScatter(canvas, points, refs = [], selected = null) {
   const xv = all.map((p) => p.x).filter(Number.isFinite);
   const xlo = Math.min(...xv), xhi = Math.max(...xv);
   const logX = xlo > 0 && xhi / xlo > 20;
-  const tx = logX ? Math.log10 : (v) => v;
+  const tx = logX ? Math.log10 : (/** @type {number} */ v) => v;
   const xr = logX ? range([tx(xlo), tx(xhi)]) : range(xv, { zero: true });
   const yr = range(all.map((p) => p.y), { zero: true });
   if (yr[1] < 0.05) yr[1] = 0.05;
   const ax = axes(ctx, w, h, pw, ph, xr, yr, logX ? 'mean ω total variation [rad/s] (log)' : 'mean ω total variation [rad/s]', 'collision rate', false, logX);
+  /** @param {number} v */
   const X = (v) => ax.X(tx(v));
   const Y = ax.Y;
   ctx.save();
   ctx.beginPath(); ctx.rect(PAD.l, PAD.t, pw, ph); ctx.clip();
+  /** @type {ScreenPoint[]} */
   const screen = [];
   ctx.fillStyle = 'rgba(0,114,178,0.30)';
   for (const p of points) {

@@ -11,18 +11,28 @@ const PREVIEW = '#009E73';
 const HALF_PI = Math.PI / 2;
 const SAMPLES = 361;
 
+/** The part of wasm `curves()` drawn here: the headings e and the fuzzy
+ *  controller's ω at each.
+ *  @typedef {{e: number[], fuzzy: number[]}} Curve */
+
 export class Preview {
   /** @param {App} app */
   constructor(app) {
     this.app = app;
+    /** The candidate previewed, or null. @type {Scenario['fuzzy'] | null} */
     this.fuzzy = null;
     this.label = '';
+    /** The curve and the document version it was computed for.
+     * @type {{version: number, data: Curve | null} | null} */
     this.cache = null;
   }
 
   get active() { return this.fuzzy !== null; }
 
-  /** Shows `fuzzy` (a scenario's `fuzzy` object) as a dashed curve labelled `label`. */
+  /** Shows `fuzzy` (a scenario's `fuzzy` object) as a dashed curve labelled `label`.
+   * @param {Scenario['fuzzy']} fuzzy
+   * @param {string} label
+   */
   show(fuzzy, label) {
     this.fuzzy = structuredClone(fuzzy);
     this.label = label;
@@ -39,10 +49,13 @@ export class Preview {
     this.app.invalidate('fuzzy');
   }
 
-  /** The candidate's curve on the current robot (ω_max clamps it), recomputed when the scenario changes. */
+  /** The candidate's curve on the current robot (ω_max clamps it), recomputed when the scenario changes.
+   * @returns {Curve | null}
+   */
   curve() {
     const app = this.app;
     if (this.cache && this.cache.version === app.docVersion) return this.cache.data;
+    /** @type {Curve | null} */
     let data = null;
     try {
       data = app.wasm.curves({ ...app.doc, fuzzy: this.fuzzy }, -HALF_PI, HALF_PI, SAMPLES);
@@ -53,6 +66,11 @@ export class Preview {
     return data;
   }
 
+  /** Draws the curve over the fuzzy editor's control-curve plot.
+   * @param {CanvasRenderingContext2D} ctx
+   * @param {import('../fuzzy/plot-frame.js').PlotFrame} f the plot's mapping
+   * @param {{l: number, t: number, r: number, b: number}} rect the plot area, canvas CSS pixels
+   */
   draw(ctx, f, rect) {
     const data = this.curve();
     if (!data) return;

@@ -9,8 +9,25 @@ import { h } from '../shared/dom.js';
 import * as driver from './driver.js';
 import { num, pct } from './driver.js';
 
+/** The part of a batch summary's row (wasm `summarize(…).controllers[i]`)
+ *  the Compare table shows.
+ *  @typedef {{success_rate: number, collisions: number, timeouts: number, mean_path_length: number | null, mean_omega_total_variation: number}} SummaryRow */
+
+/**
+ * Where Compare is: running on `seed`, done (with the `before` and `after`
+ * rows, and `afterLabel`, what Apply put in), cancelled, or failed (`error`).
+ * @typedef {object} CompareState
+ * @property {'running' | 'done' | 'cancelled' | 'error'} state
+ * @property {number} [seed]
+ * @property {number} [episodes]
+ * @property {string} [afterLabel]
+ * @property {SummaryRow} [before]
+ * @property {SummaryRow} [after]
+ * @property {string} [error]
+ */
+
 /** The report table's rows: one per controller, or one row saying why there are none.
- * @param {any} report the tuner's report, or null
+ * @param {import('./driver.js').Report | null} report the tuner's report, or null
  * @param {string} state the panel's state (`running`, `done`, …)
  * @returns {HTMLElement[]} */
 export function reportRows(report, state) {
@@ -29,14 +46,16 @@ export function reportRows(report, state) {
 
 /** The Compare table's rows (before and after, on the validation seed), or
  *  one row saying where Compare is.
- * @param {any} c the panel's compare state, or null
+ * @param {CompareState | null} c the panel's compare state, or null
  * @returns {HTMLElement[]} */
 export function compareRows(c) {
   if (!c || c.state !== 'done') {
     const text = !c ? 'Press Compare after a tune.' : c.state === 'running' ? `Running the batch on seed ${c.seed}…` : c.state === 'cancelled' ? 'Cancelled.' : `Error: ${c.error}`;
     return [h('tr', {}, h('td', { colspan: '6', class: 'tune-empty', text }))];
   }
-  return [['before', `before (seed ${c.seed})`], ['after', `after: ${c.afterLabel} (seed ${c.seed})`]].map(([key, label]) => {
+  /** @type {['before' | 'after', string][]} */
+  const named = [['before', `before (seed ${c.seed})`], ['after', `after: ${c.afterLabel} (seed ${c.seed})`]];
+  return named.map(([key, label]) => {
     const s = c[key];
     return h('tr', { 'data-row': key },
       h('th', { scope: 'row', text: label }),
