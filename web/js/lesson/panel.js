@@ -350,7 +350,7 @@ export class LessonPanel {
       });
       return sum;
     };
-    /** @type {[string, string, number, number][]} [dock, dockV, left, top] */
+    /** @type {[string, string, number, number][]} */
     const corners = [
       ['right', 'bottom', W - 14 - card.width, H - 14 - card.height],
       ['left', 'bottom', 14, H - 14 - card.height],
