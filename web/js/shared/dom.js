@@ -36,9 +36,9 @@ export function h(tag, attrs = {}, ...children) {
 }
 
 /**
- * The first element under `root` that matches `sel`, or null. Typed as any
- * HTMLElement: the page's selectors are ids of elements it made itself
- * (index.html), whose kind each caller knows.
+ * The first element under `root` that matches `sel`, or null. Typed as an
+ * HTMLElement rather than an Element: the page's selectors name its own
+ * HTML elements (index.html), whose kind each caller knows.
  * @param {string} sel
  * @param {ParentNode} [root]
  * @returns {HTMLElement | null}
