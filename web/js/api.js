@@ -13,7 +13,7 @@ export function consoleApi(app) {
     /** The current scenario document (a copy). */
     scenario: () => structuredClone(app.doc),
     /** Replaces the scenario; throws an Error naming the field on bad input and changes nothing. */
-    setScenario: (obj) => app.inModuleFor(obj, () => {
+    setScenario: (/** @type {unknown} */ obj) => app.inModuleFor(obj, () => {
       let doc;
       try {
         doc = app.wasm.validate(obj);
@@ -40,14 +40,14 @@ export function consoleApi(app) {
     /** The step shown: t, k and per robot the CLI trace row at t (controller, x, y, heading, omega, e, case), status, metrics; obstacles. */
     state: () => app.sim.state(),
     /** Shows the run at time t (simulating up to it if needed); returns the time shown. */
-    seek: (t) => app.timeline.seek(t),
+    seek: (/** @type {number} */ t) => app.timeline.seek(t),
     /** The furthest time simulated (the scrubber's end). */
     headTime: () => app.sim.headTime(),
     /** The trace CSV of the whole run (recorded steps, completed to the end), as the page downloads it. */
     runTraceCsv: () => app.sim.runTraceCsv(),
-    worldToClient: (x, y) => app.scene.worldToClient(x, y),
+    worldToClient: (/** @type {number} */ x, /** @type {number} */ y) => app.scene.worldToClient(x, y),
     /** Client coordinates of fuzzy set i's centre handle on the MF plot. */
-    mfCenterClient: (i) => app.fuzzy.centerHandleClient(i),
+    mfCenterClient: (/** @type {number} */ i) => app.fuzzy.centerHandleClient(i),
     /** The fuzzy editor's test hooks (drawn label boxes, handle positions). */
     fuzzyEditor: () => app.fuzzy.testHooks(),
     play: () => app.play(),
@@ -55,17 +55,17 @@ export function consoleApi(app) {
     reset: () => { app.reset(); app.render(); },
     step: (n = 1) => { const r = app.stepN(n); app.render(); return r; },
     /** Runs the current scenario to the end in wasm and returns the trace CSV (the CLI's --trace). */
-    traceCsv: (doc) => app.wasm.traceCsv(doc ?? app.doc),
+    traceCsv: (/** @type {Scenario | undefined} */ doc) => app.wasm.traceCsv(doc ?? app.doc),
     fit: () => app.scene.fit(),
     /** Centres the scene on (x, y) at `scale` pixels per metre. */
-    view: (x, y, scale) => {
+    view: (/** @type {number} */ x, /** @type {number} */ y, /** @type {number | undefined} */ scale) => {
       Object.assign(app.scene.view, { cx: x, cy: y, scale: Math.min(2000, Math.max(0.5, scale ?? app.scene.view.scale)) });
       app.scene.userView = true; // a chosen view stays put (no refit on resize)
       app.invalidate('scene');
       app.render();
     },
     /** Selects the robot whose planner is explained (index into controllers). */
-    explain: (i) => { app.setExplain(i); app.render(); },
+    explain: (/** @type {number} */ i) => { app.setExplain(i); app.render(); },
     flush: () => app.persistNow(),
     wasm: app.wasm,
     /** The app object itself, for debugging from the console and for the

@@ -174,7 +174,7 @@ export class App {
    *  general fuzzy controller, on the whole one (then it returns a promise).
    *  @returns {void | Promise<void>} */
   start() {
-    const wants = (text) => !this.whole && needsGeneralEngine(text);
+    const wants = (/** @type {string} */ text) => !this.whole && needsGeneralEngine(text);
     const init = loadInitial(this.wasm, DEFAULT_PRESET, undefined, wants);
     if (init.wants) return this.useWholeModule().then(() => this.startWith(loadInitial(this.wasm, DEFAULT_PRESET)));
     this.startWith(init);
@@ -529,6 +529,7 @@ export class App {
   /**
    * @param {string} text
    * @param {string} fileName
+   * @returns {void | Promise<void>} a promise when the file waits for the whole module
    */
   importText(text, fileName) {
     if (!this.whole && needsGeneralEngine(text)) {
@@ -588,7 +589,8 @@ export class App {
     this.timeline?.announceSoon(true);
   }
 
-  /** The scene's short status line for screen readers (#scene-status). */
+  /** The scene's short status line for screen readers (#scene-status).
+   * @param {string} text */
   sayStatus(text) {
     const status = document.getElementById('scene-status');
     if (status) status.textContent = text;
@@ -761,6 +763,7 @@ export class App {
   robotStyles() {
     if (!this.sim) return [];
     if (this.stylesOf !== this.doc) {
+      /** The document `styles` were asked for. @type {Scenario | undefined} */
       this.stylesOf = this.doc;
       this.styles = this.sim.robotStyles();
     }
@@ -801,6 +804,9 @@ export class App {
     for (const p of parts) this.dirty.add(p);
   }
 
+  /** One animation frame: steps a playing run by the wall-clock time that
+   *  passed, then renders what is dirty.
+   * @param {number} ts the frame's timestamp (requestAnimationFrame's) */
   loop(ts) {
     if (this.failed) return;
     try {
