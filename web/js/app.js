@@ -22,6 +22,8 @@ import { Keeping } from './shared/keeping.js';
 import { Toolbar } from './controls/toolbar.js';
 import { consoleApi } from './api.js';
 import { describeSelection } from './scene/keys.js';
+import { SceneEdits } from './scene/edits.js';
+import { FrameLoop } from './shared/frame-loop.js';
 import { PageStore, initialView, select } from './shared/store.js';
 import { fieldNote } from './shared/field-note.js';
 import { loadFullWasm } from './wasm-full.js';
@@ -30,21 +32,8 @@ import { needsGeneralEngine } from './shared/controllers.js';
 const DEFAULT_PRESET = 'paper-static';
 
 /** @typedef {import('./shared/store.js').Selection} Selection */
-
-/**
- * What the frame loop redraws: a part is marked dirty by a change
- * (`App.invalidate`) and drawn on the next frame.
- * @typedef {'scene' | 'plots' | 'fuzzy' | 'metrics'} Part
- */
-
-/**
- * The one contract of the page's components (ARCHITECTURE.md, "Adding a
- * panel"): the frame loop calls `render` on a frame where one of the parts
- * it was registered with is dirty; it returns false to keep them dirty for
- * a later frame (held back, as the metrics are while a run plays).
- * @typedef {object} Component
- * @property {(frame: Frame, dirty: ReadonlySet<Part>, ts: number) => (boolean | void)} render
- */
+/** @typedef {import('./shared/frame-loop.js').Part} Part */
+/** @typedef {import('./shared/frame-loop.js').Component} Component */
 
 /**
  * The context a panel loaded later is mounted with (`App.registerPanel`).
@@ -110,8 +99,8 @@ export class App {
     this.failed = false;
     /** @type {Frame} */
     this.frame = null;
-    /** What to redraw on the next frame. @type {Set<'scene' | 'plots' | 'fuzzy' | 'metrics'>} */
-    this.dirty = new Set(['scene', 'plots', 'fuzzy', 'metrics']);
+    /** The frame loop: what is dirty, the components, the animation frames (shared/frame-loop.js). */
+    this.frames = new FrameLoop(this);
     this.lastMetrics = 0;
     /** @type {any[]} */
     this.metricsCache = [];
@@ -119,9 +108,10 @@ export class App {
     this.warningsList = [];
     this.notices = new Notices(DEFAULT_PRESET);
     this.keeping = new Keeping(this);
+    /** Moving, adding and deleting what is in the scene (scene/edits.js). */
+    this.edits = new SceneEdits(this);
     /** What Copy link copies instead of the page's URL (`provideLink`). @type {(() => {url: string, message: string} | null) | null} */
     this.linkOverride = null;
-    this.lastTs = 0;
     onFailure(() => {
       this.failed = true;
       this.pause();
@@ -208,33 +198,24 @@ export class App {
     this.scene.fit();
     this.keeping.mount();
     this.timeline.openAtLinkTime();
-    requestAnimationFrame((ts) => this.loop(ts));
+    this.frames.start();
   }
 
   // ---- components -----------------------------------------------------------------
 
   /** The page's components, in the order they draw. Each has one contract
-   *  (`Component`): `render(frame, dirty, ts)` draws what changed of it. */
+   *  (`Component`, shared/frame-loop.js): `render(frame, dirty, ts)` draws
+   *  what changed of it. */
   registerComponents() {
-    /** @type {{component: Component, parts: Part[], first: boolean}[]} */
-    this.components = [];
-    this.register(this.scene, ['scene'], { first: true });
-    this.register(this.plots, ['plots']);
-    this.register(this.fuzzy, ['fuzzy']);
-    this.register({ render: (frame) => this.panels.syncExplain(frame) }, ['scene', 'fuzzy']);
-    this.register({ render: (frame, _dirty, ts) => this.renderMetrics(frame, ts) }, ['metrics']);
+    const loop = this.frames;
+    loop.register(this.scene, ['scene'], { first: true });
+    loop.register(this.plots, ['plots']);
+    loop.register(this.fuzzy, ['fuzzy']);
+    loop.register({ render: (frame) => this.panels.syncExplain(frame) }, ['scene', 'fuzzy']);
+    loop.register({ render: (frame, _dirty, ts) => this.renderMetrics(frame, ts) }, ['metrics']);
     // The inspector follows a selected obstacle as it moves, every frame.
-    this.register({ render: () => { if (this.selection) this.panels.syncInspector(); } }, []);
-    this.register({ render: () => this.syncTime() }, [], { first: true });
-  }
-
-  /** Adds a component to the frame loop.
-   * @param {Component} component
-   * @param {Part[]} parts what it draws: it is rendered on a frame where one of them is dirty, or on every frame when there are none
-   * @param {{first?: boolean}} [options] `first`: it draws on the first frame too (which shows the scene only)
-   */
-  register(component, parts, { first = false } = {}) {
-    this.components.push({ component, parts, first });
+    loop.register({ render: () => { if (this.selection) this.panels.syncInspector(); } }, []);
+    loop.register({ render: () => this.syncTime() }, [], { first: true });
   }
 
   /** What a change of the view redraws: a subscription each, so that
@@ -579,7 +560,7 @@ export class App {
     return this.notices.show(kind, title, message, options);
   }
 
-  // ---- scene edits (semantics documented in web/README.md) ----------------------------
+  // ---- selection and the explained robot ---------------------------------------------
 
   /** @param {Selection | null} sel */
   select(sel) {
@@ -606,112 +587,10 @@ export class App {
     return this.timeline ? this.timeline.onKey(event) : false;
   }
 
-  /** Radius of a new obstacle: 1 m, or smaller when zoomed out so it does not cover the view. */
-  newObstacleRadius() {
-    return Number(Math.max(0.1, Math.min(1, 30 / this.scene.view.scale)).toFixed(2));
-  }
-
   /** @param {number} i */
   setExplain(i) {
     // The frame, the legend and the redraw follow the store (subscribeView).
     this.store.setView({ explain: i });
-  }
-
-  /** Sets obstacle i's c(0) so that it is at (x, y) now: c(0) = (x, y) − v·t (computed by wasm).
-   * @param {Scenario} doc
-   * @param {number} i
-   * @param {number} x
-   * @param {number} y
-   */
-  placeObstacle(doc, i, x, y) {
-    const o = doc.obstacles[i];
-    const [x0, y0] = this.wasm.obstacleOrigin(x, y, o.heading, o.speed, this.sim.time());
-    const L = this.limits.max_coord;
-    o.x = Math.min(L, Math.max(-L, x0));
-    o.y = Math.min(L, Math.max(-L, y0));
-  }
-
-  /** New velocity for obstacle i, keeping it where it is now.
-   * @param {Scenario} doc
-   * @param {number} i
-   * @param {number} heading
-   * @param {number} speed
-   */
-  reVelocity(doc, i, heading, speed) {
-    const x = this.frame.obs[2 * i], y = this.frame.obs[2 * i + 1];
-    doc.obstacles[i].heading = heading;
-    doc.obstacles[i].speed = speed;
-    this.placeObstacle(doc, i, x, y);
-  }
-
-  /**
-   * @param {number} i
-   * @param {number} x
-   * @param {number} y
-   * @param {{transient?: boolean}} [opts]
-   */
-  moveObstacleTo(i, x, y, opts) {
-    this.edit((d) => this.placeObstacle(d, i, x, y), opts);
-  }
-
-  /**
-   * @param {number} i
-   * @param {[number, number] | Float64Array | number[]} at
-   * @param {number} heading
-   * @param {number} speed
-   * @param {{transient?: boolean}} [opts]
-   */
-  setObstacleVelocity(i, at, heading, speed, opts) {
-    this.edit((d) => {
-      d.obstacles[i].heading = heading;
-      d.obstacles[i].speed = speed;
-      this.placeObstacle(d, i, at[0], at[1]);
-    }, opts);
-  }
-
-  /**
-   * @param {number} x
-   * @param {number} y
-   */
-  addObstacle(x, y) {
-    if (this.doc.obstacles.length >= this.limits.max_obstacles) {
-      this.notice('warn', 'Too many obstacles', `At most ${this.limits.max_obstacles} are allowed.`, { timeout: 4000 });
-      return;
-    }
-    const r = this.newObstacleRadius();
-    const ok = this.edit((d) => {
-      d.obstacles.push({ x: 0, y: 0, radius: r, heading: 0, speed: 0 });
-      this.placeObstacle(d, d.obstacles.length - 1, x, y);
-    });
-    if (ok) this.select({ kind: 'obstacle', index: this.doc.obstacles.length - 1 });
-  }
-
-  deleteSelected() {
-    const sel = this.selection;
-    if (!sel || sel.kind !== 'obstacle') return;
-    if (!this.edit((d) => { d.obstacles.splice(sel.index, 1); })) return;
-    this.select(null);
-    const n = this.doc.obstacles.length;
-    this.sayStatus(`Obstacle ${sel.index} deleted; ${n} ${n === 1 ? 'obstacle' : 'obstacles'} left, nothing selected.`);
-  }
-
-  /**
-   * @param {number} dx
-   * @param {number} dy
-   */
-  nudgeSelected(dx, dy) {
-    const sel = this.selection;
-    if (!sel) return;
-    if (sel.kind === 'obstacle') {
-      const i = sel.index;
-      this.moveObstacleTo(i, this.frame.obs[2 * i] + dx, this.frame.obs[2 * i + 1] + dy);
-    } else if (sel.kind === 'start') {
-      this.edit((d) => { d.start.x += dx; d.start.y += dy; });
-    } else {
-      this.edit((d) => { d.goal.x += dx; d.goal.y += dy; });
-    }
-    // Say where it is now (the edit recomputed the frame), not where it was selected.
-    this.sayStatus(describeSelection(this, sel).replace(' selected,', ' moved, now'));
   }
 
   // ---- running -----------------------------------------------------------------------
@@ -799,57 +678,33 @@ export class App {
     }
   }
 
-  /** @param {...('scene' | 'plots' | 'fuzzy' | 'metrics')} parts */
+  /** Marks parts to redraw on the next frame.
+   * @param {...Part} parts */
   invalidate(...parts) {
-    for (const p of parts) this.dirty.add(p);
+    this.frames.invalidate(...parts);
   }
 
-  /** One animation frame: steps a playing run by the wall-clock time that
-   *  passed, then renders what is dirty.
-   * @param {number} ts the frame's timestamp (requestAnimationFrame's) */
-  loop(ts) {
-    if (this.failed) return;
-    try {
-      const wall = this.lastTs ? Math.min(0.1, (ts - this.lastTs) / 1000) : 0;
-      this.lastTs = ts;
-      if (this.playing) {
-        this.acc += (wall * this.speed) / this.doc.dt;
-        const n = Math.min(Math.floor(this.acc), 20000);
-        if (n > 0) {
-          this.acc -= n;
-          const running = this.sim.step(n);
-          this.afterSteps();
-          if (!running) this.pause();
-        }
-      }
-      // The first frame draws the scene only; the plots, the fuzzy editor
-      // and the tables (still dirty) follow on the next frame.
-      this.render(ts, { sceneOnly: this.firstFrame !== false });
-      this.firstFrame = false;
-    } catch (err) {
-      showFailure(err, 'The simulation stopped');
-      return;
-    }
-    requestAnimationFrame((t) => this.loop(t));
-  }
-
-  /**
+  /** Redraws what is dirty now (the console API and the panels call this
+   *  after a change, so that what they read next is drawn).
    * @param {number} [ts]
-   * @param {{sceneOnly?: boolean}} [options]
-   */
-  render(ts = performance.now(), { sceneOnly = false } = {}) {
-    const d = this.dirty;
-    /** @type {Set<Part>} */
-    const kept = new Set();
-    for (const { component, parts, first } of this.components) {
-      if (sceneOnly && !first) continue;
-      if (parts.length && !parts.some((p) => d.has(p))) continue;
-      if (component.render(this.frame, d, ts) === false) for (const p of parts) kept.add(p);
+   * @param {{sceneOnly?: boolean}} [options] */
+  render(ts, options) {
+    this.frames.render(ts, options);
+  }
+
+  /** Steps a playing run by `wall` seconds of wall-clock time (at the
+   *  view's speed; the frame loop calls this once per animation frame).
+   * @param {number} wall */
+  advance(wall) {
+    if (!this.playing) return;
+    this.acc += (wall * this.speed) / this.doc.dt;
+    const n = Math.min(Math.floor(this.acc), 20000);
+    if (n > 0) {
+      this.acc -= n;
+      const running = this.sim.step(n);
+      this.afterSteps();
+      if (!running) this.pause();
     }
-    // The first frame leaves the other parts dirty for the next one.
-    if (sceneOnly) d.delete('scene');
-    else d.clear();
-    for (const p of kept) d.add(p);
   }
 
   /** The metrics table and the legend's status, at most five times a

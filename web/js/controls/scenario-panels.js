@@ -318,13 +318,13 @@ export class Panels {
         body = [
           h('h3', { text: `Obstacle ${i}` }),
           h('div', { class: 'form-grid tight' },
-            field('x now [m]', () => app.frame.obs[2 * i], (doc, v) => app.placeObstacle(doc, i, v, app.frame.obs[2 * i + 1])),
-            field('y now [m]', () => app.frame.obs[2 * i + 1], (doc, v) => app.placeObstacle(doc, i, app.frame.obs[2 * i], v)),
+            field('x now [m]', () => app.frame.obs[2 * i], (doc, v) => app.edits.placeObstacle(doc, i, v, app.frame.obs[2 * i + 1])),
+            field('y now [m]', () => app.frame.obs[2 * i + 1], (doc, v) => app.edits.placeObstacle(doc, i, app.frame.obs[2 * i], v)),
             field('radius [m]', () => app.doc.obstacles[i].radius, (doc, v) => { doc.obstacles[i].radius = v; }, { min: 0.05, max: 100 }),
-            field('speed [m/s]', () => app.doc.obstacles[i].speed, (doc, v) => app.reVelocity(doc, i, doc.obstacles[i].heading, v), { min: 0, max: L.max_obstacle_speed, step: '0.01' }),
-            field('heading [°]', () => app.doc.obstacles[i].heading * DEG, (doc, v) => app.reVelocity(doc, i, v / DEG, doc.obstacles[i].speed), { min: -360, max: 360, step: '5' }),
+            field('speed [m/s]', () => app.doc.obstacles[i].speed, (doc, v) => app.edits.reVelocity(doc, i, doc.obstacles[i].heading, v), { min: 0, max: L.max_obstacle_speed, step: '0.01' }),
+            field('heading [°]', () => app.doc.obstacles[i].heading * DEG, (doc, v) => app.edits.reVelocity(doc, i, v / DEG, doc.obstacles[i].speed), { min: -360, max: 360, step: '5' }),
           ),
-          h('button', { type: 'button', text: 'Delete obstacle', onclick: () => app.deleteSelected() }),
+          h('button', { type: 'button', text: 'Delete obstacle', onclick: () => app.edits.deleteSelected() }),
         ];
       } else if (sel.kind === 'start') {
         body = [

@@ -37,11 +37,11 @@ export class Toolbar {
     $('btn-add-obstacle').addEventListener('click', () => {
       // Near the view's centre, where the user will see it, but not on top
       // of another obstacle, the start, the goal or a robot (placement.js).
-      const r = app.newObstacleRadius();
+      const r = app.edits.newObstacleRadius();
       const [x, y] = freeSpot(app, r);
-      app.addObstacle(x, y);
+      app.edits.addObstacle(x, y);
     });
-    $('btn-delete').addEventListener('click', () => app.deleteSelected());
+    $('btn-delete').addEventListener('click', () => app.edits.deleteSelected());
     $('btn-fit').addEventListener('click', () => app.scene.fit());
     const overlay = /** @type {HTMLInputElement} */ ($('chk-overlay'));
     const inflated = /** @type {HTMLInputElement} */ ($('chk-inflated'));

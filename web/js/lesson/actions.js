@@ -139,7 +139,7 @@ export function taskActions(app, task, hooks = {}) {
       /** @param {number} dx */
       const nudge = (dx) => {
         const fd = app.frame;
-        app.moveObstacleTo(i, fd.obs[2 * i] + dx, fd.obs[2 * i + 1]);
+        app.edits.moveObstacleTo(i, fd.obs[2 * i] + dx, fd.obs[2 * i + 1]);
       };
       nodes = [
         btn(`← ${fmt(step, 2)} m`, () => nudge(-step), { title: `Move obstacle ${i} ${fmt(step, 2)} m to the left` }),

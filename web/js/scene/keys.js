@@ -79,7 +79,7 @@ export function handleSceneKey(scene, e) {
 
   if (moves[key] || key === 'Home' || key === 'End') {
     if (sel && moves[key]) {
-      app.nudgeSelected(...moves[key]);
+      app.edits.nudgeSelected(...moves[key]);
       return used();
     }
     // Nothing selected: ←/→ and Home/End belong to time stepping (replay's
@@ -92,7 +92,7 @@ export function handleSceneKey(scene, e) {
     return used();
   }
   if (key === 'Delete' || key === 'Backspace') {
-    if (sel?.kind === 'obstacle') app.deleteSelected();
+    if (sel?.kind === 'obstacle') app.edits.deleteSelected();
     return used();
   }
   if (key === 'Escape') {

@@ -164,7 +164,7 @@ export class ScenePointer {
         app.invalidate('scene');
         break;
       case 'obstacle':
-        app.moveObstacleTo(dr.index, c(wx - dr.off[0]), c(wy - dr.off[1]), { transient: true });
+        app.edits.moveObstacleTo(dr.index, c(wx - dr.off[0]), c(wy - dr.off[1]), { transient: true });
         break;
       case 'radius': {
         const r = clamp(Math.hypot(wx - dr.center[0], wy - dr.center[1]), 0.05, L.max_coord);
@@ -177,7 +177,7 @@ export class ScenePointer {
         // Dropping the tip back onto the centre makes the obstacle static.
         const speed = dist * this.scene.view.scale < 8 ? 0 : clamp(dist / ARROW_SECONDS, 0, L.max_obstacle_speed);
         const heading = speed > 0 ? Math.atan2(dy, dx) : app.doc.obstacles[dr.index].heading;
-        app.setObstacleVelocity(dr.index, dr.center, heading, speed, { transient: true });
+        app.edits.setObstacleVelocity(dr.index, dr.center, heading, speed, { transient: true });
         break;
       }
       case 'start':
@@ -224,7 +224,7 @@ export class ScenePointer {
     const [sx, sy] = this.scene.eventPos(e);
     if (this.hit(sx, sy, false)) return;
     const [wx, wy] = this.scene.toWorld(sx, sy);
-    this.app.addObstacle(wx, wy);
+    this.app.edits.addObstacle(wx, wy);
   }
 
   onWheel(e) {
