@@ -95,6 +95,12 @@ pub struct Paired {
     /// none).
     pub p_value: f64,
     /// `"safer"`, `"less safe"` or `"not distinguishable"` (at p < 0.05).
+    /// Its TypeScript type names the three words `paired` writes, which a
+    /// `&str` does not say.
+    #[cfg_attr(
+        feature = "ts",
+        ts(type = r#""safer" | "less safe" | "not distinguishable""#)
+    )]
     pub verdict: &'static str,
 }
 

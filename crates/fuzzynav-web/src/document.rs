@@ -75,8 +75,17 @@ pub fn warnings(
 /// The control curves e → ω of every controller kind, as `controllers()`
 /// lists them: `{e: [...], fuzzy: [...], sign: [...], saturation: [...]}`,
 /// one column per kind under its name.
+///
+/// Its TypeScript type is written here, not derived: ts-rs declares a map
+/// keyed by an enum with every key optional, and this one has every kind.
 #[derive(Serialize)]
-#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(
+    feature = "ts",
+    derive(ts_rs::TS),
+    ts(
+        type = r#"{ e: Array<number> } & Record<import("./ControllerKind.js").ControllerKind, Array<number>>"#
+    )
+)]
 pub(crate) struct Curves {
     /// The abscissae, radians.
     e: Vec<f64>,
@@ -84,7 +93,6 @@ pub(crate) struct Curves {
     /// order (`ControllerKind::ALL`'s, which `Ord` follows), so a kind added
     /// to the core gets its column with no edit here.
     #[serde(flatten)]
-    #[cfg_attr(feature = "ts", ts(flatten))]
     columns: BTreeMap<ControllerKind, Vec<f64>>,
 }
 

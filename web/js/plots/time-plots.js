@@ -154,6 +154,11 @@ export class TimePlots {
     }
   }
 
+  /** The component contract (App.register): the plots follow the run when dirty. */
+  render() {
+    this.update();
+  }
+
   /** The time under client x on a plot's canvas (the timeline seeks there).
    * @param {HTMLCanvasElement} canvas
    * @param {number} clientX

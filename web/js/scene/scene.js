@@ -79,7 +79,7 @@ export class Scene {
   }
 
   /**
-   * @param {{clientX: number, clientY: number}} e a pointer event or a touch
+   * @param {MouseEvent | Touch} e a pointer event, or a touch (scene/pointer.js)
    * @returns {[number, number]} canvas pixels
    */
   eventPos(e) {
@@ -202,6 +202,11 @@ export class Scene {
 
   draw() {
     drawScene(this);
+  }
+
+  /** The component contract (App.register): the scene draws when dirty. */
+  render() {
+    this.draw();
   }
 
 }

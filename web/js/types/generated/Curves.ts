@@ -4,9 +4,8 @@
  * The control curves e → ω of every controller kind, as `controllers()`
  * lists them: `{e: [...], fuzzy: [...], sign: [...], saturation: [...]}`,
  * one column per kind under its name.
+ *
+ * Its TypeScript type is written here, not derived: ts-rs declares a map
+ * keyed by an enum with every key optional, and this one has every kind.
  */
-export type Curves = { 
-/**
- * The abscissae, radians.
- */
-e: Array<number>, } & ({ [key in "fuzzy" | "sign" | "saturation"]?: Array<number> });
+export type Curves = { e: Array<number> } & Record<import("./ControllerKind.js").ControllerKind, Array<number>>;

@@ -20,5 +20,7 @@ better: number,
 p_value: number, 
 /**
  * `"safer"`, `"less safe"` or `"not distinguishable"` (at p < 0.05).
+ * Its TypeScript type names the three words `paired` writes, which a
+ * `&str` does not say.
  */
-verdict: string, };
+verdict: "safer" | "less safe" | "not distinguishable", };
