@@ -1,7 +1,8 @@
 // @ts-check
-/** @typedef {import('../types/generated/index.js').ControllerInfo} ControllerInfo */
 // One palette for canvas and CSS. Controller colours are from the Okabe–Ito
 // set (distinguishable with the common colour-vision deficiencies).
+
+/** @typedef {import('../types/generated/index.js').ControllerInfo} ControllerInfo */
 
 /**
  * The kinds the core's type has (the generated `ControllerKind`): a kind
