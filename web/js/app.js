@@ -16,13 +16,13 @@ import { fmtFixed } from './shared/number-format.js';
 import { loadInitial } from './shared/persist.js';
 import { Timeline } from './plots/timeline.js';
 import { bindFigures } from './plots/figure-export.js';
-import { withSubject } from './shared/messages.js';
 import { Notices } from './shared/notices.js';
 import { Keeping } from './shared/keeping.js';
 import { Toolbar } from './controls/toolbar.js';
 import { consoleApi } from './api.js';
 import { describeSelection } from './scene/keys.js';
 import { SceneEdits } from './scene/edits.js';
+import { Documents } from './shared/documents.js';
 import { FrameLoop } from './shared/frame-loop.js';
 import { PageStore, initialView, select } from './shared/store.js';
 import { fieldNote } from './shared/field-note.js';
@@ -35,41 +35,9 @@ const DEFAULT_PRESET = 'paper-static';
 /** @typedef {import('./shared/frame-loop.js').Part} Part */
 /** @typedef {import('./shared/frame-loop.js').Component} Component */
 
-/**
- * The context a panel loaded later is mounted with (`App.registerPanel`).
- * @typedef {object} PageContext
- * @property {import('./shared/store.js').PageStore} store the document and the view; `update` and `subscribe`
- * @property {() => Sim} sim the running Sim
- * @property {LeanWasm} wasm the module the page runs on now
- * @property {(mutate: (doc: Scenario) => void, options?: {transient?: boolean, field?: HTMLElement | null}) => boolean} edit an edit of the document (App.edit)
- * @property {(doc: Scenario) => boolean} replace replaces the document keeping the old one in the browser history; whether it changed
- * @property {(kind: 'info' | 'warn' | 'error', title: string, message: string, options?: import('./shared/notices.js').NoticeOptions) => HTMLElement} notice
- * @property {(...parts: Part[]) => void} invalidate
- * @property {() => void} render redraws now (what is dirty)
- * @property {() => {color: string, dash: number[]}[]} robotStyles each robot's colour and dash
- * @property {<T>(mount: (ctx: PageContext) => T) => T} registerPanel
- */
-
-/**
- * A run: the Sim, its document and the trace rows the plots draw (`App.swapRun`).
- * @typedef {{sim: Sim, doc: Scenario, histories: History[]}} Run
- */
-
-/**
- * Everything the canvases need for the step shown, fetched from wasm once
- * per change (`App.computeFrame`).
- * @typedef {object} Frame
- * @property {number} t the time shown
- * @property {number} tHead the furthest time simulated
- * @property {Float64Array | null} obsHead obstacle centres (x, y flat) at tHead, null when t is tHead
- * @property {Float64Array} poses per robot x, y, heading, status (`Sim.poses`)
- * @property {Float64Array} obs obstacle centres at t
- * @property {Float64Array} obs0 obstacle centres at 0
- * @property {Float64Array} obsAhead obstacle centres ARROW_SECONDS after t (the velocity arrows)
- * @property {Plan | null} plan the explained robot's plan
- * @property {Activations | null} act the rule viewer at the plan's e
- * @property {number[] | null} omegas ω of each controller kind at the plan's e
- */
+/** @typedef {import('./shared/contracts.js').PageContext} PageContext */
+/** @typedef {import('./shared/contracts.js').Run} Run */
+/** @typedef {import('./shared/contracts.js').Frame} Frame */
 
 export class App {
   /** @param {LeanWasm | Wasm} wasm the module the page booted on */
@@ -110,6 +78,8 @@ export class App {
     this.keeping = new Keeping(this);
     /** Moving, adding and deleting what is in the scene (scene/edits.js). */
     this.edits = new SceneEdits(this);
+    /** Documents from outside: presets and imported files (shared/documents.js). */
+    this.documents = new Documents(this);
     /** What Copy link copies instead of the page's URL (`provideLink`). @type {(() => {url: string, message: string} | null) | null} */
     this.linkOverride = null;
     onFailure(() => {
@@ -249,7 +219,7 @@ export class App {
       sim: () => this.sim,
       get wasm() { return app.wasm; },
       edit: (mutate, options) => this.edit(mutate, options),
-      replace: (doc) => this.replaceKeepingHistory(doc),
+      replace: (doc) => this.documents.replaceKeepingHistory(doc),
       notice: (kind, title, message, options) => this.notice(kind, title, message, options),
       invalidate: (...parts) => this.invalidate(...parts),
       render: () => this.render(),
@@ -307,7 +277,7 @@ export class App {
         this.wasm = full;
         this.limits = full.limits();
         this.presetList = full.presets();
-        this.presetJson = null;
+        this.documents.forgetPresets();
         const pg = /** @type {any} */ (window).playground;
         if (pg && this.sim) pg.wasm = full;
       }
@@ -460,71 +430,6 @@ export class App {
       if (persist) this.persistSoon();
       this.store.publish();
     });
-  }
-
-  /** The preset the document is, unedited (its normalised form), or null.
-   * @param {Scenario} doc
-   * @returns {string | null}
-   */
-  presetOf(doc) {
-    if (!this.presetJson) {
-      // A preset is already in its normalised form (the core's
-      // presets_validate_and_round_trip test), so it is not validated again.
-      this.presetJson = new Map(this.presetList.map((p) => [p.name, JSON.stringify(this.wasm.preset(p.name))]));
-    }
-    const json = JSON.stringify(doc);
-    return this.presetList.find((p) => this.presetJson.get(p.name) === json)?.name ?? null;
-  }
-
-  /** Replaces the scenario by a user's choice (preset, reset, import) so that
-   *  nothing is lost: the current document stays in the browser history
-   *  (its URL hash), the new one gets a history entry of its own, and Back
-   *  brings the old one back (web/README.md, "Keeping and sharing").
-   * @param {Scenario} doc
-   */
-  replaceKeepingHistory(doc) {
-    const before = this.doc;
-    this.persistNow(); // the current entry's URL holds the current document
-    this.pause();
-    this.replaceDoc(doc);
-    const changed = JSON.stringify(before) !== JSON.stringify(this.doc);
-    if (changed) this.persistNow({ push: true });
-    return changed;
-  }
-
-  /**
-   * @param {string} name
-   * @param {{reset?: boolean}} [options]
-   */
-  loadPreset(name, { reset = false } = {}) {
-    this.store.setView({ preset: name });
-    const custom = this.presetOf(this.doc) === null;
-    const changed = this.replaceKeepingHistory(this.wasm.preset(name));
-    if (reset && changed && custom) {
-      this.notice('info', `Loaded the preset “${name}”`, 'The previous scenario is one step back in the browser history.', {
-        id: 'reset-preset', timeout: 8000, action: { text: 'Bring it back', onclick: () => history.back() },
-      });
-    }
-  }
-
-  /**
-   * @param {string} text
-   * @param {string} fileName
-   * @returns {void | Promise<void>} a promise when the file waits for the whole module
-   */
-  importText(text, fileName) {
-    if (!this.whole && needsGeneralEngine(text)) {
-      return this.useWholeModule().then(() => this.importText(text, fileName), (err) => {
-        this.notice('error', `Could not import ${fileName}`, err.message || String(err));
-      });
-    }
-    try {
-      const doc = this.wasm.parseScenario(text);
-      this.replaceKeepingHistory(doc);
-      this.notice('info', 'Imported', `Loaded “${doc.name}” from ${fileName}.`, { timeout: 4000, id: 'imported' });
-    } catch (err) {
-      this.notice('error', `Could not import ${fileName}`, withSubject(err.message || String(err), 'the file'), { raw: text, rawName: 'unreadable-import.json' });
-    }
   }
 
   // ---- keeping and sharing (shared/keeping.js) ------------------------------------

@@ -107,7 +107,7 @@ export class ControllerFiles {
         }
         return;
       }
-      app.importText(text, f.name);
+      app.documents.importText(text, f.name);
     } else {
       app.notice('error', `Could not open ${f.name}`, 'Drop a scenario .json, or a MATLAB .fis or fuzzylite .fll controller file.');
     }

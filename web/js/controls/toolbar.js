@@ -55,7 +55,7 @@ export class Toolbar {
       $('fig-e').hidden = !on;
       app.invalidate('plots');
     });
-    $('btn-reset-preset').addEventListener('click', () => app.loadPreset(app.lastPreset, { reset: true }));
+    $('btn-reset-preset').addEventListener('click', () => app.documents.loadPreset(app.lastPreset, { reset: true }));
     $('btn-export').addEventListener('click', () => {
       download(safeFileName(app.doc.name, '.json'), app.wasm.scenarioToJson(app.doc) + '\n');
     });
@@ -69,7 +69,7 @@ export class Toolbar {
       file.value = '';
       if (!f) return;
       const text = await f.text();
-      app.importText(text, f.name);
+      app.documents.importText(text, f.name);
     });
     document.addEventListener('keydown', (e) => {
       if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement || e.target instanceof HTMLTextAreaElement) return;
@@ -94,7 +94,7 @@ export class Toolbar {
 
     const menu = /** @type {HTMLSelectElement} */ ($('preset-select'));
     this.fillPresets();
-    menu.addEventListener('change', () => { if (menu.value !== CUSTOM) app.loadPreset(menu.value); });
+    menu.addEventListener('change', () => { if (menu.value !== CUSTOM) app.documents.loadPreset(menu.value); });
     store.subscribe(select.docVersion, () => this.syncPresetMenu());
     store.subscribe((s) => s.view.preset, () => this.syncPresetMenu());
   }
@@ -116,7 +116,7 @@ export class Toolbar {
     const app = this.app;
     if (!app.doc) return;
     const menu = /** @type {HTMLSelectElement} */ (document.getElementById('preset-select'));
-    const name = app.presetOf(app.doc);
+    const name = app.documents.presetOf(app.doc);
     menu.value = name ?? CUSTOM;
     const reset = document.getElementById('btn-reset-preset');
     reset.title = `Load the preset “${app.lastPreset}” (the browser's Back button brings this scenario back)`;
