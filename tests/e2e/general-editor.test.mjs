@@ -1,5 +1,5 @@
-// The fuzzy editor and rule viewer of a general fuzzy controller (spec §16,
-// issue 22 point 4): the variable menu, the term parameter fields and the
+// The fuzzy editor and rule viewer of a general fuzzy controller (spec §16):
+// the variable menu, the term parameter fields and the
 // rules with their firing, driven by real input (the menus, typing into the
 // fields, Enter, ↑/↓, the toolbar's Undo) and compared with the CLI.
 //

@@ -1,4 +1,4 @@
-// General fuzzy controllers on the page (spec §16, issue 22): a document
+// General fuzzy controllers on the page (spec §16): a document
 // with an `fll` controller switches the page to its whole wasm module
 // (App.useWholeModule) and runs as `fuzzynav run --trace` says; the
 // controller-file Import brings any two-input engine in as

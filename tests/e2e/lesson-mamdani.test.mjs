@@ -1,5 +1,5 @@
 // The lesson's optional step that contrasts the paper's zero-order Sugeno
-// controller with a Mamdani one on the same scene (issue 22 point 4,
+// controller with a Mamdani one on the same scene (spec §16;
 // docs/lesson.md "Optional steps"). Walked with real input (the card's link
 // and buttons, the answer field, the keyboard): the step switches the page
 // to its whole wasm module and runs both robots on the mamdani preset's
