@@ -9,7 +9,7 @@
 
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage, drag, nextFrames } from './helpers.mjs';
+import { useBrowser, openPage, drag, nextFrames, retype } from './helpers.mjs';
 
 const web = useBrowser();
 
@@ -149,11 +149,7 @@ describe('interaction regressions', () => {
     const { page, ctx } = await openPage(web.browser, web.server.url);
     await page.waitForFunction(() => document.body.dataset.batchReady === 'true', null, { timeout: 30000 });
     const field = page.locator('#batch-workers');
-    await field.scrollIntoViewIfNeeded();
-    await field.click();
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type('500');
-    await page.keyboard.press('Tab');
+    await retype(page, field, '500', 'Tab');
     assert.equal(await field.inputValue(), '64');
     const note = await describedBy(page, '#batch-workers');
     assert.ok(note, 'the field points to a note');
@@ -171,10 +167,7 @@ describe('interaction regressions', () => {
     const field = page.locator(sel);
     await field.scrollIntoViewIfNeeded();
     const shown = await field.inputValue();
-    await field.click();
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type('-1');
-    await page.keyboard.press('Enter');
+    await retype(page, field, '-1', 'Enter');
     await nextFrames(page);
     assert.deepEqual(await page.evaluate(() => window.playground.scenario()), before, 'nothing changed');
     assert.equal(await field.inputValue(), shown, 'the field shows the value in force');
@@ -190,11 +183,7 @@ describe('interaction regressions', () => {
     assert.equal(await field.getAttribute('aria-invalid'), null);
     // A clamped value says so next to its field too.
     const omega = page.locator('#in-omega');
-    await omega.scrollIntoViewIfNeeded();
-    await omega.click();
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type('99');
-    await page.keyboard.press('Enter');
+    await retype(page, omega, '99', 'Enter');
     const clamped = await describedBy(page, '#in-omega');
     assert.ok(clamped && clamped.inView && clamped.near, JSON.stringify(clamped));
     assert.match(clamped.text, /99 is above the maximum/);

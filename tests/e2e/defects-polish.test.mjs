@@ -12,7 +12,7 @@
 
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage, nextFrames, focusedLook } from './helpers.mjs';
+import { useBrowser, openPage, nextFrames, focusedLook, retype } from './helpers.mjs';
 
 const web = useBrowser();
 
@@ -114,11 +114,7 @@ describe('polish regressions', () => {
     // A width typed as 1e-300 (valid: widths need only be > 0) is shown as
     // the number it is, not as "1.00".
     const width = page.locator('#rules tbody tr[data-index="0"] input[data-field="width"]');
-    await width.scrollIntoViewIfNeeded();
-    await width.click();
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type('1e-300');
-    await page.keyboard.press('Enter');
+    await retype(page, width, '1e-300', 'Enter');
     await page.waitForFunction(() => window.playground.scenario().fuzzy.sets[0].width === 1e-300);
     await nextFrames(page);
     assert.ok(Number(await width.inputValue()) === 1e-300, `the field shows ${await width.inputValue()}`);

@@ -9,7 +9,7 @@
 
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, openPage, base64url, nextFrames, focusedLook } from './helpers.mjs';
+import { useBrowser, openPage, base64url, nextFrames, focusedLook, retype } from './helpers.mjs';
 
 const web = useBrowser();
 
@@ -56,10 +56,7 @@ describe('first-use regressions', () => {
     await page.click('#btn-play');
     assert.equal(await playing(page), true);
     const field = page.locator('#in-tmax');
-    await field.scrollIntoViewIfNeeded();
-    await field.click();
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type('1');
+    await retype(page, field, '1');
     // After the "1": nothing applied yet, the run goes on.
     assert.deepEqual((await statuses(page)).filter((s) => s === 'timedout'), []);
     assert.equal(await playing(page), true, 'typing a digit must not stop the run');
@@ -388,10 +385,7 @@ describe('first-use friction', () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     // "1,5" is 1.5, not 15; a value over the limit is clamped with a note.
     const f = page.locator('#in-speed');
-    await f.click();
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type('0,15');
-    await page.keyboard.press('Enter');
+    await retype(page, f, '0,15', 'Enter');
     assert.equal(await page.evaluate(() => window.playground.scenario().robot.speed), 0.15);
     await page.keyboard.press('Control+A');
     await page.keyboard.type('99');

@@ -12,7 +12,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { CLI, useBrowser, openPage, cli, base64url, nextFrames, drag, twoSteps } from './helpers.mjs';
+import { CLI, useBrowser, openPage, cli, base64url, nextFrames, drag, twoSteps, retype } from './helpers.mjs';
 
 const web = useBrowser();
 let tmp;
@@ -50,10 +50,7 @@ function changedLines(a, b) {
  *  select what is there, type, Enter. */
 async function typeInto(page, label, text) {
   const field = page.getByLabel(label, { exact: true });
-  await field.click();
-  await page.keyboard.press('Control+A');
-  await page.keyboard.type(text);
-  await page.keyboard.press('Enter');
+  await retype(page, field, text, 'Enter');
   await nextFrames(page);
   return field;
 }

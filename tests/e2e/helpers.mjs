@@ -272,3 +272,41 @@ export async function twoSteps(page, robot) {
   await nextFrames(page);
   return { ea, eb };
 }
+
+/** For the screenshot scripts (tests/e2e/shots-*.mjs, for the notes, not
+ *  tests): serves `dist` (or the build), opens the page at 1280×800 and on a
+ *  390×844 phone in turn and hands each to `shoot(page, name, log)` (`name`
+ *  is 'desktop' or 'phone'); reports page errors; closes everything.
+ * @param {string | undefined} dist
+ * @param {(page: import('playwright-core').Page, name: string, log: any) => Promise<void>} shoot
+ */
+export async function shotsAtBothSizes(dist, shoot) {
+  const server = await startServer(dist ? path.resolve(dist) : undefined);
+  const browser = await launch();
+  try {
+    for (const [w, h, name] of [[1280, 800, 'desktop'], [390, 844, 'phone']]) {
+      const { page, ctx, log } = await openPage(browser, server.url, { viewport: { width: w, height: h } });
+      await shoot(page, name, log);
+      if (log.errors.length || log.consoleErrors.length) console.error(name, log);
+      await ctx.close();
+    }
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+}
+
+/** Types `text` into a field as a user would replace its value: click it,
+ *  select all, type, then press `key` (Enter, Tab) if given.
+ * @param {import('playwright-core').Page} page
+ * @param {import('playwright-core').Locator} field
+ * @param {string} text
+ * @param {string | null} [key]
+ */
+export async function retype(page, field, text, key = null) {
+  await field.scrollIntoViewIfNeeded();
+  await field.click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(text);
+  if (key) await page.keyboard.press(key);
+}

@@ -7,7 +7,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { useBrowser, openPage } from './helpers.mjs';
+import { useBrowser, openPage, retype } from './helpers.mjs';
 
 const web = useBrowser();
 
@@ -16,10 +16,7 @@ describe('numbers on the page', () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url);
     const before = await page.evaluate(() => window.playground.scenario().fuzzy.sets[0].width);
     const field = page.locator('#rules tbody tr[data-index="0"] input[data-field="width"]');
-    await field.click();
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type('1e308');
-    await page.keyboard.press('Enter');
+    await retype(page, field, '1e308', 'Enter');
     const message = 'fuzzy.sets[0].width must be <= 1000000, got 1e+308';
     await page.waitForFunction((m) => document.body.innerText.includes(m), message, { timeout: 5000 });
     const text = await page.evaluate(() => document.body.innerText);
