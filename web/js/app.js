@@ -1,9 +1,12 @@
 // @ts-check
-// The playground's state and frame loop. One scenario document (`doc`, always
-// the validator's normalised form) and one wasm `Sim`; every edit builds a new
-// document, hands it to `Sim.update` (which applies it between two steps, or
-// resets when it must), and redraws on the next frame. Nothing physical is
-// computed here.
+// The playground's run and its edit path. One scenario document (`doc`,
+// always the validator's normalised form, kept in the store with the view)
+// and one wasm `Sim`; every edit builds a new document, hands it to
+// `Sim.update` (which applies it between two steps, or resets when it
+// must), and marks what to redraw on the next frame. Nothing physical is
+// computed here. App builds the page's components and registers them with
+// the frame loop (shared/frame-loop.js); its neighbours each do one job
+// (ARCHITECTURE.md, "web/ — the page").
 
 import { onFailure, showFailure } from './shared/errors.js';
 import { History } from './shared/robot-history.js';
