@@ -11,4 +11,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-web/js/types/generated}"
 mkdir -p "$out"
-FUZZYNAV_TS_OUT="$(cd "$out" && pwd)" cargo test --quiet --locked -p fuzzynav-web --features ts --lib ts::generated_types >/dev/null
+FUZZYNAV_TS_OUT="$(cd "$out" && pwd)" cargo test --quiet --locked -p fuzzynav-web --features ts --lib ts::generated_types
