@@ -70,15 +70,12 @@ impl FuzzySet {
 /// The JSON form of a set, every shape's parameters optional, so that one
 /// pass reads any shape and the conversion says which parameter is wrong.
 ///
-/// It is also the set's TypeScript type (feature `ts`): [`FuzzySet`]'s
-/// hand-written `Serialize` is beyond ts-rs, and every set it writes is one
-/// of these (its shape's parameters present, the others absent).
+/// It is also the core of the set's TypeScript type (feature `ts`,
+/// [`FuzzySetTs`]): [`FuzzySet`]'s hand-written `Serialize` is beyond
+/// ts-rs, and every set it writes is one of these (its shape's parameters
+/// present, the others absent).
 #[derive(Deserialize)]
-#[cfg_attr(
-    feature = "ts",
-    derive(ts_rs::TS),
-    ts(rename = "FuzzySet", optional_fields)
-)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS), ts(optional_fields))]
 #[serde(deny_unknown_fields)]
 struct RawSet {
     label: String,
@@ -165,6 +162,28 @@ impl RawSet {
     }
 }
 
+/// The set's TypeScript type (feature `ts` only): the reader's form
+/// ([`RawSet`]) and, since the page reads a set's parameters by the names
+/// the core gives (`setShapes`) rather than by names of its own, any field
+/// by a name.
+#[cfg(feature = "ts")]
+#[derive(ts_rs::TS)]
+#[ts(rename = "FuzzySet")]
+#[allow(dead_code)]
+struct FuzzySetTs {
+    #[ts(flatten)]
+    set: RawSet,
+    #[ts(flatten)]
+    by_name: std::collections::HashMap<String, ParamTs>,
+}
+
+/// A set's field read by name: its label or shape (text) or a parameter.
+#[cfg(feature = "ts")]
+#[derive(ts_rs::TS)]
+#[ts(type = "number | string | undefined")]
+#[allow(dead_code)]
+struct ParamTs;
+
 impl<'de> Deserialize<'de> for FuzzySet {
     fn deserialize<D: Deserializer<'de>>(de: D) -> Result<Self, D::Error> {
         RawSet::deserialize(de)?
@@ -224,7 +243,7 @@ pub struct Rule {
 #[serde(deny_unknown_fields)]
 pub struct FuzzyController {
     /// The input sets A_i, 1 to [`limits::MAX_SETS`] of them.
-    #[cfg_attr(feature = "ts", ts(as = "Vec<RawSet>"))]
+    #[cfg_attr(feature = "ts", ts(as = "Vec<FuzzySetTs>"))]
     pub sets: Vec<FuzzySet>,
     /// The consequents y_j, rad/s.
     pub consequents: Vec<f64>,

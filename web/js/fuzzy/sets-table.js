@@ -31,15 +31,6 @@ export function showMu(c, mu) {
 
 /** @typedef {{tr: HTMLElement, fill: HTMLElement, num: HTMLElement, width: string | null, text: string | null, firing: boolean | null}} MuCell */
 
-/** A set's parameters by name. The shape's names come from the core
- *  (`setShapes`), so the page reads and writes them by a string; the
- *  generated FuzzySet names each field, which a string cannot index.
- * @param {FuzzySet} set
- * @returns {Record<string, number | string | undefined>} */
-function params(set) {
-  return set;
-}
-
 /** The μ cells of a table's rows, for showMu.
  * @param {Element} tbody
  * @returns {MuCell[]} */
@@ -139,7 +130,7 @@ export class SetsTable {
     // Parameters go to the core as typed: a value it refuses (a vertex past
     // its neighbour, a width ≤ 0) is answered by its message naming the field.
     this.ed.editFuzzy((d) => {
-      if (input.dataset.param) params(d.fuzzy.sets[i])[field] = v;
+      if (input.dataset.param) d.fuzzy.sets[i][field] = v;
       else d.fuzzy.consequents[i] = clamp(v, -L.max_omega, L.max_omega);
     }, { field: input });
     if (final) this.ed.syncRows(true);
@@ -171,10 +162,10 @@ export class SetsTable {
       for (const input of tr.querySelectorAll('input')) {
         if (input === active && !force) continue;
         const f = input.dataset.field;
-        const value = f === 'label' ? s.label : f === 'y' ? fmt(d.fuzzy.consequents[i], 4) : fmt(/** @type {number} */ (params(s)[f]), 4);
+        const value = f === 'label' ? s.label : f === 'y' ? fmt(d.fuzzy.consequents[i], 4) : fmt(/** @type {number} */ (s[f]), 4);
         if (input.value !== value) input.value = value;
         if (input.dataset.param) {
-          const exact = String(params(s)[f]);
+          const exact = String(s[f]);
           input.title = out ? `${exact} — the centre ${shown(this.ed.geo[i].center, 3)} rad is outside the input universe [−π/2, π/2]: e never reaches it, so this set fires only near the edge or through the fallback` : exact;
         }
       }

@@ -2,11 +2,9 @@
 import type { Shape } from "./Shape.js";
 
 /**
- * The JSON form of a set, every shape's parameters optional, so that one
- * pass reads any shape and the conversion says which parameter is wrong.
- *
- * It is also the set's TypeScript type (feature `ts`): [`FuzzySet`]'s
- * hand-written `Serialize` is beyond ts-rs, and every set it writes is one
- * of these (its shape's parameters present, the others absent).
+ * The set's TypeScript type (feature `ts` only): the reader's form
+ * ([`RawSet`]) and, since the page reads a set's parameters by the names
+ * the core gives (`setShapes`) rather than by names of its own, any field
+ * by a name.
  */
-export type FuzzySet = { label: string, shape?: Shape, center?: number, width?: number, slope?: number, a?: number, b?: number, c?: number, d?: number, };
+export type FuzzySet = { label: string, shape?: Shape, center?: number, width?: number, slope?: number, a?: number, b?: number, c?: number, d?: number, } & ({ [key in string]: number | string | undefined });
