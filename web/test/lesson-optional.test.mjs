@@ -139,3 +139,20 @@ describe('figures of a named robot', () => {
     assert.equal(isRunSource('run.mamdani.steps'), false);
   });
 });
+
+describe('an explain task of a named robot', () => {
+  const task = { kind: 'explain', prompt: 'Explain it.', done: 'Done.', controller: 'mamdani' };
+  it('names the robot as setup.explain does, and a wrong name is refused with the robots by name', () => {
+    const l = parseLesson(lesson({ optional: [side({ task })] }), env);
+    assert.equal(l.optional[0].task.controller, 'mamdani');
+    refuses(lesson({ optional: [side({ task: { ...task, controller: 'mamdami' } })] }), 'optional[0].task.controller', /one of this step's robots \(fuzzy, mamdani\), got "mamdami"/);
+  });
+
+  it('is done when that robot is the explained one', () => {
+    const named = { name: 'mamdani', kind: 'fuzzy', fll: FLL };
+    assert.equal(taskDone({ kind: 'explain', controller: 'mamdani' }, { explainKind: named }), true);
+    assert.equal(taskDone({ kind: 'explain', controller: 'mamdani' }, { explainKind: 'fuzzy' }), false);
+    assert.equal(taskDone({ kind: 'explain', controller: 'sign' }, { explainKind: 'sign' }), true);
+  });
+});
+

@@ -7,6 +7,7 @@
 // change other than the one the step asked for.
 
 import { getPath, checkSource } from './placeholders.js';
+import { ctlName } from '../shared/controllers.js';
 
 /** Task kinds, in the order the docs list them. */
 export const TASK_KINDS = ['play', 'move-obstacle', 'edit-set', 'edit-consequent', 'set-field', 'explain', 'run-batch', 'answer', 'none'];
@@ -183,7 +184,9 @@ export function checkTask(task, doc, seekT, at) {
     }
     case 'explain':
       allowed('controller');
-      if (!doc.controllers.includes(task.controller)) fail('controller', `must be one of this step's robots (${doc.controllers.join(', ')}), got ${JSON.stringify(task.controller)}`);
+      // A robot by its name, as setup.explain names it: a named entry's
+      // name, or a plain entry's kind (shared/controllers.js, ctlName).
+      if (!doc.controllers.map(ctlName).includes(task.controller)) fail('controller', `must be one of this step's robots (${doc.controllers.map(ctlName).join(', ')}), got ${JSON.stringify(task.controller)}`);
       out.controller = task.controller;
       break;
     case 'answer': {
@@ -254,7 +257,7 @@ export function taskDone(task, live) {
       return task.value !== undefined ? a === task.value : typeof a === 'number' && Math.abs(a - b) >= task.change - 1e-12;
     }
     case 'explain':
-      return live.explainKind === task.controller;
+      return ctlName(live.explainKind) === task.controller;
     case 'run-batch':
       return live.batchRuns > 0;
     case 'answer':
