@@ -3,16 +3,20 @@
 //
 //   node scripts/post-build.mjs [STAGING_DIR]   (default: $TRUNK_STAGING_DIR)
 //
-// 1. Lean first-frame wasm. Trunk has built the whole façade
-//    (crates/fuzzynav-web, default features). This builds it again without
-//    the `lazy` feature (batch mode and the other after-the-first-frame
-//    functions), binds it with wasm-bindgen, stages it as
-//    fuzzynav-web-lean-<hash>.{js,_bg.wasm} and points the page at it: the
-//    boot script's data-bindings/data-wasm and Trunk's preload links. The
-//    whole module stays in the build for what loads later, named by the boot
-//    script's data-full-bindings/data-full-wasm (web/js/wasm-full.js).
-//    The same Rust code is compiled with the same profile, so the functions
-//    both modules have behave identically (traces stay bit-identical).
+// 1. Lean and first-frame wasm. Trunk has built the whole façade
+//    (crates/fuzzynav-web, default features). This builds it twice more,
+//    binds each with wasm-bindgen and stages it: without the `lazy` feature
+//    (batch mode and the other after-the-first-frame functions) as
+//    fuzzynav-web-lean-<hash>.{js,_bg.wasm}, named by the boot script's
+//    data-bindings/data-wasm; and with `first-frame-only` as
+//    fuzzynav-web-first-<hash>.{js,_bg.wasm} (serialises only, no document
+//    reader: the first frame of an unedited preset, web/js/boot/first-frame.js),
+//    named by data-first-bindings/data-first-wasm. The whole module stays in
+//    the build for what loads later, named by data-full-bindings/
+//    data-full-wasm (web/js/wasm-full.js). Trunk's preload links of the
+//    wasm go (main.js fetches the module it chose at once). The same Rust
+//    code is compiled with the same profile, so the functions the modules
+//    share behave identically (traces stay bit-identical).
 // 2. Custom sections: the `name` and `producers` sections are dropped from
 //    every .wasm (scripts/strip-wasm.mjs; a third of the module's bytes).
 // 2b. wasm-opt (binaryen 132 from tools/package.json, run under node), on by
@@ -33,7 +37,8 @@
 // 4. Subresource integrity: every integrity="…" in index.html is recomputed
 //    for the file it names, since steps 1–3 change files Trunk had hashed.
 //
-// Switches (environment): FUZZYNAV_LEAN=0 skips step 1, FUZZYNAV_WASM_OPT=0
+// Switches (environment): FUZZYNAV_LEAN=0 skips step 1 (no lean and no
+// first-frame module: the page boots on the whole one), FUZZYNAV_WASM_OPT=0
 // step 2b, FUZZYNAV_BUNDLE=0
 // skips step 3 (readable JavaScript for debugging). Without the npm tools
 // (bash scripts/setup.sh installs them into tools/node_modules) step 3 is
@@ -72,24 +77,24 @@ const fileOf = (href) => decodeURIComponent(href.replace(/^\.?\//, '').split(/[?
 
 const hash16 = (buf) => crypto.createHash('sha256').update(buf).digest('hex').slice(0, 16);
 
-// ---- 1. lean first-frame wasm ---------------------------------------------
+// ---- 1. lean and first-frame wasm -------------------------------------------
 
-function leanWasm() {
-  if (process.env.FUZZYNAV_LEAN === '0') return say('FUZZYNAV_LEAN=0: the first frame loads the whole module');
-  const fullJs = attrOf('fz-boot', 'data-bindings');
-  const fullWasm = attrOf('fz-boot', 'data-wasm');
-  if (!fullJs || !fullWasm) throw new Error('index.html has no <script id="fz-boot" data-bindings data-wasm> (Trunk.toml pattern_script)');
+/** Builds crates/fuzzynav-web with `features` (after --no-default-features)
+ *  into a target directory of its own, binds it with wasm-bindgen and stages
+ *  it as fuzzynav-web-<label>-<hash>.{js,_bg.wasm}; returns the base name. */
+function buildModule(label, features) {
   const release = (process.env.TRUNK_PROFILE ?? 'release') === 'release';
   // The profiles Trunk uses for the whole module (web/index.html's
   // data-cargo-profile-release="web"; dev for a debug build).
   const profile = release ? 'web' : 'dev';
   const out = execFileSync('cargo', [
     'build', '--profile', profile, '--target', 'wasm32-unknown-unknown', '-p', 'fuzzynav-web',
-    '--no-default-features', '--message-format=json-render-diagnostics',
+    '--no-default-features', ...(features.length ? ['--features', features.join(',')] : []),
+    '--message-format=json-render-diagnostics',
     // A target directory of its own: a cdylib's file name carries no hash of
-    // its features, so in Trunk's target directory the two builds would
+    // its features, so in Trunk's target directory the builds would
     // overwrite each other's .wasm and cargo would take one for the other.
-    '--target-dir', path.join(ROOT, 'target', 'lean'),
+    '--target-dir', path.join(ROOT, 'target', label),
   ], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 64 << 20 });
   let wasmFile = null;
   for (const line of out.split('\n')) {
@@ -99,25 +104,41 @@ function leanWasm() {
       wasmFile = msg.filenames.find((f) => f.endsWith('.wasm')) ?? wasmFile;
     }
   }
-  if (!wasmFile) throw new Error('cargo built no fuzzynav-web .wasm for the lean module');
-  const tmp = fs.mkdtempSync(path.join(STAGING, '.lean-'));
+  if (!wasmFile) throw new Error(`cargo built no fuzzynav-web .wasm for the ${label} module`);
+  const tmp = fs.mkdtempSync(path.join(STAGING, `.${label}-`));
   try {
-    execFileSync('wasm-bindgen', ['--target', 'web', '--no-typescript', '--out-dir', tmp, '--out-name', 'lean', wasmFile], { stdio: 'inherit' });
-    const wasmBytes = fs.readFileSync(path.join(tmp, 'lean_bg.wasm'));
-    const jsText = fs.readFileSync(path.join(tmp, 'lean.js'));
-    const base = `fuzzynav-web-lean-${hash16(Buffer.concat([wasmBytes, jsText]))}`;
+    execFileSync('wasm-bindgen', ['--target', 'web', '--no-typescript', '--out-dir', tmp, '--out-name', label, wasmFile], { stdio: 'inherit' });
+    const wasmBytes = fs.readFileSync(path.join(tmp, `${label}_bg.wasm`));
+    const jsText = fs.readFileSync(path.join(tmp, `${label}.js`));
+    const base = `fuzzynav-web-${label}-${hash16(Buffer.concat([wasmBytes, jsText]))}`;
     fs.writeFileSync(path.join(STAGING, `${base}_bg.wasm`), wasmBytes);
     fs.writeFileSync(path.join(STAGING, `${base}.js`), jsText);
-    // Every reference to the whole module (boot attributes, Trunk's preload
-    // links) now names the lean one; the whole one gets attributes of its own.
-    const fullJsFile = fileOf(fullJs);
-    const fullWasmFile = fileOf(fullWasm);
-    html = html.split(fullJsFile).join(`${base}.js`).split(fullWasmFile).join(`${base}_bg.wasm`);
-    html = html.replace(/(<script[^>]*\bid="fz-boot")/, `$1 data-full-bindings="${fullJs}" data-full-wasm="${fullWasm}"`);
-    say(`first frame: ${base}_bg.wasm (${wasmBytes.length} bytes before stripping); later: ${fullWasmFile}`);
+    say(`${label} module: ${base}_bg.wasm (${wasmBytes.length} bytes before stripping)`);
+    return base;
   } finally {
     fs.rmSync(tmp, { recursive: true, force: true });
   }
+}
+
+function leanWasm() {
+  if (process.env.FUZZYNAV_LEAN === '0') return say('FUZZYNAV_LEAN=0: the first frame loads the whole module');
+  const fullJs = attrOf('fz-boot', 'data-bindings');
+  const fullWasm = attrOf('fz-boot', 'data-wasm');
+  if (!fullJs || !fullWasm) throw new Error('index.html has no <script id="fz-boot" data-bindings data-wasm> (Trunk.toml pattern_script)');
+  const lean = buildModule('lean', []);
+  const first = buildModule('first', ['first-frame-only']);
+  const fullJsFile = fileOf(fullJs);
+  const fullWasmFile = fileOf(fullWasm);
+  // Trunk's preload links of the whole module go: which module the first
+  // frame needs (the first-frame one or the lean one) is only known once
+  // main.js has looked at the link and the saved scenario, and a preload of
+  // the wrong one would be fetched for nothing before the first frame.
+  html = html.replace(/<link rel="(?:module)?preload" href="[^"]*"[^>]*>/g, (tag) => (tag.includes(fullJsFile) || tag.includes(fullWasmFile) ? '' : tag));
+  // The boot attributes now name the lean module (data-bindings/data-wasm)
+  // and get two pairs of their own: the whole module and the first-frame one.
+  html = html.split(fullJsFile).join(`${lean}.js`).split(fullWasmFile).join(`${lean}_bg.wasm`);
+  html = html.replace(/(<script[^>]*\bid="fz-boot")/, `$1 data-full-bindings="${fullJs}" data-full-wasm="${fullWasm}" data-first-bindings="./${first}.js" data-first-wasm="./${first}_bg.wasm"`);
+  say(`boot: ${first} or ${lean}; later: ${fullWasmFile}`);
 }
 
 // ---- 3. JavaScript and CSS -----------------------------------------------

@@ -14,7 +14,7 @@ import { TimePlots } from './plots/time-plots.js';
 import { UndoStack } from './shared/undo.js';
 import { Panels } from './controls/scenario-panels.js';
 import { fmtFixed } from './shared/number-format.js';
-import { loadInitial, hashFor, writeStorage, hashScenarioParam, base64urlDecode, CORRUPT_KEY } from './shared/persist.js';
+import { loadInitial, hashFor, writeStorage, writePresetMark, hashScenarioParam, base64urlDecode, CORRUPT_KEY, DEFAULT_PRESET } from './shared/persist.js';
 import { Timeline } from './plots/timeline.js';
 import { bindFigures } from './plots/figure-export.js';
 import { withSubject } from './shared/messages.js';
@@ -25,7 +25,6 @@ import { fieldNote } from './shared/field-note.js';
 import { loadFullWasm } from './wasm-full.js';
 import { needsGeneralEngine } from './shared/controllers.js';
 
-const DEFAULT_PRESET = 'paper-static';
 /** The preset menu's entry for a scenario that is not (or no longer) a preset. */
 const CUSTOM = '__custom';
 /** At most this many notices are shown at once; the oldest go first. */
@@ -130,11 +129,13 @@ export class App {
     this.startWith(init);
   }
 
-  /** @param {{doc: Scenario, source: string, problems: any[]}} init */
+  /** @param {{doc: Scenario, source: string, problems: any[], sim?: Sim}} init */
   startWith(init) {
     this.scene = new Scene(/** @type {HTMLCanvasElement} */ (document.getElementById('scene')), this);
     this.doc = init.doc;
-    this.sim = new this.wasm.Sim(init.doc);
+    // A first frame on the first-frame module comes with its Sim, made from
+    // the preset in Rust (web/js/boot/first-frame.js).
+    this.sim = init.sim ?? new this.wasm.Sim(init.doc);
     this.doc = this.sim.scenario();
     this.histories = this.doc.controllers.map(() => new History());
     this.computeFrame();
@@ -214,6 +215,31 @@ export class App {
       }
     })();
     return this.switching;
+  }
+
+  /** Moves the running page from the first-frame module onto the lean one
+   *  (web/js/boot/first-frame.js calls it right after the first frame): a
+   *  Sim of the lean module runs the same document to the same step and
+   *  shows the step shown, so the time, the play state, the selection and
+   *  the document stay as they were; nothing goes on the undo stack.
+   *  @param {LeanWasm} lean */
+  swapToLean(lean) {
+    const old = this.sim;
+    const sim = new lean.Sim(this.doc);
+    // The first-frame Sim cannot be edited (it has no `update`), so its run
+    // is the document's own from t = 0: stepping as far replays it bit for bit.
+    const head = old.headStep();
+    if (head > 0) sim.step(head);
+    if (old.shownStep() !== head) sim.seekStep(old.shownStep());
+    this.sim = sim;
+    this.wasm = lean;
+    this.presetJson = null;
+    this.stylesOf = null;
+    old.free();
+    // The histories view the old module's memory: they start again on the new Sim.
+    this.histories = this.doc.controllers.map(() => new History());
+    this.plots.resetAxis();
+    this.afterSteps();
   }
 
   /** Whether the page runs on the whole module (it stays so once it does). */
@@ -491,6 +517,7 @@ export class App {
     if (!this.doc || this.persistSuspended) return;
     const json = JSON.stringify(this.doc);
     writeStorage(json);
+    writePresetMark(this.presetOf(this.doc));
     const hash = hashFor(json);
     this.ownHash = hash;
     if (location.hash !== hash) {

@@ -4,6 +4,11 @@
 // publish window.playground. No inline script is needed, so the page's CSP can
 // forbid them.
 //
+// Which wasm module the page boots on is chosen here (boot/first-frame.js):
+// an unedited preset with no link starts on the first-frame module and moves
+// to the lean one right after its first frame; any other start on the lean
+// (or, for a general controller, the whole) module.
+//
 // Start-up order, for the first frame's sake: the wasm is fetched and compiled
 // (WebAssembly.compileStreaming) first, while the bindings and the app's
 // modules are imported in parallel, instead of after the whole static import
@@ -12,6 +17,7 @@
 // if the Batch section scrolls into view or is interacted with first).
 
 import { installFailureHandlers, showFailure } from './shared/errors.js';
+import { firstFrameStart, confirmStart, Gate, afterNextFrame } from './boot/first-frame.js';
 
 installFailureHandlers();
 
@@ -62,12 +68,27 @@ function scheduleBatch() {
   }
 }
 
+/** Loads a wasm module's bindings and initialises them with its compiled
+ *  .wasm (started by the caller, so that it compiles meanwhile). */
+async function instantiate(bindingsUrl, compiled) {
+  const bindings = await import(bindingsUrl);
+  const instance = await bindings.default({ module_or_path: await compiled });
+  return { bindings, instance };
+}
+
 async function boot() {
   const el = document.getElementById('fz-boot');
   if (!el || !el.dataset.bindings) throw new Error('the page was not built by Trunk (no wasm bindings found)');
-  const bindingsUrl = new URL(el.dataset.bindings, document.baseURI).href;
-  const wasmUrl = new URL(el.dataset.wasm, document.baseURI).href;
-  const compiled = compileWasm(wasmUrl);
+  const url = (u) => new URL(u, document.baseURI).href;
+  // Which module the first frame needs (boot/first-frame.js): the
+  // first-frame one for an unedited preset with no link, else the lean one.
+  const start = el.dataset.firstBindings ? firstFrameStart() : null;
+  // Installed before the app binds any listener: what a user does before
+  // the lean module runs the page waits for it.
+  const gate = start ? new Gate() : null;
+  const leanUrls = { bindings: url(el.dataset.bindings), wasm: url(el.dataset.wasm) };
+  const bootUrls = start ? { bindings: url(el.dataset.firstBindings), wasm: url(el.dataset.firstWasm) } : leanUrls;
+  const compiled = compileWasm(bootUrls.wasm);
   compiled.catch(() => { /* awaited below */ });
   const appModule = import('./app.js');
   appModule.catch(() => { /* awaited below */ });
@@ -75,22 +96,41 @@ async function boot() {
   lessonModule.catch(() => { /* awaited below */ });
   const filesModule = import('./controls/files.js');
   filesModule.catch(() => { /* awaited below */ });
-  const bindings = await import(bindingsUrl);
-  const instance = await bindings.default({ module_or_path: await compiled });
+  let { bindings, instance } = await instantiate(bootUrls.bindings, compiled);
+  let init = start ? confirmStart(bindings, start) : null;
+  if (start && !init) {
+    // The saved scenario is not the preset it was noted as: boot as before.
+    gate.open();
+    ({ bindings, instance } = await instantiate(leanUrls.bindings, compileWasm(leanUrls.wasm)));
+  }
   window.wasmBindings = bindings;
   const { App } = await appModule;
   const app = new App(bindings);
   // A saved or linked scenario with a general fuzzy controller starts on
-  // the whole module (App.useWholeModule); any other on the lean one.
-  await app.start();
-  Object.assign(window.playground, app.api());
+  // the whole module (App.useWholeModule); any other on the lean one, or
+  // on the first-frame one as above.
+  if (init) app.startWith(init);
+  else await app.start();
   // figureSvg (spec §15): figure-export.js is in app.js's graph, so this is at hand.
-  Object.assign(window.playground, (await import('./plots/figure-export.js')).figuresApi(app));
+  const api = { ...app.api(), ...(await import('./plots/figure-export.js')).figuresApi(app) };
+  Object.assign(window.playground, init ? gate.hold(api) : api);
   // The app has rendered its first frame's state and asked for the frame:
   // body[data-ready] marks that (the bench's first_frame_ms is the end of
   // the next animation frame). The console API is complete, and
-  // playground.ready resolves, once the lesson and file modules are in.
+  // playground.ready resolves, once the lean module runs the page and the
+  // lesson and file modules are in.
   document.body.dataset.ready = 'true';
+  if (init) {
+    // Right after the first frame: the lean module, then the swap, then
+    // what the gate held.
+    await afterNextFrame();
+    const lean = await instantiate(leanUrls.bindings, compileWasm(leanUrls.wasm));
+    app.swapToLean(lean.bindings);
+    window.wasmBindings = lean.bindings;
+    instance = lean.instance;
+    window.playground.wasm = lean.bindings;
+    gate.open();
+  }
   // Lesson mode is optional: the playground runs without it.
   try {
     (await lessonModule).installLesson(app, window.playground);

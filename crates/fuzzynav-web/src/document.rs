@@ -3,9 +3,12 @@
 //! the control curves, memberships and rule viewer of its fuzzy controller,
 //! one plan, the trace CSV and the run's metrics.
 
-use crate::{js_error, scenario_from_js, to_js};
+#[cfg(not(feature = "first-frame-only"))]
+use crate::scenario_from_js;
+use crate::{js_error, to_js};
 use fuzzynav::controller::Controller;
 use fuzzynav::scenario::{self, Scenario};
+#[cfg(not(feature = "first-frame-only"))]
 use fuzzynav::world::World;
 use fuzzynav::{ControllerKind, DVec2};
 use serde::Serialize;
@@ -38,18 +41,21 @@ pub fn preset(name: &str) -> Result<JsValue, JsError> {
 }
 
 /// Validates a JS scenario object and returns it normalised (defaults filled in).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen]
 pub fn validate(doc: JsValue) -> Result<JsValue, JsError> {
     to_js(&scenario_from_js(doc)?)
 }
 
 /// Parses and validates scenario JSON text (import, URL hash, localStorage).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = parseScenario)]
 pub fn parse_scenario(text: &str) -> Result<JsValue, JsError> {
     to_js(&Scenario::from_json(text).map_err(js_error)?)
 }
 
 /// Pretty JSON of a scenario in the CLI's schema, after validation.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = scenarioToJson)]
 pub fn scenario_to_json(doc: JsValue) -> Result<String, JsError> {
     Ok(scenario_from_js(doc)?.to_json_pretty())
@@ -57,6 +63,7 @@ pub fn scenario_to_json(doc: JsValue) -> Result<String, JsError> {
 
 /// Warnings for a valid but suspicious scenario (e.g. a goal inside an
 /// obstacle). For the loaded scenario, `Sim.warnings` does not parse again.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen]
 pub fn warnings(doc: JsValue) -> Result<JsValue, JsError> {
     to_js(&scenario_from_js(doc)?.warnings())
@@ -66,6 +73,7 @@ pub fn warnings(doc: JsValue) -> Result<JsValue, JsError> {
 /// `{e: [...], fuzzy: [...], sign: [...], saturation: [...]}`, `samples`
 /// points evenly spaced from `from` to `to` inclusive (the core's one grid,
 /// `scenario::grid`, which the CLI's `surface` samples too).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen]
 pub fn curves(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
     curves_of(&scenario_from_js(doc)?, from, to, samples)
@@ -104,6 +112,7 @@ fn plot_grid(from: f64, to: f64, samples: u32) -> Vec<f64> {
 
 /// The rule viewer at heading error `e`: each rule's activation μ_i, their
 /// sum, the weighted sum, whether the fallback was used, and the resulting ω.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen]
 pub fn activations(doc: JsValue, e: f64) -> Result<JsValue, JsError> {
     let s = scenario_from_js(doc)?;
@@ -114,6 +123,7 @@ pub fn activations(doc: JsValue, e: f64) -> Result<JsValue, JsError> {
 /// one row of μ_i(e) per set, `samples` points from `from` to `to` inclusive
 /// (`scenario::grid`)
 /// (the MF editor draws these instead of evaluating Eq. 8 itself).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen]
 pub fn memberships(doc: JsValue, from: f64, to: f64, samples: u32) -> Result<JsValue, JsError> {
     memberships_of(&scenario_from_js(doc)?, from, to, samples)
@@ -203,6 +213,7 @@ pub fn obstacle_origin(x: f64, y: f64, heading: f64, speed: f64, t: f64) -> Vec<
 
 /// The planner's explanation for a pose at time `t` (what `fuzzynav plan` prints,
 /// plus the blocked intervals and points).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = planAt)]
 pub fn plan_at(doc: JsValue, x: f64, y: f64, heading: f64, t: f64) -> Result<JsValue, JsError> {
     let s = scenario_from_js(doc)?;
@@ -212,12 +223,14 @@ pub fn plan_at(doc: JsValue, x: f64, y: f64, heading: f64, t: f64) -> Result<JsV
 
 /// Runs a scenario to the end and returns the whole trace as CSV, exactly as
 /// `fuzzynav run --trace` writes it (used to check native and wasm agree).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = traceCsv)]
 pub fn trace_csv(doc: JsValue) -> Result<String, JsError> {
     fuzzynav::world::trace_csv(&scenario_from_js(doc)?).map_err(js_error)
 }
 
 /// Runs a scenario to the end and returns the metrics, as the CLI's `robots`.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = runMetrics)]
 pub fn run_metrics(doc: JsValue) -> Result<JsValue, JsError> {
     let mut w = World::new(scenario_from_js(doc)?).map_err(js_error)?;

@@ -3,11 +3,16 @@
 //! document writes it (`{label, shape?, …parameters}`) and returns plain
 //! objects in the same shape.
 
-use super::{js_error, to_js};
-use fuzzynav::fuzzy::{limits, FuzzySet, Shape};
+#[cfg(not(feature = "first-frame-only"))]
+use super::js_error;
+use super::to_js;
+#[cfg(not(feature = "first-frame-only"))]
+use fuzzynav::fuzzy::FuzzySet;
+use fuzzynav::fuzzy::{limits, Shape};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+#[cfg(not(feature = "first-frame-only"))]
 fn set_from_js(set: JsValue) -> Result<FuzzySet, JsError> {
     serde_wasm_bindgen::from_value(set).map_err(|e| js_error(format!("set is invalid: {e}")))
 }
@@ -33,9 +38,15 @@ pub fn set_shapes() -> Result<JsValue, JsError> {
 /// A set's drag handles: `[{kind, param, e, mu}]`, `kind` one of `center`,
 /// `width`, `slope`, `vertex`; [`move_handle`] numbers them in this order.
 /// Also `center`: the set's centre (where its label goes).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = setHandles)]
 pub fn set_handles(set: JsValue) -> Result<JsValue, JsError> {
-    let s = set_from_js(set)?;
+    handles_of(&set_from_js(set)?)
+}
+
+/// [`set_handles`] of a set the module already holds (the first-frame
+/// module's `Sim.setHandles` too, so the two answer alike).
+pub(crate) fn handles_of(s: &fuzzynav::fuzzy::FuzzySet) -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     struct H {
         center: f64,
@@ -49,6 +60,7 @@ pub fn set_handles(set: JsValue) -> Result<JsValue, JsError> {
 
 /// The set after its handle `i` is dragged to abscissa `e`, kept valid
 /// (vertices in order, widths and slopes positive).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = moveHandle)]
 pub fn move_handle(set: JsValue, i: usize, e: f64) -> Result<JsValue, JsError> {
     let mut s = set_from_js(set)?;
@@ -57,6 +69,7 @@ pub fn move_handle(set: JsValue, i: usize, e: f64) -> Result<JsValue, JsError> {
 }
 
 /// The set moved by `delta` (every abscissa), e.g. by the arrow keys.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = shiftSet)]
 pub fn shift_set(set: JsValue, delta: f64) -> Result<JsValue, JsError> {
     let mut s = set_from_js(set)?;
@@ -65,6 +78,7 @@ pub fn shift_set(set: JsValue, delta: f64) -> Result<JsValue, JsError> {
 }
 
 /// The set widened (`factor` > 1) or narrowed about its centre.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = scaleSet)]
 pub fn scale_set(set: JsValue, factor: f64) -> Result<JsValue, JsError> {
     let mut s = set_from_js(set)?;
@@ -79,6 +93,7 @@ pub fn scale_set(set: JsValue, factor: f64) -> Result<JsValue, JsError> {
 }
 
 /// The set as another shape with the same centre and μ = ½ crossings.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = setWithShape)]
 pub fn set_with_shape(set: JsValue, shape: &str) -> Result<JsValue, JsError> {
     let mut s = set_from_js(set)?;
@@ -96,6 +111,7 @@ pub fn set_with_shape(set: JsValue, shape: &str) -> Result<JsValue, JsError> {
 /// document, read by the one document reader the first-frame module has
 /// anyway: a reader of the `fuzzy` object alone would add about 8 kB to it
 /// (measured), and the page asks once per edit.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = effectiveRules)]
 pub fn effective_rules(doc: JsValue) -> Result<JsValue, JsError> {
     to_js(&crate::scenario_from_js(doc)?.fuzzy.effective_rules())

@@ -12,6 +12,7 @@
 //! - Nothing panics across the boundary; should a bug panic anyway, the hook
 //!   installed at start logs it to the console so the page can show a banner.
 
+#[cfg(not(feature = "first-frame-only"))]
 use fuzzynav::scenario::{Scenario, ScenarioError};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -60,7 +61,18 @@ pub mod surface;
 #[cfg(feature = "lazy")]
 pub mod general;
 
+// `first-frame-only` (Cargo.toml) leaves out every export that reads a
+// document, which batch mode, the tuner, the files and the figures all do:
+// it is for the first-frame build only, never with `lazy`.
+#[cfg(all(feature = "first-frame-only", feature = "lazy"))]
+compile_error!(
+    "`first-frame-only` is for the first-frame build: use it with --no-default-features"
+);
+
 mod document;
+/// The first-frame module's own `Sim` methods (feature `first-frame-only`).
+#[cfg(feature = "first-frame-only")]
+mod first_frame;
 mod sim;
 pub use document::*;
 pub use sim::{Sim, HISTORY_COLUMNS};
@@ -97,6 +109,7 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(v: &T) -> Result<JsValue, JsError> {
 /// misspelt key would pass unnoticed. The JSON text then goes through the
 /// CLI's own entry (`from_json`), which rejects unknown fields and oversized
 /// documents with the same messages as the CLI.
+#[cfg(not(feature = "first-frame-only"))]
 pub(crate) fn document_from_js<T>(
     doc: JsValue,
     what: &str,
@@ -111,6 +124,7 @@ pub(crate) fn document_from_js<T>(
 }
 
 /// Parses and validates a scenario given as a JS object ([`document_from_js`]).
+#[cfg(not(feature = "first-frame-only"))]
 pub(crate) fn scenario_from_js(doc: JsValue) -> Result<Scenario, JsError> {
     document_from_js(
         doc,

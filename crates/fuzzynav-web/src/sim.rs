@@ -1,7 +1,9 @@
 //! The live simulation the page steps frame by frame ([`Sim`]).
 
 use crate::document::{curves_of, memberships_of};
-use crate::{js_error, scenario_from_js, to_js};
+#[cfg(not(feature = "first-frame-only"))]
+use crate::scenario_from_js;
+use crate::{js_error, to_js};
 use fuzzynav::world::{Status, World};
 use fuzzynav::ControllerKind;
 use serde::Serialize;
@@ -73,6 +75,7 @@ struct State<'a> {
 impl Sim {
     /// Builds a simulation at t = 0 from a scenario object; an `Error` with the
     /// validation message if it is invalid.
+    #[cfg(not(feature = "first-frame-only"))]
     #[wasm_bindgen(constructor)]
     pub fn new(doc: JsValue) -> Result<Sim, JsError> {
         let rec = fuzzynav::Recording::new(scenario_from_js(doc)?).map_err(js_error)?;
@@ -103,6 +106,7 @@ impl Sim {
     /// While a past step is shown, the run first goes back to that step (the
     /// later steps were made without this edit and are dropped). An invalid
     /// document throws and changes nothing.
+    #[cfg(not(feature = "first-frame-only"))]
     pub fn update(&mut self, doc: JsValue) -> Result<bool, JsError> {
         // Parsed and validated once (scenario_from_js); the caller's warnings
         // come from `Sim.warnings`, so a drag parses each document once.

@@ -165,7 +165,7 @@ export class FuzzyEditor {
     const view = this.view();
     const f = view.fuzzy;
     const key = JSON.stringify([f.rules ?? null, f.sets.length, f.consequents.length]);
-    if (this.rulesCache.key !== key) this.rulesCache = { key, rules: this.app.wasm.effectiveRules(view) };
+    if (this.rulesCache.key !== key) this.rulesCache = { key, rules: this.firstFrameSim()?.effectiveRules() ?? this.app.wasm.effectiveRules(view) };
     return this.rulesCache.rules;
   }
 
@@ -185,6 +185,16 @@ export class FuzzyEditor {
       // a copy of the top-level sets it already runs.
       if (fresh && typeof c !== 'string' && JSON.stringify(c.fuzzy) === JSON.stringify(doc.fuzzy)) delete c.fuzzy;
     }, options);
+  }
+
+  /** The Sim when the page runs on the first-frame module, which reads no
+   *  document from JavaScript and answers the two readings of the first
+   *  render (handles, rules in force) about its loaded scenario, the one
+   *  edited (web/js/boot/first-frame.js); else null.
+   *  @returns {Sim | null} */
+  firstFrameSim() {
+    const sim = this.app.sim;
+    return sim && typeof sim.setHandles === 'function' && !this.own() ? sim : null;
   }
 
   /** The rule viewer at e for the edited controller (App.computeFrame). */
@@ -291,7 +301,8 @@ export class FuzzyEditor {
       this.mfData = this.own() ? app.wasm.memberships(d, -HALF_PI, HALF_PI, 241) : app.sim.memberships(-HALF_PI, HALF_PI, 241);
       // Handle positions and centres come from the core: the page knows no
       // shape formula.
-      this.geo = d.fuzzy.sets.map((s) => app.wasm.setHandles(s));
+      const ff = this.firstFrameSim();
+      this.geo = d.fuzzy.sets.map((s, k) => (ff ? ff.setHandles(k) : app.wasm.setHandles(s)));
     }
     const curveKey = JSON.stringify(d.fuzzy) + '|' + d.robot.omega_max + '|' + d.saturation.boundary;
     if (curveKey !== this.curveKey) {

@@ -6,6 +6,12 @@
 
 export const STORAGE_KEY = 'fuzzynav.scenario.v1';
 export const CORRUPT_KEY = 'fuzzynav.scenario.unreadable';
+/** Beside the saved scenario: the name of the preset it is, unedited, when
+ *  it is one (web/js/boot/first-frame.js reads it before any wasm could
+ *  compare documents, and checks it against the preset itself). */
+export const PRESET_KEY = 'fuzzynav.scenario.preset';
+/** The scenario a first visit starts with. */
+export const DEFAULT_PRESET = 'paper-static';
 
 /**
  * Where the scenario is kept: the page's URL hash and localStorage. Getters,
@@ -69,6 +75,24 @@ export function writeStorage(json, where = PAGE) {
     return true;
   } catch {
     return false;
+  }
+}
+
+/** Notes which preset the saved scenario is, unedited (`name`), or that
+ *  it is none (null); best effort, like the save itself. */
+export function writePresetMark(name, where = PAGE) {
+  try {
+    if (name) where.storage.setItem(PRESET_KEY, name);
+    else where.storage.removeItem(PRESET_KEY);
+  } catch { /* storage disabled or full: the next visit boots on the lean module */ }
+}
+
+/** The preset the saved scenario was noted to be (`writePresetMark`), or null. */
+export function readPresetMark(where = PAGE) {
+  try {
+    return where.storage.getItem(PRESET_KEY);
+  } catch {
+    return null;
   }
 }
 

@@ -61,6 +61,14 @@ export class Sim {
   historyCases(i: number): Uint8Array;
   recordedTraceCsv(): string;
   runTraceCsv(): string;
+  // Only in the first-frame module (feature `first-frame-only`,
+  // src/first_frame.rs), which has neither the constructor nor `update`.
+  /** A Sim at t = 0 of the preset `name`, built in Rust. */
+  static fromPreset?(name: string): Sim;
+  /** The handles of set k of the loaded scenario (the free `setHandles`). */
+  setHandles?(k: number): { center: number, handles: any[] };
+  /** The rules in force of the loaded scenario (the free `effectiveRules`). */
+  effectiveRules?(): Rule[];
 }
 
 export function presets(): { name: string; description: string }[];
