@@ -515,20 +515,13 @@ async function openPage(browser, url) {
   return { ctx, page, errors };
 }
 
-/** Build files the first frame requested (filled by pageFigures). */
-let firstFrameFiles = null;
-
-async function pageFigures(browser, base, scenarioJson) {
-  const url = `${base}/page/index.html#s=${base64url(scenarioJson)}`;
-  const expected = JSON.parse(scenarioJson);
-  context.page = {
-    viewport: '1280x800',
-    scene: `${expected.obstacles.length} obstacles, controllers ${expected.controllers.join('/')}, goal (${expected.goal.x}, ${expected.goal.y}), given in the URL hash`,
-    first_frame: `end of the first requestAnimationFrame callback after main.js set body[data-ready], on the navigation clock (performance.now()); median of ${FIRST_FRAME_LOADS} loads, each in a fresh browser context (cold cache)`,
-    frames: `sum of the requestAnimationFrame callbacks' durations per frame while playing for ${PLAY_MS / 1000} s of wall time at the page's default speed, after playground.step() to t = ${HISTORY_S} s`,
-  };
-
-  // first_frame_ms: cold loads.
+/**
+ * first_frame_ms over FIRST_FRAME_LOADS cold loads of `url` (each in a fresh
+ * browser context, so nothing is saved), the build files fetched before
+ * each first frame (into firstFrameFiles) and the milestones; `check(page)`
+ * runs on the first load's page.
+ */
+async function firstFrameLoads(browser, url, check) {
   firstFrameFiles = new Set();
   const firsts = [];
   const milestones = [];
@@ -551,12 +544,7 @@ async function pageFigures(browser, base, scenarioJson) {
     delete m.fetched;
     firsts.push(m.first);
     milestones.push(m);
-    if (i === 0) {
-      const doc = await page.evaluate(() => window.playground.scenario());
-      if (doc.obstacles.length !== expected.obstacles.length || doc.controllers.length !== expected.controllers.length) {
-        throw new Error(`the page did not load the scene from the hash (it has ${doc.obstacles.length} obstacles, ${doc.controllers.length} controllers)`);
-      }
-    }
+    if (i === 0) await check(page);
     await ctx.close();
   }
   figure('first_frame_ms', median(firsts), 'ms');
@@ -569,6 +557,43 @@ async function pageFigures(browser, base, scenarioJson) {
       return [k, v.length ? round(median(v)) : null];
     }),
   );
+}
+
+/**
+ * `--only first-visit`: the first load of a first visit (no URL hash,
+ * nothing saved: the default preset), which the page boots on the
+ * first-frame module (web/js/boot/first-frame.js): first_frame_ms and the
+ * first frame's files for dist_gzip_bytes / wasm_gzip_bytes.
+ */
+async function firstVisitFigures(browser, base) {
+  context.page = {
+    viewport: '1280x800',
+    scene: 'a first visit: no URL hash, nothing saved (the default preset, paper-static)',
+    first_frame: `end of the first requestAnimationFrame callback after main.js set body[data-ready], on the navigation clock (performance.now()); median of ${FIRST_FRAME_LOADS} loads, each in a fresh browser context (cold cache, empty storage)`,
+  };
+  await firstFrameLoads(browser, `${base}/page/index.html`, async () => {});
+}
+
+/** Build files the first frame requested (filled by pageFigures). */
+let firstFrameFiles = null;
+
+async function pageFigures(browser, base, scenarioJson) {
+  const url = `${base}/page/index.html#s=${base64url(scenarioJson)}`;
+  const expected = JSON.parse(scenarioJson);
+  context.page = {
+    viewport: '1280x800',
+    scene: `${expected.obstacles.length} obstacles, controllers ${expected.controllers.join('/')}, goal (${expected.goal.x}, ${expected.goal.y}), given in the URL hash`,
+    first_frame: `end of the first requestAnimationFrame callback after main.js set body[data-ready], on the navigation clock (performance.now()); median of ${FIRST_FRAME_LOADS} loads, each in a fresh browser context (cold cache)`,
+    frames: `sum of the requestAnimationFrame callbacks' durations per frame while playing for ${PLAY_MS / 1000} s of wall time at the page's default speed, after playground.step() to t = ${HISTORY_S} s`,
+  };
+
+  // first_frame_ms: cold loads.
+  await firstFrameLoads(browser, url, async (page) => {
+    const doc = await page.evaluate(() => window.playground.scenario());
+    if (doc.obstacles.length !== expected.obstacles.length || doc.controllers.length !== expected.controllers.length) {
+      throw new Error(`the page did not load the scene from the hash (it has ${doc.obstacles.length} obstacles, ${doc.controllers.length} controllers)`);
+    }
+  });
 
   // frame_ms_*: 120 s of history, then play.
   const result = await playFrames(browser, url);
@@ -780,7 +805,9 @@ const WASM_NAMES = [...WASM, ...RATIO_NAMES.filter(([n]) => n !== 'ratio_batch_e
 const PAGE_NAMES = [['first_frame_ms', 'ms'], ['frame_ms_median', 'ms'], ['frame_ms_p95', 'ms'], ['fps_1000', 'fps'], ['frame_ms_median_1000', 'ms'], ['frame_ms_p95_1000', 'ms'], ['seek_ms_p95', 'ms'], ['seek_ms_p95_30k', 'ms']];
 // `--only seek` measures seek_ms_p95 alone (needs --pkg and --dist); `--only ratios` the paired rounds;
 // `--only tune` the page's tuner against the CLI's; `--only frames` the frame
-// figures of both page scenes (needs --pkg and --dist).
+// figures of both page scenes (needs --pkg and --dist); `--only first-visit`
+// first_frame_ms and the first frame's sizes of a first visit (no hash,
+// nothing saved: the first-frame module's boot; needs --dist only).
 const ONLY = args.only ?? null;
 
 async function browserFigures(haveDist) {
@@ -801,6 +828,10 @@ async function browserFigures(haveDist) {
     browser = await launch();
     if (ONLY === 'tune') {
       await tuneFigures(browser, base);
+      return;
+    }
+    if (ONLY === 'first-visit') {
+      await firstVisitFigures(browser, base);
       return;
     }
     if (ONLY === 'page') {
@@ -895,7 +926,7 @@ function growth() {
 // `--only tune`: ratio_tune_page_native alone (the CLI's time from
 // target/bench/native_tune.json, the page's from --dist).
 const SEEK_ONLY = ONLY === 'seek' || ONLY === 'tune' || ONLY === 'frames';
-const PAGE_ONLY = ONLY === 'page';
+const PAGE_ONLY = ONLY === 'page' || ONLY === 'first-visit';
 if (!ONLY_RATIOS && !SEEK_ONLY && !PAGE_ONLY) await native();
 if (ONLY === 'tune') await native();
 const haveDist = SEEK_ONLY ? existsSync(join(DIST, 'index.html')) : ONLY_RATIOS ? false : await sizes();
