@@ -92,10 +92,17 @@ async function boot() {
   compiled.catch(() => { /* awaited below */ });
   const appModule = import('./app.js');
   appModule.catch(() => { /* awaited below */ });
-  const lessonModule = import('./lesson/index.js');
-  lessonModule.catch(() => { /* awaited below */ });
-  const filesModule = import('./controls/files.js');
-  filesModule.catch(() => { /* awaited below */ });
+  // The lesson and file modules are installed once the page can be edited:
+  // on the first-frame module's boot that is after the swap, so they are
+  // fetched after the first frame too (with the lean module), not before.
+  const later = () => {
+    const lesson = import('./lesson/index.js');
+    const files = import('./controls/files.js');
+    lesson.catch(() => { /* awaited below */ });
+    files.catch(() => { /* awaited below */ });
+    return { lesson, files };
+  };
+  let modules = start ? null : later();
   let { bindings, instance } = await instantiate(bootUrls.bindings, compiled);
   let init = start ? confirmStart(bindings, start) : null;
   if (start && !init) {
@@ -124,21 +131,24 @@ async function boot() {
     // Right after the first frame: the lean module, then the swap, then
     // what the gate held.
     await afterNextFrame();
-    const lean = await instantiate(leanUrls.bindings, compileWasm(leanUrls.wasm));
+    const leanWasm = compileWasm(leanUrls.wasm);
+    modules = later();
+    const lean = await instantiate(leanUrls.bindings, leanWasm);
     app.swapToLean(lean.bindings);
     window.wasmBindings = lean.bindings;
     instance = lean.instance;
     window.playground.wasm = lean.bindings;
     gate.open();
   }
+  modules ??= later();
   // Lesson mode is optional: the playground runs without it.
   try {
-    (await lessonModule).installLesson(app, window.playground);
+    (await modules.lesson).installLesson(app, window.playground);
   } catch (err) {
     console.error('lesson mode failed to load:', err);
   }
   // Controller files (.fis/.fll): a small module of its own (web/js/controls/files.js).
-  const { ControllerFiles } = await filesModule;
+  const { ControllerFiles } = await modules.files;
   Object.assign(window.playground, new ControllerFiles(app).api());
   dispatchEvent(new CustomEvent('TrunkApplicationStarted', { detail: { wasm: instance } }));
   resolveReady(window.playground);
