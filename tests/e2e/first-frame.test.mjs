@@ -168,6 +168,8 @@ describe('the first-frame module', () => {
     const rows = await page.evaluate(async () => {
       const el = document.getElementById('fz-boot');
       const first = await import(new URL(el.dataset.firstBindings, document.baseURI).href);
+      // Initialised by the boot already; if not, here (a second call is a no-op).
+      await first.default({ module_or_path: new URL(el.dataset.firstWasm, document.baseURI).href });
       const lean = window.playground.wasm;
       const out = [];
       for (const { name } of lean.presets()) {
