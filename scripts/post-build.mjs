@@ -14,7 +14,8 @@
 //    named by data-first-bindings/data-first-wasm. The whole module stays in
 //    the build for what loads later, named by data-full-bindings/
 //    data-full-wasm (web/js/wasm-full.js). Trunk's preload links of the
-//    wasm go (main.js fetches the module it chose at once). The same Rust
+//    wasm go; a classic script at the end of <head>, js/boot/preload.js,
+//    preloads the one main.js will choose. The same Rust
 //    code is compiled with the same profile, so the functions the modules
 //    share behave identically (traces stay bit-identical).
 // 2. Custom sections: the `name` and `producers` sections are dropped from
@@ -28,7 +29,7 @@
 //    108's broke wasm-bindgen's externref table).
 // 3. JavaScript: esbuild (tools/package.json) bundles web/js, ES modules with
 //    code splitting, minified. Entry points keep their paths: js/main.js,
-//    every js/**/*worker.js (a worker is started by URL) and every module
+//    js/boot/preload.js (a classic script), every js/**/*worker.js (a worker is started by URL) and every module
 //    imported dynamically by a literal path. Dynamic imports stay dynamic, so
 //    what main.js loads after the first frame still loads after it; modules
 //    shared by several entries go to js/chunk-<hash>.js. The page's <link rel="modulepreload"> list is
@@ -138,6 +139,15 @@ function leanWasm() {
   // and get two pairs of their own: the whole module and the first-frame one.
   html = html.split(fullJsFile).join(`${lean}.js`).split(fullWasmFile).join(`${lean}_bg.wasm`);
   html = html.replace(/(<script[^>]*\bid="fz-boot")/, `$1 data-full-bindings="${fullJs}" data-full-wasm="${fullWasm}" data-first-bindings="./${first}.js" data-first-wasm="./${first}_bg.wasm"`);
+  // A classic script preloads the module main.js will choose
+  // (web/js/boot/preload.js), so that its fetch starts during parsing. It
+  // comes first after the CSP, so that it is the first file requested and
+  // the wasm right after it: at the end of <head> it waited behind the
+  // style sheets and scripts for one of HTTP/1.1's six connections, and the
+  // wasm started 250 ms after Trunk's static preload used to (measured).
+  const preload = `<script src="./js/boot/preload.js" data-first-wasm="./${first}_bg.wasm" data-first-bindings="./${first}.js" data-lean-wasm="./${lean}_bg.wasm" data-lean-bindings="./${lean}.js"></script>`;
+  const csp = /(<meta http-equiv="Content-Security-Policy"[^>]*>)/;
+  html = csp.test(html) ? html.replace(csp, `$1\n  ${preload}`) : html.replace('</head>', `${preload}\n</head>`);
   say(`boot: ${first} or ${lean}; later: ${fullWasmFile}`);
 }
 
@@ -173,7 +183,8 @@ async function bundle() {
   // every module imported dynamically by a literal path (loaded on demand;
   // as entries they stay at their own URLs, so what they resolve against
   // import.meta.url still resolves where it did).
-  const entries = new Set([path.join(jsDir, 'main.js'), ...sources.filter((f) => /worker\.js$/.test(f))]);
+  // boot/preload.js is a classic script of its own (post-build step 1).
+  const entries = new Set([path.join(jsDir, 'main.js'), path.join(jsDir, 'boot', 'preload.js'), ...sources.filter((f) => /worker\.js$/.test(f))]);
   for (const f of sources) {
     for (const m of fs.readFileSync(f, 'utf8').matchAll(/\bimport\(\s*['"](\.\.?\/[^'"]+)['"]\s*\)/g)) {
       const target = path.resolve(path.dirname(f), m[1]);

@@ -21,7 +21,7 @@
 // order once the lean module runs the page. Each then happens once, as it
 // would have (an edit goes on the undo stack as usual).
 
-import { hashScenarioParam, readStorage, readPresetMark, DEFAULT_PRESET } from '../shared/persist.js';
+import { readStorage, readPresetMark, DEFAULT_PRESET } from '../shared/persist.js';
 
 /**
  * Whether the page may start on the first-frame module, before any wasm is
@@ -34,7 +34,8 @@ import { hashScenarioParam, readStorage, readPresetMark, DEFAULT_PRESET } from '
  */
 export function firstFrameStart(where = undefined) {
   const hash = where ? where.hash : location.hash;
-  if (hash.replace(/^#/, '') !== '' || hashScenarioParam(hash) !== null) return null;
+  // (boot/preload.js makes the same choice to preload the module.)
+  if (hash.replace(/^#/, '') !== '') return null;
   const stored = readStorage(where);
   if (stored === null) return { preset: DEFAULT_PRESET, stored: null };
   const preset = readPresetMark(where);
