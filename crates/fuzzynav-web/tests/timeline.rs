@@ -1,6 +1,6 @@
 //! The step API's timeline: seek, the step shown, state(), the
 //! history kept once. Run by `wasm-pack test --headless --chrome crates/fuzzynav-web`.
-#![cfg(target_family = "wasm")]
+#![cfg(all(target_family = "wasm", not(feature = "first-frame-only")))]
 
 use fuzzynav_web::*;
 use js_sys::Reflect;

@@ -3,7 +3,7 @@
 //!
 //! They go through the JS-facing functions exactly as the page does: JS
 //! objects in, JS objects out, and errors as JS `Error`s.
-#![cfg(target_family = "wasm")]
+#![cfg(all(target_family = "wasm", not(feature = "first-frame-only")))]
 
 use fuzzynav_web::fuzzy::effective_rules;
 use fuzzynav_web::*;
