@@ -56,14 +56,17 @@ async function openHeld(url) {
 }
 
 /** Drags obstacle 0 one metre to the right, with the mouse, through the
- *  scene's own view (App.scene, not the console API, which waits). */
-async function dragObstacle(page) {
+ *  scene's own view (App.scene, not the console API, which waits), then
+ *  moves it on with the keyboard (the scene has the focus and the obstacle
+ *  is selected): two edits, one by each kind of input. */
+async function editObstacle(page) {
   const [from, to] = await page.evaluate(() => {
     const app = window.playground._app;
     const o = app.doc.obstacles[0];
     return [app.scene.worldToClient(o.x, o.y), app.scene.worldToClient(o.x + 1, o.y)];
   });
   await drag(page, from, to, 10);
+  await page.keyboard.press('Shift+ArrowUp');
 }
 
 describe('the first-frame module', () => {
@@ -91,8 +94,8 @@ describe('the first-frame module', () => {
     await ctx.close();
   });
 
-  it('an edit made before the lean module arrives waits for it, happens once, as on a lean boot, and can be undone', async () => {
-    // The same drag on a page booted on the lean module (a link to the preset).
+  it('edits made before the lean module arrives (a drag, a key) wait for it, happen once, as on a lean boot, and can be undone', async () => {
+    // The same edits on a page booted on the lean module (a link to the preset).
     const preset = await (async () => {
       const { page, ctx } = await openPage(web.browser, web.server.url);
       const doc = await page.evaluate(() => window.playground.scenario());
@@ -101,15 +104,16 @@ describe('the first-frame module', () => {
     })();
     const lean = await openPage(web.browser, `${web.server.url}#s=${base64url(JSON.stringify(preset))}`);
     await lean.page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    await dragObstacle(lean.page);
+    await editObstacle(lean.page);
     const expected = await lean.page.evaluate(() => ({ doc: window.playground.scenario(), trace: window.playground.runTraceCsv() }));
     assert.notDeepEqual(expected.doc.obstacles[0], preset.obstacles[0], 'the drag moved the obstacle');
+    assert.deepEqual(await lean.page.evaluate(() => window.playground.undoState()), { undo: 2, redo: 0 }, 'a drag and a key: two edits');
     await lean.ctx.close();
 
     const held = await openHeld(web.server.url);
     const { page } = held;
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    await dragObstacle(page);
+    await editObstacle(page);
     // A console call in the gap waits too.
     const undoState = page.evaluate(() => window.playground.undoState());
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -118,12 +122,13 @@ describe('the first-frame module', () => {
     assert.equal(await page.evaluate(() => typeof window.playground._app.sim.update), 'undefined', 'still on the first-frame module');
     held.release();
     await page.evaluate(() => window.playground.ready);
-    assert.deepEqual(await undoState, { undo: 1, redo: 0 }, 'the held call ran after the edit, which is one undo step');
+    assert.deepEqual(await undoState, { undo: 2, redo: 0 }, 'the held call ran after the two edits, one undo step each');
     const got = await page.evaluate(() => ({ doc: window.playground.scenario(), trace: window.playground.runTraceCsv() }));
     assert.deepEqual(got.doc, expected.doc, 'the same edit as on a lean boot, made once');
     assert.equal(got.trace, expected.trace);
     assert.equal(await page.evaluate(() => window.playground.undo()), true);
-    assert.deepEqual(await page.evaluate(() => window.playground.scenario()), preset, 'undone');
+    assert.equal(await page.evaluate(() => window.playground.undo()), true);
+    assert.deepEqual(await page.evaluate(() => window.playground.scenario()), preset, 'both undone');
     assert.deepEqual(held.errors, []);
     await held.ctx.close();
   });
