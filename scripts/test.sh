@@ -41,6 +41,10 @@ for crate in crates/fuzzynav crates/fuzzynav-web; do
   step "wasm tests in headless Chromium: $crate"
   wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" "$crate"
 done
+# The first-frame module's own Sim methods, in the build that has them (the
+# other wasm tests need the document readers it leaves out).
+step "wasm tests in headless Chromium: crates/fuzzynav-web, first-frame-only"
+wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" crates/fuzzynav-web --test first_frame --no-default-features --features first-frame-only
 
 if [ -f tests/package.json ]; then
   step "release build of the CLI and the page"
