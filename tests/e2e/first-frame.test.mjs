@@ -133,6 +133,49 @@ describe('the first-frame module', () => {
     await held.ctx.close();
   });
 
+  it('the hand-over keeps the time, the step shown, the play state, the selection and the document', async () => {
+    const held = await openHeld(web.server.url);
+    const { page } = held;
+    // Straight through the App (the console API waits): a run already under
+    // way on the first-frame module, a past step shown, an obstacle selected.
+    const before = await page.evaluate(() => {
+      const app = window.playground._app;
+      app.stepN(37);
+      app.timeline.seekStep(20);
+      app.select({ kind: 'obstacle', index: 1 });
+      // Playing, at speed 0, so that the steps stay where they were put.
+      app.speed = 0;
+      app.play();
+      return { doc: structuredClone(app.doc), head: app.sim.headStep(), shown: app.sim.shownStep() };
+    });
+    assert.deepEqual([before.head, before.shown], [37, 20]);
+    held.release();
+    await page.evaluate(() => window.playground.ready);
+    const after = await page.evaluate(() => {
+      const app = window.playground._app;
+      return {
+        update: typeof app.sim.update,
+        doc: app.doc,
+        head: app.sim.headStep(),
+        shown: app.sim.shownStep(),
+        selection: app.selection,
+        playing: app.playing,
+        undo: window.playground.undoState(),
+        recorded: app.sim.recordedTraceCsv(),
+        lean: (() => { const s = new app.wasm.Sim(app.doc); s.step(37); const csv = s.recordedTraceCsv(); s.free(); return csv; })(),
+      };
+    });
+    assert.equal(after.update, 'function', 'on the lean module');
+    assert.deepEqual(after.doc, before.doc);
+    assert.deepEqual([after.head, after.shown], [37, 20]);
+    assert.deepEqual(after.selection, { kind: 'obstacle', index: 1 });
+    assert.equal(after.playing, true, 'still playing');
+    assert.deepEqual(after.undo, { undo: 0, redo: 0 }, 'the hand-over is no edit');
+    assert.equal(after.recorded, after.lean, 'the run so far is the lean module\'s own');
+    assert.deepEqual(held.errors, []);
+    await held.ctx.close();
+  });
+
   it('a link, an edited saved scenario and a wrongly noted one boot on the lean module as before', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url, { init: readyProbe });
     const gap = await page.evaluate(() => JSON.stringify(window.playground.wasm.preset('gap')));
