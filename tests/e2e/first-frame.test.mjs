@@ -176,7 +176,7 @@ describe('the first-frame module', () => {
     await held.ctx.close();
   });
 
-  it('a link, an edited saved scenario and a wrongly noted one boot on the lean module as before', async () => {
+  it('a link, an edited saved scenario, a wrongly noted one and a general controller\'s preset boot on the lean module as before', async () => {
     const { page, ctx, log } = await openPage(web.browser, web.server.url, { init: readyProbe });
     const gap = await page.evaluate(() => JSON.stringify(window.playground.wasm.preset('gap')));
     const noFirst = async (what) => {
@@ -207,6 +207,19 @@ describe('the first-frame module', () => {
     assert.equal((await noFirst('a wrong note')).length, 1, 'the first-frame module was asked, then not used');
     assert.equal(await page.evaluate(() => window.playground.scenario().t_max), 77);
     assert.equal(await page.evaluate(() => typeof window.playground._app.sim.update), 'function');
+    // A preset with a general controller, unedited, is the whole module's:
+    // not noted, so its return boots on the lean module (then the whole).
+    await page.evaluate(async () => {
+      await window.playground.useWholeModule();
+      await window.playground.setScenario(window.playground.wasm.preset('mamdani'));
+      window.playground.flush();
+    });
+    assert.equal(await page.evaluate(() => localStorage.getItem('fuzzynav.scenario.preset')), null);
+    await page.goto('about:blank');
+    await page.goto(web.server.url);
+    await page.evaluate(() => window.playground.ready);
+    assert.deepEqual(await noFirst('a general controller\'s preset'), []);
+    assert.equal(await page.evaluate(() => window.playground.scenario().name), 'mamdani');
     assert.deepEqual(log.consoleErrors, []);
     await ctx.close();
   });

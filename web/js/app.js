@@ -517,7 +517,9 @@ export class App {
     if (!this.doc || this.persistSuspended) return;
     const json = JSON.stringify(this.doc);
     writeStorage(json);
-    writePresetMark(this.presetOf(this.doc));
+    // A preset with a general controller (the whole module's) is not one
+    // the first-frame module can start on.
+    writePresetMark(needsGeneralEngine(this.doc) ? null : this.presetOf(this.doc));
     const hash = hashFor(json);
     this.ownHash = hash;
     if (location.hash !== hash) {
