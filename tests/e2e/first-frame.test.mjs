@@ -114,6 +114,9 @@ describe('the first-frame module', () => {
     const { page } = held;
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     await editObstacle(page);
+    // A checkbox clicked in the gap toggles once, when its click is let through.
+    await page.click('#chk-overlay');
+    assert.equal(await page.evaluate(() => document.getElementById('chk-overlay').checked), true, 'not yet');
     // A console call in the gap waits too.
     const undoState = page.evaluate(() => window.playground.undoState());
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -123,6 +126,7 @@ describe('the first-frame module', () => {
     held.release();
     await page.evaluate(() => window.playground.ready);
     assert.deepEqual(await undoState, { undo: 2, redo: 0 }, 'the held call ran after the two edits, one undo step each');
+    assert.deepEqual(await page.evaluate(() => [document.getElementById('chk-overlay').checked, window.playground._app.showOverlay]), [false, false], 'toggled once');
     const got = await page.evaluate(() => ({ doc: window.playground.scenario(), trace: window.playground.runTraceCsv() }));
     assert.deepEqual(got.doc, expected.doc, 'the same edit as on a lean boot, made once');
     assert.equal(got.trace, expected.trace);
