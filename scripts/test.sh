@@ -42,7 +42,7 @@ rm -rf "$gen_dir"
 step "the page's JavaScript type-checks"
 node tools/node_modules/typescript/bin/tsc -p web
 node tools/node_modules/typescript/bin/tsc --noEmit --types "" --lib es2023,dom,esnext.disposable \
-  --module esnext --moduleResolution bundler --target es2022 web/js/types/wasm-lean.d.ts web/js/types/wasm.d.ts
+  --module esnext --moduleResolution bundler --target es2022 web/js/types/wasm-lean.d.ts web/js/types/wasm.d.ts web/js/types/wasm-first.d.ts
 
 step "native tests"
 cargo test --workspace --locked
@@ -58,15 +58,19 @@ for crate in crates/fuzzynav crates/fuzzynav-web; do
   step "wasm tests in headless Chromium: $crate"
   wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" "$crate"
 done
+# The first-frame module's own Sim methods, in the build that has them (the
+# other wasm tests need the document readers it leaves out).
+step "wasm tests in headless Chromium: crates/fuzzynav-web, first-frame-only"
+wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" crates/fuzzynav-web --test first_frame --no-default-features --features first-frame-only
 
 if [ -f tests/package.json ]; then
   step "release build of the CLI and the page"
   cargo build --release --locked -p fuzzynav-cli
   trunk build --release
-  # wasm-bindgen's own declarations of the two modules, as this build
+  # wasm-bindgen's own declarations of the three modules, as this build
   # emitted them (scripts/post-build.mjs), must be the copies tsc read.
   step "the committed wasm declarations are the build's"
-  for m in wasm-lean wasm; do
+  for m in wasm-lean wasm wasm-first; do
     if ! cmp -s "target/web-types/$m.d.ts" "web/js/types/$m.d.ts"; then
       echo "error: web/js/types/$m.d.ts differs from the build's target/web-types/$m.d.ts: copy it over and commit it" >&2
       exit 1

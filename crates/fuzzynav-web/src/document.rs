@@ -3,9 +3,12 @@
 //! the control curves, memberships and rule viewer of its fuzzy controller,
 //! one plan, the trace CSV and the run's metrics.
 
-use crate::{js_error, scenario_from_js, to_js};
+#[cfg(not(feature = "first-frame-only"))]
+use crate::scenario_from_js;
+use crate::{js_error, to_js};
 use fuzzynav::controller::Controller;
 use fuzzynav::scenario::{self, Scenario};
+#[cfg(not(feature = "first-frame-only"))]
 use fuzzynav::world::World;
 use fuzzynav::{ControllerKind, DVec2};
 use serde::Serialize;
@@ -42,6 +45,7 @@ pub fn preset(name: &str) -> Result<JsValue, JsError> {
 }
 
 /// Validates a JS scenario object and returns it normalised (defaults filled in).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(unchecked_return_type = "Scenario")]
 pub fn validate(
     #[wasm_bindgen(unchecked_param_type = "unknown")] doc: JsValue,
@@ -50,12 +54,14 @@ pub fn validate(
 }
 
 /// Parses and validates scenario JSON text (import, URL hash, localStorage).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = parseScenario, unchecked_return_type = "Scenario")]
 pub fn parse_scenario(text: &str) -> Result<JsValue, JsError> {
     to_js(&Scenario::from_json(text).map_err(js_error)?)
 }
 
 /// Pretty JSON of a scenario in the CLI's schema, after validation.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = scenarioToJson)]
 pub fn scenario_to_json(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
@@ -65,6 +71,7 @@ pub fn scenario_to_json(
 
 /// Warnings for a valid but suspicious scenario (e.g. a goal inside an
 /// obstacle). For the loaded scenario, `Sim.warnings` does not parse again.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(unchecked_return_type = "string[]")]
 pub fn warnings(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
@@ -101,6 +108,7 @@ pub(crate) struct Curves {
 /// (one column per kind of `controllers()`), `samples` points evenly spaced
 /// from `from` to `to` inclusive (the core's one grid, `scenario::grid`,
 /// which the CLI's `surface` samples too).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(unchecked_return_type = "Curves")]
 pub fn curves(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
@@ -166,6 +174,7 @@ fn plot_grid(from: f64, to: f64, samples: u32) -> Vec<f64> {
 
 /// The rule viewer at heading error `e`: each rule's activation μ_i, their
 /// sum, the weighted sum, whether the fallback was used, and the resulting ω.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(unchecked_return_type = "Explanation")]
 pub fn activations(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
@@ -179,6 +188,7 @@ pub fn activations(
 /// one row of μ_i(e) per set, `samples` points from `from` to `to` inclusive
 /// (`scenario::grid`)
 /// (the MF editor draws these instead of evaluating Eq. 8 itself).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(unchecked_return_type = "Memberships")]
 pub fn memberships(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
@@ -255,6 +265,7 @@ pub fn obstacle_origin(x: f64, y: f64, heading: f64, speed: f64, t: f64) -> Vec<
 
 /// The planner's explanation for a pose at time `t` (what `fuzzynav plan` prints,
 /// plus the blocked intervals and points).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = planAt, unchecked_return_type = "Plan")]
 pub fn plan_at(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
@@ -270,6 +281,7 @@ pub fn plan_at(
 
 /// Runs a scenario to the end and returns the whole trace as CSV, exactly as
 /// `fuzzynav run --trace` writes it (used to check native and wasm agree).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = traceCsv)]
 pub fn trace_csv(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
@@ -278,6 +290,7 @@ pub fn trace_csv(
 }
 
 /// Runs a scenario to the end and returns the metrics, as the CLI's `robots`.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = runMetrics, unchecked_return_type = "Metrics[]")]
 pub fn run_metrics(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,

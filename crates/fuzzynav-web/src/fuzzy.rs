@@ -3,11 +3,16 @@
 //! document writes it (`{label, shape?, …parameters}`) and returns plain
 //! objects in the same shape.
 
-use super::{js_error, to_js};
-use fuzzynav::fuzzy::{limits, FuzzySet, Shape};
+#[cfg(not(feature = "first-frame-only"))]
+use super::js_error;
+use super::to_js;
+#[cfg(not(feature = "first-frame-only"))]
+use fuzzynav::fuzzy::FuzzySet;
+use fuzzynav::fuzzy::{limits, Shape};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+#[cfg(not(feature = "first-frame-only"))]
 fn set_from_js(set: JsValue) -> Result<FuzzySet, JsError> {
     serde_wasm_bindgen::from_value(set).map_err(|e| js_error(format!("set is invalid: {e}")))
 }
@@ -44,11 +49,17 @@ pub(crate) struct H {
 /// A set's drag handles: `[{kind, param, e, mu}]`, `kind` one of `center`,
 /// `width`, `slope`, `vertex`; [`move_handle`] numbers them in this order.
 /// Also `center`: the set's centre (where its label goes).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = setHandles, unchecked_return_type = "SetHandles")]
 pub fn set_handles(
     #[wasm_bindgen(unchecked_param_type = "FuzzySet")] set: JsValue,
 ) -> Result<JsValue, JsError> {
-    let s = set_from_js(set)?;
+    handles_of(&set_from_js(set)?)
+}
+
+/// [`set_handles`] of a set the module already holds (the first-frame
+/// module's `Sim.setHandles` too, so the two answer alike).
+pub(crate) fn handles_of(s: &fuzzynav::fuzzy::FuzzySet) -> Result<JsValue, JsError> {
     to_js(&H {
         center: s.membership.center(),
         handles: s.membership.handles(),
@@ -57,6 +68,7 @@ pub fn set_handles(
 
 /// The set after its handle `i` is dragged to abscissa `e`, kept valid
 /// (vertices in order, widths and slopes positive).
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = moveHandle, unchecked_return_type = "FuzzySet")]
 pub fn move_handle(
     #[wasm_bindgen(unchecked_param_type = "FuzzySet")] set: JsValue,
@@ -69,6 +81,7 @@ pub fn move_handle(
 }
 
 /// The set moved by `delta` (every abscissa), e.g. by the arrow keys.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = shiftSet, unchecked_return_type = "FuzzySet")]
 pub fn shift_set(
     #[wasm_bindgen(unchecked_param_type = "FuzzySet")] set: JsValue,
@@ -80,6 +93,7 @@ pub fn shift_set(
 }
 
 /// The set widened (`factor` > 1) or narrowed about its centre.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = scaleSet, unchecked_return_type = "FuzzySet")]
 pub fn scale_set(
     #[wasm_bindgen(unchecked_param_type = "FuzzySet")] set: JsValue,
@@ -97,6 +111,7 @@ pub fn scale_set(
 }
 
 /// The set as another shape with the same centre and μ = ½ crossings.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = setWithShape, unchecked_return_type = "FuzzySet")]
 pub fn set_with_shape(
     #[wasm_bindgen(unchecked_param_type = "FuzzySet")] set: JsValue,
@@ -117,6 +132,7 @@ pub fn set_with_shape(
 /// document, read by the one document reader the first-frame module has
 /// anyway: a reader of the `fuzzy` object alone would add about 8 kB to it
 /// (measured), and the page asks once per edit.
+#[cfg(not(feature = "first-frame-only"))]
 #[wasm_bindgen(js_name = effectiveRules, unchecked_return_type = "Rule[]")]
 pub fn effective_rules(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,

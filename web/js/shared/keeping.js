@@ -10,7 +10,7 @@
 // (`view.ownHash`) back to it, and stays silent while a lesson shows its
 // own scenes (`view.persistSuspended`).
 
-import { hashFor, writeStorage, hashScenarioParam, base64urlDecode } from './persist.js';
+import { hashFor, writeStorage, writePresetMark, hashScenarioParam, base64urlDecode } from './persist.js';
 import { needsGeneralEngine } from './controllers.js';
 import { showFailure } from './errors.js';
 
@@ -48,6 +48,10 @@ export class Keeping {
     if (!store.doc || store.view.persistSuspended) return;
     const json = JSON.stringify(store.doc);
     writeStorage(json);
+    // Which preset this is, unedited, lets the next visit boot on the
+    // first-frame module (boot/first-frame.js); a preset with a general
+    // controller (the whole module's) is not one it can start on.
+    writePresetMark(needsGeneralEngine(store.doc) ? null : this.app.documents.presetOf(store.doc));
     const hash = hashFor(json);
     store.setView({ ownHash: hash });
     if (location.hash !== hash) {

@@ -6,9 +6,15 @@
 
 export const STORAGE_KEY = 'fuzzynav.scenario.v1';
 export const CORRUPT_KEY = 'fuzzynav.scenario.unreadable';
+/** Beside the saved scenario: the name of the preset it is, unedited, when
+ *  it is one (web/js/boot/first-frame.js reads it before any wasm could
+ *  compare documents, and checks it against the preset itself). */
+export const PRESET_KEY = 'fuzzynav.scenario.preset';
+/** The scenario a first visit starts with. */
+export const DEFAULT_PRESET = 'paper-static';
 
 /** Where the scenario is kept: a URL hash and a storage.
- *  @typedef {{hash: string, storage: Pick<Storage, 'getItem' | 'setItem'>}} Where */
+ *  @typedef {{hash: string, storage: Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>}} Where */
 /** A scenario that could not be read: where from, why, and its text.
  *  @typedef {{source: 'link' | 'storage', error: string, raw: string}} Problem */
 /**
@@ -107,6 +113,30 @@ export function writeStorage(json, where = PAGE) {
     return true;
   } catch {
     return false;
+  }
+}
+
+/** Notes which preset the saved scenario is, unedited (`name`), or that
+ *  it is none (null); best effort, like the save itself.
+ * @param {string | null} name
+ * @param {Where} [where]
+ */
+export function writePresetMark(name, where = PAGE) {
+  try {
+    if (name) where.storage.setItem(PRESET_KEY, name);
+    else where.storage.removeItem(PRESET_KEY);
+  } catch { /* storage disabled or full: the next visit boots on the lean module */ }
+}
+
+/** The preset the saved scenario was noted to be (`writePresetMark`), or null.
+ * @param {Where} [where]
+ * @returns {string | null}
+ */
+export function readPresetMark(where = PAGE) {
+  try {
+    return where.storage.getItem(PRESET_KEY);
+  } catch {
+    return null;
   }
 }
 

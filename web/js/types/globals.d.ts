@@ -20,6 +20,10 @@ type Activations = import('./generated/index.js').Explanation;
 type LeanWasm = typeof import('./wasm-lean.js');
 /** The whole wasm module's bindings (./wasm.d.ts): loadFullWasm(). */
 type Wasm = typeof import('./wasm.js');
+/** The first-frame module's bindings (./wasm-first.d.ts; web/js/boot/first-frame.js). */
+type FirstWasm = typeof import('./wasm-first.js');
+/** A running world of the first-frame module (App.sim until the swap to the lean one). */
+type FirstSim = import('./wasm-first.js').Sim;
 /** A running world of the lean module (App.sim). */
 type Sim = import('./wasm-lean.js').Sim;
 /** A running world of the whole module (with `signals`). */

@@ -31,3 +31,22 @@ export function typedApart(lean, whole, leanSim, wholeSim) {
   // @ts-expect-error curves are keyed by the core's kinds only
   lean.curves(lean.preset('paper-static'), -1, 1, 3).fuzz;
 }
+
+/**
+ * The first-frame module reads no document from JavaScript: a document
+ * reader called through it is a type error, and its Sim is built from a
+ * preset by name.
+ * @param {FirstWasm} first
+ * @param {FirstSim} firstSim
+ */
+export function firstFrameReadsNoDocument(first, firstSim) {
+  first.Sim.fromPreset('paper-static');
+  firstSim.setHandles(0);
+  // @ts-expect-error the first-frame module has no validator
+  first.validate({});
+  // @ts-expect-error nor a Sim built from a document
+  new first.Sim(first.preset('paper-static'));
+  // @ts-expect-error nor an edit of the running document
+  firstSim.update(first.preset('paper-static'));
+}
+
