@@ -1,5 +1,5 @@
-// The first-frame module (issue 18 point 5, web/js/boot/first-frame.js): a
-// first visit, or a return to an unedited preset, draws its first frame
+// The first-frame module (web/js/boot/first-frame.js; web/README.md,
+// "Three wasm modules"): a first visit, or a return to an unedited preset, draws its first frame
 // from the first-frame wasm module and then runs on the lean one; what a
 // user does before the lean module has arrived waits for it and happens
 // once; a link or an edited saved scenario boots on the lean module as

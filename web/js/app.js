@@ -15,21 +15,21 @@ import { FuzzyEditor } from './fuzzy/editor.js';
 import { TimePlots } from './plots/time-plots.js';
 import { UndoStack } from './shared/undo.js';
 import { Panels } from './controls/scenario-panels.js';
-import { fmtFixed } from './shared/number-format.js';
 import { loadInitial, DEFAULT_PRESET } from './shared/persist.js';
 import { Timeline } from './plots/timeline.js';
 import { bindFigures } from './plots/figure-export.js';
 import { Notices } from './shared/notices.js';
 import { Keeping } from './shared/keeping.js';
 import { Toolbar } from './controls/toolbar.js';
+import { MetricsReadout, TimeReadout } from './controls/readouts.js';
 import { consoleApi } from './api.js';
 import { describeSelection } from './scene/keys.js';
 import { SceneEdits } from './scene/edits.js';
 import { Documents } from './shared/documents.js';
 import { FrameLoop } from './shared/frame-loop.js';
+import { ModuleSwitch } from './shared/module-switch.js';
 import { PageStore, initialView, select } from './shared/store.js';
 import { fieldNote } from './shared/field-note.js';
-import { loadFullWasm } from './wasm-full.js';
 import { needsGeneralEngine } from './shared/controllers.js';
 
 
@@ -54,8 +54,6 @@ export class App {
     /** The whole module once the page runs on it, else null.
      *  @type {Wasm | null} */
     this.wholeWasm = 'importGeneral' in wasm ? wasm : null;
-    /** @type {Promise<void> | null} */
-    this.switching = null;
     this.limits = wasm.limits();
     this.presetList = wasm.presets();
     /** The scenario and its version (web/js/shared/store.js); `doc` and
@@ -71,9 +69,6 @@ export class App {
     this.frame = null;
     /** The frame loop: what is dirty, the components, the animation frames (shared/frame-loop.js). */
     this.frames = new FrameLoop(this);
-    this.lastMetrics = 0;
-    /** @type {any[]} */
-    this.metricsCache = [];
     /** @type {string[]} */
     this.warningsList = [];
     this.notices = new Notices(DEFAULT_PRESET);
@@ -82,6 +77,8 @@ export class App {
     this.edits = new SceneEdits(this);
     /** Documents from outside: presets and imported files (shared/documents.js). */
     this.documents = new Documents(this);
+    /** Which wasm module runs the page (shared/module-switch.js). */
+    this.modules = new ModuleSwitch(this);
     /** What Copy link copies instead of the page's URL (`provideLink`). @type {(() => {url: string, message: string} | null) | null} */
     this.linkOverride = null;
     onFailure(() => {
@@ -186,10 +183,10 @@ export class App {
     loop.register(this.plots, ['plots']);
     loop.register(this.fuzzy, ['fuzzy']);
     loop.register({ render: (frame) => this.panels.syncExplain(frame) }, ['scene', 'fuzzy']);
-    loop.register({ render: (frame, _dirty, ts) => this.renderMetrics(frame, ts) }, ['metrics']);
+    loop.register(new MetricsReadout(this), ['metrics']);
     // The inspector follows a selected obstacle as it moves, every frame.
     loop.register({ render: () => { if (this.selection) this.panels.syncInspector(); } }, []);
-    loop.register({ render: () => this.syncTime() }, [], { first: true });
+    loop.register(new TimeReadout(this), [], { first: true });
   }
 
   /** What a change of the view redraws: a subscription each, so that
@@ -259,67 +256,20 @@ export class App {
 
   // ---- which wasm module runs the page ------------------------------------------
 
-  /** The one place the page's module is chosen: from now on the Sim, the
-   *  validator, the presets and `playground.wasm` are the whole module's
-   *  (loadFullWasm), whose core has the general fuzzy engine (spec §16).
-   *  Called when a document with a general controller arrives; the page
-   *  boots on the lean module otherwise. The current document is run again
-   *  from t = 0 by the new Sim (every caller then replaces or edits it,
-   *  which starts a fresh run anyway). Resolves once switched; idempotent.
+  /** The one place the page's module is chosen (shared/module-switch.js):
+   *  from now on the Sim, the validator, the presets and `playground.wasm`
+   *  are the whole module's, whose core has the general fuzzy engine (spec
+   *  §16). Resolves once switched; idempotent.
    *  @returns {Promise<void>} */
   useWholeModule() {
-    if (this.whole) return Promise.resolve();
-    this.switching ??= (async () => {
-      const full = /** @type {Wasm} */ (await loadFullWasm());
-      if (full !== this.wasm) {
-        if (this.sim) {
-          const sim = new full.Sim(this.doc);
-          this.pause();
-          this.sim.free();
-          this.sim = sim;
-        }
-        this.wasm = full;
-        this.limits = full.limits();
-        this.presetList = full.presets();
-        this.documents.forgetPresets();
-        const pg = /** @type {any} */ (window).playground;
-        if (pg && this.sim) pg.wasm = full;
-      }
-      this.wholeWasm = full;
-      if (this.sim) {
-        this.toolbar.fillPresets();
-        this.histories = this.doc.controllers.map(() => new History());
-        this.acc = 0;
-        this.plots.resetAxis();
-        this.afterDocChange({ persist: false });
-      }
-    })();
-    return this.switching;
+    return this.modules.useWhole();
   }
 
   /** Moves the running page from the first-frame module onto the lean one
-   *  (web/js/boot/first-frame.js calls it right after the first frame): a
-   *  Sim of the lean module runs the same document to the same step and
-   *  shows the step shown, so the time, the play state, the selection and
-   *  the document stay as they were; nothing goes on the undo stack.
+   *  (boot/first-frame.js, right after the first frame; ModuleSwitch.toLean).
    *  @param {LeanWasm} lean */
   swapToLean(lean) {
-    const old = this.sim;
-    const sim = new lean.Sim(this.doc);
-    // The first-frame Sim cannot be edited (it has no `update`), so its run
-    // is the document's own from t = 0: stepping as far replays it bit for bit.
-    const head = old.headStep();
-    if (head > 0) sim.step(head);
-    if (old.shownStep() !== head) sim.seekStep(old.shownStep());
-    this.sim = sim;
-    this.wasm = lean;
-    this.documents.forgetPresets();
-    this.stylesOf = null;
-    old.free();
-    // The histories view the old module's memory: they start again on the new Sim.
-    this.histories = this.doc.controllers.map(() => new History());
-    this.plots.resetAxis();
-    this.afterSteps();
+    this.modules.toLean(lean);
   }
 
   /** Whether the page runs on the whole module (it stays so once it does). */
@@ -639,28 +589,6 @@ export class App {
       this.afterSteps();
       if (!running) this.pause();
     }
-  }
-
-  /** The metrics table and the legend's status, at most five times a
-   *  second while a run plays (they are text: redrawing them every frame
-   *  is what a screen reader would hear); false while held back.
-   * @param {Frame} frame
-   * @param {number} ts
-   * @returns {boolean} */
-  renderMetrics(frame, ts) {
-    if (this.playing && ts - this.lastMetrics <= 200) return false;
-    this.lastMetrics = ts;
-    this.metricsCache = this.sim.metrics();
-    this.panels.syncMetrics(this.metricsCache, frame);
-    this.panels.syncLegendStatus(frame, this.metricsCache);
-    return true;
-  }
-
-  syncTime() {
-    const out = document.getElementById('time-readout');
-    const text = `t = ${fmtFixed(this.frame.t, 1)} s / ${fmtFixed(this.doc.t_max, 0)} s`;
-    if (out.textContent !== text) out.textContent = text;
-    this.timeline?.sync();
   }
 
   /** The console and test API (api.js): window.playground. */

@@ -1,6 +1,7 @@
 // @ts-check
-// The first-frame module (issue 18): which module the page boots on, and
-// the hand-over from the first-frame module to the lean one.
+// The first-frame module (web/README.md, "Three wasm modules"): which
+// module the page boots on, and the hand-over from the first-frame module
+// to the lean one.
 //
 // The build has three wasm modules (scripts/post-build.mjs): the whole one,
 // the lean one (without the `lazy` feature) and the first-frame one (with
