@@ -6,17 +6,8 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { STORAGE_KEY, PRESET_KEY, DEFAULT_PRESET, writePresetMark, readPresetMark } from '../js/shared/persist.js';
 import { firstFrameStart, jsonEqual, confirmStart } from '../js/boot/first-frame.js';
+import { memoryStorage } from './memory-storage.mjs';
 
-/** A localStorage of a Map. */
-function memoryStorage(entries = {}) {
-  const m = new Map(Object.entries(entries));
-  return {
-    map: m,
-    getItem: (k) => (m.has(k) ? m.get(k) : null),
-    setItem: (k, v) => { m.set(k, String(v)); },
-    removeItem: (k) => { m.delete(k); },
-  };
-}
 
 const noStorage = (hash = '') => ({ hash, get storage() { throw new Error('SecurityError'); } });
 

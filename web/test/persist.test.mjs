@@ -7,16 +7,8 @@ import {
   STORAGE_KEY, CORRUPT_KEY, base64urlEncode, base64urlDecode, hashScenarioParam, hashFor,
   readStorage, writeStorage, keepUnreadable, loadInitial,
 } from '../js/shared/persist.js';
+import { memoryStorage } from './memory-storage.mjs';
 
-/** A localStorage of a Map. */
-function memoryStorage(entries = {}) {
-  const m = new Map(Object.entries(entries));
-  return {
-    map: m,
-    getItem: (k) => (m.has(k) ? m.get(k) : null),
-    setItem: (k, v) => { m.set(k, String(v)); },
-  };
-}
 
 /** A page whose storage is disabled: reading `storage` throws, as the
  *  browser's localStorage getter does then. */
