@@ -148,7 +148,7 @@ describe('the first-frame module', () => {
       app.timeline.seekStep(20);
       app.select({ kind: 'obstacle', index: 1 });
       // Playing, at speed 0, so that the steps stay where they were put.
-      app.speed = 0;
+      app.store.setView({ speed: 0 });
       app.play();
       return { doc: structuredClone(app.doc), head: app.sim.headStep(), shown: app.sim.shownStep() };
     });
