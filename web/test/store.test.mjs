@@ -27,6 +27,14 @@ test('update replaces the view, so a previous value stays as it was', () => {
   assert.notEqual(store.view, before);
 });
 
+test('setOverlays changes the overlays named and keeps the others', () => {
+  const store = fresh();
+  const curve = () => {};
+  store.setOverlays({ curve });
+  store.setOverlays({ inflated: false });
+  assert.deepEqual(store.view.overlays, { planner: true, inflated: false, curve });
+});
+
 test('a misspelt view field is refused by name and changes nothing', () => {
   const store = fresh();
   const before = store.state;

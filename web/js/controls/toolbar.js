@@ -45,10 +45,8 @@ export class Toolbar {
     $('btn-fit').addEventListener('click', () => app.scene.fit());
     const overlay = /** @type {HTMLInputElement} */ ($('chk-overlay'));
     const inflated = /** @type {HTMLInputElement} */ ($('chk-inflated'));
-    const setOverlays = (/** @type {{planner?: boolean, inflated?: boolean}} */ change) =>
-      store.update((s) => ({ view: { overlays: { ...s.view.overlays, ...change } } }));
-    overlay.addEventListener('change', () => setOverlays({ planner: overlay.checked }));
-    inflated.addEventListener('change', () => setOverlays({ inflated: inflated.checked }));
+    overlay.addEventListener('change', () => store.setOverlays({ planner: overlay.checked }));
+    inflated.addEventListener('change', () => store.setOverlays({ inflated: inflated.checked }));
     $('chk-eplot').addEventListener('change', (e) => {
       const on = /** @type {HTMLInputElement} */ (e.target).checked;
       app.plots.showE = on;

@@ -30,7 +30,7 @@ import { Eq9Readout } from './eq9.js';
 export class FuzzyEditor {
   /**
    * @param {App} app what it edits through (edit, the Sim, the wasm, the frame)
-   * @param {DocStore} store the scenario it shows: it reads the document and
+   * @param {PageStore} store the scenario it shows: it reads the document and
    *   its version from here, not from the App
    */
   constructor(app, store) {

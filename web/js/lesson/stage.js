@@ -112,7 +112,7 @@ export function setSpeed(app, speed, value) {
  * @param {App} app
  * @param {boolean} on */
 export function setOverlay(app, on) {
-  app.store.update((s) => ({ view: { overlays: { ...s.view.overlays, planner: on } } }));
+  app.store.setOverlays({ planner: on });
 }
 
 /**

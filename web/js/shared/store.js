@@ -126,6 +126,12 @@ export class PageStore {
     this.update(() => ({ view }));
   }
 
+  /** Convenience for changing some of the overlays and keeping the others.
+   * @param {Partial<View['overlays']>} overlays */
+  setOverlays(overlays) {
+    this.update((s) => ({ view: { overlays: { ...s.view.overlays, ...overlays } } }));
+  }
+
   /** The document (or the module that reads it) changed: bump the version,
    *  so every subscriber of the version hears of it even when the document
    *  is the same object. */
@@ -187,8 +193,6 @@ export const select = {
   /** The document and its version: a change of either (a new document, or
    *  the same one read by another module). @param {State} s */
   docVersion: (s) => s.version,
-  /** @param {State} s */
-  doc: (s) => s.doc,
   /** @param {State} s */
   playing: (s) => s.view.playing,
   /** @param {State} s */

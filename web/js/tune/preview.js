@@ -51,7 +51,7 @@ export class Preview {
   /** What the fuzzy editor draws over its control curve (it redraws when this changes).
    * @param {import('../shared/store.js').CurveOverlay | null} curve */
   setCurve(curve) {
-    this.ctx.store.update((s) => ({ view: { overlays: { ...s.view.overlays, curve } } }));
+    this.ctx.store.setOverlays({ curve });
   }
 
   /** The candidate's curve on the current robot (ω_max clamps it), recomputed when the scenario changes.

@@ -36,8 +36,6 @@ type GeneralFired = import('./generated/index.js').GeneralFired;
 type App = import('../app.js').App;
 /** The page's store: the document and the view (web/js/shared/store.js). */
 type PageStore = import('../shared/store.js').PageStore;
-/** The page's store under its old name. */
-type DocStore = PageStore;
 /** What a panel loaded later is mounted with (App.registerPanel). */
 type PageContext = import('../app.js').PageContext;
 
