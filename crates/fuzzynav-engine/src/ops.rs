@@ -62,6 +62,15 @@ impl TNorm {
         TNorm::ALL.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
     }
 
+    /// Its name in FLL, the inverse of [`TNorm::from_name`].
+    pub fn name(self) -> &'static str {
+        TNorm::ALL
+            .iter()
+            .find(|(_, t)| *t == self)
+            .map(|(n, _)| *n)
+            .expect("every TNorm is in TNorm::ALL")
+    }
+
     /// T(a, b).
     pub fn compute(self, a: f64, b: f64) -> f64 {
         match self {
@@ -111,6 +120,15 @@ impl SNorm {
     /// The S-norm of that fuzzylite name.
     pub fn from_name(name: &str) -> Option<SNorm> {
         SNorm::ALL.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+    }
+
+    /// Its name in FLL, the inverse of [`SNorm::from_name`].
+    pub fn name(self) -> &'static str {
+        SNorm::ALL
+            .iter()
+            .find(|(_, s)| *s == self)
+            .map(|(n, _)| *n)
+            .expect("every SNorm is in SNorm::ALL")
     }
 
     /// S(a, b).
@@ -200,6 +218,25 @@ impl Hedge {
             }
             Hedge::Somewhat => x.sqrt(),
             Hedge::Very => x * x,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `name` and `from_name` are inverses over the FLL names, so a norm
+    /// written back (write.rs, the page's description) reads as itself.
+    #[test]
+    fn norm_names_round_trip() {
+        for (n, t) in TNorm::ALL {
+            assert_eq!(t.name(), n);
+            assert_eq!(TNorm::from_name(t.name()), Some(t));
+        }
+        for (n, s) in SNorm::ALL {
+            assert_eq!(s.name(), n);
+            assert_eq!(SNorm::from_name(s.name()), Some(s));
         }
     }
 }

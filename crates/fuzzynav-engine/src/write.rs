@@ -73,13 +73,11 @@ impl Term {
 }
 
 fn tnorm(t: Option<TNorm>) -> &'static str {
-    t.and_then(|t| TNorm::ALL.iter().find(|(_, x)| *x == t).map(|(n, _)| *n))
-        .unwrap_or("none")
+    t.map_or("none", TNorm::name)
 }
 
 fn snorm(s: Option<SNorm>) -> &'static str {
-    s.and_then(|s| SNorm::ALL.iter().find(|(_, x)| *x == s).map(|(n, _)| *n))
-        .unwrap_or("none")
+    s.map_or("none", SNorm::name)
 }
 
 fn hedge(h: Hedge) -> &'static str {

@@ -116,14 +116,8 @@ pub fn describe(fll: &str) -> Result<Description, String> {
     let law = compile(fll)?;
     let e = law.engine();
     let names = input_names(e);
-    let tnorm = |t: Option<TNorm>| {
-        t.and_then(|t| TNorm::ALL.iter().find(|(_, x)| *x == t))
-            .map(|(n, _)| n.to_string())
-    };
-    let snorm = |s: Option<SNorm>| {
-        s.and_then(|s| SNorm::ALL.iter().find(|(_, x)| *x == s))
-            .map(|(n, _)| n.to_string())
-    };
+    let tnorm = |t: Option<TNorm>| t.map(|t| t.name().to_string());
+    let snorm = |s: Option<SNorm>| s.map(|s| s.name().to_string());
     Ok(Description {
         name: e.name.clone(),
         inputs: e
