@@ -21,13 +21,7 @@ impl Sim {
     pub fn from_preset(name: &str) -> Result<Sim, JsError> {
         let s =
             scenario::preset(name).ok_or_else(|| js_error(format!("unknown preset \"{name}\"")))?;
-        let rec = fuzzynav::Recording::new(s).map_err(js_error)?;
-        Ok(Sim {
-            world: rec.head().clone(),
-            rec,
-            labels: Vec::new(),
-            stamps: Default::default(),
-        })
+        Sim::of_scenario(s)
     }
 
     /// The drag handles of set `k` of the loaded (latest) scenario's fuzzy

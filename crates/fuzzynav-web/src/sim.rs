@@ -92,6 +92,20 @@ pub(crate) struct PlanNow<'a> {
     unseen_why: Vec<fuzzynav::Overlap>,
 }
 
+impl Sim {
+    /// A simulation at t = 0 of a scenario already read (`new Sim(doc)`,
+    /// and the first-frame module's `Sim.fromPreset`, which reads none).
+    pub(crate) fn of_scenario(s: fuzzynav::Scenario) -> Result<Sim, JsError> {
+        let rec = fuzzynav::Recording::new(s).map_err(js_error)?;
+        Ok(Sim {
+            world: rec.head().clone(),
+            rec,
+            labels: Vec::new(),
+            stamps: Default::default(),
+        })
+    }
+}
+
 #[wasm_bindgen]
 impl Sim {
     /// Builds a simulation at t = 0 from a scenario object; an `Error` with the
@@ -101,13 +115,7 @@ impl Sim {
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "Scenario")] doc: JsValue,
     ) -> Result<Sim, JsError> {
-        let rec = fuzzynav::Recording::new(scenario_from_js(doc)?).map_err(js_error)?;
-        Ok(Sim {
-            world: rec.head().clone(),
-            rec,
-            labels: Vec::new(),
-            stamps: Default::default(),
-        })
+        Sim::of_scenario(scenario_from_js(doc)?)
     }
 
     /// Advances the step shown by up to `n` steps: through the recorded run
