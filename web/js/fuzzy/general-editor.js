@@ -14,6 +14,7 @@
 // the link, the Sim updated with the edited controller).
 
 import { isGeneral } from '../shared/controllers.js';
+import { gridStep } from '../shared/number-fields.js';
 import { h } from '../shared/dom.js';
 import { fieldNote, clearFieldNote } from '../shared/field-note.js';
 import { beginPlot, drawAxes, ticksAt, tickLabel } from '../shared/chart.js';
@@ -298,9 +299,7 @@ export class GeneralEditor {
     const x = Number(input.value.replace(',', '.'));
     if (!Number.isFinite(x)) return;
     e.preventDefault();
-    const step = e.shiftKey ? 0.1 : 0.01;
-    const k = e.key === 'ArrowUp' ? Math.floor(x / step + 1e-9) + 1 : Math.ceil(x / step - 1e-9) - 1;
-    input.value = String(Number((k * step).toFixed(10)));
+    input.value = String(gridStep(x, e.shiftKey ? 0.1 : 0.01, e.key === 'ArrowUp' ? 1 : -1));
     this.commit(input);
   }
 

@@ -46,6 +46,8 @@ export class GeneralRules {
       h('div', { class: 'table-wrap', tabindex: '0', role: 'region', 'aria-label': 'Rules of the general controller (scrolls sideways on narrow screens)' }, table),
     );
     this.key = '';
+    /** The description the rows were last built from. @type {GeneralDescription | null} */
+    this.builtFrom = null;
     /** @type {{fill: HTMLElement, num: HTMLElement, tr: HTMLElement, text: string}[]} */
     this.cells = [];
   }
@@ -53,6 +55,10 @@ export class GeneralRules {
   /** Rebuilds the rows when the rules change.
    * @param {GeneralDescription} desc */
   build(desc) {
+    // A description is made anew only when the controller's text changes
+    // (GeneralEditor.load): the same object needs no comparison at all.
+    if (desc === this.builtFrom) return;
+    this.builtFrom = desc;
     const key = JSON.stringify(desc.blocks);
     if (key === this.key) return;
     this.key = key;
