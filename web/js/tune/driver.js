@@ -16,23 +16,7 @@ import { ranges } from '../batch/pool.js';
 /** Tasks per worker and job: enough to even out episodes of unequal length. */
 const TASKS_PER_WORKER = 2;
 
-// ---- the shapes the façade hands over (crates/fuzzynav-web/src/tune.rs and
-// crates/fuzzynav-tune, as serde writes them; the wasm types give them as any)
-
-/**
- * wasm `tuneLimits()`.
- * @typedef {object} FacadeLimits
- * @property {number} max_episodes
- * @property {number} max_budget
- * @property {number} max_finalists
- * @property {number} default_episodes
- * @property {number} default_budget
- * @property {string} default_params
- * @property {number} validation_offset the validation seed is the training seed plus this
- * @property {string[]} params
- * @property {string[]} fields
- * @property {string[]} starts
- */
+// ---- the page's limits, defaults and options
 
 /**
  * The limits the page checks a tune's options against (`limits`).
@@ -77,99 +61,27 @@ const TASKS_PER_WORKER = 2;
  * @property {number | null} [general]
  */
 
-/** Where the tuner is (`Phase`, lowercase).
- *  @typedef {'references' | 'search' | 'selection' | 'validation' | 'done'} Phase */
+// ---- the shapes the façade hands over: generated from the Rust
+// (web/js/types/generated/; crates/fuzzynav-web/src/tune.rs and
+// crates/fuzzynav-tune), named here as this module uses them
 
-/** What the tuner tunes: the paper's controller (a scenario's `fuzzy`), or
- *  a general controller's FLL text.
- *  @typedef {Scenario['fuzzy'] | string} Subject */
-
-/**
- * A controller's score on a set of episodes (`Score`).
- * @typedef {object} Score
- * @property {number} episodes
- * @property {number} collisions
- * @property {number} timeouts
- * @property {number} collision_rate
- * @property {number} mean_omega_total_variation
- * @property {number | null} mean_path_length
- */
-
-/** A score and its objective (`Terms`).
- *  @typedef {Score & {objective: number, excess: number, worse: number, better: number}} Terms */
-
-/** One value per controller of the report's table.
- * @template T
- * @typedef {{start: T, best: T, sign: T, saturation: T}} PerController */
+/** @typedef {import('../types/generated/index.js').Phase} Phase where the tuner is */
+/** @typedef {import('../types/generated/index.js').Subject} Subject the paper's controller (a scenario's `fuzzy`) or a general controller's FLL text */
+/** @typedef {import('../types/generated/index.js').Terms} Terms a score on a set of episodes and its objective */
+/** @typedef {import('../types/generated/index.js').Table} Table a table of the report: the seed and each controller's terms */
+/** @typedef {import('../types/generated/index.js').Paired} Paired the tuned controller against another, episode by episode */
+/** @typedef {import('../types/generated/index.js').Confidence} Confidence */
+/** @typedef {import('../types/generated/index.js').TuneOptions} ReportOptions the options as the report gives them (every default filled in) */
+/** The CLI's report, and, where the document names its controllers, which
+ *  one was tuned (`controller`, added by the panel).
+ *  @typedef {import('../types/generated/index.js').Report & {controller?: string}} Report */
+/** @typedef {import('../types/generated/index.js').Candidate} TunerCandidate a candidate as `Tuner.candidates` gives it */
+/** @typedef {import('../types/generated/index.js').Progress} Progress `Tuner.progress()` */
+/** @typedef {import('../types/generated/index.js').Job} Job a job of `Tuner.ask()`: one controller on one seed's episodes */
+/** @typedef {import('../types/generated/index.js').Outcome} Outcome one episode's outcome (`evaluateJob`'s answer is a list of them) */
 
 /** The report's row names.
  *  @typedef {'start' | 'best' | 'sign' | 'saturation'} RowKey */
-
-/** A table of the report: the seed and each controller's terms.
- *  @typedef {{seed: number} & PerController<Terms>} Table */
-
-/** The tuned controller against another, episode by episode (`Paired`).
- *  @typedef {{worse: number, better: number, p_value: number, verdict: 'not distinguishable' | 'less safe' | 'safer'}} Paired */
-
-/**
- * @typedef {object} Confidence
- * @property {PerController<[number, number]>} collision_rate each validation collision rate's Wilson 95 % interval
- * @property {PerController<[number, number] | null>} mean_omega_total_variation
- * @property {Paired} best_vs_sign
- * @property {Paired} best_vs_saturation
- * @property {string} summary
- */
-
-/**
- * The options as the report gives them (every default filled in).
- * @typedef {object} ReportOptions
- * @property {number} seed
- * @property {number} episodes
- * @property {number} budget
- * @property {string} params
- * @property {boolean | null} symmetric
- * @property {number} margin
- * @property {number} z
- * @property {number} tolerance
- * @property {string} fields
- * @property {string} start
- * @property {number} finalists
- */
-
-/**
- * The CLI's report (`Report`), and, where the document names its
- * controllers, which one was tuned (`controller`, added by the panel).
- * @typedef {object} Report
- * @property {string} scenario
- * @property {ReportOptions} options
- * @property {number} evaluations
- * @property {boolean} stopped
- * @property {boolean} improved
- * @property {string} message
- * @property {{sign_collisions: number, sign_timeouts: number, margin: number, z: number, allowance: number, penalty: number}} objective
- * @property {Table} training
- * @property {{evaluation: number | null, training: Terms, pooled: Terms}[]} finalists
- * @property {Table} validation
- * @property {Confidence} confidence
- * @property {Subject} best
- * @property {number[]} convergence
- * @property {{evaluation: number, collision_rate: number, mean_omega_total_variation: number, objective: number, fuzzy: Subject}[]} front
- * @property {string} [controller]
- */
-
-/** A candidate as `Tuner.candidates` gives it.
- *  @typedef {{evaluation: number, training: Terms, fuzzy: Subject}} TunerCandidate */
-
-/** `Tuner.progress()`.
- *  @typedef {{phase: Phase, evaluations: number, budget: number, best_objective: number | null}} Progress */
-
-/**
- * A job of `Tuner.ask()`: one controller (`scenario`) on one seed's
- * episodes (`config`, a batch configuration, handed to evaluateJob as it is).
- * @typedef {{id: number, role: string, scenario: Scenario, config: {episodes: number}}} Job */
-
-/** One episode's outcome (`evaluateJob`'s answer is a list of them).
- *  @typedef {{index: number, reached: boolean, collided: boolean, omega_total_variation: number, path_length: number}} Outcome */
 
 // ---- what this module hands the panel
 
@@ -216,7 +128,6 @@ const TASKS_PER_WORKER = 2;
  * @returns {TuneLimits}
  */
 export function limits(w) {
-  /** @type {FacadeLimits} */
   const l = w.tuneLimits();
   return {
     max_episodes: l.max_episodes,
@@ -236,7 +147,6 @@ export function limits(w) {
  * @returns {TuneDefaults}
  */
 export function defaults(w) {
-  /** @type {FacadeLimits} */
   const l = w.tuneLimits();
   return { seed: 1, episodes: l.default_episodes, budget: l.default_budget, params: l.default_params, symmetric: undefined };
 }
